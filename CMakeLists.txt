@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(steady VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STEADY_WERROR "Treat warnings as errors" OFF)
+option(STEADY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STEADY_BUILD_TESTS "Build the tests" ON)
+option(STEADY_BUILD_BENCH "Build the benchmarks" ON)
+option(STEADY_BUILD_SIM "Build the MuJoCo simulation layer" ON)
+option(STEADY_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+add_library(steady_warnings INTERFACE)
+target_compile_options(steady_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${STEADY_WERROR}>:-Werror>)
+if(STEADY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+add_subdirectory(src/otg)
+foreach(dir src/control src/sim apps bench tests fuzz)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

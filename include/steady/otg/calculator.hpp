@@ -1,0 +1,33 @@
+#pragma once
+// Step 1 (per-DOF feasible durations), synchronization and step 2 (per-DOF profile of the
+// chosen duration) over spans: the non-template core behind Generator<N>.
+
+#include <cstddef>
+#include <span>
+
+#include "steady/otg/feasible_durations.hpp"
+#include "steady/otg/limits.hpp"
+#include "steady/otg/problem.hpp"
+#include "steady/otg/profile.hpp"
+#include "steady/otg/result.hpp"
+
+namespace steady::otg {
+
+/// Longest motion the generator plans [s]; beyond it the result is ErrorDurationTooLong.
+inline constexpr double kMaxDuration = 1e7;
+
+/// Output of one calculation besides the profiles.
+struct CalculationSummary {
+  double duration{0.0};
+  std::size_t limiting_dof{0};
+};
+
+/// Plans all DOFs. problems, profiles, minimum_durations and scratch have one entry per DOF.
+/// Validates first; on error fills error and leaves profiles unspecified (the generator
+/// keeps its own last valid trajectory). Allocates nothing, throws nothing.
+Result calculate(std::span<const DofProblem> problems, Synchronization synchronization,
+                 std::span<Profile> profiles, std::span<double> minimum_durations,
+                 std::span<FeasibleDurations> scratch, CalculationSummary& summary,
+                 ErrorInfo& error) noexcept;
+
+}  // namespace steady::otg

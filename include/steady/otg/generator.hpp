@@ -1,0 +1,174 @@
+#pragma once
+// The on-line trajectory generator: called once per control cycle. An unchanged input only
+// samples the stored trajectory; a changed input recomputes it from the given current state.
+//
+//   (input) => validate => [changed?] step 1, synchronization, step 2 => sample(t + dt)
+//           => (output.new_*, result)
+
+#include <chrono>
+#include <cstddef>
+#include <span>
+#include <utility>
+
+#include "steady/otg/calculator.hpp"
+#include "steady/otg/dof_array.hpp"
+#include "steady/otg/input.hpp"
+#include "steady/otg/output.hpp"
+#include "steady/otg/problem.hpp"
+#include "steady/otg/result.hpp"
+#include "steady/otg/trajectory.hpp"
+
+namespace steady::otg {
+
+template <std::size_t N>
+class Generator {
+ public:
+  /// Compile-time DOF count.
+  Generator()
+    requires(N != kDynamicDofs)
+  = default;
+  /// Run-time DOF count: every buffer is sized here, once.
+  explicit Generator(std::size_t dofs)
+    requires(N == kDynamicDofs)
+      : problems_(dofs),
+        active_(dofs),
+        scratch_(dofs),
+        trajectory_(dofs),
+        candidate_(dofs) {}
+
+  std::size_t dofs() const noexcept { return problems_.size(); }
+
+  /// One control cycle. On error the output keeps its last valid values.
+  Result update(const InputParameters<N>& input, OutputParameters<N>& output) noexcept {
+    output.new_calculation = false;
+    output.calculation_duration_us = 0.0;
+    Result r = load(input);
+    if (is_error(r)) return r;
+    if (!(input.cycle_time > 0.0) || !(input.cycle_time < 1e300)) {
+      set_error(error_, Result::ErrorInvalidCycleTime, -1, input.cycle_time,
+                "cycle time %.17g s must be positive and finite", input.cycle_time);
+      return Result::ErrorInvalidCycleTime;
+    }
+    const bool changed = !has_trajectory_ || synchronization_ != input.synchronization ||
+                         !same_problems();
+    if (changed) {
+      const auto start = std::chrono::steady_clock::now();
+      r = compute(input.synchronization, candidate_);
+      const auto stop = std::chrono::steady_clock::now();
+      output.calculation_duration_us =
+          std::chrono::duration<double, std::micro>(stop - start).count();
+      if (is_error(r)) return r;
+      std::swap(trajectory_, candidate_);
+      for (std::size_t k = 0; k < dofs(); ++k) active_[k] = problems_[k];
+      synchronization_ = input.synchronization;
+      has_trajectory_ = true;
+      time_ = 0.0;
+      output.trajectory = trajectory_;
+      output.new_calculation = true;
+    }
+    time_ += input.cycle_time;
+    for (std::size_t k = 0; k < dofs(); ++k) {
+      const State s = trajectory_.at_time(k, time_);
+      output.new_position[k] = s.p;
+      output.new_velocity[k] = s.v;
+      output.new_acceleration[k] = s.a;
+      // Feeding the output back as the next input must not count as a change.
+      active_[k].current = s;
+    }
+    output.time = time_;
+    return time_ >= trajectory_.duration() ? Result::Finished : Result::Working;
+  }
+
+  /// One calculation without the cycle bookkeeping (batch tools, planning).
+  Result calculate(const InputParameters<N>& input, Trajectory<N>& trajectory) noexcept {
+    const Result r = load(input);
+    if (is_error(r)) return r;
+    return compute(input.synchronization, trajectory);
+  }
+
+  /// Details of the last error.
+  const ErrorInfo& error() const noexcept { return error_; }
+
+ private:
+  Result load(const InputParameters<N>& in) noexcept {
+    const std::size_t n = in.current_position.size();
+    if (n > dofs()) {
+      set_error(error_, Result::ErrorCapacity, -1, static_cast<double>(n),
+                "%zu DOFs given, the generator was built for %zu", n, dofs());
+      return Result::ErrorCapacity;
+    }
+    const std::size_t sizes[] = {in.current_velocity.size(),
+                                 in.current_acceleration.size(),
+                                 in.target_position.size(),
+                                 in.target_velocity.size(),
+                                 in.target_acceleration.size(),
+                                 in.max_velocity.size(),
+                                 in.max_acceleration.size(),
+                                 in.max_jerk.size(),
+                                 in.enabled.size(),
+                                 in.interface.size(),
+                                 in.min_velocity ? in.min_velocity->size() : n,
+                                 in.min_acceleration ? in.min_acceleration->size() : n};
+    for (std::size_t s : sizes) {
+      if (s != n || n != dofs()) {
+        set_error(error_, Result::ErrorSizeMismatch, -1, static_cast<double>(s),
+                  "input arrays have different lengths (%zu and %zu; generator has %zu DOFs)",
+                  n, s, dofs());
+        return Result::ErrorSizeMismatch;
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      DofProblem& d = problems_[k];
+      d.current = {in.current_position[k], in.current_velocity[k], in.current_acceleration[k]};
+      d.target = {in.target_position[k], in.target_velocity[k], in.target_acceleration[k]};
+      d.limits.v_max = in.max_velocity[k];
+      d.limits.a_max = in.max_acceleration[k];
+      d.limits.j_max = in.max_jerk[k];
+      d.limits.v_min = in.min_velocity ? (*in.min_velocity)[k] : -in.max_velocity[k];
+      d.limits.a_min = in.min_acceleration ? (*in.min_acceleration)[k] : -in.max_acceleration[k];
+      d.enabled = in.enabled[k];
+      d.interface = in.interface[k];
+    }
+    return Result::Working;
+  }
+
+  bool same_problems() const noexcept {
+    for (std::size_t k = 0; k < dofs(); ++k) {
+      const DofProblem& a = problems_[k];
+      const DofProblem& b = active_[k];
+      const bool same = a.current.p == b.current.p && a.current.v == b.current.v &&
+                        a.current.a == b.current.a && a.target.p == b.target.p &&
+                        a.target.v == b.target.v && a.target.a == b.target.a &&
+                        a.limits.v_max == b.limits.v_max && a.limits.v_min == b.limits.v_min &&
+                        a.limits.a_max == b.limits.a_max && a.limits.a_min == b.limits.a_min &&
+                        a.limits.j_max == b.limits.j_max && a.enabled == b.enabled &&
+                        a.interface == b.interface;
+      if (!same) return false;
+    }
+    return true;
+  }
+
+  Result compute(Synchronization sync, Trajectory<N>& out) noexcept {
+    CalculationSummary summary;
+    const Result r =
+        otg::calculate(std::span<const DofProblem>(problems_.data(), problems_.size()), sync,
+                       out.mutable_profiles(), out.mutable_minimum_durations(),
+                       std::span<FeasibleDurations>(scratch_.data(), scratch_.size()), summary,
+                       error_);
+    if (is_error(r)) return r;
+    out.set_duration(summary.duration);
+    return Result::Working;
+  }
+
+  DofArray<DofProblem, N> problems_{};  // this cycle's input, resolved
+  DofArray<DofProblem, N> active_{};    // the input of the stored trajectory, advanced
+  DofArray<FeasibleDurations, N> scratch_{};
+  Trajectory<N> trajectory_{};
+  Trajectory<N> candidate_{};
+  Synchronization synchronization_{Synchronization::Time};
+  ErrorInfo error_{};
+  double time_{0.0};
+  bool has_trajectory_{false};
+};
+
+}  // namespace steady::otg

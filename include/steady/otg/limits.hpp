@@ -1,0 +1,29 @@
+#pragma once
+// Kinematic limits of one DOF and the enums that select what the generator does.
+
+namespace steady::otg {
+
+/// Which target a DOF is driven to.
+enum class Interface {
+  Position,  ///< reach target p with target v and a
+  Velocity,  ///< reach target v and a; the position is free and v_max unused
+};
+
+/// How the DOFs' durations relate.
+enum class Synchronization {
+  Time,   ///< all enabled DOFs arrive together at the smallest common duration
+  Phase,  ///< one straight line in DOF space where the states allow it, else Time
+  None,   ///< every DOF takes its own minimum duration
+};
+
+/// Bounds of one DOF. v_min and a_min are negative (or zero for v_min); asymmetric bounds
+/// are allowed.
+struct Limits {
+  double v_max{0.0};
+  double v_min{0.0};
+  double a_max{0.0};
+  double a_min{0.0};
+  double j_max{0.0};
+};
+
+}  // namespace steady::otg

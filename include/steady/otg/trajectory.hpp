@@ -1,0 +1,55 @@
+#pragma once
+// The computed motion of all DOFs: a profile per DOF and the common duration.
+
+#include <algorithm>
+#include <cstddef>
+#include <span>
+
+#include "steady/otg/dof_array.hpp"
+#include "steady/otg/profile.hpp"
+
+namespace steady::otg {
+
+template <std::size_t N>
+class Trajectory {
+ public:
+  Trajectory()
+    requires(N != kDynamicDofs)
+  = default;
+  explicit Trajectory(std::size_t dofs)
+    requires(N == kDynamicDofs)
+      : profiles_(dofs), minimum_durations_(dofs, 0.0) {}
+
+  std::size_t dofs() const noexcept { return profiles_.size(); }
+  /// Time until every DOF has arrived.
+  double duration() const noexcept { return duration_; }
+  /// Each DOF's motion (brake pre-profile included).
+  const Profile& profile(std::size_t dof) const noexcept { return profiles_[dof]; }
+  /// The shortest duration this DOF alone could reach (before synchronization).
+  double minimum_duration(std::size_t dof) const noexcept { return minimum_durations_[dof]; }
+
+  /// State of one DOF at time t since the start.
+  State at_time(std::size_t dof, double t) const noexcept { return profiles_[dof].at(t); }
+  /// States of all DOFs at time t.
+  template <class Vector>
+  void at_time(double t, Vector& p, Vector& v, Vector& a) const noexcept {
+    for (std::size_t k = 0; k < profiles_.size(); ++k) {
+      const State s = profiles_[k].at(t);
+      p[k] = s.p;
+      v[k] = s.v;
+      a[k] = s.a;
+    }
+  }
+
+  // Written by the calculator.
+  std::span<Profile> mutable_profiles() noexcept { return profiles_; }
+  std::span<double> mutable_minimum_durations() noexcept { return minimum_durations_; }
+  void set_duration(double duration) noexcept { duration_ = duration; }
+
+ private:
+  DofArray<Profile, N> profiles_{};
+  DofArray<double, N> minimum_durations_{};
+  double duration_{0.0};
+};
+
+}  // namespace steady::otg

@@ -1,0 +1,17 @@
+add_library(steady_otg
+  brake.cpp
+  calculator.cpp
+  feasible_durations.cpp
+  position_solver.cpp
+  problem.cpp
+  profile.cpp
+  result.cpp
+  velocity_solver.cpp)
+add_library(steady::otg ALIAS steady_otg)
+set_target_properties(steady_otg PROPERTIES EXPORT_NAME otg OUTPUT_NAME steady_otg
+                      POSITION_INDEPENDENT_CODE ON)
+target_include_directories(steady_otg PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(steady_otg PUBLIC cxx_std_20)
+target_link_libraries(steady_otg PRIVATE $<BUILD_INTERFACE:steady_warnings>)
