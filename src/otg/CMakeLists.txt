@@ -2,6 +2,7 @@ add_library(steady_otg
   brake.cpp
   calculator.cpp
   feasible_durations.cpp
+  polynomial.cpp
   position_solver.cpp
   problem.cpp
   profile.cpp

@@ -1,0 +1,117 @@
+#include "brake.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace steady::otg::detail {
+
+namespace {
+
+double tol_v(const State& s, const BrakeBounds& b) noexcept {
+  return 1e-12 * std::max({1.0, std::abs(s.v), std::abs(b.v_hi), std::abs(b.v_lo)});
+}
+
+constexpr double kTolA = 1e-12;  // normalized units: |a| bounds are of order 1
+
+// Roots of c0 + c1 t + c2 t^2 in (0, t_max], appended to out.
+void quadratic_roots(double c0, double c1, double c2, double t_max, double* out, int& n) noexcept {
+  auto push = [&](double t) {
+    if (t > 0.0 && t <= t_max) out[n++] = t;
+  };
+  if (c2 == 0.0) {
+    if (c1 != 0.0) push(-c0 / c1);
+    return;
+  }
+  const double disc = c1 * c1 - 4.0 * c2 * c0;
+  if (disc < 0.0) return;
+  const double q = -0.5 * (c1 + std::copysign(std::sqrt(disc), c1));
+  push(q / c2);
+  if (q != 0.0) push(c0 / q);
+}
+
+// First instant in (0, t_max] at which the state moving with jerk j from s is inside the
+// limits; negative when there is none. Insideness changes only where one of its boundary
+// functions crosses its bound; each is a polynomial of degree <= 2 in t.
+double first_inside(const State& s, double j, double t_max, const BrakeBounds& b) noexcept {
+  double cand[24];
+  int n = 0;
+  const double J = b.j;
+  // a(t) = a + j t against a_hi, a_lo, 0.
+  for (double level : {b.a_hi, b.a_lo, 0.0}) quadratic_roots(s.a - level, j, 0.0, t_max, cand, n);
+  if (b.check_velocity) {
+    // v(t) = v + a t + j t^2 / 2.
+    for (double level : {b.v_hi, b.v_lo}) {
+      quadratic_roots(s.v - level, s.a, 0.5 * j, t_max, cand, n);
+    }
+    // v(t) +- a(t)^2 / (2J) = v +- a^2/2J + (a +- a j / J) t + (j / 2 +- j^2 / 2J) t^2.
+    for (double sign : {1.0, -1.0}) {
+      const double c0 = s.v + sign * s.a * s.a / (2.0 * J);
+      const double c1 = s.a + sign * s.a * j / J;
+      const double c2 = 0.5 * j + sign * j * j / (2.0 * J);
+      for (double level : {b.v_hi, b.v_lo}) quadratic_roots(c0 - level, c1, c2, t_max, cand, n);
+    }
+  }
+  cand[n++] = t_max;
+  std::sort(cand, cand + n);
+  for (int i = 0; i < n; ++i) {
+    if (inside_limits(integrate(s, j, cand[i]), b)) return cand[i];
+  }
+  return -1.0;
+}
+
+}  // namespace
+
+bool inside_limits(const State& s, const BrakeBounds& b) noexcept {
+  if (s.a > b.a_hi + kTolA || s.a < b.a_lo - kTolA) return false;
+  if (!b.check_velocity) return true;
+  const double tv = tol_v(s, b);
+  const double peak = s.a > 0.0 ? s.v + s.a * s.a / (2.0 * b.j) : s.v;
+  const double low = s.a < 0.0 ? s.v - s.a * s.a / (2.0 * b.j) : s.v;
+  return peak <= b.v_hi + tv && low >= b.v_lo - tv;
+}
+
+bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {
+  out.n = 0;
+  out.end = s;
+  if (inside_limits(s, b)) return true;
+  const double J = b.j;
+  double jerk = 0.0, level = 0.0;
+  const bool v_check = b.check_velocity;
+  if (s.a > b.a_hi) {
+    jerk = -J;
+    level = v_check && s.v + s.a * s.a / (2.0 * J) > b.v_hi ? b.a_lo : b.a_hi;
+  } else if (s.a < b.a_lo) {
+    jerk = J;
+    level = v_check && s.v - s.a * s.a / (2.0 * J) < b.v_lo ? b.a_hi : b.a_lo;
+  } else if (s.v + std::max(s.a, 0.0) * s.a / (2.0 * J) > b.v_hi) {
+    jerk = -J;
+    level = b.a_lo;
+  } else {
+    jerk = J;
+    level = b.a_hi;
+  }
+  // Ramp to the level at full jerk.
+  const double t_ramp = std::max((level - s.a) / jerk, 0.0);
+  double t = first_inside(s, jerk, t_ramp, b);
+  if (t >= 0.0) {
+    out.segments[out.n++] = {t, jerk};
+    out.end = integrate(s, jerk, t);
+    return true;
+  }
+  if (t_ramp > 0.0) out.segments[out.n++] = {t_ramp, jerk};
+  State x = integrate(s, jerk, t_ramp);
+  x.a = level;
+  // Hold the level until inside. The velocity moves at rate `level`; bound the search by
+  // the time to cross the whole velocity band plus the peak margin.
+  if (level == 0.0) return false;
+  const double span = std::abs(b.v_hi - b.v_lo) + std::abs(x.v - b.v_hi) +
+                      std::abs(x.v - b.v_lo) + level * level / J;
+  const double t_hold_max = span / std::abs(level);
+  t = first_inside(x, 0.0, t_hold_max, b);
+  if (t < 0.0) return false;
+  out.segments[out.n++] = {t, 0.0};
+  out.end = integrate(x, 0.0, t);
+  return true;
+}
+
+}  // namespace steady::otg::detail

@@ -1,0 +1,33 @@
+#pragma once
+// Internal: the brake pre-profile. From a state outside the limits (|a| beyond its bound,
+// |v| beyond its bound, or an acceleration that makes the velocity overshoot unavoidably),
+// ramp the acceleration at full jerk towards the bound that helps, hold it there, and stop
+// at the first instant the state is inside the set from which the limits can be held:
+//   a in [a_lo, a_hi],  v + a^2/(2j) <= v_hi when a > 0,  v - a^2/(2j) >= v_lo when a < 0,
+//   v in [v_lo, v_hi].
+// At most two segments. The velocity interface only brings the acceleration back.
+
+#include "steady/otg/state.hpp"
+
+namespace steady::otg::detail {
+
+struct BrakeBounds {
+  double v_hi, v_lo, a_hi, a_lo, j;
+  bool check_velocity;  // false for the velocity interface
+};
+
+struct Brake {
+  Segment segments[2]{};
+  int n{0};
+  State end{};
+  double duration() const noexcept { return n == 0 ? 0.0 : segments[0].duration + (n > 1 ? segments[1].duration : 0.0); }
+};
+
+/// True when (v, a) lies inside the limits in the sense above (with tolerance).
+bool inside_limits(const State& s, const BrakeBounds& b) noexcept;
+
+/// Computes the brake from s; false if the limits cannot be entered (a velocity band too
+/// narrow for the acceleration bound).
+bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept;
+
+}  // namespace steady::otg::detail

@@ -1,0 +1,209 @@
+#include "steady/otg/calculator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "brake.hpp"
+#include "position_solver.hpp"
+#include "velocity_solver.hpp"
+
+namespace steady::otg {
+
+namespace {
+
+using detail::Brake;
+using detail::BrakeBounds;
+
+// One DOF in normalized units: jerk 1 and the larger acceleration bound 1, positions
+// relative to the start. Keeps every solver's numbers of order one whatever the SI
+// magnitudes (limits from 1e-4 to 1e6).
+struct Normalized {
+  double t_unit{1.0}, a_unit{1.0}, v_unit{1.0}, p_unit{1.0}, j_unit{1.0};
+  State start;  // normalized, p = 0
+  detail::BrakeBounds bounds{};
+  double vf{0.0}, af{0.0}, dp{0.0};
+  bool position{true};
+  bool trivial{false};  // a zero limit with nothing to do
+};
+
+Normalized normalize(const DofProblem& d) noexcept {
+  Normalized n;
+  const Limits& l = d.limits;
+  n.position = d.interface == Interface::Position;
+  const double A = std::max(l.a_max, -l.a_min);
+  const double J = l.j_max;
+  if (!(A > 0.0) || !(J > 0.0) || !(l.a_max > 0.0) || !(l.a_min < 0.0)) {
+    n.trivial = true;
+    return n;
+  }
+  n.j_unit = J;
+  n.a_unit = A;
+  n.t_unit = A / J;
+  n.v_unit = A * n.t_unit;
+  n.p_unit = n.v_unit * n.t_unit;
+  n.start = {0.0, d.current.v / n.v_unit, d.current.a / n.a_unit};
+  n.bounds = {l.v_max / n.v_unit, l.v_min / n.v_unit, l.a_max / A, l.a_min / A, 1.0, n.position};
+  n.vf = d.target.v / n.v_unit;
+  n.af = d.target.a / A;
+  n.dp = (d.target.p - d.current.p) / n.p_unit;
+  return n;
+}
+
+detail::PositionCase position_case(const Normalized& n, const State& s) noexcept {
+  return {s.v,        s.a,        n.dp - s.p,        n.vf,        n.af,
+          n.bounds.v_hi, n.bounds.v_lo, n.bounds.a_hi, n.bounds.a_lo, 1.0};
+}
+
+detail::VelocityCase velocity_case(const Normalized& n, const State& s) noexcept {
+  return {s.v, s.a, n.vf, n.af, n.bounds.a_hi, n.bounds.a_lo, 1.0};
+}
+
+// Step 1 of one DOF: brake and feasible durations, in seconds from now.
+Result step1(const DofProblem& d, int k, FeasibleDurations& out, ErrorInfo& error) noexcept {
+  const Normalized n = normalize(d);
+  if (n.trivial) {
+    out.clear();
+    out.add(0.0, HUGE_VAL);
+    return Result::Working;
+  }
+  Brake brake;
+  if (!detail::compute_brake(n.start, n.bounds, brake)) {
+    set_error(error, Result::ErrorNumerical, k, d.current.v,
+              "DOF %d: cannot bring (v %.17g, a %.17g) inside the limits", k, d.current.v,
+              d.current.a);
+    return Result::ErrorNumerical;
+  }
+  const bool ok = n.position ? detail::position_feasible(position_case(n, brake.end), out)
+                             : detail::velocity_feasible(velocity_case(n, brake.end), out);
+  if (!ok || out.empty()) {
+    set_error(error, Result::ErrorNumerical, k, d.target.p,
+              "DOF %d: no profile found (a solver defect; please report the input)", k);
+    return Result::ErrorNumerical;
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const_cast<DurationInterval&>(out[i]).lo *= n.t_unit;
+    const_cast<DurationInterval&>(out[i]).hi *= n.t_unit;
+  }
+  out.shift(brake.duration() * n.t_unit);
+  return Result::Working;
+}
+
+// Step 2 of one DOF: the profile of exactly duration T [s].
+Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& error) noexcept {
+  profile.reset(d.current);
+  const Normalized n = normalize(d);
+  if (n.trivial) {
+    profile.push(T, 0.0);
+    return Result::Working;
+  }
+  Brake brake;
+  detail::compute_brake(n.start, n.bounds, brake);
+  for (int i = 0; i < brake.n; ++i) {
+    profile.push(brake.segments[i].duration * n.t_unit, brake.segments[i].jerk * n.j_unit);
+  }
+  profile.mark_brake();
+  const double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
+  Segment main[2 * Profile::kCapacity];
+  const int count = n.position
+                        ? detail::position_profile(position_case(n, brake.end), t_main, main)
+                        : detail::velocity_profile(velocity_case(n, brake.end), t_main, main);
+  if (count < 0) {
+    set_error(error, Result::ErrorNumerical, k, T,
+              "DOF %d: no profile of duration %.17g s (a solver defect; please report)", k, T);
+    return Result::ErrorNumerical;
+  }
+  for (int i = 0; i < count; ++i) {
+    if (!profile.push(main[i].duration * n.t_unit, main[i].jerk * n.j_unit)) {
+      set_error(error, Result::ErrorNumerical, k, T, "DOF %d: profile capacity exceeded", k);
+      return Result::ErrorNumerical;
+    }
+  }
+  return Result::Working;
+}
+
+// The smallest duration in every enabled DOF's feasible set.
+double synchronized_duration(std::span<const DofProblem> problems,
+                             std::span<const FeasibleDurations> sets) noexcept {
+  double lower = 0.0;
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    if (problems[k].enabled) lower = std::max(lower, sets[k].minimum());
+  }
+  // Candidates: the lower bound and every interval start above it, in increasing order.
+  double best = HUGE_VAL;
+  auto feasible_everywhere = [&](double t) {
+    for (std::size_t k = 0; k < problems.size(); ++k) {
+      if (problems[k].enabled && !sets[k].contains(t)) return false;
+    }
+    return true;
+  };
+  if (feasible_everywhere(lower)) return lower;
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    if (!problems[k].enabled) continue;
+    for (std::size_t i = 0; i < sets[k].size(); ++i) {
+      const double t = sets[k][i].lo;
+      if (t > lower && t < best && feasible_everywhere(t)) best = t;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+Result calculate(std::span<const DofProblem> problems, Synchronization synchronization,
+                 std::span<Profile> profiles, std::span<double> minimum_durations,
+                 std::span<FeasibleDurations> scratch, CalculationSummary& summary,
+                 ErrorInfo& error) noexcept {
+  const std::size_t n = problems.size();
+  if (profiles.size() < n || minimum_durations.size() < n || scratch.size() < n) {
+    set_error(error, Result::ErrorCapacity, -1, static_cast<double>(n),
+              "%zu DOFs but room for %zu", n, profiles.size());
+    return Result::ErrorCapacity;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const Result r = validate(problems[k], static_cast<int>(k), error);
+    if (is_error(r)) return r;
+  }
+  // Step 1: per DOF, its feasible durations.
+  summary = {};
+  double longest = 0.0;
+  bool any = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    minimum_durations[k] = 0.0;
+    if (!problems[k].enabled) continue;
+    const Result r = step1(problems[k], static_cast<int>(k), scratch[k], error);
+    if (is_error(r)) return r;
+    minimum_durations[k] = scratch[k].minimum();
+    if (!any || minimum_durations[k] > longest) {
+      longest = minimum_durations[k];
+      summary.limiting_dof = k;
+    }
+    any = true;
+  }
+  // Synchronization.
+  double T = longest;
+  if (synchronization != Synchronization::None && any) {
+    T = synchronized_duration(problems, scratch.first(n));
+  }
+  if (!(T <= kMaxDuration)) {
+    set_error(error, Result::ErrorDurationTooLong, static_cast<int>(summary.limiting_dof), T,
+              "the motion would last %.17g s, more than the supported %.17g s", T,
+              kMaxDuration);
+    return Result::ErrorDurationTooLong;
+  }
+  // Step 2: per DOF, a profile of the chosen duration.
+  for (std::size_t k = 0; k < n; ++k) {
+    const DofProblem& d = problems[k];
+    if (!d.enabled) {
+      profiles[k].reset(d.current);
+      profiles[k].push(T, 0.0);
+      continue;
+    }
+    const double t_k = synchronization == Synchronization::None ? minimum_durations[k] : T;
+    const Result r = step2(d, static_cast<int>(k), t_k, profiles[k], error);
+    if (is_error(r)) return r;
+  }
+  summary.duration = T;
+  return Result::Working;
+}
+
+}  // namespace steady::otg

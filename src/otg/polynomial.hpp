@@ -1,0 +1,47 @@
+#pragma once
+// Small dense polynomials with fixed capacity and all real roots on an interval.
+// Used by the position solver: every profile family with no cruise reduces to one
+// polynomial equation in one parameter (see position_solver.cpp).
+
+#include <array>
+#include <cstddef>
+
+namespace steady::otg::detail {
+
+class Poly {
+ public:
+  static constexpr int kMaxDegree = 8;
+
+  Poly() = default;
+  /// The constant c.
+  explicit Poly(double c) noexcept { c_[0] = c; }
+  /// c0 + c1 x.
+  Poly(double c0, double c1) noexcept : degree_(1) {
+    c_[0] = c0;
+    c_[1] = c1;
+  }
+
+  int degree() const noexcept { return degree_; }
+  double operator[](int i) const noexcept { return c_[i]; }
+
+  double operator()(double x) const noexcept;
+  Poly derivative() const noexcept;
+  /// Sum of |c_i x^i|: the scale against which a value near zero is judged.
+  double magnitude(double x) const noexcept;
+
+  friend Poly operator+(const Poly& a, const Poly& b) noexcept;
+  friend Poly operator-(const Poly& a, const Poly& b) noexcept;
+  friend Poly operator*(const Poly& a, const Poly& b) noexcept;
+  friend Poly operator*(double s, const Poly& a) noexcept;
+
+ private:
+  void trim() noexcept;
+  std::array<double, kMaxDegree + 1> c_{};
+  int degree_{0};
+};
+
+/// All real roots of p in [lo, hi], ascending, at most Poly::kMaxDegree of them, written to
+/// roots. Double roots (a local extremum that touches zero within rounding) count once.
+int real_roots(const Poly& p, double lo, double hi, double* roots) noexcept;
+
+}  // namespace steady::otg::detail

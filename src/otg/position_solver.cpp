@@ -1,0 +1,343 @@
+#include "position_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "one_dof.hpp"
+#include "polynomial.hpp"
+#include "velocity_solver.hpp"
+
+namespace steady::otg::detail {
+
+namespace {
+
+PositionCase mirrored(const PositionCase& c) noexcept {
+  return {-c.v0, -c.a0, -c.dp, -c.vf, -c.af, -c.v_lo, -c.v_hi, -c.a_lo, -c.a_hi, c.j};
+}
+
+struct Tolerances {
+  double t, v, a, p;
+};
+
+Tolerances tolerances(const PositionCase& c, double T) noexcept {
+  const double vs = std::max({1.0, std::abs(c.v0), std::abs(c.vf), std::abs(c.v_hi),
+                              std::abs(c.v_lo)});
+  const double as = std::max({1.0, std::abs(c.a0), std::abs(c.af), std::abs(c.a_hi),
+                              std::abs(c.a_lo)});
+  const double ts = std::max(1.0, T);
+  return {1e-12 * ts, 1e-11 * vs, 1e-11 * as, 1e-10 * std::max({1.0, std::abs(c.dp), vs * ts})};
+}
+
+Box box_for(const PositionCase& c, const Tolerances& tol) noexcept {
+  return {c.v_lo, c.v_hi, c.a_lo, c.a_hi, true, tol.v, tol.a, tol.t};
+}
+
+// Integrates and checks the limits; p_end is the displacement reached.
+bool evaluate(const PositionCase& c, Segments& s, const Tolerances& tol, double& p_end) noexcept {
+  State end;
+  if (!integrate_checked(s, State{0.0, c.v0, c.a0}, box_for(c, tol), end)) return false;
+  if (std::abs(end.v - c.vf) > 1e3 * tol.v || std::abs(end.a - c.af) > 1e3 * tol.a) return false;
+  p_end = end.p;
+  return true;
+}
+
+// A no-cruise family: segment durations num_i(x) / den(x) with fixed jerks, the final
+// velocity and acceleration built in.
+struct Family {
+  int n{0};
+  double jerk[5]{};
+  Poly num[5];
+  Poly den{1.0};
+  double lo{0.0}, hi{0.0};  // parameter range
+};
+
+// p(T) * den^3 - dp * den^3 by exact integration in polynomial arithmetic: with
+// A = a den, V = v den^2, P = p den^3 and a segment of duration N / den and jerk j,
+//   P += V N + A N^2 / 2 + j N^3 / 6,  V += A N + j N^2 / 2,  A += j N.
+Poly position_equation(const PositionCase& c, const Family& f) noexcept {
+  const Poly d2 = f.den * f.den;
+  Poly A = c.a0 * f.den, V = c.v0 * d2, P{0.0};
+  for (int i = 0; i < f.n; ++i) {
+    const Poly& N = f.num[i];
+    const Poly N2 = N * N;
+    P = P + V * N + 0.5 * (A * N2) + (f.jerk[i] / 6.0) * (N2 * N);
+    V = V + A * N + (0.5 * f.jerk[i]) * N2;
+    A = A + f.jerk[i] * N;
+  }
+  return P - c.dp * (d2 * f.den);
+}
+
+void family_segments(const Family& f, double x, Segments& out) noexcept {
+  out.n = 0;
+  const double d = f.den(x);
+  for (int i = 0; i < f.n; ++i) out.add(f.num[i](x) / d, f.jerk[i]);
+}
+
+// The four no-cruise families of the upper extremal (see the header).
+int no_cruise_families(const PositionCase& c, Family* fam) noexcept {
+  const double J = c.j, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
+  const double dv = c.vf - c.v0;
+  int n = 0;
+  {  // none: a1 = (m^2 + k) / 2m, a5 = (k - m^2) / 2m, den = 2m.
+    Family& f = fam[n++];
+    const double k = 0.5 * (2.0 * J * dv + a0 * a0 - af * af);
+    const Poly m(0.0, 1.0);
+    const Poly m2 = m * m;
+    f.n = 3;
+    f.den = 2.0 * m;
+    f.jerk[0] = J, f.jerk[1] = -J, f.jerk[2] = J;
+    f.num[0] = (1.0 / J) * (m2 - (2.0 * a0) * m + Poly(k));
+    f.num[1] = (2.0 / J) * m2;
+    f.num[2] = (1.0 / J) * (m2 + (2.0 * af) * m - Poly(k));
+    f.lo = 0.0;
+    f.hi = ah - al;
+  }
+  {  // acc0: a1 = a_hi, parameter x = a5.
+    Family& f = fam[n++];
+    const Poly x(0.0, 1.0);
+    f.n = 4;
+    f.jerk[0] = J, f.jerk[1] = 0.0, f.jerk[2] = -J, f.jerk[3] = J;
+    f.num[0] = Poly((ah - a0) / J);
+    f.num[1] = (1.0 / (2.0 * J * ah)) * (Poly(2.0 * J * dv - 2.0 * ah * ah + a0 * a0 - af * af) +
+                                          2.0 * (x * x));
+    f.num[2] = (1.0 / J) * (Poly(ah) - x);
+    f.num[3] = (1.0 / J) * (Poly(af) - x);
+    f.lo = al;
+    f.hi = std::min(af, ah);
+  }
+  {  // acc1: a5 = a_lo, parameter x = a1.
+    Family& f = fam[n++];
+    const Poly x(0.0, 1.0);
+    f.n = 4;
+    f.jerk[0] = J, f.jerk[1] = -J, f.jerk[2] = 0.0, f.jerk[3] = J;
+    f.num[0] = (1.0 / J) * (x - Poly(a0));
+    f.num[1] = (1.0 / J) * (x - Poly(al));
+    f.num[2] = (1.0 / (2.0 * J * al)) *
+               (Poly(2.0 * J * dv + a0 * a0 - af * af + 2.0 * al * al) - 2.0 * (x * x));
+    f.num[3] = Poly((af - al) / J);
+    f.lo = std::max(a0, al);
+    f.hi = ah;
+  }
+  {  // acc0+acc1: a1 = a_hi, a5 = a_lo, parameter x = first plateau.
+    Family& f = fam[n++];
+    const Poly x(0.0, 1.0);
+    const double R = dv - ((ah * ah - a0 * a0) + (ah * ah - al * al) + (af * af - al * al)) /
+                              (2.0 * J);
+    f.n = 5;
+    f.jerk[0] = J, f.jerk[1] = 0.0, f.jerk[2] = -J, f.jerk[3] = 0.0, f.jerk[4] = J;
+    f.num[0] = Poly((ah - a0) / J);
+    f.num[1] = x;
+    f.num[2] = Poly((ah - al) / J);
+    f.num[3] = (1.0 / al) * (Poly(R) - ah * x);
+    f.num[4] = Poly((af - al) / J);
+    f.lo = std::max(0.0, R / ah);
+    f.hi = HUGE_VAL;
+  }
+  return n;
+}
+
+// The cruise family: fastest change to (v_hi, 0), cruise, fastest change to (vf, af).
+struct Cruise {
+  Segments first, second;
+  double t1{0.0}, t2{0.0}, d1{0.0}, d2{0.0};
+  bool ok{false};
+};
+
+Cruise cruise_halves(const PositionCase& c) noexcept {
+  Cruise h;
+  if (!velocity_fastest({c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.j}, h.first)) return h;
+  if (!velocity_fastest({c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.j}, h.second)) return h;
+  State x{0.0, c.v0, c.a0};
+  for (int i = 0; i < h.first.n; ++i) x = integrate(x, h.first.s[i].jerk, h.first.s[i].duration);
+  h.d1 = x.p;
+  h.t1 = h.first.duration();
+  x = State{0.0, c.v_hi, 0.0};
+  for (int i = 0; i < h.second.n; ++i) {
+    x = integrate(x, h.second.s[i].jerk, h.second.s[i].duration);
+  }
+  h.d2 = x.p;
+  h.t2 = h.second.duration();
+  h.ok = true;
+  return h;
+}
+
+void cruise_segments(const Cruise& h, double cruise, Segments& out) noexcept {
+  out.n = 0;
+  for (int i = 0; i < h.first.n; ++i) out.add(h.first.s[i].duration, h.first.s[i].jerk);
+  out.add(cruise, 0.0);
+  for (int i = 0; i < h.second.n; ++i) out.add(h.second.s[i].duration, h.second.s[i].jerk);
+}
+
+// Durations at which the upper extremal ends exactly at dp.
+int upper_roots(const PositionCase& c, double* roots) noexcept {
+  int count = 0;
+  const Cruise h = cruise_halves(c);
+  if (h.ok && c.v_hi > 0.0) {
+    const double cruise = (c.dp - h.d1 - h.d2) / c.v_hi;
+    Segments s;
+    cruise_segments(h, std::max(cruise, 0.0), s);
+    const Tolerances tol = tolerances(c, s.duration());
+    double p;
+    if (cruise >= -tol.t && evaluate(c, s, tol, p) && std::abs(p - c.dp) <= tol.p) {
+      roots[count++] = s.duration();
+    }
+  }
+  Family fam[4];
+  const int nf = no_cruise_families(c, fam);
+  for (int k = 0; k < nf; ++k) {
+    const Family& f = fam[k];
+    if (!(f.lo <= f.hi)) continue;
+    const Poly eq = position_equation(c, f);
+    const Poly deq = eq.derivative();
+    double xs[Poly::kMaxDegree];
+    const double hi = std::isfinite(f.hi) ? f.hi : 1e300;
+    const int nr = real_roots(eq, f.lo, hi, xs);
+    for (int r = 0; r < nr; ++r) {
+      double x = xs[r];
+      if (k == 0 && !(x > 0.0)) continue;  // m = 0 is the pole of the none family
+      Segments s;
+      double p = 0.0;
+      // Polish on the exact integration: eq(x) = den(x)^3 (p(x) - dp).
+      for (int it = 0; it < 3; ++it) {
+        family_segments(f, x, s);
+        State end{0.0, c.v0, c.a0};
+        for (int i = 0; i < s.n; ++i) end = integrate(end, s.s[i].jerk, s.s[i].duration);
+        const double d = f.den(x);
+        const double slope = deq(x);
+        const double err = end.p - c.dp;
+        if (err == 0.0 || slope == 0.0) break;
+        const double nx = x - err * d * d * d / slope;
+        if (!(nx >= f.lo && nx <= hi) || (k == 0 && !(nx > 0.0))) break;
+        x = nx;
+      }
+      family_segments(f, x, s);
+      const Tolerances tol = tolerances(c, s.duration());
+      if (evaluate(c, s, tol, p) && std::abs(p - c.dp) <= tol.p) roots[count++] = s.duration();
+    }
+  }
+  return count;
+}
+
+// The upper extremal of duration T: the candidate of largest final position.
+bool upper_extremal(const PositionCase& c, double T, Segments& out, double& p_end) noexcept {
+  const double J = c.j, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
+  const double dv = c.vf - c.v0;
+  const Tolerances tol = tolerances(c, T);
+  bool found = false;
+  p_end = -HUGE_VAL;
+  auto consider = [&](Segments& s) {
+    double p;
+    if (evaluate(c, s, tol, p) && p > p_end) {
+      p_end = p;
+      out = s;
+      found = true;
+    }
+  };
+  Segments s;
+  const Cruise h = cruise_halves(c);
+  if (h.ok && T >= h.t1 + h.t2 - tol.t) {
+    cruise_segments(h, std::max(T - h.t1 - h.t2, 0.0), s);
+    consider(s);
+    if (found) return true;  // the cruise at v_hi dominates every slower profile
+  }
+  {  // none
+    const double m = 0.5 * (J * T + a0 - af);
+    if (m > 0.0) {
+      const double k = 0.5 * (2.0 * J * dv + a0 * a0 - af * af);
+      const double a1 = 0.5 * (m + k / m), a5 = 0.5 * (k / m - m);
+      s.n = 0;
+      s.add((a1 - a0) / J, J);
+      s.add(m / J, -J);
+      s.add((af - a5) / J, J);
+      consider(s);
+    }
+  }
+  {  // acc0
+    const double t1 = (ah - a0) / J;
+    const double cc = 2.0 * J * dv + a0 * a0 - af * af + 2.0 * ah * af - 2.0 * J * ah * (T - t1);
+    const double disc = ah * ah - 0.5 * cc;
+    if (disc >= 0.0) {
+      const double r = std::sqrt(disc);
+      for (double a5 : {ah - r, ah + r}) {
+        s.n = 0;
+        s.add(t1, J);
+        s.add(T - t1 - (ah - a5) / J - (af - a5) / J, 0.0);
+        s.add((ah - a5) / J, -J);
+        s.add((af - a5) / J, J);
+        consider(s);
+      }
+    }
+  }
+  {  // acc1
+    const double t4 = (af - al) / J;
+    const double cc = 2.0 * J * al * (T - t4) + 2.0 * al * a0 - 2.0 * J * dv - a0 * a0 + af * af;
+    const double disc = al * al - 0.5 * cc;
+    if (disc >= 0.0) {
+      const double r = std::sqrt(disc);
+      for (double a1 : {al - r, al + r}) {
+        s.n = 0;
+        s.add((a1 - a0) / J, J);
+        s.add((a1 - al) / J, -J);
+        s.add(T - (a1 - a0) / J - (a1 - al) / J - t4, 0.0);
+        s.add(t4, J);
+        consider(s);
+      }
+    }
+  }
+  {  // acc0 + acc1
+    const double t1 = (ah - a0) / J, t3 = (ah - al) / J, t5 = (af - al) / J;
+    const double R =
+        dv - ((ah * ah - a0 * a0) + (ah * ah - al * al) + (af * af - al * al)) / (2.0 * J);
+    const double S = T - t1 - t3 - t5;
+    const double t2 = (R - al * S) / (ah - al);
+    s.n = 0;
+    s.add(t1, J);
+    s.add(t2, 0.0);
+    s.add(t3, -J);
+    s.add(S - t2, 0.0);
+    s.add(t5, J);
+    consider(s);
+  }
+  return found;
+}
+
+}  // namespace
+
+bool position_extremal(const PositionCase& c, double T, bool upper, Segments& out,
+                       double& p_end) noexcept {
+  if (upper) return upper_extremal(c, T, out, p_end);
+  if (!upper_extremal(mirrored(c), T, out, p_end)) return false;
+  for (int i = 0; i < out.n; ++i) out.s[i].jerk = -out.s[i].jerk;
+  p_end = -p_end;
+  return true;
+}
+
+bool position_feasible(const PositionCase& c, FeasibleDurations& out) noexcept {
+  double cand[80];
+  int n = upper_roots(c, cand);
+  n += upper_roots(mirrored(c), cand + n);
+  const Tolerances tol0 = tolerances(c, 0.0);
+  if (std::abs(c.dp) <= tol0.p && std::abs(c.v0 - c.vf) <= tol0.v &&
+      std::abs(c.a0 - c.af) <= tol0.a) {
+    cand[n++] = 0.0;
+  }
+  auto feasible_at = [&c](double T) {
+    Segments u, l;
+    double pu, pl;
+    if (!position_extremal(c, T, true, u, pu) || !position_extremal(c, T, false, l, pl)) {
+      return false;
+    }
+    const double tol = tolerances(c, T).p;
+    return pl - tol <= c.dp && c.dp <= pu + tol;
+  };
+  return build_feasible_set(cand, n, feasible_at, out);
+}
+
+int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
+  Segments u, l;
+  double pu, pl;
+  if (!position_extremal(c, T, true, u, pu) || !position_extremal(c, T, false, l, pl)) return -1;
+  return blend(u, l, blend_weight(pl, pu, c.dp), out);
+}
+
+}  // namespace steady::otg::detail

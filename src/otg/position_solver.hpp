@@ -1,0 +1,40 @@
+#pragma once
+// Internal: the position interface for one DOF. Reaches (pf, vf, af) from (p0, v0, a0)
+// with v in [v_lo, v_hi], a in [a_lo, a_hi], |jerk| <= j, starting inside the limits
+// (the brake pre-profile, brake.hpp, gets it there first).
+//
+// Extremal profiles at a fixed duration T (final v and a fixed):
+//   upper (largest final position): +j, [a_hi], -j, [cruise at v_hi], -j, [a_lo], +j;
+//   lower (smallest): the mirror image.
+// By Pontryagin's principle the costate of the acceleration is a convex quadratic between
+// constrained arcs for the maximization, so the jerk signs run +, -, + with plateaus only
+// where a bound is active: the "up-down-down-up" family. Without a cruise the family splits
+// by which acceleration plateaus exist:
+//   none     parameter m = a1 - a5            p(m) * (2m)^3 is a sextic
+//   acc0     parameter a5 (a1 = a_hi)         quartic
+//   acc1     parameter a1 (a5 = a_lo)         quartic
+//   acc0+1   parameter t2 (first plateau)     quadratic
+// and with a cruise the two halves are the time-optimal velocity changes to and from
+// (v_hi, 0), the cruise length following linearly from the distance.
+
+#include "segments.hpp"
+#include "steady/otg/feasible_durations.hpp"
+
+namespace steady::otg::detail {
+
+struct PositionCase {
+  double v0, a0, dp, vf, af;  // dp = pf - p0
+  double v_hi, v_lo, a_hi, a_lo, j;
+};
+
+/// Extremal profile of duration T; false when no profile of duration T reaches (vf, af).
+bool position_extremal(const PositionCase& c, double T, bool upper, Segments& out,
+                       double& p_end) noexcept;
+
+/// Feasible durations (minimum and blocked intervals).
+bool position_feasible(const PositionCase& c, FeasibleDurations& out) noexcept;
+
+/// A profile of exactly duration T (T feasible). out has room for 16 segments.
+int position_profile(const PositionCase& c, double T, Segment* out) noexcept;
+
+}  // namespace steady::otg::detail

@@ -1,0 +1,115 @@
+#include "steady/otg/problem.hpp"
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+
+namespace steady::otg {
+
+void set_error(ErrorInfo& error, Result code, int dof, double value, const char* format,
+               ...) noexcept {
+  error.code = code;
+  error.dof = dof;
+  error.value = value;
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(error.message, sizeof(error.message), format, args);
+  va_end(args);
+}
+
+namespace {
+
+struct Named {
+  const char* name;
+  double value;
+};
+
+bool at_rest_at_target(const DofProblem& d) {
+  const bool same_va = d.current.v == d.target.v && d.current.a == d.target.a;
+  if (d.interface == Interface::Velocity) return same_va && d.current.a == 0.0;
+  return same_va && d.current.p == d.target.p && d.current.v == 0.0 && d.current.a == 0.0;
+}
+
+}  // namespace
+
+Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
+  const bool position = d.interface == Interface::Position;
+  const Named state[] = {{"current position", d.current.p}, {"current velocity", d.current.v},
+                         {"current acceleration", d.current.a}};
+  for (const Named& n : state) {
+    if (!std::isfinite(n.value)) {
+      set_error(error, Result::ErrorNonFinite, dof, n.value, "DOF %d: %s is %g", dof, n.name,
+                n.value);
+      return Result::ErrorNonFinite;
+    }
+  }
+  if (!d.enabled) return Result::Working;
+
+  const Named values[] = {{"target position", position ? d.target.p : 0.0},
+                          {"target velocity", d.target.v},
+                          {"target acceleration", d.target.a},
+                          {"max velocity", position ? d.limits.v_max : 0.0},
+                          {"min velocity", position ? d.limits.v_min : 0.0},
+                          {"max acceleration", d.limits.a_max},
+                          {"min acceleration", d.limits.a_min},
+                          {"max jerk", d.limits.j_max}};
+  for (const Named& n : values) {
+    if (std::isnan(n.value) || std::isinf(n.value)) {
+      set_error(error, Result::ErrorNonFinite, dof, n.value, "DOF %d: %s is %g", dof, n.name,
+                n.value);
+      return Result::ErrorNonFinite;
+    }
+  }
+  const Limits& l = d.limits;
+  const Named positive[] = {{"max velocity", position ? l.v_max : 1.0},
+                            {"max acceleration", l.a_max},
+                            {"max jerk", l.j_max},
+                            {"min velocity (negated)", position ? -l.v_min : 1.0},
+                            {"min acceleration (negated)", -l.a_min}};
+  for (const Named& n : positive) {
+    if (n.value < 0.0) {
+      set_error(error, Result::ErrorNegativeLimit, dof, n.value,
+                "DOF %d: %s is %.17g; limits must be >= 0 (min limits <= 0)", dof, n.name,
+                n.value);
+      return Result::ErrorNegativeLimit;
+    }
+  }
+  const bool zero = l.a_max == 0.0 || l.a_min == 0.0 || l.j_max == 0.0 ||
+                    (position && l.v_max == 0.0 && l.v_min == 0.0);
+  if (zero && !at_rest_at_target(d)) {
+    const double v = l.j_max == 0.0 ? l.j_max : (l.a_max == 0.0 ? l.a_max : l.a_min);
+    set_error(error, Result::ErrorZeroLimit, dof, v,
+              "DOF %d: a zero limit (v_max %g, v_min %g, a_max %g, a_min %g, j_max %g) but the "
+              "DOF must move",
+              dof, l.v_max, l.v_min, l.a_max, l.a_min, l.j_max);
+    return Result::ErrorZeroLimit;
+  }
+  if (position && (d.target.v > l.v_max || d.target.v < l.v_min)) {
+    set_error(error, Result::ErrorTargetOutsideLimits, dof, d.target.v,
+              "DOF %d: target velocity %.17g outside [%.17g, %.17g]", dof, d.target.v, l.v_min,
+              l.v_max);
+    return Result::ErrorTargetOutsideLimits;
+  }
+  if (d.target.a > l.a_max || d.target.a < l.a_min) {
+    set_error(error, Result::ErrorTargetOutsideLimits, dof, d.target.a,
+              "DOF %d: target acceleration %.17g outside [%.17g, %.17g]", dof, d.target.a,
+              l.a_min, l.a_max);
+    return Result::ErrorTargetOutsideLimits;
+  }
+  if (position && !zero) {
+    // Arriving at vf with af < 0 means the velocity was vf + af^2/(2 j_max) when a was 0.
+    const double peak = d.target.v + d.target.a * d.target.a / (2.0 * l.j_max);
+    const double low = d.target.v - d.target.a * d.target.a / (2.0 * l.j_max);
+    const double tol = 1e-12 * std::fmax(1.0, std::fabs(d.target.v));
+    if ((d.target.a < 0.0 && peak > l.v_max + tol) || (d.target.a > 0.0 && low < l.v_min - tol)) {
+      set_error(error, Result::ErrorTargetUnreachable, dof, d.target.a,
+                "DOF %d: target (v %.17g, a %.17g) needs a velocity of %.17g just before, "
+                "outside [%.17g, %.17g]",
+                dof, d.target.v, d.target.a, d.target.a < 0.0 ? peak : low, l.v_min, l.v_max);
+      return Result::ErrorTargetUnreachable;
+    }
+  }
+  return Result::Working;
+}
+
+}  // namespace steady::otg

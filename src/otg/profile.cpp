@@ -1,0 +1,72 @@
+#include "steady/otg/profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace steady::otg {
+
+bool Profile::push(double duration, double jerk) noexcept {
+  if (!(duration > 0.0)) return true;
+  if (count_ >= kCapacity) return false;
+  segments_[count_++] = {duration, jerk};
+  return true;
+}
+
+double Profile::duration() const noexcept {
+  double t = 0.0;
+  for (const Segment& s : *this) t += s.duration;
+  return t;
+}
+
+State Profile::at(double t) const noexcept {
+  State s = start_;
+  for (const Segment& seg : *this) {
+    if (t <= seg.duration) return integrate(s, seg.jerk, std::max(t, 0.0));
+    s = integrate(s, seg.jerk, seg.duration);
+    t -= seg.duration;
+  }
+  return integrate(s, 0.0, t);
+}
+
+State Profile::final_state() const noexcept {
+  State s = start_;
+  for (const Segment& seg : *this) s = integrate(s, seg.jerk, seg.duration);
+  return s;
+}
+
+PositionExtrema Profile::position_extrema() const noexcept {
+  PositionExtrema e{start_.p, 0.0, start_.p, 0.0};
+  auto consider = [&e](double p, double t) {
+    if (p < e.p_min) e = {p, t, e.p_max, e.t_max};
+    if (p > e.p_max) e = {e.p_min, e.t_min, p, t};
+  };
+  State s = start_;
+  double t0 = 0.0;
+  for (const Segment& seg : *this) {
+    // Velocity roots inside the segment: v + a t + j t^2 / 2 = 0.
+    const double j = seg.jerk;
+    double roots[2];
+    int n = 0;
+    if (j == 0.0) {
+      if (s.a != 0.0) roots[n++] = -s.v / s.a;
+    } else {
+      const double disc = s.a * s.a - 2.0 * j * s.v;
+      if (disc >= 0.0) {
+        const double sq = std::sqrt(disc);
+        roots[n++] = (-s.a + sq) / j;
+        roots[n++] = (-s.a - sq) / j;
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      if (roots[i] > 0.0 && roots[i] < seg.duration) {
+        consider(integrate(s, j, roots[i]).p, t0 + roots[i]);
+      }
+    }
+    s = integrate(s, j, seg.duration);
+    t0 += seg.duration;
+    consider(s.p, t0);
+  }
+  return e;
+}
+
+}  // namespace steady::otg

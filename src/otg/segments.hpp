@@ -1,0 +1,63 @@
+#pragma once
+// Internal: a short list of constant-jerk segments (an extremal profile of one family) and
+// its exact integration with limit checks. All in one DOF's normalized units.
+
+#include <array>
+#include <cmath>
+
+#include "steady/otg/profile.hpp"
+#include "steady/otg/state.hpp"
+
+namespace steady::otg::detail {
+
+/// Up to 8 segments: the 7 of a full profile plus room for a degenerate split.
+struct Segments {
+  std::array<Segment, 8> s{};
+  int n{0};
+
+  void add(double duration, double jerk) noexcept { s[n++] = {duration, jerk}; }
+  double duration() const noexcept {
+    double t = 0.0;
+    for (int i = 0; i < n; ++i) t += s[i].duration;
+    return t;
+  }
+};
+
+/// Bounds a profile must respect, with their tolerances.
+struct Box {
+  double v_lo, v_hi, a_lo, a_hi;
+  bool check_velocity;
+  double tol_v, tol_a, tol_t;
+};
+
+/// Integrates segs from start; false if a duration is negative beyond tol_t or a limit is
+/// broken beyond its tolerance (velocity extremes inside segments included). Durations
+/// within tolerance below zero are clamped to zero in place.
+inline bool integrate_checked(Segments& segs, const State& start, const Box& box,
+                              State& end) noexcept {
+  State x = start;
+  for (int i = 0; i < segs.n; ++i) {
+    Segment& sg = segs.s[i];
+    if (!(sg.duration >= -box.tol_t)) return false;
+    if (sg.duration < 0.0) sg.duration = 0.0;
+    const State y = integrate(x, sg.jerk, sg.duration);
+    if (y.a > box.a_hi + box.tol_a || y.a < box.a_lo - box.tol_a) return false;
+    if (box.check_velocity) {
+      double lo = std::fmin(x.v, y.v), hi = std::fmax(x.v, y.v);
+      if (sg.jerk != 0.0) {
+        const double tc = -x.a / sg.jerk;
+        if (tc > 0.0 && tc < sg.duration) {
+          const double vc = x.v - x.a * x.a / (2.0 * sg.jerk);
+          lo = std::fmin(lo, vc);
+          hi = std::fmax(hi, vc);
+        }
+      }
+      if (hi > box.v_hi + box.tol_v || lo < box.v_lo - box.tol_v) return false;
+    }
+    x = y;
+  }
+  end = x;
+  return true;
+}
+
+}  // namespace steady::otg::detail

@@ -1,0 +1,36 @@
+#pragma once
+// Internal: the velocity-based OTG for one DOF (the paper's Types III-V). Reaches (vf, af)
+// from (v0, a0) with a in [a_lo, a_hi] and |j| <= j; the position is free.
+//
+// Extremal profiles at a fixed duration T (final acceleration af):
+//   upper: +j, plateau, -j   (PosTri / PosTrap): the largest final velocity;
+//   lower: -j, plateau, +j   (NegTri / NegTrap): the smallest.
+// An acceleration outside the bounds is first ramped back (PosLin / NegLin, brake.hpp).
+
+#include "segments.hpp"
+#include "steady/otg/feasible_durations.hpp"
+
+namespace steady::otg::detail {
+
+struct VelocityCase {
+  double v0, a0, vf, af;
+  double a_hi, a_lo, j;
+};
+
+/// Extremal profile of duration T; false when T < |af - a0| / j.
+bool velocity_extremal(const VelocityCase& c, double T, bool upper, Segments& out) noexcept;
+
+/// Feasible durations (minimum and blocked intervals).
+bool velocity_feasible(const VelocityCase& c, FeasibleDurations& out) noexcept;
+
+/// A profile of exactly duration T (T feasible). out has room for 16 segments.
+int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept;
+
+}  // namespace steady::otg::detail
+
+namespace steady::otg::detail {
+
+/// The time-optimal change (v0, a0) -> (vf, af) (its minimum duration); false if none.
+bool velocity_fastest(const VelocityCase& c, Segments& out) noexcept;
+
+}  // namespace steady::otg::detail
