@@ -1,0 +1,262 @@
+#pragma once
+// The supervisor of the hybrid switched system: K DOFs, n submodules (two built-in OTG
+// backups plus the user's), a switching signal σ_k per DOF, detectors, events.
+//
+// Lifecycle:
+//   add_submodule / add_detector  register (references; they must outlive the supervisor)
+//   configure(config)             validate and size everything; may throw
+//   activate(state, signals)      seed the command; every DOF held by the velocity OTG
+//   push_primitive(p)             the task layer (same thread, between updates)
+//   update(signals, dt)           one real-time cycle
+//
+// One cycle, update(signals, dt):
+//   (signals, last command, σ)      => detectors          => (fired DOFs, events)
+//   (fired, primitives, latch, σ)   => switching          => (σ', activations, events)
+//   (σ', signals, last command)     => submodules         => (command)
+//   (command, last command)         => guard              => (command; takeover of bad DOFs)
+//   (command)                       => output             => (last command, cycle, time)
+// A detection for DOF k switches σ_k to the configured backup in the same cycle; the backup
+// starts from the last commanded state and produces this cycle's command.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "steady/control/capacity.hpp"
+#include "steady/control/controllers/otg_submodule.hpp"
+#include "steady/control/cycle_view.hpp"
+#include "steady/control/detectors/detector.hpp"
+#include "steady/control/dof_set.hpp"
+#include "steady/control/events.hpp"
+#include "steady/control/ids.hpp"
+#include "steady/control/inplace_function.hpp"
+#include "steady/control/limits.hpp"
+#include "steady/control/primitive.hpp"
+#include "steady/control/signals.hpp"
+#include "steady/control/submodule.hpp"
+#include "steady/otg/limits.hpp"
+#include "steady/otg/state.hpp"
+
+namespace steady::control {
+
+/// Which backup a detection hands the DOFs to.
+enum class Backup : std::uint8_t {
+  Velocity,             ///< velocity OTG to the stop velocity (default 0)
+  Position,             ///< position OTG to the safe pose
+  VelocityThenPosition, ///< stop first; once every escalating DOF is at rest, the safe pose
+  Default,              ///< the supervisor's configured backup (per-detector option only)
+};
+
+/// Which DOFs a detection takes over.
+enum class TakeoverScope : std::uint8_t {
+  Affected,  ///< only the DOFs the detector fired for
+  All,       ///< every DOF (the paper's experiments switch all six)
+};
+
+/// What the takeover-limits callback is told.
+struct TakeoverRequest {
+  /// The DOFs taken over in this cycle.
+  DofSet dofs;
+  /// The backup they go to (kVelocityOtg or kPositionOtg).
+  SubmoduleId backup;
+  /// The last commanded state of every DOF (the backup starts from it).
+  std::span<const otg::State> command;
+  const Signals& signals;
+  double time;
+};
+
+/// Computes the limits at the takeover instant (e.g. a_max from forward dynamics and the
+/// maximum torques). `limits` arrives filled with the configured limits; change the entries
+/// of request.dofs. Invalid limits (not finite and positive) are replaced by the configured
+/// ones and reported as a LimitsRejected event. Must not throw, allocate or block.
+using TakeoverLimits = InplaceFunction<void(const TakeoverRequest&, std::span<MotionLimits>), 64>;
+
+struct SupervisorConfig {
+  std::size_t dofs{0};
+  /// Nominal cycle time [s] (detector windows; each update passes its own dt).
+  double cycle_time{0.001};
+  /// Limits per DOF: the closed-loop submodules keep to them, the backups use them.
+  std::array<MotionLimits, kMaxDofs> limits{};
+
+  Backup backup{Backup::Velocity};
+  TakeoverScope scope{TakeoverScope::Affected};
+  /// Keep taken-over DOFs on the backup until reset(); else they return to the task's
+  /// submodule once no detector fires for them and the backup has finished.
+  bool latch{true};
+  /// Target velocity of the velocity OTG per DOF (default 0: stop).
+  std::array<double, kMaxDofs> stop_velocity{};
+  /// Target of the position OTG per DOF: the safe pose, with v and a (default 0).
+  std::array<double, kMaxDofs> safe_position{};
+  std::array<double, kMaxDofs> safe_velocity{};
+  std::array<double, kMaxDofs> safe_acceleration{};
+  /// Synchronization of the two backups.
+  otg::Synchronization velocity_synchronization{otg::Synchronization::Time};
+  otg::Synchronization position_synchronization{otg::Synchronization::Time};
+  /// Optional limits at takeover.
+  TakeoverLimits takeover_limits{};
+  /// Guard: a command whose |Δa| exceeds guard_factor·j_max·dt (or is not finite) is
+  /// replaced by a velocity-OTG takeover from the last command.
+  double guard_factor{1.0 + 1e-9};
+};
+
+/// Per-detector options at registration.
+struct DetectorOptions {
+  Backup backup{Backup::Default};
+  /// False: the detector only reports events and never takes over (monitoring).
+  bool takes_over{true};
+};
+
+/// What update() returns.
+enum class Status : std::uint8_t {
+  Ok,                  ///< command computed; no takeover this cycle
+  TookOver,            ///< command computed; some DOFs were taken over this cycle
+  ErrorNotActive,      ///< configure and activate first; nothing changed
+  ErrorCycleTime,      ///< dt not positive and finite; nothing changed
+  ErrorSignals,        ///< signals.dofs differs from the DOF count; nothing changed
+};
+
+const char* to_string(Status status) noexcept;
+
+class Supervisor {
+ public:
+  Supervisor();
+  Supervisor(const Supervisor&) = delete;
+  Supervisor& operator=(const Supervisor&) = delete;
+
+  // ---- setup (not real-time) -------------------------------------------------------------
+
+  /// Registers a user submodule; returns its id (the value of σ). Before configure.
+  /// Throws std::invalid_argument when kMaxSubmodules is exceeded or after configure.
+  SubmoduleId add_submodule(Submodule& submodule);
+  /// Registers a top-level detector. Before configure. Throws like add_submodule.
+  DetectorId add_detector(Detector& detector, const DetectorOptions& options = {});
+
+  /// Validates the configuration and configures every submodule and detector.
+  /// Throws std::invalid_argument naming the DOF and the value.
+  void configure(const SupervisorConfig& config);
+  const SupervisorConfig& config() const noexcept { return config_; }
+
+  /// Seeds the command with `state` (one per DOF) and resets every detector. Every DOF is
+  /// held by the velocity OTG until a primitive assigns it. Clears latch, queue, history.
+  void activate(std::span<const otg::State> state, const Signals& signals) noexcept;
+  bool active() const noexcept { return active_; }
+
+  // ---- task layer (same thread as update, between cycles; real-time safe) ---------------
+
+  /// Queues a primitive; it starts at the next update (or when the running one stops).
+  /// False when the queue is full.
+  bool push_primitive(const Primitive& primitive) noexcept;
+  /// Drops the queued primitives (the running one keeps running).
+  void clear_primitives() noexcept;
+  /// True while a primitive runs; false once its stop condition held and the queue is empty.
+  bool primitive_running() const noexcept { return running_; }
+  /// Clears the latch: taken-over DOFs may return to the task's submodule (see latch).
+  void reset() noexcept;
+  /// Sets the safe pose used by the position OTG from now on.
+  void set_safe_pose(std::size_t dof, const Setpoint& pose) noexcept;
+
+  // ---- the cycle (real-time) -------------------------------------------------------------
+
+  Status update(const Signals& signals, double dt) noexcept;
+
+  // ---- results ---------------------------------------------------------------------------
+
+  std::size_t dofs() const noexcept { return config_.dofs; }
+  /// This cycle's command (p, v, a) per DOF.
+  std::span<const otg::State> command() const noexcept {
+    return {command_.data(), config_.dofs};
+  }
+  /// The switching signal σ_k.
+  SubmoduleId sigma(std::size_t dof) const noexcept { return sigma_[dof]; }
+  std::span<const SubmoduleId> sigma() const noexcept { return {sigma_.data(), config_.dofs}; }
+  /// Name of the submodule driving DOF k ("velocity_otg", "position_otg", user names).
+  std::string_view active_submodule_name(std::size_t dof) const noexcept;
+  Submodule& submodule(SubmoduleId id) noexcept { return *submodules_[id]; }
+  const Submodule& submodule(SubmoduleId id) const noexcept { return *submodules_[id]; }
+  std::size_t submodule_count() const noexcept { return submodule_count_; }
+  VelocityOtg& velocity_otg() noexcept { return velocity_otg_; }
+  PositionOtg& position_otg() noexcept { return position_otg_; }
+
+  /// DOFs on a backup because of a detection (latched until reset when latch is set).
+  DofSet taken_over() const noexcept { return taken_over_; }
+  /// DOFs taken over in the last update.
+  DofSet last_takeover() const noexcept { return last_takeover_; }
+  /// DOFs whose σ changed in the last update.
+  DofSet last_switched() const noexcept { return switched_; }
+  /// What each top-level detector reported in the last update.
+  const DetectorOutput& detector_output(DetectorId id) const noexcept { return outputs_[id]; }
+  std::size_t detector_count() const noexcept { return detector_count_; }
+
+  std::uint64_t cycle() const noexcept { return cycle_; }
+  /// Supervisor time [s]: the time of the command (sum of the dt of every update).
+  double time() const noexcept { return time_; }
+
+  /// The event ring: update() pushes, one other thread drains.
+  EventQueue& events() noexcept { return events_; }
+
+ private:
+  struct Takeovers {
+    DofSet velocity;  // DOFs to the velocity OTG this cycle
+    DofSet position;  // DOFs to the position OTG this cycle
+    DofSet escalate;  // of those, the ones to escalate later
+  };
+
+  // The stages of update(), in order.
+  Takeovers evaluate_detectors(const CycleView& view) noexcept;
+  void run_task_layer(const CycleView& view) noexcept;
+  void decide_switches(const CycleView& view, const Takeovers& takeovers) noexcept;
+  void update_submodules(const Signals& signals, double dt) noexcept;
+  DofSet guard_command(double dt) noexcept;
+
+  // Helpers.
+  void start_primitive(const CycleView& view) noexcept;
+  bool stop_condition_holds(const CycleView& view) const noexcept;
+  void take_over(const CycleView& view, DofSet dofs, SubmoduleId backup,
+                 const Event* cause) noexcept;
+  void switch_dofs(DofSet dofs, SubmoduleId to, const Signals& signals) noexcept;
+  void emit(EventKind kind, DofSet dofs, const char* source, const char* reason, double value,
+            double threshold, SubmoduleId from, SubmoduleId to) noexcept;
+  Backup backup_of(DetectorId id) const noexcept;
+
+  SupervisorConfig config_{};
+  VelocityOtg velocity_otg_;
+  PositionOtg position_otg_;
+
+  std::array<Submodule*, kMaxSubmodules> submodules_{};
+  std::size_t submodule_count_{0};
+  std::array<Detector*, kMaxDetectors> detectors_{};
+  std::array<DetectorOptions, kMaxDetectors> detector_options_{};
+  std::array<DetectorOutput, kMaxDetectors> outputs_{};
+  std::array<DofSet, kMaxDetectors> was_fired_{};
+  std::size_t detector_count_{0};
+
+  // Per-cycle state.
+  std::array<otg::State, kMaxDofs> command_{};       // this cycle's command
+  std::array<otg::State, kMaxDofs> last_command_{};  // the previous cycle's command
+  std::array<SubmoduleId, kMaxDofs> sigma_{};        // σ_k
+  std::array<SubmoduleId, kMaxDofs> task_sigma_{};   // σ_k the task layer asked for
+  DofSet taken_over_{};     // on a backup because of a detection
+  DofSet escalating_{};     // on the velocity OTG, to go to the position OTG at rest
+  DofSet fired_now_{};      // DOFs any take-over detector fired for this cycle
+  DofSet switched_{};       // σ changed in the last update
+  DofSet last_takeover_{};
+  std::uint64_t cycle_{0};
+  double time_{0.0};
+  bool configured_{false};
+  bool active_{false};
+
+  // Task layer: the running primitive and the queue (a ring of fixed capacity).
+  Primitive current_{};
+  bool running_{false};
+  bool pending_start_{false};
+  double primitive_started_{0.0};
+  std::array<Primitive, kMaxQueuedPrimitives> queue_{};
+  std::size_t queue_head_{0};
+  std::size_t queue_size_{0};
+
+  EventQueue events_{};
+};
+
+}  // namespace steady::control
