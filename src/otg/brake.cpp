@@ -65,9 +65,13 @@ bool inside_limits(const State& s, const BrakeBounds& b) noexcept {
   if (s.a > b.a_hi + kTolA || s.a < b.a_lo - kTolA) return false;
   if (!b.check_velocity) return true;
   const double tv = tol_v(s, b);
-  const double peak = s.a > 0.0 ? s.v + s.a * s.a / (2.0 * b.j) : s.v;
-  const double low = s.a < 0.0 ? s.v - s.a * s.a / (2.0 * b.j) : s.v;
-  return peak <= b.v_hi + tv && low >= b.v_lo - tv;
+  // Velocity where the acceleration reaches zero under full opposing jerk.
+  const double v_stop = s.v + s.a * std::abs(s.a) / (2.0 * b.j);
+  if (v_stop > b.v_hi + tv || v_stop < b.v_lo - tv) return false;
+  // Outside the band the velocity must already be heading into it.
+  if (s.v > b.v_hi + tv) return s.a < 0.0;
+  if (s.v < b.v_lo - tv) return s.a > 0.0;
+  return true;
 }
 
 bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {

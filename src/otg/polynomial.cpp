@@ -107,6 +107,26 @@ int real_roots(const Poly& p, double lo, double hi, double* roots) noexcept {
     }
     return 0;
   }
+  if (n == 2) {  // closed form, stable against cancellation
+    const double a = p[2], b = p[1], c = p[0];
+    const double disc = b * b - 4.0 * a * c;
+    if (disc < 0.0) {
+      // A double root pushed below zero by rounding still counts.
+      const double x = -b / (2.0 * a);
+      if (-disc <= 1e-12 * b * b && x >= lo && x <= hi) {
+        roots[0] = x;
+        return 1;
+      }
+      return 0;
+    }
+    const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+    double x1 = q / a, x2 = q != 0.0 ? c / q : x1;
+    if (x1 > x2) std::swap(x1, x2);
+    int count = 0;
+    if (x1 >= lo && x1 <= hi) roots[count++] = x1;
+    if (x2 >= lo && x2 <= hi && x2 != x1) roots[count++] = x2;
+    return count;
+  }
   // Critical points split [lo, hi] into monotone pieces.
   const Poly dp = p.derivative();
   double crit[Poly::kMaxDegree + 2];

@@ -334,6 +334,7 @@ bool position_feasible(const PositionCase& c, FeasibleDurations& out) noexcept {
 }
 
 int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
+  if (T <= 0.0) return 0;  // already at the target (0 is in the feasible set)
   Segments u, l;
   double pu, pl;
   if (!position_extremal(c, T, true, u, pu) || !position_extremal(c, T, false, l, pl)) return -1;

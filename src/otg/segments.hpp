@@ -36,22 +36,35 @@ struct Box {
 inline bool integrate_checked(Segments& segs, const State& start, const Box& box,
                               State& end) noexcept {
   State x = start;
+  // A start outside the velocity band (after a brake) heads into it; the band holds from
+  // the end of the segment that enters it.
+  bool entered = !box.check_velocity ||
+                 (x.v <= box.v_hi + box.tol_v && x.v >= box.v_lo - box.tol_v);
   for (int i = 0; i < segs.n; ++i) {
     Segment& sg = segs.s[i];
     if (!(sg.duration >= -box.tol_t)) return false;
     if (sg.duration < 0.0) sg.duration = 0.0;
     const State y = integrate(x, sg.jerk, sg.duration);
     if (y.a > box.a_hi + box.tol_a || y.a < box.a_lo - box.tol_a) return false;
-    if (box.check_velocity) {
-      double lo = std::fmin(x.v, y.v), hi = std::fmax(x.v, y.v);
-      if (sg.jerk != 0.0) {
-        const double tc = -x.a / sg.jerk;
-        if (tc > 0.0 && tc < sg.duration) {
-          const double vc = x.v - x.a * x.a / (2.0 * sg.jerk);
-          lo = std::fmin(lo, vc);
-          hi = std::fmax(hi, vc);
-        }
+    double lo = std::fmin(x.v, y.v), hi = std::fmax(x.v, y.v);
+    if (sg.jerk != 0.0) {
+      const double tc = -x.a / sg.jerk;
+      if (tc > 0.0 && tc < sg.duration) {
+        const double vc = x.v - x.a * x.a / (2.0 * sg.jerk);
+        lo = std::fmin(lo, vc);
+        hi = std::fmax(hi, vc);
       }
+    }
+    if (!entered) {
+      // Entering from below (or above) must end inside and not cross to the far side.
+      if (x.v < box.v_lo && hi >= box.v_lo - box.tol_v) {
+        if (hi > box.v_hi + box.tol_v || y.v < box.v_lo - box.tol_v) return false;
+        entered = true;
+      } else if (x.v > box.v_hi && lo <= box.v_hi + box.tol_v) {
+        if (lo < box.v_lo - box.tol_v || y.v > box.v_hi + box.tol_v) return false;
+        entered = true;
+      }
+    } else if (box.check_velocity) {
       if (hi > box.v_hi + box.tol_v || lo < box.v_lo - box.tol_v) return false;
     }
     x = y;

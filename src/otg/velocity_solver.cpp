@@ -92,6 +92,7 @@ bool velocity_feasible(const VelocityCase& c, FeasibleDurations& out) noexcept {
 }
 
 int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
+  if (T <= 0.0) return 0;  // already at the target (0 is in the feasible set)
   Segments u, l;
   if (!velocity_extremal(c, T, true, u) || !velocity_extremal(c, T, false, l)) return -1;
   const double lambda = blend_weight(final_velocity(c, l), final_velocity(c, u), c.vf);
