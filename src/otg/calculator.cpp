@@ -50,12 +50,23 @@ Normalized normalize(const DofProblem& d) noexcept {
 }
 
 detail::PositionCase position_case(const Normalized& n, const State& s) noexcept {
-  return {s.v,        s.a,        n.dp - s.p,        n.vf,        n.af,
-          n.bounds.v_hi, n.bounds.v_lo, n.bounds.a_hi, n.bounds.a_lo, 1.0};
+  return {s.v,
+          s.a,
+          n.dp - s.p,
+          n.vf,
+          n.af,
+          n.bounds.v_hi,
+          n.bounds.v_lo,
+          n.bounds.a_hi,
+          n.bounds.a_lo,
+          1.0,
+          1.0 / n.p_unit,
+          1.0 / n.v_unit,
+          1e-6 / n.t_unit};
 }
 
 detail::VelocityCase velocity_case(const Normalized& n, const State& s) noexcept {
-  return {s.v, s.a, n.vf, n.af, n.bounds.a_hi, n.bounds.a_lo, 1.0};
+  return {s.v, s.a, n.vf, n.af, n.bounds.a_hi, n.bounds.a_lo, 1.0, 1.0 / n.v_unit};
 }
 
 // Step 1 of one DOF: brake and feasible durations, in seconds from now.
@@ -88,6 +99,35 @@ Result step1(const DofProblem& d, int k, FeasibleDurations& out, ErrorInfo& erro
   return Result::Working;
 }
 
+// A zero-jerk segment meant to hold a = 0 (a cruise) must start at exactly a = 0 when the
+// segments are integrated one after the other in floating point, as every consumer does:
+// a residue of 1e-16 m/s^2 over a cruise of hours moves the end by micrometres. The jerk of
+// the ramp before it is corrected by a few ulps until the ramp ends at zero exactly.
+void make_cruises_exact(Profile& profile, double a_scale) noexcept {
+  State x = profile.start();
+  State before_ramp = x;
+  std::size_t ramp = Profile::kCapacity;
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const Segment s = profile[i];
+    if (s.jerk == 0.0 && x.a != 0.0 && std::abs(x.a) <= 1e-12 * a_scale &&
+        ramp < Profile::kCapacity) {
+      const double dt = profile[ramp].duration;
+      double j = -before_ramp.a / dt;
+      for (int it = 0; it < 8 && before_ramp.a + j * dt != 0.0; ++it) {
+        j = (before_ramp.a + j * dt > 0.0) ? std::nextafter(j, -HUGE_VAL)
+                                           : std::nextafter(j, HUGE_VAL);
+      }
+      profile.set_jerk(ramp, j);
+      x = integrate(before_ramp, j, dt);
+    }
+    if (s.jerk != 0.0) {
+      before_ramp = x;
+      ramp = i;
+    }
+    x = integrate(x, profile[i].jerk, s.duration);
+  }
+}
+
 // Step 2 of one DOF: the profile of exactly duration T [s].
 Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& error) noexcept {
   profile.reset(d.current);
@@ -118,6 +158,7 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& 
       return Result::ErrorNumerical;
     }
   }
+  make_cruises_exact(profile, n.a_unit);
   return Result::Working;
 }
 
@@ -160,6 +201,7 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     return Result::ErrorCapacity;
   }
   for (std::size_t k = 0; k < n; ++k) {
+    // Disabled DOFs are validated too: their targets must be reachable when enabled later.
     const Result r = validate(problems[k], static_cast<int>(k), error);
     if (is_error(r)) return r;
   }

@@ -12,31 +12,33 @@ namespace steady::otg::detail {
 namespace {
 
 PositionCase mirrored(const PositionCase& c) noexcept {
-  return {-c.v0, -c.a0, -c.dp, -c.vf, -c.af, -c.v_lo, -c.v_hi, -c.a_lo, -c.a_hi, c.j};
+  return {-c.v0,   -c.a0,     -c.dp,     -c.vf,     -c.af,     -c.v_lo,   -c.v_hi,
+          -c.a_lo, -c.a_hi,   c.j,       c.p_floor, c.v_floor, c.t_floor};
 }
 
+// Tolerances relative to the magnitudes the motion of duration T passes through, floored
+// at one SI unit (what the precision requirement is relative to).
 struct Tolerances {
-  double t, v, a, p;
+  double t, v_limit, v_final, a, p;
 };
 
 Tolerances tolerances(const PositionCase& c, double T) noexcept {
-  const double vs = std::max({1.0, std::abs(c.v0), std::abs(c.vf), std::abs(c.v_hi),
-                              std::abs(c.v_lo)});
-  const double as = std::max({1.0, std::abs(c.a0), std::abs(c.af), std::abs(c.a_hi),
-                              std::abs(c.a_lo)});
-  const double ts = std::max(1.0, T);
-  return {1e-12 * ts, 1e-11 * vs, 1e-11 * as, 1e-10 * std::max({1.0, std::abs(c.dp), vs * ts})};
+  const double v_lim = std::max({c.v_floor, std::abs(c.v_hi), std::abs(c.v_lo), std::abs(c.v0)});
+  const double v_mot = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
+  const double p_mot = std::max({c.p_floor, std::abs(c.dp), (std::abs(c.v0) + std::abs(c.vf)) * T,
+                                 (std::abs(c.a0) + std::abs(c.af)) * T * T, T * T * T});
+  return {1e-12 * std::max(T, c.t_floor), 1e-11 * v_lim, 1e-9 * v_mot, 1e-11, 1e-10 * p_mot};
 }
 
 Box box_for(const PositionCase& c, const Tolerances& tol) noexcept {
-  return {c.v_lo, c.v_hi, c.a_lo, c.a_hi, true, tol.v, tol.a, tol.t};
+  return {c.v_lo, c.v_hi, c.a_lo, c.a_hi, true, tol.v_limit, tol.a, tol.t};
 }
 
 // Integrates and checks the limits; p_end is the displacement reached.
 bool evaluate(const PositionCase& c, Segments& s, const Tolerances& tol, double& p_end) noexcept {
   State end;
   if (!integrate_checked(s, State{0.0, c.v0, c.a0}, box_for(c, tol), end)) return false;
-  if (std::abs(end.v - c.vf) > 1e3 * tol.v || std::abs(end.a - c.af) > 1e3 * tol.a) return false;
+  if (std::abs(end.v - c.vf) > tol.v_final || std::abs(end.a - c.af) > 1e2 * tol.a) return false;
   p_end = end.p;
   return true;
 }
@@ -145,8 +147,12 @@ struct Cruise {
 
 Cruise cruise_halves(const PositionCase& c) noexcept {
   Cruise h;
-  if (!velocity_fastest({c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.j}, h.first)) return h;
-  if (!velocity_fastest({c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.j}, h.second)) return h;
+  if (!velocity_fastest({c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.j, c.v_floor}, h.first)) {
+    return h;
+  }
+  if (!velocity_fastest({c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor}, h.second)) {
+    return h;
+  }
   State x{0.0, c.v0, c.a0};
   for (int i = 0; i < h.first.n; ++i) x = integrate(x, h.first.s[i].jerk, h.first.s[i].duration);
   h.d1 = x.p;
@@ -190,8 +196,11 @@ int upper_roots(const PositionCase& c, double* roots) noexcept {
     const Poly eq = position_equation(c, f);
     const Poly deq = eq.derivative();
     double xs[Poly::kMaxDegree];
-    const double hi = std::isfinite(f.hi) ? f.hi : 1e300;
-    const int nr = real_roots(eq, f.lo, hi, xs);
+    // Widened a little: a root on the edge of a family's range (two families meeting,
+    // common with round-number inputs) must not fall between both by rounding.
+    const double lo = k == 0 ? f.lo : f.lo - 1e-9 * std::max(1.0, std::abs(f.lo));
+    const double hi = std::isfinite(f.hi) ? f.hi + 1e-9 * std::max(1.0, std::abs(f.hi)) : 1e300;
+    const int nr = real_roots(eq, lo, hi, xs);
     for (int r = 0; r < nr; ++r) {
       double x = xs[r];
       if (k == 0 && !(x > 0.0)) continue;  // m = 0 is the pole of the none family
@@ -207,7 +216,7 @@ int upper_roots(const PositionCase& c, double* roots) noexcept {
         const double err = end.p - c.dp;
         if (err == 0.0 || slope == 0.0) break;
         const double nx = x - err * d * d * d / slope;
-        if (!(nx >= f.lo && nx <= hi) || (k == 0 && !(nx > 0.0))) break;
+        if (!(nx >= lo && nx <= hi) || (k == 0 && !(nx > 0.0))) break;
         x = nx;
       }
       family_segments(f, x, s);
@@ -317,7 +326,7 @@ bool position_feasible(const PositionCase& c, FeasibleDurations& out) noexcept {
   int n = upper_roots(c, cand);
   n += upper_roots(mirrored(c), cand + n);
   const Tolerances tol0 = tolerances(c, 0.0);
-  if (std::abs(c.dp) <= tol0.p && std::abs(c.v0 - c.vf) <= tol0.v &&
+  if (std::abs(c.dp) <= tol0.p && std::abs(c.v0 - c.vf) <= tol0.v_final &&
       std::abs(c.a0 - c.af) <= tol0.a) {
     cand[n++] = 0.0;
   }

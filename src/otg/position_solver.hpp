@@ -25,6 +25,8 @@ namespace steady::otg::detail {
 struct PositionCase {
   double v0, a0, dp, vf, af;  // dp = pf - p0
   double v_hi, v_lo, a_hi, a_lo, j;
+  // One SI unit (m, m/s) and one microsecond in these units: floors of the tolerances.
+  double p_floor{1e-12}, v_floor{1e-12}, t_floor{1e-12};
 };
 
 /// Extremal profile of duration T; false when no profile of duration T reaches (vf, af).

@@ -43,8 +43,6 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
       return Result::ErrorNonFinite;
     }
   }
-  if (!d.enabled) return Result::Working;
-
   const Named values[] = {{"target position", position ? d.target.p : 0.0},
                           {"target velocity", d.target.v},
                           {"target acceleration", d.target.a},

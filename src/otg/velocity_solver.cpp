@@ -11,11 +11,11 @@ namespace {
 
 // The mirror image: negate velocities and accelerations, swap the acceleration bounds.
 VelocityCase mirrored(const VelocityCase& c) noexcept {
-  return {-c.v0, -c.a0, -c.vf, -c.af, -c.a_lo, -c.a_hi, c.j};
+  return {-c.v0, -c.a0, -c.vf, -c.af, -c.a_lo, -c.a_hi, c.j, c.v_floor};
 }
 
-double tol_for(const VelocityCase& c) noexcept {
-  return 1e-12 * std::max({1.0, std::abs(c.v0), std::abs(c.vf)});
+double tol_for(const VelocityCase& c, double T) noexcept {
+  return 1e-12 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
 }
 
 // +j to a_p, plateau at a_p, -j to af, lasting T.
@@ -80,9 +80,11 @@ bool velocity_feasible(const VelocityCase& c, FeasibleDurations& out) noexcept {
   double cand[8];
   int n = upper_roots(c, cand);
   n += upper_roots(mirrored(c), cand + n);
-  const double tol = tol_for(c);
-  if (std::abs(c.v0 - c.vf) <= tol && std::abs(c.a0 - c.af) <= 1e-12) cand[n++] = 0.0;
-  auto feasible_at = [&c, tol](double T) {
+  if (std::abs(c.v0 - c.vf) <= tol_for(c, 0.0) && std::abs(c.a0 - c.af) <= 1e-12) {
+    cand[n++] = 0.0;
+  }
+  auto feasible_at = [&c](double T) {
+    const double tol = tol_for(c, T);
     Segments u, l;
     if (!velocity_extremal(c, T, true, u) || !velocity_extremal(c, T, false, l)) return false;
     const double vu = final_velocity(c, u), vl = final_velocity(c, l);

@@ -15,6 +15,7 @@ namespace steady::otg::detail {
 struct VelocityCase {
   double v0, a0, vf, af;
   double a_hi, a_lo, j;
+  double v_floor{1e-12};  // one SI unit of velocity in these units
 };
 
 /// Extremal profile of duration T; false when T < |af - a0| / j.
