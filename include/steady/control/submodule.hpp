@@ -100,6 +100,7 @@ class Submodule {
                                     std::span<otg::State> command) noexcept = 0;
 
   void set_finished(std::size_t dof, bool finished) noexcept { finished_.set(dof, finished); }
+  void set_finished(DofSet dofs) noexcept { finished_ = dofs; }
 
  private:
   FixedName name_;

@@ -140,7 +140,8 @@ class Supervisor {
 
   /// Seeds the command with `state` (one per DOF) and resets every detector. Every DOF is
   /// held by the velocity OTG until a primitive assigns it. Clears latch, queue, history.
-  void activate(std::span<const otg::State> state, const Signals& signals) noexcept;
+  /// False (nothing changed) when not configured or state has the wrong size.
+  bool activate(std::span<const otg::State> state, const Signals& signals) noexcept;
   bool active() const noexcept { return active_; }
 
   // ---- task layer (same thread as update, between cycles; real-time safe) ---------------
@@ -152,7 +153,8 @@ class Supervisor {
   void clear_primitives() noexcept;
   /// True while a primitive runs; false once its stop condition held and the queue is empty.
   bool primitive_running() const noexcept { return running_; }
-  /// Clears the latch: taken-over DOFs may return to the task's submodule (see latch).
+  /// Clears the latch: taken-over DOFs return to the task's submodule once no detector
+  /// fires for them. Call it from the thread that calls update (it pushes an event).
   void reset() noexcept;
   /// Sets the safe pose used by the position OTG from now on.
   void set_safe_pose(std::size_t dof, const Setpoint& pose) noexcept;
@@ -197,28 +199,39 @@ class Supervisor {
   EventQueue& events() noexcept { return events_; }
 
  private:
-  struct Takeovers {
-    DofSet velocity;  // DOFs to the velocity OTG this cycle
-    DofSet position;  // DOFs to the position OTG this cycle
-    DofSet escalate;  // of those, the ones to escalate later
+  /// What the detectors ask for in one cycle.
+  struct Requests {
+    DofSet velocity;  // DOFs a detection sends to the velocity OTG
+    DofSet position;  // ... to the position OTG
+    DofSet escalate;  // of the velocity ones, those to go on to the position OTG at rest
   };
 
   // The stages of update(), in order.
-  Takeovers evaluate_detectors(const CycleView& view) noexcept;
+  Requests evaluate_detectors(const CycleView& view) noexcept;
+  void decide_switches(const CycleView& view, const Requests& requests) noexcept;
+  void update_submodules(const CycleView& view) noexcept;
+
+  // Parts of decide_switches.
+  void apply_takeovers(const CycleView& view, const Requests& requests) noexcept;
+  void escalate(const CycleView& view) noexcept;
   void run_task_layer(const CycleView& view) noexcept;
-  void decide_switches(const CycleView& view, const Takeovers& takeovers) noexcept;
-  void update_submodules(const Signals& signals, double dt) noexcept;
-  DofSet guard_command(double dt) noexcept;
+  void release(const CycleView& view) noexcept;
 
   // Helpers.
   void start_primitive(const CycleView& view) noexcept;
   bool stop_condition_holds(const CycleView& view) const noexcept;
-  void take_over(const CycleView& view, DofSet dofs, SubmoduleId backup,
-                 const Event* cause) noexcept;
+  void take_over(const CycleView& view, DofSet dofs, SubmoduleId backup, EventKind kind) noexcept;
+  void apply_takeover_limits(const CycleView& view, DofSet dofs, SubmoduleId backup) noexcept;
+  void set_backup_setpoints(DofSet dofs, SubmoduleId backup) noexcept;
   void switch_dofs(DofSet dofs, SubmoduleId to, const Signals& signals) noexcept;
+  void emit_switch(EventKind kind, DofSet dofs, SubmoduleId to, const char* source,
+                   const char* reason, double value, double threshold) noexcept;
   void emit(EventKind kind, DofSet dofs, const char* source, const char* reason, double value,
             double threshold, SubmoduleId from, SubmoduleId to) noexcept;
+  DofSet owned_by(SubmoduleId id) const noexcept;
+  DofSet guard(DofSet dofs, double dt) const noexcept;
   Backup backup_of(DetectorId id) const noexcept;
+  DofSet all_dofs() const noexcept { return DofSet::first(config_.dofs); }
 
   SupervisorConfig config_{};
   VelocityOtg velocity_otg_;
@@ -237,6 +250,9 @@ class Supervisor {
   std::array<otg::State, kMaxDofs> last_command_{};  // the previous cycle's command
   std::array<SubmoduleId, kMaxDofs> sigma_{};        // σ_k
   std::array<SubmoduleId, kMaxDofs> task_sigma_{};   // σ_k the task layer asked for
+  std::array<Setpoint, kMaxDofs> task_setpoint_{};   // with this set-point
+  std::array<SubmoduleId, kMaxDofs> view_sigma_{};   // σ_k before this cycle's switches
+  std::array<DetectorId, kMaxDofs> cause_{};         // detector behind a DOF's takeover
   DofSet taken_over_{};     // on a backup because of a detection
   DofSet escalating_{};     // on the velocity OTG, to go to the position OTG at rest
   DofSet fired_now_{};      // DOFs any take-over detector fired for this cycle
@@ -250,8 +266,8 @@ class Supervisor {
   // Task layer: the running primitive and the queue (a ring of fixed capacity).
   Primitive current_{};
   bool running_{false};
-  bool pending_start_{false};
   double primitive_started_{0.0};
+  std::uint64_t primitive_cycles_{0};
   std::array<Primitive, kMaxQueuedPrimitives> queue_{};
   std::size_t queue_head_{0};
   std::size_t queue_size_{0};

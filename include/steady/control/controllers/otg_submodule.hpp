@@ -37,6 +37,8 @@ class OtgSubmodule : public Submodule {
 
   otg::Interface interface() const noexcept { return interface_; }
   otg::Synchronization synchronization() const noexcept { return synchronization_; }
+  /// Takes effect at the next configure.
+  void set_synchronization(otg::Synchronization value) noexcept { synchronization_ = value; }
   /// Result of the generator in the last update (Working when it was not called).
   otg::Result last_result() const noexcept { return last_result_; }
   /// Details of the generator's last error.

@@ -26,6 +26,9 @@ class DetectorGroup : public Detector {
   /// Throws std::invalid_argument when more than kMaxChildren children are given.
   DetectorGroup(std::string_view name, std::initializer_list<Detector*> children);
 
+  /// Reason code i + 1 names child i.
+  const char* reason_name(std::uint8_t reason) const noexcept override;
+
  protected:
   void on_configure(const DetectorSetup& setup) override;
   void on_reset() noexcept override;
@@ -73,6 +76,9 @@ class Persistent final : public Detector {
   /// cycles >= 1 (checked at configure).
   Persistent(Detector& child, std::size_t cycles, std::string_view name = "persistent") noexcept
       : Detector(name), child_(&child), cycles_(cycles) {}
+
+  /// The child's reasons.
+  const char* reason_name(std::uint8_t reason) const noexcept override;
 
  private:
   void on_configure(const DetectorSetup& setup) override;

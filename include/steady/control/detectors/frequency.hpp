@@ -3,14 +3,14 @@
 // frequency exceeds a threshold. A sliding DFT over the last N samples updates the bins
 // from the cutoff up to the Nyquist frequency in O(bins) per sample:
 //   X_b <- (X_b + x_new - x_old) · e^{i 2π b / N}
-// value = (2/N)·sqrt(Σ_b |X_b|²), the amplitude of the high-frequency part (a sinusoid of
-// amplitude A in the band gives A); threshold in the signal's units.
+// value = sqrt(2·Σ_b w_b·|X_b|²)/N (w_b = 2, 1 for the Nyquist bin): √2 times the RMS of
+// the high-frequency part, so a sinusoid of amplitude A in the band gives A; threshold in
+// the signal's units.
 // Watch a signal without a strong trend (a velocity, an acceleration, a force): a ramp
 // leaks into every bin. Non-finite samples enter as zero (the malfunction detector reports
 // them).
 
 #include <array>
-#include <complex>
 #include <cstddef>
 #include <string_view>
 
@@ -49,10 +49,13 @@ class FrequencyDetector final : public Detector {
   std::size_t bins_{0};  // bins from first_bin_ up to N/2
   std::size_t head_{0};
   bool primed_{false};
-  std::array<std::complex<double>, kMaxBins> twiddle_{};
+  std::array<double, kMaxBins> twiddle_re_{};  // e^{i 2π bin / N}
+  std::array<double, kMaxBins> twiddle_im_{};
   std::array<double, kMaxBins> weight_{};  // 1 for the Nyquist bin, 2 otherwise
-  std::array<std::array<double, kMaxFrequencyWindow>, kMaxDofs> samples_{};
-  std::array<std::array<std::complex<double>, kMaxBins>, kMaxDofs> spectrum_{};
+  std::array<std::array<double, kMaxFrequencyWindow>, kMaxDofs> samples_{};  // ring
+  std::array<std::array<double, kMaxBins>, kMaxDofs> re_{};  // X_b per DOF
+  std::array<std::array<double, kMaxBins>, kMaxDofs> im_{};
+  std::array<double, kMaxDofs> amplitude_{};
 };
 
 }  // namespace steady::control

@@ -1,0 +1,32 @@
+#include "steady/control/controllers/distance_control.hpp"
+
+#include <cmath>
+
+#include "steady/control/detectors/detector.hpp"
+#include "steady/control/tracking.hpp"
+
+namespace steady::control {
+
+void DistanceControl::on_configure(const SubmoduleSetup& setup) {
+  for (std::size_t k = 0; k < setup.dofs; ++k) {
+    if (!(config_.gain[k] >= 0.0) || !std::isfinite(config_.gain[k])) {
+      throw_invalid(name(), "gain", k, config_.gain[k]);
+    }
+    if (config_.direction[k] != 1.0 && config_.direction[k] != -1.0) {
+      throw_invalid(name(), "direction (must be +1 or -1)", k, config_.direction[k]);
+    }
+  }
+}
+
+// (distance reading, distance set-point, last command) => P law => (command)
+SubmoduleStatus DistanceControl::on_update(const SubmoduleContext& context, DofSet owned,
+                                           std::span<otg::State> command) noexcept {
+  for (std::size_t k : owned) {
+    const double error = context.signals.value(Channel::Distance, k) - setpoint(k).value;
+    const double v_des = config_.gain[k] * config_.direction[k] * error;
+    command[k] = step_toward_velocity(command[k], v_des, limits(k), context.dt);
+  }
+  return SubmoduleStatus::Working;
+}
+
+}  // namespace steady::control

@@ -1,0 +1,81 @@
+#include "steady/control/controllers/otg_submodule.hpp"
+
+#include "steady/control/tracking.hpp"
+
+namespace steady::control {
+
+void OtgSubmodule::on_configure(const SubmoduleSetup& setup) {
+  const std::size_t n = setup.dofs;
+  generator_.emplace(n);
+  input_.emplace(n);
+  output_.emplace(n);
+  input_->set_interface(interface_);
+  input_->synchronization = synchronization_;
+  input_->cycle_time = setup.cycle_time;
+  for (std::size_t k = 0; k < n; ++k) {
+    const otg::Limits l = setup.limits[k].to_otg();
+    input_->max_velocity[k] = l.v_max;
+    input_->max_acceleration[k] = l.a_max;
+    input_->max_jerk[k] = l.j_max;
+    input_->enabled[k] = false;
+  }
+  last_result_ = otg::Result::Working;
+}
+
+const otg::ErrorInfo& OtgSubmodule::last_error() const noexcept {
+  static const otg::ErrorInfo none{};
+  return generator_ ? generator_->error() : none;
+}
+
+double OtgSubmodule::duration() const noexcept { return output_ ? output_->duration() : 0.0; }
+
+double OtgSubmodule::time() const noexcept { return output_ ? output_->time : 0.0; }
+
+// Owned DOFs start from the last command; the others are disabled and held at zero so that
+// they never count as a change of the input.
+void OtgSubmodule::load_input(DofSet owned, std::span<const otg::State> command,
+                              double dt) noexcept {
+  Input& in = *input_;
+  const bool velocity = interface_ == otg::Interface::Velocity;
+  for (std::size_t k = 0; k < dofs(); ++k) {
+    const bool mine = owned.contains(k);
+    const otg::State s = mine ? command[k] : otg::State{};
+    const Setpoint target = mine ? setpoint(k) : Setpoint{};
+    in.enabled[k] = mine;
+    in.current_position[k] = s.p;
+    in.current_velocity[k] = s.v;
+    in.current_acceleration[k] = s.a;
+    in.target_position[k] = velocity ? 0.0 : target.value;
+    in.target_velocity[k] = target.velocity;
+    in.target_acceleration[k] = velocity ? 0.0 : target.acceleration;
+    const MotionLimits& l = limits(k);
+    in.max_velocity[k] = l.v_max;
+    in.max_acceleration[k] = l.a_max;
+    in.max_jerk[k] = l.j_max;
+  }
+  in.cycle_time = dt;
+}
+
+// (last command, set-points, limits) => Generator::update => (command, finished)
+SubmoduleStatus OtgSubmodule::on_update(const SubmoduleContext& context, DofSet owned,
+                                        std::span<otg::State> command) noexcept {
+  load_input(owned, command, context.dt);
+  last_result_ = generator_->update(*input_, *output_);
+  if (otg::is_error(last_result_)) {
+    // No valid trajectory: a jerk-limited stop keeps the command continuous and safe.
+    for (std::size_t k : owned) {
+      command[k] = step_toward_velocity(command[k], 0.0, limits(k), context.dt);
+    }
+    set_finished(DofSet{});
+    return SubmoduleStatus::Error;
+  }
+  const Output& out = *output_;
+  for (std::size_t k : owned) {
+    command[k] = {out.new_position[k], out.new_velocity[k], out.new_acceleration[k]};
+  }
+  const bool done = last_result_ == otg::Result::Finished;
+  set_finished(done ? owned : DofSet{});
+  return done ? SubmoduleStatus::Finished : SubmoduleStatus::Working;
+}
+
+}  // namespace steady::control

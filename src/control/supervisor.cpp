@@ -1,0 +1,563 @@
+#include "steady/control/supervisor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "steady/control/tracking.hpp"
+
+namespace steady::control {
+
+const char* to_string(Status status) noexcept {
+  switch (status) {
+    case Status::Ok:
+      return "ok";
+    case Status::TookOver:
+      return "took_over";
+    case Status::ErrorNotActive:
+      return "error_not_active";
+    case Status::ErrorCycleTime:
+      return "error_cycle_time";
+    case Status::ErrorSignals:
+      return "error_signals";
+  }
+  return "unknown";
+}
+
+Supervisor::Supervisor() {
+  submodules_[kVelocityOtg] = &velocity_otg_;
+  submodules_[kPositionOtg] = &position_otg_;
+  submodule_count_ = 2;
+}
+
+// ---- setup ---------------------------------------------------------------------------------
+
+SubmoduleId Supervisor::add_submodule(Submodule& submodule) {
+  if (configured_) throw std::invalid_argument("supervisor: add_submodule after configure");
+  if (submodule_count_ == kMaxSubmodules) {
+    throw std::invalid_argument("supervisor: more than " + std::to_string(kMaxSubmodules) +
+                                " submodules (adding " + std::string(submodule.name()) + ")");
+  }
+  for (std::size_t i = 0; i < submodule_count_; ++i) {
+    if (submodules_[i] == &submodule) {
+      throw std::invalid_argument("supervisor: submodule " + std::string(submodule.name()) +
+                                  " added twice");
+    }
+  }
+  submodules_[submodule_count_] = &submodule;
+  return static_cast<SubmoduleId>(submodule_count_++);
+}
+
+DetectorId Supervisor::add_detector(Detector& detector, const DetectorOptions& options) {
+  if (configured_) throw std::invalid_argument("supervisor: add_detector after configure");
+  if (detector_count_ == kMaxDetectors) {
+    throw std::invalid_argument("supervisor: more than " + std::to_string(kMaxDetectors) +
+                                " detectors (adding " + std::string(detector.name()) + ")");
+  }
+  for (std::size_t i = 0; i < detector_count_; ++i) {
+    if (detectors_[i] == &detector) {
+      throw std::invalid_argument("supervisor: detector " + std::string(detector.name()) +
+                                  " added twice");
+    }
+  }
+  detectors_[detector_count_] = &detector;
+  detector_options_[detector_count_] = options;
+  return static_cast<DetectorId>(detector_count_++);
+}
+
+void Supervisor::configure(const SupervisorConfig& config) {
+  const std::size_t n = config.dofs;
+  if (n == 0 || n > kMaxDofs) {
+    throw std::invalid_argument("supervisor: DOF count " + std::to_string(n) + " is not in 1.." +
+                                std::to_string(kMaxDofs));
+  }
+  if (!(config.cycle_time > 0.0) || !std::isfinite(config.cycle_time)) {
+    throw_invalid("supervisor", "cycle_time", 0, config.cycle_time);
+  }
+  if (config.backup == Backup::Default) {
+    throw std::invalid_argument("supervisor: backup must be Velocity, Position or "
+                                "VelocityThenPosition (Default is a per-detector option)");
+  }
+  if (!(config.guard_factor >= 1.0) || !std::isfinite(config.guard_factor)) {
+    throw_invalid("supervisor", "guard_factor", 0, config.guard_factor);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const MotionLimits& l = config.limits[k];
+    if (!(l.v_max > 0.0) || !std::isfinite(l.v_max)) throw_invalid("supervisor", "v_max", k, l.v_max);
+    if (!(l.a_max > 0.0) || !std::isfinite(l.a_max)) throw_invalid("supervisor", "a_max", k, l.a_max);
+    if (!(l.j_max > 0.0) || !std::isfinite(l.j_max)) throw_invalid("supervisor", "j_max", k, l.j_max);
+    if (!(std::abs(config.stop_velocity[k]) <= l.v_max)) {
+      throw_invalid("supervisor", "stop_velocity (beyond v_max)", k, config.stop_velocity[k]);
+    }
+    if (!std::isfinite(config.safe_position[k])) {
+      throw_invalid("supervisor", "safe_position", k, config.safe_position[k]);
+    }
+    if (!(std::abs(config.safe_velocity[k]) <= l.v_max)) {
+      throw_invalid("supervisor", "safe_velocity (beyond v_max)", k, config.safe_velocity[k]);
+    }
+    if (!(std::abs(config.safe_acceleration[k]) <= l.a_max)) {
+      throw_invalid("supervisor", "safe_acceleration (beyond a_max)", k,
+                    config.safe_acceleration[k]);
+    }
+  }
+  configured_ = false;
+  active_ = false;
+  config_ = config;
+  velocity_otg_.set_synchronization(config.velocity_synchronization);
+  position_otg_.set_synchronization(config.position_synchronization);
+  const std::span<const MotionLimits> limits(config_.limits.data(), n);
+  const SubmoduleSetup submodule_setup{n, config.cycle_time, limits};
+  for (std::size_t i = 0; i < submodule_count_; ++i) submodules_[i]->configure(submodule_setup);
+  const DetectorSetup detector_setup{n, config.cycle_time, limits};
+  for (std::size_t i = 0; i < detector_count_; ++i) detectors_[i]->configure(detector_setup);
+  configured_ = true;
+}
+
+bool Supervisor::activate(std::span<const otg::State> state, const Signals& signals) noexcept {
+  const std::size_t n = config_.dofs;
+  if (!configured_ || state.size() != n) return false;
+  for (std::size_t k = 0; k < n; ++k) {
+    command_[k] = state[k];
+    last_command_[k] = state[k];
+    sigma_[k] = kVelocityOtg;
+    task_sigma_[k] = kVelocityOtg;
+    task_setpoint_[k] = {0.0, config_.stop_velocity[k], 0.0};
+    cause_[k] = kNoDetector;
+  }
+  for (std::size_t i = 0; i < submodule_count_; ++i) submodules_[i]->restore_limits(all_dofs());
+  set_backup_setpoints(all_dofs(), kVelocityOtg);
+  set_backup_setpoints(all_dofs(), kPositionOtg);
+  for (std::size_t i = 0; i < detector_count_; ++i) {
+    detectors_[i]->reset();
+    outputs_[i].clear();
+    was_fired_[i].clear();
+  }
+  taken_over_.clear();
+  escalating_.clear();
+  fired_now_.clear();
+  switched_.clear();
+  last_takeover_.clear();
+  cycle_ = 0;
+  time_ = 0.0;
+  running_ = false;
+  queue_head_ = 0;
+  queue_size_ = 0;
+  velocity_otg_.activate(all_dofs(), {last_command_.data(), n}, signals);
+  active_ = true;
+  return true;
+}
+
+// ---- task layer ----------------------------------------------------------------------------
+
+bool Supervisor::push_primitive(const Primitive& primitive) noexcept {
+  if (queue_size_ == kMaxQueuedPrimitives) return false;
+  queue_[(queue_head_ + queue_size_) % kMaxQueuedPrimitives] = primitive;
+  ++queue_size_;
+  return true;
+}
+
+void Supervisor::clear_primitives() noexcept {
+  queue_head_ = 0;
+  queue_size_ = 0;
+}
+
+void Supervisor::reset() noexcept {
+  if (taken_over_.empty()) return;
+  emit(EventKind::Reset, taken_over_, "reset", "", 0.0, 0.0, kNoSubmodule, kNoSubmodule);
+  taken_over_.clear();
+}
+
+void Supervisor::set_safe_pose(std::size_t dof, const Setpoint& pose) noexcept {
+  if (dof >= config_.dofs) return;
+  config_.safe_position[dof] = pose.value;
+  config_.safe_velocity[dof] = pose.velocity;
+  config_.safe_acceleration[dof] = pose.acceleration;
+  if (sigma_[dof] == kPositionOtg && taken_over_.contains(dof)) {
+    position_otg_.set_setpoint(dof, pose);
+  }
+}
+
+std::string_view Supervisor::active_submodule_name(std::size_t dof) const noexcept {
+  return submodules_[sigma_[dof]]->name();
+}
+
+// ---- the cycle -----------------------------------------------------------------------------
+
+Status Supervisor::update(const Signals& signals, double dt) noexcept {
+  if (!active_) return Status::ErrorNotActive;
+  if (!(dt > 0.0) || !std::isfinite(dt)) return Status::ErrorCycleTime;
+  if (signals.dofs != config_.dofs) return Status::ErrorSignals;
+  const std::size_t n = config_.dofs;
+
+  last_command_ = command_;
+  view_sigma_ = sigma_;
+  const CycleView view{signals,
+                       {last_command_.data(), n},
+                       {view_sigma_.data(), n},
+                       switched_,
+                       cycle_,
+                       time_,
+                       dt,
+                       n};
+  switched_.clear();
+  last_takeover_.clear();
+
+  // (signals, last command, σ) => detectors => (requests, detection events)
+  const Requests requests = evaluate_detectors(view);
+  // (requests, escalation, primitives, latch, σ) => switching => (σ', activations, events)
+  decide_switches(view, requests);
+  // (σ', signals, last command) => submodules, guard => (command)
+  update_submodules(view);
+
+  ++cycle_;
+  ++primitive_cycles_;
+  time_ += dt;
+  return last_takeover_.empty() ? Status::Ok : Status::TookOver;
+}
+
+Supervisor::Requests Supervisor::evaluate_detectors(const CycleView& view) noexcept {
+  Requests requests{};
+  DofSet caused{};
+  fired_now_.clear();
+  for (std::size_t i = 0; i < detector_count_; ++i) {
+    DetectorOutput& out = outputs_[i];
+    detectors_[i]->evaluate(view, out);
+    const DofSet fired = out.fired & all_dofs();
+    const DofSet rising = fired - was_fired_[i];
+    was_fired_[i] = fired;
+    if (!rising.empty()) {
+      const std::size_t k = rising.front();
+      emit(EventKind::Detection, rising, detectors_[i]->c_name(),
+           detectors_[i]->reason_name(out.reason[k]), out.value[k], out.threshold[k],
+           kNoSubmodule, kNoSubmodule);
+    }
+    if (fired.empty() || !detector_options_[i].takes_over) continue;
+    fired_now_ |= fired;
+    for (std::size_t k : fired - caused) cause_[k] = static_cast<DetectorId>(i);
+    caused |= fired;
+    switch (backup_of(static_cast<DetectorId>(i))) {
+      case Backup::Position:
+        requests.position |= fired;
+        break;
+      case Backup::VelocityThenPosition:
+        requests.escalate |= fired;
+        requests.velocity |= fired;
+        break;
+      default:
+        requests.velocity |= fired;
+        break;
+    }
+  }
+  // A DOF asked for by both goes to the velocity OTG: stopping first is the cautious choice.
+  requests.position -= requests.velocity;
+  return requests;
+}
+
+void Supervisor::decide_switches(const CycleView& view, const Requests& requests) noexcept {
+  // Detections move DOFs onto a backup, from the last commanded state.
+  apply_takeovers(view, requests);
+  // A finished velocity stop goes on to the safe pose.
+  escalate(view);
+  // Stop conditions; the next primitive moves the DOFs that are not latched.
+  run_task_layer(view);
+  // Unlatched DOFs on a backup go back to the task's submodule.
+  release(view);
+}
+
+void Supervisor::update_submodules(const CycleView& view) noexcept {
+  const std::size_t n = config_.dofs;
+  const SubmoduleContext context{view.signals, time_, view.dt, cycle_};
+  const std::span<otg::State> command(command_.data(), n);
+
+  // (σ', signals, last command) => closed-loop and task submodules => (command)
+  DofSet closed_loop{};
+  for (std::size_t id = kFirstUserSubmodule; id < submodule_count_; ++id) {
+    const DofSet owned = owned_by(static_cast<SubmoduleId>(id));
+    if (owned.empty()) continue;
+    closed_loop |= owned;
+    if (submodules_[id]->update(context, owned, command) == SubmoduleStatus::Error) {
+      emit(EventKind::SubmoduleError, owned, submodules_[id]->c_name(), "", 0.0, 0.0,
+           static_cast<SubmoduleId>(id), kNoSubmodule);
+    }
+  }
+  // (command, last command) => guard => a bad DOF is taken over from its last command
+  const DofSet bad = guard(closed_loop, view.dt);
+  if (!bad.empty()) {
+    for (std::size_t k : bad) {
+      command_[k] = last_command_[k];
+      cause_[k] = kNoDetector;
+    }
+    taken_over_ |= bad;
+    take_over(view, bad, kVelocityOtg, EventKind::Guard);
+  }
+
+  // (σ', last command) => backup OTGs => (command)
+  DofSet backups{};
+  for (SubmoduleId id : {kVelocityOtg, kPositionOtg}) {
+    const DofSet owned = owned_by(id);
+    if (owned.empty()) continue;
+    backups |= owned;
+    if (submodules_[id]->update(context, owned, command) == SubmoduleStatus::Error) {
+      emit(EventKind::SubmoduleError, owned, submodules_[id]->c_name(), "", 0.0, 0.0, id,
+           kNoSubmodule);
+    }
+  }
+  // A backup that gave a bad command: a jerk-limited stop from the last command instead.
+  const DofSet bad_backup = guard(backups, view.dt);
+  for (std::size_t k : bad_backup) {
+    command_[k] = step_toward_velocity(last_command_[k], 0.0, config_.limits[k], view.dt);
+  }
+  if (!bad_backup.empty()) {
+    emit(EventKind::Guard, bad_backup, "guard", "", 0.0, 0.0, sigma_[bad_backup.front()],
+         sigma_[bad_backup.front()]);
+  }
+}
+
+// ---- switching -----------------------------------------------------------------------------
+
+void Supervisor::apply_takeovers(const CycleView& view, const Requests& requests) noexcept {
+  DofSet velocity = requests.velocity;
+  DofSet position = requests.position;
+  DofSet escalate = requests.escalate;
+  if (config_.scope == TakeoverScope::All && !(velocity | position).empty()) {
+    // Every DOF follows the first DOF that fired, with its detector named as the cause.
+    const std::size_t first = (velocity | position).front();
+    const DetectorId cause = cause_[first];
+    const bool to_velocity = velocity.contains(first);
+    const bool escalating = escalate.contains(first);
+    for (std::size_t k : all_dofs() - (velocity | position)) cause_[k] = cause;
+    velocity = to_velocity ? all_dofs() : DofSet{};
+    position = to_velocity ? DofSet{} : all_dofs();
+    escalate = escalating ? all_dofs() : DofSet{};
+  }
+  // Latch every DOF a detection asked for, also those a backup already drives.
+  taken_over_ |= velocity | position;
+  DofSet on_backup{};
+  for (std::size_t k : all_dofs()) on_backup.set(k, is_backup(sigma_[k]));
+  velocity -= on_backup;
+  position -= on_backup;
+  escalating_ |= escalate & velocity;
+  if (!velocity.empty()) take_over(view, velocity, kVelocityOtg, EventKind::Takeover);
+  if (!position.empty()) take_over(view, position, kPositionOtg, EventKind::Takeover);
+}
+
+void Supervisor::escalate(const CycleView& view) noexcept {
+  escalating_ &= owned_by(kVelocityOtg);
+  if (escalating_.empty() || (velocity_otg_.finished() & escalating_) != escalating_) return;
+  const DofSet dofs = escalating_;
+  escalating_.clear();
+  take_over(view, dofs, kPositionOtg, EventKind::Escalation);
+}
+
+void Supervisor::run_task_layer(const CycleView& view) noexcept {
+  if (running_ && stop_condition_holds(view)) {
+    emit(EventKind::PrimitiveDone, current_.dofs, current_.name.c_str(), "", time_ - primitive_started_,
+         current_.stop.max_duration, kNoSubmodule, kNoSubmodule);
+    running_ = false;
+  }
+  // A rejected primitive is skipped and the next one tried, still in this cycle.
+  while (!running_ && queue_size_ > 0) {
+    current_ = queue_[queue_head_];
+    queue_head_ = (queue_head_ + 1) % kMaxQueuedPrimitives;
+    --queue_size_;
+    start_primitive(view);
+  }
+}
+
+void Supervisor::start_primitive(const CycleView& view) noexcept {
+  for (std::size_t k : current_.dofs) {
+    const SubmoduleId id = current_.tasks[k].submodule;
+    if (k >= config_.dofs || id >= submodule_count_) {
+      emit(EventKind::PrimitiveRejected, current_.dofs, current_.name.c_str(),
+           k >= config_.dofs ? "unknown dof" : "unknown submodule", static_cast<double>(k), 0.0,
+           kNoSubmodule, id);
+      return;
+    }
+  }
+  running_ = true;
+  primitive_started_ = time_;
+  primitive_cycles_ = 0;
+  const DofSet free = current_.dofs - taken_over_;
+  for (std::size_t k : current_.dofs) {
+    task_sigma_[k] = current_.tasks[k].submodule;
+    task_setpoint_[k] = current_.tasks[k].setpoint;
+  }
+  for (std::size_t k : free) submodules_[task_sigma_[k]]->set_setpoint(k, task_setpoint_[k]);
+  emit(EventKind::PrimitiveStarted, free, current_.name.c_str(), "", 0.0, 0.0, kNoSubmodule,
+       kNoSubmodule);
+  // One switch per target submodule.
+  DofSet left{};
+  for (std::size_t k : free) left.set(k, sigma_[k] != task_sigma_[k]);
+  while (!left.empty()) {
+    const SubmoduleId to = task_sigma_[left.front()];
+    DofSet group{};
+    for (std::size_t k : left) group.set(k, task_sigma_[k] == to);
+    emit_switch(EventKind::Switch, group, to, current_.name.c_str(), "", 0.0, 0.0);
+    switch_dofs(group, to, view.signals);
+    left -= group;
+  }
+}
+
+bool Supervisor::stop_condition_holds(const CycleView& view) const noexcept {
+  const StopCondition& stop = current_.stop;
+  if (time_ - primitive_started_ >= stop.max_duration) return true;
+  if (stop.when_finished && primitive_cycles_ > 0) {
+    bool all = true;
+    for (std::size_t k : current_.dofs) {
+      all = all && submodules_[sigma_[k]]->finished().contains(k);
+    }
+    if (all) return true;
+  }
+  return stop.predicate && stop.predicate(view);
+}
+
+void Supervisor::release(const CycleView& view) noexcept {
+  DofSet left{};
+  for (std::size_t k : all_dofs()) {
+    if (!is_backup(sigma_[k]) || fired_now_.contains(k) || escalating_.contains(k)) continue;
+    if (taken_over_.contains(k)) {
+      if (config_.latch || !submodules_[sigma_[k]]->finished().contains(k)) continue;
+      taken_over_.erase(k);
+    }
+    if (task_sigma_[k] != sigma_[k]) left.insert(k);
+  }
+  while (!left.empty()) {
+    const SubmoduleId to = task_sigma_[left.front()];
+    DofSet group{};
+    for (std::size_t k : left) group.set(k, task_sigma_[k] == to);
+    for (std::size_t k : group) submodules_[to]->set_setpoint(k, task_setpoint_[k]);
+    emit_switch(EventKind::Release, group, to, "release", "", 0.0, 0.0);
+    switch_dofs(group, to, view.signals);
+    left -= group;
+  }
+}
+
+void Supervisor::take_over(const CycleView& view, DofSet dofs, SubmoduleId backup,
+                           EventKind kind) noexcept {
+  apply_takeover_limits(view, dofs, backup);
+  set_backup_setpoints(dofs, backup);
+  // One event per causing detector (and per submodule left, in emit_switch).
+  DofSet left = dofs;
+  while (!left.empty()) {
+    const DetectorId cause = cause_[left.front()];
+    DofSet group{};
+    for (std::size_t k : left) group.set(k, cause_[k] == cause);
+    if (cause == kNoDetector) {
+      emit_switch(kind, group, backup, "guard", "", 0.0, 0.0);
+    } else {
+      const DetectorOutput& out = outputs_[cause];
+      const std::size_t k = group.front();
+      const bool fired = out.fired.contains(k);
+      emit_switch(kind, group, backup, detectors_[cause]->c_name(),
+                  fired ? detectors_[cause]->reason_name(out.reason[k]) : "",
+                  fired ? out.value[k] : 0.0, fired ? out.threshold[k] : 0.0);
+    }
+    left -= group;
+  }
+  switch_dofs(dofs, backup, view.signals);
+  last_takeover_ |= dofs;
+}
+
+void Supervisor::apply_takeover_limits(const CycleView& view, DofSet dofs,
+                                       SubmoduleId backup) noexcept {
+  Submodule& target = *submodules_[backup];
+  target.restore_limits(dofs);
+  if (!config_.takeover_limits) return;
+  std::array<MotionLimits, kMaxDofs> limits = config_.limits;
+  const TakeoverRequest request{dofs, backup, view.command, view.signals, time_};
+  config_.takeover_limits(request, std::span<MotionLimits>(limits.data(), config_.dofs));
+  DofSet rejected{};
+  for (std::size_t k : dofs) {
+    if (limits[k].valid()) {
+      target.set_limits(k, limits[k]);
+    } else {
+      rejected.insert(k);
+    }
+  }
+  if (!rejected.empty()) {
+    const std::size_t k = rejected.front();
+    emit(EventKind::LimitsRejected, rejected, "takeover_limits", "", limits[k].a_max,
+         config_.limits[k].a_max, kNoSubmodule, backup);
+  }
+}
+
+void Supervisor::set_backup_setpoints(DofSet dofs, SubmoduleId backup) noexcept {
+  for (std::size_t k : dofs) {
+    if (backup == kVelocityOtg) {
+      velocity_otg_.set_setpoint(k, {0.0, config_.stop_velocity[k], 0.0});
+    } else {
+      position_otg_.set_setpoint(
+          k, {config_.safe_position[k], config_.safe_velocity[k], config_.safe_acceleration[k]});
+    }
+  }
+}
+
+void Supervisor::switch_dofs(DofSet dofs, SubmoduleId to, const Signals& signals) noexcept {
+  for (std::size_t k : dofs) {
+    const SubmoduleId from = sigma_[k];
+    if (from == to) continue;
+    if (is_backup(from)) submodules_[from]->restore_limits(DofSet{k});
+    sigma_[k] = to;
+    switched_.insert(k);
+  }
+  submodules_[to]->activate(dofs, {last_command_.data(), config_.dofs}, signals);
+}
+
+// ---- helpers -------------------------------------------------------------------------------
+
+void Supervisor::emit_switch(EventKind kind, DofSet dofs, SubmoduleId to, const char* source,
+                             const char* reason, double value, double threshold) noexcept {
+  DofSet left = dofs;
+  while (!left.empty()) {
+    const SubmoduleId from = sigma_[left.front()];
+    DofSet group{};
+    for (std::size_t k : left) group.set(k, sigma_[k] == from);
+    emit(kind, group, source, reason, value, threshold, from, to);
+    left -= group;
+  }
+}
+
+void Supervisor::emit(EventKind kind, DofSet dofs, const char* source, const char* reason,
+                      double value, double threshold, SubmoduleId from, SubmoduleId to) noexcept {
+  Event e;
+  e.kind = kind;
+  e.cycle = cycle_;
+  e.time = time_;
+  e.dofs = dofs;
+  e.detector.assign(source);
+  e.reason = reason != nullptr ? reason : "";
+  e.value = value;
+  e.threshold = threshold;
+  if (from < submodule_count_) e.from.assign(submodules_[from]->name());
+  if (to < submodule_count_) e.to.assign(submodules_[to]->name());
+  events_.push(e);
+}
+
+DofSet Supervisor::owned_by(SubmoduleId id) const noexcept {
+  DofSet owned{};
+  for (std::size_t k = 0; k < config_.dofs; ++k) owned.set(k, sigma_[k] == id);
+  return owned;
+}
+
+// A command is bad when it is not finite or its acceleration jumps by more than the jerk of
+// the DOF's submodule allows in one cycle.
+DofSet Supervisor::guard(DofSet dofs, double dt) const noexcept {
+  DofSet bad{};
+  for (std::size_t k : dofs) {
+    const otg::State& s = command_[k];
+    const otg::State& prev = last_command_[k];
+    const double j = std::max(submodules_[sigma_[k]]->limits(k).j_max, config_.limits[k].j_max);
+    const double da_max = config_.guard_factor * j * dt + 1e-12 * std::max(1.0, std::abs(prev.a));
+    const bool finite = std::isfinite(s.p) && std::isfinite(s.v) && std::isfinite(s.a);
+    if (!finite || !(std::abs(s.a - prev.a) <= da_max)) bad.insert(k);
+  }
+  return bad;
+}
+
+Backup Supervisor::backup_of(DetectorId id) const noexcept {
+  const Backup b = detector_options_[id].backup;
+  return b == Backup::Default ? config_.backup : b;
+}
+
+}  // namespace steady::control

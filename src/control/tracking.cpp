@@ -1,0 +1,127 @@
+#include "steady/control/tracking.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace steady::control {
+namespace {
+
+// The "settled velocity" of (v, a): where v ends if a is brought to zero at full jerk J,
+//   v_s = v + a·|a| / (2J).
+// Keeping v_s(v', a') <= v_hi after every cycle keeps v <= v_hi forever: from a state on
+// that envelope, jerk -J keeps v_s constant while a falls to zero.
+//
+// The largest a' reachable in this cycle with v_s(v', a') <= v_hi, where
+// v' = v + dt·(a + a')/2 (jerk constant over the cycle). With c = v + a·dt/2 - v_hi:
+//   a' >= 0:  a'²/(2J) + a'·dt/2 + c = 0  ->  a' = J·(-dt/2 + sqrt(dt²/4 - 2c/J))  (c <= 0)
+//   a' <  0: -a'²/(2J) + a'·dt/2 + c = 0  ->  a' = (J·dt - sqrt(J²dt² + 8Jc)) / 2   (c > 0)
+double envelope_upper(double v, double a, double v_hi, double j, double dt) noexcept {
+  const double c = v + a * dt / 2.0 - v_hi;
+  if (c <= 0.0) return j * (-dt / 2.0 + std::sqrt(dt * dt / 4.0 - 2.0 * c / j));
+  return (j * dt - std::sqrt(j * j * dt * dt + 8.0 * j * c)) / 2.0;
+}
+
+// Mirror image for the lower bound v_lo.
+double envelope_lower(double v, double a, double v_lo, double j, double dt) noexcept {
+  return -envelope_upper(-v, -a, -v_lo, j, dt);
+}
+
+// One cycle with the jerk that moves a towards a_target, clipped to ±j_max.
+otg::State step_with_target(const otg::State& s, double a_target, double j_max,
+                            double dt) noexcept {
+  const double j = std::clamp((a_target - s.a) / dt, -j_max, j_max);
+  return otg::integrate(s, j, dt);
+}
+
+// First t in (0, t_end] with v + a t + j t²/2 = 0, or a negative number when none.
+double first_velocity_zero(double v, double a, double j, double t_end) noexcept {
+  double best = -1.0;
+  const auto consider = [&](double t) {
+    if (t > 0.0 && t <= t_end && (best < 0.0 || t < best)) best = t;
+  };
+  if (j == 0.0) {
+    if (a != 0.0) consider(-v / a);
+    return best;
+  }
+  const double disc = a * a - 2.0 * j * v;
+  if (disc < 0.0) return best;
+  const double root = std::sqrt(disc);
+  // Numerically stable pair of roots of (j/2) t² + a t + v.
+  const double q = -(a + std::copysign(root, a));
+  if (q != 0.0) {
+    consider(q / j);
+    consider(2.0 * v / q);
+  }
+  return best;
+}
+
+}  // namespace
+
+otg::State step_toward_acceleration(const otg::State& s, double a_des, const MotionLimits& limits,
+                                    double dt) noexcept {
+  const double j = limits.j_max;
+  double hi = std::min(limits.a_max, envelope_upper(s.v, s.a, limits.v_max, j, dt));
+  double lo = std::max(-limits.a_max, envelope_lower(s.v, s.a, -limits.v_max, j, dt));
+  if (lo > hi) lo = hi = (lo + hi) / 2.0;  // both bounds violated at once: split the difference
+  if (!std::isfinite(a_des)) a_des = 0.0;
+  return step_with_target(s, std::clamp(a_des, lo, hi), j, dt);
+}
+
+otg::State step_toward_velocity(const otg::State& s, double v_des, const MotionLimits& limits,
+                                double dt) noexcept {
+  const double j = limits.j_max;
+  if (!std::isfinite(v_des)) v_des = 0.0;
+  v_des = std::clamp(v_des, -limits.v_max, limits.v_max);
+  // Linear near the target so that it settles; the envelope below makes the approach as
+  // fast as the jerk allows far from it.
+  const double tau = 10.0 * dt;
+  const double a_des = std::clamp((v_des - s.v) / tau, -limits.a_max, limits.a_max);
+  const bool rising = v_des >= s.v;
+  const double v_hi = rising ? v_des : limits.v_max;
+  const double v_lo = rising ? -limits.v_max : v_des;
+  double hi = std::min(limits.a_max, envelope_upper(s.v, s.a, v_hi, j, dt));
+  double lo = std::max(-limits.a_max, envelope_lower(s.v, s.a, v_lo, j, dt));
+  if (lo > hi) lo = hi = (lo + hi) / 2.0;
+  return step_with_target(s, std::clamp(a_des, lo, hi), j, dt);
+}
+
+double stopping_distance(double v, double a, double a_max, double j_max) noexcept {
+  if (v < 0.0 || (v == 0.0 && a < 0.0)) return -stopping_distance(-v, -a, a_max, j_max);
+  const double j = j_max;
+  // The stop as constant-jerk segments: at most a brake back into ±a_max, then the
+  // deceleration ramp, a constant part and the release.
+  struct Piece {
+    double jerk;
+    double duration;
+  };
+  Piece pieces[4]{};
+  int n = 0;
+  otg::State s{0.0, v, a};
+  otg::State plan = s;
+  if (plan.a < -a_max) {
+    pieces[n++] = {j, (-a_max - plan.a) / j};
+    plan = otg::integrate(plan, j, pieces[0].duration);
+  }
+  if (plan.a < 0.0 && plan.v <= plan.a * plan.a / (2.0 * j)) {
+    // Already decelerating enough: releasing the acceleration ends at (or past) v = 0.
+    pieces[n++] = {j, -plan.a / j};
+  } else {
+    // Peak deceleration a_p: v + a²/(2J) - a_p²/J = 0 without a constant part.
+    const double a_p = std::min(std::sqrt(std::max(0.0, j * plan.v + plan.a * plan.a / 2.0)), a_max);
+    const double t_hold =
+        a_p > 0.0 ? std::max(0.0, (plan.v + plan.a * plan.a / (2.0 * j) - a_p * a_p / j) / a_p)
+                  : 0.0;
+    pieces[n++] = {-j, (plan.a + a_p) / j};
+    pieces[n++] = {0.0, t_hold};
+    pieces[n++] = {j, a_p / j};
+  }
+  for (int i = 0; i < n; ++i) {
+    const double t_zero = first_velocity_zero(s.v, s.a, pieces[i].jerk, pieces[i].duration);
+    if (t_zero >= 0.0) return otg::integrate(s, pieces[i].jerk, t_zero).p;
+    s = otg::integrate(s, pieces[i].jerk, pieces[i].duration);
+  }
+  return s.p;
+}
+
+}  // namespace steady::control
