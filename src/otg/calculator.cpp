@@ -109,16 +109,28 @@ void make_cruises_exact(Profile& profile, double a_scale) noexcept {
   std::size_t ramp = Profile::kCapacity;
   for (std::size_t i = 0; i < profile.size(); ++i) {
     const Segment s = profile[i];
-    if (s.jerk == 0.0 && x.a != 0.0 && std::abs(x.a) <= 1e-12 * a_scale &&
+    if (s.jerk == 0.0 && x.a != 0.0 && std::abs(x.a) <= 1e-13 * a_scale &&
         ramp < Profile::kCapacity) {
-      const double dt = profile[ramp].duration;
-      double j = -before_ramp.a / dt;
-      for (int it = 0; it < 8 && before_ramp.a + j * dt != 0.0; ++it) {
-        j = (before_ramp.a + j * dt > 0.0) ? std::nextafter(j, -HUGE_VAL)
-                                           : std::nextafter(j, HUGE_VAL);
+      // The products j * dt near -a are spaced by about one ulp of a: search a few ulps of
+      // both the jerk and the duration for an exact zero.
+      const double a0 = before_ramp.a;
+      const double dt0 = profile[ramp].duration;
+      double best_j = -a0 / dt0, best_dt = dt0;
+      double j = std::nextafter(std::nextafter(best_j, -HUGE_VAL), -HUGE_VAL);
+      bool done = false;
+      for (int ij = 0; ij < 5 && !done; ++ij, j = std::nextafter(j, HUGE_VAL)) {
+        double dt = std::nextafter(std::nextafter(dt0, -HUGE_VAL), -HUGE_VAL);
+        for (int it = 0; it < 5; ++it, dt = std::nextafter(dt, HUGE_VAL)) {
+          if (a0 + dt * j == 0.0) {
+            best_j = j;
+            best_dt = dt;
+            done = true;
+            break;
+          }
+        }
       }
-      profile.set_jerk(ramp, j);
-      x = integrate(before_ramp, j, dt);
+      profile.set_segment(ramp, {best_dt, best_j});
+      x = integrate(before_ramp, best_j, best_dt);
     }
     if (s.jerk != 0.0) {
       before_ramp = x;

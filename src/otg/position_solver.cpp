@@ -154,12 +154,12 @@ Cruise cruise_halves(const PositionCase& c) noexcept {
     return h;
   }
   State x{0.0, c.v0, c.a0};
-  for (int i = 0; i < h.first.n; ++i) x = integrate(x, h.first.s[i].jerk, h.first.s[i].duration);
+  for (int i = 0; i < h.first.n; ++i) x = advance(x, h.first.s[i]);
   h.d1 = x.p;
   h.t1 = h.first.duration();
   x = State{0.0, c.v_hi, 0.0};
   for (int i = 0; i < h.second.n; ++i) {
-    x = integrate(x, h.second.s[i].jerk, h.second.s[i].duration);
+    x = advance(x, h.second.s[i]);
   }
   h.d2 = x.p;
   h.t2 = h.second.duration();
@@ -210,7 +210,7 @@ int upper_roots(const PositionCase& c, double* roots) noexcept {
       for (int it = 0; it < 3; ++it) {
         family_segments(f, x, s);
         State end{0.0, c.v0, c.a0};
-        for (int i = 0; i < s.n; ++i) end = integrate(end, s.s[i].jerk, s.s[i].duration);
+        for (int i = 0; i < s.n; ++i) end = advance(end, s.s[i]);
         const double d = f.den(x);
         const double slope = deq(x);
         const double err = end.p - c.dp;

@@ -23,6 +23,14 @@ struct Segments {
   }
 };
 
+/// Integrates one segment. A zero-jerk segment entered with |a| at rounding level is a
+/// cruise: it is integrated with a = 0 exactly, as the calculator makes it exact in the
+/// output (calculator.cpp, make_cruises_exact). Normalized units: |a| bounds are 1.
+inline State advance(State x, const Segment& sg) noexcept {
+  if (sg.jerk == 0.0 && std::abs(x.a) <= 1e-13) x.a = 0.0;
+  return integrate(x, sg.jerk, sg.duration);
+}
+
 /// Bounds a profile must respect, with their tolerances.
 struct Box {
   double v_lo, v_hi, a_lo, a_hi;
@@ -44,7 +52,7 @@ inline bool integrate_checked(Segments& segs, const State& start, const Box& box
     Segment& sg = segs.s[i];
     if (!(sg.duration >= -box.tol_t)) return false;
     if (sg.duration < 0.0) sg.duration = 0.0;
-    const State y = integrate(x, sg.jerk, sg.duration);
+    const State y = advance(x, sg);
     if (y.a > box.a_hi + box.tol_a || y.a < box.a_lo - box.tol_a) return false;
     double lo = std::fmin(x.v, y.v), hi = std::fmax(x.v, y.v);
     if (sg.jerk != 0.0) {

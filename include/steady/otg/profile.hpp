@@ -33,8 +33,8 @@ class Profile {
   }
   /// Appends a segment; zero-length segments are dropped. Returns false when full.
   bool push(double duration, double jerk) noexcept;
-  /// Replaces the jerk of segment i (used to make accelerations exact, see calculator).
-  void set_jerk(std::size_t i, double jerk) noexcept { segments_[i].jerk = jerk; }
+  /// Replaces segment i (used to make accelerations exact, see calculator).
+  void set_segment(std::size_t i, const Segment& s) noexcept { segments_[i] = s; }
   /// Marks the segments pushed so far as the brake pre-profile.
   void mark_brake() noexcept { brake_count_ = count_; }
 

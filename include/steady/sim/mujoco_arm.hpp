@@ -1,0 +1,97 @@
+#pragma once
+// The simulated plant: the MJCF arm in MuJoCo 2.2. MujocoArmModel is the immutable model
+// (mjModel and the ids the simulation needs); MujocoArm is one run's state (mjData), stepped
+// at the model's time step (10 kHz) with joint torques.
+//
+//   (τ) => MujocoArm::step => (qpos, qvel, sensordata, contacts)
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "steady/sim/arm_description.hpp"
+
+struct mjModel_;
+struct mjData_;
+
+namespace steady::sim {
+
+class MujocoArmModel {
+ public:
+  /// Loads an MJCF file. Throws std::runtime_error with MuJoCo's message, or naming the
+  /// missing joint, actuator, site or sensor.
+  explicit MujocoArmModel(const std::string& path);
+  ~MujocoArmModel();
+  MujocoArmModel(const MujocoArmModel&) = delete;
+  MujocoArmModel& operator=(const MujocoArmModel&) = delete;
+
+  const mjModel_* get() const noexcept { return model_; }
+  /// The physics time step [s].
+  double timestep() const noexcept;
+  const std::string& path() const noexcept { return path_; }
+
+  /// Addresses into mjData, resolved once.
+  struct Ids {
+    std::array<int, kJoints> qpos{};
+    std::array<int, kJoints> dof{};
+    std::array<int, kJoints> actuator{};
+    int force_sensor{0};   ///< sensordata address of ft_force
+    int torque_sensor{0};  ///< sensordata address of ft_torque
+    int range_sensor{0};   ///< sensordata address of range
+    int ft_site{0};
+    int tcp_site{0};
+    int camera_site{0};
+    std::array<int, 4> target_markers{};
+    int tool_body{0};
+  };
+  const Ids& ids() const noexcept { return ids_; }
+
+ private:
+  mjModel_* model_{nullptr};
+  std::string path_;
+  Ids ids_{};
+};
+
+/// Raw quantities from the simulator, before any sensor model.
+struct PlantReadout {
+  Eigen::Vector3d force_S{Eigen::Vector3d::Zero()};   ///< parent on tool, in the sensor frame
+  Eigen::Vector3d torque_S{Eigen::Vector3d::Zero()};  ///< about the sensor origin
+  Eigen::Matrix3d R_WS{Eigen::Matrix3d::Identity()};  ///< sensor (flange) frame
+  Eigen::Vector3d p_WS{Eigen::Vector3d::Zero()};
+  double range{-1.0};                                 ///< -1: nothing hit
+  Eigen::Vector3d p_WC{Eigen::Vector3d::Zero()};      ///< camera
+  Eigen::Matrix3d R_WC{Eigen::Matrix3d::Identity()};  ///< camera: z is the optical axis
+  std::array<Eigen::Vector3d, 4> p_W_markers{};       ///< target marker points
+  JointVector tau{JointVector::Zero()};               ///< applied actuator torques
+  Eigen::Vector3d p_WT{Eigen::Vector3d::Zero()};      ///< true TCP (for checks only)
+  int contacts{0};
+};
+
+class MujocoArm {
+ public:
+  explicit MujocoArm(const MujocoArmModel& model);
+  ~MujocoArm();
+  MujocoArm(const MujocoArm&) = delete;
+  MujocoArm& operator=(const MujocoArm&) = delete;
+
+  /// Time zero, at rest at q, positions and sensors computed.
+  void reset(const JointVector& q);
+  /// One physics step with these joint torques (clamped again to the ctrlrange by MuJoCo).
+  void step(const JointVector& tau);
+
+  double time() const noexcept;
+  JointVector q() const noexcept;
+  JointVector qd() const noexcept;
+  PlantReadout readout() const noexcept;
+
+  const MujocoArmModel& model() const noexcept { return *model_; }
+  mjData_* data() noexcept { return data_; }
+
+ private:
+  const MujocoArmModel* model_;
+  mjData_* data_{nullptr};
+};
+
+}  // namespace steady::sim
