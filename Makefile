@@ -1,0 +1,121 @@
+# steady: the commands a developer and CI run. From a fresh clone on Debian 12, as root:
+#
+#   make demo       install what is missing, build, plan and plot a 6-DOF stop into out/
+#   make test       install what is missing, build, run every check CI runs (well under 20 min)
+#
+# Other targets: deps, build, bench, campaign (1e8 random trajectories), format, clean.
+
+SHELL := /bin/bash
+.SHELLFLAGS := -eu -o pipefail -c
+
+JOBS ?= 2
+BUILD ?= build
+BUILD_ASAN ?= build-asan
+BUILD_FUZZ ?= build-fuzz
+FUZZ_SECONDS ?= 30
+CAMPAIGN_COUNT ?= 100000000
+STEADY_OTG := $(BUILD)/apps/steady-otg/steady-otg
+
+# Everything the build, the tests, the demo and the fuzzer need from Debian.
+DEB_PACKAGES := g++ make cmake python3 python3-matplotlib gzip \
+  nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libeigen3-dev \
+  libmujoco-dev libqhull-dev libyaml-cpp-dev liborocos-kdl-dev clang libclang-rt-14-dev clang-format
+
+CMAKE_FLAGS ?=
+
+.PHONY: all deps build test demo bench campaign format clean \
+        test-release test-asan test-consumer test-fuzz
+
+all: build
+
+# --- dependencies: apt-get only what is missing (needs root when something is) -----------------
+deps:
+	@missing=""; \
+	for p in $(DEB_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}\n' "$$p" 2>/dev/null | grep -q "install ok installed" \
+	    || missing="$$missing $$p"; \
+	done; \
+	if [ -z "$$missing" ]; then echo "deps: all Debian packages present"; exit 0; fi; \
+	echo "deps: installing$$missing"; \
+	if [ "$$(id -u)" != 0 ]; then \
+	  echo "deps: run as root (or install them yourself):$$missing" >&2; exit 1; \
+	fi; \
+	export DEBIAN_FRONTEND=noninteractive; \
+	apt-get update -q; \
+	apt-get install -y -q --no-install-recommends $$missing
+
+# --- the Release build, warnings as errors -------------------------------------------------------
+build:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DSTEADY_WERROR=ON $(CMAKE_FLAGS)
+	cmake --build $(BUILD) -j$(JOBS)
+
+# --- make test: every step runs; the failed ones are listed at the end --------------------------
+test: deps
+	@failed=""; start=$$SECONDS; \
+	for step in test-release test-asan test-consumer test-fuzz; do \
+	  t0=$$SECONDS; echo "=== $$step"; \
+	  if $(MAKE) --no-print-directory $$step; then echo "=== $$step passed ($$((SECONDS - t0)) s)"; \
+	  else echo "=== $$step FAILED ($$((SECONDS - t0)) s)"; failed="$$failed $$step"; fi; \
+	done; \
+	echo "=== make test took $$((SECONDS - start)) s"; \
+	if [ -n "$$failed" ]; then echo "make test: failed:$$failed"; exit 1; fi; \
+	echo "make test: every step passed"
+
+# Release build; unit, property, example and oracle tests (the oracle runs every file of
+# ../shared/oracle when it is there, else the subset in tests/data/oracle-subset).
+test-release: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+# AddressSanitizer + UndefinedBehaviorSanitizer build of the tests; fewer random cases and the
+# oracle subset only, to stay within the time budget.
+test-asan:
+	cmake -S . -B $(BUILD_ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTEADY_SANITIZE=ON \
+	  -DSTEADY_WERROR=ON -DSTEADY_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+	cmake --build $(BUILD_ASAN) -j$(JOBS)
+	STEADY_ORACLE_SUBSET=1 STEADY_PROPERTY_COUNT=20000 \
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --test-dir $(BUILD_ASAN) --output-on-failure -j$(JOBS)
+
+# `cmake --install` into a temporary prefix, then a consumer project uses find_package(steady).
+test-consumer: build
+	tests/consumer/run.sh $(BUILD)
+
+# libFuzzer on the batch input path (clang, separate build dir), for FUZZ_SECONDS.
+test-fuzz:
+	cmake -S . -B $(BUILD_FUZZ) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DSTEADY_BUILD_FUZZ=ON -DSTEADY_BUILD_TESTS=OFF -DSTEADY_BUILD_BENCH=OFF \
+	  -DSTEADY_BUILD_SIM=OFF -DSTEADY_BUILD_EXAMPLES=OFF $(CMAKE_FLAGS)
+	cmake --build $(BUILD_FUZZ) -j$(JOBS) --target fuzz_batch
+	fuzz/run.sh $(BUILD_FUZZ)/fuzz/fuzz_batch $(FUZZ_SECONDS)
+
+# --- the demo: until the simulation exists, a 6-DOF stop from a moving state ------------------
+demo: deps build
+	mkdir -p out
+	$(STEADY_OTG) plan examples/stop_6dof.json --cycle 0.001 --csv out/stop_6dof.csv \
+	  --plot out/stop_6dof.png
+	@echo "demo: wrote out/stop_6dof.csv and out/stop_6dof.png"
+
+# --- speed: Google Benchmark programs, and the CLI's timing of the oracle cases ----------------
+bench: deps build
+	$(BUILD)/bench/bench_otg --benchmark_counters_tabular=true
+	@shared=$$(cd ../shared 2>/dev/null && pwd || true); \
+	if [ -n "$$shared" ]; then \
+	  tmp=$$(mktemp -d); trap 'rm -rf "$$tmp"' EXIT; \
+	  for set in position-1dof position-6dof velocity-1dof velocity-6dof; do \
+	    zcat "$$shared/oracle/$$set.jsonl.gz" >"$$tmp/$$set.jsonl"; \
+	    echo "steady-otg bench $$set:"; $(STEADY_OTG) bench --input "$$tmp/$$set.jsonl" --repeat 10; \
+	  done; \
+	fi
+
+# --- the random-test campaign: CAMPAIGN_COUNT (1e8) trajectories, hours on 2 cores -------------
+campaign: deps build
+	STEADY_PROPERTY_COUNT=$(CAMPAIGN_COUNT) \
+	  ctest --test-dir $(BUILD) -L property --output-on-failure --timeout 0
+
+# --- style --------------------------------------------------------------------------------------
+format:
+	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ) out

@@ -1,0 +1,9 @@
+find_package(benchmark REQUIRED)
+
+add_executable(bench_otg bench_otg.cpp)
+target_link_libraries(bench_otg PRIVATE steady::otg benchmark::benchmark steady_warnings)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_control.cpp AND TARGET steady_control)
+  add_executable(bench_control bench_control.cpp)
+  target_link_libraries(bench_control PRIVATE steady::control benchmark::benchmark steady_warnings)
+endif()

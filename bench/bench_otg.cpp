@@ -1,0 +1,193 @@
+// Speed of steady::otg (issue 2, "Speed"): median and p99 wall-clock time of
+//   * one calculation from scratch for 1, 3, 6 and 7 DOFs, on seeded random full target states
+//     (non-zero v and a, current and target inside the limits), a different problem each call;
+//   * one per-cycle call that only samples (6 DOFs, output fed back as the next input).
+//
+//   (seed) => problems => time single calls => counters median_ns, p99_ns
+//
+// The clock (steady_clock, ~30 ns per reading on a VM) costs as much as a sampling call: a
+// calculation is timed alone, less the median cost of reading the clock (counter clock_ns); the
+// sampling call is timed in blocks of kSampleBlock calls, and a sample is a block's mean.
+// Run: build/bench/bench_otg --benchmark_counters_tabular=true   (or `make bench`)
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <random>
+#include <vector>
+
+#include "steady/otg/otg.hpp"
+
+namespace {
+
+using steady::otg::Generator;
+using steady::otg::InputParameters;
+using steady::otg::OutputParameters;
+using steady::otg::Result;
+using steady::otg::Trajectory;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::size_t kProblems = 1024;       // distinct problems, cycled through
+constexpr std::size_t kMaxSamples = 1 << 22;  // per run: enough for stable percentiles
+constexpr int kSampleBlock = 16;              // sampling calls per clock reading
+
+double nanoseconds(Clock::duration d) {
+  return std::chrono::duration<double, std::nano>(d).count();
+}
+
+// Median cost of two back-to-back clock readings [ns].
+double clock_overhead_ns() {
+  std::vector<double> ns(10001);
+  for (double& x : ns) {
+    const auto t0 = Clock::now();
+    const auto t1 = Clock::now();
+    x = nanoseconds(t1 - t0);
+  }
+  std::nth_element(ns.begin(), ns.begin() + ns.size() / 2, ns.end());
+  return ns[ns.size() / 2];
+}
+
+// Per-call times of one run; reported as counters.
+class Samples {
+ public:
+  explicit Samples(benchmark::IterationCount iterations) {
+    ns_.reserve(std::min<std::size_t>(static_cast<std::size_t>(iterations), kMaxSamples));
+  }
+  void add(double ns) {
+    if (ns_.size() < kMaxSamples) ns_.push_back(ns);
+  }
+  void report(benchmark::State& state) {
+    if (ns_.empty()) return;
+    std::sort(ns_.begin(), ns_.end());
+    auto at = [this](double q) {
+      const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(ns_.size())));
+      return ns_[std::clamp<std::size_t>(rank, 1, ns_.size()) - 1];
+    };
+    state.counters["median_ns"] = at(0.5);
+    state.counters["p99_ns"] = at(0.99);
+  }
+
+ private:
+  std::vector<double> ns_;
+};
+
+// One DOF's random problem: limits, then a current and a target state (p, v, a all non-zero)
+// from which the limits can be held: |a| <= a_max and no unavoidable velocity overshoot
+// (v + a|a| / (2 j_max) within [-v_max, v_max]); the same holds for the target, looked at
+// backwards in time.
+struct DofDraw {
+  double p0, v0, a0, pf, vf, af, v_max, a_max, j_max;
+};
+
+DofDraw draw_dof(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_real_distribution<double> limit(0.5, 8.0);
+  std::normal_distribution<double> position(0.0, 2.0);
+  DofDraw d{};
+  d.v_max = limit(rng);
+  d.a_max = limit(rng);
+  d.j_max = 5.0 * limit(rng);
+  auto holdable = [&d](double v, double a) {
+    return std::abs(a) <= d.a_max && std::abs(v + a * std::abs(a) / (2.0 * d.j_max)) <= d.v_max;
+  };
+  do {
+    d.v0 = 0.9 * d.v_max * u(rng);
+    d.a0 = 0.9 * d.a_max * u(rng);
+  } while (!holdable(d.v0, d.a0));
+  do {
+    d.vf = 0.6 * d.v_max * u(rng);
+    d.af = 0.6 * d.a_max * u(rng);
+  } while (!holdable(d.vf, -d.af));
+  d.p0 = position(rng);
+  d.pf = position(rng);
+  return d;
+}
+
+template <std::size_t N>
+std::vector<InputParameters<N>> random_problems(std::size_t count, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<InputParameters<N>> out(count);
+  for (InputParameters<N>& in : out) {
+    for (std::size_t k = 0; k < N; ++k) {
+      const DofDraw d = draw_dof(rng);
+      in.current_position[k] = d.p0;
+      in.current_velocity[k] = d.v0;
+      in.current_acceleration[k] = d.a0;
+      in.target_position[k] = d.pf;
+      in.target_velocity[k] = d.vf;
+      in.target_acceleration[k] = d.af;
+      in.max_velocity[k] = d.v_max;
+      in.max_acceleration[k] = d.a_max;
+      in.max_jerk[k] = d.j_max;
+    }
+  }
+  return out;
+}
+
+template <std::size_t N>
+void calculate(benchmark::State& state) {
+  const std::vector<InputParameters<N>> problems = random_problems<N>(kProblems, 1000 + N);
+  Generator<N> otg;
+  Trajectory<N> trajectory;
+  const double clock_ns = clock_overhead_ns();
+  Samples samples(state.max_iterations);
+  std::size_t i = 0;
+  std::size_t errors = 0;
+  for (auto _ : state) {
+    const InputParameters<N>& input = problems[i++ % kProblems];
+    const auto t0 = Clock::now();
+    const Result result = otg.calculate(input, trajectory);
+    const auto t1 = Clock::now();
+    benchmark::DoNotOptimize(result);
+    const double ns = std::max(0.0, nanoseconds(t1 - t0) - clock_ns);
+    state.SetIterationTime(ns * 1e-9);
+    samples.add(ns);
+    if (steady::otg::is_error(result)) ++errors;
+  }
+  samples.report(state);
+  state.counters["clock_ns"] = clock_ns;
+  state.counters["errors"] = static_cast<double>(errors);
+}
+
+// A 6-DOF motion far longer than any run (~1e5 s or more), followed cycle by cycle.
+void sample(benchmark::State& state) {
+  InputParameters<6> input = random_problems<6>(1, 7).front();
+  for (std::size_t k = 0; k < 6; ++k) input.target_position[k] = 1e6 * (k % 2 == 0 ? 1 : -1);
+  Generator<6> otg;
+  OutputParameters<6> output;
+  if (steady::otg::is_error(otg.update(input, output))) {
+    state.SkipWithError(otg.error().message);
+    return;
+  }
+  Samples samples(state.max_iterations);
+  std::size_t recalculations = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    for (int b = 0; b < kSampleBlock; ++b) {
+      output.pass_to_input(input);
+      benchmark::DoNotOptimize(otg.update(input, output));
+      recalculations += output.new_calculation ? 1 : 0;
+    }
+    const auto t1 = Clock::now();
+    const double ns = nanoseconds(t1 - t0) / kSampleBlock;
+    state.SetIterationTime(ns * 1e-9);
+    samples.add(ns);
+  }
+  state.SetItemsProcessed(state.iterations() * kSampleBlock);
+  samples.report(state);
+  // Must stay 0: feeding the output back is not a change of input.
+  state.counters["recalculations"] = static_cast<double>(recalculations);
+}
+
+BENCHMARK(calculate<1>)->Name("calculate/1dof")->UseManualTime();
+BENCHMARK(calculate<3>)->Name("calculate/3dof")->UseManualTime();
+BENCHMARK(calculate<6>)->Name("calculate/6dof")->UseManualTime();
+BENCHMARK(calculate<7>)->Name("calculate/7dof")->UseManualTime();
+BENCHMARK(sample)->Name("sample/6dof (per call, blocks of 16)")->UseManualTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
