@@ -99,44 +99,26 @@ Result step1(const DofProblem& d, int k, FeasibleDurations& out, ErrorInfo& erro
   return Result::Working;
 }
 
-// A zero-jerk segment meant to hold a = 0 (a cruise) must start at exactly a = 0 when the
+// A zero-jerk segment meant to hold a = 0 (a cruise) must hold exactly a = 0 when the
 // segments are integrated one after the other in floating point, as every consumer does:
-// a residue of 1e-16 m/s^2 over a cruise of hours moves the end by micrometres. The jerk of
-// the ramp before it is corrected by a few ulps until the ramp ends at zero exactly.
-void make_cruises_exact(Profile& profile, double a_scale) noexcept {
+// a residue r of 1e-16 m/s^2 over a cruise of hours moves the end by micrometres. The
+// cruise's first 2^k seconds get the jerk -r / 2^k: dividing and multiplying by a power of
+// two is exact, so that sub-segment ends at a = r - r = 0 exactly.
+void make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcept {
   State x = profile.start();
-  State before_ramp = x;
-  std::size_t ramp = Profile::kCapacity;
   for (std::size_t i = 0; i < profile.size(); ++i) {
     const Segment s = profile[i];
-    if (s.jerk == 0.0 && x.a != 0.0 && std::abs(x.a) <= 1e-13 * a_scale &&
-        ramp < Profile::kCapacity) {
-      // The products j * dt near -a are spaced by about one ulp of a: search a few ulps of
-      // both the jerk and the duration for an exact zero.
-      const double a0 = before_ramp.a;
-      const double dt0 = profile[ramp].duration;
-      double best_j = -a0 / dt0, best_dt = dt0;
-      double j = std::nextafter(std::nextafter(best_j, -HUGE_VAL), -HUGE_VAL);
-      bool done = false;
-      for (int ij = 0; ij < 5 && !done; ++ij, j = std::nextafter(j, HUGE_VAL)) {
-        double dt = std::nextafter(std::nextafter(dt0, -HUGE_VAL), -HUGE_VAL);
-        for (int it = 0; it < 5; ++it, dt = std::nextafter(dt, HUGE_VAL)) {
-          if (a0 + dt * j == 0.0) {
-            best_j = j;
-            best_dt = dt;
-            done = true;
-            break;
-          }
-        }
+    if (s.jerk == 0.0 && x.a != 0.0 && std::abs(x.a) <= 1e-13 * a_scale) {
+      // About a millionth of the cruise: short enough that the velocity change in it (r
+      // head / 2) does not matter; skipped for short cruises, where the drift does not.
+      const double head = std::ldexp(1.0, std::ilogb(s.duration) - 20);
+      const Segment fix{head, -x.a / head};
+      if (std::abs(fix.jerk) <= 1e-9 * j_max && profile.split(i, fix, {s.duration - head, 0.0})) {
+        x = integrate(x, fix.jerk, fix.duration);
+        continue;  // the zero-jerk remainder is next
       }
-      profile.set_segment(ramp, {best_dt, best_j});
-      x = integrate(before_ramp, best_j, best_dt);
     }
-    if (s.jerk != 0.0) {
-      before_ramp = x;
-      ramp = i;
-    }
-    x = integrate(x, profile[i].jerk, s.duration);
+    x = integrate(x, s.jerk, s.duration);
   }
 }
 
@@ -170,7 +152,7 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& 
       return Result::ErrorNumerical;
     }
   }
-  make_cruises_exact(profile, n.a_unit);
+  make_cruises_exact(profile, n.a_unit, n.j_unit);
   return Result::Working;
 }
 

@@ -12,6 +12,16 @@ bool Profile::push(double duration, double jerk) noexcept {
   return true;
 }
 
+bool Profile::split(std::size_t i, const Segment& first, const Segment& second) noexcept {
+  if (count_ >= kCapacity || i >= count_) return false;
+  for (std::size_t k = count_; k > i + 1; --k) segments_[k] = segments_[k - 1];
+  segments_[i] = first;
+  segments_[i + 1] = second;
+  if (i < brake_count_) ++brake_count_;
+  ++count_;
+  return true;
+}
+
 double Profile::duration() const noexcept {
   double t = 0.0;
   for (const Segment& s : *this) t += s.duration;

@@ -85,6 +85,10 @@ class Submodule {
   /// Limits used from now on (the supervisor sets them at a takeover).
   void set_limits(std::size_t dof, const MotionLimits& limits) noexcept { limits_[dof] = limits; }
   const MotionLimits& limits(std::size_t dof) const noexcept { return limits_[dof]; }
+  /// The limits given at configure.
+  const MotionLimits& configured_limits(std::size_t dof) const noexcept {
+    return configured_limits_[dof];
+  }
   /// Restores the limits given at configure.
   void restore_limits(DofSet dofs) noexcept;
 

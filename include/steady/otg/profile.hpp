@@ -33,8 +33,9 @@ class Profile {
   }
   /// Appends a segment; zero-length segments are dropped. Returns false when full.
   bool push(double duration, double jerk) noexcept;
-  /// Replaces segment i (used to make accelerations exact, see calculator).
-  void set_segment(std::size_t i, const Segment& s) noexcept { segments_[i] = s; }
+  /// Replaces segment i by two (used to make accelerations exact, see calculator).
+  /// Returns false when full.
+  bool split(std::size_t i, const Segment& first, const Segment& second) noexcept;
   /// Marks the segments pushed so far as the brake pre-profile.
   void mark_brake() noexcept { brake_count_ = count_; }
 

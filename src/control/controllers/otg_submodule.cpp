@@ -64,7 +64,8 @@ SubmoduleStatus OtgSubmodule::on_update(const SubmoduleContext& context, DofSet 
   if (otg::is_error(last_result_)) {
     // No valid trajectory: a jerk-limited stop keeps the command continuous and safe.
     for (std::size_t k : owned) {
-      command[k] = step_toward_velocity(command[k], 0.0, limits(k), context.dt);
+      const MotionLimits& l = limits(k).valid() ? limits(k) : configured_limits(k);
+      command[k] = step_toward_velocity(command[k], 0.0, l, context.dt);
     }
     set_finished(DofSet{});
     return SubmoduleStatus::Error;

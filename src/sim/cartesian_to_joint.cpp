@@ -1,0 +1,120 @@
+#include "steady/sim/cartesian_to_joint.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+namespace steady::sim {
+namespace {
+
+bool all_finite(const Vector6& v) { return v.allFinite(); }
+
+}  // namespace
+
+const char* to_string(IkStatus status) noexcept {
+  switch (status) {
+    case IkStatus::Ok: return "ok";
+    case IkStatus::Damped: return "singularity";
+    case IkStatus::NotConverged: return "ik_not_converged";
+    case IkStatus::JointLimit: return "joint_limit";
+    case IkStatus::NonFinite: return "non_finite_command";
+  }
+  return "unknown";
+}
+
+CartesianToJoint::CartesianToJoint(ArmDynamics& arm, const Eigen::Matrix3d& R_WR,
+                                   const IkOptions& options)
+    : arm_(&arm), R_WR_(R_WR), options_(options) {}
+
+void CartesianToJoint::reset(const JointVector& q) {
+  last_.q = q;
+  last_.qd.setZero();
+  last_.qdd.setZero();
+}
+
+double CartesianToJoint::damping_for(double sigma_min) const {
+  // Maciejewski–Klein: λ² = (1 − (σ/ε)²) λ_max² below the threshold ε, zero above.
+  if (sigma_min >= options_.sigma_threshold) return 0.0;
+  const double r = sigma_min / options_.sigma_threshold;
+  return options_.lambda_max * std::sqrt(1.0 - r * r);
+}
+
+Vector6 CartesianToJoint::solve_damped(const Matrix6& J, const Vector6& twist,
+                                       double lambda) const {
+  const Matrix6 A = J * J.transpose() + lambda * lambda * Matrix6::Identity();
+  return J.transpose() * A.partialPivLu().solve(twist);
+}
+
+IkReport CartesianToJoint::map(const CartesianState& command, JointCommand& out) {
+  IkReport report;
+  if (!all_finite(command.p) || !all_finite(command.v) || !all_finite(command.a)) {
+    report.status = IkStatus::NonFinite;
+    last_.qd.setZero();
+    last_.qdd.setZero();
+    out = last_;
+    return report;
+  }
+  const Pose target = pose_from_dofs(command.p, R_WR_);
+  const JointLimits& lim = arm_->description().limits;
+
+  // (x_cmd, q_last) => q_cmd: Newton steps with damped least squares.
+  JointVector q = last_.q;
+  Matrix6 J = arm_->jacobian(q);
+  double lambda = 0.0;
+  bool clamped = false;
+  for (int it = 0; it < options_.max_iterations; ++it) {
+    const Pose X = arm_->tcp_pose(q);
+    Vector6 e;
+    e.head<3>() = target.p_WT - X.p_WT;
+    e.tail<3>() = rotation_vector(target.R_WT * X.R_WT.transpose());
+    report.residual = e.norm();
+    if (report.residual < options_.tolerance) break;
+    const Eigen::JacobiSVD<Matrix6> svd(J);
+    lambda = damping_for(svd.singularValues()(5));
+    q += solve_damped(J, e, lambda);
+    const JointVector q_clamped = q.cwiseMax(lim.q_min).cwiseMin(lim.q_max);
+    if (q_clamped != q) clamped = true;
+    q = q_clamped;
+    J = arm_->jacobian(q);
+    report.iterations = it + 1;
+  }
+  {
+    const Pose X = arm_->tcp_pose(q);
+    Vector6 e;
+    e.head<3>() = target.p_WT - X.p_WT;
+    e.tail<3>() = rotation_vector(target.R_WT * X.R_WT.transpose());
+    report.residual = e.norm();
+  }
+  const Eigen::JacobiSVD<Matrix6> svd(J);
+  report.sigma_min = svd.singularValues()(5);
+  lambda = damping_for(report.sigma_min);
+  report.lambda = lambda;
+
+  // (ẋ_cmd, ẍ_cmd) => (q̇_cmd, q̈_cmd)
+  const Vector6 twist = twist_from_dof_rates(command.p, command.v);
+  const JointVector qd = solve_damped(J, twist, lambda);
+  const Vector6 acc = spatial_acceleration_from_dofs(command.p, command.v, command.a);
+  const JointVector qdd = solve_damped(J, acc - arm_->jacobian_dot_qdot(q, qd), lambda);
+
+  if (!q.allFinite() || !qd.allFinite() || !qdd.allFinite()) {
+    report.status = IkStatus::NonFinite;
+    last_.qd.setZero();
+    last_.qdd.setZero();
+    out = last_;
+    return report;
+  }
+  last_ = {q, qd, qdd};
+  out = last_;
+  if (clamped) {
+    report.status = IkStatus::JointLimit;
+  } else if (report.residual > options_.failure_tolerance) {
+    report.status = IkStatus::NotConverged;
+  } else if (lambda > 0.0) {
+    report.status = IkStatus::Damped;
+  }
+  return report;
+}
+
+}  // namespace steady::sim
