@@ -21,7 +21,7 @@ double tol_for(const VelocityCase& c, double T) noexcept {
 // +j to a_p, plateau at a_p, -j to af, lasting T.
 bool upper_extremal(const VelocityCase& c, double T, Segments& out) noexcept {
   out.n = 0;
-  const double tol_t = 1e-13 * std::max(1.0, T);
+  const double tol_t = 1e-12 * std::max(1.0, T);
   double ap = 0.5 * (c.j * T + c.a0 + c.af);
   double plateau = 0.0;
   if (ap > c.a_hi) {
@@ -49,11 +49,16 @@ int upper_roots(const VelocityCase& c, double* roots) noexcept {
   const double tol_a = 1e-12;
   // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0).
   const double x = 0.5 * (c.a0 * c.a0 + c.af * c.af) + c.j * (c.vf - c.v0);
-  if (x >= 0.0) {
-    const double r = std::sqrt(x);
+  // A touching start (the velocity reaches vf exactly as the acceleration reaches zero)
+  // gives x = 0 up to the rounding of its terms.
+  const double x_tol =
+      1e-13 * (c.a0 * c.a0 + c.af * c.af + c.j * (std::abs(c.vf) + std::abs(c.v0)));
+  if (x >= -x_tol) {
+    const double r = std::sqrt(std::max(x, 0.0));
     for (double ap : {r, -r}) {
       if (ap >= std::max(c.a0, c.af) - tol_a && ap <= c.a_hi + tol_a) {
-        roots[n++] = std::max(0.0, (2.0 * ap - c.a0 - c.af) / c.j);
+        // Never shorter than the plain ramp from a0 to af (rounding in ap can make it so).
+        roots[n++] = std::max(std::abs(c.af - c.a0) / c.j, (2.0 * ap - c.a0 - c.af) / c.j);
       }
     }
   }
