@@ -23,7 +23,7 @@ DEB_PACKAGES := g++ make cmake python3 python3-matplotlib gzip \
 
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build test demo bench campaign format clean \
+.PHONY: all deps build test demo bench campaign figures format clean \
         test-release test-asan test-consumer test-fuzz
 
 all: build
@@ -112,6 +112,10 @@ bench: deps build
 campaign: deps build
 	STEADY_PROPERTY_COUNT=$(CAMPAIGN_COUNT) \
 	  ctest --test-dir $(BUILD) -L property --output-on-failure --timeout 0
+
+# --- the figures of docs/otg.md (matplotlib), from the library's own output -------------------
+figures: build
+	/usr/bin/python3 docs/make_figures.py $(STEADY_OTG)
 
 # --- style --------------------------------------------------------------------------------------
 format:
