@@ -51,15 +51,17 @@ build:
 
 # --- make test: every step runs; the failed ones are listed at the end --------------------------
 test: deps
-	@failed=""; start=$$SECONDS; \
+	@failed=""; passed=0; start=$$SECONDS; \
 	for step in test-release test-asan test-consumer test-fuzz; do \
 	  t0=$$SECONDS; echo "=== $$step"; \
-	  if $(MAKE) --no-print-directory $$step; then echo "=== $$step passed ($$((SECONDS - t0)) s)"; \
+	  if $(MAKE) --no-print-directory $$step; then \
+	    echo "=== $$step passed ($$((SECONDS - t0)) s)"; passed=$$((passed + 1)); \
 	  else echo "=== $$step FAILED ($$((SECONDS - t0)) s)"; failed="$$failed $$step"; fi; \
 	done; \
-	echo "=== make test took $$((SECONDS - start)) s"; \
-	if [ -n "$$failed" ]; then echo "make test: failed:$$failed"; exit 1; fi; \
-	echo "make test: every step passed"
+	nfailed=$$(echo $$failed | wc -w); \
+	echo "=== make test took $$((SECONDS - start)) s; failed steps:$${failed:- none}"; \
+	echo "steps: $$passed passed, $$nfailed failed"; \
+	[ -z "$$failed" ]
 
 # Release build; unit, property, example and oracle tests (the oracle runs every file of
 # ../shared/oracle when it is there, else the subset in tests/data/oracle-subset).
@@ -72,7 +74,7 @@ test-asan:
 	cmake -S . -B $(BUILD_ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTEADY_SANITIZE=ON \
 	  -DSTEADY_WERROR=ON -DSTEADY_BUILD_BENCH=OFF $(CMAKE_FLAGS)
 	cmake --build $(BUILD_ASAN) -j$(JOBS)
-	STEADY_ORACLE_SUBSET=1 STEADY_PROPERTY_COUNT=20000 \
+	STEADY_ORACLE_SUBSET=1 STEADY_PROPERTY_COUNT=50000 \
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(BUILD_ASAN) --output-on-failure -j$(JOBS)
@@ -109,9 +111,9 @@ bench: deps build
 	fi
 
 # --- the random-test campaign: CAMPAIGN_COUNT (1e8) trajectories, hours on 2 cores -------------
+# (tests/otg/test_property.cpp: --count is the total over all property tests, --jobs threads.)
 campaign: deps build
-	STEADY_PROPERTY_COUNT=$(CAMPAIGN_COUNT) \
-	  ctest --test-dir $(BUILD) -L property --output-on-failure --timeout 0
+	$(BUILD)/tests/otg/steady_otg_test_property --count $(CAMPAIGN_COUNT) --jobs $(JOBS)
 
 # --- the figures of docs/otg.md (matplotlib), from the library's own output -------------------
 figures: build
