@@ -27,10 +27,6 @@ Poly Poly::derivative() const noexcept {
   return d;
 }
 
-void Poly::trim() noexcept {
-  while (degree_ > 0 && c_[degree_] == 0.0) --degree_;
-}
-
 Poly operator+(const Poly& a, const Poly& b) noexcept {
   Poly r;
   r.degree_ = std::max(a.degree_, b.degree_);

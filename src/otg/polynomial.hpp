@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <initializer_list>
 
 namespace steady::otg::detail {
 
@@ -21,6 +22,16 @@ class Poly {
     c_[1] = c1;
   }
 
+  /// From coefficients in ascending powers.
+  static Poly from(std::initializer_list<double> coefficients) noexcept {
+    Poly p;
+    int i = 0;
+    for (double c : coefficients) p.c_[i++] = c;
+    p.degree_ = i - 1;
+    p.trim();
+    return p;
+  }
+
   int degree() const noexcept { return degree_; }
   double operator[](int i) const noexcept { return c_[i]; }
 
@@ -35,7 +46,9 @@ class Poly {
   friend Poly operator*(double s, const Poly& a) noexcept;
 
  private:
-  void trim() noexcept;
+  void trim() noexcept {
+    while (degree_ > 0 && c_[degree_] == 0.0) --degree_;
+  }
   std::array<double, kMaxDegree + 1> c_{};
   int degree_{0};
 };

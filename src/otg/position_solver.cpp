@@ -43,99 +43,96 @@ bool evaluate(const PositionCase& c, Segments& s, const Tolerances& tol, double&
   return true;
 }
 
-// A no-cruise family: segment durations num_i(x) / den(x) with fixed jerks, the final
-// velocity and acceleration built in.
-struct Family {
-  int n{0};
-  double jerk[5]{};
-  Poly num[5];
-  Poly den{1.0};
-  double lo{0.0}, hi{0.0};  // parameter range
+// The no-cruise families of the upper extremal (see the header). Each has one parameter x;
+// its final-position equation is a polynomial in x whose coefficients are derived offline
+// (tools/derive_position_families.py).
+struct FamilyInputs {
+  double v0, a0, vf, af, dp, ah, al, J;
 };
 
-// p(T) * den^3 - dp * den^3 by exact integration in polynomial arithmetic: with
-// A = a den, V = v den^2, P = p den^3 and a segment of duration N / den and jerk j,
-//   P += V N + A N^2 / 2 + j N^3 / 6,  V += A N + j N^2 / 2,  A += j N.
-Poly position_equation(const PositionCase& c, const Family& f) noexcept {
-  const Poly d2 = f.den * f.den;
-  Poly A = c.a0 * f.den, V = c.v0 * d2, P{0.0};
-  for (int i = 0; i < f.n; ++i) {
-    const Poly& N = f.num[i];
-    const Poly N2 = N * N;
-    P = P + V * N + 0.5 * (A * N2) + (f.jerk[i] / 6.0) * (N2 * N);
-    V = V + A * N + (0.5 * f.jerk[i]) * N2;
-    A = A + f.jerk[i] * N;
+#include "position_families.inc"
+
+enum class Family { None, Acc0, Acc1, Acc0Acc1 };
+constexpr Family kFamilies[] = {Family::None, Family::Acc0, Family::Acc1, Family::Acc0Acc1};
+
+Poly family_equation(Family f, const PositionCase& c) noexcept {
+  const FamilyInputs in{c.v0, c.a0, c.vf, c.af, c.dp, c.a_hi, c.a_lo, c.j};
+  switch (f) {
+    case Family::None: return none_equation(in);
+    case Family::Acc0: return acc0_equation(in);
+    case Family::Acc1: return acc1_equation(in);
+    case Family::Acc0Acc1: return acc0_acc1_equation(in);
   }
-  return P - c.dp * (d2 * f.den);
+  return Poly{};
 }
 
-void family_segments(const Family& f, double x, Segments& out) noexcept {
-  out.n = 0;
-  const double d = f.den(x);
-  for (int i = 0; i < f.n; ++i) out.add(f.num[i](x) / d, f.jerk[i]);
+// equation(x) = scale(x) * (p(x) - dp): the none family's equation was divided by m^2
+// from (2m)^3.
+double equation_scale(Family f, double x) noexcept { return f == Family::None ? 8.0 * x : 1.0; }
+
+double acc0_acc1_rhs(const PositionCase& c) noexcept {
+  const double ah = c.a_hi, al = c.a_lo;
+  return c.vf - c.v0 -
+         ((ah * ah - c.a0 * c.a0) + (ah * ah - al * al) + (c.af * c.af - al * al)) / (2.0 * c.j);
 }
 
-// The four no-cruise families of the upper extremal (see the header).
-int no_cruise_families(const PositionCase& c, Family* fam) noexcept {
+// The parameter range where every duration can be non-negative.
+void family_range(Family f, const PositionCase& c, double& lo, double& hi) noexcept {
+  switch (f) {
+    case Family::None:  // m = a1 - a5
+      lo = 0.0;
+      hi = c.a_hi - c.a_lo;
+      return;
+    case Family::Acc0:  // x = a5
+      lo = c.a_lo;
+      hi = std::min(c.af, c.a_hi);
+      return;
+    case Family::Acc1:  // x = a1
+      lo = std::max(c.a0, c.a_lo);
+      hi = c.a_hi;
+      return;
+    case Family::Acc0Acc1:  // x = first plateau
+      lo = std::max(0.0, acc0_acc1_rhs(c) / c.a_hi);
+      hi = HUGE_VAL;
+      return;
+  }
+}
+
+void family_segments(Family f, const PositionCase& c, double x, Segments& out) noexcept {
   const double J = c.j, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
   const double dv = c.vf - c.v0;
-  int n = 0;
-  {  // none: a1 = (m^2 + k) / 2m, a5 = (k - m^2) / 2m, den = 2m.
-    Family& f = fam[n++];
-    const double k = 0.5 * (2.0 * J * dv + a0 * a0 - af * af);
-    const Poly m(0.0, 1.0);
-    const Poly m2 = m * m;
-    f.n = 3;
-    f.den = 2.0 * m;
-    f.jerk[0] = J, f.jerk[1] = -J, f.jerk[2] = J;
-    f.num[0] = (1.0 / J) * (m2 - (2.0 * a0) * m + Poly(k));
-    f.num[1] = (2.0 / J) * m2;
-    f.num[2] = (1.0 / J) * (m2 + (2.0 * af) * m - Poly(k));
-    f.lo = 0.0;
-    f.hi = ah - al;
+  out.n = 0;
+  switch (f) {
+    case Family::None: {
+      const double k = 0.5 * (2.0 * J * dv + a0 * a0 - af * af);
+      const double a1 = 0.5 * (x + k / x), a5 = 0.5 * (k / x - x);
+      out.add((a1 - a0) / J, J);
+      out.add(x / J, -J);
+      out.add((af - a5) / J, J);
+      return;
+    }
+    case Family::Acc0:
+      out.add((ah - a0) / J, J);
+      out.add((2.0 * J * dv - 2.0 * ah * ah + a0 * a0 - af * af + 2.0 * x * x) / (2.0 * J * ah),
+              0.0);
+      out.add((ah - x) / J, -J);
+      out.add((af - x) / J, J);
+      return;
+    case Family::Acc1:
+      out.add((x - a0) / J, J);
+      out.add((x - al) / J, -J);
+      out.add((2.0 * J * dv + a0 * a0 - af * af + 2.0 * al * al - 2.0 * x * x) / (2.0 * J * al),
+              0.0);
+      out.add((af - al) / J, J);
+      return;
+    case Family::Acc0Acc1:
+      out.add((ah - a0) / J, J);
+      out.add(x, 0.0);
+      out.add((ah - al) / J, -J);
+      out.add((acc0_acc1_rhs(c) - ah * x) / al, 0.0);
+      out.add((af - al) / J, J);
+      return;
   }
-  {  // acc0: a1 = a_hi, parameter x = a5.
-    Family& f = fam[n++];
-    const Poly x(0.0, 1.0);
-    f.n = 4;
-    f.jerk[0] = J, f.jerk[1] = 0.0, f.jerk[2] = -J, f.jerk[3] = J;
-    f.num[0] = Poly((ah - a0) / J);
-    f.num[1] = (1.0 / (2.0 * J * ah)) * (Poly(2.0 * J * dv - 2.0 * ah * ah + a0 * a0 - af * af) +
-                                          2.0 * (x * x));
-    f.num[2] = (1.0 / J) * (Poly(ah) - x);
-    f.num[3] = (1.0 / J) * (Poly(af) - x);
-    f.lo = al;
-    f.hi = std::min(af, ah);
-  }
-  {  // acc1: a5 = a_lo, parameter x = a1.
-    Family& f = fam[n++];
-    const Poly x(0.0, 1.0);
-    f.n = 4;
-    f.jerk[0] = J, f.jerk[1] = -J, f.jerk[2] = 0.0, f.jerk[3] = J;
-    f.num[0] = (1.0 / J) * (x - Poly(a0));
-    f.num[1] = (1.0 / J) * (x - Poly(al));
-    f.num[2] = (1.0 / (2.0 * J * al)) *
-               (Poly(2.0 * J * dv + a0 * a0 - af * af + 2.0 * al * al) - 2.0 * (x * x));
-    f.num[3] = Poly((af - al) / J);
-    f.lo = std::max(a0, al);
-    f.hi = ah;
-  }
-  {  // acc0+acc1: a1 = a_hi, a5 = a_lo, parameter x = first plateau.
-    Family& f = fam[n++];
-    const Poly x(0.0, 1.0);
-    const double R = dv - ((ah * ah - a0 * a0) + (ah * ah - al * al) + (af * af - al * al)) /
-                              (2.0 * J);
-    f.n = 5;
-    f.jerk[0] = J, f.jerk[1] = 0.0, f.jerk[2] = -J, f.jerk[3] = 0.0, f.jerk[4] = J;
-    f.num[0] = Poly((ah - a0) / J);
-    f.num[1] = x;
-    f.num[2] = Poly((ah - al) / J);
-    f.num[3] = (1.0 / al) * (Poly(R) - ah * x);
-    f.num[4] = Poly((af - al) / J);
-    f.lo = std::max(0.0, R / ah);
-    f.hi = HUGE_VAL;
-  }
-  return n;
 }
 
 // The cruise family: fastest change to (v_hi, 0), cruise, fastest change to (vf, af).
@@ -188,39 +185,38 @@ int upper_roots(const PositionCase& c, double* roots) noexcept {
       roots[count++] = s.duration();
     }
   }
-  Family fam[4];
-  const int nf = no_cruise_families(c, fam);
-  for (int k = 0; k < nf; ++k) {
-    const Family& f = fam[k];
-    if (!(f.lo <= f.hi)) continue;
-    const Poly eq = position_equation(c, f);
+  for (const Family f : kFamilies) {
+    double f_lo, f_hi;
+    family_range(f, c, f_lo, f_hi);
+    if (!(f_lo <= f_hi)) continue;
+    const bool none = f == Family::None;
+    const Poly eq = family_equation(f, c);
     const Poly deq = eq.derivative();
-    double xs[Poly::kMaxDegree];
     // Widened a little: a root on the edge of a family's range (two families meeting,
     // common with round-number inputs) must not fall between both by rounding.
-    const double lo = k == 0 ? f.lo : f.lo - 1e-9 * std::max(1.0, std::abs(f.lo));
-    const double hi = std::isfinite(f.hi) ? f.hi + 1e-9 * std::max(1.0, std::abs(f.hi)) : 1e300;
+    const double lo = none ? f_lo : f_lo - 1e-9 * std::max(1.0, std::abs(f_lo));
+    const double hi = std::isfinite(f_hi) ? f_hi + 1e-9 * std::max(1.0, std::abs(f_hi)) : 1e300;
+    double xs[Poly::kMaxDegree];
     const int nr = real_roots(eq, lo, hi, xs);
     for (int r = 0; r < nr; ++r) {
       double x = xs[r];
-      if (k == 0 && !(x > 0.0)) continue;  // m = 0 is the pole of the none family
+      if (none && !(x > 0.0)) continue;  // m = 0 is the pole of the none family
       Segments s;
-      double p = 0.0;
-      // Polish on the exact integration: eq(x) = den(x)^3 (p(x) - dp).
+      // Polish on the exact integration: eq(x) = scale(x) (p(x) - dp).
       for (int it = 0; it < 3; ++it) {
-        family_segments(f, x, s);
+        family_segments(f, c, x, s);
         State end{0.0, c.v0, c.a0};
         for (int i = 0; i < s.n; ++i) end = advance(end, s.s[i]);
-        const double d = f.den(x);
         const double slope = deq(x);
         const double err = end.p - c.dp;
         if (err == 0.0 || slope == 0.0) break;
-        const double nx = x - err * d * d * d / slope;
-        if (!(nx >= lo && nx <= hi) || (k == 0 && !(nx > 0.0))) break;
+        const double nx = x - err * equation_scale(f, x) / slope;
+        if (!(nx >= lo && nx <= hi) || (none && !(nx > 0.0))) break;
         x = nx;
       }
-      family_segments(f, x, s);
+      family_segments(f, c, x, s);
       const Tolerances tol = tolerances(c, s.duration());
+      double p = 0.0;
       if (evaluate(c, s, tol, p) && std::abs(p - c.dp) <= tol.p) roots[count++] = s.duration();
     }
   }
