@@ -7,19 +7,25 @@
 namespace steady::control {
 namespace {
 
-// The "settled velocity" of (v, a): where v ends if a is brought to zero at full jerk J,
-//   v_s = v + a·|a| / (2J).
-// Keeping v_s(v', a') <= v_hi after every cycle keeps v <= v_hi forever: from a state on
-// that envelope, jerk -J keeps v_s constant while a falls to zero.
-//
-// The largest a' reachable in this cycle with v_s(v', a') <= v_hi, where
-// v' = v + dt·(a + a')/2 (jerk constant over the cycle). With c = v + a·dt/2 - v_hi:
-//   a' >= 0:  a'²/(2J) + a'·dt/2 + c = 0  ->  a' = J·(-dt/2 + sqrt(dt²/4 - 2c/J))  (c <= 0)
-//   a' <  0: -a'²/(2J) + a'·dt/2 + c = 0  ->  a' = (J·dt - sqrt(J²dt² + 8Jc)) / 2   (c > 0)
+// The largest acceleration a' at the end of this cycle (jerk constant over the cycle, so
+// v' = v + dt·(a + a')/2) that keeps the velocity at or below v_hi, now and while braking
+// at full jerk J afterwards.
+//   a' >= 0: v rises through the cycle; braking afterwards adds a'²/(2J), so
+//            v' + a'²/(2J) <= v_hi. With c = v + a·dt/2 - v_hi this is
+//            a'²/(2J) + a'·dt/2 + c <= 0  ->  a' <= J·(-dt/2 + sqrt(dt²/4 - 2c/J)),
+//            possible when c <= 0.
+//   a' <  0: v ends lower, v' <= v_hi: a' <= 2·(v_hi - v)/dt - a; and when a > 0 the
+//            velocity peaks inside the cycle at v + a²/(2|j|), |j| = (a - a')/dt, so
+//            a' <= a - a²·dt/(2·(v_hi - v)).
+// A state on the a' >= 0 boundary stays on it under jerk -J (v + a²/(2J) is constant),
+// so the bound is always reachable once reached.
 double envelope_upper(double v, double a, double v_hi, double j, double dt) noexcept {
   const double c = v + a * dt / 2.0 - v_hi;
   if (c <= 0.0) return j * (-dt / 2.0 + std::sqrt(dt * dt / 4.0 - 2.0 * c / j));
-  return (j * dt - std::sqrt(j * j * dt * dt + 8.0 * j * c)) / 2.0;
+  const double room = v_hi - v;
+  double bound = 2.0 * room / dt - a;
+  if (a > 0.0) bound = room > 0.0 ? std::min(bound, a - a * a * dt / (2.0 * room)) : -a;
+  return bound;
 }
 
 // Mirror image for the lower bound v_lo.

@@ -48,13 +48,16 @@ void MalfunctionDetector::on_evaluate(const CycleView& view, DetectorOutput& out
     t.value = r.value;
 
     const double age = view.signals.time - r.stamp;
+    // "Longer than": times summed from dt carry rounding, which must not decide.
+    const double stale_after = config_.stale_after * (1.0 + 1e-9);
+    const double stuck_after = config_.stuck_after * (1.0 + 1e-9);
     if (!std::isfinite(r.value)) {
       out.fire(k, r.value, 0.0, NonFinite);
-    } else if (t.unchanged_for > config_.stale_after) {
+    } else if (t.unchanged_for > stale_after) {
       out.fire(k, t.unchanged_for, config_.stale_after, Stale);
-    } else if (config_.use_stamps && !(age <= config_.stale_after)) {
+    } else if (config_.use_stamps && !(age <= stale_after)) {
       out.fire(k, age, config_.stale_after, Stale);
-    } else if (t.same_for > config_.stuck_after) {
+    } else if (t.same_for > stuck_after) {
       out.fire(k, t.same_for, config_.stuck_after, Stuck);
     } else if (fresh && jump > config_.max_jump[k]) {
       out.fire(k, jump, config_.max_jump[k], Jump);

@@ -1,0 +1,463 @@
+// The supervisor: configuration, lifecycle, primitives, same-cycle takeover, options
+// (scope, latch, escalation, takeover limits), the guard, events.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "harness.hpp"
+#include "steady/control/controllers/force_control.hpp"
+#include "steady/control/controllers/otg_submodule.hpp"
+#include "steady/control/supervisor.hpp"
+#include "steady/control/tracking.hpp"
+#include "view.hpp"
+
+namespace steady::control {
+namespace {
+
+using testing::Loop;
+using testing::Plant;
+using testing::PlantConfig;
+
+// A user submodule: each DOF cruises towards its set-point velocity.
+class Cruise final : public Submodule {
+ public:
+  Cruise() : Submodule("cruise") {}
+
+ private:
+  SubmoduleStatus on_update(const SubmoduleContext& c, DofSet owned,
+                            std::span<otg::State> command) noexcept override {
+    for (std::size_t k : owned) {
+      command[k] = step_toward_velocity(command[k], setpoint(k).velocity, limits(k), c.dt);
+    }
+    return SubmoduleStatus::Working;
+  }
+};
+
+// A submodule that misbehaves on request: NaN or an acceleration jump.
+class Faulty final : public Submodule {
+ public:
+  Faulty() : Submodule("faulty") {}
+  bool nan{false};
+  bool jump{false};
+
+ private:
+  SubmoduleStatus on_update(const SubmoduleContext& c, DofSet owned,
+                            std::span<otg::State> command) noexcept override {
+    for (std::size_t k : owned) {
+      command[k] = step_toward_velocity(command[k], 0.3, limits(k), c.dt);
+      if (nan) command[k].v = std::nan("");
+      if (jump) command[k].a += 5.0;
+    }
+    return SubmoduleStatus::Working;
+  }
+};
+
+// A detector the test fires by hand.
+class Manual final : public Detector {
+ public:
+  explicit Manual(std::string_view name = "manual") : Detector(name) {}
+  DofSet on{};
+
+ private:
+  void on_evaluate(const CycleView&, DetectorOutput& out) noexcept override {
+    for (std::size_t k : on & dofs()) out.fire(k, 2.0, 1.0);
+  }
+};
+
+SupervisorConfig base_config(std::size_t dofs) {
+  SupervisorConfig c;
+  c.dofs = dofs;
+  c.cycle_time = 0.001;
+  c.limits.fill({1.0, 10.0, 200.0});
+  return c;
+}
+
+// Everything a test needs, on the heap (the supervisor holds its event ring inline).
+struct System {
+  std::unique_ptr<Supervisor> supervisor = std::make_unique<Supervisor>();
+  Cruise cruise;
+  Faulty faulty;
+  Manual manual;
+  Manual second{"second"};
+  SubmoduleId cruise_id{};
+  SubmoduleId faulty_id{};
+  std::unique_ptr<Plant> plant;
+  std::unique_ptr<Loop> loop;
+
+  explicit System(SupervisorConfig config, bool second_detector = false,
+                  DetectorOptions second_options = {}) {
+    cruise_id = supervisor->add_submodule(cruise);
+    faulty_id = supervisor->add_submodule(faulty);
+    supervisor->add_detector(manual);
+    if (second_detector) supervisor->add_detector(second, second_options);
+    supervisor->configure(config);
+    PlantConfig pc;
+    pc.dofs = config.dofs;
+    plant = std::make_unique<Plant>(pc);
+    loop = std::make_unique<Loop>(*supervisor, *plant);
+    std::array<otg::State, kMaxDofs> start{};
+    EXPECT_TRUE(loop->start({start.data(), config.dofs}));
+  }
+  Supervisor& s() { return *supervisor; }
+
+  // All DOFs cruise at v.
+  void cruise_all(double v, double duration = std::numeric_limits<double>::infinity()) {
+    Primitive p;
+    p.name.assign("cruise_all");
+    for (std::size_t k = 0; k < s().dofs(); ++k) p.assign(k, cruise_id, {0.0, v, 0.0});
+    p.stop.max_duration = duration;
+    EXPECT_TRUE(s().push_primitive(p));
+  }
+};
+
+TEST(Supervisor, ConfigureNamesTheBadDofAndValue) {
+  Supervisor s;
+  SupervisorConfig c = base_config(3);
+  c.limits[1].j_max = 0.0;
+  try {
+    s.configure(c);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "supervisor: j_max of DOF 1 is 0");
+  }
+  c = base_config(3);
+  c.stop_velocity[2] = 5.0;
+  EXPECT_THROW(s.configure(c), std::invalid_argument);
+  c = base_config(3);
+  c.backup = Backup::Default;
+  EXPECT_THROW(s.configure(c), std::invalid_argument);
+  c = base_config(0);
+  EXPECT_THROW(s.configure(c), std::invalid_argument);
+}
+
+TEST(Supervisor, ConfigurePropagatesSubmoduleErrors) {
+  Supervisor s;
+  ForceControl::Config fc;
+  fc.gain[0] = -1.0;
+  ForceControl force(fc);
+  s.add_submodule(force);
+  EXPECT_THROW(s.configure(base_config(1)), std::invalid_argument);
+}
+
+TEST(Supervisor, RegistrationLimits) {
+  auto s = std::make_unique<Supervisor>();
+  std::array<std::unique_ptr<Cruise>, kMaxSubmodules> subs;
+  for (std::size_t i = 0; i + 2 < kMaxSubmodules; ++i) {
+    subs[i] = std::make_unique<Cruise>();
+    s->add_submodule(*subs[i]);
+  }
+  Cruise extra;
+  EXPECT_THROW(s->add_submodule(extra), std::invalid_argument);
+  EXPECT_THROW(s->add_submodule(*subs[0]), std::invalid_argument);
+  s->configure(base_config(1));
+  Manual late;
+  EXPECT_THROW(s->add_detector(late), std::invalid_argument);
+}
+
+TEST(Supervisor, LifecycleErrors) {
+  auto s = std::make_unique<Supervisor>();
+  Signals sig;
+  sig.dofs = 2;
+  EXPECT_EQ(s->update(sig, 0.001), Status::ErrorNotActive);
+  std::array<otg::State, 2> start{};
+  EXPECT_FALSE(s->activate(start, sig));  // not configured
+  s->configure(base_config(2));
+  EXPECT_FALSE(s->activate({start.data(), 1}, sig));  // wrong size
+  ASSERT_TRUE(s->activate(start, sig));
+  EXPECT_EQ(s->update(sig, 0.0), Status::ErrorCycleTime);
+  EXPECT_EQ(s->update(sig, std::nan("")), Status::ErrorCycleTime);
+  sig.dofs = 3;
+  EXPECT_EQ(s->update(sig, 0.001), Status::ErrorSignals);
+  sig.dofs = 2;
+  EXPECT_EQ(s->update(sig, 0.001), Status::Ok);
+  EXPECT_EQ(s->cycle(), 1u);
+  EXPECT_STREQ(to_string(Status::TookOver), "took_over");
+}
+
+TEST(Supervisor, ActivationHoldsEveryDofOnTheVelocityOtg) {
+  System sys(base_config(3));
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(sys.s().sigma(k), kVelocityOtg);
+    EXPECT_EQ(sys.s().active_submodule_name(k), "velocity_otg");
+  }
+  EXPECT_EQ(sys.s().submodule(kPositionOtg).name(), "position_otg");
+  sys.loop->run(10);
+  EXPECT_TRUE(sys.loop->at_rest(DofSet::first(3)));
+  EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+}
+
+TEST(Supervisor, PrimitivesSwitchAndStop) {
+  System sys(base_config(2));
+  sys.cruise_all(0.2, 0.5);
+  Primitive second;
+  second.name.assign("back");
+  second.assign(0, sys.cruise_id, {0.0, -0.1, 0.0});
+  second.stop.predicate = [](const CycleView& v) { return v.command[0].v < -0.099; };
+  ASSERT_TRUE(sys.s().push_primitive(second));
+  sys.loop->cycle();
+  EXPECT_TRUE(sys.s().primitive_running());
+  EXPECT_EQ(sys.s().active_submodule_name(0), "cruise");
+  EXPECT_EQ(sys.s().last_switched(), (DofSet{0, 1}));
+  const Event* sw = sys.loop->find(EventKind::Switch);
+  ASSERT_NE(sw, nullptr);
+  EXPECT_EQ(sw->from.view(), "velocity_otg");
+  EXPECT_EQ(sw->to.view(), "cruise");
+  EXPECT_EQ(sw->cycle, 0u);
+  sys.loop->run(498);
+  EXPECT_EQ(sys.loop->count(EventKind::PrimitiveDone), 0u);
+  sys.loop->run(2);  // 0.5 s after the start: the first stops, the second starts
+  ASSERT_EQ(sys.loop->count(EventKind::PrimitiveDone), 1u);
+  EXPECT_EQ(sys.loop->count(EventKind::PrimitiveStarted), 2u);
+  // One cycle of the second primitive changes v by at most a_max... here j·dt² = 2e-4.
+  EXPECT_NEAR(sys.s().command()[0].v, 0.2, 2e-4);
+  sys.loop->run(1000);
+  EXPECT_EQ(sys.loop->count(EventKind::PrimitiveDone), 2u);  // the predicate held
+  EXPECT_FALSE(sys.s().primitive_running());
+  EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+}
+
+TEST(Supervisor, PrimitiveNamingAnUnknownSubmoduleIsRejected) {
+  System sys(base_config(1));
+  Primitive p;
+  p.assign(0, 7);
+  ASSERT_TRUE(sys.s().push_primitive(p));
+  sys.loop->cycle();
+  EXPECT_EQ(sys.loop->count(EventKind::PrimitiveRejected), 1u);
+  EXPECT_EQ(sys.s().sigma(0), kVelocityOtg);
+}
+
+// The central property: the cycle in which a detector fires is the cycle whose command
+// comes from the backup, started from the last command.
+TEST(Supervisor, TakeoverInTheSameCycleFromTheLastCommand) {
+  System sys(base_config(2));
+  sys.cruise_all(0.5);
+  sys.loop->run(300);
+  ASSERT_EQ(sys.s().sigma(0), sys.cruise_id);
+  const otg::State last = sys.s().command()[0];
+  // What the velocity OTG makes of that state in one cycle, computed independently.
+  testing::ViewFixture f(2);
+  f.limits = base_config(2).limits;
+  VelocityOtg reference;
+  reference.configure(f.submodule_setup());
+  std::array<otg::State, kMaxDofs> expected{};
+  expected[0] = last;
+  reference.update(f.context(), DofSet{0}, {expected.data(), 2});
+
+  sys.manual.on = DofSet{0};
+  EXPECT_EQ(sys.loop->cycle(), Status::TookOver);
+  EXPECT_EQ(sys.s().sigma(0), kVelocityOtg);
+  EXPECT_EQ(sys.s().sigma(1), sys.cruise_id);  // scope: affected DOFs only
+  EXPECT_EQ(sys.s().last_takeover(), (DofSet{0}));
+  EXPECT_DOUBLE_EQ(sys.s().command()[0].p, expected[0].p);
+  EXPECT_DOUBLE_EQ(sys.s().command()[0].v, expected[0].v);
+  EXPECT_DOUBLE_EQ(sys.s().command()[0].a, expected[0].a);
+  const Event* detection = sys.loop->find(EventKind::Detection, "manual");
+  const Event* takeover = sys.loop->find(EventKind::Takeover, "manual");
+  ASSERT_NE(detection, nullptr);
+  ASSERT_NE(takeover, nullptr);
+  EXPECT_EQ(detection->cycle, takeover->cycle);
+  EXPECT_EQ(takeover->cycle, sys.s().cycle() - 1);
+  EXPECT_EQ(takeover->from.view(), "cruise");
+  EXPECT_EQ(takeover->to.view(), "velocity_otg");
+  EXPECT_EQ(takeover->value, 2.0);
+  EXPECT_EQ(takeover->threshold, 1.0);
+  sys.loop->run(1000);
+  EXPECT_TRUE(sys.loop->at_rest(DofSet{0}));
+  EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+}
+
+TEST(Supervisor, ScopeAllTakesEveryDof) {
+  SupervisorConfig c = base_config(3);
+  c.scope = TakeoverScope::All;
+  System sys(c);
+  sys.cruise_all(0.4);
+  sys.loop->run(200);
+  sys.manual.on = DofSet{1};
+  EXPECT_EQ(sys.loop->cycle(), Status::TookOver);
+  EXPECT_EQ(sys.s().last_takeover(), DofSet::first(3));
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(sys.s().active_submodule_name(k), "velocity_otg");
+  sys.loop->run(1000);
+  EXPECT_TRUE(sys.loop->at_rest(DofSet::first(3)));
+  EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+}
+
+TEST(Supervisor, LatchHoldsUntilReset) {
+  System sys(base_config(1));
+  sys.cruise_all(0.4, 0.5);
+  sys.loop->run(100);
+  sys.manual.on = DofSet{0};
+  sys.loop->cycle();
+  sys.manual.on = {};
+  sys.loop->run(1000);
+  EXPECT_EQ(sys.s().sigma(0), kVelocityOtg);  // still latched
+  EXPECT_EQ(sys.s().taken_over(), (DofSet{0}));
+  sys.cruise_all(0.1);  // a new primitive does not move a latched DOF
+  sys.loop->run(10);
+  EXPECT_EQ(sys.s().sigma(0), kVelocityOtg);
+  sys.s().reset();
+  sys.loop->cycle();
+  EXPECT_EQ(sys.s().active_submodule_name(0), "cruise");
+  EXPECT_EQ(sys.loop->count(EventKind::Release), 1u);
+  EXPECT_EQ(sys.loop->count(EventKind::Reset), 1u);
+  sys.loop->run(1000);
+  EXPECT_NEAR(sys.s().command()[0].v, 0.1, 1e-6);
+  EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+}
+
+TEST(Supervisor, WithoutLatchDofsReturnOnceQuietAndStopped) {
+  SupervisorConfig c = base_config(1);
+  c.latch = false;
+  System sys(c);
+  sys.cruise_all(0.4);
+  sys.loop->run(100);
+  sys.manual.on = DofSet{0};
+  sys.loop->run(5);
+  EXPECT_EQ(sys.s().sigma(0), kVelocityOtg);
+  sys.manual.on = {};
+  sys.loop->run(1000);
+  EXPECT_EQ(sys.s().active_submodule_name(0), "cruise");
+  EXPECT_EQ(sys.loop->count(EventKind::Release), 1u);
+  EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+}
+
+TEST(Supervisor, EscalationStopsThenGoesToTheSafePose) {
+  SupervisorConfig c = base_config(2);
+  c.backup = Backup::VelocityThenPosition;
+  c.safe_position = {0.05, -0.05};
+  System sys(c);
+  sys.cruise_all(0.5);
+  sys.loop->run(200);
+  sys.manual.on = DofSet{0, 1};
+  sys.loop->cycle();
+  EXPECT_EQ(sys.s().sigma(0), kVelocityOtg);
+  sys.loop->run(3000);
+  EXPECT_EQ(sys.s().sigma(0), kPositionOtg);
+  EXPECT_EQ(sys.s().sigma(1), kPositionOtg);
+  const Event* e = sys.loop->find(EventKind::Escalation);
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->from.view(), "velocity_otg");
+  EXPECT_EQ(e->to.view(), "position_otg");
+  EXPECT_EQ(e->detector.view(), "manual");
+  EXPECT_NEAR(sys.s().command()[0].p, 0.05, 1e-8);
+  EXPECT_NEAR(sys.s().command()[1].p, -0.05, 1e-8);
+  EXPECT_TRUE(sys.loop->at_rest(DofSet{0, 1}));
+  EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+}
+
+TEST(Supervisor, PerDetectorBackupAndMonitoringOnly) {
+  DetectorOptions to_position;
+  to_position.backup = Backup::Position;
+  {
+    System sys(base_config(1), true, to_position);
+    sys.cruise_all(0.3);
+    sys.loop->run(50);
+    sys.second.on = DofSet{0};
+    sys.loop->cycle();
+    EXPECT_EQ(sys.s().active_submodule_name(0), "position_otg");
+  }
+  DetectorOptions monitor;
+  monitor.takes_over = false;
+  {
+    System sys(base_config(1), true, monitor);
+    sys.cruise_all(0.3);
+    sys.loop->run(50);
+    sys.second.on = DofSet{0};
+    EXPECT_EQ(sys.loop->cycle(), Status::Ok);
+    EXPECT_EQ(sys.s().active_submodule_name(0), "cruise");
+    EXPECT_NE(sys.loop->find(EventKind::Detection, "second"), nullptr);
+    EXPECT_EQ(sys.loop->count(EventKind::Takeover), 0u);
+  }
+}
+
+TEST(Supervisor, TakeoverLimitsFromTheCallback) {
+  SupervisorConfig c = base_config(2);
+  int calls = 0;
+  DofSet seen{};
+  c.takeover_limits = [&calls, &seen](const TakeoverRequest& r, std::span<MotionLimits> l) {
+    ++calls;
+    seen = r.dofs;
+    for (std::size_t k : r.dofs) l[k].a_max = 2.5;  // e.g. from forward dynamics
+  };
+  System sys(c);
+  sys.cruise_all(0.8);
+  sys.loop->run(300);
+  sys.manual.on = DofSet{1};
+  sys.loop->cycle();
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(seen, (DofSet{1}));
+  EXPECT_EQ(sys.s().velocity_otg().limits(1).a_max, 2.5);
+  EXPECT_EQ(sys.s().velocity_otg().limits(0).a_max, 10.0);
+  sys.loop->run(1000);
+  EXPECT_TRUE(sys.loop->at_rest(DofSet{1}));
+  EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+}
+
+TEST(Supervisor, InvalidCallbackLimitsAreRejected) {
+  SupervisorConfig c = base_config(1);
+  c.takeover_limits = [](const TakeoverRequest& r, std::span<MotionLimits> l) {
+    for (std::size_t k : r.dofs) l[k].a_max = std::nan("");
+  };
+  System sys(c);
+  sys.cruise_all(0.3);
+  sys.loop->run(100);
+  sys.manual.on = DofSet{0};
+  sys.loop->cycle();
+  EXPECT_EQ(sys.loop->count(EventKind::LimitsRejected), 1u);
+  EXPECT_EQ(sys.s().velocity_otg().limits(0).a_max, 10.0);
+  sys.loop->run(500);
+  EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+}
+
+TEST(Supervisor, GuardCatchesNonFiniteAndJumpingCommands) {
+  for (int mode = 0; mode < 2; ++mode) {
+    System sys(base_config(1));
+    Primitive p;
+    p.assign(0, sys.faulty_id);
+    sys.s().push_primitive(p);
+    sys.loop->run(100);
+    EXPECT_EQ(sys.s().active_submodule_name(0), "faulty");
+    if (mode == 0) sys.faulty.nan = true;
+    if (mode == 1) sys.faulty.jump = true;
+    EXPECT_EQ(sys.loop->cycle(), Status::TookOver);
+    EXPECT_EQ(sys.s().active_submodule_name(0), "velocity_otg");
+    const Event* g = sys.loop->find(EventKind::Guard);
+    ASSERT_NE(g, nullptr);
+    EXPECT_EQ(g->from.view(), "faulty");
+    sys.loop->run(1000);
+    EXPECT_TRUE(sys.loop->at_rest(DofSet{0}));
+    EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+  }
+}
+
+TEST(Supervisor, DetectionEventsOnRisingEdgeOnly) {
+  System sys(base_config(2));
+  sys.manual.on = DofSet{0};
+  sys.loop->run(5);
+  sys.manual.on = DofSet{0, 1};
+  sys.loop->run(5);
+  EXPECT_EQ(sys.loop->count(EventKind::Detection), 2u);
+  EXPECT_EQ(sys.s().taken_over(), (DofSet{0, 1}));  // latched though already on a backup
+  EXPECT_EQ(sys.loop->count(EventKind::Takeover), 0u);
+}
+
+TEST(Supervisor, EventsExportAsJsonLines) {
+  System sys(base_config(1));
+  sys.cruise_all(0.3);
+  sys.loop->run(10);
+  sys.manual.on = DofSet{0};
+  sys.loop->cycle();
+  const Event* e = sys.loop->find(EventKind::Takeover);
+  ASSERT_NE(e, nullptr);
+  const std::string line = to_json_line(*e);
+  EXPECT_NE(line.find("\"kind\": \"takeover\""), std::string::npos) << line;
+  EXPECT_NE(line.find("\"detector\": \"manual\""), std::string::npos) << line;
+  EXPECT_NE(line.find("\"cycle\": 10"), std::string::npos) << line;
+  EXPECT_NE(line.find("\"value\": 2, \"threshold\": 1"), std::string::npos) << line;
+}
+
+}  // namespace
+}  // namespace steady::control

@@ -1,0 +1,135 @@
+// Jerk-limited one-cycle steps and the stopping distance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "continuity.hpp"
+#include "steady/control/tracking.hpp"
+#include "steady/otg/generator.hpp"
+
+namespace steady::control {
+namespace {
+
+constexpr double kDt = 0.001;
+const MotionLimits kLimits{1.0, 10.0, 100.0};
+
+TEST(StepTowardAcceleration, JerkLimitedAndConsistent) {
+  otg::State s{};
+  for (int i = 0; i < 50; ++i) {
+    const otg::State next = step_toward_acceleration(s, 5.0, kLimits, kDt);
+    EXPECT_EQ(testing::check_step(s, next, kLimits.j_max, kDt), "");
+    s = next;
+  }
+  // 50 cycles at j_max = 100 reach 5 m/s² in 0.05 s exactly.
+  EXPECT_NEAR(s.a, 5.0, 1e-12);
+}
+
+TEST(StepTowardAcceleration, VelocityLimitHoldsWithoutOvershoot) {
+  otg::State s{};
+  double v_peak = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    const otg::State next = step_toward_acceleration(s, 1e6, kLimits, kDt);
+    ASSERT_EQ(testing::check_step(s, next, kLimits.j_max, kDt), "") << "cycle " << i;
+    ASSERT_EQ(testing::check_limits(next, kLimits), "") << "cycle " << i;
+    s = next;
+    v_peak = std::max(v_peak, s.v);
+  }
+  EXPECT_LE(v_peak, kLimits.v_max * (1.0 + 1e-12));
+  EXPECT_NEAR(s.v, kLimits.v_max, 1e-6);
+  EXPECT_NEAR(s.a, 0.0, 1e-6);
+}
+
+TEST(StepTowardAcceleration, NonFiniteDesireIsIgnored) {
+  const otg::State s{0.0, 0.2, 1.0};
+  const otg::State next = step_toward_acceleration(s, std::nan(""), kLimits, kDt);
+  EXPECT_EQ(testing::check_step(s, next, kLimits.j_max, kDt), "");
+}
+
+TEST(StepTowardVelocity, ReachesTargetFromRandomStates) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 500; ++trial) {
+    otg::State s{0.0, u(rng) * kLimits.v_max, u(rng) * kLimits.a_max};
+    const double target = u(rng) * kLimits.v_max;
+    // Where the velocity goes at the least if a is released at full jerk: from a start
+    // state heading out, a higher peak than v_max cannot be avoided.
+    const double settle = std::abs(s.v + s.a * std::abs(s.a) / (2.0 * kLimits.j_max));
+    const double v_bound = std::max(kLimits.v_max, settle) + 1e-9;
+    for (int i = 0; i < 2000; ++i) {
+      const otg::State next = step_toward_velocity(s, target, kLimits, kDt);
+      ASSERT_EQ(testing::check_step(s, next, kLimits.j_max, kDt), "") << trial << " " << i;
+      ASSERT_LE(std::abs(next.v), v_bound) << trial << " " << i;
+      s = next;
+    }
+    EXPECT_NEAR(s.v, target, 1e-6) << trial;
+    EXPECT_NEAR(s.a, 0.0, 1e-4) << trial;
+  }
+}
+
+// No overshoot; the velocity may dip by less than j·dt² once, in the cycle where a crosses
+// zero between two samples (the continuous velocity peaks at the target inside the cycle).
+TEST(StepTowardVelocity, ApproachFromRestWithoutOvershoot) {
+  otg::State s{};
+  for (int i = 0; i < 2000; ++i) {
+    const otg::State next = step_toward_velocity(s, 0.5, kLimits, kDt);
+    ASSERT_GE(next.v, s.v - kLimits.j_max * kDt * kDt);
+    ASSERT_LE(next.v, 0.5 + 1e-9);
+    s = next;
+  }
+  EXPECT_NEAR(s.v, 0.5, 1e-9);
+}
+
+TEST(StoppingDistance, HandDerivedCases) {
+  // v = 1, a = 0, a_max = 10, j = 100: a_p = sqrt(j·v) = 10, two ramps of 0.1 s:
+  // 0.1 - 100·0.1³/6 = 0.083333 then 0.5·0.1 - 10·0.1²/2 + 100·0.1³/6 = 0.016667: 0.1 m.
+  EXPECT_NEAR(stopping_distance(1.0, 0.0, 10.0, 100.0), 0.1, 1e-12);
+  // v = 10: ramps of 0.1 s and 0.9 s at -10 m/s²; the profile is symmetric, so the mean
+  // velocity is 5 m/s over 1.1 s: 5.5 m.
+  EXPECT_NEAR(stopping_distance(10.0, 0.0, 10.0, 100.0), 5.5, 1e-12);
+  EXPECT_NEAR(stopping_distance(-10.0, 0.0, 10.0, 100.0), -5.5, 1e-12);
+  EXPECT_EQ(stopping_distance(0.0, 0.0, 10.0, 100.0), 0.0);
+  // Already braking hard: v = 0.1, a = -10: releasing a at +j crosses v = 0 at
+  // t = (10 - sqrt(80))/100 = 0.0105573; p = 0.1t - 5t² + (100/6)t³ = 5.1803e-4.
+  const double t = (10.0 - std::sqrt(80.0)) / 100.0;
+  EXPECT_NEAR(stopping_distance(0.1, -10.0, 10.0, 100.0),
+              0.1 * t - 5.0 * t * t + 100.0 / 6.0 * t * t * t, 1e-15);
+  // Symmetry.
+  EXPECT_DOUBLE_EQ(stopping_distance(0.3, 2.0, 10.0, 100.0),
+                   -stopping_distance(-0.3, -2.0, 10.0, 100.0));
+}
+
+// Cross-check against the OTG: the velocity interface to v = 0 is the time-optimal stop;
+// the farthest position it passes is p + stopping_distance.
+TEST(StoppingDistance, MatchesVelocityOtg) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  otg::Generator<1> generator;
+  otg::InputParameters<1> in;
+  otg::Trajectory<1> trajectory;
+  in.interface[0] = otg::Interface::Velocity;
+  int checked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const double a_max = 1.0 + 20.0 * std::abs(u(rng));
+    const double j_max = 10.0 + 1000.0 * std::abs(u(rng));
+    const double v = 2.0 * u(rng);
+    const double a = 1.5 * a_max * u(rng);  // also outside the limits
+    in.current_velocity[0] = v;
+    in.current_acceleration[0] = a;
+    in.max_velocity[0] = 10.0;
+    in.max_acceleration[0] = a_max;
+    in.max_jerk[0] = j_max;
+    if (otg::is_error(generator.calculate(in, trajectory))) continue;
+    const otg::PositionExtrema e = trajectory.profile(0).position_extrema();
+    // The first v = 0 is an extremum in the direction of motion.
+    const double expected = (v > 0.0 || (v == 0.0 && a > 0.0)) ? e.p_max : e.p_min;
+    const double scale = std::max(1.0, std::abs(expected));
+    EXPECT_NEAR(stopping_distance(v, a, a_max, j_max), expected, 1e-9 * scale)
+        << "v=" << v << " a=" << a << " a_max=" << a_max << " j_max=" << j_max;
+    ++checked;
+  }
+  if (checked == 0) GTEST_SKIP() << "the OTG solved no case (not implemented yet?)";
+}
+
+}  // namespace
+}  // namespace steady::control
