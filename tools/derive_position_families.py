@@ -7,7 +7,15 @@ polynomial in the family's parameter x. This script expands it with sympy and pr
 coefficients as C++ (common subexpressions shared), pasted into
 src/otg/position_families.inc (with the header this script also prints). Run with a Python that has sympy:  python3 tools/derive_position_families.py
 """
+import re
+
 import sympy as sp
+
+
+def cxx(e):
+    """C++ for e with integer powers as products (std::pow(x, n) is a libm call)."""
+    code = sp.cxxcode(e)
+    return re.sub(r"std::pow\((\w+), (\d+)\)", lambda m: "(" + "*".join([m.group(1)] * int(m.group(2))) + ")", code)
 
 v0, a0, vf, af, dp, ah, al, J, x = sp.symbols("v0 a0 vf af dp ah al J x", real=True)
 dv = vf - v0
@@ -60,6 +68,6 @@ for name, (durs, jerks, den) in families.items():
     if unused:
         print("  " + ", ".join(f"(void){u}" for u in unused) + ";")
     for s, e in subs:
-        print(f"  const double {s} = {sp.cxxcode(e)};")
-    print(f"  return Poly::from({{{', '.join(sp.cxxcode(r) for r in reduced)}}});")
+        print(f"  const double {s} = {cxx(e)};")
+    print(f"  return Poly::from({{{', '.join(cxx(r) for r in reduced)}}});")
     print("}\n")

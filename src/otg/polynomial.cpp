@@ -66,10 +66,12 @@ Poly operator*(double s, const Poly& a) noexcept {
 namespace {
 
 // Root of p on [a, b] where p(a) and p(b) differ in sign: Newton steps kept inside the
-// bracket, bisection when Newton leaves it or stalls.
+// bracket, bisection when Newton leaves it. Stops at a relative step of 1e-15 (the callers
+// polish their roots on the exact equations afterwards).
 double bracketed_root(const Poly& p, const Poly& dp, double a, double b, double fa) noexcept {
+  const double scale = std::max(std::abs(a), std::abs(b));
   double x = 0.5 * (a + b);
-  for (int it = 0; it < 100; ++it) {
+  for (int it = 0; it < 80; ++it) {
     const double fx = p(x);
     if (fx == 0.0) return x;
     if ((fx < 0.0) == (fa < 0.0)) {
@@ -81,9 +83,7 @@ double bracketed_root(const Poly& p, const Poly& dp, double a, double b, double 
     const double d = dp(x);
     double next = d != 0.0 ? x - fx / d : 0.5 * (a + b);
     if (!(next > a && next < b)) next = 0.5 * (a + b);
-    if (std::abs(next - x) <= 1e-16 * std::max(1.0, std::abs(x)) || b - a <= 4e-16 * std::max(1.0, std::abs(x))) {
-      return next;
-    }
+    if (std::abs(next - x) <= 1e-15 * scale || b - a <= 1e-15 * scale) return next;
     x = next;
   }
   return x;

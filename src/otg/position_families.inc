@@ -6,15 +6,15 @@ inline Poly none_equation(const FamilyInputs& in) noexcept {
   const double v0 = in.v0, a0 = in.a0, vf = in.vf, af = in.af, dp = in.dp;
   const double ah = in.ah, al = in.al, J = in.J;
   (void)ah, (void)al;
-  const double t0 = std::pow(J, 2);
+  const double t0 = (J*J);
   const double t1 = 1.0/t0;
   const double t2 = (1.0/2.0)*t1;
   const double t3 = 1.0/J;
-  const double t4 = std::pow(a0, 2);
+  const double t4 = (a0*a0);
   const double t5 = 2*t3;
-  const double t6 = std::pow(af, 2);
+  const double t6 = (af*af);
   const double t7 = 2*J;
-  return Poly::from({-std::pow(a0, 4)*t2 - std::pow(af, 4)*t2 + t1*t4*t6 + 2*t3*t4*v0 + 2*t3*t6*vf - t4*t5*vf - t5*t6*v0 - 2*std::pow(v0, 2) + 4*v0*vf - 2*std::pow(vf, 2), (8.0/3.0)*t1*(-3*J*a0*v0 + 3*J*af*vf + std::pow(a0, 3) - std::pow(af, 3) - 3*dp*t0), 4*t1*(-t4 - t6 + t7*v0 + t7*vf), 0, 2*t1});
+  return Poly::from({-(a0*a0*a0*a0)*t2 - (af*af*af*af)*t2 + t1*t4*t6 + 2*t3*t4*v0 + 2*t3*t6*vf - t4*t5*vf - t5*t6*v0 - 2*(v0*v0) + 4*v0*vf - 2*(vf*vf), (8.0/3.0)*t1*(-3*J*a0*v0 + 3*J*af*vf + (a0*a0*a0) - (af*af*af) - 3*dp*t0), 4*t1*(-t4 - t6 + t7*v0 + t7*vf), 0, 2*t1});
 }
 
 // family acc0: degree 4
@@ -22,17 +22,17 @@ inline Poly acc0_equation(const FamilyInputs& in) noexcept {
   const double v0 = in.v0, a0 = in.a0, vf = in.vf, af = in.af, dp = in.dp;
   const double ah = in.ah, al = in.al, J = in.J;
   (void)al;
-  const double t0 = std::pow(J, 2);
-  const double t1 = std::pow(a0, 2);
-  const double t2 = std::pow(af, 2);
+  const double t0 = (J*J);
+  const double t1 = (a0*a0);
+  const double t2 = (af*af);
   const double t3 = J*vf;
-  const double t4 = std::pow(ah, 2);
+  const double t4 = (ah*ah);
   const double t5 = (1.0/4.0)*t4;
   const double t6 = 1.0/t0;
   const double t7 = t6/ah;
   const double t8 = -t2 + 2*t3;
   const double t9 = (1.0/2.0)*t7;
-  return Poly::from({t7*(-J*a0*ah*v0 + J*af*ah*vf + (1.0/2.0)*J*t1*v0 + (1.0/2.0)*J*t4*v0 + (1.0/2.0)*J*t4*vf - 1.0/8.0*std::pow(a0, 4) + (1.0/3.0)*std::pow(a0, 3)*ah + (1.0/8.0)*std::pow(af, 4) - 1.0/3.0*std::pow(af, 3)*ah - ah*dp*t0 - 1.0/2.0*t0*std::pow(v0, 2) + (1.0/2.0)*t0*std::pow(vf, 2) - t1*t5 - 1.0/2.0*t2*t3 - t2*t5), -t6*t8, t9*(t4 + t8), -t6, t9});
+  return Poly::from({t7*(-J*a0*ah*v0 + J*af*ah*vf + (1.0/2.0)*J*t1*v0 + (1.0/2.0)*J*t4*v0 + (1.0/2.0)*J*t4*vf - 1.0/8.0*(a0*a0*a0*a0) + (1.0/3.0)*(a0*a0*a0)*ah + (1.0/8.0)*(af*af*af*af) - 1.0/3.0*(af*af*af)*ah - ah*dp*t0 - 1.0/2.0*t0*(v0*v0) + (1.0/2.0)*t0*(vf*vf) - t1*t5 - 1.0/2.0*t2*t3 - t2*t5), -t6*t8, t9*(t4 + t8), -t6, t9});
 }
 
 // family acc1: degree 4
@@ -41,32 +41,32 @@ inline Poly acc1_equation(const FamilyInputs& in) noexcept {
   const double ah = in.ah, al = in.al, J = in.J;
   (void)ah;
   const double t0 = J*v0;
-  const double t1 = std::pow(J, 2);
-  const double t2 = std::pow(a0, 2);
-  const double t3 = std::pow(af, 2);
+  const double t1 = (J*J);
+  const double t2 = (a0*a0);
+  const double t3 = (af*af);
   const double t4 = (1.0/2.0)*J*vf;
-  const double t5 = std::pow(al, 2);
+  const double t5 = (al*al);
   const double t6 = 1.0/t1;
   const double t7 = t6/al;
   const double t8 = 2*t0 - t2;
   const double t9 = (1.0/2.0)*t7;
-  return Poly::from({t7*(J*af*al*vf + (1.0/2.0)*J*t2*v0 - 1.0/8.0*std::pow(a0, 4) + (1.0/3.0)*std::pow(a0, 3)*al - a0*al*t0 + (1.0/8.0)*std::pow(af, 4) - 1.0/3.0*std::pow(af, 3)*al - al*dp*t1 - 1.0/2.0*t0*t5 - 1.0/2.0*t1*std::pow(v0, 2) + (1.0/2.0)*t1*std::pow(vf, 2) + (1.0/4.0)*t2*t5 - t3*t4 + (1.0/4.0)*t3*t5 - t4*t5), t6*t8, t9*(-t5 - t8), t6, -t9});
+  return Poly::from({t7*(J*af*al*vf + (1.0/2.0)*J*t2*v0 - 1.0/8.0*(a0*a0*a0*a0) + (1.0/3.0)*(a0*a0*a0)*al - a0*al*t0 + (1.0/8.0)*(af*af*af*af) - 1.0/3.0*(af*af*af)*al - al*dp*t1 - 1.0/2.0*t0*t5 - 1.0/2.0*t1*(v0*v0) + (1.0/2.0)*t1*(vf*vf) + (1.0/4.0)*t2*t5 - t3*t4 + (1.0/4.0)*t3*t5 - t4*t5), t6*t8, t9*(-t5 - t8), t6, -t9});
 }
 
 // family acc0_acc1: degree 2
 inline Poly acc0_acc1_equation(const FamilyInputs& in) noexcept {
   const double v0 = in.v0, a0 = in.a0, vf = in.vf, af = in.af, dp = in.dp;
   const double ah = in.ah, al = in.al, J = in.J;
-  const double t0 = std::pow(J, 2);
+  const double t0 = (J*J);
   const double t1 = 1.0/al;
   const double t2 = J*v0;
-  const double t3 = std::pow(ah, 3);
-  const double t4 = std::pow(ah, 2);
-  const double t5 = std::pow(a0, 2);
-  const double t6 = std::pow(af, 2);
+  const double t3 = (ah*ah*ah);
+  const double t4 = (ah*ah);
+  const double t5 = (a0*a0);
+  const double t6 = (af*af);
   const double t7 = (1.0/2.0)*J*vf;
-  const double t8 = std::pow(al, 2);
+  const double t8 = (al*al);
   const double t9 = (1.0/2.0)*t1;
-  return Poly::from({t1*(J*af*al*vf + 2*J*ah*al*v0 + (1.0/2.0)*J*t5*v0 - 1.0/8.0*std::pow(a0, 4) + (1.0/3.0)*std::pow(a0, 3)*al - a0*al*t2 + (1.0/8.0)*std::pow(af, 4) - 1.0/3.0*std::pow(af, 3)*al - 1.0/2.0*std::pow(ah, 4) - ah*al*t5 - al*dp*t0 + al*t3 - 1.0/2.0*t0*std::pow(v0, 2) + (1.0/2.0)*t0*std::pow(vf, 2) - t2*t4 - 1.0/2.0*t2*t8 + (1.0/2.0)*t4*t5 - 1.0/2.0*t4*t8 + (1.0/4.0)*t5*t8 - t6*t7 + (1.0/4.0)*t6*t8 - t7*t8)/t0, t9*(2*J*al*v0 - 2*ah*t2 + ah*t5 - ah*t8 + 3*al*t4 - al*t5 - 2*t3)/J, ah*t9*(-ah + al)});
+  return Poly::from({t1*(J*af*al*vf + 2*J*ah*al*v0 + (1.0/2.0)*J*t5*v0 - 1.0/8.0*(a0*a0*a0*a0) + (1.0/3.0)*(a0*a0*a0)*al - a0*al*t2 + (1.0/8.0)*(af*af*af*af) - 1.0/3.0*(af*af*af)*al - 1.0/2.0*(ah*ah*ah*ah) - ah*al*t5 - al*dp*t0 + al*t3 - 1.0/2.0*t0*(v0*v0) + (1.0/2.0)*t0*(vf*vf) - t2*t4 - 1.0/2.0*t2*t8 + (1.0/2.0)*t4*t5 - 1.0/2.0*t4*t8 + (1.0/4.0)*t5*t8 - t6*t7 + (1.0/4.0)*t6*t8 - t7*t8)/t0, t9*(2*J*al*v0 - 2*ah*t2 + ah*t5 - ah*t8 + 3*al*t4 - al*t5 - 2*t3)/J, ah*t9*(-ah + al)});
 }
 

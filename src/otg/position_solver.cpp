@@ -172,9 +172,8 @@ void cruise_segments(const Cruise& h, double cruise, Segments& out) noexcept {
 }
 
 // Durations at which the upper extremal ends exactly at dp.
-int upper_roots(const PositionCase& c, double* roots) noexcept {
+int upper_roots(const PositionCase& c, const Cruise& h, double* roots) noexcept {
   int count = 0;
-  const Cruise h = cruise_halves(c);
   if (h.ok && c.v_hi > 0.0) {
     const double cruise = (c.dp - h.d1 - h.d2) / c.v_hi;
     Segments s;
@@ -224,7 +223,8 @@ int upper_roots(const PositionCase& c, double* roots) noexcept {
 }
 
 // The upper extremal of duration T: the candidate of largest final position.
-bool upper_extremal(const PositionCase& c, double T, Segments& out, double& p_end) noexcept {
+bool upper_extremal(const PositionCase& c, const Cruise& h, double T, Segments& out,
+                    double& p_end) noexcept {
   const double J = c.j, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
   const double dv = c.vf - c.v0;
   const Tolerances tol = tolerances(c, T);
@@ -239,7 +239,6 @@ bool upper_extremal(const PositionCase& c, double T, Segments& out, double& p_en
     }
   };
   Segments s;
-  const Cruise h = cruise_halves(c);
   if (h.ok && T >= h.t1 + h.t2 - tol.t) {
     cruise_segments(h, std::max(T - h.t1 - h.t2, 0.0), s);
     consider(s);
@@ -306,32 +305,43 @@ bool upper_extremal(const PositionCase& c, double T, Segments& out, double& p_en
   return found;
 }
 
+// Both directions of one case, with the cruise halves computed once.
+struct Prepared {
+  PositionCase up, down;
+  Cruise up_cruise, down_cruise;
+  explicit Prepared(const PositionCase& c) noexcept
+      : up(c), down(mirrored(c)), up_cruise(cruise_halves(up)), down_cruise(cruise_halves(down)) {}
+
+  bool extremal(double T, bool upper, Segments& out, double& p_end) const noexcept {
+    if (upper) return upper_extremal(up, up_cruise, T, out, p_end);
+    if (!upper_extremal(down, down_cruise, T, out, p_end)) return false;
+    for (int i = 0; i < out.n; ++i) out.s[i].jerk = -out.s[i].jerk;
+    p_end = -p_end;
+    return true;
+  }
+};
+
 }  // namespace
 
 bool position_extremal(const PositionCase& c, double T, bool upper, Segments& out,
                        double& p_end) noexcept {
-  if (upper) return upper_extremal(c, T, out, p_end);
-  if (!upper_extremal(mirrored(c), T, out, p_end)) return false;
-  for (int i = 0; i < out.n; ++i) out.s[i].jerk = -out.s[i].jerk;
-  p_end = -p_end;
-  return true;
+  return Prepared(c).extremal(T, upper, out, p_end);
 }
 
 bool position_feasible(const PositionCase& c, FeasibleDurations& out) noexcept {
+  const Prepared q(c);
   double cand[80];
-  int n = upper_roots(c, cand);
-  n += upper_roots(mirrored(c), cand + n);
+  int n = upper_roots(q.up, q.up_cruise, cand);
+  n += upper_roots(q.down, q.down_cruise, cand + n);
   const Tolerances tol0 = tolerances(c, 0.0);
   if (std::abs(c.dp) <= tol0.p && std::abs(c.v0 - c.vf) <= tol0.v_final &&
       std::abs(c.a0 - c.af) <= tol0.a) {
     cand[n++] = 0.0;
   }
-  auto feasible_at = [&c](double T) {
+  auto feasible_at = [&q, &c](double T) {
     Segments u, l;
     double pu, pl;
-    if (!position_extremal(c, T, true, u, pu) || !position_extremal(c, T, false, l, pl)) {
-      return false;
-    }
+    if (!q.extremal(T, true, u, pu) || !q.extremal(T, false, l, pl)) return false;
     const double tol = tolerances(c, T).p;
     return pl - tol <= c.dp && c.dp <= pu + tol;
   };
@@ -340,9 +350,10 @@ bool position_feasible(const PositionCase& c, FeasibleDurations& out) noexcept {
 
 int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   if (T <= 0.0) return 0;  // already at the target (0 is in the feasible set)
+  const Prepared q(c);
   Segments u, l;
   double pu, pl;
-  if (!position_extremal(c, T, true, u, pu) || !position_extremal(c, T, false, l, pl)) return -1;
+  if (!q.extremal(T, true, u, pu) || !q.extremal(T, false, l, pl)) return -1;
   return blend(u, l, blend_weight(pl, pu, c.dp), out);
 }
 
