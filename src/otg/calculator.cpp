@@ -156,6 +156,83 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& 
   return Result::Working;
 }
 
+// Phase synchronization: when every enabled DOF's start and target differences are the
+// same vector direction as the reference DOF's, i.e. (pf - p0, v0, a0, vf, af)_k =
+// ratio_k (pf - p0, v0, a0, vf, af)_ref, the reference profile scaled by ratio_k moves
+// all DOFs along one straight line. It is used when every scaled profile keeps its DOF's
+// limits (the time-synchronized profiles are kept otherwise).
+bool collinear_ratio(const DofProblem& ref, const DofProblem& d, double& ratio) noexcept {
+  if (ref.interface != d.interface) return false;
+  const bool position = d.interface == Interface::Position;
+  const double r[5] = {position ? ref.target.p - ref.current.p : 0.0, ref.current.v,
+                       ref.current.a, ref.target.v, ref.target.a};
+  const double x[5] = {position ? d.target.p - d.current.p : 0.0, d.current.v, d.current.a,
+                       d.target.v, d.target.a};
+  int big = 0;
+  double scale_r = 0.0, scale_x = 0.0;
+  for (int i = 0; i < 5; ++i) {
+    if (std::abs(r[i]) > std::abs(r[big])) big = i;
+    scale_r = std::max(scale_r, std::abs(r[i]));
+    scale_x = std::max(scale_x, std::abs(x[i]));
+  }
+  if (scale_r == 0.0) return false;
+  ratio = x[big] / r[big];
+  for (int i = 0; i < 5; ++i) {
+    if (std::abs(x[i] - ratio * r[i]) > 1e-12 * std::max(scale_x, 1e-300)) return false;
+  }
+  return true;
+}
+
+// The reference profile scaled to DOF d; false if it breaks d's limits.
+bool scaled_profile(const Profile& ref, const DofProblem& d, double ratio, Profile& out) noexcept {
+  const Limits& l = d.limits;
+  const bool position = d.interface == Interface::Position;
+  const double tol_a = 1e-10 * std::max(l.a_max, -l.a_min);
+  const double tol_v = 1e-10 * std::max(l.v_max, -l.v_min);
+  out.reset(d.current);
+  State x = d.current;
+  for (const Segment& s : ref) {
+    const double j = ratio * s.jerk;
+    if (std::abs(j) > l.j_max * (1.0 + 1e-12)) return false;
+    const State y = integrate(x, j, s.duration);
+    if (y.a > l.a_max + tol_a || y.a < l.a_min - tol_a) return false;
+    if (position) {
+      double lo = std::min(x.v, y.v), hi = std::max(x.v, y.v);
+      if (j != 0.0) {
+        const double tc = -x.a / j;
+        if (tc > 0.0 && tc < s.duration) {
+          const double vc = x.v - x.a * x.a / (2.0 * j);
+          lo = std::min(lo, vc);
+          hi = std::max(hi, vc);
+        }
+      }
+      if (hi > l.v_max + tol_v || lo < l.v_min - tol_v) return false;
+    }
+    if (!out.push(s.duration, j)) return false;
+    x = y;
+  }
+  return true;
+}
+
+void apply_phase_synchronization(std::span<const DofProblem> problems, std::span<Profile> profiles,
+                                 std::size_t ref) noexcept {
+  const DofProblem& r = problems[ref];
+  if (profiles[ref].brake_size() > 0) return;  // a start outside the limits: keep time sync
+  // Pass 1 checks every DOF without touching the profiles; pass 2 writes.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t k = 0; k < problems.size(); ++k) {
+      if (k == ref || !problems[k].enabled) continue;
+      double ratio = 0.0;
+      Profile scaled;
+      if (!collinear_ratio(r, problems[k], ratio) ||
+          !scaled_profile(profiles[ref], problems[k], ratio, scaled)) {
+        return;
+      }
+      if (pass == 1) profiles[k] = scaled;
+    }
+  }
+}
+
 // The smallest duration in every enabled DOF's feasible set.
 double synchronized_duration(std::span<const DofProblem> problems,
                              std::span<const FeasibleDurations> sets) noexcept {
@@ -237,6 +314,9 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     const double t_k = synchronization == Synchronization::None ? minimum_durations[k] : T;
     const Result r = step2(d, static_cast<int>(k), t_k, profiles[k], error);
     if (is_error(r)) return r;
+  }
+  if (synchronization == Synchronization::Phase && any) {
+    apply_phase_synchronization(problems, profiles.first(n), summary.limiting_dof);
   }
   summary.duration = T;
   return Result::Working;
