@@ -1,0 +1,220 @@
+// No heap allocation in the per-cycle call (Drake's LimitMalloc idea): this binary replaces
+// the global operator new and delete with counting versions, and counts the allocations
+// inside Generator::update for recalculating, sampling and error cycles, with 1 and 6 DOFs,
+// compile-time and run-time DOF counts. The count must be zero.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <new>
+#include <random>
+#include <vector>
+
+#include "steady/otg/generator.hpp"
+
+namespace {
+
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+
+void* counted_alloc(std::size_t size, std::size_t align = 0) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  void* p = nullptr;
+  if (align > alignof(std::max_align_t)) {
+    if (posix_memalign(&p, align, size == 0 ? 1 : size) != 0) p = nullptr;
+  } else {
+    p = std::malloc(size == 0 ? 1 : size);
+  }
+  return p;
+}
+
+// Out of line so that GCC does not pair the free() with the operator new it replaces
+// (-Wmismatched-new-delete).
+[[gnu::noinline]] void counted_free(void* p) noexcept { std::free(p); }
+
+/// Counts the heap allocations made while it lives.
+class AllocationCounter {
+ public:
+  AllocationCounter() {
+    g_allocations = 0;
+    g_counting = true;
+  }
+  ~AllocationCounter() { g_counting = false; }
+  long count() const { return g_allocations.load(); }
+};
+
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (void* p = counted_alloc(size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  if (void* p = counted_alloc(size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_alloc(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  return counted_alloc(size);
+}
+void* operator new(std::size_t size, std::align_val_t align) {
+  if (void* p = counted_alloc(size, static_cast<std::size_t>(align))) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t align) {
+  if (void* p = counted_alloc(size, static_cast<std::size_t>(align))) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { counted_free(p); }
+void operator delete[](void* p) noexcept { counted_free(p); }
+void operator delete(void* p, std::size_t) noexcept { counted_free(p); }
+void operator delete[](void* p, std::size_t) noexcept { counted_free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { counted_free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { counted_free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
+
+namespace steady::otg {
+namespace {
+
+template <std::size_t N>
+struct Loop {
+  std::size_t dofs;
+  Generator<N> generator;
+  InputParameters<N> input;
+  OutputParameters<N> output;
+
+  explicit Loop(std::size_t n)
+    requires(N == kDynamicDofs)
+      : dofs(n), generator(n), input(n), output(n) {
+    fill();
+  }
+  Loop()
+    requires(N != kDynamicDofs)
+      : dofs(N) {
+    fill();
+  }
+
+  void fill() {
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.5, 3.0);
+    for (std::size_t k = 0; k < dofs; ++k) {
+      input.max_velocity[k] = pos(rng) + 1.0;
+      input.max_acceleration[k] = pos(rng) + 1.0;
+      input.max_jerk[k] = pos(rng);
+      input.current_position[k] = 3 * u(rng);
+      input.current_velocity[k] = 0.3 * u(rng);
+      input.current_acceleration[k] = 0.3 * u(rng);
+      input.target_position[k] = 3 * u(rng);
+      input.target_velocity[k] = 0.3 * u(rng);
+      input.target_acceleration[k] = 0.2 * u(rng);
+    }
+    if (dofs > 1) input.current_velocity[1] = 2 * input.max_velocity[1];  // brake
+  }
+};
+
+template <class L>
+void expect_no_allocation(L& loop) {
+  // Recalculating cycles: a new target every cycle.
+  for (int i = 0; i < 50; ++i) {
+    loop.input.target_position[0] += 0.01;
+    Result r;
+    long n;
+    {
+      AllocationCounter c;
+      r = loop.generator.update(loop.input, loop.output);
+      n = c.count();
+    }
+    ASSERT_FALSE(is_error(r)) << loop.generator.error().message;
+    ASSERT_TRUE(loop.output.new_calculation);
+    EXPECT_EQ(n, 0) << "allocations in a recalculating cycle, DOFs " << loop.dofs;
+    loop.output.pass_to_input(loop.input);
+  }
+  // Sampling cycles.
+  for (int i = 0; i < 200; ++i) {
+    Result r;
+    long n;
+    {
+      AllocationCounter c;
+      r = loop.generator.update(loop.input, loop.output);
+      n = c.count();
+    }
+    ASSERT_FALSE(is_error(r));
+    ASSERT_FALSE(loop.output.new_calculation);
+    EXPECT_EQ(n, 0) << "allocations in a sampling cycle, DOFs " << loop.dofs;
+    loop.output.pass_to_input(loop.input);
+  }
+  // Error cycles (the message is formatted into fixed storage).
+  const double saved = loop.input.max_jerk[0];
+  for (double bad : {std::numeric_limits<double>::quiet_NaN(), -1.0, 0.0}) {
+    loop.input.max_jerk[0] = bad;
+    long n;
+    {
+      AllocationCounter c;
+      const Result r = loop.generator.update(loop.input, loop.output);
+      n = c.count();
+      EXPECT_TRUE(is_error(r));
+    }
+    EXPECT_EQ(n, 0) << "allocations in an error cycle, DOFs " << loop.dofs;
+  }
+  loop.input.max_jerk[0] = saved;
+  // Target outside the limits.
+  const double vf = loop.input.target_velocity[0];
+  loop.input.target_velocity[0] = 1e9;
+  {
+    AllocationCounter c;
+    EXPECT_TRUE(is_error(loop.generator.update(loop.input, loop.output)));
+    EXPECT_EQ(c.count(), 0);
+  }
+  loop.input.target_velocity[0] = vf;
+}
+
+TEST(Allocation, CounterCounts) {
+  // The counter itself must see an allocation, or the tests below prove nothing.
+  long n;
+  {
+    AllocationCounter c;
+    std::vector<double>* v = new std::vector<double>(100);
+    n = c.count();
+    delete v;
+  }
+  EXPECT_GE(n, 2);
+}
+
+TEST(Allocation, OneDofCompileTime) {
+  Loop<1> loop;
+  expect_no_allocation(loop);
+}
+
+TEST(Allocation, SixDofsCompileTime) {
+  Loop<6> loop;
+  expect_no_allocation(loop);
+}
+
+TEST(Allocation, OneDofRunTime) {
+  Loop<0> loop(1);
+  expect_no_allocation(loop);
+}
+
+TEST(Allocation, SixDofsRunTime) {
+  Loop<0> loop(6);
+  expect_no_allocation(loop);
+}
+
+TEST(Allocation, CalculateOnly) {
+  Generator<0> g(6);
+  Loop<0> loop(6);
+  Trajectory<0> t(6);
+  AllocationCounter c;
+  for (int i = 0; i < 20; ++i) {
+    loop.input.target_position[2] += 0.1;
+    EXPECT_FALSE(is_error(g.calculate(loop.input, t)));
+  }
+  EXPECT_EQ(c.count(), 0);
+}
+
+}  // namespace
+}  // namespace steady::otg

@@ -1,0 +1,139 @@
+// The brake pre-profile: a start outside the limits enters them as fast as the jerk allows,
+// and from then on the limits hold. Through the public calculate() API; expected numbers are
+// derived beside each assertion.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "test_util.hpp"
+
+namespace steady::otg::testing {
+namespace {
+
+constexpr double kTol = 1e-10;
+
+/// The state at the end of the brake pre-profile of DOF k.
+State brake_end(const Plan& p, std::size_t k) {
+  double t = 0.0;
+  for (std::size_t i = 0; i < p.profiles[k].brake_size(); ++i) t += p.profiles[k][i].duration;
+  return p.at(k, t);
+}
+
+double brake_duration(const Plan& p, std::size_t k) {
+  double t = 0.0;
+  for (std::size_t i = 0; i < p.profiles[k].brake_size(); ++i) t += p.profiles[k][i].duration;
+  return t;
+}
+
+TEST(Brake, VelocityAboveTheLimit) {
+  // v0 = 3 > v_max = 2, a 1, j 1, target at rest 6 ahead. The fastest stop from (3, 0): jerk -1
+  // for 1 s (a -1, v 5/2), a = -1 for 2 s (v 1/2), jerk +1 for 1 s (v 0): 4 s, and no stop is
+  // faster (the velocity change alone needs |dv|/a + a/j = 4 s). It covers 3 * 4 / 2 = 6
+  // (a symmetric trapezoid of a): T = 4 with the target 6 ahead.
+  // The limits are entered as soon as v <= 2: jerk -1 for 1 s (v 5/2), then 1/2 s at a = -1:
+  // the brake lasts at most 1.5 s and leaves v = 2, a = -1 (if it ends at v = v_max).
+  const DofProblem d = make_dof({0, 3, 0}, {6, 0, 0}, 2, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 4.0, kTol));
+  EXPECT_LE(p.profiles[0].brake_size(), 2u);
+  EXPECT_LE(brake_duration(p, 0), 1.5 + 1e-12);
+  const State end = brake_end(p, 0);
+  EXPECT_TRUE(inside_limits(d, end.v, end.a, CheckOptions{}))
+      << "brake ends at v " << end.v << ", a " << end.a << " after " << brake_duration(p, 0)
+      << " s (" << p.profiles[0].brake_size() << " segments)";
+  for (std::size_t i = 0; i < p.profiles[0].brake_size(); ++i) {
+    // A brake runs at full jerk or holds the acceleration bound.
+    const double j = p.profiles[0][i].jerk;
+    EXPECT_TRUE(j == 0.0 || std::abs(std::abs(j) - 1.0) < 1e-12) << j;
+  }
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(Brake, VelocityBelowTheMinimum) {
+  // The mirror of the first case with v_min = -2: v0 = -3, target 6 behind: T = 4.
+  const DofProblem d = make_dof({0, -3, 0}, {-6, 0, 0}, 2, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 4.0, kTol));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(Brake, AccelerationAboveTheLimit) {
+  // a0 = 2 > a_max = 1, j 1, v_max 10, from rest. The acceleration must come down at full jerk:
+  // it is inside after (a0 - a_max)/j = 1 s (v 3/2). Target: the state after 2 s of jerk -1,
+  // v = 2*2 - 2^2/2 = 2, a = 0, p = integral of 2t - t^2/2 = 4 - 4/3 = 8/3. No motion reaches
+  // a = 0 from a = 2 in less than 2 s, so T = 2.
+  const DofProblem d = make_dof({0, 0, 2}, {8.0 / 3.0, 2, 0}, 10, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 2.0, kTol));
+  EXPECT_TRUE(state_is(p, 0, 1.0, 1.0 - 1.0 / 6.0, 1.5, 1.0));  // p = 1 - 1/6
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(Brake, AccelerationBelowTheLimitVelocityInterface) {
+  // Velocity interface, a0 = -3 < a_min = -1, j 1 -> (v -4.5, a 0): jerk +1 for 3 s gives
+  // v = -3*3 + 9/2 = -4.5 and a = 0; a from -3 to 0 needs >= 3 s: T = 3.
+  const DofProblem d = make_velocity_dof(0, -3, -4.5, 0, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 3.0, kTol));
+  EXPECT_TRUE(near_rel(p.at(0, 2.0).a, -1.0, 1e-9));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(Brake, UnavoidableVelocityOvershoot) {
+  // (v 1.8, a 1), v_max 2, a 1, j 1: v + a^2/(2j) = 2.3 > 2, the overshoot is unavoidable.
+  // The fastest stop: jerk -1 for 1 s (a 0, v 2.3, covers 1.8 + 1/2 - 1/6 = 32/15), jerk -1 for
+  // 1 s (a -1, v 1.8, covers 2.3 - 1/6 = 32/15), a = -1 for 1.3 s (v 1/2, covers
+  // 1.8*1.3 - 1.69/2 = 1.495), jerk +1 for 1 s (v 0, covers 1/2 - 1/2 + 1/6). Lower bound: the
+  // velocity change alone needs these 4.3 s. Target 64/15 + 1.495 + 1/6 = 3557/600 ahead:
+  // T = 4.3. The limits are entered when v falls back to 2: 1.8 + t - t^2/2 = 2 at
+  // t = 1 + sqrt(0.6).
+  const DofProblem d = make_dof({0, 1.8, 1}, {3557.0 / 600.0, 0, 0}, 2, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 4.3, kTol));
+  EXPECT_LE(brake_duration(p, 0), 1.0 + std::sqrt(0.6) + 1e-9);
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(Brake, BothAboveTheLimits) {
+  // v0 = 4 > v_max = 1 and a0 = 2 > a_max = 1, j 1. The checker verifies that once inside,
+  // the limits hold; the end state is the target at rest, and no stop can be faster than the
+  // velocity change: from (4, 2) to rest with a >= -1: jerk -1 for 3 s (a 2 -> -1, v rises by
+  // 2*3 - 9/2 = 3/2 to 5.5), a = -1 for t, jerk +1 for 1 s (v - 1/2): 5.5 - t - 0.5 = 0,
+  // t = 5, T_stop = 9. With the target at that stop distance, T = 9:
+  // distance = [4*3 + 2*9/2 - 27/6] + [5.5*5 - 25/2] + [1/2 - 1/2 + 1/6]
+  //          = 16.5 + 15 + 1/6.
+  const double pf = 16.5 + 15.0 + 1.0 / 6.0;
+  const DofProblem d = make_dof({0, 4, 2}, {pf, 0, 0}, 1, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 9.0, kTol));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(Brake, HoursFromFarOutside) {
+  // v0 = 1000 with v_max 1, a 0.01, j 1: the stop is a trapezoid of a, T = v0/a + a/j =
+  // 1e5 + 0.01 s (plateau v0/a - a/j > 0), covering v0 * T / 2 = 50000005 (symmetric).
+  const DofProblem d = make_dof({0, 1000, 0}, {50000005.0, 0, 0}, 1, 0.01, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 1e5 + 0.01, 1e-12));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(Brake, BeyondTheSupportedDurationIsAnError) {
+  // From 1e8 ahead of the target moving away at 1000 with v_max 1, a 0.01, j 1: stop (1e5 s,
+  // 5e7 further), then 1.5e8 back at most 1 per second: T > 1.5e8 s > kMaxDuration (1e7).
+  const DofProblem d = make_dof({1e8, 1000, 0}, {0, 0, 0}, 1, 0.01, 1);
+  const Plan p = plan(d);
+  EXPECT_EQ(p.result, Result::ErrorDurationTooLong) << p.error.message;
+}
+
+}  // namespace
+}  // namespace steady::otg::testing

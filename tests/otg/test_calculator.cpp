@@ -1,0 +1,131 @@
+// Synchronization across DOFs (calculator.cpp): time, phase and none, disabled DOFs and the
+// capacity check of calculate(), with hand-derived durations.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "test_util.hpp"
+
+namespace steady::otg::testing {
+namespace {
+
+constexpr double kTol = 1e-10;
+
+// DOF 0: 0 -> 10, v 2, a 1, j 1: T = 8 (see test_position_solver). DOF 1: 0 -> 2, v 2, a 2,
+// j 1: T = 4 (the four-segment triangle). Rest to rest has no blocked interval: with time
+// synchronization both last max(8, 4) = 8.
+std::vector<DofProblem> two_rest_to_rest() {
+  return {make_dof({0, 0, 0}, {10, 0, 0}, 2, 1, 1), make_dof({0, 0, 0}, {2, 0, 0}, 2, 2, 1)};
+}
+
+TEST(Calculator, TimeSynchronization) {
+  const auto dofs = two_rest_to_rest();
+  const Plan p = plan(dofs, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 8.0, kTol));
+  EXPECT_TRUE(near_rel(p.minimum[0], 8.0, kTol));
+  EXPECT_TRUE(near_rel(p.minimum[1], 4.0, kTol));
+  EXPECT_EQ(p.summary.limiting_dof, 0u);
+  EXPECT_TRUE(near_rel(p.profiles[1].duration(), 8.0, kTol));
+  const Report r = check_plan(dofs, Synchronization::Time, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
+TEST(Calculator, NoSynchronization) {
+  const auto dofs = two_rest_to_rest();
+  const Plan p = plan(dofs, Synchronization::None);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 8.0, kTol));
+  EXPECT_TRUE(near_rel(p.profiles[1].duration(), 4.0, kTol));
+  // DOF 1 stays at its target after its own 4 s.
+  EXPECT_TRUE(state_is(p, 1, 6.0, 2.0, 0.0, 0.0));
+  const Report r = check_plan(dofs, Synchronization::None, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
+TEST(Calculator, PhaseSynchronizationMovesOnAStraightLine) {
+  // DOF 1 goes half as far with the same limits: the start and target differences are
+  // collinear ((10, 5)), so phase synchronization scales DOF 0's profile by 1/2:
+  // p1(t) = p0(t) / 2 at every t, and T = 8 (DOF 0 is limiting; the scaled profile needs
+  // half the limits, which DOF 1 has).
+  const std::vector<DofProblem> dofs{make_dof({0, 0, 0}, {10, 0, 0}, 2, 1, 1),
+                                     make_dof({0, 0, 0}, {5, 0, 0}, 2, 1, 1)};
+  const Plan p = plan(dofs, Synchronization::Phase);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 8.0, kTol));
+  for (double t = 0.0; t <= 8.0; t += 0.25) {
+    const State s0 = p.at(0, t), s1 = p.at(1, t);
+    EXPECT_NEAR(s1.p, s0.p / 2, 1e-9) << "t = " << t;
+    EXPECT_NEAR(s1.v, s0.v / 2, 1e-9) << "t = " << t;
+    EXPECT_NEAR(s1.a, s0.a / 2, 1e-9) << "t = " << t;
+  }
+  const Report r = check_plan(dofs, Synchronization::Phase, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
+TEST(Calculator, PhaseFallsBackToTimeWhenNotCollinear) {
+  // DOF 1 moving at the start: not collinear with DOF 0's (10, 0, 0) -> phase = time: T = 8.
+  auto dofs = two_rest_to_rest();
+  dofs[1].current.v = 0.3;
+  const Plan phase = plan(dofs, Synchronization::Phase);
+  const Plan time = plan(dofs, Synchronization::Time);
+  ASSERT_EQ(phase.result, Result::Working) << phase.error.message;
+  ASSERT_EQ(time.result, Result::Working) << time.error.message;
+  EXPECT_TRUE(near_rel(phase.duration(), time.duration(), 1e-12));
+  const Report r = check_plan(dofs, Synchronization::Phase, phase);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
+TEST(Calculator, DisabledDofKeepsItsStateWithZeroJerk) {
+  // DOF 1 disabled, moving at (p 1, v 0.5, a 0.25): it is not driven, its state goes on with
+  // zero jerk: at t = 8, p = 1 + 0.5*8 + 0.25*64/2 = 13, v = 0.5 + 0.25*8 = 2.5, a = 0.25.
+  // Only DOF 0 decides the duration: 8. (Its limits are still validated: calculator.cpp
+  // checks disabled DOFs too, so that they can be enabled later.)
+  auto dofs = two_rest_to_rest();
+  dofs[1].current = {1.0, 0.5, 0.25};
+  dofs[1].enabled = false;
+  const Plan p = plan(dofs, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 8.0, kTol));
+  EXPECT_TRUE(state_is(p, 1, 8.0, 13.0, 2.5, 0.25));
+  const Report r = check_plan(dofs, Synchronization::Time, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
+TEST(Calculator, AllDisabled) {
+  auto dofs = two_rest_to_rest();
+  dofs[0].enabled = dofs[1].enabled = false;
+  const Plan p = plan(dofs, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_EQ(p.duration(), 0.0);
+}
+
+TEST(Calculator, TooLittleRoom) {
+  const auto dofs = two_rest_to_rest();
+  std::vector<Profile> profiles(1);
+  std::vector<double> minimum(2);
+  std::vector<FeasibleDurations> scratch(2);
+  CalculationSummary summary;
+  ErrorInfo error;
+  EXPECT_EQ(calculate(dofs, Synchronization::Time, profiles, minimum, scratch, summary, error),
+            Result::ErrorCapacity);
+}
+
+TEST(Calculator, SynchronizedDurationSkipsABlockedInterval) {
+  // DOF 0 is the blocked case of test_feasible_durations ((0, 1, 0) -> (1, 1, 0), j 1):
+  // reachable at 1, not in (1.048, 2 sqrt 2]. DOF 1 is rest to rest with a minimum of exactly
+  // 2 and no blocked interval. Time synchronization cannot use 2: T >= 2 sqrt 2.
+  const std::vector<DofProblem> dofs{make_dof({0, 1, 0}, {1, 1, 0}, 10, 10, 1),
+                                     dof_with_minimum(2.0)};
+  const Plan p = plan(dofs, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_GE(p.duration(), 2.0 * std::sqrt(2.0));
+  EXPECT_TRUE(near_rel(p.minimum[1], 2.0, 1e-12));
+  const Report r = check_plan(dofs, Synchronization::Time, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
+}  // namespace
+}  // namespace steady::otg::testing

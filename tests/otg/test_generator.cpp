@@ -1,0 +1,351 @@
+// The on-line generator (generator.hpp): sampling versus recalculation, re-planning every
+// cycle, Finished, compile-time and run-time DOF counts, capacity and size errors.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "steady/otg/generator.hpp"
+#include "test_util.hpp"
+
+namespace steady::otg::testing {
+namespace {
+
+template <std::size_t N>
+InputParameters<N> make_input(const std::vector<DofProblem>& dofs) {
+  InputParameters<N> in = [&] {
+    if constexpr (N == kDynamicDofs) return InputParameters<N>(dofs.size());
+    else return InputParameters<N>();
+  }();
+  in.min_velocity = in.max_velocity;
+  in.min_acceleration = in.max_acceleration;
+  for (std::size_t k = 0; k < dofs.size(); ++k) {
+    const DofProblem& d = dofs[k];
+    in.current_position[k] = d.current.p;
+    in.current_velocity[k] = d.current.v;
+    in.current_acceleration[k] = d.current.a;
+    in.target_position[k] = d.target.p;
+    in.target_velocity[k] = d.target.v;
+    in.target_acceleration[k] = d.target.a;
+    in.max_velocity[k] = d.limits.v_max;
+    (*in.min_velocity)[k] = d.limits.v_min;
+    in.max_acceleration[k] = d.limits.a_max;
+    (*in.min_acceleration)[k] = d.limits.a_min;
+    in.max_jerk[k] = d.limits.j_max;
+    in.enabled[k] = d.enabled;
+    in.interface[k] = d.interface;
+  }
+  return in;
+}
+
+/// The problems an input describes (to print a failing cycle's input as a JSON line).
+template <std::size_t N>
+std::vector<DofProblem> problems_of(const InputParameters<N>& in) {
+  std::vector<DofProblem> dofs(in.dofs());
+  for (std::size_t k = 0; k < in.dofs(); ++k) {
+    DofProblem& d = dofs[k];
+    d.current = {in.current_position[k], in.current_velocity[k], in.current_acceleration[k]};
+    d.target = {in.target_position[k], in.target_velocity[k], in.target_acceleration[k]};
+    d.limits = {in.max_velocity[k],
+                in.min_velocity ? (*in.min_velocity)[k] : -in.max_velocity[k],
+                in.max_acceleration[k],
+                in.min_acceleration ? (*in.min_acceleration)[k] : -in.max_acceleration[k],
+                in.max_jerk[k]};
+    d.enabled = in.enabled[k];
+    d.interface = in.interface[k];
+  }
+  return dofs;
+}
+
+std::vector<DofProblem> rest_to_rest_1() { return {make_dof({0, 0, 0}, {10, 0, 0}, 2, 1, 1)}; }
+
+/// Six DOFs from a moving state (some outside the limits) to full target states.
+std::vector<DofProblem> six_dofs(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.5, 3.0);
+  std::vector<DofProblem> dofs;
+  for (int k = 0; k < 6; ++k) {
+    const double v = pos(rng), a = pos(rng), j = pos(rng);
+    const double af = 0.3 * a * u(rng);
+    const double vf = 0.5 * (v - af * af / (2 * j)) * u(rng);
+    DofProblem d = make_dof({4 * u(rng), 0.5 * v * u(rng), 0.5 * a * u(rng)},
+                            {4 * u(rng), vf, af}, v, a, j);
+    if (k == 2) d.current.v = 1.5 * v;   // above the velocity limit
+    if (k == 4) d.current.a = -1.4 * a;  // below the acceleration limit
+    dofs.push_back(d);
+  }
+  return dofs;
+}
+
+TEST(Generator, UnchangedInputOnlySamples) {
+  Generator<1> g;
+  auto in = make_input<1>(rest_to_rest_1());
+  OutputParameters<1> out;
+  ASSERT_EQ(g.update(in, out), Result::Working) << g.error().message;
+  EXPECT_TRUE(out.new_calculation);
+  EXPECT_GE(out.calculation_duration_us, 0.0);
+  EXPECT_DOUBLE_EQ(out.time, 0.001);
+  EXPECT_TRUE(near_rel(out.duration(), 8.0, 1e-10));  // see test_position_solver
+  for (int i = 2; i <= 1000; ++i) {
+    out.pass_to_input(in);
+    ASSERT_EQ(g.update(in, out), Result::Working);
+    EXPECT_FALSE(out.new_calculation) << "cycle " << i;
+    EXPECT_EQ(out.calculation_duration_us, 0.0);
+    EXPECT_NEAR(out.time, i * 0.001, 1e-12);
+  }
+  // 1 s in: jerk 1 for 1 s from rest gives (1/6, 1/2, 1).
+  EXPECT_NEAR(out.new_position[0], 1.0 / 6.0, 1e-9);
+  EXPECT_NEAR(out.new_velocity[0], 0.5, 1e-9);
+  EXPECT_NEAR(out.new_acceleration[0], 1.0, 1e-9);
+}
+
+TEST(Generator, ChangedInputRecomputes) {
+  Generator<1> g;
+  auto in = make_input<1>(rest_to_rest_1());
+  OutputParameters<1> out;
+  for (int i = 0; i < 500; ++i) {
+    ASSERT_FALSE(is_error(g.update(in, out)));
+    out.pass_to_input(in);
+  }
+  const double p = out.new_position[0], v = out.new_velocity[0], a = out.new_acceleration[0];
+  in.target_position[0] = -5.0;
+  ASSERT_EQ(g.update(in, out), Result::Working);
+  EXPECT_TRUE(out.new_calculation);
+  EXPECT_DOUBLE_EQ(out.time, in.cycle_time);
+  // The new trajectory starts at the state given: one cycle on, |da| <= j dt.
+  EXPECT_LE(std::abs(out.new_acceleration[0] - a), 1.0 * in.cycle_time * (1 + 1e-9));
+  EXPECT_NEAR(out.new_velocity[0], v + a * in.cycle_time, in.cycle_time * in.cycle_time);
+  EXPECT_NEAR(out.new_position[0], p + v * in.cycle_time, in.cycle_time * in.cycle_time);
+  // A change of the synchronization recomputes too.
+  out.pass_to_input(in);
+  in.synchronization = Synchronization::None;
+  ASSERT_EQ(g.update(in, out), Result::Working);
+  EXPECT_TRUE(out.new_calculation);
+  // A change of a limit recomputes.
+  out.pass_to_input(in);
+  in.max_jerk[0] = 1.5;
+  ASSERT_EQ(g.update(in, out), Result::Working);
+  EXPECT_TRUE(out.new_calculation);
+}
+
+template <std::size_t N>
+void run_to_finish(const std::vector<DofProblem>& dofs, double cycle) {
+  Generator<N> g = [&] {
+    if constexpr (N == kDynamicDofs) return Generator<N>(dofs.size());
+    else return Generator<N>();
+  }();
+  auto in = make_input<N>(dofs);
+  in.cycle_time = cycle;
+  auto out = [&] {
+    if constexpr (N == kDynamicDofs) return OutputParameters<N>(dofs.size());
+    else return OutputParameters<N>();
+  }();
+  Result r = g.update(in, out);
+  ASSERT_FALSE(is_error(r)) << g.error().message;
+  const double T = out.duration();
+  const Report report = check_trajectory<N>(dofs, in.synchronization, out.trajectory);
+  EXPECT_TRUE(report.ok()) << report.str();
+  // Cycles needed: the first with time >= T.
+  const long expected_cycles = static_cast<long>(std::ceil(T / cycle - 1e-9));
+  long cycles = 1;
+  std::vector<double> last_a(dofs.size());
+  for (std::size_t k = 0; k < dofs.size(); ++k) last_a[k] = out.new_acceleration[k];
+  while (r == Result::Working && cycles < expected_cycles + 10) {
+    out.pass_to_input(in);
+    r = g.update(in, out);
+    ++cycles;
+    for (std::size_t k = 0; k < dofs.size(); ++k) {
+      // Continuity of the commands: |da| <= j_max dt per cycle.
+      if (dofs[k].enabled) {
+        EXPECT_LE(std::abs(out.new_acceleration[k] - last_a[k]),
+                  dofs[k].limits.j_max * cycle * (1 + 1e-9) + 1e-12)
+            << "dof " << k << " cycle " << cycles;
+      }
+      last_a[k] = out.new_acceleration[k];
+    }
+  }
+  EXPECT_EQ(r, Result::Finished);
+  EXPECT_NEAR(static_cast<double>(cycles), static_cast<double>(expected_cycles), 1.0);
+  // The last output is the trajectory at its time, which is >= T: the target, integrated with
+  // zero jerk for less than one cycle.
+  for (std::size_t k = 0; k < dofs.size(); ++k) {
+    if (!dofs[k].enabled || dofs[k].interface != Interface::Position) continue;
+    const double over = out.time - T;
+    const State& f = dofs[k].target;
+    const State want = integrate(f, 0.0, over);
+    EXPECT_NEAR(out.new_position[k], want.p, 1e-8 * std::max(1.0, std::abs(f.p))) << k;
+    EXPECT_NEAR(out.new_velocity[k], want.v, 1e-8 * std::max(1.0, std::abs(f.v))) << k;
+  }
+  // Finished stays Finished.
+  out.pass_to_input(in);
+  EXPECT_EQ(g.update(in, out), Result::Finished);
+  EXPECT_FALSE(out.new_calculation);
+}
+
+TEST(Generator, FinishedAtTheEnd) {
+  run_to_finish<1>(rest_to_rest_1(), 0.001);
+  run_to_finish<0>(rest_to_rest_1(), 0.001);
+  run_to_finish<6>(six_dofs(1), 0.001);
+  run_to_finish<0>(six_dofs(2), 0.004);
+}
+
+TEST(Generator, CompileTimeAndRunTimeDofCountsAgree) {
+  const auto dofs = six_dofs(3);
+  Generator<6> gs;
+  Generator<0> gd(6);
+  auto is = make_input<6>(dofs);
+  auto id = make_input<0>(dofs);
+  OutputParameters<6> os;
+  OutputParameters<0> od(6);
+  EXPECT_EQ(gd.dofs(), 6u);
+  for (int i = 0; i < 3000; ++i) {
+    const Result rs = gs.update(is, os);
+    const Result rd = gd.update(id, od);
+    ASSERT_EQ(rs, rd) << i;
+    ASSERT_FALSE(is_error(rs)) << gs.error().message;
+    for (std::size_t k = 0; k < 6; ++k) {
+      ASSERT_EQ(os.new_position[k], od.new_position[k]) << i;
+      ASSERT_EQ(os.new_velocity[k], od.new_velocity[k]) << i;
+      ASSERT_EQ(os.new_acceleration[k], od.new_acceleration[k]) << i;
+    }
+    ASSERT_EQ(os.new_calculation, od.new_calculation);
+    os.pass_to_input(is);
+    od.pass_to_input(id);
+  }
+}
+
+/// Re-plans every cycle from the previous output and counts the cycles to Finished.
+/// fresh: a new generator each cycle; otherwise one generator and a 1-ulp change of the
+/// current position each cycle (which forces a recalculation).
+template <std::size_t N>
+void replan_every_cycle(const std::vector<DofProblem>& dofs, double cycle, bool fresh) {
+  auto make_gen = [&] {
+    if constexpr (N == kDynamicDofs) return Generator<N>(dofs.size());
+    else return Generator<N>();
+  };
+  auto make_out = [&] {
+    if constexpr (N == kDynamicDofs) return OutputParameters<N>(dofs.size());
+    else return OutputParameters<N>();
+  };
+  auto in = make_input<N>(dofs);
+  in.cycle_time = cycle;
+  Generator<N> first = make_gen();
+  auto out = make_out();
+  ASSERT_FALSE(is_error(first.update(in, out))) << first.error().message;
+  const double T0 = out.duration();
+  const long planned = static_cast<long>(std::ceil(T0 / cycle - 1e-9));
+
+  Generator<N> g = make_gen();
+  Result r = Result::Working;
+  long cycles = 0;
+  double worst = 0.0;  // largest |elapsed + remaining - T0|
+  while (r == Result::Working && cycles < planned + 50) {
+    if (cycles > 0) {
+      out.pass_to_input(in);
+      if (!fresh) {
+        in.current_position[0] = std::nextafter(
+            in.current_position[0], cycles % 2 ? std::numeric_limits<double>::infinity() : 0.0);
+      }
+    }
+    if (fresh) g = make_gen();
+    r = g.update(in, out);
+    ASSERT_FALSE(is_error(r)) << "cycle " << cycles << ": " << g.error().message
+                              << "\nthe input of that cycle:\n"
+                              << to_json_line("replan-cycle-" + std::to_string(cycles),
+                                              problems_of(in), in.synchronization);
+    EXPECT_TRUE(out.new_calculation);
+    worst = std::max(worst, std::abs(cycles * cycle + out.duration() - T0));
+    ++cycles;
+  }
+  EXPECT_EQ(r, Result::Finished);
+  EXPECT_LE(std::abs(cycles - planned), 1)
+      << "re-planned every cycle: " << cycles << " cycles, the first plan " << planned
+      << " (T0 = " << T0 << "); worst drift of the arrival time " << worst << " s\n"
+      << to_json_line("replan", dofs, in.synchronization);
+  for (std::size_t k = 0; k < dofs.size(); ++k) {
+    if (!dofs[k].enabled || dofs[k].interface != Interface::Position) continue;
+    const double over = out.time - out.duration();
+    const State want = integrate(dofs[k].target, 0.0, over);
+    EXPECT_NEAR(out.new_position[k], want.p, 1e-6 * std::max(1.0, std::abs(want.p))) << k;
+    EXPECT_NEAR(out.new_velocity[k], want.v, 1e-6 * std::max(1.0, std::abs(want.v))) << k;
+  }
+}
+
+TEST(Generator, ReplanEveryCycleArrivesWithTheFirstPlan) {
+  replan_every_cycle<1>(rest_to_rest_1(), 0.001, true);
+  replan_every_cycle<0>(rest_to_rest_1(), 0.001, false);
+  // Out of the limits at the start: the brake is re-planned every cycle too.
+  replan_every_cycle<1>({make_dof({0, 3, 0}, {6, 0, 0}, 2, 1, 1)}, 0.001, true);
+  for (std::uint64_t seed = 10; seed < 16; ++seed) {
+    replan_every_cycle<6>(six_dofs(seed), 0.002, true);
+    replan_every_cycle<0>(six_dofs(seed), 0.002, false);
+  }
+}
+
+TEST(Generator, ReplanEveryCycleVelocityInterface) {
+  std::vector<DofProblem> dofs{make_velocity_dof(0, 0, 3, 0, 1, 1),
+                               make_velocity_dof(1, 3, 6.5, 0, 1, 1),
+                               make_velocity_dof(0, 0.5, -1, 0.25, 1, 2)};
+  replan_every_cycle<3>(dofs, 0.001, true);
+}
+
+TEST(Generator, CapacityAndSizeMismatch) {
+  Generator<0> g(3);
+  OutputParameters<0> out(3);
+  std::vector<DofProblem> four(4, make_dof({0, 0, 0}, {1, 0, 0}, 1, 1, 1));
+  auto in4 = make_input<0>(four);
+  EXPECT_EQ(g.update(in4, out), Result::ErrorCapacity);
+  EXPECT_EQ(g.error().code, Result::ErrorCapacity);
+  std::vector<DofProblem> two(2, make_dof({0, 0, 0}, {1, 0, 0}, 1, 1, 1));
+  auto in2 = make_input<0>(two);
+  EXPECT_EQ(g.update(in2, out), Result::ErrorSizeMismatch);
+  std::vector<DofProblem> three(3, make_dof({0, 0, 0}, {1, 0, 0}, 1, 1, 1));
+  auto in3 = make_input<0>(three);
+  in3.max_jerk.resize(2);
+  EXPECT_EQ(g.update(in3, out), Result::ErrorSizeMismatch);
+  in3 = make_input<0>(three);
+  in3.min_velocity->resize(4);
+  EXPECT_EQ(g.update(in3, out), Result::ErrorSizeMismatch);
+  in3 = make_input<0>(three);
+  in3.enabled.resize(1);
+  EXPECT_EQ(g.update(in3, out), Result::ErrorSizeMismatch);
+  in3 = make_input<0>(three);
+  EXPECT_EQ(g.update(in3, out), Result::Working) << g.error().message;
+  // calculate() reports the same.
+  Trajectory<0> t(3);
+  EXPECT_EQ(g.calculate(in4, t), Result::ErrorCapacity);
+  EXPECT_EQ(g.calculate(in3, t), Result::Working);
+}
+
+TEST(Generator, InvalidCycleTime) {
+  Generator<1> g;
+  auto in = make_input<1>(rest_to_rest_1());
+  OutputParameters<1> out;
+  for (double dt : {0.0, -1e-3, std::numeric_limits<double>::quiet_NaN(),
+                    std::numeric_limits<double>::infinity()}) {
+    in.cycle_time = dt;
+    EXPECT_EQ(g.update(in, out), Result::ErrorInvalidCycleTime) << dt;
+  }
+}
+
+TEST(Generator, CalculateGivesTheTrajectoryUpdateFollows) {
+  const auto dofs = six_dofs(7);
+  Generator<6> g;
+  auto in = make_input<6>(dofs);
+  Trajectory<6> t;
+  ASSERT_EQ(g.calculate(in, t), Result::Working) << g.error().message;
+  const Report r = check_trajectory<6>(dofs, in.synchronization, t);
+  EXPECT_TRUE(r.ok()) << r.str() << to_json_line("g", dofs, in.synchronization);
+  OutputParameters<6> out;
+  ASSERT_EQ(g.update(in, out), Result::Working);
+  EXPECT_EQ(out.duration(), t.duration());
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_EQ(out.new_position[k], t.at_time(k, in.cycle_time).p);
+  }
+}
+
+}  // namespace
+}  // namespace steady::otg::testing

@@ -1,0 +1,175 @@
+// Hand-derived cases of the one-DOF position problem, through the public calculate() API.
+// Every expected number is derived in the comment beside it (notation: T the duration,
+// j, a, v the jerk, acceleration and velocity limits).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "test_util.hpp"
+
+namespace steady::otg::testing {
+namespace {
+
+constexpr double kTol = 1e-10;
+
+TEST(PositionSolver, RestToRestReachingVelocityAndAccelerationLimits) {
+  // 0 -> 10, v 2, a 1, j 1. Accelerating: jerk 1 s (a = 1, v = 1/2, p = 1/6), plateau 1 s
+  // (v = 3/2, p = 1/6 + 1/2 + 1/2 = 7/6), jerk -1 for 1 s (a = 0, v = 2, p = 7/6 + 3/2 + 1/2
+  // - 1/6 = 3). Decelerating mirrors it (3 covered), cruise covers 4 in 2 s.
+  // T = dp/v + v/a + a/j = 5 + 2 + 1 = 8.
+  const DofProblem d = make_dof({0, 0, 0}, {10, 0, 0}, 2, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 8.0, kTol));
+  EXPECT_TRUE(near_rel(p.minimum[0], 8.0, kTol));
+  EXPECT_TRUE(state_is(p, 0, 1.0, 1.0 / 6.0, 0.5, 1.0));
+  EXPECT_TRUE(state_is(p, 0, 2.0, 7.0 / 6.0, 1.5, 1.0));
+  EXPECT_TRUE(state_is(p, 0, 3.0, 3.0, 2.0, 0.0));
+  EXPECT_TRUE(state_is(p, 0, 5.0, 7.0, 2.0, 0.0));           // 3 + 2 * 2
+  EXPECT_TRUE(state_is(p, 0, 6.0, 10.0 - 7.0 / 6.0, 1.5, -1.0));  // mirror of t = 2
+  EXPECT_TRUE(state_is(p, 0, 8.0, 10.0, 0.0, 0.0));
+  const Report r = check_plan(d, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
+TEST(PositionSolver, RestToRestReachingNoLimit) {
+  // 0 -> 2, v 2, a 2, j 1: jerk +1, -1, -1, +1 for tau each; peak a = tau, peak v = tau^2,
+  // distance 2 tau^3 (each half tau^3/6 + 5 tau^3/6) = 2 -> tau = 1 < a, tau^2 = 1 < v.
+  // T = 4 tau = 4; at t = 1: (1/6, 1/2, 1); at t = 2: (1, 1, 0).
+  const DofProblem d = make_dof({0, 0, 0}, {2, 0, 0}, 2, 2, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 4.0, kTol));
+  EXPECT_TRUE(state_is(p, 0, 1.0, 1.0 / 6.0, 0.5, 1.0));
+  EXPECT_TRUE(state_is(p, 0, 2.0, 1.0, 1.0, 0.0));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(PositionSolver, RestToRestReachingOnlyTheAccelerationLimit) {
+  // a 1, j 1, v 10: ramps of 1 s, plateau t2; peak v = t2 + 1, each half lasts t2 + 2 and
+  // covers (t2 + 1)(t2 + 2)/2, so dp = (t2 + 1)(t2 + 2). dp = 6 -> t2 = 1, T = 2 (t2 + 2) = 6;
+  // peak v 2 < 10. At t = 2 (plateau end): (7/6, 3/2, 1); at t = 3: (3, 2, 0).
+  const DofProblem d = make_dof({0, 0, 0}, {6, 0, 0}, 10, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 6.0, kTol));
+  EXPECT_TRUE(state_is(p, 0, 2.0, 7.0 / 6.0, 1.5, 1.0));
+  EXPECT_TRUE(state_is(p, 0, 3.0, 3.0, 2.0, 0.0));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(PositionSolver, RestToRestReachingOnlyTheVelocityLimit) {
+  // a 10, j 1, v 1: the acceleration ramps up and down for tau = sqrt(v/j) = 1 (peak a 1 < 10),
+  // covering v * 2 tau / 2 = 1; cruise covers 5 - 2 = 3 in 3 s. T = dp/v + 2 sqrt(v/j) = 7.
+  const DofProblem d = make_dof({0, 0, 0}, {5, 0, 0}, 1, 10, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 7.0, kTol));
+  EXPECT_TRUE(state_is(p, 0, 2.0, 1.0, 1.0, 0.0));
+  EXPECT_TRUE(state_is(p, 0, 5.0, 4.0, 1.0, 0.0));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(PositionSolver, NegativeDirectionWithAsymmetricLimits) {
+  // 0 -> -10, v_min -2, a_min -1, v_max 5, a_max 5, j 1. Speeding up (negative a) uses a_min:
+  // 3 s, covers 3 (as in the first case). Slowing down uses a_max = 5, not reached
+  // (a_max^2/j = 25 > 2): a triangle of tau = sqrt(2/j) = sqrt(2), 2 sqrt(2) s, covering
+  // 2 * 2 sqrt(2) / 2 = 2 sqrt(2). Cruise at -2 covers 10 - 3 - 2 sqrt(2) in
+  // 3.5 - sqrt(2) s. T = 3 + 3.5 - sqrt(2) + 2 sqrt(2) = 6.5 + sqrt(2).
+  DofProblem d = make_dof({0, 0, 0}, {-10, 0, 0}, 5, 5, 1);
+  d.limits.v_min = -2;
+  d.limits.a_min = -1;
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 6.5 + std::sqrt(2.0), kTol));
+  EXPECT_TRUE(state_is(p, 0, 3.0, -3.0, -2.0, 0.0));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(PositionSolver, AlreadyAtTheTarget) {
+  // At rest on the target: nothing to do, T = 0.
+  const DofProblem d = make_dof({3, 0, 0}, {3, 0, 0}, 1, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_EQ(p.duration(), 0.0);
+  EXPECT_TRUE(state_is(p, 0, 0.0, 3.0, 0.0, 0.0));
+  EXPECT_TRUE(state_is(p, 0, 1.0, 3.0, 0.0, 0.0));  // stays
+}
+
+TEST(PositionSolver, VelocityChangeThatLandsOnTheTarget) {
+  // (0, 0, 0) -> (1, 1, 0), v 2, a 10, j 1. Reaching v = 1 takes at least 2 sqrt(1/j) = 2 s
+  // (triangle, peak a 1); that motion covers 1 * 2 / 2 = 1, exactly the distance: T = 2.
+  const DofProblem d = make_dof({0, 0, 0}, {1, 1, 0}, 2, 10, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 2.0, kTol));
+  EXPECT_TRUE(state_is(p, 0, 1.0, 1.0 / 6.0, 0.5, 1.0));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(PositionSolver, ReachTheVelocityLimitThenCruiseIntoTheTarget) {
+  // (0, 0, 0) -> (7, 2, 0), v 2, a 1, j 1: reaching v = 2 takes at least v/a + a/j = 3 s
+  // and covers 3; no motion is faster than 2 afterwards, cruise covers 4 in 2 s: T = 5.
+  const DofProblem d = make_dof({0, 0, 0}, {7, 2, 0}, 2, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 5.0, kTol));
+  EXPECT_TRUE(state_is(p, 0, 3.0, 3.0, 2.0, 0.0));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(PositionSolver, DecelerateFromCruise) {
+  // Moving at v_max = 2 with 5 to go, a 1, j 1: braking to rest takes 3 s and covers 3
+  // (mirror of the first case); cruise first covers 2 in 1 s: T = 4.
+  const DofProblem d = make_dof({0, 2, 0}, {5, 0, 0}, 2, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 4.0, kTol));
+  EXPECT_TRUE(state_is(p, 0, 1.0, 2.0, 2.0, 0.0));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(PositionSolver, ReachesATargetAcceleration) {
+  // (0, 0, 0) -> (pf, 1/2, 1), v 10, a 1, j 1: the acceleration reaches 1 no sooner than
+  // after 1 s of jerk 1, when v = 1/2 and p = 1/6: pf = 1/6 gives T = 1.
+  const DofProblem d = make_dof({0, 0, 0}, {1.0 / 6.0, 0.5, 1.0}, 10, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 1.0, kTol));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(PositionSolver, ScalesWithTheUnits) {
+  // The first case in units of length L and time s: v = 2 L/s, a = L/s^2, j = L/s^3,
+  // dp = 10 L. Every duration scales by s: T = 8 s; the 3-s mark is at p = 3 L, v = 2 L/s.
+  const double units[][2] = {{1e-4, 1.0}, {1e6, 1.0},   {1.0, 1e-3}, {1.0, 1e2},
+                             {1e-4, 1e-2}, {1e3, 1e2}, {1e6, 1e-1}, {1e-3, 30.0}};
+  for (const auto& u : units) {
+    const double L = u[0], s = u[1];
+    const DofProblem d =
+        make_dof({0, 0, 0}, {10 * L, 0, 0}, 2 * L / s, L / (s * s), L / (s * s * s));
+    const Plan p = plan(d);
+    ASSERT_EQ(p.result, Result::Working) << "L " << L << ", s " << s << ": " << p.error.message;
+    EXPECT_NEAR(p.duration() / s, 8.0, 1e-10) << "L " << L << ", s " << s;
+    const State mid = p.at(0, 3 * s);
+    EXPECT_NEAR(mid.p / L, 3.0, 1e-9) << "L " << L << ", s " << s;
+    EXPECT_NEAR(mid.v / (L / s), 2.0, 1e-9) << "L " << L << ", s " << s;
+    EXPECT_TRUE(check_plan(d, p).ok()) << "L " << L << ", s " << s << "\n"
+                                       << check_plan(d, p).str();
+  }
+}
+
+TEST(PositionSolver, LongCruise) {
+  // 0 -> 1e6 at v 1, a 1, j 1: T = dp/v + v/a + a/j = 1e6 + 2 (a velocity triangle: v/a +
+  // a/j = 2 with the plateau of length v/a - a/j = 0).
+  const DofProblem d = make_dof({0, 0, 0}, {1e6, 0, 0}, 1, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 1e6 + 2.0, 1e-12));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+}  // namespace
+}  // namespace steady::otg::testing

@@ -1,0 +1,99 @@
+// Profile: segments, sampling, final state and position extrema, with hand-derived numbers.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "steady/otg/profile.hpp"
+#include "steady/otg/state.hpp"
+
+namespace steady::otg {
+namespace {
+
+TEST(Profile, IntegrateIsExact) {
+  // From (1, 2, 3) with j = 6 for 1 s: p = 1 + 2 + 3/2 + 6/6 = 5.5, v = 2 + 3 + 6/2 = 8, a = 9.
+  const State s = integrate({1, 2, 3}, 6, 1);
+  EXPECT_DOUBLE_EQ(s.p, 5.5);
+  EXPECT_DOUBLE_EQ(s.v, 8.0);
+  EXPECT_DOUBLE_EQ(s.a, 9.0);
+}
+
+TEST(Profile, PushDropsEmptySegmentsAndStopsWhenFull) {
+  Profile p(State{0, 0, 0});
+  EXPECT_TRUE(p.push(0.0, 1.0));  // dropped
+  EXPECT_TRUE(p.push(-1.0, 1.0));  // dropped
+  EXPECT_EQ(p.size(), 0u);
+  for (std::size_t i = 0; i < Profile::kCapacity; ++i) EXPECT_TRUE(p.push(1.0, 0.0));
+  EXPECT_EQ(p.size(), Profile::kCapacity);
+  EXPECT_FALSE(p.push(1.0, 0.0));
+  EXPECT_EQ(p.size(), Profile::kCapacity);
+  EXPECT_DOUBLE_EQ(p.duration(), static_cast<double>(Profile::kCapacity));
+  p.reset(State{1, 0, 0});
+  EXPECT_EQ(p.size(), 0u);
+  EXPECT_EQ(p.brake_size(), 0u);
+  EXPECT_EQ(p.start().p, 1.0);
+}
+
+TEST(Profile, BrakeMark) {
+  Profile p(State{0, 3, 0});
+  p.push(1.0, -1.0);
+  p.mark_brake();
+  p.push(2.0, 0.0);
+  EXPECT_EQ(p.brake_size(), 1u);
+  EXPECT_EQ(p.size(), 2u);
+}
+
+TEST(Profile, SamplingAcrossSegmentsAndAfterTheEnd) {
+  // Rest, jerk 1 for 1 s -> (1/6, 1/2, 1); jerk -1 for 1 s -> (1/6 + 1/2 + 1/2 - 1/6, 1, 0)
+  // = (1, 1, 0). After the end the motion goes on with zero jerk: at t = 3, (2, 1, 0).
+  Profile p(State{0, 0, 0});
+  p.push(1.0, 1.0);
+  p.push(1.0, -1.0);
+  const State s1 = p.at(1.0);
+  EXPECT_DOUBLE_EQ(s1.p, 1.0 / 6.0);
+  EXPECT_DOUBLE_EQ(s1.v, 0.5);
+  EXPECT_DOUBLE_EQ(s1.a, 1.0);
+  const State s2 = p.at(2.0);
+  EXPECT_NEAR(s2.p, 1.0, 1e-15);
+  EXPECT_NEAR(s2.v, 1.0, 1e-15);
+  EXPECT_NEAR(s2.a, 0.0, 1e-15);
+  const State s3 = p.at(3.0);
+  EXPECT_NEAR(s3.p, 2.0, 1e-15);
+  EXPECT_NEAR(s3.v, 1.0, 1e-15);
+  EXPECT_NEAR(s3.a, 0.0, 1e-15);
+  const State f = p.final_state();
+  EXPECT_NEAR(f.p, 1.0, 1e-15);
+  EXPECT_NEAR(f.v, 1.0, 1e-15);
+  // At t = 1.5: from (1/6, 1/2, 1), j = -1, 1/2 s: p = 1/6 + 1/4 + 1/8 - 1/48 = 25/48,
+  // v = 1/2 + 1/2 - 1/8 = 7/8, a = 1/2.
+  const State h = p.at(1.5);
+  EXPECT_NEAR(h.p, 25.0 / 48.0, 1e-15);
+  EXPECT_NEAR(h.v, 0.875, 1e-15);
+  EXPECT_NEAR(h.a, 0.5, 1e-15);
+}
+
+TEST(Profile, PositionExtremaInsideASegment) {
+  // From (0, 1, 0) with j = -6 for 2 s: v = 1 - 3 t^2, p = t - t^3. The maximum is at
+  // t = 1/sqrt(3): p = 2 / (3 sqrt(3)); the minimum at the end: p(2) = 2 - 8 = -6.
+  Profile p(State{0, 1, 0});
+  p.push(2.0, -6.0);
+  const PositionExtrema e = p.position_extrema();
+  EXPECT_NEAR(e.p_max, 2.0 / (3.0 * std::sqrt(3.0)), 1e-15);
+  EXPECT_NEAR(e.t_max, 1.0 / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(e.p_min, -6.0, 1e-14);
+  EXPECT_NEAR(e.t_min, 2.0, 1e-14);
+}
+
+TEST(Profile, PositionExtremaAtTheStart) {
+  // From (5, 1, 0) with j = 0 for 2 s: monotone, min 5 at 0, max 7 at 2.
+  Profile p(State{5, 1, 0});
+  p.push(2.0, 0.0);
+  const PositionExtrema e = p.position_extrema();
+  EXPECT_DOUBLE_EQ(e.p_min, 5.0);
+  EXPECT_DOUBLE_EQ(e.t_min, 0.0);
+  EXPECT_DOUBLE_EQ(e.p_max, 7.0);
+  EXPECT_DOUBLE_EQ(e.t_max, 2.0);
+}
+
+}  // namespace
+}  // namespace steady::otg

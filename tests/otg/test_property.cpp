@@ -1,0 +1,846 @@
+// Seeded random property tests of the OTG over its whole input domain: 1, 3, 6 and 7 DOFs
+// (compile-time counts) and 1..7 (run-time count); position, velocity and mixed interfaces;
+// time, phase and no synchronization; starts inside and outside the limits (|v0| > v_max,
+// |a0| > a_max, unavoidable overshoot); non-zero reachable targets; asymmetric limits;
+// disabled DOFs; magnitudes from 1e-4 to 1e6. Every trajectory goes through the independent
+// checker (checker.hpp); beyond it, per case:
+//   * no error: every generated problem is valid and its duration is within range;
+//   * each DOF's minimum duration equals that DOF planned alone (every 8th case);
+//   * time/phase synchronization picks the smallest common duration: when it is longer than
+//     the largest minimum, some DOF must be unable to reach the durations in between (checked
+//     with the feasibility probe of test_util.hpp);
+//   * phase synchronization of collinear in-limit states moves on a straight line.
+// Case i of a test uses std::mt19937_64 seeded with (test seed + i), so that a failure is
+// reproducible: it is printed with its seed, index and the full input as a batch-format JSON
+// line (`steady-otg batch` reads it; add it to data/property_regressions.jsonl to keep it).
+//
+// Count: `--count N` or STEADY_PROPERTY_COUNT=N is the total number of trajectories over all
+// property tests of the run (each test takes its share, see kTests), default kDefaultCount.
+// `--seed S` (STEADY_PROPERTY_SEED) shifts every test's seed; `--jobs J`
+// (STEADY_PROPERTY_JOBS) runs J threads per test; `--dump FILE` (STEADY_PROPERTY_DUMP)
+// appends every failing case to FILE as a JSON line; `--show K` prints the first K.
+//
+// CI:        ctest --test-dir build -L property -j2          (kDefaultCount trajectories)
+// Campaign:  1e8 trajectories, about 2.5 h on 2 cores (Release; measured rate ~1e4/s/core):
+//            build/tests/otg/steady_otg_test_property --count 100000000 --jobs 2
+//            or STEADY_PROPERTY_COUNT=100000000 ctest --test-dir build -L property -j2
+//            --timeout 100000
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "steady/otg/generator.hpp"
+#include "test_util.hpp"
+
+namespace steady::otg::testing {
+namespace {
+
+constexpr std::uint64_t kDefaultCount = 1'050'000;
+
+struct Config {
+  std::uint64_t count = kDefaultCount;
+  std::uint64_t seed = 0;
+  unsigned jobs = 1;
+  int show = 8;
+  std::string dump;  // file that receives every failing case as a JSON line
+};
+Config g_config;
+
+// ---------------------------------------------------------------------------------------
+// Random problems.
+
+using Rng = std::mt19937_64;
+
+double uniform(Rng& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+bool chance(Rng& rng, double p) { return uniform(rng, 0.0, 1.0) < p; }
+double log_uniform(Rng& rng, double lo_exp, double hi_exp) {
+  return std::pow(10.0, uniform(rng, lo_exp, hi_exp));
+}
+double normal(Rng& rng, double sigma) { return std::normal_distribution<double>(0.0, sigma)(rng); }
+
+enum class Magnitude { Normal, Scaled, Extreme, Discrete };
+const char* name(Magnitude m) {
+  switch (m) {
+    case Magnitude::Normal: return "normal";
+    case Magnitude::Scaled: return "scaled";
+    case Magnitude::Extreme: return "extreme";
+    case Magnitude::Discrete: return "discrete";
+  }
+  return "?";
+}
+
+enum class Start { Inside, VelocityOut, AccelerationOut, BothOut, Overshoot, Rest };
+const char* name(Start s) {
+  switch (s) {
+    case Start::Inside: return "inside";
+    case Start::VelocityOut: return "v-out";
+    case Start::AccelerationOut: return "a-out";
+    case Start::BothOut: return "va-out";
+    case Start::Overshoot: return "overshoot";
+    case Start::Rest: return "rest";
+  }
+  return "?";
+}
+
+struct Case {
+  std::vector<DofProblem> problems;
+  Synchronization sync = Synchronization::Time;
+  Magnitude magnitude = Magnitude::Normal;
+  bool collinear = false;  // generated on one straight line (phase test)
+  std::string category;    // for the failure statistics
+};
+
+/// A rough upper estimate of a DOF's duration, to keep random problems within the supported
+/// range (durations up to 1e6 s): generous sums of the brake, stop, travel and final change.
+double duration_estimate(const DofProblem& d) {
+  const Limits& l = d.limits;
+  const double a = std::min(l.a_max, -l.a_min), j = l.j_max;
+  const double v = std::min(l.v_max, -l.v_min);
+  // The speed the motion can reach: the current one plus what the acceleration adds until
+  // the jerk has brought it down (a brake from |a0| > a_max included).
+  const double a0 = std::abs(d.current.a);
+  const double v_peak = std::abs(d.current.v) + a0 * a0 / (2 * j) + a0 * a / j;
+  double t = (a0 + std::abs(d.target.a) + 2 * a) / j + (v_peak + std::abs(d.target.v)) / a;
+  if (d.interface == Interface::Position) {
+    const double stop = v_peak * v_peak / a + v_peak * (a0 + a) / j;
+    t += (std::abs(d.target.p - d.current.p) + stop) / v + 2 * v / a;
+  }
+  return t;
+}
+
+/// Limits and state of one DOF in "normal" units (order one), by start category.
+void random_dof(Rng& rng, DofProblem& d, Start start, bool asymmetric) {
+  Limits& l = d.limits;
+  l.v_max = uniform(rng, 0.1, 10.0);
+  l.a_max = uniform(rng, 0.1, 10.0);
+  l.j_max = uniform(rng, 0.1, 10.0);
+  l.v_min = asymmetric ? -uniform(rng, 0.1, 10.0) : -l.v_max;
+  l.a_min = asymmetric ? -uniform(rng, 0.1, 10.0) : -l.a_max;
+  const double j = l.j_max;
+  const bool position = d.interface == Interface::Position;
+
+  // Target: af inside the bounds (sometimes on one), vf with vf -/+ af^2/(2j) inside the
+  // velocity bounds (position interface), sometimes on a bound.
+  double af = 0.0, vf = 0.0;
+  if (chance(rng, 0.6)) {
+    af = chance(rng, 0.05) ? (chance(rng, 0.5) ? l.a_max : l.a_min) : uniform(rng, l.a_min, l.a_max);
+  }
+  if (position) {
+    const double reach = std::sqrt(j * (l.v_max - l.v_min) / 2.0) * 0.999;
+    af = std::clamp(af, -reach, reach);
+    const double h = af * af / (2 * j);
+    const double lo = l.v_min + (af > 0 ? h : 0.0), hi = l.v_max - (af < 0 ? h : 0.0);
+    if (chance(rng, 0.6)) {
+      vf = chance(rng, 0.05) ? (chance(rng, 0.5) ? lo : hi) : uniform(rng, lo, hi);
+    } else {
+      vf = std::clamp(0.0, lo, hi);
+    }
+  } else {
+    vf = chance(rng, 0.7) ? normal(rng, 3.0) : 0.0;
+  }
+  d.target = {normal(rng, 4.0), vf, af};
+  d.current.p = normal(rng, 4.0);
+
+  // Current state.
+  auto inside_a = [&] { return chance(rng, 0.2) ? 0.0 : uniform(rng, l.a_min, l.a_max); };
+  auto inside_v = [&](double a0) {
+    if (!position) return normal(rng, 3.0);
+    const double h = a0 * a0 / (2 * j);
+    const double lo = l.v_min + (a0 < 0 ? h : 0.0), hi = l.v_max - (a0 > 0 ? h : 0.0);
+    return lo <= hi ? uniform(rng, lo, hi) : 0.5 * (lo + hi);  // (lo > hi: overshoot anyway)
+  };
+  double a0 = 0.0, v0 = 0.0;
+  switch (start) {
+    case Start::Inside: {
+      a0 = inside_a();
+      if (position) {  // keep the acceleration small enough for an inside velocity to exist
+        const double room = std::sqrt(j * (l.v_max - l.v_min)) * 0.999;
+        a0 = std::clamp(a0, -room, room);
+      }
+      v0 = inside_v(a0);
+      break;
+    }
+    case Start::VelocityOut:
+      a0 = inside_a();
+      v0 = chance(rng, 0.5) ? l.v_max * uniform(rng, 1.01, 3.0) : l.v_min * uniform(rng, 1.01, 3.0);
+      break;
+    case Start::AccelerationOut:
+      a0 = chance(rng, 0.5) ? l.a_max * uniform(rng, 1.01, 3.0) : l.a_min * uniform(rng, 1.01, 3.0);
+      v0 = position ? uniform(rng, l.v_min, l.v_max) : normal(rng, 3.0);
+      break;
+    case Start::BothOut:
+      a0 = chance(rng, 0.5) ? l.a_max * uniform(rng, 1.01, 3.0) : l.a_min * uniform(rng, 1.01, 3.0);
+      v0 = chance(rng, 0.5) ? l.v_max * uniform(rng, 1.01, 3.0) : l.v_min * uniform(rng, 1.01, 3.0);
+      break;
+    case Start::Overshoot: {
+      // a0 toward a bound and v0 so close to it that v0 + a0^2/(2j) passes it.
+      if (chance(rng, 0.5)) {
+        a0 = uniform(rng, 0.2, 1.0) * l.a_max;
+        v0 = l.v_max - uniform(rng, 0.0, 0.95) * a0 * a0 / (2 * j);
+      } else {
+        a0 = uniform(rng, 0.2, 1.0) * l.a_min;
+        v0 = l.v_min + uniform(rng, 0.0, 0.95) * a0 * a0 / (2 * j);
+      }
+      break;
+    }
+    case Start::Rest:
+      break;
+  }
+  d.current.v = v0;
+  d.current.a = a0;
+}
+
+Start random_start(Rng& rng, bool position) {
+  const double x = uniform(rng, 0.0, 1.0);
+  if (!position) return x < 0.75 ? Start::Inside : (x < 0.95 ? Start::AccelerationOut : Start::Rest);
+  if (x < 0.58) return Start::Inside;
+  if (x < 0.68) return Start::VelocityOut;
+  if (x < 0.78) return Start::AccelerationOut;
+  if (x < 0.83) return Start::BothOut;
+  if (x < 0.95) return Start::Overshoot;
+  return Start::Rest;
+}
+
+/// Scales a normal-units DOF by a length L and a time s.
+void scale_dof(DofProblem& d, double L, double s) {
+  d.current = {d.current.p * L, d.current.v * L / s, d.current.a * L / (s * s)};
+  d.target = {d.target.p * L, d.target.v * L / s, d.target.a * L / (s * s)};
+  d.limits.v_max *= L / s;
+  d.limits.v_min *= L / s;
+  d.limits.a_max *= L / (s * s);
+  d.limits.a_min *= L / (s * s);
+  d.limits.j_max *= L / (s * s * s);
+}
+
+/// Puts the target back inside its bounds after scaling (rounding can push a target that was
+/// on a bound 1 ulp outside), recomputing the reachability bounds in the scaled units.
+void clamp_target(DofProblem& d) {
+  const Limits& l = d.limits;
+  d.target.a = std::clamp(d.target.a, l.a_min, l.a_max);
+  if (d.interface != Interface::Position) return;
+  const double reach = std::sqrt(l.j_max * (l.v_max - l.v_min) / 2.0) * 0.999;
+  d.target.a = std::clamp(d.target.a, -reach, reach);
+  const double h = d.target.a * d.target.a / (2 * l.j_max);
+  d.target.v = std::clamp(d.target.v, l.v_min + (d.target.a > 0 ? h : 0.0),
+                          l.v_max - (d.target.a < 0 ? h : 0.0));
+}
+
+/// Independent magnitudes of every limit and distance, in [1e-4, 1e6].
+void extreme_dof(Rng& rng, DofProblem& d, Start start, bool asymmetric) {
+  random_dof(rng, d, start, asymmetric);
+  // Rescale each limit independently; the state and target follow their limit's scale.
+  const double sv = log_uniform(rng, -4, 6) / 5.0, sa = log_uniform(rng, -4, 6) / 5.0;
+  const double sj = log_uniform(rng, -4, 6) / 5.0, sp = log_uniform(rng, -4, 6) / 4.0;
+  Limits& l = d.limits;
+  l.v_max *= sv, l.v_min *= sv, l.a_max *= sa, l.a_min *= sa, l.j_max *= sj;
+  // Keep the relations that made the state and target what they are: v relative to the
+  // velocity bounds, a relative to the acceleration bounds; the overshoot/reachability
+  // terms a^2/(2j) change with the scales, so recompute the target velocity and, for
+  // overshoot starts, the velocity.
+  d.current.v *= sv, d.current.a *= sa, d.target.v *= sv, d.target.a *= sa;
+  d.current.p *= sp, d.target.p *= sp;
+  clamp_target(d);
+  if (d.interface == Interface::Position) {
+    if (start == Start::Inside) {
+      const double room = std::sqrt(l.j_max * (l.v_max - l.v_min)) * 0.999;
+      d.current.a = std::clamp(d.current.a, -room, room);
+      const double h0 = d.current.a * d.current.a / (2 * l.j_max);
+      d.current.v = std::clamp(d.current.v, l.v_min + (d.current.a < 0 ? h0 : 0.0),
+                               l.v_max - (d.current.a > 0 ? h0 : 0.0));
+    }
+  }
+}
+
+void discrete_dof(Rng& rng, DofProblem& d) {
+  auto pick = [&](std::initializer_list<double> values) {
+    const std::size_t i = std::uniform_int_distribution<std::size_t>(0, values.size() - 1)(rng);
+    return *(values.begin() + static_cast<std::ptrdiff_t>(i));
+  };
+  d.current = {pick({-1, 0, 1}), pick({-1, 0, 1}), pick({-1, 0, 1})};
+  d.target = {pick({-1, 0, 1}), pick({-1, 0, 1}), pick({-1, 0, 1})};
+  const double v = pick({1, 2}) + std::abs(d.target.v);
+  const double a = pick({1, 2}) + std::abs(d.target.a);
+  d.limits = {v, -v, a, -a, pick({1, 2})};
+}
+
+/// One random case of n DOFs.
+void random_case(Rng& rng, std::size_t n, Case& c) {
+  c.problems.assign(n, DofProblem{});
+  c.collinear = false;
+  const double m = uniform(rng, 0.0, 1.0);
+  c.magnitude = m < 0.45 ? Magnitude::Normal
+                : m < 0.70 ? Magnitude::Scaled
+                : m < 0.90 ? Magnitude::Extreme
+                           : Magnitude::Discrete;
+  const double s = uniform(rng, 0.0, 1.0);
+  c.sync = s < 0.5 ? Synchronization::Time : s < 0.7 ? Synchronization::Phase : Synchronization::None;
+  const double i = uniform(rng, 0.0, 1.0);
+  const int interface_mode = i < 0.55 ? 0 : (i < 0.8 || n == 1) ? 1 : 2;  // pos, vel, mixed
+  // One length and time scale for the whole case (Scaled), with every limit's scale
+  // (L/s^k, k = 0..3) inside [1e-3, 1e5] so that limits stay in [1e-4, 1e6].
+  double L = 1.0, T = 1.0;
+  if (c.magnitude == Magnitude::Scaled) {
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      L = log_uniform(rng, -3, 5);
+      T = log_uniform(rng, -2, 2);
+      const double j = L / (T * T * T);
+      if (L / T >= 1e-3 && L / T <= 1e5 && L / (T * T) >= 1e-3 && L / (T * T) <= 1e5 &&
+          j >= 1e-3 && j <= 1e5) {
+        break;
+      }
+      L = T = 1.0;
+    }
+  }
+  std::string starts;
+  for (std::size_t k = 0; k < n; ++k) {
+    DofProblem& d = c.problems[k];
+    d.interface = interface_mode == 0   ? Interface::Position
+                  : interface_mode == 1 ? Interface::Velocity
+                  : (chance(rng, 0.5) ? Interface::Position : Interface::Velocity);
+    const Start start = random_start(rng, d.interface == Interface::Position);
+    const bool asymmetric = chance(rng, 0.3);
+    for (int attempt = 0;; ++attempt) {
+      switch (c.magnitude) {
+        case Magnitude::Normal: random_dof(rng, d, start, asymmetric); break;
+        case Magnitude::Scaled:
+          random_dof(rng, d, start, asymmetric);
+          scale_dof(d, L, T);
+          clamp_target(d);
+          break;
+        case Magnitude::Extreme: extreme_dof(rng, d, start, asymmetric); break;
+        case Magnitude::Discrete: discrete_dof(rng, d); break;
+      }
+      if (duration_estimate(d) < 1e5 || attempt > 50) break;
+    }
+    d.enabled = n == 1 || !chance(rng, 0.15);
+    starts += std::string(k ? "," : "") + name(start);
+  }
+  if (n > 1 && chance(rng, 0.02)) {
+    for (DofProblem& d : c.problems) d.enabled = false;
+  }
+  c.category = std::string(name(c.magnitude)) + "/" +
+               (interface_mode == 0 ? "position" : interface_mode == 1 ? "velocity" : "mixed") +
+               "/" + (c.sync == Synchronization::Time    ? "time"
+                      : c.sync == Synchronization::Phase ? "phase"
+                                                         : "none");
+}
+
+/// Collinear in-limit position cases: start and target differences, v0, a0, vf, af all
+/// along one direction; symmetric limits; all DOFs enabled; phase synchronization.
+void collinear_case(Rng& rng, std::size_t n, Case& c) {
+  c.problems.assign(n, DofProblem{});
+  c.collinear = true;
+  c.magnitude = Magnitude::Normal;
+  c.sync = Synchronization::Phase;
+  c.category = "collinear/phase";
+  std::vector<double> dir(n);
+  double norm = 0.0;
+  for (double& x : dir) {
+    x = normal(rng, 1.0);
+    norm += x * x;
+  }
+  norm = std::sqrt(norm);
+  for (double& x : dir) x /= norm;
+  // Scalar motion along the line, with limits of the line (the tightest over the DOFs
+  // scaled by |dir|) such that the scalar state is inside them.
+  const double dp = normal(rng, 6.0);
+  const bool moving = chance(rng, 0.5);
+  const double v0 = moving ? normal(rng, 0.3) : 0.0, a0 = moving ? normal(rng, 0.3) : 0.0;
+  const double vf = chance(rng, 0.5) ? normal(rng, 0.3) : 0.0;
+  const double af = chance(rng, 0.5) ? normal(rng, 0.2) : 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    DofProblem& d = c.problems[k];
+    const double p0 = normal(rng, 3.0);
+    d.current = {p0, v0 * dir[k], a0 * dir[k]};
+    d.target = {p0 + dp * dir[k], vf * dir[k], af * dir[k]};
+    const double v = uniform(rng, 1.0, 5.0), a = uniform(rng, 1.0, 5.0), j = uniform(rng, 1.0, 5.0);
+    d.limits = {v, -v, a, -a, j};
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Running and checking.
+
+struct Failure {
+  std::string category;
+  std::string text;
+};
+
+struct Tally {
+  std::mutex mutex;
+  std::atomic<std::uint64_t> cases{0}, failures{0}, blocked{0}, exact_checked{0}, fragile{0};
+  std::string fragile_example;
+  std::map<std::string, std::uint64_t> by_category;
+  std::vector<std::string> shown;
+
+  void fail(const Case& c, std::uint64_t seed, std::uint64_t index, const std::string& what) {
+    failures.fetch_add(1);
+    const std::string line = to_json_line(
+        "prop-" + std::to_string(seed) + "-" + std::to_string(index), c.problems, c.sync);
+    std::lock_guard<std::mutex> lock(mutex);
+    ++by_category[c.category];
+    if (static_cast<int>(shown.size()) < g_config.show) {
+      shown.push_back("seed " + std::to_string(seed) + " index " + std::to_string(index) +
+                      " (" + c.category + "):\n" + what + line + "\n");
+    }
+    if (!g_config.dump.empty()) {
+      std::ofstream out(g_config.dump, std::ios::app);
+      out << line << "\n";
+    }
+  }
+};
+
+/// The planner a test uses: a Generator with a compile-time or run-time DOF count.
+template <std::size_t N>
+struct Planner {
+  Generator<N> generator;
+  InputParameters<N> input;
+  Trajectory<N> trajectory;
+
+  Planner()
+    requires(N != kDynamicDofs)
+  {
+    input.min_velocity = input.max_velocity;
+    input.min_acceleration = input.max_acceleration;
+  }
+  explicit Planner(std::size_t n)
+    requires(N == kDynamicDofs)
+      : generator(n), input(n), trajectory(n) {
+    input.min_velocity = input.max_velocity;
+    input.min_acceleration = input.max_acceleration;
+  }
+
+  Result plan(const Case& c) {
+    for (std::size_t k = 0; k < c.problems.size(); ++k) {
+      const DofProblem& d = c.problems[k];
+      input.current_position[k] = d.current.p;
+      input.current_velocity[k] = d.current.v;
+      input.current_acceleration[k] = d.current.a;
+      input.target_position[k] = d.target.p;
+      input.target_velocity[k] = d.target.v;
+      input.target_acceleration[k] = d.target.a;
+      input.max_velocity[k] = d.limits.v_max;
+      (*input.min_velocity)[k] = d.limits.v_min;
+      input.max_acceleration[k] = d.limits.a_max;
+      (*input.min_acceleration)[k] = d.limits.a_min;
+      input.max_jerk[k] = d.limits.j_max;
+      input.enabled[k] = d.enabled;
+      input.interface[k] = d.interface;
+    }
+    input.synchronization = c.sync;
+    return generator.calculate(input, trajectory);
+  }
+};
+
+/// Everything checked for one case; returns the violations (empty: passed).
+template <std::size_t N>
+std::string check_case(const Case& c, Planner<N>& planner, std::uint64_t index, Tally& tally) {
+  const Result r = planner.plan(c);
+  if (is_error(r)) {
+    return std::string("  result ") + to_string(r) + ": " + planner.generator.error().message +
+           "\n";
+  }
+  const Trajectory<N>& t = planner.trajectory;
+  CheckOptions options;
+  options.sync_velocity_dofs = true;  // design.md: every enabled DOF ends at the duration
+  Report report = check_trajectory<N>(c.problems, c.sync, t, options);
+  // Every 16th passing case also integrated in long double: a trajectory that holds only
+  // under double rounding is counted (reported, not failed: verify_otg.py integrates in
+  // double too).
+  if (report.ok() && index % 16 == 0) {
+    CheckOptions exact = options;
+    exact.exact = true;
+    tally.exact_checked.fetch_add(1);
+    const Report e = check_trajectory<N>(c.problems, c.sync, t, exact);
+    if (!e.ok() && tally.fragile.fetch_add(1) == 0) {
+      std::lock_guard<std::mutex> lock(tally.mutex);
+      tally.fragile_example = e.str() + to_json_line("fragile", c.problems, c.sync) + "\n";
+    }
+  }
+
+  std::size_t enabled = 0;
+  double longest_minimum = 0.0;
+  for (std::size_t k = 0; k < c.problems.size(); ++k) {
+    if (!c.problems[k].enabled) continue;
+    ++enabled;
+    longest_minimum = std::max(longest_minimum, t.minimum_duration(k));
+  }
+  // Each DOF's minimum equals the DOF planned alone.
+  if (enabled > 1 && index % 8 == 0) {
+    for (std::size_t k = 0; k < c.problems.size(); ++k) {
+      if (!c.problems[k].enabled) continue;
+      const Plan alone = plan(c.problems[k], Synchronization::Time);
+      if (is_error(alone.result)) {
+        report.add(static_cast<int>(k), std::string("alone: ") + to_string(alone.result));
+      } else if (!near_rel(alone.duration(), t.minimum_duration(k), 1e-9)) {
+        char buffer[160];
+        std::snprintf(buffer, sizeof buffer, "minimum duration %.17g, planned alone %.17g",
+                      t.minimum_duration(k), alone.duration());
+        report.add(static_cast<int>(k), buffer);
+      }
+    }
+  }
+  // The smallest common duration: durations between the largest minimum and T must be
+  // blocked for some DOF.
+  if (c.sync != Synchronization::None && enabled > 1 &&
+      t.duration() > longest_minimum * (1 + 1e-9) + 1e-12) {
+    tally.blocked.fetch_add(1);
+    for (double T : {longest_minimum, 0.5 * (longest_minimum + t.duration())}) {
+      bool someone_blocks = false;
+      for (std::size_t k = 0; k < c.problems.size() && !someone_blocks; ++k) {
+        if (!c.problems[k].enabled) continue;
+        const double reached = probe(c.problems[k], T);
+        someone_blocks = !(std::abs(reached - T) <= 1e-9 * std::max(1.0, T));
+      }
+      if (!someone_blocks) {
+        char buffer[200];
+        std::snprintf(buffer, sizeof buffer,
+                      "synchronized duration %.17g is not the smallest: every DOF reaches %.17g",
+                      t.duration(), T);
+        report.add(-1, buffer);
+      }
+    }
+  }
+  // Phase synchronization on a straight line.
+  if (c.collinear) {
+    const std::size_t n = c.problems.size();
+    std::vector<double> dp(n);
+    double norm = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      dp[k] = c.problems[k].target.p - c.problems[k].current.p;
+      norm = std::max(norm, std::abs(dp[k]));
+    }
+    if (norm > 1e-6) {
+      std::size_t ref = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (std::abs(dp[k]) > std::abs(dp[ref])) ref = k;
+      }
+      for (int s = 1; s < 16; ++s) {
+        const double time = t.duration() * s / 16.0;
+        const double lambda =
+            (t.at_time(ref, time).p - c.problems[ref].current.p) / dp[ref];
+        for (std::size_t k = 0; k < n; ++k) {
+          const double off = t.at_time(k, time).p - c.problems[k].current.p - lambda * dp[k];
+          if (std::abs(off) > 1e-7 * std::max(1.0, norm)) {
+            char buffer[200];
+            std::snprintf(buffer, sizeof buffer,
+                          "phase synchronization leaves the straight line by %.3g at t = %.6g",
+                          off, time);
+            report.add(static_cast<int>(k), buffer);
+            s = 16;
+            break;
+          }
+        }
+      }
+    }
+  }
+  return report.str();
+}
+
+struct TestSpec {
+  const char* name;
+  double share;         // of the total count
+  std::uint64_t seed;   // base seed
+};
+
+// Shares of the total count: cheap 1-DOF cases get more, 6 and 7 DOFs cost ~6x each.
+constexpr TestSpec kOneDof{"OneDof", 0.40, 1000001};
+constexpr TestSpec kThreeDofs{"ThreeDofs", 0.20, 3000003};
+constexpr TestSpec kSixDofs{"SixDofs", 0.15, 6000006};
+constexpr TestSpec kSevenDofs{"SevenDofs", 0.10, 7000007};
+constexpr TestSpec kRunTime{"RunTimeDofs", 0.10, 9000009};
+constexpr TestSpec kCollinear{"PhaseCollinear", 0.05, 5000005};
+
+std::uint64_t share(const TestSpec& spec) {
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(g_config.count * spec.share));
+}
+
+/// Runs count cases of a test over the configured threads. make(rng, index, case) draws the
+/// case; Planner type fixed per test (N), run-time tests pick a planner per DOF count.
+template <class MakeCase, class Check>
+void run(const TestSpec& spec, MakeCase make, Check check_one) {
+  const std::uint64_t count = share(spec);
+  const std::uint64_t seed = spec.seed + g_config.seed;
+  Tally tally;
+  const unsigned jobs = std::max(1u, g_config.jobs);
+  std::vector<std::thread> threads;
+  for (unsigned job = 0; job < jobs; ++job) {
+    threads.emplace_back([&, job] {
+      auto state = check_one.make_state();
+      Case c;
+      Rng rng;
+      for (std::uint64_t i = job; i < count; i += jobs) {
+        rng.seed(seed + i);
+        make(rng, c);
+        const std::string problems = check_one(state, c, i, tally);
+        tally.cases.fetch_add(1);
+        if (!problems.empty()) tally.fail(c, seed, i, problems);
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  std::string summary;
+  for (const auto& [category, n] : tally.by_category) {
+    summary += "  " + category + ": " + std::to_string(n) + "\n";
+  }
+  std::string shown;
+  for (const std::string& s : tally.shown) shown += s;
+  std::printf("[ property ] %s: %llu cases (seed %llu), %llu failed, %llu hit a blocked "
+              "interval\n",
+              spec.name, static_cast<unsigned long long>(tally.cases.load()),
+              static_cast<unsigned long long>(seed),
+              static_cast<unsigned long long>(tally.failures.load()),
+              static_cast<unsigned long long>(tally.blocked.load()));
+  if (tally.fragile.load() > 0) {
+    std::printf("[ property ] %s: %llu of %llu cases integrated in long double miss (they pass "
+                "only under double rounding), e.g.\n%s",
+                spec.name, static_cast<unsigned long long>(tally.fragile.load()),
+                static_cast<unsigned long long>(tally.exact_checked.load()),
+                tally.fragile_example.c_str());
+  }
+  ::testing::Test::RecordProperty("cases", static_cast<int>(tally.cases.load()));
+  EXPECT_EQ(tally.failures.load(), 0u) << "failures by category:\n"
+                                       << summary << "first failures:\n"
+                                       << shown;
+}
+
+template <std::size_t N>
+struct FixedCheck {
+  Planner<N> make_state() const { return Planner<N>(); }
+  std::string operator()(Planner<N>& p, const Case& c, std::uint64_t i, Tally& t) const {
+    return check_case<N>(c, p, i, t);
+  }
+};
+
+struct DynamicCheck {
+  struct State {
+    std::vector<Planner<kDynamicDofs>> planners;
+  };
+  State make_state() const {
+    State s;
+    for (std::size_t n = 0; n <= 7; ++n) s.planners.emplace_back(n);
+    return s;
+  }
+  std::string operator()(State& s, const Case& c, std::uint64_t i, Tally& t) const {
+    return check_case<kDynamicDofs>(c, s.planners[c.problems.size()], i, t);
+  }
+};
+
+template <std::size_t N>
+void run_fixed(const TestSpec& spec) {
+  run(spec, [](Rng& rng, Case& c) { random_case(rng, N, c); }, FixedCheck<N>{});
+}
+
+TEST(Property, OneDof) { run_fixed<1>(kOneDof); }
+TEST(Property, ThreeDofs) { run_fixed<3>(kThreeDofs); }
+TEST(Property, SixDofs) { run_fixed<6>(kSixDofs); }
+TEST(Property, SevenDofs) { run_fixed<7>(kSevenDofs); }
+
+TEST(Property, RunTimeDofs) {
+  run(kRunTime,
+      [](Rng& rng, Case& c) {
+        random_case(rng, std::uniform_int_distribution<std::size_t>(1, 7)(rng), c);
+      },
+      DynamicCheck{});
+}
+
+TEST(Property, PhaseCollinear) {
+  run(kCollinear,
+      [](Rng& rng, Case& c) {
+        collinear_case(rng, std::uniform_int_distribution<std::size_t>(2, 7)(rng), c);
+      },
+      DynamicCheck{});
+}
+
+TEST(Property, Regressions) {
+  // Cases that once failed, kept as data (one batch-format line each).
+  std::ifstream file(STEADY_OTG_TEST_DATA "/property_regressions.jsonl");
+  if (!file) GTEST_SKIP() << "no regression file";
+  Tally tally;
+  DynamicCheck check;
+  auto state = check.make_state();
+  std::string line;
+  std::uint64_t n = 0;
+  while (std::getline(file, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    OracleCase oc;
+    std::string error;
+    ASSERT_TRUE(parse_case(line, oc, error)) << error << ": " << line;
+    ASSERT_LE(oc.problems.size(), 7u);
+    Case c;
+    c.problems = oc.problems;
+    c.sync = oc.synchronization;
+    c.category = oc.id;
+    const std::string problems = check(state, c, 0, tally);
+    EXPECT_TRUE(problems.empty()) << oc.id << ":\n" << problems << line;
+    ++n;
+  }
+  RecordProperty("cases", static_cast<int>(n));
+}
+
+// ---------------------------------------------------------------------------------------
+// Optimality against a brute-force search (1 DOF, position, inside the limits, af = 0).
+//
+// Every candidate is a velocity change from (v0, a0) to (vp, 0) with its acceleration
+// plateau at a1, a cruise at vp, and a velocity change from (vp, 0) to (vf, 0) with its
+// plateau at a2: a feasible motion whenever the plateaus and the cruise have non-negative
+// lengths and the checker accepts it. The grid over (vp, a1, a2) includes the bounds, so for
+// rest-to-rest motions that reach v_max it contains the optimum itself. Any feasible
+// candidate is an upper bound of the optimal duration: the solver must never be slower.
+
+struct Candidate {
+  std::vector<Segment> segments;
+  double duration = 0.0;
+};
+
+/// Appends the velocity change from (v, a) to (v_to, 0) with plateau acceleration a_p;
+/// false if the plateau would be negative.
+bool velocity_change(double& v, double a, double v_to, double a_p, double j,
+                     std::vector<Segment>& out) {
+  if (a_p == 0.0) return false;
+  const double t1 = std::abs(a_p - a) / j, t3 = std::abs(a_p) / j;
+  const double dv = (a + a_p) / 2 * t1 + a_p / 2 * t3;
+  const double t2 = (v_to - v - dv) / a_p;
+  if (t2 < 0.0) return false;
+  out.push_back({t1, a_p > a ? j : -j});
+  out.push_back({t2, 0.0});
+  out.push_back({t3, a_p > 0 ? -j : j});
+  v = v_to;
+  return true;
+}
+
+double brute_force(const DofProblem& d, int grid_v, int grid_a) {
+  const Limits& l = d.limits;
+  const double j = l.j_max;
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<Segment> segs;
+  std::vector<double> accels;
+  for (int i = 0; i <= grid_a; ++i) {
+    const double f = static_cast<double>(i) / grid_a;
+    if (f > 0.0) accels.push_back(f * l.a_max);
+    if (f > 0.0) accels.push_back(f * l.a_min);
+  }
+  const DofProblem one[] = {d};
+  for (int iv = 0; iv <= grid_v; ++iv) {
+    const double vp = l.v_min + (l.v_max - l.v_min) * iv / grid_v;
+    if (vp == 0.0) continue;
+    for (double a1 : accels) {
+      segs.clear();
+      double v = d.current.v;
+      if (!velocity_change(v, d.current.a, vp, a1, j, segs)) continue;
+      const std::size_t first = segs.size();
+      for (double a2 : accels) {
+        segs.resize(first);
+        double w = vp;
+        if (!velocity_change(w, 0.0, d.target.v, a2, j, segs)) continue;
+        // Cruise between the two changes, from the distance left.
+        State s = d.current;
+        double t = 0.0;
+        for (const Segment& g : segs) s = integrate(s, g.jerk, g.duration), t += g.duration;
+        const double cruise = (d.target.p - s.p) / vp;
+        if (cruise < 0.0 || t + cruise >= best) continue;
+        std::vector<Segment> full(segs.begin(), segs.begin() + static_cast<std::ptrdiff_t>(first));
+        full.push_back({cruise, 0.0});
+        full.insert(full.end(), segs.begin() + static_cast<std::ptrdiff_t>(first), segs.end());
+        const Motion m{full, std::nullopt};
+        const Report r = check_motion(one, Synchronization::Time, t + cruise,
+                                      std::span<const Motion>(&m, 1));
+        if (r.ok()) best = t + cruise;
+      }
+    }
+  }
+  return best;
+}
+
+TEST(Property, NeverSlowerThanABruteForceSearch) {
+  const std::uint64_t count = std::max<std::uint64_t>(50, g_config.count / 2000);
+  const std::uint64_t seed = 4000004 + g_config.seed;
+  std::uint64_t failures = 0, bounded = 0;
+  std::string shown;
+  Rng rng;
+  for (std::uint64_t i = 0; i < count; ++i) {
+    rng.seed(seed + i);
+    DofProblem d;
+    random_dof(rng, d, chance(rng, 0.5) ? Start::Rest : Start::Inside, chance(rng, 0.3));
+    d.target.a = 0.0;
+    d.target.v = chance(rng, 0.5) ? 0.0 : uniform(rng, d.limits.v_min, d.limits.v_max);
+    const Plan p = plan(d);
+    if (is_error(p.result)) {
+      ++failures;
+      shown += std::string("  ") + to_string(p.result) + ": " +
+               to_json_line("brute-" + std::to_string(i), {&d, 1}, Synchronization::Time) + "\n";
+      continue;
+    }
+    const double ub = brute_force(d, 120, 12);
+    if (!std::isfinite(ub)) continue;
+    ++bounded;
+    if (p.duration() > ub * (1 + 1e-9) + 1e-12) {
+      ++failures;
+      if (failures <= 8) {
+        char buffer[160];
+        std::snprintf(buffer, sizeof buffer, "  duration %.17g, brute force found %.17g: ",
+                      p.duration(), ub);
+        shown += buffer +
+                 to_json_line("brute-" + std::to_string(i), {&d, 1}, Synchronization::Time) + "\n";
+      }
+    }
+  }
+  std::printf("[ property ] NeverSlowerThanABruteForceSearch: %llu cases, %llu with a bound, "
+              "%llu failed\n",
+              static_cast<unsigned long long>(count), static_cast<unsigned long long>(bounded),
+              static_cast<unsigned long long>(failures));
+  EXPECT_EQ(failures, 0u) << shown;
+  EXPECT_GT(bounded, count / 2);
+}
+
+TEST(Property, BruteForceFindsTheKnownOptimum) {
+  // The search itself: rest to rest over 10 with v 2, a 1, j 1 has the optimum 8 on the grid.
+  const DofProblem d = make_dof({0, 0, 0}, {10, 0, 0}, 2, 1, 1);
+  EXPECT_NEAR(brute_force(d, 120, 12), 8.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace steady::otg::testing
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  using steady::otg::testing::g_config;
+  auto env = [](const char* name) -> const char* { return std::getenv(name); };
+  if (const char* s = env("STEADY_PROPERTY_COUNT")) g_config.count = std::strtoull(s, nullptr, 10);
+  if (const char* s = env("STEADY_PROPERTY_SEED")) g_config.seed = std::strtoull(s, nullptr, 10);
+  if (const char* s = env("STEADY_PROPERTY_JOBS")) g_config.jobs = static_cast<unsigned>(std::atoi(s));
+  if (const char* s = env("STEADY_PROPERTY_DUMP")) g_config.dump = s;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (arg == "--count" && has_value) g_config.count = std::strtoull(argv[++i], nullptr, 10);
+    else if (arg == "--seed" && has_value) g_config.seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (arg == "--jobs" && has_value) g_config.jobs = static_cast<unsigned>(std::atoi(argv[++i]));
+    else if (arg == "--show" && has_value) g_config.show = std::atoi(argv[++i]);
+    else if (arg == "--dump" && has_value) g_config.dump = argv[++i];
+    else {
+      std::fprintf(stderr, "unknown argument %s (use --count N, --seed S, --jobs J, --show K, --dump FILE)\n",
+                   arg.c_str());
+      return 2;
+    }
+  }
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,132 @@
+// Hand-derived cases of the velocity interface (the paper's velocity-based OTG), through the
+// public calculate() API. Expected numbers are derived in the comment beside each assertion.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "test_util.hpp"
+
+namespace steady::otg::testing {
+namespace {
+
+constexpr double kTol = 1e-10;
+
+TEST(VelocitySolver, TrapezoidalAcceleration) {
+  // PosTrap: 0 -> 3 with a 1, j 1: ramp 1 s (dv 1/2), plateau 2 s (dv 2), ramp 1 s (dv 1/2).
+  // T = dv/a + a/j = 3 + 1 = 4. At t = 1: (v 1/2, a 1); t = 3: (v 5/2, a 1).
+  const DofProblem d = make_velocity_dof(0, 0, 3, 0, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 4.0, kTol));
+  EXPECT_TRUE(near_rel(p.at(0, 1.0).v, 0.5, 1e-9));
+  EXPECT_TRUE(near_rel(p.at(0, 1.0).a, 1.0, 1e-9));
+  EXPECT_TRUE(near_rel(p.at(0, 3.0).v, 2.5, 1e-9));
+  EXPECT_TRUE(near_rel(p.at(0, 4.0).v, 3.0, 1e-9));
+  EXPECT_TRUE(near_rel(p.at(0, 4.0).a, 0.0, 1e-9));
+  // Position is free but integrates: p(4) = integral of v = 3 * 4 / 2 (symmetric) = 6.
+  EXPECT_TRUE(near_rel(p.at(0, 4.0).p, 6.0, 1e-9));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(VelocitySolver, TriangularAcceleration) {
+  // PosTri: 0 -> 1/2 with a 1, j 1: a_max not reached (a^2/j = 1 > 1/2); ramps of
+  // tau = sqrt(dv/j) = sqrt(1/2): T = 2 tau = sqrt(2), peak a = tau.
+  const DofProblem d = make_velocity_dof(0, 0, 0.5, 0, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), std::sqrt(2.0), kTol));
+  EXPECT_TRUE(near_rel(p.at(0, std::sqrt(0.5)).a, std::sqrt(0.5), 1e-9));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(VelocitySolver, NegativeChangeWithAsymmetricLimits) {
+  // NegTrap: 0 -> -3 with a_min -1/2, a_max 2, j 1: a_min reached (a_min^2/j = 1/4 < 3).
+  // T = |dv|/|a_min| + |a_min|/j = 6 + 1/2 = 6.5.
+  DofProblem d = make_velocity_dof(0, 0, -3, 0, 2, 1);
+  d.limits.a_min = -0.5;
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 6.5, kTol));
+  EXPECT_TRUE(near_rel(p.at(0, 3.0).a, -0.5, 1e-9));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(VelocitySolver, HoldTheAccelerationLimit) {
+  // (v 0, a 1) -> (v 1, a 1) with a_max 1: dv/dt <= 1 needs T >= 1, and a = 1 held for 1 s
+  // does it: T = 1.
+  const DofProblem d = make_velocity_dof(0, 1, 1, 1, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 1.0, kTol));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(VelocitySolver, AccelerationChangeOnly) {
+  // (v 0, a 1/2) -> (v 0, a -1/2), a 1, j 1: the change of a by 1 needs T >= 1; jerk -1 for
+  // 1 s does it and changes v by the mean acceleration (0) times 1: T = 1.
+  const DofProblem d = make_velocity_dof(0, 0.5, 0, -0.5, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 1.0, kTol));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(VelocitySolver, AlreadyThere) {
+  // At the target velocity with zero acceleration: T = 0 whatever the position.
+  const DofProblem d = make_velocity_dof(1.5, 0, 1.5, 0, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_EQ(p.duration(), 0.0);
+  EXPECT_TRUE(near_rel(p.at(0, 2.0).p, 3.0, 1e-12));  // keeps moving at 1.5
+}
+
+TEST(VelocitySolver, AccelerationAboveTheLimitThenPlateau) {
+  // PosLin then PosTrap: (v 0, a 3), a_max 1, j 1 -> (v 6.5, a 0). The acceleration comes down
+  // at full jerk to 1 in 2 s (v rises by (3 + 1)/2 * 2 = 4), holds 1 for t s, then ramps to 0
+  // in 1 s (v + 1/2): 4 + t + 1/2 = 6.5 -> t = 2, T = 2 + 2 + 1 = 5.
+  const DofProblem d = make_velocity_dof(0, 3, 6.5, 0, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 5.0, kTol));
+  EXPECT_TRUE(near_rel(p.at(0, 2.0).v, 4.0, 1e-9));
+  EXPECT_TRUE(near_rel(p.at(0, 2.0).a, 1.0, 1e-9));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(VelocitySolver, OvershootingVelocityComesBack) {
+  // NegTri after a positive a0: (v 0, a 1) -> (v 0, a 0), a 1, j 1. Ramping a to 0 takes 1 s
+  // and raises v to 1/2; coming back by 1/2 with a triangle takes 2 sqrt(1/2) = sqrt(2).
+  // Lower bound: any motion with a(0) = 1 raises v by >= 1/2 first, so T = 1 + sqrt(2).
+  const DofProblem d = make_velocity_dof(0, 1, 0, 0, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 1.0 + std::sqrt(2.0), kTol));
+  EXPECT_TRUE(near_rel(p.at(0, 1.0).v, 0.5, 1e-9));
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+TEST(VelocitySolver, TimeSynchronizedDofsEndTogether) {
+  // Two velocity DOFs: 0 -> 3 (T = 4, first case) and 0 -> 1/2 (T = sqrt(2)); with time
+  // synchronization both end at 4 (design.md: every enabled DOF's segments add up to the
+  // duration). The slower one's free parameter: a lower plateau.
+  const DofProblem dofs[] = {make_velocity_dof(0, 0, 3, 0, 1, 1),
+                             make_velocity_dof(0, 0, 0.5, 0, 1, 1)};
+  const Plan p = plan(dofs, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 4.0, kTol));
+  EXPECT_TRUE(near_rel(p.minimum[1], std::sqrt(2.0), kTol));
+  CheckOptions o;
+  o.sync_velocity_dofs = true;
+  const Report r = check_plan(dofs, Synchronization::Time, p, o);
+  EXPECT_TRUE(r.ok()) << r.str();
+  // Without synchronization DOF 1 takes its own sqrt(2).
+  const Plan q = plan(dofs, Synchronization::None);
+  ASSERT_EQ(q.result, Result::Working) << q.error.message;
+  EXPECT_TRUE(near_rel(q.profiles[1].duration(), std::sqrt(2.0), kTol));
+  EXPECT_TRUE(check_plan(dofs, Synchronization::None, q).ok());
+}
+
+}  // namespace
+}  // namespace steady::otg::testing
