@@ -35,6 +35,3 @@ target_compile_features(steady_sim PUBLIC cxx_std_20)
 target_link_libraries(steady_sim
   PUBLIC steady::control steady::otg mujoco::mujoco Eigen3::Eigen yaml-cpp
   PRIVATE ${orocos_kdl_LIBRARIES} $<BUILD_INTERFACE:steady_warnings>)
-# The models and scenarios shipped with the sources (apps and tests find them here).
-target_compile_definitions(steady_sim PUBLIC
-  STEADY_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Geometry>
+
 namespace steady::sim {
 namespace {
 
@@ -70,16 +72,17 @@ Eigen::Vector3d SensorSuite::project(const PlantReadout& r, const Eigen::Vector3
   return {k.cx + k.focal * p_C.x() / p_C.z(), k.cy + k.focal * p_C.y() / p_C.z(), p_C.z()};
 }
 
-std::array<double, kSensorChannels> SensorSuite::physical(const PlantReadout& r) const {
+std::array<double, kSensorChannels> SensorSuite::physical(const PlantReadout& r,
+                                                          const Eigen::Vector3d& a_WT) const {
   std::array<double, kSensorChannels> out{};
   auto set = [&out](SensorChannel c, double v) { out[static_cast<std::size_t>(c)] = v; };
 
-  // Force/torque: the sensor reads the wrench of the flange on the tool (frame S). For the
-  // tool at rest, f_flange + f_contact + m g = 0; the wrench the tool applies to the
-  // environment is -f_contact = f_flange + m g, with m the controller's tool estimate.
+  // Force/torque: the sensor reads the wrench of the flange on the tool (frame S):
+  // f_flange + f_contact + m g = m a, so the force the tool applies to the environment is
+  // -f_contact = f_flange + m (g - a), with m the controller's tool estimate.
   const Eigen::Vector3d g_W(0.0, 0.0, -kGravity);
   const Eigen::Vector3d c_W = r.R_WS * tool_.com;
-  const Eigen::Vector3d f_env = r.R_WS * r.force_S + tool_.mass * g_W;
+  const Eigen::Vector3d f_env = r.R_WS * r.force_S + tool_.mass * (g_W - a_WT);
   const Eigen::Vector3d tau_env_S = r.R_WS * r.torque_S + c_W.cross(tool_.mass * g_W);
   const Eigen::Vector3d r_ST = r.R_WS * p_FT_;
   const Eigen::Vector3d tau_env_T = tau_env_S - r_ST.cross(f_env);
@@ -117,10 +120,10 @@ std::array<double, kSensorChannels> SensorSuite::physical(const PlantReadout& r)
   return out;
 }
 
-void SensorSuite::read(const PlantReadout& readout, std::uint64_t cycle, std::mt19937_64& rng,
-                       SensorReadings& out) {
+void SensorSuite::read(const PlantReadout& readout, const Eigen::Vector3d& a_WT,
+                       std::uint64_t cycle, std::mt19937_64& rng, SensorReadings& out) {
   head_ = (head_ + 1) % kMaxLatency;
-  history_[head_] = physical(readout);
+  history_[head_] = physical(readout, a_WT);
   filled_ = std::min(filled_ + 1, kMaxLatency);
 
   std::normal_distribution<double> normal(0.0, 1.0);

@@ -30,14 +30,6 @@ std::vector<std::string> dof_names(control::DofSet dofs) {
   return out;
 }
 
-std::vector<std::string> dof_names(const DofFlags& flags) {
-  std::vector<std::string> out;
-  for (std::size_t k = 0; k < kCartesianDofs; ++k) {
-    if (flags[k]) out.emplace_back(kCartesianDofNames[k]);
-  }
-  return out;
-}
-
 control::DofSet to_set(const DofFlags& flags) {
   control::DofSet s;
   for (std::size_t k = 0; k < kCartesianDofs; ++k) s.set(k, flags[k]);
@@ -192,7 +184,7 @@ void Simulation::Impl::build() {
 
   // Signals of the start, then activation from the start pose at rest.
   SensorReadings readings;
-  sensors.read(arm.readout(), 0, rng, readings);
+  sensors.read(arm.readout(), Eigen::Vector3d::Zero(), 0, rng, readings);
   signals.dofs = kCartesianDofs;
   signals.features = kCartesianDofs;
   fill_signals(readings, x0, Vector6::Zero());
@@ -229,6 +221,11 @@ void Simulation::Impl::build_submodules() {
         // that L = diag(L_uv, I4) is square: the (u, v) block maps x, y (numerically at the
         // start pose); z and the rotations get zero feature error.
         const Eigen::Matrix2d L_uv = image_interaction(arm.readout());
+        if (!L_uv.allFinite()) {
+          throw std::invalid_argument("submodule " + spec.name +
+                                      ": the visual target is not in the camera image at the "
+                                      "start pose");
+        }
         control::VisualServo::Config c;
         c.features = kCartesianDofs;
         c.gain = spec.servo_gain;
@@ -456,11 +453,11 @@ void Simulation::Impl::drain_events() {
     s.reason = e.reason != nullptr ? e.reason : "";
     s.from = std::string(e.from.view());
     s.to = std::string(e.to.view());
-    const bool takeover = e.kind == control::EventKind::Takeover ||
-                          e.kind == control::EventKind::Guard ||
-                          e.kind == control::EventKind::Escalation;
+    const bool is_takeover = e.kind == control::EventKind::Takeover ||
+                             e.kind == control::EventKind::Guard ||
+                             e.kind == control::EventKind::Escalation;
     events.push_back(std::move(s));
-    if (takeover && takeover_computed) {
+    if (is_takeover && takeover_computed) {
       SimEvent l;
       l.time = e.time;
       l.cycle = e.cycle;
@@ -484,7 +481,9 @@ bool Simulation::Impl::step() {
 
   // (mjData) => sensors, noise, faults => readings
   SensorReadings readings;
-  sensors.read(arm.readout(), cycle, rng, readings);
+  const std::span<const otg::State> last = supervisor.command();
+  const Eigen::Vector3d a_WT(last[0].a, last[1].a, last[2].a);
+  sensors.read(arm.readout(), a_WT, cycle, rng, readings);
   faults.apply(t, dt, readings, rng);
   for (std::size_t f = 0; f < scenario.faults.size(); ++f) {
     const bool on = faults.active()[f];
@@ -603,6 +602,7 @@ RunSummary Simulation::summary() const {
   out.seed = m.options.seed.value_or(s.seed);
   out.supervisor = m.options.supervisor;
   out.simulated = static_cast<double>(m.records.size()) * s.cycle_time;
+  out.cycle_time = s.cycle_time;
   out.v_max = s.max_velocity;
   out.a_max = s.max_acceleration;
   out.j_max = s.max_jerk;
@@ -678,6 +678,19 @@ RunSummary Simulation::summary() const {
       out.safe_pose_error =
           std::max(out.safe_pose_error, std::abs(m.records.back().cmd_p[k] - target));
     }
+    const bool all = std::all_of(out.arrival_time.begin(), out.arrival_time.end(),
+                                 [](const std::optional<double>& a) { return a.has_value(); });
+    if (all) {
+      double first = std::numeric_limits<double>::infinity();
+      double last = -first;
+      for (const std::optional<double>& a : out.arrival_time) {
+        if (*a <= t0) continue;  // was there already
+        first = std::min(first, *a);
+        last = std::max(last, *a);
+      }
+      out.arrival = last > t0 ? last : t0;
+      out.arrival_spread = last > first ? last - first : 0.0;
+    }
   }
   return out;
 }
@@ -713,21 +726,13 @@ std::string format_summary(const RunSummary& s) {
       add(std::snprintf(line, sizeof(line), "rest       t = %.3f s (%.3f s after the detection), |v_cmd| < 1e-6\n",
                         *s.rest_time, *s.rest_time - *s.takeover_time));
     }
-    bool all_arrived = true;
-    double first = std::numeric_limits<double>::infinity(), last = -first;
-    for (const auto& a : s.arrival_time) {
-      all_arrived = all_arrived && a.has_value();
-      if (a) {
-        first = std::min(first, *a);
-        last = std::max(last, *a);
-      }
-    }
     if (s.backup == "position_otg") {
-      if (all_arrived) {
+      if (s.arrival) {
         add(std::snprintf(line, sizeof(line),
-                          "arrival    t = %.3f s (%.3f s after the detection), DOFs within %.0f cycle(s); pose error %.2g\n",
-                          last, last - *s.takeover_time, std::round((last - first) * 1000.0),
-                          s.safe_pose_error));
+                          "arrival    t = %.3f s (%.3f s after the detection), the moving DOFs "
+                          "within %.0f cycle(s); pose error %.2g\n",
+                          *s.arrival, *s.arrival - *s.takeover_time,
+                          std::round(s.arrival_spread / s.cycle_time), s.safe_pose_error));
       } else {
         add(std::snprintf(line, sizeof(line), "arrival    not reached (pose error %.3g)\n",
                           s.safe_pose_error));

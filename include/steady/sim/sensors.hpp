@@ -7,7 +7,9 @@
 //
 // - force/torque at the flange: the wrench the tool applies to the environment, in the
 //   world frame, torques about the TCP. The tool's weight is compensated with the
-//   controller's estimate of the tool (so a mass error shows as a small offset).
+//   controller's estimate of the tool (so a mass error shows as a small offset), and so is
+//   its inertia, m·a, with the TCP acceleration the controller commanded last (the sensor
+//   would otherwise read several newtons whenever the arm accelerates).
 // - rangefinder: MuJoCo's ray distance (nothing hit reads as the top of the range).
 // - camera: pinhole projection of the target's four marker points; features are their
 //   centroid (u, v) and mean side length, in pixels. No rendering.
@@ -61,11 +63,13 @@ class SensorSuite {
   SensorSuite(const SensorSuiteConfig& config, const LinkInertia& tool,
               const Eigen::Vector3d& p_FT, double cycle_time);
 
-  /// The physical (noise-free, undelayed) channel values of this readout.
-  std::array<double, kSensorChannels> physical(const PlantReadout& readout) const;
+  /// The physical (noise-free, undelayed) channel values of this readout; a_WT is the TCP
+  /// acceleration used for the tool's inertia.
+  std::array<double, kSensorChannels> physical(
+      const PlantReadout& readout, const Eigen::Vector3d& a_WT = Eigen::Vector3d::Zero()) const;
   /// One cycle: latency, sample-and-hold, noise, range. cycle is the control cycle index.
-  void read(const PlantReadout& readout, std::uint64_t cycle, std::mt19937_64& rng,
-            SensorReadings& out);
+  void read(const PlantReadout& readout, const Eigen::Vector3d& a_WT, std::uint64_t cycle,
+            std::mt19937_64& rng, SensorReadings& out);
 
   /// Projects a world point with the camera pose of the readout: (u, v) [px], and depth [m].
   Eigen::Vector3d project(const PlantReadout& readout, const Eigen::Vector3d& p_W) const;

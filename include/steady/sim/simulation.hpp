@@ -38,6 +38,7 @@ struct RunSummary {
   std::uint64_t seed{0};
   bool supervisor{true};
   double simulated{0.0};     ///< [s]
+  double cycle_time{0.001};  ///< [s]
   double wall_seconds{0.0};  ///< filled by the caller that timed run()
 
   std::optional<double> detection_time;  ///< first detection [s]
@@ -53,8 +54,13 @@ struct RunSummary {
 
   /// Velocity backup: first time from which every commanded |v| < 1e-6 for good.
   std::optional<double> rest_time;
-  /// Position backup: per DOF, first time from which the command stays at the safe pose.
+  /// Position backup: per DOF, first time from which the command stays at the safe pose
+  /// (the takeover time for a DOF that was there already).
   std::array<std::optional<double>, kCartesianDofs> arrival_time{};
+  /// When the last DOF arrived, and the spread of the arrivals of the DOFs that had to move
+  /// [s] (0 when at most one moved).
+  std::optional<double> arrival;
+  double arrival_spread{0.0};
   /// Largest distance of the final command from the safe pose.
   double safe_pose_error{0.0};
 
