@@ -15,7 +15,7 @@ void Submodule::configure(const SubmoduleSetup& setup) {
                                 std::to_string(kMaxDofs));
   }
   if (!(setup.cycle_time > 0.0) || !std::isfinite(setup.cycle_time)) {
-    throw_invalid(name(), "cycle time", 0, setup.cycle_time);
+    throw_invalid_value(name(), "cycle time", setup.cycle_time);
   }
   if (setup.limits.size() < setup.dofs) {
     throw std::invalid_argument(std::string(name()) + ": " + std::to_string(setup.limits.size()) +
@@ -45,6 +45,7 @@ void Submodule::activate(DofSet dofs, std::span<const otg::State> commanded,
 
 SubmoduleStatus Submodule::update(const SubmoduleContext& context, DofSet owned,
                                   std::span<otg::State> command) noexcept {
+  failed_.clear();
   return on_update(context, owned, command);
 }
 

@@ -73,14 +73,14 @@ void Supervisor::configure(const SupervisorConfig& config) {
                                 std::to_string(kMaxDofs));
   }
   if (!(config.cycle_time > 0.0) || !std::isfinite(config.cycle_time)) {
-    throw_invalid("supervisor", "cycle_time", 0, config.cycle_time);
+    throw_invalid_value("supervisor", "cycle_time", config.cycle_time);
   }
   if (config.backup == Backup::Default) {
     throw std::invalid_argument("supervisor: backup must be Velocity, Position or "
                                 "VelocityThenPosition (Default is a per-detector option)");
   }
   if (!(config.guard_factor >= 1.0) || !std::isfinite(config.guard_factor)) {
-    throw_invalid("supervisor", "guard_factor", 0, config.guard_factor);
+    throw_invalid_value("supervisor", "guard_factor", config.guard_factor);
   }
   for (std::size_t k = 0; k < n; ++k) {
     const MotionLimits& l = config.limits[k];
@@ -272,6 +272,7 @@ void Supervisor::update_submodules(const CycleView& view) noexcept {
 
   // (σ', signals, last command) => closed-loop and task submodules => (command)
   DofSet closed_loop{};
+  DofSet failed{};
   for (std::size_t id = kFirstUserSubmodule; id < submodule_count_; ++id) {
     const DofSet owned = owned_by(static_cast<SubmoduleId>(id));
     if (owned.empty()) continue;
@@ -280,9 +281,11 @@ void Supervisor::update_submodules(const CycleView& view) noexcept {
       emit(EventKind::SubmoduleError, owned, submodules_[id]->c_name(), "", 0.0, 0.0,
            static_cast<SubmoduleId>(id), kNoSubmodule);
     }
+    failed |= submodules_[id]->failed() & owned;
   }
-  // (command, last command) => guard => a bad DOF is taken over from its last command
-  const DofSet bad = guard(closed_loop, view.dt);
+  // (command, last command, failures) => guard => a bad DOF is taken over from its last
+  // command
+  const DofSet bad = guard(closed_loop, view.dt) | failed;
   if (!bad.empty()) {
     for (std::size_t k : bad) {
       command_[k] = last_command_[k];

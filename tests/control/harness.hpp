@@ -28,8 +28,10 @@ class Loop {
   Loop(Supervisor& supervisor, Plant& plant) : supervisor_(supervisor), plant_(plant) {}
 
   /// Puts plant and command at `state` and activates the supervisor.
-  bool start(std::span<const otg::State> state) {
-    plant_.reset(state);
+  bool start(std::span<const otg::State> state) { return start(state, state); }
+  /// Commands `command` with the plant at `plant` (e.g. in equilibrium against a contact).
+  bool start(std::span<const otg::State> state, std::span<const otg::State> plant) {
+    plant_.reset(plant);
     plant_.read(signals_);
     std::fill(takeover_cycle_.begin(), takeover_cycle_.end(), -1);
     return supervisor_.activate(state, signals_);

@@ -34,8 +34,10 @@ TEST(WorkspaceDetector, PredictiveUsesTheStoppingDistance) {
   c.hi[0] = 1.0;
   WorkspaceDetector d(c);
   d.configure(f.detector_setup());
-  // At v = 1 m/s (a_max 10, j_max 100) the stop takes 0.1 m (test_tracking derives it):
-  // from 0.85 it would end at 0.95, inside; from 0.95 at 1.05, outside.
+  // At v = 1 m/s (a_max 10, j_max 100) the stop takes 0.1 m (test_tracking derives it);
+  // the detector looks one cycle ahead at full jerk, which adds about 2 mm: v·dt = 1 mm
+  // for the cycle, and v·(a/j) = 1 mm to take back the a = j·dt = 0.1 m/s² gained. From
+  // 0.85 the stop would end near 0.952, inside; from 0.95 near 1.052, outside.
   f.command[0] = {0.85, 1.0, 0.0};
   DetectorOutput out;
   d.evaluate(f.view(), out);
@@ -43,7 +45,7 @@ TEST(WorkspaceDetector, PredictiveUsesTheStoppingDistance) {
   f.command[0] = {0.95, 1.0, 0.0};
   d.evaluate(f.view(), out);
   ASSERT_TRUE(out.fired.contains(0));
-  EXPECT_NEAR(out.value[0], 1.05, 1e-12);
+  EXPECT_NEAR(out.value[0], 1.052, 1e-4);
   // Moving away from the bound predicts nothing bad.
   f.command[0] = {0.95, -1.0, 0.0};
   d.evaluate(f.view(), out);

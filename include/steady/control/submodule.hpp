@@ -94,17 +94,22 @@ class Submodule {
 
   /// DOFs whose motion is complete after the last update (set-point reached and held).
   DofSet finished() const noexcept { return finished_; }
+  /// DOFs the last update could not compute (e.g. a non-finite sensor reading). Their
+  /// command is a safe stop; the supervisor hands them to a backup in the same cycle.
+  DofSet failed() const noexcept { return failed_; }
 
  protected:
   virtual void on_configure(const SubmoduleSetup& /*setup*/) {}
   virtual void on_activate(DofSet /*dofs*/, std::span<const otg::State> /*commanded*/,
                            const Signals& /*signals*/) noexcept {}
-  /// Writes command[k] for every k in owned; marks finished DOFs with set_finished.
+  /// Writes command[k] for every k in owned; marks finished DOFs with set_finished and DOFs
+  /// it cannot compute with mark_failed.
   virtual SubmoduleStatus on_update(const SubmoduleContext& context, DofSet owned,
                                     std::span<otg::State> command) noexcept = 0;
 
   void set_finished(std::size_t dof, bool finished) noexcept { finished_.set(dof, finished); }
   void set_finished(DofSet dofs) noexcept { finished_ = dofs; }
+  void mark_failed(std::size_t dof) noexcept { failed_.insert(dof); }
 
  private:
   FixedName name_;
@@ -114,6 +119,7 @@ class Submodule {
   std::array<MotionLimits, kMaxDofs> limits_{};
   std::array<Setpoint, kMaxDofs> setpoints_{};
   DofSet finished_{};
+  DofSet failed_{};
 };
 
 }  // namespace steady::control

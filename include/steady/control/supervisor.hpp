@@ -91,8 +91,10 @@ struct SupervisorConfig {
   std::array<double, kMaxDofs> safe_position{};
   std::array<double, kMaxDofs> safe_velocity{};
   std::array<double, kMaxDofs> safe_acceleration{};
-  /// Synchronization of the two backups.
-  otg::Synchronization velocity_synchronization{otg::Synchronization::Time};
+  /// Synchronization of the two backups. The velocity OTG defaults to None: every DOF
+  /// stops as fast as it can, so that a predicted stopping distance (workspace detector)
+  /// holds; Time would stretch the faster DOFs' stops and lengthen them.
+  otg::Synchronization velocity_synchronization{otg::Synchronization::None};
   otg::Synchronization position_synchronization{otg::Synchronization::Time};
   /// Optional limits at takeover.
   TakeoverLimits takeover_limits{};

@@ -21,12 +21,19 @@ void DistanceControl::on_configure(const SubmoduleSetup& setup) {
 // (distance reading, distance set-point, last command) => P law => (command)
 SubmoduleStatus DistanceControl::on_update(const SubmoduleContext& context, DofSet owned,
                                            std::span<otg::State> command) noexcept {
+  SubmoduleStatus status = SubmoduleStatus::Working;
   for (std::size_t k : owned) {
-    const double error = context.signals.value(Channel::Distance, k) - setpoint(k).value;
-    const double v_des = config_.gain[k] * config_.direction[k] * error;
+    const double distance = context.signals.value(Channel::Distance, k);
+    if (!std::isfinite(distance)) {
+      command[k] = step_toward_velocity(command[k], 0.0, limits(k), context.dt);
+      mark_failed(k);
+      status = SubmoduleStatus::Error;
+      continue;
+    }
+    const double v_des = config_.gain[k] * config_.direction[k] * (distance - setpoint(k).value);
     command[k] = step_toward_velocity(command[k], v_des, limits(k), context.dt);
   }
-  return SubmoduleStatus::Working;
+  return status;
 }
 
 }  // namespace steady::control

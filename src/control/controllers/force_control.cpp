@@ -21,12 +21,21 @@ void ForceControl::on_configure(const SubmoduleSetup& setup) {
 // (force reading, force set-point, last command) => admittance => (command)
 SubmoduleStatus ForceControl::on_update(const SubmoduleContext& context, DofSet owned,
                                         std::span<otg::State> command) noexcept {
+  SubmoduleStatus status = SubmoduleStatus::Working;
   for (std::size_t k : owned) {
-    const double force_error = setpoint(k).value - context.signals.value(Channel::Force, k);
+    const double force = context.signals.value(Channel::Force, k);
+    if (!std::isfinite(force)) {
+      // No valid reading: stop, and let the supervisor hand the DOF to a backup.
+      command[k] = step_toward_velocity(command[k], 0.0, limits(k), context.dt);
+      mark_failed(k);
+      status = SubmoduleStatus::Error;
+      continue;
+    }
+    const double force_error = setpoint(k).value - force;
     const double a_des = config_.gain[k] * force_error - config_.damping[k] * command[k].v;
     command[k] = step_toward_acceleration(command[k], a_des, limits(k), context.dt);
   }
-  return SubmoduleStatus::Working;
+  return status;
 }
 
 }  // namespace steady::control

@@ -62,7 +62,7 @@ void VisualServo::on_configure(const SubmoduleSetup& setup) {
                                 ")");
   }
   if (!(config_.gain > 0.0) || !std::isfinite(config_.gain)) {
-    throw_invalid(name(), "gain", 0, config_.gain);
+    throw_invalid_value(name(), "gain", config_.gain);
   }
   // L, m × n, row-major with row length n.
   std::array<double, kMaxDofs * kMaxDofs> l{};
@@ -100,14 +100,22 @@ void VisualServo::on_configure(const SubmoduleSetup& setup) {
 // (feature errors, last command) => v = -λ L⁺ e => jerk-limited step => (command)
 SubmoduleStatus VisualServo::on_update(const SubmoduleContext& context, DofSet owned,
                                        std::span<otg::State> command) noexcept {
+  SubmoduleStatus status = SubmoduleStatus::Working;
   for (std::size_t k : owned) {
     double v_des = 0.0;
     for (std::size_t i = 0; i < features_; ++i) {
       v_des -= pinv_[k * kMaxDofs + i] * context.signals.value(Channel::Feature, i);
     }
+    if (!std::isfinite(v_des)) {
+      // A non-finite feature reaches every DOF it has a weight for.
+      command[k] = step_toward_velocity(command[k], 0.0, limits(k), context.dt);
+      mark_failed(k);
+      status = SubmoduleStatus::Error;
+      continue;
+    }
     command[k] = step_toward_velocity(command[k], config_.gain * v_des, limits(k), context.dt);
   }
-  return SubmoduleStatus::Working;
+  return status;
 }
 
 }  // namespace steady::control

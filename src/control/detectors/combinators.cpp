@@ -72,7 +72,7 @@ void NotOf::on_evaluate(const CycleView& view, DetectorOutput& out) noexcept {
 // ---- persistent ----------------------------------------------------------------------------
 
 void Persistent::on_configure(const DetectorSetup& setup) {
-  if (cycles_ == 0) throw_invalid(name(), "cycles", 0, 0.0);
+  if (cycles_ == 0) throw_invalid_value(name(), "cycles", 0.0);
   child_->configure(setup);
 }
 
@@ -98,8 +98,8 @@ const char* Persistent::reason_name(std::uint8_t reason) const noexcept {
 // ---- hysteresis ----------------------------------------------------------------------------
 
 void Hysteresis::on_configure(const DetectorSetup& setup) {
-  if (on_cycles_ == 0) throw_invalid(name(), "on_cycles", 0, 0.0);
-  if (off_cycles_ == 0) throw_invalid(name(), "off_cycles", 0, 0.0);
+  if (on_cycles_ == 0) throw_invalid_value(name(), "on_cycles", 0.0);
+  if (off_cycles_ == 0) throw_invalid_value(name(), "off_cycles", 0.0);
   child_->configure(setup);
 }
 

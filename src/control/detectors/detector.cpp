@@ -14,6 +14,12 @@ void throw_invalid(std::string_view owner, const char* what, std::size_t dof, do
                               std::to_string(dof) + " is " + number);
 }
 
+void throw_invalid_value(std::string_view owner, const char* what, double value) {
+  char number[40];
+  std::snprintf(number, sizeof number, "%.17g", value);
+  throw std::invalid_argument(std::string(owner) + ": " + what + " is " + number);
+}
+
 void Detector::configure(const DetectorSetup& setup) {
   if (setup.dofs == 0 || setup.dofs > kMaxDofs) {
     throw std::invalid_argument(std::string(name()) + ": DOF count " +
@@ -21,7 +27,7 @@ void Detector::configure(const DetectorSetup& setup) {
                                 std::to_string(kMaxDofs));
   }
   if (!(setup.cycle_time > 0.0) || !std::isfinite(setup.cycle_time)) {
-    throw_invalid(name(), "cycle time", 0, setup.cycle_time);
+    throw_invalid_value(name(), "cycle time", setup.cycle_time);
   }
   const DofSet all = DofSet::first(setup.dofs);
   if (!(requested_ - all).empty()) {

@@ -8,19 +8,18 @@ namespace steady::control {
 void FrequencyDetector::on_configure(const DetectorSetup& setup) {
   const std::size_t n = config_.window;
   if (n < 4 || n > kMaxFrequencyWindow) {
-    throw_invalid(name(), "window (4 .. kMaxFrequencyWindow samples)", 0,
-                  static_cast<double>(n));
+    throw_invalid_value(name(), "window (4 .. kMaxFrequencyWindow samples)", static_cast<double>(n));
   }
   const double sample_rate = 1.0 / setup.cycle_time;
   const double bin_width = sample_rate / static_cast<double>(n);
   if (!(config_.cutoff >= bin_width && config_.cutoff < sample_rate / 2.0)) {
-    throw_invalid(name(), "cutoff [Hz] (one bin .. Nyquist)", 0, config_.cutoff);
+    throw_invalid_value(name(), "cutoff [Hz] (one bin .. Nyquist)", config_.cutoff);
   }
   // Bins strictly above the cutoff, up to Nyquist.
   first_bin_ = static_cast<std::size_t>(std::floor(config_.cutoff / bin_width)) + 1;
   const std::size_t last_bin = n / 2;
   if (first_bin_ > last_bin) {
-    throw_invalid(name(), "cutoff [Hz] (no bin above it)", 0, config_.cutoff);
+    throw_invalid_value(name(), "cutoff [Hz] (no bin above it)", config_.cutoff);
   }
   bins_ = last_bin - first_bin_ + 1;
   for (std::size_t b = 0; b < bins_; ++b) {

@@ -20,8 +20,8 @@ const char* MalfunctionDetector::reason_name(std::uint8_t reason) const noexcept
 }
 
 void MalfunctionDetector::on_configure(const DetectorSetup& /*setup*/) {
-  if (!(config_.stale_after > 0.0)) throw_invalid(name(), "stale_after", 0, config_.stale_after);
-  if (!(config_.stuck_after > 0.0)) throw_invalid(name(), "stuck_after", 0, config_.stuck_after);
+  if (!(config_.stale_after > 0.0)) throw_invalid_value(name(), "stale_after", config_.stale_after);
+  if (!(config_.stuck_after > 0.0)) throw_invalid_value(name(), "stuck_after", config_.stuck_after);
   for (std::size_t k : dofs()) {
     if (!(config_.max_jump[k] > 0.0)) throw_invalid(name(), "max_jump", k, config_.max_jump[k]);
   }

@@ -10,9 +10,9 @@ void SaturationDetector::on_configure(const DetectorSetup& /*setup*/) {
     if (!(e > 0.0) || !std::isfinite(e)) throw_invalid(name(), "effort_max", k, e);
   }
   if (!(config_.fraction > 0.0 && config_.fraction <= 1.0)) {
-    throw_invalid(name(), "fraction", 0, config_.fraction);
+    throw_invalid_value(name(), "fraction", config_.fraction);
   }
-  if (config_.cycles == 0) throw_invalid(name(), "cycles", 0, 0.0);
+  if (config_.cycles == 0) throw_invalid_value(name(), "cycles", 0.0);
 }
 
 // (effort) => |effort| >= fraction·max for N cycles => (fired)

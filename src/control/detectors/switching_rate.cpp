@@ -7,7 +7,7 @@ namespace steady::control {
 void SwitchingRateDetector::on_configure(const DetectorSetup& setup) {
   const double cycles = std::round(config_.window / setup.cycle_time);
   if (!(cycles >= 1.0 && cycles <= static_cast<double>(kMaxRateWindow))) {
-    throw_invalid(name(), "window (1 .. kMaxRateWindow cycles)", 0, config_.window);
+    throw_invalid_value(name(), "window (1 .. kMaxRateWindow cycles)", config_.window);
   }
   window_cycles_ = static_cast<std::size_t>(cycles);
   for (std::size_t k : dofs()) {

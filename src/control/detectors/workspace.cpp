@@ -1,5 +1,6 @@
 #include "steady/control/detectors/workspace.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -14,7 +15,7 @@ void WorkspaceDetector::on_configure(const DetectorSetup& setup) {
                                 " is not a position");
   }
   if (!(config_.margin >= 0.0) || !std::isfinite(config_.margin)) {
-    throw_invalid(name(), "margin", 0, config_.margin);
+    throw_invalid_value(name(), "margin", config_.margin);
   }
   for (std::size_t k : dofs()) {
     if (!std::isfinite(config_.lo[k])) throw_invalid(name(), "lo", k, config_.lo[k]);
@@ -32,22 +33,34 @@ void WorkspaceDetector::on_configure(const DetectorSetup& setup) {
   }
 }
 
-// (position, velocity, acceleration) => p + stopping distance outside the bounds => (fired)
+// The farthest position in direction `sign` after one more cycle at full jerk that way and
+// then the shortest stop.
+double WorkspaceDetector::predict(const otg::State& s, double sign, std::size_t k,
+                                  double dt) const noexcept {
+  const otg::State s1 = otg::integrate(s, sign * limits_[k].j_max, dt);
+  return s1.p + stopping_distance(s1.v, s1.a, limits_[k].a_max, limits_[k].j_max);
+}
+
+// (position, velocity, acceleration) => predicted stop outside the bounds => (fired)
 void WorkspaceDetector::on_evaluate(const CycleView& view, DetectorOutput& out) noexcept {
   const bool commanded = config_.source == Source::CommandedPosition;
   for (std::size_t k : dofs()) {
-    double p = view.read(config_.source, k);
+    const double p = view.read(config_.source, k);
+    double p_up = p;
+    double p_down = p;
     if (config_.predictive) {
-      const double v = commanded ? view.command[k].v : view.read(Source::MeasuredVelocity, k);
-      const double a = commanded ? view.command[k].a : 0.0;
-      p += stopping_distance(v, a, limits_[k].a_max, limits_[k].j_max);
+      const otg::State s = commanded
+                               ? view.command[k]
+                               : otg::State{p, view.read(Source::MeasuredVelocity, k), 0.0};
+      p_up = std::max(p, predict(s, 1.0, k, view.dt));
+      p_down = std::min(p, predict(s, -1.0, k, view.dt));
     }
     const double hi = config_.hi[k] - config_.margin;
     const double lo = config_.lo[k] + config_.margin;
-    if (p > hi) {
-      out.fire(k, p, hi);
-    } else if (!(p >= lo)) {  // also NaN
-      out.fire(k, p, lo);
+    if (p_up > hi) {
+      out.fire(k, p_up, hi);
+    } else if (!(p_down >= lo)) {  // also NaN
+      out.fire(k, p_down, lo);
     }
   }
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Submodules driven by the on-line trajectory generator:
 //   - VelocityOtg ("velocity_otg"): the velocity-based backup, to the set-point velocity
-//     (default 0) with a = 0, using a_max and j_max;
+//     (default 0) with a = 0, using a_max and j_max; by default each DOF independently
+//     (Synchronization::None), so every DOF stops in its shortest distance;
 //   - PositionOtg ("position_otg"): the position-based backup, to a safe pose (set-point
 //     value, velocity, acceleration; default v = a = 0) with v_max, a_max, j_max, all owned
 //     DOFs arriving together;
@@ -70,7 +71,7 @@ class OtgSubmodule : public Submodule {
 
 class VelocityOtg final : public OtgSubmodule {
  public:
-  explicit VelocityOtg(otg::Synchronization synchronization = otg::Synchronization::Time,
+  explicit VelocityOtg(otg::Synchronization synchronization = otg::Synchronization::None,
                        std::string_view name = "velocity_otg") noexcept
       : OtgSubmodule(name, otg::Interface::Velocity, synchronization) {}
 };

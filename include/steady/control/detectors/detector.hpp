@@ -89,5 +89,7 @@ class Detector {
 /// Throws std::invalid_argument "<detector>: <what> of DOF <k> is <value>" (configure only).
 [[noreturn]] void throw_invalid(std::string_view owner, const char* what, std::size_t dof,
                                 double value);
+/// Throws std::invalid_argument "<owner>: <what> is <value>" for a value of no single DOF.
+[[noreturn]] void throw_invalid_value(std::string_view owner, const char* what, double value);
 
 }  // namespace steady::control

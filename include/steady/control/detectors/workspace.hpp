@@ -1,15 +1,20 @@
 #pragma once
 // Workspace: fires for DOF k when its position leaves [lo + margin, hi - margin] (per-DOF
-// bounds; on Cartesian DOFs a box). Predictive: the position the DOF would reach if it
-// braked now, p + stopping_distance(v, a, a_max, j_max) with the system's limits, is used
-// instead, so that the velocity backup still stops inside the bounds.
+// bounds; on Cartesian DOFs a box). Predictive: the farthest position the DOF would reach
+// if it braked one cycle from now, after one more cycle at full jerk towards the bound,
+//   s1 = integrate(command, ±j_max, dt),  p = s1.p + stopping_distance(s1.v, s1.a, ..),
+// with the system's limits. The detector sees the command of the previous cycle and the
+// backup starts from it, so looking one cycle ahead lets the velocity backup (each DOF
+// stopping in its shortest distance) end inside the bounds.
 // value = the (predicted) position, threshold = the bound.
 
 #include <array>
+#include <cstddef>
 #include <string_view>
 
 #include "steady/control/capacity.hpp"
 #include "steady/control/detectors/detector.hpp"
+#include "steady/otg/state.hpp"
 
 namespace steady::control {
 
@@ -32,6 +37,7 @@ class WorkspaceDetector final : public Detector {
  private:
   void on_configure(const DetectorSetup& setup) override;
   void on_evaluate(const CycleView& view, DetectorOutput& out) noexcept override;
+  double predict(const otg::State& s, double sign, std::size_t k, double dt) const noexcept;
 
   Config config_;
   std::array<MotionLimits, kMaxDofs> limits_{};
