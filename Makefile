@@ -69,10 +69,12 @@ test-release: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the tests; fewer random cases and the
-# oracle subset only, to stay within the time budget.
+# oracle subset only, and without the MuJoCo simulation layer (ASAN_FLAGS=-DSTEADY_BUILD_SIM=ON
+# adds it), to stay within the time budget.
+ASAN_FLAGS ?= -DSTEADY_BUILD_SIM=OFF
 test-asan:
 	cmake -S . -B $(BUILD_ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTEADY_SANITIZE=ON \
-	  -DSTEADY_WERROR=ON -DSTEADY_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+	  -DSTEADY_WERROR=ON -DSTEADY_BUILD_BENCH=OFF $(ASAN_FLAGS) $(CMAKE_FLAGS)
 	cmake --build $(BUILD_ASAN) -j$(JOBS)
 	STEADY_ORACLE_SUBSET=1 STEADY_PROPERTY_COUNT=50000 \
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \

@@ -2,6 +2,12 @@
 foreach(example 01_control_loop)
   add_executable(example_${example} ${example}.cpp)
   target_link_libraries(example_${example} PRIVATE steady::otg steady_warnings)
+  # GCC 12 warns that the disengaged std::optional min_velocity of a stack-local
+  # InputParameters<N> "may be used uninitialized" once update() is inlined (GCC bug 80635,
+  # a false positive); until generator.hpp reads the optionals another way.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(example_${example} PRIVATE -Wno-maybe-uninitialized)
+  endif()
   if(STEADY_BUILD_TESTS)
     add_test(NAME example.${example} COMMAND example_${example})
     set_tests_properties(example.${example} PROPERTIES LABELS example)
