@@ -87,10 +87,12 @@ bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {
   } else if (s.a < b.a_lo) {
     jerk = J;
     level = v_check && s.v - s.a * s.a / (2.0 * J) < b.v_lo ? b.a_hi : b.a_lo;
-  } else if (s.v + std::max(s.a, 0.0) * s.a / (2.0 * J) > b.v_hi) {
+  } else if (s.v + s.a * std::abs(s.a) / (2.0 * J) > b.v_hi) {
+    // Even full opposing jerk leaves the velocity above the band when a reaches zero.
     jerk = -J;
     level = b.a_lo;
   } else {
+    // ... or below it.
     jerk = J;
     level = b.a_hi;
   }

@@ -60,11 +60,17 @@ PositionExtrema Profile::position_extrema() const noexcept {
     if (j == 0.0) {
       if (s.a != 0.0) roots[n++] = -s.v / s.a;
     } else {
+      // Stable form: q = -(a + sign(a) sqrt(a^2 - 2 j v)) / 2, roots q / (j/2) and v / q;
+      // a jerk near zero (a blend's plateau) must not cancel.
       const double disc = s.a * s.a - 2.0 * j * s.v;
       if (disc >= 0.0) {
-        const double sq = std::sqrt(disc);
-        roots[n++] = (-s.a + sq) / j;
-        roots[n++] = (-s.a - sq) / j;
+        const double q = -0.5 * (s.a + std::copysign(std::sqrt(disc), s.a));
+        if (q != 0.0) {
+          roots[n++] = 2.0 * q / j;
+          roots[n++] = s.v / q;
+        } else {
+          roots[n++] = 0.0;
+        }
       }
     }
     for (int i = 0; i < n; ++i) {
