@@ -8,7 +8,7 @@ namespace steady::otg::detail {
 namespace {
 
 double tol_v(const State& s, const BrakeBounds& b) noexcept {
-  return 1e-12 * std::max({1.0, std::abs(s.v), std::abs(b.v_hi), std::abs(b.v_lo)});
+  return 1e-12 * std::max({b.v_floor, std::abs(s.v), std::abs(b.v_hi), std::abs(b.v_lo)});
 }
 
 constexpr double kTolA = 1e-12;  // normalized units: |a| bounds are of order 1

@@ -13,7 +13,8 @@ namespace steady::otg::detail {
 
 struct BrakeBounds {
   double v_hi, v_lo, a_hi, a_lo, j;
-  bool check_velocity;  // false for the velocity interface
+  bool check_velocity;    // false for the velocity interface
+  double v_floor{1e-12};  // one SI unit of velocity in these units (tolerance floor)
 };
 
 struct Brake {

@@ -42,7 +42,8 @@ Normalized normalize(const DofProblem& d) noexcept {
   n.v_unit = A * n.t_unit;
   n.p_unit = n.v_unit * n.t_unit;
   n.start = {0.0, d.current.v / n.v_unit, d.current.a / n.a_unit};
-  n.bounds = {l.v_max / n.v_unit, l.v_min / n.v_unit, l.a_max / A, l.a_min / A, 1.0, n.position};
+  n.bounds = {l.v_max / n.v_unit, l.v_min / n.v_unit, l.a_max / A, l.a_min / A, 1.0,
+              n.position,         1.0 / n.v_unit};
   n.vf = d.target.v / n.v_unit;
   n.af = d.target.a / A;
   n.dp = (d.target.p - d.current.p) / n.p_unit;
