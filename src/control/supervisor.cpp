@@ -334,15 +334,34 @@ void Supervisor::apply_takeovers(const CycleView& view, const Requests& requests
     position = to_velocity ? DofSet{} : all_dofs();
     escalate = escalating ? all_dofs() : DofSet{};
   }
-  // Latch every DOF a detection asked for, also those a backup already drives.
+  // Latch every DOF a detection asked for, also those a backup already drives. A backup
+  // that a task drove towards its own target (a velocity, a pose) is retargeted to the
+  // stop velocity or the safe pose: that is its takeover.
+  const DofSet newly = (velocity | position) - taken_over_;
   taken_over_ |= velocity | position;
   DofSet on_backup{};
-  for (std::size_t k : all_dofs()) on_backup.set(k, is_backup(sigma_[k]));
+  DofSet retarget{};
+  for (std::size_t k : all_dofs()) {
+    on_backup.set(k, is_backup(sigma_[k]));
+    retarget.set(k, newly.contains(k) && is_backup(sigma_[k]) && !at_backup_target(k));
+  }
   velocity -= on_backup;
   position -= on_backup;
   escalating_ |= escalate & velocity;
   if (!velocity.empty()) take_over(view, velocity, kVelocityOtg, EventKind::Takeover);
   if (!position.empty()) take_over(view, position, kPositionOtg, EventKind::Takeover);
+  for (SubmoduleId id : {kVelocityOtg, kPositionOtg}) {
+    const DofSet group = retarget & owned_by(id);
+    if (!group.empty()) take_over(view, group, id, EventKind::Takeover);
+  }
+}
+
+// True when the backup driving DOF k already heads for the stop velocity or safe pose.
+bool Supervisor::at_backup_target(std::size_t k) const noexcept {
+  const Setpoint& s = submodules_[sigma_[k]]->setpoint(k);
+  if (sigma_[k] == kVelocityOtg) return s.velocity == config_.stop_velocity[k];
+  return s.value == config_.safe_position[k] && s.velocity == config_.safe_velocity[k] &&
+         s.acceleration == config_.safe_acceleration[k];
 }
 
 void Supervisor::escalate(const CycleView& view) noexcept {

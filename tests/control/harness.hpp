@@ -5,6 +5,8 @@
 //   - after a DOF's takeover, the backup's limits (a DOF taken over outside them may only
 //     come back towards them);
 //   - the command always finite;
+//   - same-cycle takeover: a DOF that a detector fired for while a non-backup submodule
+//     drove it is on a backup after that very update (off for monitoring-only detectors);
 // and the events drained into a vector after every cycle (the test is the consumer).
 
 #include <algorithm>
@@ -42,7 +44,11 @@ class Loop {
     const std::size_t n = supervisor_.dofs();
     plant_.read(signals_);
     std::array<otg::State, kMaxDofs> prev{};
-    for (std::size_t k = 0; k < n; ++k) prev[k] = supervisor_.command()[k];
+    std::array<SubmoduleId, kMaxDofs> prev_sigma{};
+    for (std::size_t k = 0; k < n; ++k) {
+      prev[k] = supervisor_.command()[k];
+      prev_sigma[k] = supervisor_.sigma(k);
+    }
     const Status status = supervisor_.update(signals_, supervisor_.config().cycle_time);
     const std::int64_t c = static_cast<std::int64_t>(supervisor_.cycle()) - 1;
     const double dt = supervisor_.config().cycle_time;
@@ -58,12 +64,25 @@ class Loop {
         at_takeover_[k] = prev[k];
       }
       if (takeover_cycle_[k] >= 0 && is_backup(supervisor_.sigma(k))) {
-        // Within the backup's limits, or (started outside them) not moving further out.
+        // Within the backup's limits, or, from a takeover state outside them, no further out
+        // than unavoidable: |a| no larger, and v no further than v + a·|a|/(2·j_max), where
+        // the velocity ends when a is brought to zero at full jerk.
         const MotionLimits& l = active.limits(k);
-        const MotionLimits allowed{std::max(l.v_max, std::abs(at_takeover_[k].v)),
-                                   std::max(l.a_max, std::abs(at_takeover_[k].a)), l.j_max};
+        const otg::State& t = at_takeover_[k];
+        const double v_unavoidable = std::abs(t.v + t.a * std::abs(t.a) / (2.0 * l.j_max));
+        const MotionLimits allowed{std::max({l.v_max, std::abs(t.v), v_unavoidable}),
+                                   std::max(l.a_max, std::abs(t.a)), l.j_max};
         const std::string lim = check_limits(s, allowed);
         if (!lim.empty()) fail(c, k, "limits after takeover: " + lim);
+      }
+    }
+    if (same_cycle_check_ && (status == Status::Ok || status == Status::TookOver)) {
+      for (std::size_t i = 0; i < supervisor_.detector_count(); ++i) {
+        for (std::size_t k : supervisor_.detector_output(static_cast<DetectorId>(i)).fired) {
+          if (!is_backup(prev_sigma[k]) && !is_backup(supervisor_.sigma(k))) {
+            fail(c, k, "detected but not taken over in the same cycle");
+          }
+        }
       }
     }
     Event e;
@@ -105,6 +124,8 @@ class Loop {
   const std::vector<std::string>& failures() const { return failures_; }
   std::int64_t takeover_cycle(std::size_t k) const { return takeover_cycle_[k]; }
   Signals& signals() { return signals_; }
+  /// For systems with monitoring-only detectors.
+  void set_same_cycle_check(bool on) { same_cycle_check_ = on; }
   int cycles() const { return cycles_; }
 
  private:
@@ -127,6 +148,7 @@ class Loop {
   std::array<std::int64_t, kMaxDofs> takeover_cycle_{};
   std::array<otg::State, kMaxDofs> at_takeover_{};
   int cycles_{0};
+  bool same_cycle_check_{true};
 };
 
 /// Joins failures into one message for an assertion.

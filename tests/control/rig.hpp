@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <memory>
 
 #include "harness.hpp"
@@ -26,6 +27,9 @@ struct RigConfig {
   SaturationDetector::Config saturation{};
   SensorRangeDetector::Config force_range{};
   AmplitudeDetector::Config amplitude{};
+  /// The user predicate "trigger": fires for trigger_dof from trigger_time on.
+  std::size_t trigger_dof{0};
+  double trigger_time{std::numeric_limits<double>::infinity()};
   bool malfunction_detectors{true};
   bool range_detector{true};
   bool frequency_detector{true};
@@ -92,6 +96,12 @@ struct Rig {
         saturation(c.saturation),
         force_range(c.force_range, "force_range"),
         amplitude(c.amplitude),
+        trigger(
+            [this](const CycleView& v, std::size_t k) {
+              const bool on = k == config.trigger_dof && v.time >= config.trigger_time;
+              return PredicateResult{on, v.time, config.trigger_time};
+            },
+            "trigger"),
         plant(c.plant),
         loop(supervisor, plant) {
     force_id = supervisor.add_submodule(force);
@@ -109,6 +119,7 @@ struct Rig {
     supervisor.add_detector(saturation);
     if (c.range_detector) supervisor.add_detector(force_range);
     supervisor.add_detector(amplitude);
+    supervisor.add_detector(trigger);
     supervisor.configure(c.supervisor);
   }
 
@@ -140,6 +151,7 @@ struct Rig {
   SaturationDetector saturation;
   SensorRangeDetector force_range;
   AmplitudeDetector amplitude;
+  PredicateDetector trigger;
   Plant plant;
   Loop loop;
   SubmoduleId force_id{}, distance_id{}, servo_id{}, follower_id{};

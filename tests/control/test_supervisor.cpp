@@ -363,6 +363,7 @@ TEST(Supervisor, PerDetectorBackupAndMonitoringOnly) {
   monitor.takes_over = false;
   {
     System sys(base_config(1), true, monitor);
+    sys.loop->set_same_cycle_check(false);
     sys.cruise_all(0.3);
     sys.loop->run(50);
     sys.second.on = DofSet{0};

@@ -233,6 +233,7 @@ class Supervisor {
   DofSet owned_by(SubmoduleId id) const noexcept;
   DofSet guard(DofSet dofs, double dt) const noexcept;
   Backup backup_of(DetectorId id) const noexcept;
+  bool at_backup_target(std::size_t dof) const noexcept;
   DofSet all_dofs() const noexcept { return DofSet::first(config_.dofs); }
 
   SupervisorConfig config_{};
