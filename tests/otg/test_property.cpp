@@ -21,7 +21,7 @@
 // appends every failing case to FILE as a JSON line; `--show K` prints the first K.
 //
 // CI:        ctest --test-dir build -L property -j2          (kDefaultCount trajectories)
-// Campaign:  1e8 trajectories, about 2.5 h on 2 cores (Release; measured rate ~1e4/s/core):
+// Campaign:  1e8 trajectories, about 20 min on 2 cores (Release; measured ~23 µs per case):
 //            build/tests/otg/steady_otg_test_property --count 100000000 --jobs 2
 //            or STEADY_PROPERTY_COUNT=100000000 ctest --test-dir build -L property -j2
 //            --timeout 100000
@@ -51,7 +51,7 @@
 namespace steady::otg::testing {
 namespace {
 
-constexpr std::uint64_t kDefaultCount = 1'050'000;
+constexpr std::uint64_t kDefaultCount = 2'000'000;
 
 struct Config {
   std::uint64_t count = kDefaultCount;
@@ -771,7 +771,7 @@ double brute_force(const DofProblem& d, int grid_v, int grid_a) {
 }
 
 TEST(Property, NeverSlowerThanABruteForceSearch) {
-  const std::uint64_t count = std::max<std::uint64_t>(50, g_config.count / 2000);
+  const std::uint64_t count = std::max<std::uint64_t>(50, g_config.count / 1000);
   const std::uint64_t seed = 4000004 + g_config.seed;
   std::uint64_t failures = 0, bounded = 0;
   std::string shown;
