@@ -55,12 +55,40 @@ bool build_feasible_set(double* cand, int n, Feasible&& feasible_at,
 
 /// Jerk signal lambda*u + (1-lambda)*l over the merged switching instants of two profiles
 /// of the same duration. out receives at most u.n + l.n - 1 segments.
+///
+/// Switching instants of u and l closer than rounding (1e-12 of the duration) are taken as
+/// one: long profiles often end with the same ramps in both, whose instants then differ by
+/// an ulp of the duration; kept apart they would leave slivers of blended jerk that shift
+/// the final acceleration by j_max times that ulp.
 inline int blend(const Segments& u, const Segments& l, double lambda, Segment* out) noexcept {
+  if (lambda >= 1.0 || lambda <= 0.0) {
+    const Segments& only = lambda >= 1.0 ? u : l;
+    for (int i = 0; i < only.n; ++i) out[i] = only.s[i];
+    return only.n;
+  }
+  const double total = u.duration();
+  const double snap = 1e-12 * std::max(total, 1e-300);
+  // Boundaries (end times) of both, walked in order; the end of both is the end of u.
+  double tu = 0.0, tl = 0.0, t = 0.0;
   int iu = 0, il = 0, n = 0;
-  double ru = u.n > 0 ? u.s[0].duration : 0.0;
-  double rl = l.n > 0 ? l.s[0].duration : 0.0;
+  if (u.n > 0) tu = u.s[0].duration;
+  if (l.n > 0) tl = l.s[0].duration;
   while (iu < u.n && il < l.n) {
-    const double dt = std::min(ru, rl);
+    const bool last_u = iu == u.n - 1, last_l = il == l.n - 1;
+    const double end_u = last_u ? total : tu, end_l = last_l ? total : tl;
+    double next;
+    bool step_u = false, step_l = false;
+    if (std::abs(end_u - end_l) <= snap) {
+      next = end_u;
+      step_u = step_l = true;
+    } else if (end_u < end_l) {
+      next = end_u;
+      step_u = true;
+    } else {
+      next = end_l;
+      step_l = true;
+    }
+    const double dt = next - t;
     const double j = lambda * u.s[iu].jerk + (1.0 - lambda) * l.s[il].jerk;
     if (dt > 0.0) {
       if (n > 0 && out[n - 1].jerk == j) {
@@ -68,22 +96,10 @@ inline int blend(const Segments& u, const Segments& l, double lambda, Segment* o
       } else {
         out[n++] = {dt, j};
       }
+      t = next;
     }
-    ru -= dt;
-    rl -= dt;
-    if (ru <= 0.0) {
-      if (++iu < u.n) ru = u.s[iu].duration;
-    }
-    if (rl <= 0.0) {
-      if (++il < l.n) rl = l.s[il].duration;
-    }
-  }
-  // Rounding may leave a sliver on one side; keep its jerk blended with zero from the other.
-  for (; iu < u.n; ++iu, ru = iu < u.n ? u.s[iu].duration : 0.0) {
-    if (ru > 0.0) out[n++] = {ru, lambda * u.s[iu].jerk};
-  }
-  for (; il < l.n; ++il, rl = il < l.n ? l.s[il].duration : 0.0) {
-    if (rl > 0.0) out[n++] = {rl, (1.0 - lambda) * l.s[il].jerk};
+    if (step_u && ++iu < u.n) tu += u.s[iu].duration;
+    if (step_l && ++il < l.n) tl += l.s[il].duration;
   }
   return n;
 }
