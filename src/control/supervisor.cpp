@@ -468,8 +468,11 @@ void Supervisor::take_over(const CycleView& view, DofSet dofs, SubmoduleId backu
     if (cause == kNoDetector) {
       emit_switch(kind, group, backup, "guard", "", 0.0, 0.0);
     } else {
+      // The value that crossed: of a DOF of the group if the detector fired for one, else
+      // of the DOF that brought the whole group along (scope All).
       const DetectorOutput& out = outputs_[cause];
-      const std::size_t k = group.front();
+      const DofSet fired_in_group = group & out.fired;
+      const std::size_t k = !fired_in_group.empty() ? fired_in_group.front() : out.fired.front();
       const bool fired = out.fired.contains(k);
       emit_switch(kind, group, backup, detectors_[cause]->c_name(),
                   fired ? detectors_[cause]->reason_name(out.reason[k]) : "",

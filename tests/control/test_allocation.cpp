@@ -1,2 +1,143 @@
+// No heap allocation in the cycle: global operator new/delete of this test program count
+// calls while a flag is set around Supervisor::update (and the other real-time calls:
+// push_primitive, reset). A full system runs through steady state, task switches, every
+// kind of takeover, escalation, release, the guard, the takeover-limits callback and a full
+// event ring; the count must stay zero.
 #include <gtest/gtest.h>
-TEST(Placeholder, Empty) {}
+
+#include <atomic>
+#include <cstdlib>
+#include <memory>
+#include <new>
+
+#include "rig.hpp"
+
+namespace {
+
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+
+void* counted_alloc(std::size_t size, std::size_t align = 0) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  void* p = nullptr;
+  if (align > alignof(std::max_align_t)) {
+    p = std::aligned_alloc(align, (size + align - 1) / align * align);
+  } else {
+    p = std::malloc(size == 0 ? 1 : size);
+  }
+  return p;
+}
+
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (void* p = counted_alloc(size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  if (void* p = counted_alloc(size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, std::align_val_t align) {
+  if (void* p = counted_alloc(size, static_cast<std::size_t>(align))) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t align) {
+  if (void* p = counted_alloc(size, static_cast<std::size_t>(align))) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_alloc(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  return counted_alloc(size);
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace steady::control {
+namespace {
+
+using testing::Rig;
+using testing::RigConfig;
+using testing::SensorFault;
+
+// Counts allocations while it lives.
+struct Counting {
+  Counting() { g_counting = true; }
+  ~Counting() { g_counting = false; }
+};
+
+TEST(Allocation, CountingWorks) {
+  g_allocations = 0;
+  {
+    Counting c;
+    auto p = std::make_unique<int>(3);
+    EXPECT_EQ(*p, 3);
+  }
+  EXPECT_EQ(g_allocations.load(), 1);
+}
+
+TEST(Allocation, NoneInTheCycle) {
+  RigConfig c(6);
+  c.supervisor.backup = Backup::VelocityThenPosition;
+  c.supervisor.latch = false;  // releases, so that DOFs switch back and forth
+  c.supervisor.takeover_limits = [](const TakeoverRequest& r, std::span<MotionLimits> l) {
+    for (std::size_t k : r.dofs) l[k].a_max *= 0.5;
+  };
+  c.plant.wall_position[0] = 0.001;
+  c.plant.feature_target = {0, 0, 0, 0.1, 0.6, 0.05};  // DOF 4 drifts out of the workspace
+  auto rig = std::make_unique<Rig>(c);
+  ASSERT_TRUE(rig->start_at_rest());
+  Supervisor& s = rig->supervisor;
+  testing::Plant& plant = rig->plant;
+  Signals& signals = rig->loop.signals();
+
+  Primitive task;
+  task.assign(0, rig->force_id, {10.0, 0.0, 0.0});
+  task.assign(1, rig->distance_id, {0.1, 0.0, 0.0});
+  task.assign(2, rig->follower_id, {-0.2, 0.0, 0.0});
+  for (std::size_t k : DofSet{3, 4, 5}) task.assign(k, rig->servo_id);
+  task.stop.predicate = [](const CycleView& v) { return v.time > 1.5; };
+  Primitive second = task;
+  second.assign(2, rig->follower_id, {0.1, 0.0, 0.0});
+  second.stop.max_duration = 0.5;
+  Primitive flip;
+  flip.assign(2, rig->follower_id, {0.0, 0.0, 0.0});
+  flip.stop.max_duration = 0.0;
+  Primitive flop = flip;
+  flop.assign(2, rig->distance_id, {0.1, 0.0, 0.0});
+
+  g_allocations = 0;
+  int took_over = 0;
+  for (int i = 0; i < 6000; ++i) {
+    if (i == 1000) plant.inject(Channel::Distance, 1, SensorFault::Freeze);
+    if (i == 1500) plant.clear_faults();
+    if (i == 2000) plant.inject(Channel::Force, 0, SensorFault::NaN);
+    if (i == 2100) plant.clear_faults();
+    if (i == 3000) plant.set_external_force(5, 500.0);  // saturation
+    if (i == 3300) plant.set_external_force(5, 0.0);
+    plant.read(signals);
+    {
+      Counting counting;
+      if (i == 0) s.push_primitive(task);
+      if (i == 10) s.push_primitive(second);
+      if (i == 4000) s.reset();
+      // Task switches every cycle: three events a cycle fill the ring, which then drops.
+      if (i >= 4500 && s.primitive_running() == false) s.push_primitive(i % 2 ? flip : flop);
+      if (s.update(signals, c.supervisor.cycle_time) == Status::TookOver) ++took_over;
+    }
+    plant.step(s.command());
+  }
+  EXPECT_EQ(g_allocations.load(), 0) << "heap allocations inside the real-time calls";
+  EXPECT_GE(took_over, 3);
+  EXPECT_EQ(s.events().size(), EventQueue::capacity());
+  EXPECT_GT(s.events().dropped(), 0u);
+}
+
+}  // namespace
+}  // namespace steady::control
