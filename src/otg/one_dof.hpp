@@ -53,55 +53,90 @@ bool build_feasible_set(double* cand, int n, Feasible&& feasible_at,
   return false;
 }
 
-/// Jerk signal lambda*u + (1-lambda)*l over the merged switching instants of two profiles
-/// of the same duration. out receives at most u.n + l.n - 1 segments.
-///
-/// Switching instants of u and l closer than rounding (1e-12 of the duration) are taken as
-/// one: long profiles often end with the same ramps in both, whose instants then differ by
-/// an ulp of the duration; kept apart they would leave slivers of blended jerk that shift
-/// the final acceleration by j_max times that ulp.
-inline int blend(const Segments& u, const Segments& l, double lambda, Segment* out) noexcept {
-  if (lambda >= 1.0 || lambda <= 0.0) {
-    const Segments& only = lambda >= 1.0 ? u : l;
-    for (int i = 0; i < only.n; ++i) out[i] = only.s[i];
-    return only.n;
-  }
-  const double total = u.duration();
-  const double snap = 1e-12 * std::max(total, 1e-300);
-  // Boundaries (end times) of both, walked in order; the end of both is the end of u.
-  double tu = 0.0, tl = 0.0, t = 0.0;
-  int iu = 0, il = 0, n = 0;
-  if (u.n > 0) tu = u.s[0].duration;
-  if (l.n > 0) tl = l.s[0].duration;
-  while (iu < u.n && il < l.n) {
-    const bool last_u = iu == u.n - 1, last_l = il == l.n - 1;
-    const double end_u = last_u ? total : tu, end_l = last_l ? total : tl;
-    double next;
-    bool step_u = false, step_l = false;
-    if (std::abs(end_u - end_l) <= snap) {
-      next = end_u;
-      step_u = step_l = true;
-    } else if (end_u < end_l) {
-      next = end_u;
-      step_u = true;
-    } else {
-      next = end_l;
-      step_l = true;
-    }
-    const double dt = next - t;
-    const double j = lambda * u.s[iu].jerk + (1.0 - lambda) * l.s[il].jerk;
+/// Merges u.s[ub..ue) and l.s[lb..le) (walked forward, or backward from their ends) into
+/// segments of jerk lambda*ju + (1-lambda)*jl; a list that ends first continues with zero
+/// jerk (the other's cruise). Appends to out (in walking order); returns the new count.
+inline int merge_segments(const Segments& u, int ub, int ue, const Segments& l, int lb, int le,
+                          double lambda, bool backward, Segment* out, int n) noexcept {
+  int iu = backward ? ue - 1 : ub, il = backward ? le - 1 : lb;
+  const int step = backward ? -1 : 1;
+  auto in_u = [&] { return backward ? iu >= ub : iu < ue; };
+  auto in_l = [&] { return backward ? il >= lb : il < le; };
+  double ru = in_u() ? u.s[iu].duration : 0.0, rl = in_l() ? l.s[il].duration : 0.0;
+  while (in_u() || in_l()) {
+    const double ju = in_u() ? u.s[iu].jerk : 0.0, jl = in_l() ? l.s[il].jerk : 0.0;
+    const double dt = !in_u() ? rl : !in_l() ? ru : std::min(ru, rl);
+    const double j = lambda * ju + (1.0 - lambda) * jl;
     if (dt > 0.0) {
       if (n > 0 && out[n - 1].jerk == j) {
         out[n - 1].duration += dt;
       } else {
         out[n++] = {dt, j};
       }
-      t = next;
     }
-    if (step_u && ++iu < u.n) tu += u.s[iu].duration;
-    if (step_l && ++il < l.n) tl += l.s[il].duration;
+    if (in_u()) ru -= dt;
+    if (in_l()) rl -= dt;
+    if (in_u() && ru <= 0.0) {
+      iu += step;
+      ru = in_u() ? u.s[iu].duration : 0.0;
+    }
+    if (in_l() && rl <= 0.0) {
+      il += step;
+      rl = in_l() ? l.s[il].duration : 0.0;
+    }
   }
   return n;
+}
+
+/// Jerk signal lambda*u + (1-lambda)*l of two profiles of the same duration. out receives
+/// at most u.n + l.n segments.
+///
+/// Both totals equal the duration only up to rounding, and times accumulated through a long
+/// cruise carry an ulp of the duration. So the parts before the cruises are merged from the
+/// start, the parts after them from the end, and the cruises' common part (zero jerk in
+/// both) takes what is left: the rounding then moves only the position, by v times an ulp,
+/// instead of leaving slivers of ramp that shift the final acceleration by j_max times it.
+inline int blend(const Segments& u, const Segments& l, double lambda, Segment* out) noexcept {
+  if (lambda >= 1.0 || lambda <= 0.0) {
+    const Segments& only = lambda >= 1.0 ? u : l;
+    for (int i = 0; i < only.n; ++i) out[i] = only.s[i];
+    return only.n;
+  }
+  auto longest_coast = [](const Segments& s) {
+    int best = -1;
+    for (int i = 0; i < s.n; ++i) {
+      if (s.s[i].jerk == 0.0 && (best < 0 || s.s[i].duration > s.s[best].duration)) best = i;
+    }
+    return best;
+  };
+  const int cu = longest_coast(u), cl = longest_coast(l);
+  if (cu >= 0 && cl >= 0) {
+    double pre_u = 0.0, pre_l = 0.0, post_u = 0.0, post_l = 0.0;
+    for (int i = 0; i < cu; ++i) pre_u += u.s[i].duration;
+    for (int i = 0; i < cl; ++i) pre_l += l.s[i].duration;
+    for (int i = cu + 1; i < u.n; ++i) post_u += u.s[i].duration;
+    for (int i = cl + 1; i < l.n; ++i) post_l += l.s[i].duration;
+    const double middle = u.duration() - std::max(pre_u, pre_l) - std::max(post_u, post_l);
+    if (middle > 0.0) {
+      int n = merge_segments(u, 0, cu, l, 0, cl, lambda, false, out, 0);
+      if (n > 0 && out[n - 1].jerk == 0.0) {
+        out[n - 1].duration += middle;
+      } else {
+        out[n++] = {middle, 0.0};
+      }
+      Segment tail[16];
+      const int m = merge_segments(u, cu + 1, u.n, l, cl + 1, l.n, lambda, true, tail, 0);
+      for (int i = m - 1; i >= 0; --i) {
+        if (out[n - 1].jerk == tail[i].jerk) {
+          out[n - 1].duration += tail[i].duration;
+        } else {
+          out[n++] = tail[i];
+        }
+      }
+      return n;
+    }
+  }
+  return merge_segments(u, 0, u.n, l, 0, l.n, lambda, false, out, 0);
 }
 
 /// The weight of the upper profile that reaches x_f, clamped to [0, 1].
