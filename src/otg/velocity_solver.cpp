@@ -98,12 +98,67 @@ bool velocity_feasible(const VelocityCase& c, FeasibleDurations& out) noexcept {
   return build_feasible_set(cand, n, feasible_at, out);
 }
 
+// Step 2: ramp to a level c, hold it, ramp to af, lasting T. The final velocity
+//   v(c) = v0 + c T - s1 (c - a0)^2 / 2 - s3 (c - af)^2 / 2,  s1 = sgn(c - a0), s3 = sgn(c - af)
+// grows with c (dv/dc = T - |c - a0| - |c - af| is the hold time, >= 0), from the lower
+// extremal to the upper one, so a feasible T has exactly one level. Unlike a blend of the
+// two extremals (whose velocities differ by about a_max T), it keeps the precision of the
+// final velocity for long durations. In normalized units (c.j == 1, as the calculator
+// passes).
 int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
   if (T <= 0.0) return 0;  // already at the target (0 is in the feasible set)
-  Segments u, l;
-  if (!velocity_extremal(c, T, true, u) || !velocity_extremal(c, T, false, l)) return -1;
-  const double lambda = blend_weight(final_velocity(c, l), final_velocity(c, u), c.vf);
-  return blend(u, l, lambda, out);
+  const double dv = c.vf - c.v0;
+  auto v_of = [&](double x) {
+    const double d1 = x - c.a0, d3 = x - c.af;
+    return x * T - 0.5 * std::copysign(d1 * d1, d1) - 0.5 * std::copysign(d3 * d3, d3);
+  };
+  // Levels with a non-negative hold: |c - a0| + |c - af| <= T, inside the bounds.
+  const double mid_lo = std::min(c.a0, c.af), mid_hi = std::max(c.a0, c.af);
+  const double spare = T - (mid_hi - mid_lo);
+  if (spare < -1e-12 * std::max(1.0, T)) return -1;
+  double lo = std::max(c.a_lo, mid_lo - 0.5 * std::max(spare, 0.0));
+  double hi = std::min(c.a_hi, mid_hi + 0.5 * std::max(spare, 0.0));
+  if (lo > hi) return -1;
+  // Monotone: bisection on the sign, then one exact solve in the final piece.
+  double flo = v_of(lo) - dv, fhi = v_of(hi) - dv;
+  double x;
+  if (flo >= 0.0) {
+    x = lo;
+  } else if (fhi <= 0.0) {
+    x = hi;
+  } else {
+    // Split at the kinks a0 and af so that v is one quadratic on [lo, hi].
+    for (double k : {mid_lo, mid_hi}) {
+      if (k > lo && k < hi) {
+        if (v_of(k) - dv >= 0.0) {
+          hi = k;
+        } else {
+          lo = k;
+        }
+      }
+    }
+    const double m = 0.5 * (lo + hi);
+    const double s1 = m >= c.a0 ? 1.0 : -1.0, s3 = m >= c.af ? 1.0 : -1.0;
+    // -(s1 + s3)/2 x^2 + (T + s1 a0 + s3 af) x - (s1 a0^2 + s3 af^2)/2 - dv = 0
+    const double qa = -0.5 * (s1 + s3), qb = T + s1 * c.a0 + s3 * c.af;
+    const double qc = -0.5 * (s1 * c.a0 * c.a0 + s3 * c.af * c.af) - dv;
+    if (qa == 0.0) {
+      x = -qc / qb;
+    } else {
+      const double disc = std::max(qb * qb - 4.0 * qa * qc, 0.0);
+      const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
+      const double r1 = q / qa, r2 = q != 0.0 ? qc / q : r1;
+      x = (r1 >= lo && r1 <= hi) ? r1 : r2;
+    }
+    x = std::clamp(x, lo, hi);
+  }
+  const double t1 = std::abs(x - c.a0), t3 = std::abs(c.af - x);
+  int n = 0;
+  if (t1 > 0.0) out[n++] = {t1, x >= c.a0 ? c.j : -c.j};
+  const double hold = T - t1 - t3;
+  if (hold > 0.0) out[n++] = {hold, 0.0};
+  if (t3 > 0.0) out[n++] = {t3, c.af >= x ? c.j : -c.j};
+  return n;
 }
 
 }  // namespace steady::otg::detail
