@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -32,10 +31,25 @@ std::string lower(std::string s) {
   return s;
 }
 
+/// True when m contains "dof" then optional blanks or '#', then the number k, not followed
+/// by another digit ("DOF 2", "dof #2", "dof2").
+bool mentions_dof(const std::string& m, int k) {
+  const std::string number = std::to_string(k);
+  for (std::size_t at = m.find("dof"); at != std::string::npos; at = m.find("dof", at + 1)) {
+    std::size_t i = at + 3;
+    while (i < m.size() && (m[i] == ' ' || m[i] == '#')) ++i;
+    if (m.compare(i, number.size(), number) == 0 &&
+        (i + number.size() == m.size() || !std::isdigit(static_cast<unsigned char>(m[i + number.size()])))) {
+      return true;
+    }
+  }
+  return false;
+}
+
 /// The message names DOF k ("DOF 2", "dof #2", ...) and shows the value.
 ::testing::AssertionResult names(const ErrorInfo& e, int k, double value) {
   const std::string m = lower(e.message);
-  if (!std::regex_search(m, std::regex("dof\\s*#?\\s*" + std::to_string(k) + "\\b"))) {
+  if (!mentions_dof(m, k)) {
     return ::testing::AssertionFailure() << "message does not name DOF " << k << ": " << m;
   }
   if (e.dof != k) return ::testing::AssertionFailure() << "error.dof " << e.dof << " != " << k;
