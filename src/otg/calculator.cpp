@@ -153,7 +153,9 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& 
       return Result::ErrorNumerical;
     }
   }
-  make_cruises_exact(profile, n.a_unit, n.j_unit);
+  // The velocity interface's hold level is intended, however small; only the position
+  // interface cruises at a = 0.
+  if (n.position) make_cruises_exact(profile, n.a_unit, n.j_unit);
   return Result::Working;
 }
 

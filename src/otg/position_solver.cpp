@@ -25,8 +25,10 @@ struct Tolerances {
 Tolerances tolerances(const PositionCase& c, double T) noexcept {
   const double v_lim = std::max({c.v_floor, std::abs(c.v_hi), std::abs(c.v_lo), std::abs(c.v0)});
   const double v_mot = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
+  // With j = 1 and |a| <= 1, a jerk-limited displacement over T is at most min(T^3, T^2).
   const double p_mot = std::max({c.p_floor, std::abs(c.dp), (std::abs(c.v0) + std::abs(c.vf)) * T,
-                                 (std::abs(c.a0) + std::abs(c.af)) * T * T, T * T * T});
+                                 (std::abs(c.a0) + std::abs(c.af)) * T * T,
+                                 std::min(T * T * T, T * T)});
   return {1e-12 * std::max(T, c.t_floor), 1e-11 * v_lim, 1e-9 * v_mot, 1e-11, 1e-10 * p_mot};
 }
 
