@@ -95,39 +95,29 @@ otg::State step_toward_velocity(const otg::State& s, double v_des, const MotionL
 double stopping_distance(double v, double a, double a_max, double j_max) noexcept {
   if (v < 0.0 || (v == 0.0 && a < 0.0)) return -stopping_distance(-v, -a, a_max, j_max);
   const double j = j_max;
-  // The stop as constant-jerk segments: at most a brake back into ±a_max, then the
-  // deceleration ramp, a constant part and the release.
-  struct Piece {
-    double jerk;
-    double duration;
-  };
-  Piece pieces[4]{};
-  int n = 0;
   otg::State s{0.0, v, a};
-  otg::State plan = s;
-  if (plan.a < -a_max) {
-    pieces[n++] = {j, (-a_max - plan.a) / j};
-    plan = otg::integrate(plan, j, pieces[0].duration);
+  // A deceleration beyond the limit first comes back to -a_max at +J; the velocity may
+  // reach zero on the way.
+  if (s.a < -a_max) {
+    const double t = (-a_max - s.a) / j;
+    const double t_zero = first_velocity_zero(s.v, s.a, j, t);
+    if (t_zero >= 0.0) return otg::integrate(s, j, t_zero).p;
+    s = otg::integrate(s, j, t);
   }
-  if (plan.a < 0.0 && plan.v <= plan.a * plan.a / (2.0 * j)) {
-    // Already decelerating enough: releasing the acceleration ends at (or past) v = 0.
-    pieces[n++] = {j, -plan.a / j};
-  } else {
-    // Peak deceleration a_p: v + a²/(2J) - a_p²/J = 0 without a constant part.
-    const double a_p = std::min(std::sqrt(std::max(0.0, j * plan.v + plan.a * plan.a / 2.0)), a_max);
-    const double t_hold =
-        a_p > 0.0 ? std::max(0.0, (plan.v + plan.a * plan.a / (2.0 * j) - a_p * a_p / j) / a_p)
-                  : 0.0;
-    pieces[n++] = {-j, (plan.a + a_p) / j};
-    pieces[n++] = {0.0, t_hold};
-    pieces[n++] = {j, a_p / j};
+  // Already decelerating enough: releasing the acceleration at +J ends at or past v = 0.
+  if (s.a < 0.0 && s.v <= s.a * s.a / (2.0 * j)) {
+    const double t = -s.a / j;
+    const double t_zero = first_velocity_zero(s.v, s.a, j, t);
+    return otg::integrate(s, j, t_zero >= 0.0 ? t_zero : t).p;
   }
-  for (int i = 0; i < n; ++i) {
-    const double t_zero = first_velocity_zero(s.v, s.a, pieces[i].jerk, pieces[i].duration);
-    if (t_zero >= 0.0) return otg::integrate(s, pieces[i].jerk, t_zero).p;
-    s = otg::integrate(s, pieces[i].jerk, pieces[i].duration);
-  }
-  return s.p;
+  // Otherwise down to the peak deceleration a_p at -J, hold, release at +J; the velocity
+  // stays positive until it is zero at the end. Without a hold v + a²/(2J) - a_p²/J = 0.
+  const double a_p = std::min(std::sqrt(std::max(0.0, j * s.v + s.a * s.a / 2.0)), a_max);
+  const double t_hold =
+      a_p > 0.0 ? std::max(0.0, (s.v + s.a * s.a / (2.0 * j) - a_p * a_p / j) / a_p) : 0.0;
+  s = otg::integrate(s, -j, (s.a + a_p) / j);
+  s = otg::integrate(s, 0.0, t_hold);
+  return otg::integrate(s, j, a_p / j).p;
 }
 
 }  // namespace steady::control

@@ -54,11 +54,11 @@ void Plant::read(Signals& signals) {
   ++sequence_;
   for (std::size_t k = 0; k < config_.dofs; ++k) {
     const double clean[kChannelCount] = {
-        contact_force(k) + config_.force_noise * normal_(rng_),
-        config_.surface_position[k] - x_[k] + config_.distance_noise * normal_(rng_),
-        x_[k] - config_.feature_target[k] + config_.feature_noise * normal_(rng_),
-        x_[k] + config_.position_noise * normal_(rng_),
-        xd_[k] + config_.velocity_noise * normal_(rng_),
+        contact_force(k) + config_.force_noise * noise(),
+        config_.surface_position[k] - x_[k] + config_.distance_noise * noise(),
+        x_[k] - config_.feature_target[k] + config_.feature_noise * noise(),
+        x_[k] + config_.position_noise * noise(),
+        xd_[k] + config_.velocity_noise * noise(),
         u_[k]};
     for (std::size_t c = 0; c < kChannelCount; ++c) {
       Reading& last = last_[c][k];
@@ -91,6 +91,12 @@ void Plant::inject(Channel channel, std::size_t dof, SensorFault fault, double j
 
 void Plant::clear_faults() {
   for (auto& row : faults_) row.fill(SensorFault::None);
+}
+
+double Plant::noise() {
+  // 53 random bits as a double in [0, 1), mapped to [-√3, √3).
+  const double u = static_cast<double>(rng_() >> 11) * 0x1.0p-53;
+  return (2.0 * u - 1.0) * 1.7320508075688772;
 }
 
 double Plant::lyapunov(std::size_t k, double p_cmd) const {

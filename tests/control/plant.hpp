@@ -8,8 +8,7 @@
 //   distance  x_surface - x (distance to a surface ahead along +x)
 //   feature   x - x_feature (an image feature error that a visual servo drives to zero)
 //   measured  x, ẋ;  effort  u (after the actuator's clip)
-// each with Gaussian noise from a seeded generator, so that a live sensor never repeats a
-// value. Faults are injected per channel and DOF.
+// each with noise from a seeded generator, so that a live sensor never repeats a value. Faults are injected per channel and DOF.
 
 #include <array>
 #include <cstddef>
@@ -86,8 +85,11 @@ class Plant {
 
  private:
   PlantConfig config_;
+  /// Noise of unit variance: uniform on ±√3 from a seeded 64-bit generator (cheaper than
+  /// a Gaussian; the sensors only need never to repeat a value).
+  double noise();
+
   std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
   double time_{0.0};
   std::array<double, kMaxDofs> x_{}, xd_{}, u_{}, external_{};
   std::array<std::array<SensorFault, kMaxDofs>, kChannelCount> faults_{};

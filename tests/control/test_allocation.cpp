@@ -12,6 +12,10 @@
 
 #include "rig.hpp"
 
+// The replacements below pair malloc with free on purpose; GCC cannot see that operator
+// delete receives only what this operator new returned.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace {
 
 std::atomic<bool> g_counting{false};
