@@ -37,7 +37,10 @@ TEST(VelocitySolver, TriangularAcceleration) {
   const Plan p = plan(d);
   ASSERT_EQ(p.result, Result::Working) << p.error.message;
   EXPECT_TRUE(near_rel(p.duration(), std::sqrt(2.0), kTol));
-  EXPECT_TRUE(near_rel(p.at(0, std::sqrt(0.5)).a, std::sqrt(0.5), 1e-9));
+  // The peak is a double root of the duration equation: a solver in double finds it to about
+  // sqrt(eps) = 1.5e-8 (a plateau of length ~2e-8 below the peak costs only ~1e-16 s), so the
+  // peak is held to 1e-7 while T and the final state are held to 1e-10 and the checker's.
+  EXPECT_TRUE(near_rel(p.at(0, std::sqrt(0.5)).a, std::sqrt(0.5), 1e-7));
   EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
 }
 
