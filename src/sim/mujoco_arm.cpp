@@ -79,6 +79,12 @@ void MujocoArm::reset(const JointVector& q) {
   mj_resetData(m, data_);
   for (std::size_t k = 0; k < kJoints; ++k) data_->qpos[model_->ids().qpos[k]] = q[k];
   mj_forward(m, data_);
+  // Held at rest: the actuators balance gravity, so that the first sensor readout sees a
+  // still arm (not one that starts to fall).
+  for (std::size_t k = 0; k < kJoints; ++k) {
+    data_->ctrl[model_->ids().actuator[k]] = data_->qfrc_bias[model_->ids().dof[k]];
+  }
+  mj_forward(m, data_);
 }
 
 void MujocoArm::step(const JointVector& tau) {

@@ -591,8 +591,12 @@ void parse_detectors(const Reader& r, const YAML::Node& n, Scenario& s) {
                "must be 4 to " + std::to_string(control::kMaxFrequencyWindow) + " samples");
       }
       d.cutoff = r.positive_or(m, f, "cutoff", d.cutoff);
-      if (d.cutoff >= 0.5 / s.cycle_time) {
-        r.fail(m["cutoff"], Reader::sub(f, "cutoff"), "must be below the Nyquist frequency");
+      const double bin = 1.0 / (static_cast<double>(d.window_samples) * s.cycle_time);
+      if (d.cutoff >= 0.5 / s.cycle_time || d.cutoff <= bin) {
+        r.fail(m["cutoff"] ? m["cutoff"] : m, Reader::sub(f, "cutoff"),
+               "must be above one bin (" + std::to_string(bin) +
+                   " Hz for this window) and below the Nyquist frequency (" +
+                   std::to_string(0.5 / s.cycle_time) + " Hz)");
       }
       positive_dofs("threshold", d.threshold);
     } else if (t == "switching_rate") {

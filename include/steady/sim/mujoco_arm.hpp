@@ -76,7 +76,8 @@ class MujocoArm {
   MujocoArm(const MujocoArm&) = delete;
   MujocoArm& operator=(const MujocoArm&) = delete;
 
-  /// Time zero, at rest at q, positions and sensors computed.
+  /// Time zero, at rest at q, held by torques that balance gravity; positions and sensors
+  /// computed.
   void reset(const JointVector& q);
   /// One physics step with these joint torques (clamped again to the ctrlrange by MuJoCo).
   void step(const JointVector& tau);

@@ -1,0 +1,114 @@
+// The KDL chain built in code against MuJoCo: with the simulator's own numbers the two must
+// agree to rounding (forward kinematics, Jacobian, J̇q̇, inverse dynamics, mass matrix).
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <random>
+
+#include "sim_paths.hpp"
+#include "steady/sim/arm_dynamics.hpp"
+#include "steady/sim/mujoco_arm.hpp"
+
+namespace steady::sim {
+namespace {
+
+class ArmDynamicsTest : public ::testing::Test {
+ protected:
+  ArmDynamicsTest() : model_(test::model_path()), arm_(model_), dyn_(describe_mujoco_arm(model_.get())) {}
+
+  // A random state within the joint ranges (seeded).
+  void random_state(std::mt19937_64& rng, JointVector& q, JointVector& qd, JointVector& qdd) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const JointLimits& l = dyn_.description().limits;
+    for (int j = 0; j < 6; ++j) {
+      q[j] = 0.5 * (l.q_min[j] + l.q_max[j]) + 0.45 * (l.q_max[j] - l.q_min[j]) * u(rng);
+      qd[j] = 2.0 * u(rng);
+      qdd[j] = 5.0 * u(rng);
+    }
+  }
+
+  MujocoArmModel model_;
+  MujocoArm arm_;
+  ArmDynamics dyn_;
+};
+
+TEST_F(ArmDynamicsTest, MatchesMujocoOnRandomStates) {
+  std::mt19937_64 rng(42);
+  // A copy of the model without contacts and joint limits: random poses hit the table, and
+  // inverse dynamics would then include the contact forces.
+  char error[500] = "";
+  mjModel* m = mj_loadXML(test::model_path().c_str(), nullptr, error, sizeof(error));
+  ASSERT_NE(m, nullptr) << error;
+  m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_LIMIT;
+  mjData* d = mj_makeData(m);
+  const int tcp = model_.ids().tcp_site;
+  const int ft = model_.ids().ft_site;
+  for (int trial = 0; trial < 50; ++trial) {
+    JointVector q, qd, qdd;
+    random_state(rng, q, qd, qdd);
+    for (int j = 0; j < 6; ++j) {
+      d->qpos[j] = q[j];
+      d->qvel[j] = qd[j];
+      d->qacc[j] = qdd[j];
+    }
+    mj_inverse(m, d);  // also computes positions, M (qM) and the site poses
+    const Pose X = dyn_.tcp_pose(q);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(X.p_WT[i], d->site_xpos[3 * tcp + i], 1e-12);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(X.R_WT(i, c), d->site_xmat[9 * tcp + 3 * i + c], 1e-12);
+    }
+    const Pose F = dyn_.flange_pose(q);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(F.p_WT[i], d->site_xpos[3 * ft + i], 1e-12);
+
+    double jp[18], jr[18];
+    mj_jacSite(m, d, jp, jr, tcp);
+    const Matrix6 J = dyn_.jacobian(q);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 6; ++c) {
+        EXPECT_NEAR(J(r, c), jp[6 * r + c], 1e-12);
+        EXPECT_NEAR(J(r + 3, c), jr[6 * r + c], 1e-12);
+      }
+    }
+    const JointVector tau = dyn_.inverse_dynamics(q, qd, qdd);
+    for (int j = 0; j < 6; ++j) EXPECT_NEAR(tau[j], d->qfrc_inverse[j], 1e-9) << "joint " << j;
+
+    double M[36];
+    mj_fullM(m, M, d->qM);
+    const Matrix6 Mk = dyn_.mass_matrix(q);
+    for (int r = 0; r < 6; ++r) {
+      for (int c = 0; c < 6; ++c) EXPECT_NEAR(Mk(r, c), M[6 * r + c], 1e-12);
+    }
+  }
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+
+TEST_F(ArmDynamicsTest, JacobianDotTimesVelocityIsTheDerivativeOfJ) {
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    JointVector q, qd, qdd;
+    random_state(rng, q, qd, qdd);
+    // Central difference of J along q̇: (J(q + h q̇) − J(q − h q̇)) / 2h · q̇, error O(h²).
+    const double h = 1e-6;
+    const Vector6 numeric =
+        (dyn_.jacobian(q + h * qd) - dyn_.jacobian(q - h * qd)) / (2.0 * h) * qd;
+    EXPECT_LT((numeric - dyn_.jacobian_dot_qdot(q, qd)).norm(), 1e-6);
+  }
+}
+
+TEST_F(ArmDynamicsTest, GravityIsInverseDynamicsAtRestWithoutFriction) {
+  std::mt19937_64 rng(3);
+  JointVector q, qd, qdd;
+  random_state(rng, q, qd, qdd);
+  const JointVector g = dyn_.gravity(q);
+  const JointVector id = dyn_.inverse_dynamics(q, JointVector::Zero(), JointVector::Zero());
+  EXPECT_LT((g - id).norm(), 1e-9);
+  // At the zero pose the arm stands upright: J2 and J3 carry no gravity torque.
+  const JointVector g0 = dyn_.gravity(JointVector::Zero());
+  EXPECT_NEAR(g0[1], 0.0, 1e-9);
+  EXPECT_NEAR(g0[2], 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace steady::sim

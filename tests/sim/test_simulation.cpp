@@ -1,0 +1,304 @@
+// The paper's two experiments end to end on the simulated arm, supervisor on and off; a
+// sensor fault; determinism.
+//
+// Expected numbers come from the scenarios' stories (see the comments in the files):
+// - paper-velocity-stop: the fast force controller starts once the approach (about 0.35 s)
+//   and the 0.6 s slide are over, near t = 0.95 s; the bouncing needs a few sign changes of
+//   the z velocity, so the detector fires between 1.0 and 1.3 s.
+// - paper-pose-stop: the fast visual servo starts at 0.8 s; its oscillation grows by about a
+//   factor of two per period (~6 Hz), so the 4 m/s² amplitude is crossed between 1.1 and
+//   1.4 s.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "sim_paths.hpp"
+#include "steady/sim/cartesian.hpp"
+#include "steady/sim/log.hpp"
+#include "steady/sim/scenario.hpp"
+#include "steady/sim/simulation.hpp"
+
+namespace steady::sim {
+namespace {
+
+constexpr const char* kVelocityStop = "scenarios/paper-velocity-stop.yaml";
+constexpr const char* kPoseStop = "scenarios/paper-pose-stop.yaml";
+
+struct SimRun {
+  std::unique_ptr<Simulation> sim;
+  RunSummary summary;
+};
+
+// Each scenario runs once per supervisor setting for all tests of this program.
+const SimRun& run_of(const std::string& file, bool supervisor) {
+  static std::map<std::pair<std::string, bool>, SimRun> cache;
+  const auto key = std::make_pair(file, supervisor);
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    SimRun r;
+    RunOptions o;
+    o.supervisor = supervisor;
+    r.sim = std::make_unique<Simulation>(load_scenario(test::source_path(file)), o);
+    r.sim->run();
+    r.summary = r.sim->summary();
+    it = cache.emplace(key, std::move(r)).first;
+  }
+  return it->second;
+}
+
+std::size_t index_at(const Simulation& sim, double t) {
+  const auto& rec = sim.records();
+  for (std::size_t i = 0; i < rec.size(); ++i) {
+    if (rec[i].time >= t - 1e-12) return i;
+  }
+  return rec.size();
+}
+
+// Continuity of the command in every cycle: |Δa| <= j_max·dt, and p, v consistent with
+// integrating a jerk within ±j_max over the cycle:
+//   |Δv − (a0 + a1)/2·dt| <= j_max·dt²/4,   |Δp − v0·dt − a0·dt²/2| <= j_max·dt³/6.
+void expect_continuous(const Simulation& sim) {
+  const auto& rec = sim.records();
+  const Scenario& s = sim.scenario();
+  const double dt = s.cycle_time;
+  int bad = 0;
+  for (std::size_t i = 1; i < rec.size(); ++i) {
+    for (std::size_t k = 0; k < kCartesianDofs; ++k) {
+      const double J = s.max_jerk[k];
+      const double p0 = rec[i - 1].cmd_p[k], v0 = rec[i - 1].cmd_v[k], a0 = rec[i - 1].cmd_a[k];
+      const double p1 = rec[i].cmd_p[k], v1 = rec[i].cmd_v[k], a1 = rec[i].cmd_a[k];
+      const double tol = 1e-12 * std::max({1.0, std::abs(p1), std::abs(v1), std::abs(a1)});
+      const bool ok_a = std::abs(a1 - a0) <= J * dt * (1 + 1e-9) + tol;
+      const bool ok_v = std::abs(v1 - v0 - 0.5 * (a0 + a1) * dt) <= J * dt * dt / 4 * (1 + 1e-6) + tol;
+      const bool ok_p =
+          std::abs(p1 - p0 - v0 * dt - 0.5 * a0 * dt * dt) <= J * dt * dt * dt / 6 * (1 + 1e-6) + tol;
+      if (!(ok_a && ok_v && ok_p) && bad++ < 5) {
+        ADD_FAILURE() << "discontinuity at t = " << rec[i].time << " DOF " << kCartesianDofNames[k]
+                      << ": da " << a1 - a0 << " (max " << J * dt << "), v " << v0 << " -> " << v1
+                      << ", a " << a0 << " -> " << a1;
+      }
+    }
+  }
+  EXPECT_EQ(bad, 0);
+}
+
+// The configured limits over the whole run; after the takeover the a_max of eqn (11) (or the
+// acceleration at the takeover, when it was higher: the OTG brakes into the new bound).
+void expect_limits_held(const Simulation& sim, const RunSummary& sum) {
+  const auto& rec = sim.records();
+  const Scenario& s = sim.scenario();
+  const std::size_t i0 = sum.takeover_time ? index_at(sim, *sum.takeover_time) : rec.size();
+  for (std::size_t i = 0; i < rec.size(); ++i) {
+    for (std::size_t k = 0; k < kCartesianDofs; ++k) {
+      ASSERT_LE(std::abs(rec[i].cmd_v[k]), s.max_velocity[k] * (1 + 1e-9))
+          << "t = " << rec[i].time << " DOF " << kCartesianDofNames[k];
+      ASSERT_LE(std::abs(rec[i].cmd_a[k]), s.max_acceleration[k] * (1 + 1e-9))
+          << "t = " << rec[i].time << " DOF " << kCartesianDofNames[k];
+      if (i >= i0 && i0 > 0) {
+        const double bound =
+            std::max(sum.takeover_a_max[k], std::abs(rec[i0 - 1].cmd_a[k])) * (1 + 1e-9) + 1e-12;
+        ASSERT_LE(std::abs(rec[i].cmd_a[k]), bound)
+            << "after the takeover, t = " << rec[i].time << " DOF " << kCartesianDofNames[k];
+      }
+    }
+    ASSERT_TRUE(rec[i].q.allFinite());
+  }
+  // Joint torques: the demand never exceeds the limits after the takeover.
+  EXPECT_EQ(sum.saturated_cycles_after_takeover, 0u);
+  EXPECT_LE(sum.peak_torque_ratio.maxCoeff(), 1.0);
+}
+
+// First cycle of the trailing run where `holds` is true for DOF k, for the DOFs that were
+// moving at the takeover; returns the spread (cycles) between the first and last DOF.
+template <class Holds>
+long arrival_spread(const Simulation& sim, double takeover, Holds holds) {
+  const auto& rec = sim.records();
+  const std::size_t i0 = index_at(sim, takeover);
+  long first = -1, last = -1;
+  for (std::size_t k = 0; k < kCartesianDofs; ++k) {
+    std::size_t i = rec.size();
+    while (i > i0 && holds(rec[i - 1], k)) --i;
+    if (i == i0) continue;  // never left (not moving at the takeover)
+    const long c = static_cast<long>(i);
+    first = first < 0 ? c : std::min(first, c);
+    last = std::max(last, c);
+  }
+  return first < 0 ? 0 : last - first;
+}
+
+TEST(PaperVelocityStop, DetectsTheInstabilityAndTakesOverInTheSameCycle) {
+  const SimRun& r = run_of(kVelocityStop, true);
+  ASSERT_TRUE(r.summary.detection_time);
+  EXPECT_EQ(r.summary.detector, "velocity_sign_changes");
+  EXPECT_GT(*r.summary.detection_time, 1.0);
+  EXPECT_LT(*r.summary.detection_time, 1.3);
+  ASSERT_TRUE(r.summary.takeover_time);
+  EXPECT_EQ(*r.summary.takeover_time, *r.summary.detection_time);  // the same cycle
+  EXPECT_EQ(r.summary.backup, "velocity_otg");
+  // All six DOFs on the velocity OTG from then on.
+  const auto& rec = r.sim->records();
+  for (std::size_t i = index_at(*r.sim, *r.summary.takeover_time); i < rec.size(); ++i) {
+    for (std::size_t k = 0; k < kCartesianDofs; ++k) ASSERT_EQ(rec[i].sigma[k], 0) << i;
+  }
+  // eqn (11) reduced a_max at this state (the torque limits bind below 15 m/s²).
+  EXPECT_LT(r.summary.takeover_scale, 1.0);
+  EXPECT_GT(r.summary.takeover_scale, 0.2);
+}
+
+TEST(PaperVelocityStop, CommandIsContinuous) { expect_continuous(*run_of(kVelocityStop, true).sim); }
+
+TEST(PaperVelocityStop, LimitsHeld) {
+  const SimRun& r = run_of(kVelocityStop, true);
+  expect_limits_held(*r.sim, r.summary);
+  EXPECT_EQ(r.summary.ik_events, 0u);
+}
+
+TEST(PaperVelocityStop, ComesToRest) {
+  const SimRun& r = run_of(kVelocityStop, true);
+  ASSERT_TRUE(r.summary.rest_time);
+  // |v| < 1e-6 from the rest time to the end, for every DOF.
+  const auto& rec = r.sim->records();
+  for (std::size_t i = index_at(*r.sim, *r.summary.rest_time); i < rec.size(); ++i) {
+    for (std::size_t k = 0; k < kCartesianDofs; ++k) ASSERT_LT(std::abs(rec[i].cmd_v[k]), 1e-6);
+  }
+  EXPECT_LT(*r.summary.rest_time - *r.summary.takeover_time, 0.5);
+  // Each DOF stops in its own minimum time (the velocity OTG pads the faster DOFs at zero
+  // velocity); the last one sets the rest time.
+  // And the arm itself settles (measured, last 0.2 s).
+  for (std::size_t k = 0; k < kCartesianDofs; ++k) {
+    EXPECT_LT(r.summary.final_measured_speed[k], 2e-3) << kCartesianDofNames[k];
+  }
+}
+
+TEST(PaperVelocityStop, WithoutTheSupervisorItKeepsBouncing) {
+  const SimRun& r = run_of(kVelocityStop, false);
+  EXPECT_TRUE(r.summary.detection_time);  // the detector still reports
+  EXPECT_FALSE(r.summary.takeover_time);
+  EXPECT_FALSE(r.summary.rest_time);
+  // In the last 0.5 s the z command still swings (the probe bounces on the table).
+  const auto& rec = r.sim->records();
+  double vmax = 0.0;
+  for (std::size_t i = index_at(*r.sim, r.summary.simulated - 0.5); i < rec.size(); ++i) {
+    vmax = std::max(vmax, std::abs(rec[i].cmd_v[2]));
+  }
+  EXPECT_GT(vmax, 0.05);
+}
+
+TEST(PaperPoseStop, DetectsTheAccelerationAndTakesOver) {
+  const SimRun& r = run_of(kPoseStop, true);
+  ASSERT_TRUE(r.summary.detection_time);
+  EXPECT_EQ(r.summary.detector, "acceleration_amplitude");
+  EXPECT_GT(*r.summary.detection_time, 1.1);
+  EXPECT_LT(*r.summary.detection_time, 1.4);
+  EXPECT_GT(r.summary.detection_value, r.summary.detection_threshold);
+  ASSERT_TRUE(r.summary.takeover_time);
+  EXPECT_EQ(*r.summary.takeover_time, *r.summary.detection_time);
+  EXPECT_EQ(r.summary.backup, "position_otg");
+  const auto& rec = r.sim->records();
+  for (std::size_t i = index_at(*r.sim, *r.summary.takeover_time); i < rec.size(); ++i) {
+    for (std::size_t k = 0; k < kCartesianDofs; ++k) ASSERT_EQ(rec[i].sigma[k], 1) << i;
+  }
+}
+
+TEST(PaperPoseStop, CommandIsContinuous) { expect_continuous(*run_of(kPoseStop, true).sim); }
+
+TEST(PaperPoseStop, LimitsHeld) {
+  const SimRun& r = run_of(kPoseStop, true);
+  expect_limits_held(*r.sim, r.summary);
+  EXPECT_EQ(r.summary.ik_events, 0u);
+}
+
+TEST(PaperPoseStop, ReachesTheSafePoseWithAllDofsTogether) {
+  const SimRun& r = run_of(kPoseStop, true);
+  ASSERT_TRUE(r.summary.arrival);
+  EXPECT_LT(r.summary.safe_pose_error, 1e-9);
+  const DofValues& safe = r.sim->safe_pose();
+  const DofValues& start = r.sim->start_pose();
+  // The safe pose is 0.1 m above the start, turned by (-0.1, 0.1, 0.3) rad.
+  EXPECT_NEAR(safe[2] - start[2], 0.1, 1e-12);
+  EXPECT_NEAR(safe[5] - start[5], 0.3, 1e-12);
+  const long spread = arrival_spread(*r.sim, *r.summary.takeover_time,
+                                     [&safe](const CycleRecord& c, std::size_t k) {
+                                       return std::abs(c.cmd_p[k] - safe[k]) < 1e-9 &&
+                                              std::abs(c.cmd_v[k]) < 1e-9;
+                                     });
+  EXPECT_LE(spread, 1);
+  EXPECT_LE(r.summary.arrival_spread, r.summary.cycle_time * 1.5);
+  // The measured pose follows: within 1 mm and 5 mrad at the end.
+  const CycleRecord& last = r.sim->records().back();
+  for (std::size_t k = 0; k < kCartesianDofs; ++k) {
+    EXPECT_NEAR(last.meas_p[k], safe[k], k < 3 ? 1e-3 : 5e-3) << kCartesianDofNames[k];
+  }
+}
+
+TEST(PaperPoseStop, WithoutTheSupervisorTheOscillationGrows) {
+  const SimRun& r = run_of(kPoseStop, false);
+  EXPECT_TRUE(r.summary.detection_time);
+  EXPECT_FALSE(r.summary.takeover_time);
+  const auto& rec = r.sim->records();
+  double vmax = 0.0;
+  for (std::size_t i = index_at(*r.sim, r.summary.simulated - 0.5); i < rec.size(); ++i) {
+    vmax = std::max({vmax, std::abs(rec[i].cmd_v[0]), std::abs(rec[i].cmd_v[1])});
+  }
+  EXPECT_GT(vmax, 0.1);
+}
+
+TEST(SensorFault, NanForceReadingIsCaughtAndNeverReachesTheCommand) {
+  Scenario s = load_scenario(test::source_path(kVelocityStop));
+  s.duration = 1.2;
+  Fault f;
+  f.kind = FaultKind::NaN;
+  f.channels = channels_of(Sensor::ForceTorque);
+  f.start = 0.7;  // while pressing and sliding with the stable controller
+  s.faults.push_back(f);
+  Simulation sim(s, RunOptions{});
+  sim.run();
+  const RunSummary sum = sim.summary();
+  ASSERT_TRUE(sum.detection_time);
+  EXPECT_EQ(sum.detector, "ft_malfunction");
+  EXPECT_NEAR(*sum.detection_time, 0.7, 1e-9);
+  ASSERT_TRUE(sum.takeover_time);
+  EXPECT_EQ(*sum.takeover_time, *sum.detection_time);
+  for (const CycleRecord& r : sim.records()) {
+    for (std::size_t k = 0; k < kCartesianDofs; ++k) {
+      ASSERT_TRUE(std::isfinite(r.cmd_p[k]) && std::isfinite(r.cmd_v[k]) &&
+                  std::isfinite(r.cmd_a[k]));
+    }
+  }
+  expect_continuous(sim);
+  bool reason_nan = false;
+  for (const SimEvent& e : sim.events()) {
+    if (e.kind == "detection" && e.detector == "ft_malfunction") reason_nan = e.reason == "nan";
+  }
+  EXPECT_TRUE(reason_nan);
+}
+
+std::string csv_of(const Scenario& s, std::uint64_t seed) {
+  RunOptions o;
+  o.seed = seed;
+  Simulation sim(s, o);
+  sim.run();
+  std::ostringstream out;
+  write_csv(out, sim.records(), sim.submodule_names());
+  write_events(out, sim.events());
+  return out.str();
+}
+
+TEST(Determinism, SameScenarioAndSeedGiveTheSameLogBitForBit) {
+  Scenario s = load_scenario(test::source_path(kVelocityStop));
+  s.duration = 1.25;  // past the takeover
+  const std::string a = csv_of(s, 3);
+  const std::string b = csv_of(s, 3);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a.find("velocity_otg"), std::string::npos);
+  // Another seed: other noise, another log.
+  EXPECT_NE(a, csv_of(s, 4));
+}
+
+}  // namespace
+}  // namespace steady::sim
