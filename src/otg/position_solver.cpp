@@ -17,19 +17,21 @@ PositionCase mirrored(const PositionCase& c) noexcept {
 }
 
 // Tolerances relative to the magnitudes the motion of duration T passes through, floored
-// at one SI unit (what the precision requirement is relative to).
+// at one SI unit (what the precision requirement is relative to). The position tolerance
+// comes from the profile itself (p_tolerance).
 struct Tolerances {
-  double t, v_limit, v_final, a, p;
+  double t, v_limit, v_final, a;
 };
 
 Tolerances tolerances(const PositionCase& c, double T) noexcept {
   const double v_lim = std::max({c.v_floor, std::abs(c.v_hi), std::abs(c.v_lo), std::abs(c.v0)});
   const double v_mot = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
-  // With j = 1 and |a| <= 1, a jerk-limited displacement over T is at most min(T^3, T^2).
-  const double p_mot = std::max({c.p_floor, std::abs(c.dp), (std::abs(c.v0) + std::abs(c.vf)) * T,
-                                 (std::abs(c.a0) + std::abs(c.af)) * T * T,
-                                 std::min(T * T * T, T * T)});
-  return {1e-12 * std::max(T, c.t_floor), 1e-11 * v_lim, 1e-9 * v_mot, 1e-11, 1e-10 * p_mot};
+  return {1e-12 * std::max(T, c.t_floor), 1e-11 * v_lim, 1e-9 * v_mot, 1e-11};
+}
+
+// Reaching dp within this, for a profile passing through positions up to p_scale.
+double p_tolerance(const PositionCase& c, double p_scale) noexcept {
+  return 1e-10 * std::max({c.p_floor, std::abs(c.dp), p_scale});
 }
 
 Box box_for(const PositionCase& c, const Tolerances& tol) noexcept {
@@ -37,12 +39,20 @@ Box box_for(const PositionCase& c, const Tolerances& tol) noexcept {
 }
 
 // Integrates and checks the limits; p_end is the displacement reached.
-bool evaluate(const PositionCase& c, Segments& s, const Tolerances& tol, double& p_end) noexcept {
+bool evaluate(const PositionCase& c, Segments& s, const Tolerances& tol, double& p_end,
+              double* p_scale = nullptr) noexcept {
   State end;
-  if (!integrate_checked(s, State{0.0, c.v0, c.a0}, box_for(c, tol), end)) return false;
+  if (!integrate_checked(s, State{0.0, c.v0, c.a0}, box_for(c, tol), end, p_scale)) return false;
   if (std::abs(end.v - c.vf) > tol.v_final || std::abs(end.a - c.af) > 1e2 * tol.a) return false;
   p_end = end.p;
   return true;
+}
+
+// Limits held and the target reached within tolerance.
+bool evaluate_ok(const PositionCase& c, Segments& s, double T) noexcept {
+  const Tolerances tol = tolerances(c, T);
+  double p, scale;
+  return evaluate(c, s, tol, p, &scale) && std::abs(p - c.dp) <= p_tolerance(c, scale);
 }
 
 // The no-cruise families of the upper extremal (see the header). Each has one parameter x;
@@ -181,8 +191,9 @@ int upper_roots(const PositionCase& c, const Cruise& h, double* roots) noexcept 
     Segments s;
     cruise_segments(h, std::max(cruise, 0.0), s);
     const Tolerances tol = tolerances(c, s.duration());
-    double p;
-    if (cruise >= -tol.t && evaluate(c, s, tol, p) && std::abs(p - c.dp) <= tol.p) {
+    double p, scale;
+    if (cruise >= -tol.t && evaluate(c, s, tol, p, &scale) &&
+        std::abs(p - c.dp) <= p_tolerance(c, scale)) {
       roots[count++] = s.duration();
     }
   }
@@ -217,8 +228,10 @@ int upper_roots(const PositionCase& c, const Cruise& h, double* roots) noexcept 
       }
       family_segments(f, c, x, s);
       const Tolerances tol = tolerances(c, s.duration());
-      double p = 0.0;
-      if (evaluate(c, s, tol, p) && std::abs(p - c.dp) <= tol.p) roots[count++] = s.duration();
+      double p = 0.0, scale = 0.0;
+      if (evaluate(c, s, tol, p, &scale) && std::abs(p - c.dp) <= p_tolerance(c, scale)) {
+        roots[count++] = s.duration();
+      }
     }
   }
   return count;
@@ -336,7 +349,7 @@ bool position_feasible(const PositionCase& c, FeasibleDurations& out) noexcept {
   int n = upper_roots(q.up, q.up_cruise, cand);
   n += upper_roots(q.down, q.down_cruise, cand + n);
   const Tolerances tol0 = tolerances(c, 0.0);
-  if (std::abs(c.dp) <= tol0.p && std::abs(c.v0 - c.vf) <= tol0.v_final &&
+  if (std::abs(c.dp) <= p_tolerance(c, 0.0) && std::abs(c.v0 - c.vf) <= tol0.v_final &&
       std::abs(c.a0 - c.af) <= tol0.a) {
     cand[n++] = 0.0;
   }
@@ -344,15 +357,82 @@ bool position_feasible(const PositionCase& c, FeasibleDurations& out) noexcept {
     Segments u, l;
     double pu, pl;
     if (!q.extremal(T, true, u, pu) || !q.extremal(T, false, l, pl)) return false;
-    const double tol = tolerances(c, T).p;
+    const double tol = p_tolerance(c, std::max(std::abs(pu), std::abs(pl)));
     return pl - tol <= c.dp && c.dp <= pu + tol;
   };
   return build_feasible_set(cand, n, feasible_at, out);
 }
 
+namespace {
+
+// The fastest change to (vc, 0), a cruise at vc, the fastest change to (vf, af), lasting T;
+// f = final position - dp. False when the changes alone last longer than T.
+bool cruise_at(const PositionCase& c, double T, double vc, Segments& out, double& f) noexcept {
+  Segments first, second;
+  if (!velocity_fastest({c.v0, c.a0, vc, 0.0, c.a_hi, c.a_lo, c.j, c.v_floor}, first) ||
+      !velocity_fastest({vc, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor}, second)) {
+    return false;
+  }
+  const double cruise = T - first.duration() - second.duration();
+  if (cruise < 0.0) return false;
+  out.n = 0;
+  for (int i = 0; i < first.n; ++i) out.add(first.s[i].duration, first.s[i].jerk);
+  out.add(cruise, 0.0);
+  for (int i = 0; i < second.n; ++i) out.add(second.s[i].duration, second.s[i].jerk);
+  State x{0.0, c.v0, c.a0};
+  for (int i = 0; i < out.n; ++i) x = advance(x, out.s[i]);
+  f = x.p - c.dp;
+  return true;
+}
+
+// Step 2 for durations long enough that both extremals cruise: the cruise velocity vc that
+// reaches dp (regula falsi, Illinois variant, on the bracket [v_lo, v_hi]). The extremals'
+// final positions then differ by about (v_hi - v_lo) T, and a blend of them would lose that
+// times 1e-16 of the target's precision; this profile keeps it.
+bool cruise_profile(const PositionCase& c, double T, Segments& out) noexcept {
+  double a = c.v_lo, b = c.v_hi, fa, fb;
+  Segments sa, sb;
+  if (!cruise_at(c, T, a, sa, fa) || !cruise_at(c, T, b, sb, fb)) return false;
+  if (fa > 0.0 || fb < 0.0) return false;
+  // Well inside the final check's tolerance: the cruise carries most of the distance.
+  const double tol = 1e-3 * p_tolerance(c, 0.0);
+  int side = 0;
+  for (int it = 0; it < 100; ++it) {
+    if (-fa <= tol) return out = sa, evaluate_ok(c, out, T);
+    if (fb <= tol) return out = sb, evaluate_ok(c, out, T);
+    double x = (a * fb - b * fa) / (fb - fa);
+    if (!(x > a && x < b)) x = 0.5 * (a + b);
+    Segments sx;
+    double fx;
+    if (!cruise_at(c, T, x, sx, fx)) return false;
+    if (fx < 0.0) {
+      a = x, fa = fx, sa = sx;
+      if (side == -1) fb *= 0.5;
+      side = -1;
+    } else {
+      b = x, fb = fx, sb = sx;
+      if (side == 1) fa *= 0.5;
+      side = 1;
+    }
+    if (b - a <= 1e-15 * std::max(std::abs(a), std::abs(b))) break;
+  }
+  out = std::abs(fa) < std::abs(fb) ? sa : sb;
+  return evaluate_ok(c, out, T);
+}
+
+}  // namespace
+
 int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   if (T <= 0.0) return 0;  // already at the target (0 is in the feasible set)
   const Prepared q(c);
+  if (q.up_cruise.ok && q.down_cruise.ok && T >= q.up_cruise.t1 + q.up_cruise.t2 &&
+      T >= q.down_cruise.t1 + q.down_cruise.t2) {
+    Segments s;
+    if (cruise_profile(c, T, s)) {
+      for (int i = 0; i < s.n; ++i) out[i] = s.s[i];
+      return s.n;
+    }
+  }
   Segments u, l;
   double pu, pl;
   if (!q.extremal(T, true, u, pu) || !q.extremal(T, false, l, pl)) return -1;

@@ -41,9 +41,10 @@ struct Box {
 /// Integrates segs from start; false if a duration is negative beyond tol_t or a limit is
 /// broken beyond its tolerance (velocity extremes inside segments included). Durations
 /// within tolerance below zero are clamped to zero in place.
-inline bool integrate_checked(Segments& segs, const State& start, const Box& box,
-                              State& end) noexcept {
+inline bool integrate_checked(Segments& segs, const State& start, const Box& box, State& end,
+                              double* p_scale = nullptr) noexcept {
   State x = start;
+  double p_max = std::abs(x.p);
   // A start outside the velocity band (after a brake) heads into it; the band holds from
   // the end of the segment that enters it.
   bool entered = !box.check_velocity ||
@@ -76,8 +77,10 @@ inline bool integrate_checked(Segments& segs, const State& start, const Box& box
       if (hi > box.v_hi + box.tol_v || lo < box.v_lo - box.tol_v) return false;
     }
     x = y;
+    p_max = std::fmax(p_max, std::abs(x.p));
   }
   end = x;
+  if (p_scale) *p_scale = p_max;
   return true;
 }
 
