@@ -392,8 +392,26 @@ bool cruise_at(const PositionCase& c, double T, double vc, Segments& out, double
 bool cruise_profile(const PositionCase& c, double T, Segments& out) noexcept {
   double a = c.v_lo, b = c.v_hi, fa, fb;
   Segments sa, sb;
-  if (!cruise_at(c, T, a, sa, fa) || !cruise_at(c, T, b, sb, fb)) return false;
-  if (fa > 0.0 || fb < 0.0) return false;
+  if (!cruise_at(c, T, a, sa, fa) || !cruise_at(c, T, b, sb, fb) || fa > 0.0 || fb < 0.0) {
+    // Bracket around the mean velocity instead, widening while the cruise exists.
+    const double g = std::clamp(c.dp / T, c.v_lo, c.v_hi);
+    double h = std::max(std::abs(g), c.v_floor * 1e-6);
+    a = b = g;
+    if (!cruise_at(c, T, g, sa, fa)) return false;
+    sb = sa;
+    fb = fa;
+    for (int it = 0; it < 60 && (fa > 0.0 || fb < 0.0); ++it, h *= 2.0) {
+      if (fa > 0.0) {
+        a = std::max(g - h, c.v_lo);
+        if (!cruise_at(c, T, a, sa, fa)) return false;
+      }
+      if (fb < 0.0) {
+        b = std::min(g + h, c.v_hi);
+        if (!cruise_at(c, T, b, sb, fb)) return false;
+      }
+    }
+    if (fa > 0.0 || fb < 0.0) return false;
+  }
   // Well inside the final check's tolerance: the cruise carries most of the distance.
   const double tol = 1e-3 * p_tolerance(c, 0.0);
   int side = 0;
@@ -425,17 +443,19 @@ bool cruise_profile(const PositionCase& c, double T, Segments& out) noexcept {
 int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   if (T <= 0.0) return 0;  // already at the target (0 is in the feasible set)
   const Prepared q(c);
-  if (q.up_cruise.ok && q.down_cruise.ok && T >= q.up_cruise.t1 + q.up_cruise.t2 &&
-      T >= q.down_cruise.t1 + q.down_cruise.t2) {
+  Segments u, l;
+  double pu, pl;
+  if (!q.extremal(T, true, u, pu) || !q.extremal(T, false, l, pl)) return -1;
+  // A blend keeps about 1e-16 (pu - pl) of precision: fine unless the extremals are far
+  // apart, as on long durations, where a profile cruising at the right velocity is found.
+  const double spread = pu - pl;
+  if (spread > 1e4 * std::max({c.p_floor, std::abs(c.dp)})) {
     Segments s;
     if (cruise_profile(c, T, s)) {
       for (int i = 0; i < s.n; ++i) out[i] = s.s[i];
       return s.n;
     }
   }
-  Segments u, l;
-  double pu, pl;
-  if (!q.extremal(T, true, u, pu) || !q.extremal(T, false, l, pl)) return -1;
   return blend(u, l, blend_weight(pl, pu, c.dp), out);
 }
 
