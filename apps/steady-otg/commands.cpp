@@ -209,6 +209,7 @@ int run_plan(const PlanOptions& options, std::ostream& out) {
     out << "  dof " << k << ": minimum duration " << trajectory.minimum_duration(k) << " s, "
         << trajectory.profile(k).size() << " segments\n";
   }
+  out.flush();  // before any message on stderr
 
   if (options.csv_path.empty() && options.plot_path.empty()) return 0;
   if (trajectory.duration() / options.cycle_time > kMaxPlanSamples) {

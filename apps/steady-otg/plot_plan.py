@@ -45,7 +45,7 @@ def main():
         ax.set_title(title)
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
-    axes[0].legend(loc="best", fontsize="small", ncol=min(dofs, 6))
+    axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small")
     axes[-1].set_xlabel("time [s]")
     fig.suptitle(f"{args.title} (duration {t[-1]:.4g} s)")
     fig.savefig(args.png, dpi=110)
