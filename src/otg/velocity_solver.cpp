@@ -147,8 +147,11 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
     } else {
       const double disc = std::max(qb * qb - 4.0 * qa * qc, 0.0);
       const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
-      const double r1 = q / qa, r2 = q != 0.0 ? qc / q : r1;
-      x = (r1 >= lo && r1 <= hi) ? r1 : r2;
+      // The root in [lo, hi]; rounding can put it just outside, so take the root whose
+      // clamped value fits the equation best.
+      const double r1 = std::clamp(q / qa, lo, hi);
+      const double r2 = std::clamp(q != 0.0 ? qc / q : q / qa, lo, hi);
+      x = std::abs(v_of(r1) - dv) <= std::abs(v_of(r2) - dv) ? r1 : r2;
     }
     x = std::clamp(x, lo, hi);
   }
