@@ -50,10 +50,11 @@ Normalized normalize(const DofProblem& d) noexcept {
   return n;
 }
 
-detail::PositionCase position_case(const Normalized& n, const State& s) noexcept {
+detail::PositionCase position_case(const Normalized& n, const Brake& b) noexcept {
+  const State& s = b.end;
   return {s.v,
           s.a,
-          n.dp - s.p,
+          (n.dp - s.p) - b.end_p_low,
           n.vf,
           n.af,
           n.bounds.v_hi,
@@ -85,7 +86,7 @@ Result step1(const DofProblem& d, int k, FeasibleDurations& out, ErrorInfo& erro
               d.current.a);
     return Result::ErrorNumerical;
   }
-  const bool ok = n.position ? detail::position_feasible(position_case(n, brake.end), out)
+  const bool ok = n.position ? detail::position_feasible(position_case(n, brake), out)
                              : detail::velocity_feasible(velocity_case(n, brake.end), out);
   if (!ok || out.empty()) {
     set_error(error, Result::ErrorNumerical, k, d.target.p,
@@ -140,7 +141,7 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& 
   const double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
   Segment main[2 * Profile::kCapacity];
   const int count = n.position
-                        ? detail::position_profile(position_case(n, brake.end), t_main, main)
+                        ? detail::position_profile(position_case(n, brake), t_main, main)
                         : detail::velocity_profile(velocity_case(n, brake.end), t_main, main);
   if (count < 0) {
     set_error(error, Result::ErrorNumerical, k, T,

@@ -445,7 +445,16 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   const Prepared q(c);
   Segments u, l;
   double pu, pl;
-  if (!q.extremal(T, true, u, pu) || !q.extremal(T, false, l, pl)) return -1;
+  const bool has_u = q.extremal(T, true, u, pu), has_l = q.extremal(T, false, l, pl);
+  if (!has_u || !has_l) {
+    // At the end of a feasible interval the reachable set is one point and one family can
+    // degenerate (a zero-length arc); the other extremal alone is the profile then.
+    const Segments& one = has_u ? u : l;
+    const double p_one = has_u ? pu : pl;
+    if ((!has_u && !has_l) || std::abs(p_one - c.dp) > p_tolerance(c, std::abs(p_one))) return -1;
+    for (int i = 0; i < one.n; ++i) out[i] = one.s[i];
+    return one.n;
+  }
   // A blend keeps about 1e-16 (pu - pl) of precision: fine unless the extremals are far
   // apart, as on long durations, where a profile cruising at the right velocity is found.
   const double spread = pu - pl;

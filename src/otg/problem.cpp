@@ -75,8 +75,7 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
   const bool zero = l.a_max == 0.0 || l.a_min == 0.0 || l.j_max == 0.0 ||
                     (position && l.v_max == 0.0 && l.v_min == 0.0);
   if (zero && !at_rest_at_target(d)) {
-    const double v = l.j_max == 0.0 ? l.j_max : (l.a_max == 0.0 ? l.a_max : l.a_min);
-    set_error(error, Result::ErrorZeroLimit, dof, v,
+    set_error(error, Result::ErrorZeroLimit, dof, 0.0,
               "DOF %d: a zero limit (v_max %g, v_min %g, a_max %g, a_min %g, j_max %g) but the "
               "DOF must move",
               dof, l.v_max, l.v_min, l.a_max, l.a_min, l.j_max);
