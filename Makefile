@@ -73,7 +73,8 @@ test-release: build
 # adds it), to stay within the time budget.
 ASAN_FLAGS ?= -DSTEADY_BUILD_SIM=OFF
 test-asan:
-	cmake -S . -B $(BUILD_ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTEADY_SANITIZE=ON \
+	cmake -S . -B $(BUILD_ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DSTEADY_SANITIZE=ON \
 	  -DSTEADY_WERROR=ON -DSTEADY_BUILD_BENCH=OFF $(ASAN_FLAGS) $(CMAKE_FLAGS)
 	cmake --build $(BUILD_ASAN) -j$(JOBS)
 	STEADY_ORACLE_SUBSET=1 STEADY_PROPERTY_COUNT=50000 \
@@ -93,12 +94,20 @@ test-fuzz:
 	cmake --build $(BUILD_FUZZ) -j$(JOBS) --target fuzz_batch
 	fuzz/run.sh $(BUILD_FUZZ)/fuzz/fuzz_batch $(FUZZ_SECONDS)
 
-# --- the demo: until the simulation exists, a 6-DOF stop from a moving state ------------------
+# --- the demo: the paper's two experiments on the simulated arm (supervisor on, then off), ----
+# --- and a 6-DOF stop planned by the OTG alone -------------------------------------------------
+STEADY_SIM := $(BUILD)/apps/steady-sim/steady-sim
 demo: deps build
 	mkdir -p out
+	$(STEADY_SIM) run scenarios/paper-velocity-stop.yaml --out out/paper-velocity-stop
+	$(STEADY_SIM) run scenarios/paper-pose-stop.yaml --out out/paper-pose-stop
+	$(STEADY_SIM) run scenarios/paper-velocity-stop.yaml --out out/paper-velocity-stop-off \
+	  --supervisor off
+	$(STEADY_SIM) run scenarios/paper-pose-stop.yaml --out out/paper-pose-stop-off --supervisor off
 	$(STEADY_OTG) plan examples/stop_6dof.json --cycle 0.001 --csv out/stop_6dof.csv \
 	  --plot out/stop_6dof.png
-	@echo "demo: wrote out/stop_6dof.csv and out/stop_6dof.png"
+	@echo "demo: wrote out/paper-{velocity,pose}-stop{,-off}/ (log.csv, events.jsonl, figures)" \
+	  "and out/stop_6dof.{csv,png}"
 
 # --- speed: Google Benchmark programs, and the CLI's timing of the oracle cases ----------------
 bench: deps build
