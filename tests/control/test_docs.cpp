@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "plant.hpp"
 #include "steady/control/control.hpp"
@@ -63,6 +64,7 @@ void send_to_robot(const otg::State& s) { g_plant->step({&s, 1}); }
 struct Example {
   Supervisor supervisor;
   SubmoduleId pressing{};
+  std::string driving;  // test only: who drives the DOF at the end
 
   void press(int cycles) {
     ForceControl force({.gain = {2e-3}, .damping = {12.0}});      // admittance
@@ -87,6 +89,7 @@ struct Example {
       supervisor.update(signals, 0.001);          // detectors → switching → submodules
       send_to_robot(supervisor.command()[0]);     // continuous (p, v, a), also at a takeover
     }
+    driving = supervisor.active_submodule_name(0);  // test only (force dies with this scope)
   }
 };
 
@@ -98,7 +101,7 @@ TEST(Example, ForceControlWithFrequencyDetector) {
   auto example = std::make_unique<Example>();
   example->press(5000);
   EXPECT_NEAR(plant.contact_force(0), 10.0, 0.5);  // pressing with 10 N, no takeover
-  EXPECT_EQ(example->supervisor.active_submodule_name(0), "force_control");
+  EXPECT_EQ(example->driving, "force_control");
   g_plant = nullptr;
 }
 
