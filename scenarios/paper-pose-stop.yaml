@@ -5,9 +5,10 @@
 # The story on the simulated RX60: a hand camera (50 Hz, 3 ms latency) sees a target on the
 # table; image-based visual servoing centres it in x, y while distance control holds z from
 # the rangefinder, and the orientation is held. At t = 0.8 s the task switches x, y to a
-# visual servo with a gain too high for the camera's delay: the loop oscillates with growing
-# amplitude. When a commanded acceleration exceeds 4 m/s², the position OTG takes every DOF
-# to the safe pose (0.1 m above the start, turned a little), with a_max from eqn (11).
+# visual servo with a gain too high for the camera's delay, asked to shift the target by 2 px
+# in the image: the loop oscillates with growing amplitude. When a commanded acceleration
+# exceeds 4 m/s², the position OTG takes every DOF to the safe pose (0.1 m above the start,
+# turned a little), all arriving together, with a_max from eqn (11).
 #
 # Run:  steady-sim run scenarios/paper-pose-stop.yaml --out out/paper-pose-stop
 #       (add --supervisor off to watch the oscillation grow to the velocity limits)
@@ -39,7 +40,10 @@ sensors:
 submodules:
   - {name: hold, type: trajectory}
   - {name: visual_servo, type: visual_servo, gain: 5}         # λ [1/s]
-  - {name: visual_servo_fast, type: visual_servo, gain: 80}   # too fast for a 50 Hz camera
+  - name: visual_servo_fast      # too fast for a 50 Hz camera, and asked to move the target
+    type: visual_servo           # 2 px to the right in the image
+    gain: 75
+    desired_u: 322
   - name: distance_control       # v = gain · direction · (d - d_set)
     type: distance
     gain: {z: 5}

@@ -21,6 +21,7 @@ import json
 import math
 import os
 import sys
+import textwrap
 
 import matplotlib
 
@@ -240,12 +241,13 @@ def main():
         what = "; '%s' fired at t = %.3f s but nothing takes over" % (
             run.get("detector"), run["detection_time"])
     head = "%s (%s)%s" % (run["scenario"], sup, what)
+    narrow = "\n".join(textwrap.wrap(head, 110))
     plot_pva(log, run, events, stem + "-pva",
              head + "\nposition, velocity and acceleration of the six Cartesian DOFs "
              "(colour: active submodule)")
     plot_phase(log, run, stem + "-phase",
-               head + "\nvelocity-acceleration plane of the command from the switch on")
-    plot_sensors(log, run, stem + "-sensors", head + "\nsensor signals as the controller saw them")
+               narrow + "\nvelocity-acceleration plane of the command from the switch on")
+    plot_sensors(log, run, stem + "-sensors", narrow + "\nsensor signals as the controller saw them")
     print("plot_sim: wrote %s-{pva,phase,sensors}.{png,svg}" % stem)
     return 0
 

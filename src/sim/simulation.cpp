@@ -80,6 +80,7 @@ struct Simulation::Impl {
   void drain_events();
   void add_event(SimEvent e) { events.push_back(std::move(e)); }
   control::SubmoduleId id_of(const std::string& name) const;
+  std::array<double, 2> desired_image_features() const;
   Eigen::Matrix2d image_interaction(const PlantReadout& readout) const;
   bool step();
 
@@ -102,7 +103,9 @@ struct Simulation::Impl {
 
   Eigen::Matrix3d R_WR{Eigen::Matrix3d::Identity()};
   DofValues start{}, safe{};
-  std::array<double, 2> desired_features{320.0, 240.0};
+  // Desired image features (u*, v*) of each visual servo, by submodule id; the feature error
+  // in the signals is relative to the one driving x (or y), else the first one.
+  std::vector<std::optional<std::array<double, 2>>> desired_features;
 
   std::uint64_t cycle{0};
   std::uint64_t cycles_total{0};
@@ -123,6 +126,17 @@ control::SubmoduleId Simulation::Impl::id_of(const std::string& name) const {
     if (names[i] == name) return static_cast<control::SubmoduleId>(i);
   }
   throw std::invalid_argument("unknown submodule " + name);
+}
+
+std::array<double, 2> Simulation::Impl::desired_image_features() const {
+  for (std::size_t dof : {std::size_t{0}, std::size_t{1}}) {
+    const std::size_t id = supervisor.active() ? supervisor.sigma(dof) : control::kNoSubmodule;
+    if (id < desired_features.size() && desired_features[id]) return *desired_features[id];
+  }
+  for (const auto& d : desired_features) {
+    if (d) return *d;
+  }
+  return {0.0, 0.0};
 }
 
 // ∂(u, v)/∂(x, y) of the target centroid for a translation of the camera with the TCP, at
@@ -236,7 +250,8 @@ void Simulation::Impl::build_submodules() {
             c.interaction[i * kCartesianDofs + j] = v;
           }
         }
-        desired_features = spec.desired_features;
+        desired_features.resize(names.size() + 1);
+        desired_features[names.size()] = spec.desired_features;
         m = std::make_unique<control::VisualServo>(c, spec.name);
         break;
       }
@@ -406,8 +421,9 @@ void Simulation::Impl::fill_signals(const SensorReadings& r, const Vector6& x,
     sample(Channel::Force, k, static_cast<SensorChannel>(k), 0.0, sc.ft_force.latency);
   }
   sample(Channel::Distance, 2, SensorChannel::Range, 0.0, sc.range.latency);
-  sample(Channel::Feature, 0, SensorChannel::ImageU, desired_features[0], sc.camera.latency);
-  sample(Channel::Feature, 1, SensorChannel::ImageV, desired_features[1], sc.camera.latency);
+  const std::array<double, 2> desired = desired_image_features();
+  sample(Channel::Feature, 0, SensorChannel::ImageU, desired[0], sc.camera.latency);
+  sample(Channel::Feature, 1, SensorChannel::ImageV, desired[1], sc.camera.latency);
   for (std::size_t j = 0; j < kJoints; ++j) {
     sample(Channel::Effort, j, static_cast<SensorChannel>(static_cast<std::size_t>(SensorChannel::Tau1) + j), 0.0,
            sc.joint_torque.latency);

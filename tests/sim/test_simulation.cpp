@@ -5,9 +5,10 @@
 // - paper-velocity-stop: the fast force controller starts once the approach (about 0.35 s)
 //   and the 0.6 s slide are over, near t = 0.95 s; the bouncing needs a few sign changes of
 //   the z velocity, so the detector fires between 1.0 and 1.3 s.
-// - paper-pose-stop: the fast visual servo starts at 0.8 s; its oscillation grows by about a
-//   factor of two per period (~6 Hz), so the 4 m/s² amplitude is crossed between 1.1 and
-//   1.4 s.
+// - paper-pose-stop: the fast visual servo starts at 0.8 s with a 2 px step of its target;
+//   the oscillation (about 8 Hz) grows by about a factor of two per period from the ~2.5 m/s²
+//   of the step response, so the 4 m/s² amplitude is crossed one to three periods later,
+//   between 0.9 and 1.2 s (over seeds 1..8: 0.98 to 1.09 s).
 
 #include <gtest/gtest.h>
 
@@ -193,8 +194,8 @@ TEST(PaperPoseStop, DetectsTheAccelerationAndTakesOver) {
   const SimRun& r = run_of(kPoseStop, true);
   ASSERT_TRUE(r.summary.detection_time);
   EXPECT_EQ(r.summary.detector, "acceleration_amplitude");
-  EXPECT_GT(*r.summary.detection_time, 1.1);
-  EXPECT_LT(*r.summary.detection_time, 1.4);
+  EXPECT_GT(*r.summary.detection_time, 0.9);
+  EXPECT_LT(*r.summary.detection_time, 1.2);
   EXPECT_GT(r.summary.detection_value, r.summary.detection_threshold);
   ASSERT_TRUE(r.summary.takeover_time);
   EXPECT_EQ(*r.summary.takeover_time, *r.summary.detection_time);
