@@ -238,26 +238,46 @@ void apply_phase_synchronization(std::span<const DofProblem> problems, std::span
 }
 
 // The smallest duration in every enabled DOF's feasible set.
+//
+// Membership is judged with a relative tolerance of 1e-7: a feasible set can shrink to a
+// single duration (a DOF whose target lies exactly on its current constant-jerk arc, as at
+// the end of every plan when it is re-planned), found only to the precision of a double
+// root, and DOFs that arrive together must still be recognised as such. The duration is
+// then raised to the latest start within the tolerance, so that no DOF is asked to arrive
+// before its own set begins.
 double synchronized_duration(std::span<const DofProblem> problems,
                              std::span<const FeasibleDurations> sets) noexcept {
+  constexpr double kRelTol = 1e-7;
   double lower = 0.0;
   for (std::size_t k = 0; k < problems.size(); ++k) {
     if (problems[k].enabled) lower = std::max(lower, sets[k].minimum());
   }
-  // Candidates: the lower bound and every interval start above it, in increasing order.
-  double best = HUGE_VAL;
   auto feasible_everywhere = [&](double t) {
     for (std::size_t k = 0; k < problems.size(); ++k) {
-      if (problems[k].enabled && !sets[k].contains(t)) return false;
+      if (problems[k].enabled && !sets[k].contains(t, kRelTol)) return false;
     }
     return true;
   };
-  if (feasible_everywhere(lower)) return lower;
+  double best = HUGE_VAL;
+  if (feasible_everywhere(lower)) {
+    best = lower;
+  } else {
+    // Candidates: every interval start above the lower bound.
+    for (std::size_t k = 0; k < problems.size(); ++k) {
+      if (!problems[k].enabled) continue;
+      for (std::size_t i = 0; i < sets[k].size(); ++i) {
+        const double t = sets[k][i].lo;
+        if (t > lower && t < best && feasible_everywhere(t)) best = t;
+      }
+    }
+  }
+  if (!(best < HUGE_VAL)) return best;
+  const double t_max = best * (1.0 + 2.0 * kRelTol);
   for (std::size_t k = 0; k < problems.size(); ++k) {
     if (!problems[k].enabled) continue;
     for (std::size_t i = 0; i < sets[k].size(); ++i) {
       const double t = sets[k][i].lo;
-      if (t > lower && t < best && feasible_everywhere(t)) best = t;
+      if (t > best && t <= t_max) best = t;
     }
   }
   return best;

@@ -26,7 +26,10 @@ struct Tolerances {
 Tolerances tolerances(const PositionCase& c, double T) noexcept {
   const double v_lim = std::max({c.v_floor, std::abs(c.v_hi), std::abs(c.v_lo), std::abs(c.v0)});
   const double v_mot = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
-  return {1e-12 * std::max(T, c.t_floor), 1e-11 * v_lim, 1e-9 * v_mot, 1e-11};
+  // Durations a little below zero are clamped: a target on a single arc of the start's
+  // motion (common when re-planning near the end) is a double root of its family, found to
+  // about the square root of the rounding; the end-state checks still guard the result.
+  return {1e-8 * std::max(T, c.t_floor), 1e-11 * v_lim, 1e-9 * v_mot, 1e-11};
 }
 
 // Reaching dp within this, for a profile passing through positions up to p_scale.
