@@ -41,14 +41,17 @@ struct System {
   SensorRangeDetector range{{Channel::Force, filled(-5.0), filled(200.0)}};
   WorkspaceDetector workspace{{Source::CommandedPosition, filled(-0.3), filled(0.3), 0.0, true}};
   SaturationDetector saturation{{filled(50.0), 0.99, 20}};
-  MalfunctionDetector force_sensor{{Channel::Force, 0.01, false, 0.02, filled(50.0)}, "force_sensor"};
+  MalfunctionDetector force_sensor{{Channel::Force, 0.01, false, 0.02, filled(50.0)},
+                                   "force_sensor"};
   MalfunctionDetector distance_sensor{{Channel::Distance, 0.01, false, 0.02, filled(0.05)},
                                       "distance_sensor"};
   MalfunctionDetector feature_sensor{{Channel::Feature, 0.01, false, 0.02, filled(0.05)},
                                      "feature_sensor"};
   bool fire{false};
-  PredicateDetector trigger{
-      [this](const CycleView&, std::size_t) { return PredicateResult{fire, 1.0, 0.5}; }, "trigger"};
+  PredicateDetector trigger{[this](const CycleView&, std::size_t) {
+                              return PredicateResult{fire, 1.0, 0.5};
+                            },
+                            "trigger"};
   AmplitudeDetector effort_high{{Source::Effort, filled(45.0)}, "effort_high"};
   Persistent effort_persistent{effort_high, 10};
   AmplitudeDetector force_high{{Source::Force, filled(150.0)}, "force_high"};

@@ -10,9 +10,8 @@ namespace steady::control {
 
 void Submodule::configure(const SubmoduleSetup& setup) {
   if (setup.dofs == 0 || setup.dofs > kMaxDofs) {
-    throw std::invalid_argument(std::string(name()) + ": DOF count " +
-                                std::to_string(setup.dofs) + " is not in 1.." +
-                                std::to_string(kMaxDofs));
+    throw std::invalid_argument(std::string(name()) + ": DOF count " + std::to_string(setup.dofs) +
+                                " is not in 1.." + std::to_string(kMaxDofs));
   }
   if (!(setup.cycle_time > 0.0) || !std::isfinite(setup.cycle_time)) {
     throw_invalid_value(name(), "cycle time", setup.cycle_time);

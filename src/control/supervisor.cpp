@@ -76,17 +76,21 @@ void Supervisor::configure(const SupervisorConfig& config) {
     throw_invalid_value("supervisor", "cycle_time", config.cycle_time);
   }
   if (config.backup == Backup::Default) {
-    throw std::invalid_argument("supervisor: backup must be Velocity, Position or "
-                                "VelocityThenPosition (Default is a per-detector option)");
+    throw std::invalid_argument(
+        "supervisor: backup must be Velocity, Position or "
+        "VelocityThenPosition (Default is a per-detector option)");
   }
   if (!(config.guard_factor >= 1.0) || !std::isfinite(config.guard_factor)) {
     throw_invalid_value("supervisor", "guard_factor", config.guard_factor);
   }
   for (std::size_t k = 0; k < n; ++k) {
     const MotionLimits& l = config.limits[k];
-    if (!(l.v_max > 0.0) || !std::isfinite(l.v_max)) throw_invalid("supervisor", "v_max", k, l.v_max);
-    if (!(l.a_max > 0.0) || !std::isfinite(l.a_max)) throw_invalid("supervisor", "a_max", k, l.a_max);
-    if (!(l.j_max > 0.0) || !std::isfinite(l.j_max)) throw_invalid("supervisor", "j_max", k, l.j_max);
+    if (!(l.v_max > 0.0) || !std::isfinite(l.v_max))
+      throw_invalid("supervisor", "v_max", k, l.v_max);
+    if (!(l.a_max > 0.0) || !std::isfinite(l.a_max))
+      throw_invalid("supervisor", "a_max", k, l.a_max);
+    if (!(l.j_max > 0.0) || !std::isfinite(l.j_max))
+      throw_invalid("supervisor", "j_max", k, l.j_max);
     if (!(std::abs(config.stop_velocity[k]) <= l.v_max)) {
       throw_invalid("supervisor", "stop_velocity (beyond v_max)", k, config.stop_velocity[k]);
     }
@@ -192,14 +196,8 @@ Status Supervisor::update(const Signals& signals, double dt) noexcept {
 
   last_command_ = command_;
   view_sigma_ = sigma_;
-  const CycleView view{signals,
-                       {last_command_.data(), n},
-                       {view_sigma_.data(), n},
-                       switched_,
-                       cycle_,
-                       time_,
-                       dt,
-                       n};
+  const CycleView view{
+      signals, {last_command_.data(), n}, {view_sigma_.data(), n}, switched_, cycle_, time_, dt, n};
   switched_.clear();
   last_takeover_.clear();
 
@@ -229,8 +227,8 @@ Supervisor::Requests Supervisor::evaluate_detectors(const CycleView& view) noexc
     if (!rising.empty()) {
       const std::size_t k = rising.front();
       emit(EventKind::Detection, rising, detectors_[i]->c_name(),
-           detectors_[i]->reason_name(out.reason[k]), out.value[k], out.threshold[k],
-           kNoSubmodule, kNoSubmodule);
+           detectors_[i]->reason_name(out.reason[k]), out.value[k], out.threshold[k], kNoSubmodule,
+           kNoSubmodule);
     }
     if (fired.empty() || !detector_options_[i].takes_over) continue;
     fired_now_ |= fired;
@@ -374,8 +372,8 @@ void Supervisor::escalate(const CycleView& view) noexcept {
 
 void Supervisor::run_task_layer(const CycleView& view) noexcept {
   if (running_ && stop_condition_holds(view)) {
-    emit(EventKind::PrimitiveDone, current_.dofs, current_.name.c_str(), "", time_ - primitive_started_,
-         current_.stop.max_duration, kNoSubmodule, kNoSubmodule);
+    emit(EventKind::PrimitiveDone, current_.dofs, current_.name.c_str(), "",
+         time_ - primitive_started_, current_.stop.max_duration, kNoSubmodule, kNoSubmodule);
     running_ = false;
   }
   // A rejected primitive is skipped and the next one tried, still in this cycle.

@@ -19,8 +19,7 @@ namespace steady::control::testing {
 ///     dt·(a0 + a1)/2 misses by at most j·dt²/4 (a tent of height j·dt/2);
 ///   p1 - p0 = ∫v: with constant jerk exactly v0·dt + dt²·(2·a0 + a1)/6; with jerk changing
 ///     within the cycle off by at most j·dt³/3 (a generous bound of the same tent).
-inline std::string check_step(const otg::State& s0, const otg::State& s1, double j_max,
-                              double dt) {
+inline std::string check_step(const otg::State& s0, const otg::State& s1, double j_max, double dt) {
   const double rel = 1e-9;
   const auto tol = [&](double scale) { return rel * (1.0 + std::abs(scale)); };
   char buf[256];

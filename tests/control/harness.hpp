@@ -131,9 +131,8 @@ class Loop {
  private:
   void fail(std::int64_t cycle, std::size_t dof, const std::string& what) {
     if (failures_.size() < 20) {
-      failures_.push_back("cycle " + std::to_string(cycle) + " DOF " + std::to_string(dof) +
-                          " (" + std::string(supervisor_.active_submodule_name(dof)) +
-                          "): " + what);
+      failures_.push_back("cycle " + std::to_string(cycle) + " DOF " + std::to_string(dof) + " (" +
+                          std::string(supervisor_.active_submodule_name(dof)) + "): " + what);
     } else {
       ++failures_hidden_;
     }

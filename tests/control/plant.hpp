@@ -8,7 +8,8 @@
 //   distance  x_surface - x (distance to a surface ahead along +x)
 //   feature   x - x_feature (an image feature error that a visual servo drives to zero)
 //   measured  x, ẋ;  effort  u (after the actuator's clip)
-// each with noise from a seeded generator, so that a live sensor never repeats a value. Faults are injected per channel and DOF.
+// each with noise from a seeded generator, so that a live sensor never repeats a value. Faults are
+// injected per channel and DOF.
 
 #include <array>
 #include <cstddef>

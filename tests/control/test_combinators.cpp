@@ -18,7 +18,7 @@ class Manual final : public Detector {
 
  private:
   void on_evaluate(const CycleView&, DetectorOutput& out) noexcept override {
-    for (std::size_t k : on & dofs()) out.fire(k, value, 0.5);
+    for (std::size_t k : on& dofs()) out.fire(k, value, 0.5);
   }
 };
 

@@ -21,20 +21,24 @@ TEST(Docs, DetectorExamplesConfigure) {
                               .window = 0.1,
                               .max_rate = {15.0}});
   AmplitudeDetector fast({.source = Source::CommandedVelocity, .max = {0.3}});
-  FrequencyDetector chatter({.source = Source::Force, .window = 128,
-                             .cutoff = 10.0, .threshold = {3.0}});
+  FrequencyDetector chatter(
+      {.source = Source::Force, .window = 128, .cutoff = 10.0, .threshold = {3.0}});
   SensorRangeDetector range({.channel = Channel::Force, .lo = {-5.0}, .hi = {200.0}});
   WorkspaceDetector box({.source = Source::CommandedPosition,
-                         .lo = {-0.3, -0.3, 0.0}, .hi = {0.3, 0.3, 0.5},
-                         .margin = 0.005, .predictive = true});
+                         .lo = {-0.3, -0.3, 0.0},
+                         .hi = {0.3, 0.3, 0.5},
+                         .margin = 0.005,
+                         .predictive = true});
   SaturationDetector saturated({.effort_max = {50.0}, .fraction = 0.99, .cycles = 20});
-  MalfunctionDetector force_sensor({.channel = Channel::Force,
-                                    .stale_after = 0.010, .stuck_after = 0.020,
-                                    .max_jump = {50.0}}, "force_sensor");
-  PredicateDetector pinched([&gripper](const CycleView& v, std::size_t k) {
-    const double f = v.read(Source::Force, k);
-    return PredicateResult{gripper.closed() && f > 40.0, f, 40.0};
-  }, "pinched");
+  MalfunctionDetector force_sensor(
+      {.channel = Channel::Force, .stale_after = 0.010, .stuck_after = 0.020, .max_jump = {50.0}},
+      "force_sensor");
+  PredicateDetector pinched(
+      [&gripper](const CycleView& v, std::size_t k) {
+        const double f = v.read(Source::Force, k);
+        return PredicateResult{gripper.closed() && f > 40.0, f, 40.0};
+      },
+      "pinched");
   AmplitudeDetector effort_high({.source = Source::Effort, .max = {45.0}}, "effort_high");
   Persistent effort_long(effort_high, 10);
   Hysteresis settled(chatter, 3, 50);
@@ -44,8 +48,8 @@ TEST(Docs, DetectorExamplesConfigure) {
   limits.fill({0.25, 5.0, 200.0});
   const DetectorSetup one{1, 0.001, {limits.data(), 1}};
   const DetectorSetup three{3, 0.001, {limits.data(), 3}};
-  for (Detector* d : std::initializer_list<Detector*>{&rate, &fast, &range, &saturated,
-                                                      &force_sensor, &danger}) {
+  for (Detector* d :
+       std::initializer_list<Detector*>{&rate, &fast, &range, &saturated, &force_sensor, &danger}) {
     EXPECT_NO_THROW(d->configure(one)) << d->name();
   }
   EXPECT_NO_THROW(box.configure(three));
@@ -67,27 +71,27 @@ struct Example {
   std::string driving;  // test only: who drives the DOF at the end
 
   void press(int cycles) {
-    ForceControl force({.gain = {2e-3}, .damping = {12.0}});      // admittance
-    FrequencyDetector oscillation({.source = Source::Force, .window = 64,
-                                   .cutoff = 20.0, .threshold = {3.0}});
+    ForceControl force({.gain = {2e-3}, .damping = {12.0}});  // admittance
+    FrequencyDetector oscillation(
+        {.source = Source::Force, .window = 64, .cutoff = 20.0, .threshold = {3.0}});
     pressing = supervisor.add_submodule(force);
     supervisor.add_detector(oscillation);
     SupervisorConfig config;
     config.dofs = 1;
-    config.limits[0] = {0.25, 5.0, 200.0};        // v_max, a_max, j_max
-    config.backup = Backup::Velocity;             // stop with the velocity OTG
-    supervisor.configure(config);                 // throws on a bad configuration
+    config.limits[0] = {0.25, 5.0, 200.0};  // v_max, a_max, j_max
+    config.backup = Backup::Velocity;       // stop with the velocity OTG
+    supervisor.configure(config);           // throws on a bad configuration
 
     Signals signals;
     signals.dofs = 1;
     const otg::State start{};
     supervisor.activate({&start, 1}, signals);
     supervisor.push_primitive(Primitive{}.assign(0, pressing, {10.0}));  // 10 N
-    for (int cycle = 0; cycle < cycles; ++cycle) {  // 1 kHz
+    for (int cycle = 0; cycle < cycles; ++cycle) {                       // 1 kHz
       signals.time = cycle * 0.001;
       signals.sample(Channel::Force, 0, read_force_sensor());
-      supervisor.update(signals, 0.001);          // detectors → switching → submodules
-      send_to_robot(supervisor.command()[0]);     // continuous (p, v, a), also at a takeover
+      supervisor.update(signals, 0.001);       // detectors → switching → submodules
+      send_to_robot(supervisor.command()[0]);  // continuous (p, v, a), also at a takeover
     }
     driving = supervisor.active_submodule_name(0);  // test only (force dies with this scope)
   }

@@ -34,8 +34,8 @@ std::uint64_t env_or(const char* name, std::uint64_t fallback) {
 enum class Fault { NaN, Stale, Freeze, Jump, WorkspaceDrift, Saturation, Predicate, kCount };
 
 const char* to_string(Fault f) {
-  static const char* const names[] = {"nan",        "stale",      "freeze",   "jump",
-                                      "workspace",  "saturation", "predicate"};
+  static const char* const names[] = {"nan",       "stale",      "freeze",   "jump",
+                                      "workspace", "saturation", "predicate"};
   return names[static_cast<int>(f)];
 }
 
@@ -111,8 +111,7 @@ Outcome run_scenario(std::uint64_t seed, Fault* fault_out) {
           p.assign(k, rig->follower_id, {uniform(-0.2, 0.2), 0.0, 0.0});
           break;
         default:
-          p.assign(k, kVelocityOtg,
-                   {0.0, uniform(-0.3, 0.3) * c.supervisor.limits[k].v_max, 0.0});
+          p.assign(k, kVelocityOtg, {0.0, uniform(-0.3, 0.3) * c.supervisor.limits[k].v_max, 0.0});
           break;
       }
     }
@@ -138,7 +137,8 @@ Outcome run_scenario(std::uint64_t seed, Fault* fault_out) {
       rig->plant.inject(channel, victim, SensorFault::Freeze);
       break;
     case Fault::Jump:
-      rig->plant.inject(channel, victim, SensorFault::Jump, channel == Channel::Force ? 500.0 : 0.5);
+      rig->plant.inject(channel, victim, SensorFault::Jump,
+                        channel == Channel::Force ? 500.0 : 0.5);
       break;
     case Fault::WorkspaceDrift: {
       rig->plant.clear_faults();
@@ -179,10 +179,12 @@ Outcome run_scenario(std::uint64_t seed, Fault* fault_out) {
     if (rig->supervisor.sigma(k) == kVelocityOtg && !rig->loop.at_rest(DofSet{k}, 1e-7)) {
       out.at_rest = false;
       const otg::State& st = rig->supervisor.command()[k];
-      out.failures.push_back("DOF " + std::to_string(k) + " not at rest after its velocity stop: v=" +
-                             std::to_string(st.v) + " a=" + std::to_string(st.a) + " target " +
+      out.failures.push_back("DOF " + std::to_string(k) +
+                             " not at rest after its velocity stop: v=" + std::to_string(st.v) +
+                             " a=" + std::to_string(st.a) + " target " +
                              std::to_string(rig->supervisor.velocity_otg().setpoint(k).velocity) +
-                             " result " + otg::to_string(rig->supervisor.velocity_otg().last_result()));
+                             " result " +
+                             otg::to_string(rig->supervisor.velocity_otg().last_result()));
       if (std::getenv("STEADY_FAULT_DEBUG")) {
         for (const Event& e : rig->loop.events()) std::printf("%s\n", to_json_line(e).c_str());
       }

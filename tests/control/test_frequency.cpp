@@ -38,8 +38,8 @@ TEST(FrequencyDetector, SinusoidInTheBandGivesItsAmplitude) {
   d.configure(f.detector_setup());
   // 125 Hz is bin 8 exactly: amplitude 2 in the band.
   bool fired = false;
-  const double a = feed(d, f, 500, [](double t) { return 2.0 * std::sin(2 * std::numbers::pi * 125 * t); },
-                        &fired);
+  const double a = feed(
+      d, f, 500, [](double t) { return 2.0 * std::sin(2 * std::numbers::pi * 125 * t); }, &fired);
   EXPECT_NEAR(a, 2.0, 1e-9);
   EXPECT_TRUE(fired);
 }
@@ -61,10 +61,14 @@ TEST(FrequencyDetector, StaysAccurateOverAMillionSamples) {
   testing::ViewFixture f(1);
   FrequencyDetector d(config());
   d.configure(f.detector_setup());
-  const double a = feed(d, f, 1000000, [](double t) {
-    // 15.625 Hz is bin 1 exactly: no leakage, so any error is numerical drift.
-    return 0.3 * std::sin(2 * std::numbers::pi * 250 * t) + std::sin(2 * std::numbers::pi * 15.625 * t);
-  }, nullptr);
+  const double a = feed(
+      d, f, 1000000,
+      [](double t) {
+        // 15.625 Hz is bin 1 exactly: no leakage, so any error is numerical drift.
+        return 0.3 * std::sin(2 * std::numbers::pi * 250 * t) +
+               std::sin(2 * std::numbers::pi * 15.625 * t);
+      },
+      nullptr);
   EXPECT_NEAR(a, 0.3, 1e-9);
 }
 
@@ -72,7 +76,8 @@ TEST(FrequencyDetector, NonFiniteSamplesEnterAsZero) {
   testing::ViewFixture f(1);
   FrequencyDetector d(config());
   d.configure(f.detector_setup());
-  feed(d, f, 10, [](double) { return std::nan(""); }, nullptr);
+  feed(
+      d, f, 10, [](double) { return std::nan(""); }, nullptr);
   EXPECT_TRUE(std::isfinite(d.amplitude(0)));
 }
 

@@ -106,7 +106,7 @@ TEST(TrajectoryFollower, NewTargetReplansContinuously) {
   t.set_setpoint(0, {0.5, 0.0, 0.0});
   t.set_setpoint(1, {-0.5, 0.0, 0.0});
   run_until_finished(t, f, DofSet{0, 1}, cmd, 200);  // partway
-  t.set_setpoint(0, {-0.2, 0.0, 0.0});             // a new target mid-motion
+  t.set_setpoint(0, {-0.2, 0.0, 0.0});               // a new target mid-motion
   ASSERT_GT(run_until_finished(t, f, DofSet{0, 1}, cmd, 5000), 0);
   EXPECT_NEAR(cmd[0].p, -0.2, 1e-8);
   EXPECT_NEAR(cmd[1].p, -0.5, 1e-8);

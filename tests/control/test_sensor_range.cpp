@@ -17,9 +17,9 @@ TEST(SensorRangeDetector, FiresAtAndBeyondTheEndsOfTheRange) {
   c.hi = {0.5, 0.5, 0.5};
   SensorRangeDetector d(c);
   d.configure(f.detector_setup());
-  f.signals.sample(Channel::Distance, 0, 0.5);   // at the end: saturated
-  f.signals.sample(Channel::Distance, 1, 0.2);   // fine
-  f.signals.sample(Channel::Distance, 2, 0.0);   // below
+  f.signals.sample(Channel::Distance, 0, 0.5);  // at the end: saturated
+  f.signals.sample(Channel::Distance, 1, 0.2);  // fine
+  f.signals.sample(Channel::Distance, 2, 0.0);  // below
   DetectorOutput out;
   d.evaluate(f.view(), out);
   EXPECT_EQ(out.fired, (DofSet{0, 2}));

@@ -64,7 +64,7 @@ class Manual final : public Detector {
 
  private:
   void on_evaluate(const CycleView&, DetectorOutput& out) noexcept override {
-    for (std::size_t k : on & dofs()) out.fire(k, 2.0, 1.0);
+    for (std::size_t k : on& dofs()) out.fire(k, 2.0, 1.0);
   }
 };
 

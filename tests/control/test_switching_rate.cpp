@@ -11,8 +11,8 @@ namespace {
 TEST(SwitchingRateDetector, CountsSigmaSwitchesInASlidingWindow) {
   testing::ViewFixture f(2);
   SwitchingRateDetector::Config c;
-  c.window = 0.1;                  // 100 cycles
-  c.max_rate = {50.0, 50.0};       // more than 5 switches in 0.1 s
+  c.window = 0.1;             // 100 cycles
+  c.max_rate = {50.0, 50.0};  // more than 5 switches in 0.1 s
   SwitchingRateDetector d(c);
   d.configure(f.detector_setup());
   DetectorOutput out;

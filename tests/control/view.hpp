@@ -16,8 +16,7 @@
 
 namespace steady::control::testing {
 
-inline std::array<MotionLimits, kMaxDofs> uniform_limits(double v_max, double a_max,
-                                                         double j_max) {
+inline std::array<MotionLimits, kMaxDofs> uniform_limits(double v_max, double a_max, double j_max) {
   std::array<MotionLimits, kMaxDofs> l{};
   l.fill({v_max, a_max, j_max});
   return l;
@@ -49,9 +48,7 @@ struct ViewFixture {
   }
   DetectorSetup detector_setup() const { return {dofs, dt, {limits.data(), dofs}}; }
   SubmoduleSetup submodule_setup() const { return {dofs, dt, {limits.data(), dofs}}; }
-  SubmoduleContext context() const {
-    return {signals, static_cast<double>(cycle) * dt, dt, cycle};
-  }
+  SubmoduleContext context() const { return {signals, static_cast<double>(cycle) * dt, dt, cycle}; }
   /// Next cycle: the clock advances.
   void advance() {
     ++cycle;

@@ -20,18 +20,18 @@
 namespace steady::control {
 
 enum class EventKind : std::uint8_t {
-  Detection,        ///< a detector fired for DOFs that were quiet (rising edge)
-  Takeover,         ///< DOFs switched to a backup because of a detection
-  Escalation,       ///< DOFs switched from the velocity to the position backup
-  Switch,           ///< DOFs switched by the task layer (a primitive)
-  Release,          ///< DOFs returned from a backup to the task's submodule
-  Reset,            ///< the latch was cleared
-  PrimitiveStarted, ///< a manipulation primitive was applied
-  PrimitiveDone,    ///< its stop condition held
-  PrimitiveRejected,///< it named a latched DOF or an unknown submodule; not applied
-  Guard,            ///< a submodule's command was not finite or jumped; DOFs taken over
-  LimitsRejected,   ///< the takeover-limits callback gave invalid limits; configured used
-  SubmoduleError,   ///< a submodule reported an error (it commanded a safe stop)
+  Detection,          ///< a detector fired for DOFs that were quiet (rising edge)
+  Takeover,           ///< DOFs switched to a backup because of a detection
+  Escalation,         ///< DOFs switched from the velocity to the position backup
+  Switch,             ///< DOFs switched by the task layer (a primitive)
+  Release,            ///< DOFs returned from a backup to the task's submodule
+  Reset,              ///< the latch was cleared
+  PrimitiveStarted,   ///< a manipulation primitive was applied
+  PrimitiveDone,      ///< its stop condition held
+  PrimitiveRejected,  ///< it named a latched DOF or an unknown submodule; not applied
+  Guard,              ///< a submodule's command was not finite or jumped; DOFs taken over
+  LimitsRejected,     ///< the takeover-limits callback gave invalid limits; configured used
+  SubmoduleError,     ///< a submodule reported an error (it commanded a safe stop)
 };
 
 /// Stable lower-case name ("detection", "takeover", ...).

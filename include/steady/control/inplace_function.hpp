@@ -20,10 +20,9 @@ class InplaceFunction<R(Args...), Capacity> {
   InplaceFunction() noexcept = default;
 
   template <class F>
-    requires(!std::is_same_v<std::remove_cvref_t<F>, InplaceFunction> &&
-             std::is_invocable_r_v<R, const std::remove_cvref_t<F>&, Args...>)
-  InplaceFunction(F&& f) noexcept(
-      std::is_nothrow_constructible_v<std::remove_cvref_t<F>, F&&>) {  // NOLINT: implicit
+  requires(!std::is_same_v<std::remove_cvref_t<F>, InplaceFunction> &&
+           std::is_invocable_r_v<R, const std::remove_cvref_t<F>&, Args...>) InplaceFunction(F&& f)
+  noexcept(std::is_nothrow_constructible_v<std::remove_cvref_t<F>, F&&>) {  // NOLINT: implicit
     using T = std::remove_cvref_t<F>;
     static_assert(sizeof(T) <= Capacity, "callable too large for this InplaceFunction");
     static_assert(alignof(T) <= alignof(std::max_align_t), "callable over-aligned");

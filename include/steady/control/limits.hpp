@@ -11,9 +11,7 @@ struct MotionLimits {
   double j_max{0.0};
 
   /// The OTG's limit record with the lower bounds mirrored.
-  constexpr otg::Limits to_otg() const noexcept {
-    return {v_max, -v_max, a_max, -a_max, j_max};
-  }
+  constexpr otg::Limits to_otg() const noexcept { return {v_max, -v_max, a_max, -a_max, j_max}; }
   /// True when every limit is finite and positive.
   constexpr bool valid() const noexcept {
     return v_max > 0.0 && a_max > 0.0 && j_max > 0.0 && v_max < kHuge && a_max < kHuge &&

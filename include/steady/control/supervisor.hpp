@@ -43,10 +43,10 @@ namespace steady::control {
 
 /// Which backup a detection hands the DOFs to.
 enum class Backup : std::uint8_t {
-  Velocity,             ///< velocity OTG to the stop velocity (default 0)
-  Position,             ///< position OTG to the safe pose
-  VelocityThenPosition, ///< stop first; once every escalating DOF is at rest, the safe pose
-  Default,              ///< the supervisor's configured backup (per-detector option only)
+  Velocity,              ///< velocity OTG to the stop velocity (default 0)
+  Position,              ///< position OTG to the safe pose
+  VelocityThenPosition,  ///< stop first; once every escalating DOF is at rest, the safe pose
+  Default,               ///< the supervisor's configured backup (per-detector option only)
 };
 
 /// Which DOFs a detection takes over.
@@ -112,11 +112,11 @@ struct DetectorOptions {
 
 /// What update() returns.
 enum class Status : std::uint8_t {
-  Ok,                  ///< command computed; no takeover this cycle
-  TookOver,            ///< command computed; some DOFs were taken over this cycle
-  ErrorNotActive,      ///< configure and activate first; nothing changed
-  ErrorCycleTime,      ///< dt not positive and finite; nothing changed
-  ErrorSignals,        ///< signals.dofs differs from the DOF count; nothing changed
+  Ok,              ///< command computed; no takeover this cycle
+  TookOver,        ///< command computed; some DOFs were taken over this cycle
+  ErrorNotActive,  ///< configure and activate first; nothing changed
+  ErrorCycleTime,  ///< dt not positive and finite; nothing changed
+  ErrorSignals,    ///< signals.dofs differs from the DOF count; nothing changed
 };
 
 const char* to_string(Status status) noexcept;
@@ -169,9 +169,7 @@ class Supervisor {
 
   std::size_t dofs() const noexcept { return config_.dofs; }
   /// This cycle's command (p, v, a) per DOF.
-  std::span<const otg::State> command() const noexcept {
-    return {command_.data(), config_.dofs};
-  }
+  std::span<const otg::State> command() const noexcept { return {command_.data(), config_.dofs}; }
   /// The switching signal σ_k.
   SubmoduleId sigma(std::size_t dof) const noexcept { return sigma_[dof]; }
   std::span<const SubmoduleId> sigma() const noexcept { return {sigma_.data(), config_.dofs}; }
@@ -256,10 +254,10 @@ class Supervisor {
   std::array<Setpoint, kMaxDofs> task_setpoint_{};   // with this set-point
   std::array<SubmoduleId, kMaxDofs> view_sigma_{};   // σ_k before this cycle's switches
   std::array<DetectorId, kMaxDofs> cause_{};         // detector behind a DOF's takeover
-  DofSet taken_over_{};     // on a backup because of a detection
-  DofSet escalating_{};     // on the velocity OTG, to go to the position OTG at rest
-  DofSet fired_now_{};      // DOFs any take-over detector fired for this cycle
-  DofSet switched_{};       // σ changed in the last update
+  DofSet taken_over_{};                              // on a backup because of a detection
+  DofSet escalating_{};  // on the velocity OTG, to go to the position OTG at rest
+  DofSet fired_now_{};   // DOFs any take-over detector fired for this cycle
+  DofSet switched_{};    // σ changed in the last update
   DofSet last_takeover_{};
   std::uint64_t cycle_{0};
   double time_{0.0};

@@ -56,10 +56,9 @@ void VisualServo::on_configure(const SubmoduleSetup& setup) {
   for (double x : config_.interaction) zero = zero && x == 0.0;
   const std::size_t m = zero ? n : config_.features;
   if (m < n || m > kMaxDofs) {
-    throw std::invalid_argument(std::string(name()) + ": " + std::to_string(m) +
-                                " features for " + std::to_string(n) +
-                                " DOFs (need dofs <= features <= " + std::to_string(kMaxDofs) +
-                                ")");
+    throw std::invalid_argument(
+        std::string(name()) + ": " + std::to_string(m) + " features for " + std::to_string(n) +
+        " DOFs (need dofs <= features <= " + std::to_string(kMaxDofs) + ")");
   }
   if (!(config_.gain > 0.0) || !std::isfinite(config_.gain)) {
     throw_invalid_value(name(), "gain", config_.gain);

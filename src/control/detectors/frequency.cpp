@@ -8,7 +8,8 @@ namespace steady::control {
 void FrequencyDetector::on_configure(const DetectorSetup& setup) {
   const std::size_t n = config_.window;
   if (n < 4 || n > kMaxFrequencyWindow) {
-    throw_invalid_value(name(), "window (4 .. kMaxFrequencyWindow samples)", static_cast<double>(n));
+    throw_invalid_value(name(), "window (4 .. kMaxFrequencyWindow samples)",
+                        static_cast<double>(n));
   }
   const double sample_rate = 1.0 / setup.cycle_time;
   const double bin_width = sample_rate / static_cast<double>(n);

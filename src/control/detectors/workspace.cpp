@@ -49,9 +49,8 @@ void WorkspaceDetector::on_evaluate(const CycleView& view, DetectorOutput& out) 
     double p_up = p;
     double p_down = p;
     if (config_.predictive) {
-      const otg::State s = commanded
-                               ? view.command[k]
-                               : otg::State{p, view.read(Source::MeasuredVelocity, k), 0.0};
+      const otg::State s =
+          commanded ? view.command[k] : otg::State{p, view.read(Source::MeasuredVelocity, k), 0.0};
       p_up = std::max(p, predict(s, 1.0, k, view.dt));
       p_down = std::min(p, predict(s, -1.0, k, view.dt));
     }

@@ -85,9 +85,8 @@ class PositionOtg final : public OtgSubmodule {
 
 class TrajectoryFollower final : public OtgSubmodule {
  public:
-  explicit TrajectoryFollower(
-      otg::Synchronization synchronization = otg::Synchronization::Time,
-      std::string_view name = "trajectory") noexcept
+  explicit TrajectoryFollower(otg::Synchronization synchronization = otg::Synchronization::Time,
+                              std::string_view name = "trajectory") noexcept
       : OtgSubmodule(name, otg::Interface::Position, synchronization) {}
 };
 

@@ -53,7 +53,7 @@ class FrequencyDetector final : public Detector {
   std::array<double, kMaxBins> twiddle_im_{};
   std::array<double, kMaxBins> weight_{};  // 1 for the Nyquist bin, 2 otherwise
   std::array<std::array<double, kMaxFrequencyWindow>, kMaxDofs> samples_{};  // ring
-  std::array<std::array<double, kMaxBins>, kMaxDofs> re_{};  // X_b per DOF
+  std::array<std::array<double, kMaxBins>, kMaxDofs> re_{};                  // X_b per DOF
   std::array<std::array<double, kMaxBins>, kMaxDofs> im_{};
   std::array<double, kMaxDofs> amplitude_{};
 };

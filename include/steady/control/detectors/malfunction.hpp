@@ -34,8 +34,7 @@ class MalfunctionDetector final : public Detector {
     std::array<double, kMaxDofs> max_jump = infinities();
   };
 
-  explicit MalfunctionDetector(const Config& config,
-                               std::string_view name = "malfunction") noexcept
+  explicit MalfunctionDetector(const Config& config, std::string_view name = "malfunction") noexcept
       : Detector(name), config_(config) {}
 
   const char* reason_name(std::uint8_t reason) const noexcept override;
