@@ -63,10 +63,17 @@ test: deps
 	echo "steps: $$passed passed, $$nfailed failed"; \
 	[ -z "$$failed" ]
 
+# The oracle's and the property tests' summary lines from a ctest run (ctest shows the output of
+# failed tests only).
+test_summaries = echo "--- summaries ($(1))"; \
+	grep -hE '\((verify_otg\.py|steady_otg_check)\): |NOT CHECKED|FULL ORACLE|^\[ property \]' \
+	  $(1)/Testing/Temporary/LastTest.log || true
+
 # Release build; unit, property, example and oracle tests (the oracle runs every file of
 # ../shared/oracle when it is there, else the subset in tests/data/oracle-subset).
 test-release: build
-	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+	@status=0; ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) || status=$$?; \
+	$(call test_summaries,$(BUILD)); exit $$status
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the tests; fewer random cases and the
 # oracle subset only, and without the MuJoCo simulation layer (ASAN_FLAGS=-DSTEADY_BUILD_SIM=ON
@@ -77,10 +84,11 @@ test-asan:
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DSTEADY_SANITIZE=ON \
 	  -DSTEADY_WERROR=ON -DSTEADY_BUILD_BENCH=OFF $(ASAN_FLAGS) $(CMAKE_FLAGS)
 	cmake --build $(BUILD_ASAN) -j$(JOBS)
-	STEADY_ORACLE_SUBSET=1 STEADY_PROPERTY_COUNT=50000 \
+	@status=0; STEADY_ORACLE_SUBSET=1 STEADY_PROPERTY_COUNT=50000 \
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir $(BUILD_ASAN) --output-on-failure -j$(JOBS)
+	  ctest --test-dir $(BUILD_ASAN) --output-on-failure -j$(JOBS) || status=$$?; \
+	$(call test_summaries,$(BUILD_ASAN)); exit $$status
 
 # `cmake --install` into a temporary prefix, then a consumer project uses find_package(steady).
 test-consumer: build
