@@ -6,6 +6,8 @@ find_package(steady 0.1 REQUIRED COMPONENTS otg)
 
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE steady::otg)
+# The control layer, when the installed steady has it: its umbrella header compiles and links.
 if(TARGET steady::control)
-  message(STATUS "steady::control is exported too")
+  add_executable(consumer_control control.cpp)
+  target_link_libraries(consumer_control PRIVATE steady::control)
 endif()

@@ -15,6 +15,9 @@ cmake -S "$here" -B "$tmp/build" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD
   >"$tmp/configure.log" || { cat "$tmp/configure.log"; exit 1; }
 cmake --build "$tmp/build" -j2 >"$tmp/build.log" || { cat "$tmp/build.log"; exit 1; }
 "$tmp/build/consumer"
+if [[ -x $tmp/build/consumer_control ]]; then
+  "$tmp/build/consumer_control"
+fi
 # The installed CLI runs from the prefix, and finds its installed plot script.
 test -x "$tmp/prefix/bin/steady-otg"
 test -f "$tmp/prefix/share/steady/plot_plan.py"
