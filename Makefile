@@ -1,6 +1,7 @@
 # steady: the commands a developer and CI run. From a fresh clone on Debian 12, as root:
 #
-#   make demo       install what is missing, build, plan and plot a 6-DOF stop into out/
+#   make demo       install what is missing, build, run the paper's two experiments on the
+#                   simulated arm and plan a 6-DOF stop; logs and figures into out/
 #   make test       install what is missing, build, run every check CI runs (well under 20 min)
 #
 # Other targets: deps, build, bench, campaign (1e8 random trajectories), format, clean.
