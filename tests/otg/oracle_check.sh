@@ -88,7 +88,7 @@ for file in "${files[@]}"; do
 done
 
 if [[ $use_subset == 1 ]]; then
-  echo "FULL ORACLE CHECK SKIPPED ($why): ran the subset in ${subset#"$here/../../"} instead;" \
+  echo "FULL ORACLE CHECK SKIPPED ($why): ran the subset in $(cd "$subset" && pwd) instead;" \
     "$checked file(s) checked."
 fi
 exit $status
