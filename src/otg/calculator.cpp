@@ -339,6 +339,33 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     const Result r = step2(d, static_cast<int>(k), t_k, profiles[k], error);
     if (is_error(r)) return r;
   }
+  // The last line of defence: a trajectory that misses its target is an error, never a
+  // silent result (1e-6 relative: far outside the solver's own precision).
+  for (std::size_t k = 0; k < n; ++k) {
+    const DofProblem& d = problems[k];
+    if (!d.enabled) continue;
+    const State e = profiles[k].final_state();
+    const Profile& pr = profiles[k];
+    double scale_p = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
+    double scale_v = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
+    State x = pr.start();
+    for (const Segment& sg : pr) {
+      x = integrate(x, sg.jerk, sg.duration);
+      scale_p = std::max(scale_p, std::abs(x.p));
+      scale_v = std::max(scale_v, std::abs(x.v));
+    }
+    const bool off =
+        (d.interface == Interface::Position && !(std::abs(e.p - d.target.p) <= 1e-6 * scale_p)) ||
+        !(std::abs(e.v - d.target.v) <= 1e-6 * scale_v) ||
+        !(std::abs(e.a - d.target.a) <= 1e-6 * std::max(1.0, std::abs(d.target.a)));
+    if (off) {
+      set_error(error, Result::ErrorNumerical, static_cast<int>(k), e.p,
+                "DOF %d: the planned motion ends at (%.17g, %.17g, %.17g), not at the target "
+                "(a solver defect; please report the input)",
+                static_cast<int>(k), e.p, e.v, e.a);
+      return Result::ErrorNumerical;
+    }
+  }
   if (synchronization == Synchronization::Phase && any) {
     apply_phase_synchronization(problems, profiles.first(n), summary.limiting_dof);
   }

@@ -201,7 +201,7 @@ int upper_roots(const PositionCase& c, const Cruise& h, double* roots) noexcept 
     }
   }
   for (const Family f : kFamilies) {
-    double f_lo, f_hi;
+    double f_lo = 0.0, f_hi = -1.0;
     family_range(f, c, f_lo, f_hi);
     if (!(f_lo <= f_hi)) continue;
     const bool none = f == Family::None;

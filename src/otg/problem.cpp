@@ -72,6 +72,30 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
       return Result::ErrorNegativeLimit;
     }
   }
+  // Supported magnitudes: limits in [1e-10, 1e10] (when not zero), states up to 1e15.
+  // Beyond them the normalized units of the solver under- or overflow: an explicit error
+  // rather than a silently wrong trajectory.
+  const Named ranged[] = {{"max velocity", position ? l.v_max : 1.0},
+                          {"min velocity", position ? l.v_min : 1.0},
+                          {"max acceleration", l.a_max},
+                          {"min acceleration", l.a_min},
+                          {"max jerk", l.j_max}};
+  for (const Named& n : ranged) {
+    const double m = std::fabs(n.value);
+    if (m != 0.0 && (m < 1e-10 || m > 1e10)) {
+      set_error(error, Result::ErrorOutOfRange, dof, n.value,
+                "DOF %d: %s %g outside the supported magnitudes [1e-10, 1e10]", dof, n.name,
+                n.value);
+      return Result::ErrorOutOfRange;
+    }
+  }
+  for (const Named& n : state) {
+    if (std::fabs(n.value) > 1e15) {
+      set_error(error, Result::ErrorOutOfRange, dof, n.value,
+                "DOF %d: %s %g beyond the supported magnitude 1e15", dof, n.name, n.value);
+      return Result::ErrorOutOfRange;
+    }
+  }
   const bool zero = l.a_max == 0.0 || l.a_min == 0.0 || l.j_max == 0.0 ||
                     (position && l.v_max == 0.0 && l.v_min == 0.0);
   if (zero && !at_rest_at_target(d)) {

@@ -16,6 +16,7 @@ const char* to_string(Result result) noexcept {
     case Result::ErrorInvalidCycleTime: return "error_invalid_cycle_time";
     case Result::ErrorDurationTooLong: return "error_duration_too_long";
     case Result::ErrorNumerical: return "error_numerical";
+    case Result::ErrorOutOfRange: return "error_out_of_range";
   }
   return "error_unknown";
 }

@@ -82,7 +82,7 @@ bool velocity_extremal(const VelocityCase& c, double T, bool upper, Segments& ou
 }
 
 bool velocity_feasible(const VelocityCase& c, FeasibleDurations& out) noexcept {
-  double cand[8];
+  double cand[24];  // at most 7 used; room keeps GCC's bounds analysis of std::sort quiet
   int n = upper_roots(c, cand);
   n += upper_roots(mirrored(c), cand + n);
   if (std::abs(c.v0 - c.vf) <= tol_for(c, 0.0) && std::abs(c.a0 - c.af) <= 1e-12) {

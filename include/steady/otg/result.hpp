@@ -19,6 +19,7 @@ enum class Result : int {
   ErrorInvalidCycleTime = -107,     ///< cycle time not positive and finite
   ErrorDurationTooLong = -108,      ///< the motion would last longer than the supported range
   ErrorNumerical = -109,            ///< no valid profile found (a solver defect; please report)
+  ErrorOutOfRange = -110,           ///< a limit or state beyond the supported magnitudes
 };
 
 /// Stable lower-case name, used by the CLI and the JSON contract ("ok" is not a Result).
