@@ -459,7 +459,8 @@ void Simulation::Impl::drain_events() {
   control::Event e;
   while (supervisor.events().pop(e)) {
     SimEvent s;
-    s.time = e.time;
+    // The cycle's time as the log writes it (the supervisor's own clock sums the dt).
+    s.time = static_cast<double>(e.cycle) * scenario.cycle_time;
     s.cycle = e.cycle;
     s.kind = control::to_string(e.kind);
     s.detector = std::string(e.detector.view());
@@ -475,7 +476,7 @@ void Simulation::Impl::drain_events() {
     events.push_back(std::move(s));
     if (is_takeover && takeover_computed) {
       SimEvent l;
-      l.time = e.time;
+      l.time = static_cast<double>(e.cycle) * scenario.cycle_time;
       l.cycle = e.cycle;
       l.kind = "takeover_limits";
       l.detector = "eqn11";

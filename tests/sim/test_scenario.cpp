@@ -68,7 +68,8 @@ TEST(Scenario, BaseIsValid) {
 }
 
 TEST(Scenario, PaperScenariosLoad) {
-  for (const char* f : {"scenarios/paper-velocity-stop.yaml", "scenarios/paper-pose-stop.yaml"}) {
+  for (const char* f : {"scenarios/paper-velocity-stop.yaml", "scenarios/paper-pose-stop.yaml",
+                        "scenarios/ft-freeze-stop.yaml"}) {
     const Scenario s = load_scenario(test::source_path(f));
     EXPECT_FALSE(s.tasks.empty()) << f;
     EXPECT_FALSE(s.detectors.empty()) << f;
