@@ -218,23 +218,72 @@ bool scaled_profile(const Profile& ref, const DofProblem& d, double ratio, Profi
   return true;
 }
 
-void apply_phase_synchronization(std::span<const DofProblem> problems, std::span<Profile> profiles,
-                                 std::size_t ref) noexcept {
-  const DofProblem& r = problems[ref];
-  if (profiles[ref].brake_size() > 0) return;  // a start outside the limits: keep time sync
+// Writes path (a profile of the reference DOF) scaled to every enabled DOF, if every
+// scaled profile keeps its DOF's limits; leaves the profiles untouched otherwise.
+bool scale_to_all(std::span<const DofProblem> problems, std::span<Profile> profiles,
+                  std::size_t ref, Profile path) noexcept {
   // Pass 1 checks every DOF without touching the profiles; pass 2 writes.
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t k = 0; k < problems.size(); ++k) {
-      if (k == ref || !problems[k].enabled) continue;
-      double ratio = 0.0;
+      if (!problems[k].enabled) continue;
+      double ratio = 1.0;
+      if (k != ref) collinear_ratio(problems[ref], problems[k], ratio);
       Profile scaled;
-      if (!collinear_ratio(r, problems[k], ratio) ||
-          !scaled_profile(profiles[ref], problems[k], ratio, scaled)) {
-        return;
-      }
+      if (!scaled_profile(path, problems[k], ratio, scaled)) return false;
       if (pass == 1) profiles[k] = scaled;
     }
   }
+  return true;
+}
+
+// Phase synchronization: one profile of the reference DOF under the limits of the whole
+// line (each DOF's limits divided by its ratio, intersected), scaled to every DOF. Keeps
+// the time-synchronized profiles when the states are not collinear, a start is outside its
+// limits, or the line's limits leave nothing to move with.
+void apply_phase_synchronization(std::span<const DofProblem> problems, std::span<Profile> profiles,
+                                 std::size_t ref, double& duration) noexcept {
+  const DofProblem& r = problems[ref];
+  DofProblem line = r;
+  Limits& l = line.limits;
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    const DofProblem& d = problems[k];
+    if (!d.enabled) continue;
+    double ratio = 1.0;
+    if (k != ref && !collinear_ratio(r, d, ratio)) return;
+    if (ratio == 0.0) continue;
+    const double inv = 1.0 / ratio;
+    const double v_hi = ratio > 0 ? d.limits.v_max * inv : d.limits.v_min * inv;
+    const double v_lo = ratio > 0 ? d.limits.v_min * inv : d.limits.v_max * inv;
+    const double a_hi = ratio > 0 ? d.limits.a_max * inv : d.limits.a_min * inv;
+    const double a_lo = ratio > 0 ? d.limits.a_min * inv : d.limits.a_max * inv;
+    l.v_max = std::min(l.v_max, v_hi);
+    l.v_min = std::max(l.v_min, v_lo);
+    l.a_max = std::min(l.a_max, a_hi);
+    l.a_min = std::max(l.a_min, a_lo);
+    l.j_max = std::min(l.j_max, d.limits.j_max * std::abs(inv));
+  }
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    if (problems[k].enabled && profiles[k].brake_size() > 0) return;
+  }
+  // First the reference DOF's own time-synchronized profile: when it fits every DOF scaled,
+  // the line costs no time at all.
+  if (scale_to_all(problems, profiles, ref, profiles[ref])) return;
+  ErrorInfo ignored;
+  if (is_error(validate(line, static_cast<int>(ref), ignored))) return;
+  FeasibleDurations set;
+  Profile path;
+  if (is_error(step1(line, static_cast<int>(ref), set, ignored)) ||
+      is_error(step2(line, static_cast<int>(ref), set.minimum(), path, ignored)) ||
+      path.brake_size() > 0) {
+    return;
+  }
+  if (!scale_to_all(problems, profiles, ref, path)) return;
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    if (problems[k].enabled) continue;
+    profiles[k].reset(problems[k].current);
+    profiles[k].push(set.minimum(), 0.0);
+  }
+  duration = set.minimum();
 }
 
 // The smallest duration in every enabled DOF's feasible set.
@@ -367,7 +416,7 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     }
   }
   if (synchronization == Synchronization::Phase && any) {
-    apply_phase_synchronization(problems, profiles.first(n), summary.limiting_dof);
+    apply_phase_synchronization(problems, profiles.first(n), summary.limiting_dof, T);
   }
   summary.duration = T;
   return Result::Working;

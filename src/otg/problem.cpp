@@ -72,7 +72,7 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
       return Result::ErrorNegativeLimit;
     }
   }
-  // Supported magnitudes: limits in [1e-10, 1e10] (when not zero), states up to 1e15.
+  // Supported magnitudes: limits in [1e-12, 1e12] (when not zero), states up to 1e15.
   // Beyond them the normalized units of the solver under- or overflow: an explicit error
   // rather than a silently wrong trajectory.
   const Named ranged[] = {{"max velocity", position ? l.v_max : 1.0},
@@ -82,9 +82,9 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
                           {"max jerk", l.j_max}};
   for (const Named& n : ranged) {
     const double m = std::fabs(n.value);
-    if (m != 0.0 && (m < 1e-10 || m > 1e10)) {
+    if (m != 0.0 && (m < 1e-12 || m > 1e12)) {
       set_error(error, Result::ErrorOutOfRange, dof, n.value,
-                "DOF %d: %s %g outside the supported magnitudes [1e-10, 1e10]", dof, n.name,
+                "DOF %d: %s %g outside the supported magnitudes [1e-12, 1e12]", dof, n.name,
                 n.value);
       return Result::ErrorOutOfRange;
     }

@@ -499,8 +499,9 @@ std::string check_case(const Case& c, Planner<N>& planner, std::uint64_t index, 
     }
   }
   // The smallest common duration: durations between the largest minimum and T must be
-  // blocked for some DOF.
-  if (c.sync != Synchronization::None && enabled > 1 &&
+  // blocked for some DOF. (Phase synchronization may take longer: a straight line under
+  // the line's limits when the reference profile scaled does not fit every DOF.)
+  if (c.sync == Synchronization::Time && enabled > 1 &&
       t.duration() > longest_minimum * (1 + 1e-9) + 1e-12) {
     tally.blocked.fetch_add(1);
     for (double T : {longest_minimum, 0.5 * (longest_minimum + t.duration())}) {

@@ -117,6 +117,9 @@ class Generator {
         return Result::ErrorSizeMismatch;
       }
     }
+    // Pointers taken once: g++ 12 warns (falsely, bug 80635) on optional access in the loop.
+    const auto* min_v = in.min_velocity ? &*in.min_velocity : nullptr;
+    const auto* min_a = in.min_acceleration ? &*in.min_acceleration : nullptr;
     for (std::size_t k = 0; k < n; ++k) {
       DofProblem& d = problems_[k];
       d.current = {in.current_position[k], in.current_velocity[k], in.current_acceleration[k]};
@@ -124,8 +127,8 @@ class Generator {
       d.limits.v_max = in.max_velocity[k];
       d.limits.a_max = in.max_acceleration[k];
       d.limits.j_max = in.max_jerk[k];
-      d.limits.v_min = in.min_velocity ? (*in.min_velocity)[k] : -in.max_velocity[k];
-      d.limits.a_min = in.min_acceleration ? (*in.min_acceleration)[k] : -in.max_acceleration[k];
+      d.limits.v_min = min_v ? (*min_v)[k] : -in.max_velocity[k];
+      d.limits.a_min = min_a ? (*min_a)[k] : -in.max_acceleration[k];
       d.enabled = in.enabled[k];
       d.interface = in.interface[k];
     }

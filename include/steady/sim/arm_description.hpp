@@ -5,10 +5,9 @@
 // describe_mujoco_arm() reads the simulator's numbers (tests use it to check that both models
 // share the geometry).
 
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
-
-#include <Eigen/Core>
 
 struct mjModel_;
 
@@ -31,9 +30,9 @@ struct JointLimits {
 
 /// One rigid link in its own frame (origin on its joint axis).
 struct LinkInertia {
-  double mass{0.0};                                 ///< [kg]
-  Eigen::Vector3d com{Eigen::Vector3d::Zero()};     ///< centre of mass in the link frame
-  Eigen::Vector3d inertia{Eigen::Vector3d::Zero()}; ///< principal moments at the com [kg m^2]
+  double mass{0.0};                                  ///< [kg]
+  Eigen::Vector3d com{Eigen::Vector3d::Zero()};      ///< centre of mass in the link frame
+  Eigen::Vector3d inertia{Eigen::Vector3d::Zero()};  ///< principal moments at the com [kg m^2]
 };
 
 /// A serial arm of six revolute joints. Joint k sits at joint_position[k] in the frame of

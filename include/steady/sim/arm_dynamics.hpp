@@ -6,10 +6,9 @@
 // ArmDescription is the immutable model; ArmDynamics owns the solvers and their scratch
 // (allocated once in the constructor), so its methods are not const.
 
-#include <memory>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 
 #include "steady/sim/arm_description.hpp"
 
@@ -39,8 +38,7 @@ class ArmDynamics {
   /// (q, q̇) => J̇ q̇ in the same representation.
   Vector6 jacobian_dot_qdot(const JointVector& q, const JointVector& qd);
   /// (q, q̇, q̈) => τ = M(q) q̈ + c(q, q̇) + g(q) + friction(q̇), armature included.
-  JointVector inverse_dynamics(const JointVector& q, const JointVector& qd,
-                               const JointVector& qdd);
+  JointVector inverse_dynamics(const JointVector& q, const JointVector& qd, const JointVector& qdd);
   /// (q) => M(q), armature included.
   Matrix6 mass_matrix(const JointVector& q);
   /// (q) => g(q)

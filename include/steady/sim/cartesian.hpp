@@ -7,10 +7,9 @@
 // so that all six are zero-centred scalars without wrap-around near the working orientation.
 // Their rates map to the angular velocity by ω_W = E(r) · ṙ.
 
+#include <Eigen/Core>
 #include <array>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "steady/sim/arm_description.hpp"
 #include "steady/sim/arm_dynamics.hpp"
@@ -35,8 +34,7 @@ Eigen::Vector3d angles_from_rotation(const Eigen::Matrix3d& R);
 /// E(r): ω = E(r) ṙ. Columns Rz Ry e_x, Rz e_y, e_z.
 Eigen::Matrix3d angular_velocity_map(const Eigen::Vector3d& r);
 /// Ė(r, ṙ) ṙ, the part of ω̇ that does not come from r̈.
-Eigen::Vector3d angular_velocity_map_dot_times(const Eigen::Vector3d& r,
-                                               const Eigen::Vector3d& rd);
+Eigen::Vector3d angular_velocity_map_dot_times(const Eigen::Vector3d& r, const Eigen::Vector3d& rd);
 
 /// The six DOFs of a TCP pose.
 Vector6 dofs_from_pose(const Pose& X_WT, const Eigen::Matrix3d& R_WR);

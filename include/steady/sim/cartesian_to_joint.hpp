@@ -37,10 +37,10 @@ const char* to_string(IkStatus status) noexcept;
 
 struct IkOptions {
   int max_iterations{6};
-  double tolerance{1e-10};          ///< stop iterating below this residual [m, rad]
-  double failure_tolerance{1e-4};   ///< report NotConverged above this residual [m, rad]
-  double sigma_threshold{0.03};     ///< damping starts below this singular value
-  double lambda_max{0.06};          ///< damping at a singularity
+  double tolerance{1e-10};         ///< stop iterating below this residual [m, rad]
+  double failure_tolerance{1e-4};  ///< report NotConverged above this residual [m, rad]
+  double sigma_threshold{0.03};    ///< damping starts below this singular value
+  double lambda_max{0.06};         ///< damping at a singularity
 };
 
 struct IkReport {

@@ -27,7 +27,7 @@ std::optional<FaultKind> fault_kind_from_string(std::string_view name) noexcept;
 struct Fault {
   FaultKind kind{FaultKind::Freeze};
   ChannelMask channels{0};
-  double start{0.0};                                     ///< [s]
+  double start{0.0};                                    ///< [s]
   double end{std::numeric_limits<double>::infinity()};  ///< [s]
   double value{0.0};      ///< bias offset, or saturation level (units of the channel)
   double rate{0.0};       ///< spikes per second

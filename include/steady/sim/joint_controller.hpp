@@ -23,8 +23,8 @@ struct JointGains {
 
 /// Torque of one 10 kHz step, and which joints hit their limit.
 struct JointTorques {
-  JointVector tau{JointVector::Zero()};      ///< applied, within ±τ_max
-  JointVector demand{JointVector::Zero()};   ///< before the limit
+  JointVector tau{JointVector::Zero()};     ///< applied, within ±τ_max
+  JointVector demand{JointVector::Zero()};  ///< before the limit
   Eigen::Matrix<bool, 6, 1> saturated{Eigen::Matrix<bool, 6, 1>::Constant(false)};
 };
 
@@ -36,8 +36,7 @@ class JointController {
   static JointCommand interpolate(const JointCommand& command, double elapsed);
 
   /// One 10 kHz step.
-  JointTorques update(const JointCommand& reference, const JointVector& q,
-                      const JointVector& qd);
+  JointTorques update(const JointCommand& reference, const JointVector& q, const JointVector& qd);
 
   const JointVector& tau_max() const noexcept { return tau_max_; }
 

@@ -5,11 +5,10 @@
 //
 //   (τ) => MujocoArm::step => (qpos, qvel, sensordata, contacts)
 
+#include <Eigen/Core>
 #include <array>
 #include <memory>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "steady/sim/arm_description.hpp"
 

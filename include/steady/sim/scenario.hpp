@@ -47,10 +47,10 @@ enum class SubmoduleType { Force, Distance, VisualServo, Trajectory, Velocity };
 struct SubmoduleSpec {
   std::string name;
   SubmoduleType type{SubmoduleType::Trajectory};
-  DofValues gain{};       ///< force: [(m/s²)/N]; distance: [1/s]
-  DofValues damping{};    ///< force: [1/s]
-  DofValues direction{};  ///< distance: ±1
-  double servo_gain{1.0}; ///< visual servo λ [1/s]
+  DofValues gain{};                                      ///< force: [(m/s²)/N]; distance: [1/s]
+  DofValues damping{};                                   ///< force: [1/s]
+  DofValues direction{};                                 ///< distance: ±1
+  double servo_gain{1.0};                                ///< visual servo λ [1/s]
   std::array<double, 2> desired_features{320.0, 240.0};  ///< visual servo (u*, v*) [px]
   int line{0};
 };
@@ -82,7 +82,13 @@ struct TaskSpec {
 };
 
 enum class DetectorType {
-  Amplitude, Frequency, SwitchingRate, SensorRange, Workspace, Saturation, Malfunction
+  Amplitude,
+  Frequency,
+  SwitchingRate,
+  SensorRange,
+  Workspace,
+  Saturation,
+  Malfunction
 };
 
 struct DetectorSpec {
@@ -92,22 +98,22 @@ struct DetectorSpec {
   control::Source source{control::Source::CommandedVelocity};
   bool has_source{false};
   control::Channel channel{control::Channel::Force};
-  DofValues max{};        ///< amplitude
-  DofValues threshold{};  ///< frequency
-  std::size_t window_samples{64};  ///< frequency
-  double cutoff{20.0};             ///< frequency [Hz]
-  double window{0.1};              ///< switching rate [s]
-  DofValues max_rate{};            ///< switching rate [Hz]
-  DofValues dead_band{};           ///< switching rate
-  DofValues lo{}, hi{};            ///< sensor range, workspace
-  double margin{0.0};              ///< workspace
-  bool predictive{true};           ///< workspace
-  double fraction{0.99};           ///< saturation
-  std::size_t cycles{5};           ///< saturation
+  DofValues max{};                                              ///< amplitude
+  DofValues threshold{};                                        ///< frequency
+  std::size_t window_samples{64};                               ///< frequency
+  double cutoff{20.0};                                          ///< frequency [Hz]
+  double window{0.1};                                           ///< switching rate [s]
+  DofValues max_rate{};                                         ///< switching rate [Hz]
+  DofValues dead_band{};                                        ///< switching rate
+  DofValues lo{}, hi{};                                         ///< sensor range, workspace
+  double margin{0.0};                                           ///< workspace
+  bool predictive{true};                                        ///< workspace
+  double fraction{0.99};                                        ///< saturation
+  std::size_t cycles{5};                                        ///< saturation
   double stale_after{std::numeric_limits<double>::infinity()};  ///< malfunction [s]
   double stuck_after{std::numeric_limits<double>::infinity()};  ///< malfunction [s]
   DofValues max_jump{};                                         ///< malfunction
-  std::size_t persistent{0};  ///< wrap in Persistent(N) when > 0
+  std::size_t persistent{0};                                    ///< wrap in Persistent(N) when > 0
   std::optional<control::Backup> backup;
   bool takes_over{true};
   int line{0};
@@ -129,11 +135,11 @@ struct Scenario {
   std::string file;  ///< the file it was read from
   std::string name;
   std::string description;
-  double duration{1.0};    ///< simulated time [s]
+  double duration{1.0};  ///< simulated time [s]
   std::uint64_t seed{1};
   double cycle_time{0.001};
 
-  std::string model_path;  ///< resolved against the scenario file's folder
+  std::string model_path;                         ///< resolved against the scenario file's folder
   JointVector start_joints{JointVector::Zero()};  ///< [rad]
   double joint_bandwidth_hz{20.0};
 

@@ -10,12 +10,22 @@
 namespace steady::sim {
 
 enum class SensorChannel : std::uint8_t {
-  ForceX, ForceY, ForceZ,     ///< force the tool applies to the environment, world [N]
-  TorqueX, TorqueY, TorqueZ,  ///< torque it applies, about the TCP, world [N m]
-  Range,                      ///< rangefinder distance [m]
-  ImageU, ImageV,             ///< target centroid in the image [px]
-  ImageSize,                  ///< target side length in the image [px]
-  Tau1, Tau2, Tau3, Tau4, Tau5, Tau6,  ///< joint torque sensors [N m]
+  ForceX,
+  ForceY,
+  ForceZ,  ///< force the tool applies to the environment, world [N]
+  TorqueX,
+  TorqueY,
+  TorqueZ,  ///< torque it applies, about the TCP, world [N m]
+  Range,    ///< rangefinder distance [m]
+  ImageU,
+  ImageV,     ///< target centroid in the image [px]
+  ImageSize,  ///< target side length in the image [px]
+  Tau1,
+  Tau2,
+  Tau3,
+  Tau4,
+  Tau5,
+  Tau6,  ///< joint torque sensors [N m]
 };
 inline constexpr std::size_t kSensorChannels = 16;
 
@@ -47,9 +57,7 @@ struct SensorReadings {
   std::array<bool, kSensorChannels> fresh{};
 
   double& operator[](SensorChannel c) noexcept { return value[static_cast<std::size_t>(c)]; }
-  double operator[](SensorChannel c) const noexcept {
-    return value[static_cast<std::size_t>(c)];
-  }
+  double operator[](SensorChannel c) const noexcept { return value[static_cast<std::size_t>(c)]; }
 };
 
 }  // namespace steady::sim

@@ -27,19 +27,19 @@ namespace steady::sim {
 
 /// One physical sensor's model.
 struct SensorSpec {
-  double rate{1000.0};           ///< samples per second (<= the control rate)
-  std::size_t latency{0};        ///< delay in control cycles (< kMaxLatency)
-  double noise{0.0};             ///< standard deviation (units of the channel)
-  double lo{-1e9};               ///< metering range: readings clip to [lo, hi]
+  double rate{1000.0};     ///< samples per second (<= the control rate)
+  std::size_t latency{0};  ///< delay in control cycles (< kMaxLatency)
+  double noise{0.0};       ///< standard deviation (units of the channel)
+  double lo{-1e9};         ///< metering range: readings clip to [lo, hi]
   double hi{1e9};
 };
 
 struct CameraIntrinsics {
-  double focal{600.0};  ///< [px]
-  double cx{320.0};     ///< [px]
-  double cy{240.0};     ///< [px]
-  double width{640.0};  ///< [px]
-  double height{480.0}; ///< [px]
+  double focal{600.0};   ///< [px]
+  double cx{320.0};      ///< [px]
+  double cy{240.0};      ///< [px]
+  double width{640.0};   ///< [px]
+  double height{480.0};  ///< [px]
 };
 
 struct SensorSuiteConfig {
@@ -60,8 +60,8 @@ class SensorSuite {
  public:
   /// tool: the controller's estimate of the tool (gravity compensation of the F/T sensor);
   /// p_FT: the TCP in the flange frame. Throws std::invalid_argument for a bad spec.
-  SensorSuite(const SensorSuiteConfig& config, const LinkInertia& tool,
-              const Eigen::Vector3d& p_FT, double cycle_time);
+  SensorSuite(const SensorSuiteConfig& config, const LinkInertia& tool, const Eigen::Vector3d& p_FT,
+              double cycle_time);
 
   /// The physical (noise-free, undelayed) channel values of this readout; a_WT is the TCP
   /// acceleration used for the tool's inertia.

@@ -46,9 +46,9 @@ struct RunSummary {
   std::vector<std::string> detection_dofs;
   double detection_value{0.0};
   double detection_threshold{0.0};
-  std::optional<double> takeover_time;   ///< first takeover [s]
-  std::string backup;                    ///< the submodule taken over to
-  double takeover_scale{1.0};            ///< eqn (11) scale s at the takeover
+  std::optional<double> takeover_time;  ///< first takeover [s]
+  std::string backup;                   ///< the submodule taken over to
+  double takeover_scale{1.0};           ///< eqn (11) scale s at the takeover
   std::size_t takeover_limiting_joint{0};
   std::array<double, kCartesianDofs> takeover_a_max{};
 

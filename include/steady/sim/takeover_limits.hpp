@@ -36,7 +36,6 @@ struct TakeoverLimits {
 /// (q, q̇, x, ẋ) => a_max per Cartesian DOF.
 TakeoverLimits takeover_acceleration_limits(ArmDynamics& arm, const JointVector& q,
                                             const JointVector& qd, const Vector6& x,
-                                            const Vector6& xd,
-                                            const TakeoverLimitOptions& options);
+                                            const Vector6& xd, const TakeoverLimitOptions& options);
 
 }  // namespace steady::sim
