@@ -6,7 +6,6 @@
 // --no-figures, the figures (PNG and SVG) drawn by plot_sim.py with /usr/bin/python3.
 
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -45,7 +44,8 @@ void write_run_json(const fs::path& path, const steady::sim::Simulation& sim,
   std::ofstream out(path);
   out << "{\n  \"scenario\": \"" << sc.name << "\",\n  \"description\": \"";
   for (char c : sc.description) out << (c == '"' || c == '\\' ? ' ' : (c == '\n' ? ' ' : c));
-  out << "\",\n  \"seed\": " << s.seed << ",\n  \"supervisor\": " << (s.supervisor ? "true" : "false")
+  out << "\",\n  \"seed\": " << s.seed
+      << ",\n  \"supervisor\": " << (s.supervisor ? "true" : "false")
       << ",\n  \"cycle_time\": " << format_number(sc.cycle_time)
       << ",\n  \"v_max\": " << json_array(sc.max_velocity)
       << ",\n  \"a_max\": " << json_array(sc.max_acceleration)
@@ -55,9 +55,10 @@ void write_run_json(const fs::path& path, const steady::sim::Simulation& sim,
       << (sc.backup.strategy != steady::control::Backup::Velocity ? "true" : "false")
       << ",\n  \"detection_time\": " << json_opt(s.detection_time) << ",\n  \"detector\": \""
       << s.detector << "\",\n  \"takeover_time\": " << json_opt(s.takeover_time)
-      << ",\n  \"backup\": \"" << s.backup << "\",\n  \"takeover_a_max\": "
-      << json_array(s.takeover_a_max) << ",\n  \"takeover_scale\": "
-      << format_number(s.takeover_scale) << ",\n  \"rest_time\": " << json_opt(s.rest_time)
+      << ",\n  \"backup\": \"" << s.backup
+      << "\",\n  \"takeover_a_max\": " << json_array(s.takeover_a_max)
+      << ",\n  \"takeover_scale\": " << format_number(s.takeover_scale)
+      << ",\n  \"rest_time\": " << json_opt(s.rest_time)
       << ",\n  \"arrival\": " << json_opt(s.arrival) << ",\n  \"arrival_time\": [";
   for (std::size_t k = 0; k < s.arrival_time.size(); ++k) {
     out << (k ? ", " : "") << json_opt(s.arrival_time[k]);
@@ -114,8 +115,8 @@ int run(const std::string& scenario_path, const std::string& out_dir, bool super
 
   if (figures && scenario.figures) {
     const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    const std::string cmd = "MPLBACKEND=Agg " + python + " " + quoted(find_plot_script()) +
-                            " " + quoted(dir.string());
+    const std::string cmd =
+        "MPLBACKEND=Agg " + python + " " + quoted(find_plot_script()) + " " + quoted(dir.string());
     if (std::system(cmd.c_str()) != 0) {
       std::cerr << "steady-sim: the figures could not be drawn (" << cmd << ")\n";
       return 3;

@@ -59,9 +59,9 @@ ArmDescription rx60_controller_description() {
   // Geometry (published): base->J2 0.341, J2->J3 0.290 with the 0.049 lateral offset,
   // J3->wrist centre 0.310 (split 0.17 + 0.14 at J4), wrist centre->flange 0.065 (J6 sits
   // 0.045 above the wrist centre, the flange 0.020 further).
-  d.joint_position = {Eigen::Vector3d(0, 0, 0),     Eigen::Vector3d(0, 0, 0.341),
+  d.joint_position = {Eigen::Vector3d(0, 0, 0),        Eigen::Vector3d(0, 0, 0.341),
                       Eigen::Vector3d(0, 0.049, 0.29), Eigen::Vector3d(0, 0, 0.17),
-                      Eigen::Vector3d(0, 0, 0.14),  Eigen::Vector3d(0, 0, 0.045)};
+                      Eigen::Vector3d(0, 0, 0.14),     Eigen::Vector3d(0, 0, 0.045)};
   d.joint_axis = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(),
                   Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
   d.p_6F = Eigen::Vector3d(0, 0, 0.02);
@@ -106,8 +106,7 @@ ArmDescription describe_mujoco_arm(const mjModel* m) {
     // jnt_pos is the joint's place inside its body; the link frame origin is the body origin.
     const mjtNum* ipos = m->body_ipos + 3 * b;
     const mjtNum* inertia = m->body_inertia + 3 * b;
-    d.links[k] = {m->body_mass[b],
-                  Eigen::Vector3d(ipos[0], ipos[1], ipos[2]),
+    d.links[k] = {m->body_mass[b], Eigen::Vector3d(ipos[0], ipos[1], ipos[2]),
                   Eigen::Vector3d(inertia[0], inertia[1], inertia[2])};
     const int dof = m->jnt_dofadr[j];
     d.armature[k] = m->dof_armature[dof];

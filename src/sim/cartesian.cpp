@@ -1,9 +1,8 @@
 #include "steady/sim/cartesian.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Geometry>
 
 namespace steady::sim {
 

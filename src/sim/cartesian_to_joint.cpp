@@ -1,10 +1,9 @@
 #include "steady/sim/cartesian_to_joint.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
 
 namespace steady::sim {
 namespace {
@@ -15,11 +14,16 @@ bool all_finite(const Vector6& v) { return v.allFinite(); }
 
 const char* to_string(IkStatus status) noexcept {
   switch (status) {
-    case IkStatus::Ok: return "ok";
-    case IkStatus::Damped: return "singularity";
-    case IkStatus::NotConverged: return "ik_not_converged";
-    case IkStatus::JointLimit: return "joint_limit";
-    case IkStatus::NonFinite: return "non_finite_command";
+    case IkStatus::Ok:
+      return "ok";
+    case IkStatus::Damped:
+      return "singularity";
+    case IkStatus::NotConverged:
+      return "ik_not_converged";
+    case IkStatus::JointLimit:
+      return "joint_limit";
+    case IkStatus::NonFinite:
+      return "non_finite_command";
   }
   return "unknown";
 }

@@ -8,8 +8,8 @@
 namespace steady::sim {
 namespace {
 
-constexpr std::array<std::string_view, 6> kFaultNames = {"freeze",  "nan",     "bias",
-                                                         "spikes",  "dropout", "saturation"};
+constexpr std::array<std::string_view, 6> kFaultNames = {"freeze", "nan",     "bias",
+                                                         "spikes", "dropout", "saturation"};
 
 }  // namespace
 

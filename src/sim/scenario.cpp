@@ -48,8 +48,8 @@ class Reader {
     require_map(map, field);
     for (const auto& kv : map) {
       const std::string key = kv.first.as<std::string>("");
-      const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                     [&key](const char* a) { return key == a; });
+      const bool known =
+          std::any_of(allowed.begin(), allowed.end(), [&key](const char* a) { return key == a; });
       if (!known) {
         fail(kv.first, sub(field, key), "unknown field (expected one of: " + join(allowed) + ")");
       }
@@ -143,8 +143,7 @@ class Reader {
       if (given) given->fill(true);
     } else if (n.IsSequence()) {
       if (n.size() != kCartesianDofs) {
-        fail(n, field,
-             "expected 6 values (x, y, z, rx, ry, rz), got " + std::to_string(n.size()));
+        fail(n, field, "expected 6 values (x, y, z, rx, ry, rz), got " + std::to_string(n.size()));
       }
       for (std::size_t k = 0; k < kCartesianDofs; ++k) {
         out[k] = number(n[k], index(field, k));
@@ -272,8 +271,8 @@ void parse_robot(const Reader& r, const YAML::Node& n, const std::string& folder
     if (deg * kDeg < arm.limits.q_min[k] || deg * kDeg > arm.limits.q_max[k]) {
       r.fail(q[j], fj,
              "joint " + std::to_string(j + 1) + " at " + std::to_string(deg) +
-                 " deg is outside its range [" + std::to_string(arm.limits.q_min[k] / kDeg) +
-                 ", " + std::to_string(arm.limits.q_max[k] / kDeg) + "]");
+                 " deg is outside its range [" + std::to_string(arm.limits.q_min[k] / kDeg) + ", " +
+                 std::to_string(arm.limits.q_max[k] / kDeg) + "]");
     }
     s.start_joints[k] = deg * kDeg;
   }
@@ -302,8 +301,7 @@ void parse_sensor(const Reader& r, const YAML::Node& n, const std::string& f, Se
                   SensorSpec* torque_spec) {
   if (torque_spec) {
     r.check_keys(n, f,
-                 {"rate", "latency", "noise_force", "noise_torque", "force_range",
-                  "torque_range"});
+                 {"rate", "latency", "noise_force", "noise_torque", "force_range", "torque_range"});
   } else {
     r.check_keys(n, f, {"rate", "latency", "noise", "min", "max"});
   }
@@ -431,8 +429,7 @@ const SubmoduleSpec* find_submodule(const Scenario& s, const std::string& name) 
 DofTaskSpec parse_dof_task(const Reader& r, const YAML::Node& n, const std::string& f,
                            const Scenario& s) {
   r.check_keys(n, f,
-               {"submodule", "force", "distance", "target", "offset", "velocity",
-                "acceleration"});
+               {"submodule", "force", "distance", "target", "offset", "velocity", "acceleration"});
   DofTaskSpec t;
   const YAML::Node sub = r.required(n, f, "submodule");
   t.submodule = r.text(sub, Reader::sub(f, "submodule"));
@@ -451,7 +448,8 @@ DofTaskSpec parse_dof_task(const Reader& r, const YAML::Node& n, const std::stri
   const SubmoduleType type = spec ? spec->type : SubmoduleType::Trajectory;
   const bool is_position =
       (spec && type == SubmoduleType::Trajectory) || t.submodule == "position_otg";
-  const bool is_velocity = (spec && type == SubmoduleType::Velocity) || t.submodule == "velocity_otg";
+  const bool is_velocity =
+      (spec && type == SubmoduleType::Velocity) || t.submodule == "velocity_otg";
   allow("force", spec && type == SubmoduleType::Force, "only a force submodule takes a force");
   allow("distance", spec && type == SubmoduleType::Distance,
         "only a distance submodule takes a distance");
@@ -545,8 +543,8 @@ void parse_detectors(const Reader& r, const YAML::Node& n, Scenario& s) {
     }
     d.dofs.fill(true);
     if (m["dofs"]) d.dofs = r.dof_list(m["dofs"], Reader::sub(f, "dofs"));
-    const std::initializer_list<const char*> common = {"name", "type", "dofs", "persistent",
-                                                       "backup", "takes_over"};
+    const std::initializer_list<const char*> common = {"name",       "type",   "dofs",
+                                                       "persistent", "backup", "takes_over"};
     auto keys = [&](std::initializer_list<const char*> extra) {
       std::vector<const char*> all(common);
       all.insert(all.end(), extra.begin(), extra.end());
@@ -670,7 +668,8 @@ void parse_backup_section(const Reader& r, const YAML::Node& n, Scenario& s) {
     r.fail(n, f, "give either safe_pose or safe_pose_offset, not both");
   }
   if (n["safe_pose"]) {
-    b.safe_pose = r.dof_values(n["safe_pose"], Reader::sub(f, "safe_pose"), 0.0, &b.safe_pose_given);
+    b.safe_pose =
+        r.dof_values(n["safe_pose"], Reader::sub(f, "safe_pose"), 0.0, &b.safe_pose_given);
   } else if (n["safe_pose_offset"]) {
     b.safe_pose = r.dof_values(n["safe_pose_offset"], Reader::sub(f, "safe_pose_offset"), 0.0,
                                &b.safe_pose_given);
@@ -784,8 +783,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file,
                 "sensors", "submodules", "tasks", "detectors", "backup", "faults", "outputs"});
   Scenario s;
   s.file = file;
-  s.name = root["name"] ? r.text(root["name"], "name")
-                        : std::filesystem::path(file).stem().string();
+  s.name =
+      root["name"] ? r.text(root["name"], "name") : std::filesystem::path(file).stem().string();
   if (root["description"]) s.description = r.text(root["description"], "description");
   s.duration = r.positive(r.required(root, "", "duration"), "duration");
   if (s.duration > 3600.0) r.fail(root["duration"], "duration", "at most 3600 s");

@@ -4,8 +4,8 @@ namespace steady::sim {
 namespace {
 
 constexpr std::array<std::string_view, kSensorChannels> kChannelNames = {
-    "ft_fx", "ft_fy", "ft_fz", "ft_tx", "ft_ty", "ft_tz", "range", "img_u",
-    "img_v", "img_size", "jt_1", "jt_2", "jt_3", "jt_4", "jt_5", "jt_6"};
+    "ft_fx", "ft_fy",    "ft_fz", "ft_tx", "ft_ty", "ft_tz", "range", "img_u",
+    "img_v", "img_size", "jt_1",  "jt_2",  "jt_3",  "jt_4",  "jt_5",  "jt_6"};
 constexpr std::array<std::string_view, kSensors> kSensorNames = {"ft", "range", "camera",
                                                                  "joint_torque"};
 

@@ -1,12 +1,11 @@
 #include "steady/sim/sensors.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/Geometry>
 
 namespace steady::sim {
 namespace {
@@ -55,9 +54,12 @@ const SensorSpec& SensorSuite::spec(SensorChannel channel) const noexcept {
       return static_cast<std::size_t>(channel) <= static_cast<std::size_t>(SensorChannel::ForceZ)
                  ? config_.ft_force
                  : config_.ft_torque;
-    case Sensor::Range: return config_.range;
-    case Sensor::Camera: return config_.camera;
-    case Sensor::JointTorque: return config_.joint_torque;
+    case Sensor::Range:
+      return config_.range;
+    case Sensor::Camera:
+      return config_.camera;
+    case Sensor::JointTorque:
+      return config_.joint_torque;
   }
   return config_.joint_torque;
 }
@@ -103,8 +105,8 @@ std::array<double, kSensorChannels> SensorSuite::physical(const PlantReadout& r,
   for (std::size_t i = 0; i < 4; ++i) {
     const Eigen::Vector3d p = project(r, r.p_W_markers[i]);
     uv[i] = p.head<2>();
-    visible = visible && std::isfinite(p.x()) && p.x() >= 0.0 && p.x() <= k.width &&
-              p.y() >= 0.0 && p.y() <= k.height;
+    visible = visible && std::isfinite(p.x()) && p.x() >= 0.0 && p.x() <= k.width && p.y() >= 0.0 &&
+              p.y() <= k.height;
     centroid += uv[i] / 4.0;
   }
   double side = 0.0;

@@ -98,7 +98,7 @@ struct Simulation::Impl {
   control::Supervisor supervisor;
   std::vector<std::unique_ptr<control::Submodule>> submodules;
   std::vector<std::unique_ptr<control::Detector>> detectors;  // children first
-  std::vector<std::string> names;  // by submodule id
+  std::vector<std::string> names;                             // by submodule id
   control::Signals signals{};
 
   Eigen::Matrix3d R_WR{Eigen::Matrix3d::Identity()};
@@ -179,7 +179,7 @@ void Simulation::Impl::build() {
   for (std::size_t k = 0; k < kCartesianDofs; ++k) start[k] = x0[static_cast<Eigen::Index>(k)];
   for (std::size_t k = 0; k < kCartesianDofs; ++k) {
     const BackupSpec& b = scenario.backup;
-    safe[k] = !b.safe_pose_given[k] ? start[k]
+    safe[k] = !b.safe_pose_given[k]  ? start[k]
               : b.safe_pose_relative ? start[k] + b.safe_pose[k]
                                      : b.safe_pose[k];
   }
@@ -402,13 +402,11 @@ void Simulation::Impl::push_tasks() {
 
 // (readings, measured x, ẋ) => Signals. Fresh sensor samples advance the sequence counters;
 // a stale sensor leaves them (and the values) alone.
-void Simulation::Impl::fill_signals(const SensorReadings& r, const Vector6& x,
-                                    const Vector6& xd) {
+void Simulation::Impl::fill_signals(const SensorReadings& r, const Vector6& x, const Vector6& xd) {
   using control::Channel;
   const double t = static_cast<double>(cycle) * scenario.cycle_time;
   signals.time = t;
-  auto sample = [&](Channel c, std::size_t i, SensorChannel s, double offset,
-                    std::size_t latency) {
+  auto sample = [&](Channel c, std::size_t i, SensorChannel s, double offset, std::size_t latency) {
     const auto idx = static_cast<std::size_t>(s);
     if (!r.fresh[idx]) return;
     control::Reading& reading = signals(c, i);
@@ -425,7 +423,8 @@ void Simulation::Impl::fill_signals(const SensorReadings& r, const Vector6& x,
   sample(Channel::Feature, 0, SensorChannel::ImageU, desired[0], sc.camera.latency);
   sample(Channel::Feature, 1, SensorChannel::ImageV, desired[1], sc.camera.latency);
   for (std::size_t j = 0; j < kJoints; ++j) {
-    sample(Channel::Effort, j, static_cast<SensorChannel>(static_cast<std::size_t>(SensorChannel::Tau1) + j), 0.0,
+    sample(Channel::Effort, j,
+           static_cast<SensorChannel>(static_cast<std::size_t>(SensorChannel::Tau1) + j), 0.0,
            sc.joint_torque.latency);
   }
   for (std::size_t k = 0; k < kCartesianDofs; ++k) {
@@ -551,8 +550,8 @@ bool Simulation::Impl::step() {
     e.detector = "cartesian_to_joint";
     e.reason = to_string(ik.status);
     e.value = ik.status == IkStatus::Damped ? ik.sigma_min : ik.residual;
-    e.threshold = ik.status == IkStatus::Damped ? IkOptions{}.sigma_threshold
-                                                : IkOptions{}.failure_tolerance;
+    e.threshold =
+        ik.status == IkStatus::Damped ? IkOptions{}.sigma_threshold : IkOptions{}.failure_tolerance;
     add_event(std::move(e));
     last_ik = ik.status;
   }
@@ -666,7 +665,8 @@ RunSummary Simulation::summary() const {
     const bool after = !out.takeover_time || r.time >= *out.takeover_time;
     if (after) {
       out.peak_torque_ratio = out.peak_torque_ratio.cwiseMax(r.torque_ratio);
-      if (out.takeover_time && r.torque_ratio.maxCoeff() > 1.0) ++out.saturated_cycles_after_takeover;
+      if (out.takeover_time && r.torque_ratio.maxCoeff() > 1.0)
+        ++out.saturated_cycles_after_takeover;
     }
   }
 
@@ -716,31 +716,34 @@ std::string format_summary(const RunSummary& s) {
   std::string out;
   char line[256];
   auto add = [&out, &line](int n) {
-    if (n > 0) out.append(line, std::min<std::size_t>(static_cast<std::size_t>(n), sizeof(line) - 1));
+    if (n > 0)
+      out.append(line, std::min<std::size_t>(static_cast<std::size_t>(n), sizeof(line) - 1));
   };
   add(std::snprintf(line, sizeof(line), "scenario   %s (seed %llu, supervisor %s)\n",
                     s.scenario.c_str(), static_cast<unsigned long long>(s.seed),
                     s.supervisor ? "on" : "off"));
   const double rtf = s.wall_seconds > 0.0 ? s.simulated / s.wall_seconds : 0.0;
   add(std::snprintf(line, sizeof(line),
-                    "simulated  %.3f s in %.3f s wall clock (real-time factor %.1f)\n",
-                    s.simulated, s.wall_seconds, rtf));
+                    "simulated  %.3f s in %.3f s wall clock (real-time factor %.1f)\n", s.simulated,
+                    s.wall_seconds, rtf));
   if (s.detection_time) {
     std::string dofs;
     for (const std::string& d : s.detection_dofs) dofs += (dofs.empty() ? "" : ",") + d;
-    add(std::snprintf(line, sizeof(line), "detection  t = %.3f s by '%s' on %s (value %.4g, threshold %.4g)\n",
+    add(std::snprintf(line, sizeof(line),
+                      "detection  t = %.3f s by '%s' on %s (value %.4g, threshold %.4g)\n",
                       *s.detection_time, s.detector.c_str(), dofs.c_str(), s.detection_value,
                       s.detection_threshold));
   } else {
     add(std::snprintf(line, sizeof(line), "detection  none\n"));
   }
   if (s.takeover_time) {
-    add(std::snprintf(line, sizeof(line),
-                      "takeover   t = %.3f s to %s; a_max scale from eqn (11) %.3f (joint %zu limits)\n",
-                      *s.takeover_time, s.backup.c_str(), s.takeover_scale,
-                      s.takeover_limiting_joint + 1));
+    add(std::snprintf(
+        line, sizeof(line),
+        "takeover   t = %.3f s to %s; a_max scale from eqn (11) %.3f (joint %zu limits)\n",
+        *s.takeover_time, s.backup.c_str(), s.takeover_scale, s.takeover_limiting_joint + 1));
     if (s.rest_time) {
-      add(std::snprintf(line, sizeof(line), "rest       t = %.3f s (%.3f s after the detection), |v_cmd| < 1e-6\n",
+      add(std::snprintf(line, sizeof(line),
+                        "rest       t = %.3f s (%.3f s after the detection), |v_cmd| < 1e-6\n",
                         *s.rest_time, *s.rest_time - *s.takeover_time));
     }
     if (s.backup == "position_otg") {
@@ -764,11 +767,12 @@ std::string format_summary(const RunSummary& s) {
                       std::string(kCartesianDofNames[k]).c_str(), s.peak_v[k] / s.v_max[k],
                       s.peak_a[k] / s.a_max[k], s.peak_jerk[k] / s.j_max[k]));
   }
-  add(std::snprintf(line, sizeof(line),
-                    "torques    peak |tau|/tau_max %s: %.2f %.2f %.2f %.2f %.2f %.2f; over-limit cycles %zu\n",
-                    s.takeover_time ? "after takeover" : "(whole run)", s.peak_torque_ratio[0],
-                    s.peak_torque_ratio[1], s.peak_torque_ratio[2], s.peak_torque_ratio[3],
-                    s.peak_torque_ratio[4], s.peak_torque_ratio[5], s.saturated_cycles_after_takeover));
+  add(std::snprintf(
+      line, sizeof(line),
+      "torques    peak |tau|/tau_max %s: %.2f %.2f %.2f %.2f %.2f %.2f; over-limit cycles %zu\n",
+      s.takeover_time ? "after takeover" : "(whole run)", s.peak_torque_ratio[0],
+      s.peak_torque_ratio[1], s.peak_torque_ratio[2], s.peak_torque_ratio[3],
+      s.peak_torque_ratio[4], s.peak_torque_ratio[5], s.saturated_cycles_after_takeover));
   add(std::snprintf(line, sizeof(line), "events     %zu (ik: %zu)\n", s.events, s.ik_events));
   return out;
 }

@@ -1,10 +1,9 @@
 #include "steady/sim/takeover_limits.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/LU>
 
 #include "steady/sim/cartesian.hpp"
 

@@ -15,7 +15,8 @@ namespace {
 
 class ArmDynamicsTest : public ::testing::Test {
  protected:
-  ArmDynamicsTest() : model_(test::model_path()), arm_(model_), dyn_(describe_mujoco_arm(model_.get())) {}
+  ArmDynamicsTest()
+      : model_(test::model_path()), arm_(model_), dyn_(describe_mujoco_arm(model_.get())) {}
 
   // A random state within the joint ranges (seeded).
   void random_state(std::mt19937_64& rng, JointVector& q, JointVector& qd, JointVector& qdd) {
@@ -56,7 +57,8 @@ TEST_F(ArmDynamicsTest, MatchesMujocoOnRandomStates) {
     const Pose X = dyn_.tcp_pose(q);
     for (int i = 0; i < 3; ++i) {
       EXPECT_NEAR(X.p_WT[i], d->site_xpos[3 * tcp + i], 1e-12);
-      for (int c = 0; c < 3; ++c) EXPECT_NEAR(X.R_WT(i, c), d->site_xmat[9 * tcp + 3 * i + c], 1e-12);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(X.R_WT(i, c), d->site_xmat[9 * tcp + 3 * i + c], 1e-12);
     }
     const Pose F = dyn_.flange_pose(q);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(F.p_WT[i], d->site_xpos[3 * ft + i], 1e-12);

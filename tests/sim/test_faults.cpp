@@ -121,8 +121,7 @@ TEST(Faults, ChannelsOfASensor) {
   EXPECT_EQ(channels_of(Sensor::Range), mask_of(SensorChannel::Range));
   const ChannelMask ft = channels_of(Sensor::ForceTorque);
   for (SensorChannel c : {SensorChannel::ForceX, SensorChannel::ForceY, SensorChannel::ForceZ,
-                          SensorChannel::TorqueX, SensorChannel::TorqueY,
-                          SensorChannel::TorqueZ}) {
+                          SensorChannel::TorqueX, SensorChannel::TorqueY, SensorChannel::TorqueZ}) {
     EXPECT_NE(ft & mask_of(c), 0u);
   }
   EXPECT_EQ(ft & mask_of(SensorChannel::Range), 0u);

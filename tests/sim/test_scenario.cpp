@@ -12,28 +12,30 @@ namespace {
 
 // A small valid scenario; the bad cases below each change one thing.
 std::string base() {
-  return "name: t\n"                                        // 1
-         "duration: 1.0\n"                                  // 2
-         "robot:\n"                                         // 3
-         "  model: " + test::model_path() + "\n"            // 4
-         "  start_joints_deg: [0, 30, 90, 0, 60, 0]\n"      // 5
-         "limits:\n"                                        // 6
-         "  max_velocity: [0.5, 0.5, 0.5, 1, 1, 1]\n"       // 7
-         "  max_acceleration: 5\n"                          // 8
+  return "name: t\n"        // 1
+         "duration: 1.0\n"  // 2
+         "robot:\n"         // 3
+         "  model: " +
+         test::model_path() +
+         "\n"                                                                 // 4
+         "  start_joints_deg: [0, 30, 90, 0, 60, 0]\n"                        // 5
+         "limits:\n"                                                          // 6
+         "  max_velocity: [0.5, 0.5, 0.5, 1, 1, 1]\n"                         // 7
+         "  max_acceleration: 5\n"                                            // 8
          "  max_jerk: {x: 100, y: 100, z: 100, rx: 200, ry: 200, rz: 200}\n"  // 9
-         "submodules:\n"                                    // 10
-         "  - {name: hold, type: trajectory}\n"             // 11
-         "  - {name: press, type: force, gain: {z: 0.01}}\n"  // 12
-         "tasks:\n"                                         // 13
-         "  - name: one\n"                                  // 14
-         "    dofs:\n"                                      // 15
-         "      z: {submodule: press, force: -5}\n"         // 16
-         "      others: {submodule: hold}\n"                // 17
-         "    stop: {time: 0.5}\n"                          // 18
-         "detectors:\n"                                     // 19
-         "  - {name: amp, type: amplitude, max: 3}\n"       // 20
-         "backup:\n"                                        // 21
-         "  strategy: velocity\n";                          // 22
+         "submodules:\n"                                                      // 10
+         "  - {name: hold, type: trajectory}\n"                               // 11
+         "  - {name: press, type: force, gain: {z: 0.01}}\n"                  // 12
+         "tasks:\n"                                                           // 13
+         "  - name: one\n"                                                    // 14
+         "    dofs:\n"                                                        // 15
+         "      z: {submodule: press, force: -5}\n"                           // 16
+         "      others: {submodule: hold}\n"                                  // 17
+         "    stop: {time: 0.5}\n"                                            // 18
+         "detectors:\n"                                                       // 19
+         "  - {name: amp, type: amplitude, max: 3}\n"                         // 20
+         "backup:\n"                                                          // 21
+         "  strategy: velocity\n";                                            // 22
 }
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
@@ -88,26 +90,27 @@ struct BadCase {
 TEST(Scenario, BadFilesNameLineAndField) {
   const std::vector<BadCase> cases = {
       {"missing duration", replace(base(), "duration: 1.0\n", ""), 1, "duration", "missing"},
-      {"duration not a number", replace(base(), "duration: 1.0", "duration: long"), 2,
-       "duration", "expected a finite number"},
+      {"duration not a number", replace(base(), "duration: 1.0", "duration: long"), 2, "duration",
+       "expected a finite number"},
       {"negative duration", replace(base(), "duration: 1.0", "duration: -1"), 2, "duration",
        "positive"},
       {"typo in a section", replace(base(), "duration: 1.0", "duration: 1.0\ndurration: 2"), 3,
        "durration", "unknown field"},
       {"unknown submodule", replace(base(), "submodule: press,", "submodule: pres,"), 16,
        "tasks[0].dofs.z.submodule", "unknown submodule 'pres'"},
-      {"wrong set-point for the submodule", replace(base(), "press, force: -5", "press, distance: 0.1"),
-       16, "tasks[0].dofs.z.distance", "only a distance submodule"},
+      {"wrong set-point for the submodule",
+       replace(base(), "press, force: -5", "press, distance: 0.1"), 16, "tasks[0].dofs.z.distance",
+       "only a distance submodule"},
       {"five limits", replace(base(), "[0.5, 0.5, 0.5, 1, 1, 1]", "[0.5, 0.5, 0.5, 1, 1]"), 7,
        "limits.max_velocity", "expected 6 values"},
       {"zero limit", replace(base(), "max_acceleration: 5", "max_acceleration: 0"), 8,
        "limits.max_acceleration", "must be positive"},
       {"unknown DOF", replace(base(), "{x: 100,", "{w: 100,"), 9, "limits.max_jerk",
        "unknown DOF 'w'"},
-      {"joint out of range", replace(base(), "[0, 30, 90, 0, 60, 0]", "[0, 30, 190, 0, 60, 0]"),
-       5, "robot.start_joints_deg[2]", "outside its range"},
-      {"model missing", replace(base(), test::model_path(), "/nowhere/arm.xml"), 4,
-       "robot.model", "no such file"},
+      {"joint out of range", replace(base(), "[0, 30, 90, 0, 60, 0]", "[0, 30, 190, 0, 60, 0]"), 5,
+       "robot.start_joints_deg[2]", "outside its range"},
+      {"model missing", replace(base(), test::model_path(), "/nowhere/arm.xml"), 4, "robot.model",
+       "no such file"},
       {"unknown detector", replace(base(), "type: amplitude", "type: amplitud"), 20,
        "detectors[0].type", "unknown detector type"},
       {"detector field of another type", replace(base(), "max: 3}", "max: 3, cutoff: 5}"), 20,
@@ -125,11 +128,11 @@ TEST(Scenario, BadFilesNameLineAndField) {
        "faults[0].sensor", "unknown sensor 'sonar'"},
       {"spikes without amplitude", base() + "faults:\n  - {sensor: ft, kind: spikes, rate: 5}\n",
        24, "faults[0].amplitude", "missing"},
-      {"YAML syntax", replace(base(), "  max_acceleration: 5", "  max_acceleration: [5, 5"), 0,
-       "", "YAML syntax"},
+      {"YAML syntax", replace(base(), "  max_acceleration: 5", "  max_acceleration: [5, 5"), 0, "",
+       "YAML syntax"},
       {"stop condition without a threshold",
-       replace(base(), "stop: {time: 0.5}", "stop: {signal: force, dof: z}"), 18,
-       "tasks[0].stop", "needs 'above' or 'below'"},
+       replace(base(), "stop: {time: 0.5}", "stop: {signal: force, dof: z}"), 18, "tasks[0].stop",
+       "needs 'above' or 'below'"},
   };
   for (const BadCase& c : cases) {
     const ScenarioError e = parse_error(c.text);

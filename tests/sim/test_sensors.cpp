@@ -16,7 +16,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 class SensorsTest : public ::testing::Test {
  protected:
-  SensorsTest() : model_(test::model_path()), arm_(model_), plant_(describe_mujoco_arm(model_.get())) {
+  SensorsTest()
+      : model_(test::model_path()), arm_(model_), plant_(describe_mujoco_arm(model_.get())) {
     JointVector q;
     q << 0, 30 * kDeg, 90 * kDeg, 0, 60 * kDeg, 0;
     arm_.reset(q);
@@ -30,7 +31,8 @@ TEST_F(SensorsTest, ForceTorqueCompensatesTheToolWeight) {
   // With the plant's own tool numbers, a free arm at rest reads no force and no torque.
   SensorSuite exact(SensorSuiteConfig{}, plant_.tool, plant_.p_6T - plant_.p_6F, 0.001);
   const auto v = exact.physical(arm_.readout());
-  for (int i = 0; i < 6; ++i) EXPECT_NEAR(v[i], 0.0, 1e-9) << to_string(static_cast<SensorChannel>(i));
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(v[i], 0.0, 1e-9) << to_string(static_cast<SensorChannel>(i));
   // With the controller's 2.4 kg estimate of the 2.5 kg tool: 0.1 kg · 9.81 upwards is left.
   const ArmDescription ctrl = rx60_controller_description();
   SensorSuite est(SensorSuiteConfig{}, ctrl.tool, ctrl.p_6T - ctrl.p_6F, 0.001);

@@ -75,9 +75,10 @@ void expect_continuous(const Simulation& sim) {
       const double p1 = rec[i].cmd_p[k], v1 = rec[i].cmd_v[k], a1 = rec[i].cmd_a[k];
       const double tol = 1e-12 * std::max({1.0, std::abs(p1), std::abs(v1), std::abs(a1)});
       const bool ok_a = std::abs(a1 - a0) <= J * dt * (1 + 1e-9) + tol;
-      const bool ok_v = std::abs(v1 - v0 - 0.5 * (a0 + a1) * dt) <= J * dt * dt / 4 * (1 + 1e-6) + tol;
-      const bool ok_p =
-          std::abs(p1 - p0 - v0 * dt - 0.5 * a0 * dt * dt) <= J * dt * dt * dt / 6 * (1 + 1e-6) + tol;
+      const bool ok_v =
+          std::abs(v1 - v0 - 0.5 * (a0 + a1) * dt) <= J * dt * dt / 4 * (1 + 1e-6) + tol;
+      const bool ok_p = std::abs(p1 - p0 - v0 * dt - 0.5 * a0 * dt * dt) <=
+                        J * dt * dt * dt / 6 * (1 + 1e-6) + tol;
       if (!(ok_a && ok_v && ok_p) && bad++ < 5) {
         ADD_FAILURE() << "discontinuity at t = " << rec[i].time << " DOF " << kCartesianDofNames[k]
                       << ": da " << a1 - a0 << " (max " << J * dt << "), v " << v0 << " -> " << v1
@@ -151,7 +152,9 @@ TEST(PaperVelocityStop, DetectsTheInstabilityAndTakesOverInTheSameCycle) {
   EXPECT_GT(r.summary.takeover_scale, 0.2);
 }
 
-TEST(PaperVelocityStop, CommandIsContinuous) { expect_continuous(*run_of(kVelocityStop, true).sim); }
+TEST(PaperVelocityStop, CommandIsContinuous) {
+  expect_continuous(*run_of(kVelocityStop, true).sim);
+}
 
 TEST(PaperVelocityStop, LimitsHeld) {
   const SimRun& r = run_of(kVelocityStop, true);
@@ -223,11 +226,10 @@ TEST(PaperPoseStop, ReachesTheSafePoseWithAllDofsTogether) {
   // The safe pose is 0.1 m above the start, turned by (-0.1, 0.1, 0.3) rad.
   EXPECT_NEAR(safe[2] - start[2], 0.1, 1e-12);
   EXPECT_NEAR(safe[5] - start[5], 0.3, 1e-12);
-  const long spread = arrival_spread(*r.sim, *r.summary.takeover_time,
-                                     [&safe](const CycleRecord& c, std::size_t k) {
-                                       return std::abs(c.cmd_p[k] - safe[k]) < 1e-9 &&
-                                              std::abs(c.cmd_v[k]) < 1e-9;
-                                     });
+  const long spread = arrival_spread(
+      *r.sim, *r.summary.takeover_time, [&safe](const CycleRecord& c, std::size_t k) {
+        return std::abs(c.cmd_p[k] - safe[k]) < 1e-9 && std::abs(c.cmd_v[k]) < 1e-9;
+      });
   EXPECT_LE(spread, 1);
   EXPECT_LE(r.summary.arrival_spread, r.summary.cycle_time * 1.5);
   // The measured pose follows: within 1 mm and 5 mrad at the end.

@@ -19,8 +19,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 JointVector torque_for(ArmDynamics& arm, const JointVector& q, const JointVector& qd,
                        const Vector6& x, const Vector6& xd, const Vector6& xdd) {
   const Vector6 acc = spatial_acceleration_from_dofs(x, xd, xdd);
-  const JointVector qdd =
-      arm.jacobian(q).partialPivLu().solve(acc - arm.jacobian_dot_qdot(q, qd));
+  const JointVector qdd = arm.jacobian(q).partialPivLu().solve(acc - arm.jacobian_dot_qdot(q, qd));
   return arm.inverse_dynamics(q, qd, qdd);
 }
 
