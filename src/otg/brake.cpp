@@ -152,8 +152,8 @@ bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {
   // Hold the level until inside. The velocity moves at rate `level`; bound the search by
   // the time to cross the whole velocity band plus the peak margin.
   if (level == 0.0) return false;
-  const double span = std::abs(b.v_hi - b.v_lo) + std::abs(x.v - b.v_hi) +
-                      std::abs(x.v - b.v_lo) + level * level / J;
+  const double span = std::abs(b.v_hi - b.v_lo) + std::abs(x.v - b.v_hi) + std::abs(x.v - b.v_lo) +
+                      level * level / J;
   const double t_hold_max = span / std::abs(level);
   t = first_inside(x, 0.0, t_hold_max, b);
   if (t < 0.0) return false;

@@ -22,7 +22,9 @@ struct Brake {
   int n{0};
   State end{};
   double end_p_low{0.0};  // end.p + end_p_low is the end position to twice the precision
-  double duration() const noexcept { return n == 0 ? 0.0 : segments[0].duration + (n > 1 ? segments[1].duration : 0.0); }
+  double duration() const noexcept {
+    return n == 0 ? 0.0 : segments[0].duration + (n > 1 ? segments[1].duration : 0.0);
+  }
 };
 
 /// True when (v, a) lies inside the limits in the sense above (with tolerance).

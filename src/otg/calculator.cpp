@@ -168,8 +168,8 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& 
 bool collinear_ratio(const DofProblem& ref, const DofProblem& d, double& ratio) noexcept {
   if (ref.interface != d.interface) return false;
   const bool position = d.interface == Interface::Position;
-  const double r[5] = {position ? ref.target.p - ref.current.p : 0.0, ref.current.v,
-                       ref.current.a, ref.target.v, ref.target.a};
+  const double r[5] = {position ? ref.target.p - ref.current.p : 0.0, ref.current.v, ref.current.a,
+                       ref.target.v, ref.target.a};
   const double x[5] = {position ? d.target.p - d.current.p : 0.0, d.current.v, d.current.a,
                        d.target.v, d.target.a};
   int big = 0;
@@ -340,8 +340,8 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
                  ErrorInfo& error) noexcept {
   const std::size_t n = problems.size();
   if (profiles.size() < n || minimum_durations.size() < n || scratch.size() < n) {
-    set_error(error, Result::ErrorCapacity, -1, static_cast<double>(n),
-              "%zu DOFs but room for %zu", n, profiles.size());
+    set_error(error, Result::ErrorCapacity, -1, static_cast<double>(n), "%zu DOFs but room for %zu",
+              n, profiles.size());
     return Result::ErrorCapacity;
   }
   for (std::size_t k = 0; k < n; ++k) {
@@ -372,8 +372,7 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
   }
   if (!(T <= kMaxDuration)) {
     set_error(error, Result::ErrorDurationTooLong, static_cast<int>(summary.limiting_dof), T,
-              "the motion would last %.17g s, more than the supported %.17g s", T,
-              kMaxDuration);
+              "the motion would last %.17g s, more than the supported %.17g s", T, kMaxDuration);
     return Result::ErrorDurationTooLong;
   }
   // Step 2: per DOF, a profile of the chosen duration.

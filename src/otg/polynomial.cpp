@@ -155,7 +155,8 @@ int real_roots(const Poly& p, double lo, double hi, double* roots) noexcept {
   std::sort(found, found + count);
   int out = 0;
   for (int i = 0; i < count && out < Poly::kMaxDegree; ++i) {
-    if (out > 0 && std::abs(found[i] - roots[out - 1]) <= 1e-14 * std::max(1.0, std::abs(found[i]))) {
+    if (out > 0 &&
+        std::abs(found[i] - roots[out - 1]) <= 1e-14 * std::max(1.0, std::abs(found[i]))) {
       continue;
     }
     roots[out++] = found[i];

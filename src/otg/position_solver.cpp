@@ -12,8 +12,8 @@ namespace steady::otg::detail {
 namespace {
 
 PositionCase mirrored(const PositionCase& c) noexcept {
-  return {-c.v0,   -c.a0,     -c.dp,     -c.vf,     -c.af,     -c.v_lo,   -c.v_hi,
-          -c.a_lo, -c.a_hi,   c.j,       c.p_floor, c.v_floor, c.t_floor};
+  return {-c.v0,   -c.a0,   -c.dp, -c.vf,     -c.af,     -c.v_lo,  -c.v_hi,
+          -c.a_lo, -c.a_hi, c.j,   c.p_floor, c.v_floor, c.t_floor};
 }
 
 // Tolerances relative to the magnitudes the motion of duration T passes through, floored
@@ -73,10 +73,14 @@ constexpr Family kFamilies[] = {Family::None, Family::Acc0, Family::Acc1, Family
 Poly family_equation(Family f, const PositionCase& c) noexcept {
   const FamilyInputs in{c.v0, c.a0, c.vf, c.af, c.dp, c.a_hi, c.a_lo, c.j};
   switch (f) {
-    case Family::None: return none_equation(in);
-    case Family::Acc0: return acc0_equation(in);
-    case Family::Acc1: return acc1_equation(in);
-    case Family::Acc0Acc1: return acc0_acc1_equation(in);
+    case Family::None:
+      return none_equation(in);
+    case Family::Acc0:
+      return acc0_equation(in);
+    case Family::Acc1:
+      return acc1_equation(in);
+    case Family::Acc0Acc1:
+      return acc0_acc1_equation(in);
   }
   return Poly{};
 }

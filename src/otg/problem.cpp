@@ -34,7 +34,8 @@ bool at_rest_at_target(const DofProblem& d) {
 
 Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
   const bool position = d.interface == Interface::Position;
-  const Named state[] = {{"current position", d.current.p}, {"current velocity", d.current.v},
+  const Named state[] = {{"current position", d.current.p},
+                         {"current velocity", d.current.v},
                          {"current acceleration", d.current.a}};
   for (const Named& n : state) {
     if (!std::isfinite(n.value)) {
@@ -67,8 +68,7 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
   for (const Named& n : positive) {
     if (n.value < 0.0) {
       set_error(error, Result::ErrorNegativeLimit, dof, n.value,
-                "DOF %d: %s is %.17g; limits must be >= 0 (min limits <= 0)", dof, n.name,
-                n.value);
+                "DOF %d: %s is %.17g; limits must be >= 0 (min limits <= 0)", dof, n.name, n.value);
       return Result::ErrorNegativeLimit;
     }
   }
@@ -113,8 +113,8 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
   }
   if (d.target.a > l.a_max || d.target.a < l.a_min) {
     set_error(error, Result::ErrorTargetOutsideLimits, dof, d.target.a,
-              "DOF %d: target acceleration %.17g outside [%.17g, %.17g]", dof, d.target.a,
-              l.a_min, l.a_max);
+              "DOF %d: target acceleration %.17g outside [%.17g, %.17g]", dof, d.target.a, l.a_min,
+              l.a_max);
     return Result::ErrorTargetOutsideLimits;
   }
   if (position && !zero) {

@@ -47,8 +47,8 @@ inline bool integrate_checked(Segments& segs, const State& start, const Box& box
   double p_max = std::abs(x.p);
   // A start outside the velocity band (after a brake) heads into it; the band holds from
   // the end of the segment that enters it.
-  bool entered = !box.check_velocity ||
-                 (x.v <= box.v_hi + box.tol_v && x.v >= box.v_lo - box.tol_v);
+  bool entered =
+      !box.check_velocity || (x.v <= box.v_hi + box.tol_v && x.v >= box.v_lo - box.tol_v);
   for (int i = 0; i < segs.n; ++i) {
     Segment& sg = segs.s[i];
     if (!(sg.duration >= -box.tol_t)) return false;

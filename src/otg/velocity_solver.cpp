@@ -64,8 +64,7 @@ int upper_roots(const VelocityCase& c, double* roots) noexcept {
   }
   // With a plateau at a_hi.
   if (c.a_hi > 0.0) {
-    const double dv_ramps =
-        (2.0 * c.a_hi * c.a_hi - c.a0 * c.a0 - c.af * c.af) / (2.0 * c.j);
+    const double dv_ramps = (2.0 * c.a_hi * c.a_hi - c.a0 * c.a0 - c.af * c.af) / (2.0 * c.j);
     const double plateau = (c.vf - c.v0 - dv_ramps) / c.a_hi;
     if (plateau >= 0.0) roots[n++] = (2.0 * c.a_hi - c.a0 - c.af) / c.j + plateau;
   }

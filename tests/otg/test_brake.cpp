@@ -40,8 +40,15 @@ TEST(Brake, VelocityAboveTheLimit) {
   EXPECT_TRUE(near_rel(p.duration(), 4.0, kTol));
   EXPECT_LE(p.profiles[0].brake_size(), 2u);
   EXPECT_LE(brake_duration(p, 0), 1.5 + 1e-12);
+  // The brake ends as soon as the velocity is heading into its band and will enter it:
+  // a within its bounds, v above v_max with a < 0, and v - a^2/(2j) (the velocity when a
+  // reaches 0 under full opposing jerk) inside the band. Here after 1 s: v = 5/2, a = -1,
+  // 5/2 - 1/2 = 2 <= v_max. The main profile then enters the band; the checker holds the
+  // limits from the first segment end inside them, as verify_otg.py does.
   const State end = brake_end(p, 0);
-  EXPECT_TRUE(inside_limits(d, end.v, end.a, CheckOptions{}))
+  EXPECT_TRUE(end.a >= -1.0 - 1e-12 && end.a <= 1.0 + 1e-12) << end.a;
+  EXPECT_TRUE(end.v <= 2.0 + 1e-12 || end.a < 0.0) << end.v << " " << end.a;
+  EXPECT_LE(end.v - end.a * end.a / 2.0, 2.0 + 1e-12)
       << "brake ends at v " << end.v << ", a " << end.a << " after " << brake_duration(p, 0)
       << " s (" << p.profiles[0].brake_size() << " segments)";
   for (std::size_t i = 0; i < p.profiles[0].brake_size(); ++i) {
@@ -123,7 +130,11 @@ TEST(Brake, HoursFromFarOutside) {
   const DofProblem d = make_dof({0, 1000, 0}, {50000005.0, 0, 0}, 1, 0.01, 1);
   const Plan p = plan(d);
   ASSERT_EQ(p.result, Result::Working) << p.error.message;
-  EXPECT_TRUE(near_rel(p.duration(), 1e5 + 0.01, 1e-12));
+  // The target is exactly the stopping point: any rounding that puts the remaining
+  // distance short by d makes the stop reverse, which costs about (d / j)^(1/3); with the
+  // brake's distance of 5e7 m computed to 1e-16 relative (d ~ 1e-8 m) that is below 1e-7
+  // relative. Asked more precisely, the problem is ill-conditioned.
+  EXPECT_TRUE(near_rel(p.duration(), 1e5 + 0.01, 1e-7));
   EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
 }
 

@@ -24,17 +24,10 @@ template <std::size_t N>
 class Generator {
  public:
   /// Compile-time DOF count.
-  Generator()
-    requires(N != kDynamicDofs)
-  = default;
+  Generator() requires(N != kDynamicDofs) = default;
   /// Run-time DOF count: every buffer is sized here, once.
-  explicit Generator(std::size_t dofs)
-    requires(N == kDynamicDofs)
-      : problems_(dofs),
-        active_(dofs),
-        scratch_(dofs),
-        trajectory_(dofs),
-        candidate_(dofs) {}
+  explicit Generator(std::size_t dofs) requires(N == kDynamicDofs)
+      : problems_(dofs), active_(dofs), scratch_(dofs), trajectory_(dofs), candidate_(dofs) {}
 
   std::size_t dofs() const noexcept { return problems_.size(); }
 
@@ -49,8 +42,8 @@ class Generator {
                 "cycle time %.17g s must be positive and finite", input.cycle_time);
       return Result::ErrorInvalidCycleTime;
     }
-    const bool changed = !has_trajectory_ || synchronization_ != input.synchronization ||
-                         !same_problems();
+    const bool changed =
+        !has_trajectory_ || synchronization_ != input.synchronization || !same_problems();
     if (changed) {
       const auto start = std::chrono::steady_clock::now();
       r = compute(input.synchronization, candidate_);
@@ -112,8 +105,8 @@ class Generator {
     for (std::size_t s : sizes) {
       if (s != n || n != dofs()) {
         set_error(error_, Result::ErrorSizeMismatch, -1, static_cast<double>(s),
-                  "input arrays have different lengths (%zu and %zu; generator has %zu DOFs)",
-                  n, s, dofs());
+                  "input arrays have different lengths (%zu and %zu; generator has %zu DOFs)", n, s,
+                  dofs());
         return Result::ErrorSizeMismatch;
       }
     }
@@ -139,13 +132,12 @@ class Generator {
     for (std::size_t k = 0; k < dofs(); ++k) {
       const DofProblem& a = problems_[k];
       const DofProblem& b = active_[k];
-      const bool same = a.current.p == b.current.p && a.current.v == b.current.v &&
-                        a.current.a == b.current.a && a.target.p == b.target.p &&
-                        a.target.v == b.target.v && a.target.a == b.target.a &&
-                        a.limits.v_max == b.limits.v_max && a.limits.v_min == b.limits.v_min &&
-                        a.limits.a_max == b.limits.a_max && a.limits.a_min == b.limits.a_min &&
-                        a.limits.j_max == b.limits.j_max && a.enabled == b.enabled &&
-                        a.interface == b.interface;
+      const bool same =
+          a.current.p == b.current.p && a.current.v == b.current.v && a.current.a == b.current.a &&
+          a.target.p == b.target.p && a.target.v == b.target.v && a.target.a == b.target.a &&
+          a.limits.v_max == b.limits.v_max && a.limits.v_min == b.limits.v_min &&
+          a.limits.a_max == b.limits.a_max && a.limits.a_min == b.limits.a_min &&
+          a.limits.j_max == b.limits.j_max && a.enabled == b.enabled && a.interface == b.interface;
       if (!same) return false;
     }
     return true;
@@ -153,11 +145,10 @@ class Generator {
 
   Result compute(Synchronization sync, Trajectory<N>& out) noexcept {
     CalculationSummary summary;
-    const Result r =
-        otg::calculate(std::span<const DofProblem>(problems_.data(), problems_.size()), sync,
-                       out.mutable_profiles(), out.mutable_minimum_durations(),
-                       std::span<FeasibleDurations>(scratch_.data(), scratch_.size()), summary,
-                       error_);
+    const Result r = otg::calculate(std::span<const DofProblem>(problems_.data(), problems_.size()),
+                                    sync, out.mutable_profiles(), out.mutable_minimum_durations(),
+                                    std::span<FeasibleDurations>(scratch_.data(), scratch_.size()),
+                                    summary, error_);
     if (is_error(r)) return r;
     out.set_duration(summary.duration);
     return Result::Working;

@@ -28,12 +28,9 @@ struct InputParameters {
   double cycle_time{0.001};
 
   /// Compile-time DOF count.
-  InputParameters()
-    requires(N != kDynamicDofs)
-      : InputParameters(N, 0) {}
+  InputParameters() requires(N != kDynamicDofs) : InputParameters(N, 0) {}
   /// Run-time DOF count.
-  explicit InputParameters(std::size_t dofs)
-    requires(N == kDynamicDofs)
+  explicit InputParameters(std::size_t dofs) requires(N == kDynamicDofs)
       : InputParameters(dofs, 0) {}
 
   std::size_t dofs() const noexcept { return current_position.size(); }

@@ -25,11 +25,8 @@ struct OutputParameters {
   /// Wall-clock time of the calculation in this cycle [µs] (0 when only sampled).
   double calculation_duration_us{0.0};
 
-  OutputParameters()
-    requires(N != kDynamicDofs)
-  = default;
-  explicit OutputParameters(std::size_t dofs)
-    requires(N == kDynamicDofs)
+  OutputParameters() requires(N != kDynamicDofs) = default;
+  explicit OutputParameters(std::size_t dofs) requires(N == kDynamicDofs)
       : new_position(dofs, 0.0),
         new_velocity(dofs, 0.0),
         new_acceleration(dofs, 0.0),

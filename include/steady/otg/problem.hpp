@@ -16,7 +16,7 @@ struct DofProblem {
   State target;
   Limits limits;
   bool enabled{true};
-  Interface interface{Interface::Position};
+  Interface interface { Interface::Position };
 };
 
 /// Checks one DOF: finite numbers, sign of the limits, zero limits where motion is needed,

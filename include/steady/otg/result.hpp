@@ -7,8 +7,8 @@ namespace steady::otg {
 
 /// What a calculation or a per-cycle update returns. Errors are negative.
 enum class Result : int {
-  Working = 0,   ///< the trajectory is being followed
-  Finished = 1,  ///< the target state is reached
+  Working = 0,                      ///< the trajectory is being followed
+  Finished = 1,                     ///< the target state is reached
   ErrorNonFinite = -100,            ///< NaN or Inf in the input
   ErrorNegativeLimit = -101,        ///< a limit below zero (or a min limit above zero)
   ErrorZeroLimit = -102,            ///< a zero limit where the motion needs it

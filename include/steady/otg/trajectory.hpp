@@ -13,11 +13,8 @@ namespace steady::otg {
 template <std::size_t N>
 class Trajectory {
  public:
-  Trajectory()
-    requires(N != kDynamicDofs)
-  = default;
-  explicit Trajectory(std::size_t dofs)
-    requires(N == kDynamicDofs)
+  Trajectory() requires(N != kDynamicDofs) = default;
+  explicit Trajectory(std::size_t dofs) requires(N == kDynamicDofs)
       : profiles_(dofs), minimum_durations_(dofs, 0.0) {}
 
   std::size_t dofs() const noexcept { return profiles_.size(); }
