@@ -37,6 +37,13 @@ double p_tolerance(const PositionCase& c, double p_scale) noexcept {
   return 1e-10 * std::max({c.p_floor, std::abs(c.dp), p_scale});
 }
 
+// A root of a family's equation is accepted within this: a target on a single arc of the
+// motion is a double root, found only to about the square root of the rounding, and step 2
+// then reaches dp to its own precision.
+double root_p_tolerance(const PositionCase& c, double p_scale) noexcept {
+  return 10.0 * p_tolerance(c, p_scale);
+}
+
 Box box_for(const PositionCase& c, const Tolerances& tol) noexcept {
   return {c.v_lo, c.v_hi, c.a_lo, c.a_hi, true, tol.v_limit, tol.a, tol.t};
 }
@@ -221,22 +228,26 @@ int upper_roots(const PositionCase& c, const Cruise& h, double* roots) noexcept 
       double x = xs[r];
       if (none && !(x > 0.0)) continue;  // m = 0 is the pole of the none family
       Segments s;
-      // Polish on the exact integration: eq(x) = scale(x) (p(x) - dp).
-      for (int it = 0; it < 3; ++it) {
+      // Polish on the exact integration: eq(x) = scale(x) (p(x) - dp). Near a double root
+      // (eq' ~ 0) a Newton step can go astray: keep the best iterate.
+      double best_x = x, best_err = HUGE_VAL;
+      for (int it = 0; it < 4; ++it) {
         family_segments(f, c, x, s);
         State end{0.0, c.v0, c.a0};
         for (int i = 0; i < s.n; ++i) end = advance(end, s.s[i]);
-        const double slope = deq(x);
         const double err = end.p - c.dp;
+        if (std::abs(err) < best_err) best_x = x, best_err = std::abs(err);
+        const double slope = deq(x);
         if (err == 0.0 || slope == 0.0) break;
         const double nx = x - err * equation_scale(f, x) / slope;
         if (!(nx >= lo && nx <= hi) || (none && !(nx > 0.0))) break;
         x = nx;
       }
+      x = best_x;
       family_segments(f, c, x, s);
       const Tolerances tol = tolerances(c, s.duration());
       double p = 0.0, scale = 0.0;
-      if (evaluate(c, s, tol, p, &scale) && std::abs(p - c.dp) <= p_tolerance(c, scale)) {
+      if (evaluate(c, s, tol, p, &scale) && std::abs(p - c.dp) <= root_p_tolerance(c, scale)) {
         roots[count++] = s.duration();
       }
     }
@@ -452,13 +463,22 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   const Prepared q(c);
   Segments u, l;
   double pu, pl;
-  const bool has_u = q.extremal(T, true, u, pu), has_l = q.extremal(T, false, l, pl);
+  bool has_u = q.extremal(T, true, u, pu), has_l = q.extremal(T, false, l, pl);
+  // An isolated feasible duration (found to double-root precision) may sit a rounding
+  // above T: look a few ulps later before giving up.
+  for (int it = 0; it < 4 && !has_u && !has_l; ++it) {
+    T *= 1.0 + 4e-16 * (1 << (3 * it));
+    has_u = q.extremal(T, true, u, pu);
+    has_l = q.extremal(T, false, l, pl);
+  }
   if (!has_u || !has_l) {
     // At the end of a feasible interval the reachable set is one point and one family can
     // degenerate (a zero-length arc); the other extremal alone is the profile then.
     const Segments& one = has_u ? u : l;
     const double p_one = has_u ? pu : pl;
-    if ((!has_u && !has_l) || std::abs(p_one - c.dp) > p_tolerance(c, std::abs(p_one))) return -1;
+    if ((!has_u && !has_l) || std::abs(p_one - c.dp) > root_p_tolerance(c, std::abs(p_one))) {
+      return -1;
+    }
     for (int i = 0; i < one.n; ++i) out[i] = one.s[i];
     return one.n;
   }
