@@ -172,17 +172,31 @@ bool collinear_ratio(const DofProblem& ref, const DofProblem& d, double& ratio) 
                        ref.target.v, ref.target.a};
   const double x[5] = {position ? d.target.p - d.current.p : 0.0, d.current.v, d.current.a,
                        d.target.v, d.target.a};
-  int big = 0;
-  double scale_r = 0.0, scale_x = 0.0;
+  // A position difference carries the rounding of the positions themselves (cancellation
+  // when they are far from zero); the other components are exact inputs.
+  constexpr double kEps = 2.2e-16;
+  const double err_r =
+      position ? 4.0 * kEps * (std::abs(ref.target.p) + std::abs(ref.current.p)) : 0.0;
+  const double err_x = position ? 4.0 * kEps * (std::abs(d.target.p) + std::abs(d.current.p)) : 0.0;
+  // The ratio from the component known best relative to its size.
+  int best = -1;
+  double best_quality = 0.0, scale_x = 0.0;
   for (int i = 0; i < 5; ++i) {
-    if (std::abs(r[i]) > std::abs(r[big])) big = i;
-    scale_r = std::max(scale_r, std::abs(r[i]));
+    const double quality =
+        std::abs(r[i]) / (i == 0 ? std::abs(r[i]) * 1e-16 + err_r : std::abs(r[i]) * 1e-16);
+    if (r[i] != 0.0 && (best < 0 || quality > best_quality ||
+                        (quality == best_quality && std::abs(r[i]) > std::abs(r[best])))) {
+      best = i;
+      best_quality = quality;
+    }
     scale_x = std::max(scale_x, std::abs(x[i]));
   }
-  if (scale_r == 0.0) return false;
-  ratio = x[big] / r[big];
+  if (best < 0) return false;
+  ratio = x[best] / r[best];
   for (int i = 0; i < 5; ++i) {
-    if (std::abs(x[i] - ratio * r[i]) > 1e-12 * std::max(scale_x, 1e-300)) return false;
+    const double tol =
+        1e-12 * std::max(scale_x, 1e-300) + (i == 0 ? err_x + std::abs(ratio) * err_r : 0.0);
+    if (std::abs(x[i] - ratio * r[i]) > tol) return false;
   }
   return true;
 }

@@ -712,10 +712,7 @@ TEST(Property, RunTimeDofs) {
       DynamicCheck{});
 }
 
-// KNOWN DEFECT (issue 2's notes): about 1 in 5000 collinear cases still falls back to time
-// synchronization (leaves the line), typically when one DOF's share of the motion is tiny.
-// Run it with --gtest_also_run_disabled_tests; enable it when fixed.
-TEST(Property, DISABLED_PhaseCollinear) {
+TEST(Property, PhaseCollinear) {
   run(
       kCollinear,
       [](Rng& rng, Case& c) {
