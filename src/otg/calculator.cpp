@@ -111,6 +111,7 @@ bool unite(FeasibleDurations& a, const FeasibleDurations& b) noexcept {
 Result step1(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode mode,
              ErrorInfo& error) noexcept {
   out.pending.n = 0;
+  out.minimum_profile.valid = false;
   const Normalized n = normalize(d);
   if (n.trivial) {
     out.clear();
@@ -128,6 +129,7 @@ Result step1(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode
   if (alternative && mode == detail::SetMode::Deferred) mode = detail::SetMode::Full;
   const bool ok = n.position ? detail::position_feasible(position_case(n, brake), out, mode)
                              : detail::velocity_feasible(velocity_case(n, brake.end), out, mode);
+  out.minimum_profile.braked = true;
   if (ok && !out.empty()) {
     out.scale(n.t_unit);
     out.shift(brake.duration() * n.t_unit);
@@ -137,13 +139,15 @@ Result step1(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode
     // that its last interval ends, which is no defect here.
     FeasibleDurations direct;
     detail::position_feasible(position_case(n, no_brake(n)), direct, mode);
+    direct.minimum_profile.braked = false;
     if (!direct.empty()) {
       direct.scale(n.t_unit);
       if (!ok || out.empty()) {
         out = direct;
       } else if (mode == detail::SetMode::MinimumOnly) {
-        if (direct.minimum() < out.minimum()) out = direct;
+        if (direct.minimum() <= out.minimum()) out = direct;
       } else {
+        if (direct.minimum() <= out.minimum()) out.minimum_profile = direct.minimum_profile;
         // Its last interval is reported unbounded after one membership test beyond the
         // last boundary; without the brake long motions overshoot, so only its start is kept.
         FeasibleDurations bounded;
@@ -252,7 +256,30 @@ bool push_scaled(Profile& profile, const Segment* segments, int count,
   return true;
 }
 
-Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& error) noexcept {
+// The cruises or the hold made exact (above), as the interface asks.
+void finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcept {
+  // The velocity interface's hold level is intended, however small; only the position
+  // interface cruises at a = 0.
+  if (n.position) {
+    make_cruises_exact(profile, n.a_unit, n.j_unit);
+  } else {
+    make_hold_exact(profile, d.target.v, n.a_unit, n.j_unit);
+  }
+}
+
+// The profile ends at the target within the precision promised (the solver may accept a
+// unique velocity change a little off: position_solver.cpp).
+bool reaches_target(const DofProblem& d, const Profile& profile) noexcept {
+  const State e = profile.final_state();
+  const double scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
+  return (d.interface == Interface::Velocity || std::abs(e.p - d.target.p) <= 1e-8 * scale) &&
+         std::abs(e.v - d.target.v) <= 1e-8 * std::max(1.0, std::abs(d.target.v)) &&
+         std::abs(e.a - d.target.a) <= 1e-9 * std::max(1.0, std::abs(d.target.a));
+}
+
+// found: step 1's profile of the minimum, when T is exactly that minimum.
+Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& error,
+             const FeasibleDurations::MinimumProfile* found = nullptr) noexcept {
   profile.reset(d.current);
   const Normalized n = normalize(d);
   if (n.trivial) {
@@ -261,18 +288,27 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& 
   }
   Brake brake;
   detail::compute_brake(n.start, n.bounds, brake);
+  if (found && found->valid) {
+    if (found->braked) {
+      push_scaled(profile, brake.segments, brake.n, n);
+      profile.mark_brake();
+    }
+    bool fits = true;
+    for (int i = 0; i < found->n && fits; ++i) {
+      fits = profile.push(found->duration[i] * n.t_unit, found->jerk[i] * n.j_unit);
+    }
+    if (fits) {
+      finish(profile, d, n);
+      return Result::Working;
+    }
+    profile.reset(d.current);
+  }
   if (brake_may_be_skipped(n, brake)) {
     // Without the brake when a motion of duration T reaches the target directly.
     Segment main[2 * Profile::kCapacity];
     const int count = detail::position_profile(position_case(n, no_brake(n)), T / n.t_unit, main);
     const bool fits = count >= 0 && push_scaled(profile, main, count, n);
-    const State e = profile.final_state();
-    const double scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
-    // Within the precision promised (the solver may accept a unique velocity change a
-    // little off: position_solver.cpp).
-    if (fits && std::abs(e.p - d.target.p) <= 1e-8 * scale &&
-        std::abs(e.v - d.target.v) <= 1e-8 * std::max(1.0, std::abs(d.target.v)) &&
-        std::abs(e.a - d.target.a) <= 1e-9 * std::max(1.0, std::abs(d.target.a))) {
+    if (fits && reaches_target(d, profile)) {
       make_cruises_exact(profile, n.a_unit, n.j_unit);
       return Result::Working;
     }
@@ -294,13 +330,7 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& 
     set_error(error, Result::ErrorNumerical, k, T, "DOF %d: profile capacity exceeded", k);
     return Result::ErrorNumerical;
   }
-  // The velocity interface's hold level is intended, however small; only the position
-  // interface cruises at a = 0.
-  if (n.position) {
-    make_cruises_exact(profile, n.a_unit, n.j_unit);
-  } else {
-    make_hold_exact(profile, d.target.v, n.a_unit, n.j_unit);
-  }
+  finish(profile, d, n);
   return Result::Working;
 }
 
@@ -452,7 +482,8 @@ void apply_phase_synchronization(std::span<const DofProblem> problems, std::span
   FeasibleDurations set;
   Profile path;
   if (is_error(step1(line, static_cast<int>(ref), set, detail::SetMode::MinimumOnly, ignored)) ||
-      is_error(step2(line, static_cast<int>(ref), set.minimum(), path, ignored)) ||
+      is_error(
+          step2(line, static_cast<int>(ref), set.minimum(), path, ignored, &set.minimum_profile)) ||
       path.brake_size() > 0) {
     return;
   }
@@ -537,71 +568,107 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     if (is_error(r)) return r;
   }
   // Step 1: per DOF, its feasible durations. The blocked intervals matter only when DOFs
-  // are synchronized: without, or with one DOF, the minima alone are found; with several,
-  // only those at or after the longest minimum (below).
+  // are synchronized: without, or with one DOF, the minima alone are found. With several,
+  // the minima come first (velocity DOFs: their whole sets, which are cheap), and when the
+  // longest minimum is feasible for every DOF (no blocked interval holds it: the usual case)
+  // it is the synchronized duration. Otherwise the sets are worked out from the longest
+  // minimum on (below).
   summary = {};
   double longest = 0.0;
   bool any = false;
   const bool minimum_only = synchronization == Synchronization::None ||
                             std::count_if(problems.begin(), problems.end(),
                                           [](const DofProblem& d) { return d.enabled; }) <= 1;
-  const detail::SetMode mode =
-      minimum_only ? detail::SetMode::MinimumOnly : detail::SetMode::Deferred;
-  for (std::size_t k = 0; k < n; ++k) {
-    minimum_durations[k] = 0.0;
-    if (!problems[k].enabled) continue;
-    const Result r = step1(problems[k], static_cast<int>(k), scratch[k], mode, error);
-    if (is_error(r)) return r;
-    minimum_durations[k] = scratch[k].minimum();
-    if (!any || minimum_durations[k] > longest) {
-      longest = minimum_durations[k];
-      summary.limiting_dof = k;
+  auto minima = [&](detail::SetMode position_mode) {
+    longest = 0.0;
+    any = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      minimum_durations[k] = 0.0;
+      if (!problems[k].enabled) continue;
+      const detail::SetMode mode = problems[k].interface == Interface::Velocity && !minimum_only
+                                       ? detail::SetMode::Full
+                                       : position_mode;
+      const Result r = step1(problems[k], static_cast<int>(k), scratch[k], mode, error);
+      if (is_error(r)) return r;
+      minimum_durations[k] = scratch[k].minimum();
+      if (!any || minimum_durations[k] > longest) {
+        longest = minimum_durations[k];
+        summary.limiting_dof = k;
+      }
+      any = true;
     }
-    any = true;
-  }
-  // Synchronization. No synchronized duration is shorter than the longest minimum (less the
-  // membership tolerance of synchronized_duration): gaps before it need no test.
-  if (mode == detail::SetMode::Deferred) {
+    return Result::Working;
+  };
+  const bool synchronized = synchronization != Synchronization::None;
+  double T = 0.0;
+  auto too_long = [&] {
+    if (T <= kMaxDuration) return false;
+    set_error(error, Result::ErrorDurationTooLong, static_cast<int>(summary.limiting_dof), T,
+              "the motion would last %.17g s, more than the supported %.17g s", T, kMaxDuration);
+    return true;
+  };
+  // Step 2: per DOF, a profile of the chosen duration. sets_known false: the sets hold only
+  // the minima, and T is tried as it is; a DOF without a profile of T that reaches its target
+  // to the promised precision then means T is not in its set (ErrorNumerical, no message).
+  auto plan = [&](bool sets_known) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const DofProblem& d = problems[k];
+      if (!d.enabled) {
+        profiles[k].reset(d.current);
+        profiles[k].push(T, 0.0);
+        continue;
+      }
+      const double t_k = synchronized ? T : minimum_durations[k];
+      const FeasibleDurations::MinimumProfile* found =
+          t_k == scratch[k].minimum() ? &scratch[k].minimum_profile : nullptr;
+      if (!sets_known) {
+        ErrorInfo ignored;
+        if (!scratch[k].contains(T, 0.0) ||
+            is_error(step2(d, static_cast<int>(k), t_k, profiles[k], ignored, found)) ||
+            !reaches_target(d, profiles[k])) {
+          return Result::ErrorNumerical;
+        }
+        continue;
+      }
+      // T just past the end of one of the DOF's intervals (within the synchronization's
+      // tolerance): the DOF arrives at that end, a little early. Profiles of exactly T may
+      // exist there too, but only within the solver's tolerances, and re-planned every
+      // cycle their errors would add up; the early arrival keeps the DOF on its motion.
+      Result r = Result::ErrorNumerical;
+      if (synchronized && !scratch[k].contains(T, 0.0)) {
+        r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
+      }
+      if (is_error(r)) r = step2(d, static_cast<int>(k), t_k, profiles[k], error, found);
+      if (is_error(r) && synchronized) {
+        r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
+      }
+      if (is_error(r)) return r;
+    }
+    return Result::Working;
+  };
+  Result r = minima(detail::SetMode::MinimumOnly);
+  if (is_error(r)) return r;
+  T = longest;
+  if (too_long()) return Result::ErrorDurationTooLong;
+  if (minimum_only) {
+    r = plan(true);
+  } else if (is_error(plan(false))) {
+    // The longest minimum is blocked for some DOF: the sets from it on.
+    r = minima(detail::SetMode::Deferred);
+    if (is_error(r)) return r;
+    // No synchronized duration is shorter than the longest minimum (less the membership
+    // tolerance of synchronized_duration): gaps before it need no test.
     const double t_from = longest - 1e-6 * std::max(1.0, longest);
     for (std::size_t k = 0; k < n; ++k) {
       if (!problems[k].enabled) continue;
-      const Result r = resolve_step1(problems[k], static_cast<int>(k), scratch[k], t_from, error);
+      r = resolve_step1(problems[k], static_cast<int>(k), scratch[k], t_from, error);
       if (is_error(r)) return r;
     }
-  }
-  double T = longest;
-  if (synchronization != Synchronization::None && any) {
     T = synchronized_duration(problems, scratch.first(n));
+    if (too_long()) return Result::ErrorDurationTooLong;
+    r = plan(true);
   }
-  if (!(T <= kMaxDuration)) {
-    set_error(error, Result::ErrorDurationTooLong, static_cast<int>(summary.limiting_dof), T,
-              "the motion would last %.17g s, more than the supported %.17g s", T, kMaxDuration);
-    return Result::ErrorDurationTooLong;
-  }
-  // Step 2: per DOF, a profile of the chosen duration.
-  for (std::size_t k = 0; k < n; ++k) {
-    const DofProblem& d = problems[k];
-    if (!d.enabled) {
-      profiles[k].reset(d.current);
-      profiles[k].push(T, 0.0);
-      continue;
-    }
-    const double t_k = synchronization == Synchronization::None ? minimum_durations[k] : T;
-    // T just past the end of one of the DOF's intervals (within the synchronization's
-    // tolerance): the DOF arrives at that end, a little early. Profiles of exactly T may
-    // exist there too, but only within the solver's tolerances, and re-planned every
-    // cycle their errors would add up; the early arrival keeps the DOF on its motion.
-    const bool synchronized = synchronization != Synchronization::None;
-    Result r = Result::ErrorNumerical;
-    if (synchronized && !scratch[k].contains(T, 0.0)) {
-      r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
-    }
-    if (is_error(r)) r = step2(d, static_cast<int>(k), t_k, profiles[k], error);
-    if (is_error(r) && synchronized) {
-      r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
-    }
-    if (is_error(r)) return r;
-  }
+  if (is_error(r)) return r;
   // The last line of defence: a trajectory that misses its target is an error, never a
   // silent result (1e-6 relative: far outside the solver's own precision).
   for (std::size_t k = 0; k < n; ++k) {

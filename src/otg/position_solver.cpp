@@ -210,8 +210,31 @@ void cruise_segments(const Cruise& h, double cruise, Segments& out) noexcept {
   for (int i = 0; i < h.second.n; ++i) out.add(h.second.s[i].duration, h.second.s[i].jerk);
 }
 
-// Durations at which the upper extremal ends exactly at dp.
-int upper_roots(const PositionCase& c, const Cruise& h, double* roots) noexcept {
+// The smallest boundary candidate step 1 has found and its profile. Exact: it reaches dp
+// within p_tolerance, the precision step 2 gives a profile of that duration; only such a
+// profile is handed on to step 2 (FeasibleDurations::MinimumProfile).
+struct Smallest {
+  double t{HUGE_VAL};
+  Segments s;
+  bool exact{false};
+
+  // negate: the profile was found for the mirrored case.
+  void offer(double T, const Segments& profile, bool is_exact, bool negate) noexcept {
+    if (!(T < t || (T == t && is_exact && !exact))) return;
+    t = T;
+    exact = is_exact;
+    s = profile;
+    if (negate) {
+      for (int i = 0; i < s.n; ++i) s.s[i].jerk = -s.s[i].jerk;
+    }
+  }
+};
+
+// Durations at which the upper extremal ends exactly at dp, from t_from on (none is
+// shorter than the fastest velocity change: see position_feasible). Offered to smallest
+// (negate: c is the mirrored case).
+int upper_roots(const PositionCase& c, const Cruise& h, double t_from, double* roots,
+                Smallest& smallest, bool negate) noexcept {
   int count = 0;
   if (h.ok && c.v_hi > 0.0) {
     const double cruise = (c.dp - h.d1 - h.d2) / c.v_hi;
@@ -220,8 +243,9 @@ int upper_roots(const PositionCase& c, const Cruise& h, double* roots) noexcept 
     const Tolerances tol = tolerances(c, s.duration());
     double p, scale;
     if (cruise >= -tol.t && evaluate(c, s, tol, p, &scale) &&
-        std::abs(p - c.dp) <= cruise_p_tolerance(c, scale, cruise)) {
+        std::abs(p - c.dp) <= cruise_p_tolerance(c, scale, cruise) && s.duration() >= t_from) {
       roots[count++] = s.duration();
+      smallest.offer(s.duration(), s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
     }
   }
   for (const Family f : kFamilies) {
@@ -263,7 +287,10 @@ int upper_roots(const PositionCase& c, const Cruise& h, double* roots) noexcept 
       const Tolerances tol = tolerances(c, s.duration());
       double p = 0.0, scale = 0.0;
       if (evaluate(c, s, tol, p, &scale) && std::abs(p - c.dp) <= root_p_tolerance(c, scale)) {
-        roots[count++] = s.duration();
+        const double T = s.duration();  // durations a rounding below zero clamped
+        if (T < t_from) continue;
+        roots[count++] = T;
+        smallest.offer(T, s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
       }
     }
   }
@@ -395,9 +422,18 @@ bool change_reaches(const PositionCase& c, double T_hint, Segments& s, Segments&
   return false;
 }
 
+// What step 1 learns from the velocity changes alone.
+struct Changes {
+  double t[16];  // durations of the unique changes that reach dp
+  int n{0};
+  double fastest{0.0};          // the fastest change's duration
+  double p_fastest{HUGE_VAL};   // and the position it reaches (HUGE_VAL: none found)
+  bool one_interval{false};     // no blocked velocity interval: every T >= fastest changes v
+  Smallest* smallest{nullptr};  // offered the durations in t
+};
+
 bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
-                            double* durations = nullptr, int* count = nullptr,
-                            double* fastest = nullptr) noexcept {
+                            Changes* changes = nullptr) noexcept {
   // Asked for a duration: the change closest to it.
   bool found = false;
   double closest = HUGE_VAL;
@@ -407,7 +443,10 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
     if (!change_reaches(c, T_hint, s, r)) return;
     if (!found || gap < closest) out = r, closest = gap;
     found = true;
-    if (durations) durations[(*count)++] = r.duration();
+    if (changes) {
+      changes->t[changes->n++] = r.duration();
+      if (changes->smallest) changes->smallest->offer(r.duration(), r, false, false);
+    }
   };
   // A single full-jerk arc is degenerate for the velocity solver too (a rounding-level
   // offset sends it to a profile of another shape): tried on its own.
@@ -421,7 +460,11 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   const VelocityCase vc{c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor};
   FeasibleDurations set;
   if (!velocity_feasible(vc, set)) return found;
-  if (fastest) *fastest = set.minimum();
+  if (changes) {
+    changes->fastest = set.minimum();
+    changes->one_interval = set.size() == 1;
+    if (set.minimum() == 0.0) changes->p_fastest = 0.0;
+  }
   for (std::size_t i = 0; i < set.size(); ++i) {
     for (const double T : {set[i].lo, set[i].hi}) {
       if (!(T > 0.0) || !std::isfinite(T)) continue;
@@ -431,6 +474,11 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
       if (n <= 0 || n > 8) continue;
       Segments s;
       for (int k = 0; k < n; ++k) s.add(seg[k].duration, seg[k].jerk);
+      if (changes && i == 0 && T == set[0].lo) {
+        State x{0.0, c.v0, c.a0};
+        for (int k = 0; k < s.n; ++k) x = advance(x, s.s[k]);
+        changes->p_fastest = x.p;
+      }
       consider(s);
     }
   }
@@ -441,8 +489,13 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
 struct Prepared {
   PositionCase up, down;
   Cruise up_cruise, down_cruise;
-  explicit Prepared(const PositionCase& c) noexcept
-      : up(c), down(mirrored(c)), up_cruise(cruise_halves(up)), down_cruise(cruise_halves(down)) {}
+  // without_cruises: only the cases (the caller needs no extremal).
+  explicit Prepared(const PositionCase& c, bool without_cruises = false) noexcept
+      : up(c), down(mirrored(c)) {
+    if (without_cruises) return;
+    up_cruise = cruise_halves(up);
+    down_cruise = cruise_halves(down);
+  }
 
   bool extremal(double T, bool upper, Segments& out, double& p_end) const noexcept {
     if (upper) return upper_extremal(up, up_cruise, T, out, p_end);
@@ -474,29 +527,62 @@ bool feasible_at(const Prepared& q, const PositionCase& c, double T) noexcept {
 }  // namespace
 
 bool position_feasible(const PositionCase& c, FeasibleDurations& out, SetMode mode) noexcept {
-  const Prepared q(c);
-  double cand[80];
-  int n = upper_roots(q.up, q.up_cruise, cand);
-  n += upper_roots(q.down, q.down_cruise, cand + n);
+  out.minimum_profile.valid = false;
   // No profile is faster than the fastest velocity change: family roots below it are its
   // double root found to about the square root of the rounding (the exact duration is
   // among the unique changes when it reaches dp). Roots above it are kept: the target a
   // rounding off the unique change's end opens an interval right after it.
+  Smallest smallest;
+  Changes changes;
+  changes.smallest = &smallest;
   Segments unique;
-  double exact[16];
-  int n_exact = 0;
-  double fastest = 0.0;
-  unique_velocity_change(c, -1.0, unique, exact, &n_exact, &fastest);
-  n = static_cast<int>(std::remove_if(cand, cand + n, [&](double t) { return t < fastest; }) -
-                       cand);
-  for (int e = 0; e < n_exact; ++e) cand[n++] = exact[e];
+  unique_velocity_change(c, -1.0, unique, &changes);
+  const Prepared q(c, mode == SetMode::MinimumOnly);
+  double cand[80];
+  int n = 0;
+  if (mode == SetMode::MinimumOnly) {
+    // Only the minimum. At the fastest change both extremals end at p_fastest, and while
+    // no velocity interval is blocked they move apart continuously as T grows: the first
+    // duration that reaches a dp beyond p_fastest is the first root of upper(T) = dp, one
+    // before it the first root of lower(T) = dp. So one direction suffices; both are
+    // solved when dp is too close to tell, or when that direction finds nothing.
+    bool up = true, down = true;
+    if (changes.one_interval && std::isfinite(changes.p_fastest)) {
+      const double margin =
+          1e-6 * std::max({c.p_floor, std::abs(c.dp), std::abs(changes.p_fastest)});
+      down = !(c.dp > changes.p_fastest + margin);
+      up = !(c.dp < changes.p_fastest - margin);
+    }
+    auto side = [&](bool upper) {
+      const PositionCase& s = upper ? q.up : q.down;
+      return upper_roots(s, cruise_halves(s), changes.fastest, cand + n, smallest, !upper);
+    };
+    if (up) n += side(true);
+    if (down) n += side(false);
+    if (n == 0 && up != down) n += side(!up);
+  } else {
+    n = upper_roots(q.up, q.up_cruise, changes.fastest, cand, smallest, false);
+    n += upper_roots(q.down, q.down_cruise, changes.fastest, cand + n, smallest, true);
+  }
+  for (int e = 0; e < changes.n; ++e) cand[n++] = changes.t[e];
   const Tolerances tol0 = tolerances(c, 0.0);
   if (std::abs(c.dp) <= p_tolerance(c, 0.0) && std::abs(c.v0 - c.vf) <= tol0.v_final &&
       std::abs(c.a0 - c.af) <= tol0.a) {
     cand[n++] = 0.0;
+    smallest.offer(0.0, Segments{}, true, false);
   }
-  return build_feasible_set(
+  const bool ok = build_feasible_set(
       cand, n, [&q, &c](double T) { return feasible_at(q, c, T); }, out, mode);
+  if (ok && smallest.exact && smallest.t == out.minimum()) {
+    FeasibleDurations::MinimumProfile& m = out.minimum_profile;
+    m.n = static_cast<std::uint8_t>(smallest.s.n);
+    for (int i = 0; i < smallest.s.n; ++i) {
+      m.duration[i] = smallest.s.s[i].duration;
+      m.jerk[i] = smallest.s.s[i].jerk;
+    }
+    m.valid = true;
+  }
+  return ok;
 }
 
 bool position_resolve(const PositionCase& c, FeasibleDurations& out, double t_from) noexcept {

@@ -45,6 +45,18 @@ class FeasibleDurations {
   };
   Pending pending{};
 
+  /// Internal to the calculator: the profile step 1 found for the minimum (in the DOF's
+  /// solver units), kept when it reaches the target to step 2's precision. Step 2 asked
+  /// for exactly the minimum takes it instead of solving again.
+  struct MinimumProfile {
+    static constexpr std::size_t kCapacity = 8;
+    std::array<double, kCapacity> duration{}, jerk{};
+    std::uint8_t n{0};
+    bool valid{false};
+    bool braked{true};  // follows the brake pre-profile (false: the motion without it)
+  };
+  MinimumProfile minimum_profile{};
+
  private:
   std::array<DurationInterval, kCapacity> intervals_{};
   std::uint8_t count_{0};
