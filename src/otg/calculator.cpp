@@ -108,8 +108,8 @@ bool unite(FeasibleDurations& a, const FeasibleDurations& b) noexcept {
 
 // Step 1 of one DOF: brake and feasible durations, in seconds from now, as much of them as
 // mode asks (one_dof.hpp).
-Result step1(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode mode,
-             ErrorInfo& error) noexcept {
+Result step1_sets(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode mode,
+                  ErrorInfo& error) noexcept {
   out.pending.n = 0;
   out.minimum_profile.valid = false;
   const Normalized n = normalize(d);
@@ -165,6 +165,14 @@ Result step1(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode
     return Result::ErrorNumerical;
   }
   return Result::Working;
+}
+
+Result step1(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode mode,
+             ErrorInfo& error) noexcept {
+  const Result r = step1_sets(d, k, out, mode, error);
+  // A trivial DOF's set [0, inf) is whole either way.
+  out.pending.minimum_only = mode == detail::SetMode::MinimumOnly && !normalize(d).trivial;
+  return r;
 }
 
 // Completes a set that step 1 deferred, from t_from [s] on: the gaps before it are not
@@ -567,38 +575,31 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     const Result r = validate(problems[k], static_cast<int>(k), error);
     if (is_error(r)) return r;
   }
-  // Step 1: per DOF, its feasible durations. The blocked intervals matter only when DOFs
-  // are synchronized: without, or with one DOF, the minima alone are found. With several,
-  // the minima come first (velocity DOFs: their whole sets, which are cheap), and when the
-  // longest minimum is feasible for every DOF (no blocked interval holds it: the usual case)
-  // it is the synchronized duration. Otherwise the sets are worked out from the longest
-  // minimum on (below).
+  // Step 1: per DOF, its minimum duration. The blocked intervals matter only when DOFs are
+  // synchronized, and then only at or after the longest minimum: the longest minimum is
+  // tried first (usually every DOF has a profile of it), and a DOF without one gets its set
+  // worked out from there on (below). Velocity DOFs' sets are cheap: complete from the start.
   summary = {};
   double longest = 0.0;
   bool any = false;
   const bool minimum_only = synchronization == Synchronization::None ||
                             std::count_if(problems.begin(), problems.end(),
                                           [](const DofProblem& d) { return d.enabled; }) <= 1;
-  auto minima = [&](detail::SetMode position_mode) {
-    longest = 0.0;
-    any = false;
-    for (std::size_t k = 0; k < n; ++k) {
-      minimum_durations[k] = 0.0;
-      if (!problems[k].enabled) continue;
-      const detail::SetMode mode = problems[k].interface == Interface::Velocity && !minimum_only
-                                       ? detail::SetMode::Full
-                                       : position_mode;
-      const Result r = step1(problems[k], static_cast<int>(k), scratch[k], mode, error);
-      if (is_error(r)) return r;
-      minimum_durations[k] = scratch[k].minimum();
-      if (!any || minimum_durations[k] > longest) {
-        longest = minimum_durations[k];
-        summary.limiting_dof = k;
-      }
-      any = true;
+  for (std::size_t k = 0; k < n; ++k) {
+    minimum_durations[k] = 0.0;
+    if (!problems[k].enabled) continue;
+    const detail::SetMode mode = problems[k].interface == Interface::Velocity && !minimum_only
+                                     ? detail::SetMode::Full
+                                     : detail::SetMode::MinimumOnly;
+    const Result r = step1(problems[k], static_cast<int>(k), scratch[k], mode, error);
+    if (is_error(r)) return r;
+    minimum_durations[k] = scratch[k].minimum();
+    if (!any || minimum_durations[k] > longest) {
+      longest = minimum_durations[k];
+      summary.limiting_dof = k;
     }
-    return Result::Working;
-  };
+    any = true;
+  }
   const bool synchronized = synchronization != Synchronization::None;
   double T = 0.0;
   auto too_long = [&] {
@@ -607,10 +608,12 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
               "the motion would last %.17g s, more than the supported %.17g s", T, kMaxDuration);
     return true;
   };
-  // Step 2: per DOF, a profile of the chosen duration. sets_known false: the sets hold only
-  // the minima, and T is tried as it is; a DOF without a profile of T that reaches its target
-  // to the promised precision then means T is not in its set (ErrorNumerical, no message).
-  auto plan = [&](bool sets_known) {
+  // Step 2: per DOF, a profile of the chosen duration. A synchronized DOF whose set holds
+  // only its minimum (pending.minimum_only) is tried at T as it is: when it has no profile of
+  // T that reaches its target to the promised precision, T is not in its set, and blocked
+  // names it (ErrorNumerical, no message).
+  auto plan = [&](std::size_t& blocked) {
+    blocked = n;
     for (std::size_t k = 0; k < n; ++k) {
       const DofProblem& d = problems[k];
       if (!d.enabled) {
@@ -621,11 +624,11 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
       const double t_k = synchronized ? T : minimum_durations[k];
       const FeasibleDurations::MinimumProfile* found =
           t_k == scratch[k].minimum() ? &scratch[k].minimum_profile : nullptr;
-      if (!sets_known) {
+      if (!minimum_only && scratch[k].pending.minimum_only) {
         ErrorInfo ignored;
-        if (!scratch[k].contains(T, 0.0) ||
-            is_error(step2(d, static_cast<int>(k), t_k, profiles[k], ignored, found)) ||
+        if (is_error(step2(d, static_cast<int>(k), t_k, profiles[k], ignored, found)) ||
             !reaches_target(d, profiles[k])) {
+          blocked = k;
           return Result::ErrorNumerical;
         }
         continue;
@@ -646,27 +649,22 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     }
     return Result::Working;
   };
-  Result r = minima(detail::SetMode::MinimumOnly);
-  if (is_error(r)) return r;
+  Result r = Result::Working;
+  // No synchronized duration is shorter than the longest minimum (less the membership
+  // tolerance of synchronized_duration): a set worked out later needs no gap before it.
+  const double t_from = longest - 1e-6 * std::max(1.0, longest);
   T = longest;
-  if (too_long()) return Result::ErrorDurationTooLong;
-  if (minimum_only) {
-    r = plan(true);
-  } else if (is_error(plan(false))) {
-    // The longest minimum is blocked for some DOF: the sets from it on.
-    r = minima(detail::SetMode::Deferred);
-    if (is_error(r)) return r;
-    // No synchronized duration is shorter than the longest minimum (less the membership
-    // tolerance of synchronized_duration): gaps before it need no test.
-    const double t_from = longest - 1e-6 * std::max(1.0, longest);
-    for (std::size_t k = 0; k < n; ++k) {
-      if (!problems[k].enabled) continue;
-      r = resolve_step1(problems[k], static_cast<int>(k), scratch[k], t_from, error);
-      if (is_error(r)) return r;
-    }
-    T = synchronized_duration(problems, scratch.first(n));
+  // Each round either plans every DOF, fails, or completes one more DOF's set: at most n + 1.
+  for (;;) {
+    if (!minimum_only) T = synchronized_duration(problems, scratch.first(n));
     if (too_long()) return Result::ErrorDurationTooLong;
-    r = plan(true);
+    std::size_t blocked = n;
+    r = plan(blocked);
+    if (!is_error(r) || blocked == n) break;
+    const int k = static_cast<int>(blocked);
+    r = step1(problems[blocked], k, scratch[blocked], detail::SetMode::Deferred, error);
+    if (!is_error(r)) r = resolve_step1(problems[blocked], k, scratch[blocked], t_from, error);
+    if (is_error(r)) return r;
   }
   if (is_error(r)) return r;
   // The last line of defence: a trajectory that misses its target is an error, never a

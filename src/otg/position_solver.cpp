@@ -88,7 +88,8 @@ struct FamilyInputs {
 #include "position_families.inc"
 
 enum class Family { None, Acc0, Acc1, Acc0Acc1 };
-constexpr Family kFamilies[] = {Family::None, Family::Acc0, Family::Acc1, Family::Acc0Acc1};
+// The cheapest first: its root bounds the others' durations when only the minimum is wanted.
+constexpr Family kFamilies[] = {Family::Acc0Acc1, Family::None, Family::Acc0, Family::Acc1};
 
 Poly family_equation(Family f, const PositionCase& c) noexcept {
   const FamilyInputs in{c.v0, c.a0, c.vf, c.af, c.dp, c.a_hi, c.a_lo, c.j};
@@ -174,6 +175,16 @@ void family_segments(Family f, const PositionCase& c, double x, Segments& out) n
   }
 }
 
+// The duration of a family's profile at parameter x. Monotone in x over the family's
+// range: none 2m / J plus a constant; acc0 falls (dT/da5 = 2 (a5 / a_hi - 1) / J <= 0);
+// acc1 grows (dT/da1 = 2 (1 - a1 / a_lo) / J >= 0); acc0+1 grows (dT/dt2 = 1 - a_hi / a_lo).
+double family_duration(Family f, const PositionCase& c, double x) noexcept {
+  if (f == Family::None) return (2.0 * x + c.af - c.a0) / c.j;  // also at the pole m = 0
+  Segments s;
+  family_segments(f, c, x, s);
+  return s.duration();
+}
+
 // The cruise family: fastest change to (v_hi, 0), cruise, fastest change to (vf, af).
 struct Cruise {
   Segments first, second;
@@ -231,10 +242,11 @@ struct Smallest {
 };
 
 // Durations at which the upper extremal ends exactly at dp, from t_from on (none is
-// shorter than the fastest velocity change: see position_feasible). Offered to smallest
-// (negate: c is the mirrored case).
-int upper_roots(const PositionCase& c, const Cruise& h, double t_from, double* roots,
-                Smallest& smallest, bool negate) noexcept {
+// shorter than the fastest velocity change: see position_feasible); minimum_only: only
+// those shorter than the smallest found so far. Offered to smallest (negate: c is the
+// mirrored case).
+int upper_roots(const PositionCase& c, const Cruise& h, double t_from, bool minimum_only,
+                double* roots, Smallest& smallest, bool negate) noexcept {
   int count = 0;
   if (h.ok && c.v_hi > 0.0) {
     const double cruise = (c.dp - h.d1 - h.d2) / c.v_hi;
@@ -253,18 +265,37 @@ int upper_roots(const PositionCase& c, const Cruise& h, double t_from, double* r
     family_range(f, c, f_lo, f_hi);
     if (!(f_lo <= f_hi)) continue;
     const bool none = f == Family::None;
-    const Poly eq = family_equation(f, c);
-    const Poly deq = eq.derivative();
     // Widened a little: a root on the edge of a family's range (two families meeting,
     // common with round-number inputs) must not fall between both by rounding.
     const double lo = none ? f_lo : f_lo - 1e-9 * std::max(1.0, std::abs(f_lo));
     const double hi = std::isfinite(f_hi) ? f_hi + 1e-9 * std::max(1.0, std::abs(f_hi)) : 1e300;
+    // Each family's duration is monotone in its parameter (family_duration): a family whose
+    // durations all lie outside [t_from, t_to] has no root wanted (margin: 1e-6 relative).
+    const double t_to = minimum_only ? smallest.t : HUGE_VAL;
+    {
+      const double d_lo = family_duration(f, c, lo);
+      const double d_hi = std::isfinite(f_hi) ? family_duration(f, c, hi) : HUGE_VAL;
+      const double margin = 1e-6 * std::max({1.0, std::abs(d_lo), std::abs(d_hi)});
+      if (std::max(d_lo, d_hi) < t_from - margin || std::min(d_lo, d_hi) > t_to + margin) {
+        continue;
+      }
+    }
+    const Poly eq = family_equation(f, c);
+    const Poly deq = eq.derivative();
     double xs[Poly::kMaxDegree];
     const int nr = real_roots(eq, lo, hi, xs);
     for (int r = 0; r < nr; ++r) {
       double x = xs[r];
       if (none && !(x > 0.0)) continue;  // m = 0 is the pole of the none family
       Segments s;
+      // A root whose profile has a duration far below zero is none: polishing moves it by
+      // orders of magnitude less than this.
+      family_segments(f, c, x, s);
+      const double t_neg = -1e-6 * std::max(1.0, s.duration());
+      if (std::any_of(s.s.begin(), s.s.begin() + s.n,
+                      [t_neg](const Segment& g) { return !(g.duration >= t_neg); })) {
+        continue;
+      }
       // Polish on the exact integration: eq(x) = scale(x) (p(x) - dp). Near a double root
       // (eq' ~ 0) a Newton step can go astray: keep the best iterate.
       // Far below the acceptance tolerance: a polished root stops there.
@@ -555,14 +586,14 @@ bool position_feasible(const PositionCase& c, FeasibleDurations& out, SetMode mo
     }
     auto side = [&](bool upper) {
       const PositionCase& s = upper ? q.up : q.down;
-      return upper_roots(s, cruise_halves(s), changes.fastest, cand + n, smallest, !upper);
+      return upper_roots(s, cruise_halves(s), changes.fastest, true, cand + n, smallest, !upper);
     };
     if (up) n += side(true);
     if (down) n += side(false);
     if (n == 0 && up != down) n += side(!up);
   } else {
-    n = upper_roots(q.up, q.up_cruise, changes.fastest, cand, smallest, false);
-    n += upper_roots(q.down, q.down_cruise, changes.fastest, cand + n, smallest, true);
+    n = upper_roots(q.up, q.up_cruise, changes.fastest, false, cand, smallest, false);
+    n += upper_roots(q.down, q.down_cruise, changes.fastest, false, cand + n, smallest, true);
   }
   for (int e = 0; e < changes.n; ++e) cand[n++] = changes.t[e];
   const Tolerances tol0 = tolerances(c, 0.0);

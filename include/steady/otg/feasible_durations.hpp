@@ -42,6 +42,7 @@ class FeasibleDurations {
     static constexpr std::size_t kCapacity = 32;
     std::array<double, kCapacity> t{};
     std::uint8_t n{0};
+    bool minimum_only{false};  // step 1 found the minimum alone: [minimum, inf) is a guess
   };
   Pending pending{};
 
