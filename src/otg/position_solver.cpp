@@ -185,6 +185,31 @@ double family_duration(Family f, const PositionCase& c, double x) noexcept {
   return s.duration();
 }
 
+// The parts of [lo, hi] (at most two, ascending) where the plateau of acc0 or acc1 does not
+// last less than zero: acc0's plateau is (K + 2 a5^2) / (2 j a_hi), K = 2 j dv - 2 a_hi^2 +
+// a0^2 - af^2, acc1's (K' - 2 a1^2) / (2 j a_lo), K' = 2 j dv + a0^2 - af^2 + 2 a_lo^2: both
+// hold where x^2 >= r^2. The band (-r, r) left out is narrowed by far more than the rounding
+// of r (a root on its edge is where the family meets another). Other families: [lo, hi].
+int plateau_pieces(Family f, const PositionCase& c, double lo, double hi,
+                   double (&pieces)[2][2]) noexcept {
+  pieces[0][0] = lo;
+  pieces[0][1] = hi;
+  if (f != Family::Acc0 && f != Family::Acc1) return 1;
+  const double J = c.j, a0 = c.a0, af = c.af, dv = c.vf - c.v0;
+  const double b = f == Family::Acc0 ? c.a_hi : c.a_lo;
+  const double r2 = f == Family::Acc0 ? -(2.0 * J * dv - 2.0 * b * b + a0 * a0 - af * af) / 2.0
+                                      : (2.0 * J * dv + a0 * a0 - af * af + 2.0 * b * b) / 2.0;
+  const double terms = std::abs(2.0 * J * dv) + 2.0 * b * b + a0 * a0 + af * af;
+  const double w = 1e-6 * std::max(1.0, std::sqrt(terms));
+  if (!(r2 > 0.0)) return 1;
+  const double r = std::sqrt(r2);
+  if (r <= w) return 1;
+  int n = 0;
+  if (lo <= -r + w) pieces[n][0] = lo, pieces[n++][1] = std::min(hi, -r + w);
+  if (hi >= r - w) pieces[n][0] = std::max(lo, r - w), pieces[n++][1] = hi;
+  return n;
+}
+
 // The cruise family: fastest change to (v_hi, 0), cruise, fastest change to (vf, af).
 struct Cruise {
   Segments first, second;
@@ -212,6 +237,14 @@ Cruise cruise_halves(const PositionCase& c) noexcept {
   h.t2 = h.second.duration();
   h.ok = true;
   return h;
+}
+
+// A lower bound of the cruise halves' total duration: each half brings the acceleration to
+// zero (at most j per time unit) and changes the velocity at most at the larger bound.
+double cruise_duration_bound(const PositionCase& c) noexcept {
+  const double A = std::max(c.a_hi, -c.a_lo);
+  return std::max(std::abs(c.a0) / c.j, std::abs(c.v_hi - c.v0) / A) +
+         std::max(std::abs(c.af) / c.j, std::abs(c.vf - c.v_hi) / A);
 }
 
 void cruise_segments(const Cruise& h, double cruise, Segments& out) noexcept {
@@ -242,24 +275,30 @@ struct Smallest {
 };
 
 // Durations at which the upper extremal ends exactly at dp, from t_from on (none is
-// shorter than the fastest velocity change: see position_feasible); minimum_only: only
-// those shorter than the smallest found so far. Offered to smallest (negate: c is the
+// shorter than the fastest velocity change: see position_feasible): the cruise family's
+// (cruise_root) and the others' (family_roots; minimum_only: only families that may hold
+// one shorter than the smallest found so far). Offered to smallest (negate: c is the
 // mirrored case).
-int upper_roots(const PositionCase& c, const Cruise& h, double t_from, bool minimum_only,
-                double* roots, Smallest& smallest, bool negate) noexcept {
-  int count = 0;
-  if (h.ok && c.v_hi > 0.0) {
-    const double cruise = (c.dp - h.d1 - h.d2) / c.v_hi;
-    Segments s;
-    cruise_segments(h, std::max(cruise, 0.0), s);
-    const Tolerances tol = tolerances(c, s.duration());
-    double p, scale;
-    if (cruise >= -tol.t && evaluate(c, s, tol, p, &scale) &&
-        std::abs(p - c.dp) <= cruise_p_tolerance(c, scale, cruise) && s.duration() >= t_from) {
-      roots[count++] = s.duration();
-      smallest.offer(s.duration(), s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
-    }
+int cruise_root(const PositionCase& c, const Cruise& h, double t_from, double* roots,
+                Smallest& smallest, bool negate) noexcept {
+  if (!h.ok || !(c.v_hi > 0.0)) return 0;
+  const double cruise = (c.dp - h.d1 - h.d2) / c.v_hi;
+  Segments s;
+  cruise_segments(h, std::max(cruise, 0.0), s);
+  const Tolerances tol = tolerances(c, s.duration());
+  double p, scale;
+  if (cruise >= -tol.t && evaluate(c, s, tol, p, &scale) &&
+      std::abs(p - c.dp) <= cruise_p_tolerance(c, scale, cruise) && s.duration() >= t_from) {
+    roots[0] = s.duration();
+    smallest.offer(s.duration(), s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
+    return 1;
   }
+  return 0;
+}
+
+int family_roots(const PositionCase& c, double t_from, bool minimum_only, double* roots,
+                 Smallest& smallest, bool negate) noexcept {
+  int count = 0;
   for (const Family f : kFamilies) {
     double f_lo = 0.0, f_hi = -1.0;
     family_range(f, c, f_lo, f_hi);
@@ -269,21 +308,26 @@ int upper_roots(const PositionCase& c, const Cruise& h, double t_from, bool mini
     // common with round-number inputs) must not fall between both by rounding.
     const double lo = none ? f_lo : f_lo - 1e-9 * std::max(1.0, std::abs(f_lo));
     const double hi = std::isfinite(f_hi) ? f_hi + 1e-9 * std::max(1.0, std::abs(f_hi)) : 1e300;
-    // Each family's duration is monotone in its parameter (family_duration): a family whose
-    // durations all lie outside [t_from, t_to] has no root wanted (margin: 1e-6 relative).
+    // The parts of [lo, hi] where the family's plateau lasts (plateau_pieces), and of them
+    // those whose durations reach into [t_from, t_to]: each family's duration is monotone in
+    // its parameter (family_duration; margin 1e-6 relative).
     const double t_to = minimum_only ? smallest.t : HUGE_VAL;
-    {
-      const double d_lo = family_duration(f, c, lo);
-      const double d_hi = std::isfinite(f_hi) ? family_duration(f, c, hi) : HUGE_VAL;
+    double pieces[2][2];
+    const int n_pieces = plateau_pieces(f, c, lo, hi, pieces);
+    const Poly eq = family_equation(f, c);
+    double xs[2 * Poly::kMaxDegree];
+    int nr = 0;
+    for (int i = 0; i < n_pieces; ++i) {
+      const double d_lo = family_duration(f, c, pieces[i][0]);
+      const double d_hi = pieces[i][1] < 1e300 ? family_duration(f, c, pieces[i][1]) : HUGE_VAL;
       const double margin = 1e-6 * std::max({1.0, std::abs(d_lo), std::abs(d_hi)});
       if (std::max(d_lo, d_hi) < t_from - margin || std::min(d_lo, d_hi) > t_to + margin) {
         continue;
       }
+      nr += real_roots(eq, pieces[i][0], pieces[i][1], xs + nr);
     }
-    const Poly eq = family_equation(f, c);
+    if (nr == 0) continue;
     const Poly deq = eq.derivative();
-    double xs[Poly::kMaxDegree];
-    const int nr = real_roots(eq, lo, hi, xs);
     for (int r = 0; r < nr; ++r) {
       double x = xs[r];
       if (none && !(x > 0.0)) continue;  // m = 0 is the pole of the none family
@@ -519,22 +563,33 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
 // Both directions of one case, with the cruise halves computed once.
 struct Prepared {
   PositionCase up, down;
-  Cruise up_cruise, down_cruise;
-  // without_cruises: only the cases (the caller needs no extremal).
-  explicit Prepared(const PositionCase& c, bool without_cruises = false) noexcept
-      : up(c), down(mirrored(c)) {
-    if (without_cruises) return;
-    up_cruise = cruise_halves(up);
-    down_cruise = cruise_halves(down);
-  }
+  explicit Prepared(const PositionCase& c) noexcept : up(c), down(mirrored(c)) {}
 
   bool extremal(double T, bool upper, Segments& out, double& p_end) const noexcept {
-    if (upper) return upper_extremal(up, up_cruise, T, out, p_end);
-    if (!upper_extremal(down, down_cruise, T, out, p_end)) return false;
+    if (upper) return upper_extremal(up, halves(true, T), T, out, p_end);
+    if (!upper_extremal(down, halves(false, T), T, out, p_end)) return false;
     for (int i = 0; i < out.n; ++i) out.s[i].jerk = -out.s[i].jerk;
     p_end = -p_end;
     return true;
   }
+
+  // The cruise halves of a direction, worked out the first time a duration that may hold
+  // them is asked for (none: an empty Cruise).
+  const Cruise& halves(bool upper, double T) const noexcept {
+    const int i = upper ? 0 : 1;
+    if (!ready_[i]) {
+      const PositionCase& c = upper ? up : down;
+      if (T < (1.0 - 1e-9) * cruise_duration_bound(c)) return none_;
+      cruise_[i] = cruise_halves(c);
+      ready_[i] = true;
+    }
+    return cruise_[i];
+  }
+
+ private:
+  mutable Cruise cruise_[2];
+  mutable bool ready_[2]{false, false};
+  Cruise none_;
 };
 
 }  // namespace
@@ -568,7 +623,7 @@ bool position_feasible(const PositionCase& c, FeasibleDurations& out, SetMode mo
   changes.smallest = &smallest;
   Segments unique;
   unique_velocity_change(c, -1.0, unique, &changes);
-  const Prepared q(c, mode == SetMode::MinimumOnly);
+  const Prepared q(c);
   double cand[80];
   int n = 0;
   if (mode == SetMode::MinimumOnly) {
@@ -586,14 +641,19 @@ bool position_feasible(const PositionCase& c, FeasibleDurations& out, SetMode mo
     }
     auto side = [&](bool upper) {
       const PositionCase& s = upper ? q.up : q.down;
-      return upper_roots(s, cruise_halves(s), changes.fastest, true, cand + n, smallest, !upper);
+      int m = family_roots(s, changes.fastest, true, cand + n, smallest, !upper);
+      const Cruise& h = q.halves(upper, smallest.t);
+      return m + cruise_root(s, h, changes.fastest, cand + n + m, smallest, !upper);
     };
     if (up) n += side(true);
     if (down) n += side(false);
     if (n == 0 && up != down) n += side(!up);
   } else {
-    n = upper_roots(q.up, q.up_cruise, changes.fastest, false, cand, smallest, false);
-    n += upper_roots(q.down, q.down_cruise, changes.fastest, false, cand + n, smallest, true);
+    for (const bool upper : {true, false}) {
+      const PositionCase& s = upper ? q.up : q.down;
+      n += cruise_root(s, q.halves(upper, HUGE_VAL), changes.fastest, cand + n, smallest, !upper);
+      n += family_roots(s, changes.fastest, false, cand + n, smallest, !upper);
+    }
   }
   for (int e = 0; e < changes.n; ++e) cand[n++] = changes.t[e];
   const Tolerances tol0 = tolerances(c, 0.0);
