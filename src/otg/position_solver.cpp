@@ -239,12 +239,10 @@ Cruise cruise_halves(const PositionCase& c) noexcept {
   return h;
 }
 
-// A lower bound of the cruise halves' total duration: each half brings the acceleration to
-// zero (at most j per time unit) and changes the velocity at most at the larger bound.
+// The cruise halves' total duration, without their profiles.
 double cruise_duration_bound(const PositionCase& c) noexcept {
-  const double A = std::max(c.a_hi, -c.a_lo);
-  return std::max(std::abs(c.a0) / c.j, std::abs(c.v_hi - c.v0) / A) +
-         std::max(std::abs(c.af) / c.j, std::abs(c.vf - c.v_hi) / A);
+  return velocity_fastest_duration({c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.j, c.v_floor}) +
+         velocity_fastest_duration({c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor});
 }
 
 void cruise_segments(const Cruise& h, double cruise, Segments& out) noexcept {
@@ -381,6 +379,9 @@ bool upper_extremal(const PositionCase& c, const Cruise& h, double T, Segments& 
   bool found = false;
   p_end = -HUGE_VAL;
   auto consider = [&](Segments& s) {
+    for (int i = 0; i < s.n; ++i) {
+      if (!(s.s[i].duration >= -tol.t)) return;  // before integrating: evaluate's first test
+    }
     double p;
     if (evaluate(c, s, tol, p) && p > p_end) {
       p_end = p;

@@ -185,22 +185,30 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
 
 namespace steady::otg::detail {
 
-bool velocity_fastest(const VelocityCase& c, Segments& out) noexcept {
-  out.n = 0;
-  if (c.v0 == c.vf && c.a0 == c.af) return true;
+double velocity_fastest_duration(const VelocityCase& c, bool* upper) noexcept {
+  if (upper) *upper = true;
+  if (c.v0 == c.vf && c.a0 == c.af) return 0.0;
   double up[4], down[4];
   const int nu = upper_roots(c, up);
   const int nd = upper_roots(mirrored(c), down);
   double best = HUGE_VAL;
-  bool best_upper = true;
-  for (int i = 0; i < nu; ++i) {
-    if (up[i] < best) best = up[i], best_upper = true;
-  }
+  for (int i = 0; i < nu; ++i) best = std::min(best, up[i]);
   for (int i = 0; i < nd; ++i) {
-    if (down[i] < best) best = down[i], best_upper = false;
+    if (down[i] < best) {
+      best = down[i];
+      if (upper) *upper = false;
+    }
   }
+  return best;
+}
+
+bool velocity_fastest(const VelocityCase& c, Segments& out) noexcept {
+  out.n = 0;
+  bool upper = true;
+  const double best = velocity_fastest_duration(c, &upper);
+  if (best == 0.0) return true;
   if (best == HUGE_VAL) return false;
-  return velocity_extremal(c, best, best_upper, out);
+  return velocity_extremal(c, best, upper, out);
 }
 
 }  // namespace steady::otg::detail

@@ -37,4 +37,7 @@ namespace steady::otg::detail {
 /// The time-optimal change (v0, a0) -> (vf, af) (its minimum duration); false if none.
 bool velocity_fastest(const VelocityCase& c, Segments& out) noexcept;
 
+/// Its duration alone (HUGE_VAL if none); upper: whether it is the upper extremal.
+double velocity_fastest_duration(const VelocityCase& c, bool* upper = nullptr) noexcept;
+
 }  // namespace steady::otg::detail
