@@ -513,8 +513,25 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   // Asked for a duration: the change closest to it.
   bool found = false;
   double closest = HUGE_VAL;
+  // Not asked for a duration, a change is first integrated plainly: one whose end misses
+  // (vf, dp) by twice what change_reaches accepts is not looked at further. p_end: the
+  // position it ends at.
+  const double v_scale = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)});
+  auto misses = [&](const Segments& s, double& p_end) {
+    State x{0.0, c.v0, c.a0};
+    double p_max = 0.0;
+    for (int k = 0; k < s.n; ++k) {
+      x = advance(x, s.s[k]);
+      p_max = std::max(p_max, std::abs(x.p));
+    }
+    p_end = x.p;
+    return !(std::abs(x.v - c.vf) <= 1e-8 * v_scale) ||
+           !(std::abs(x.p - c.dp) <= 1e-8 * std::max({c.p_floor, std::abs(c.dp), p_max}));
+  };
   auto consider = [&](Segments& s) {
     const double gap = std::abs(s.duration() - T_hint);
+    double p_end;
+    if (T_hint < 0.0 && misses(s, p_end)) return;
     Segments r;
     if (!change_reaches(c, T_hint, s, r)) return;
     if (!found || gap < closest) out = r, closest = gap;
@@ -550,11 +567,7 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
       if (n <= 0 || n > 8) continue;
       Segments s;
       for (int k = 0; k < n; ++k) s.add(seg[k].duration, seg[k].jerk);
-      if (changes && i == 0 && T == set[0].lo) {
-        State x{0.0, c.v0, c.a0};
-        for (int k = 0; k < s.n; ++k) x = advance(x, s.s[k]);
-        changes->p_fastest = x.p;
-      }
+      if (changes && i == 0 && T == set[0].lo) misses(s, changes->p_fastest);
       consider(s);
     }
   }

@@ -2,6 +2,7 @@
 // Internal: a short list of constant-jerk segments (an extremal profile of one family) and
 // its exact integration with limit checks. All in one DOF's normalized units.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -55,13 +56,13 @@ inline bool integrate_checked(Segments& segs, const State& start, const Box& box
     if (sg.duration < 0.0) sg.duration = 0.0;
     const State y = advance(x, sg);
     if (y.a > box.a_hi + box.tol_a || y.a < box.a_lo - box.tol_a) return false;
-    double lo = std::fmin(x.v, y.v), hi = std::fmax(x.v, y.v);
+    double lo = std::min(x.v, y.v), hi = std::max(x.v, y.v);
     if (sg.jerk != 0.0) {
       const double tc = -x.a / sg.jerk;
       if (tc > 0.0 && tc < sg.duration) {
         const double vc = x.v - x.a * x.a / (2.0 * sg.jerk);
-        lo = std::fmin(lo, vc);
-        hi = std::fmax(hi, vc);
+        lo = std::min(lo, vc);
+        hi = std::max(hi, vc);
       }
     }
     if (!entered) {
@@ -77,7 +78,7 @@ inline bool integrate_checked(Segments& segs, const State& start, const Box& box
       if (hi > box.v_hi + box.tol_v || lo < box.v_lo - box.tol_v) return false;
     }
     x = y;
-    p_max = std::fmax(p_max, std::abs(x.p));
+    p_max = std::max(p_max, std::abs(x.p));
   }
   end = x;
   if (p_scale) *p_scale = p_max;
