@@ -160,6 +160,49 @@ inline void append_root(double x, double* roots, int& count) noexcept {
   if (count < Poly::kMaxDegree) roots[count++] = x;
 }
 
+// How many roots p +- eps has in (lo, hi) by Descartes' rule of signs, when that count is
+// certain and the same for both: the sign variations of the coefficients of
+// (1 + y)^N p(lo + (hi - lo) / (1 + y)), whose positive roots y are the roots in (lo, hi).
+// -1 when a coefficient lies within its rounding of zero, the two counts differ, or they
+// exceed 1 (Descartes bounds the count only from above).
+//
+// 0: |p| > eps on the whole interval. 1: p has one simple root there, with p(lo) and p(hi)
+// beyond eps on either side, and nowhere else comes within eps of zero (it would add roots
+// to p + eps or p - eps).
+template <int N>
+int certain_variations(const double* c, double lo, double hi, double eps) noexcept {
+  // a: p(lo + w t) in powers of t, m: the same on |c| and |lo| (bounds the rounding).
+  double a[N + 1], m[N + 1];
+  for (int i = 0; i <= N; ++i) a[i] = c[i], m[i] = std::abs(c[i]);
+  const double alo = std::abs(lo);
+  for (int k = 0; k < N; ++k) {
+    for (int i = N - 1; i >= k; --i) a[i] += lo * a[i + 1], m[i] += alo * m[i + 1];
+  }
+  const double w = hi - lo;
+  double power = 1.0;
+  for (int i = 0; i <= N; ++i, power *= w) a[i] *= power, m[i] *= power;
+  // q(y) = sum a_i (1 + y)^(N - i): the reversed coefficients shifted by 1.
+  double q[N + 1], qm[N + 1];
+  for (int i = 0; i <= N; ++i) q[i] = a[N - i], qm[i] = m[N - i];
+  for (int k = 0; k < N; ++k) {
+    for (int i = N - 1; i >= k; --i) q[i] += q[i + 1], qm[i] += qm[i + 1];
+  }
+  // p + s eps adds s eps (1 + y)^N: s eps C(N, k) to q_k.
+  int counts[2] = {0, 0};
+  for (int side = 0; side < 2; ++side) {
+    const double shift = side == 0 ? eps : -eps;
+    double binomial = 1.0, previous = 0.0;
+    for (int k = 0; k <= N; ++k) {
+      const double x = q[k] + shift * binomial;
+      if (!(std::abs(x) > 1e-13 * (qm[k] + eps * binomial))) return -1;
+      if (k > 0 && (x < 0.0) != (previous < 0.0)) ++counts[side];
+      previous = x;
+      binomial = binomial * (N - k) / (k + 1);
+    }
+  }
+  return counts[0] == counts[1] && counts[0] <= 1 ? counts[0] : -1;
+}
+
 // real_roots for degree N.
 template <int N>
 int roots_of(const double* c, double lo, double hi, double* roots) noexcept {
@@ -190,6 +233,17 @@ int roots_of(const double* c, double lo, double hi, double* roots) noexcept {
     if (x2 >= lo && x2 <= hi && x2 != x1) roots[count++] = x2;
     return count;
   } else {
+    // Most intervals hold no root or one: Descartes' rule tells them apart cheaply. The
+    // shift is what counts as touching zero below (double roots).
+    if (lo < hi) {
+      const double eps = 1e-12 * magnitude<N>(c, std::max(std::abs(lo), std::abs(hi)));
+      const int v = certain_variations<N>(c, lo, hi, eps);
+      if (v == 0) return 0;
+      if (v == 1) {
+        roots[0] = bracketed_root<N>(c, lo, hi, value<N>(c, lo), value<N>(c, hi));
+        return 1;
+      }
+    }
     // Critical points split [lo, hi] into monotone pieces: crit = lo, the roots of p' in
     // [lo, hi] (at most Poly::kMaxDegree), hi.
     double dc[N];
