@@ -523,17 +523,28 @@ std::string check_case(const Case& c, Planner<N>& planner, std::uint64_t index, 
     ++enabled;
     longest_minimum = std::max(longest_minimum, t.minimum_duration(k));
   }
-  // Each DOF's minimum equals the DOF planned alone.
-  if (enabled > 1 && index % 8 == 0) {
+  // Each DOF's minimum equals the DOF planned alone, and the start of its whole feasible set
+  // (feasible_durations(): both directions solved, where a plan solves one when it can).
+  if (index % 8 == 0) {
     for (std::size_t k = 0; k < c.problems.size(); ++k) {
       if (!c.problems[k].enabled) continue;
       const Plan alone = plan(c.problems[k], Synchronization::Time);
+      FeasibleDurations whole;
+      ErrorInfo error;
+      const Result r_whole = feasible_durations(c.problems[k], whole, error);
+      char buffer[160];
       if (is_error(alone.result)) {
         report.add(static_cast<int>(k), std::string("alone: ") + to_string(alone.result));
       } else if (!near_rel(alone.duration(), t.minimum_duration(k), 1e-9)) {
-        char buffer[160];
         std::snprintf(buffer, sizeof buffer, "minimum duration %.17g, planned alone %.17g",
                       t.minimum_duration(k), alone.duration());
+        report.add(static_cast<int>(k), buffer);
+      }
+      if (is_error(r_whole)) {
+        report.add(static_cast<int>(k), std::string("feasible_durations: ") + error.message);
+      } else if (!near_rel(whole.minimum(), t.minimum_duration(k), 1e-9)) {
+        std::snprintf(buffer, sizeof buffer, "minimum duration %.17g, feasible set from %.17g",
+                      t.minimum_duration(k), whole.minimum());
         report.add(static_cast<int>(k), buffer);
       }
     }
