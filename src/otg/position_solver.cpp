@@ -217,13 +217,37 @@ struct Cruise {
   bool ok{false};
 };
 
-Cruise cruise_halves(const PositionCase& c) noexcept {
+// The two velocity changes of the cruise family.
+VelocityCase first_half(const PositionCase& c) noexcept {
+  return {c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.j, c.v_floor};
+}
+VelocityCase second_half(const PositionCase& c) noexcept {
+  return {c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor};
+}
+
+// Their durations (HUGE_VAL: none) and which extremal each is: enough to tell whether a
+// duration may cruise, before any profile is built.
+struct HalfDurations {
+  double t[2];
+  bool upper[2];
+  double total() const noexcept { return t[0] + t[1]; }
+};
+
+HalfDurations half_durations(const PositionCase& c) noexcept {
+  HalfDurations d;
+  d.t[0] = velocity_fastest_duration(first_half(c), &d.upper[0]);
+  d.t[1] = velocity_fastest_duration(second_half(c), &d.upper[1]);
+  return d;
+}
+
+Cruise cruise_halves(const PositionCase& c, const HalfDurations& d) noexcept {
   Cruise h;
-  if (!velocity_fastest({c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.j, c.v_floor}, h.first)) {
-    return h;
-  }
-  if (!velocity_fastest({c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor}, h.second)) {
-    return h;
+  const VelocityCase halves[2] = {first_half(c), second_half(c)};
+  Segments* out[2] = {&h.first, &h.second};
+  for (int i = 0; i < 2; ++i) {
+    out[i]->n = 0;
+    if (d.t[i] == HUGE_VAL) return h;
+    if (d.t[i] > 0.0 && !velocity_extremal(halves[i], d.t[i], d.upper[i], *out[i])) return h;
   }
   State x{0.0, c.v0, c.a0};
   for (int i = 0; i < h.first.n; ++i) x = advance(x, h.first.s[i]);
@@ -237,12 +261,6 @@ Cruise cruise_halves(const PositionCase& c) noexcept {
   h.t2 = h.second.duration();
   h.ok = true;
   return h;
-}
-
-// The cruise halves' total duration, without their profiles.
-double cruise_duration_bound(const PositionCase& c) noexcept {
-  return velocity_fastest_duration({c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.j, c.v_floor}) +
-         velocity_fastest_duration({c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor});
 }
 
 void cruise_segments(const Cruise& h, double cruise, Segments& out) noexcept {
@@ -593,8 +611,9 @@ struct Prepared {
     const int i = upper ? 0 : 1;
     if (!ready_[i]) {
       const PositionCase& c = upper ? up : down;
-      if (T < (1.0 - 1e-9) * cruise_duration_bound(c)) return none_;
-      cruise_[i] = cruise_halves(c);
+      if (!known_[i]) durations_[i] = half_durations(c), known_[i] = true;
+      if (T < (1.0 - 1e-9) * durations_[i].total()) return none_;
+      cruise_[i] = cruise_halves(c, durations_[i]);
       ready_[i] = true;
     }
     return cruise_[i];
@@ -603,6 +622,8 @@ struct Prepared {
  private:
   mutable Cruise cruise_[2];
   mutable bool ready_[2]{false, false};
+  mutable HalfDurations durations_[2];
+  mutable bool known_[2]{false, false};
   Cruise none_;
 };
 
