@@ -672,15 +672,14 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
   for (std::size_t k = 0; k < n; ++k) {
     const DofProblem& d = problems[k];
     if (!d.enabled) continue;
-    const State e = profiles[k].final_state();
     const Profile& pr = profiles[k];
     double scale_p = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
     double scale_v = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
-    State x = pr.start();
+    State e = pr.start();  // integrated as Profile::final_state does
     for (const Segment& sg : pr) {
-      x = integrate(x, sg.jerk, sg.duration);
-      scale_p = std::max(scale_p, std::abs(x.p));
-      scale_v = std::max(scale_v, std::abs(x.v));
+      e = integrate(e, sg.jerk, sg.duration);
+      scale_p = std::max(scale_p, std::abs(e.p));
+      scale_v = std::max(scale_v, std::abs(e.v));
     }
     const bool off =
         (d.interface == Interface::Position && !(std::abs(e.p - d.target.p) <= 1e-6 * scale_p)) ||

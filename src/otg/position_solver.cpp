@@ -611,6 +611,12 @@ struct Prepared {
     const int i = upper ? 0 : 1;
     if (!ready_[i]) {
       const PositionCase& c = upper ? up : down;
+      // A bound first: each half brings the acceleration to zero (at most j per time unit)
+      // and changes the velocity at most at the larger acceleration bound.
+      const double A = std::max(c.a_hi, -c.a_lo);
+      const double bound = std::max(std::abs(c.a0) / c.j, std::abs(c.v_hi - c.v0) / A) +
+                           std::max(std::abs(c.af) / c.j, std::abs(c.vf - c.v_hi) / A);
+      if (T < (1.0 - 1e-9) * bound) return none_;
       if (!known_[i]) durations_[i] = half_durations(c), known_[i] = true;
       if (T < (1.0 - 1e-9) * durations_[i].total()) return none_;
       cruise_[i] = cruise_halves(c, durations_[i]);
