@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "one_dof.hpp"
 #include "polynomial.hpp"
@@ -609,28 +610,27 @@ struct Prepared {
   // them is asked for (none: an empty Cruise).
   const Cruise& halves(bool upper, double T) const noexcept {
     const int i = upper ? 0 : 1;
-    if (!ready_[i]) {
+    if (!cruise_[i]) {
       const PositionCase& c = upper ? up : down;
       // A bound first: each half brings the acceleration to zero (at most j per time unit)
       // and changes the velocity at most at the larger acceleration bound.
       const double A = std::max(c.a_hi, -c.a_lo);
       const double bound = std::max(std::abs(c.a0) / c.j, std::abs(c.v_hi - c.v0) / A) +
                            std::max(std::abs(c.af) / c.j, std::abs(c.vf - c.v_hi) / A);
-      if (T < (1.0 - 1e-9) * bound) return none_;
+      if (T < (1.0 - 1e-9) * bound) return kNoCruise;
       if (!known_[i]) durations_[i] = half_durations(c), known_[i] = true;
-      if (T < (1.0 - 1e-9) * durations_[i].total()) return none_;
+      if (T < (1.0 - 1e-9) * durations_[i].total()) return kNoCruise;
       cruise_[i] = cruise_halves(c, durations_[i]);
-      ready_[i] = true;
     }
-    return cruise_[i];
+    return *cruise_[i];
   }
 
  private:
-  mutable Cruise cruise_[2];
-  mutable bool ready_[2]{false, false};
+  static constexpr Cruise kNoCruise{};
+  // Left unbuilt (and unwritten) until asked for.
+  mutable std::optional<Cruise> cruise_[2];
   mutable HalfDurations durations_[2];
   mutable bool known_[2]{false, false};
-  Cruise none_;
 };
 
 }  // namespace
