@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "brake.hpp"
 #include "position_solver.hpp"
@@ -82,6 +83,16 @@ bool brake_may_be_skipped(const Normalized& n, const Brake& brake) noexcept {
   const State& s = n.start;
   return n.position && brake.n > 0 && s.v <= b.v_hi && s.v >= b.v_lo && s.a <= b.a_hi &&
          s.a >= b.a_lo;
+}
+
+// An estimate of a position DOF's minimum duration [s] (its order among the DOFs is what
+// counts): the brake, then position_estimate.
+double estimated_minimum(const DofProblem& d) noexcept {
+  const Normalized n = normalize(d);
+  if (n.trivial) return 0.0;
+  Brake brake;
+  if (!detail::compute_brake(n.start, n.bounds, brake)) return HUGE_VAL;
+  return (brake.duration() + detail::position_estimate(position_case(n, brake))) * n.t_unit;
 }
 
 Brake no_brake(const Normalized& n) noexcept {
@@ -170,6 +181,7 @@ Result step1_sets(const DofProblem& d, int k, FeasibleDurations& out, detail::Se
 Result step1(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode mode,
              ErrorInfo& error) noexcept {
   const Result r = step1_sets(d, k, out, mode, error);
+  out.pending.unknown = false;
   // A trivial DOF's set [0, inf) is whole either way.
   out.pending.minimum_only = mode == detail::SetMode::MinimumOnly && !normalize(d).trivial;
   return r;
@@ -552,6 +564,17 @@ double synchronized_duration(std::span<const DofProblem> problems,
 
 }  // namespace
 
+double minimum_duration(const DofProblem& problem) noexcept {
+  ErrorInfo error;
+  if (!problem.enabled) return 0.0;
+  if (is_error(validate(problem, 0, error))) return std::numeric_limits<double>::quiet_NaN();
+  FeasibleDurations set;
+  if (is_error(step1(problem, 0, set, detail::SetMode::MinimumOnly, error))) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return set.minimum();
+}
+
 Result feasible_durations(const DofProblem& problem, FeasibleDurations& out,
                           ErrorInfo& error) noexcept {
   out.clear();
@@ -575,30 +598,60 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     const Result r = validate(problems[k], static_cast<int>(k), error);
     if (is_error(r)) return r;
   }
-  // Step 1: per DOF, its minimum duration. The blocked intervals matter only when DOFs are
-  // synchronized, and then only at or after the longest minimum: the longest minimum is
-  // tried first (usually every DOF has a profile of it), and a DOF without one gets its set
-  // worked out from there on (below). Velocity DOFs' sets are cheap: complete from the start.
+  // Step 1: per DOF, its minimum duration. Without synchronization, or with one DOF, that is
+  // all. Synchronized, the duration must be at least every DOF's minimum and blocked for
+  // none, but only the longest minimum is needed: the position DOF whose minimum is
+  // estimated longest gets step 1, and each other DOF is tried at that duration with step 2
+  // directly; a profile of it that reaches the target proves the DOF's minimum no longer
+  // (that minimum is left for Trajectory::minimum_duration to work out when asked). A DOF
+  // without one gets step 1: a longer minimum raises the duration, a shorter one means the
+  // duration is blocked for it, and its set is worked out from the longest minimum on.
+  // Velocity DOFs' sets are cheap: complete from the start.
   summary = {};
   double longest = 0.0;
   bool any = false;
   const bool minimum_only = synchronization == Synchronization::None ||
                             std::count_if(problems.begin(), problems.end(),
                                           [](const DofProblem& d) { return d.enabled; }) <= 1;
-  for (std::size_t k = 0; k < n; ++k) {
-    minimum_durations[k] = 0.0;
-    if (!problems[k].enabled) continue;
-    const detail::SetMode mode = problems[k].interface == Interface::Velocity && !minimum_only
-                                     ? detail::SetMode::Full
-                                     : detail::SetMode::MinimumOnly;
-    const Result r = step1(problems[k], static_cast<int>(k), scratch[k], mode, error);
-    if (is_error(r)) return r;
+  auto known = [&](std::size_t k) {
     minimum_durations[k] = scratch[k].minimum();
     if (!any || minimum_durations[k] > longest) {
       longest = minimum_durations[k];
       summary.limiting_dof = k;
     }
     any = true;
+  };
+  std::size_t first = n;  // the position DOF estimated longest (synchronized only)
+  for (std::size_t k = 0; k < n; ++k) {
+    minimum_durations[k] = 0.0;
+    if (!problems[k].enabled) continue;
+    if (!minimum_only && problems[k].interface == Interface::Position) {
+      scratch[k].clear();
+      scratch[k].add(0.0, HUGE_VAL);
+      scratch[k].pending = {};
+      scratch[k].pending.unknown = scratch[k].pending.minimum_only = true;
+      scratch[k].pending.estimate = estimated_minimum(problems[k]);
+      scratch[k].minimum_profile.valid = false;
+      minimum_durations[k] = std::numeric_limits<double>::quiet_NaN();
+      if (first == n || scratch[k].pending.estimate > scratch[first].pending.estimate) first = k;
+      continue;
+    }
+    const detail::SetMode mode =
+        minimum_only ? detail::SetMode::MinimumOnly : detail::SetMode::Full;  // velocity DOFs
+    const Result r = step1(problems[k], static_cast<int>(k), scratch[k], mode, error);
+    if (is_error(r)) return r;
+    known(k);
+  }
+  // One DOF's step 1 when its minimum was left unknown.
+  auto minimum_of = [&](std::size_t k) {
+    const Result r =
+        step1(problems[k], static_cast<int>(k), scratch[k], detail::SetMode::MinimumOnly, error);
+    if (!is_error(r)) known(k);
+    return r;
+  };
+  if (first < n) {
+    const Result r = minimum_of(first);
+    if (is_error(r)) return r;
   }
   const bool synchronized = synchronization != Synchronization::None;
   double T = 0.0;
@@ -608,59 +661,90 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
               "the motion would last %.17g s, more than the supported %.17g s", T, kMaxDuration);
     return true;
   };
-  // Step 2: per DOF, a profile of the chosen duration. A synchronized DOF whose set holds
-  // only its minimum (pending.minimum_only) is tried at T as it is: when it has no profile of
-  // T that reaches its target to the promised precision, T is not in its set, and blocked
-  // names it (ErrorNumerical, no message).
+  // Step 2 of one DOF: a profile of the chosen duration. A synchronized DOF whose set is a
+  // guess (pending.minimum_only: its minimum alone, or nothing yet) is tried at T as it is:
+  // when it has no profile of T that reaches its target to the promised precision, T is not
+  // in its set, and blocked names it (ErrorNumerical, no message).
+  auto plan_dof = [&](std::size_t k, std::size_t& blocked) {
+    const DofProblem& d = problems[k];
+    if (!d.enabled) {
+      profiles[k].reset(d.current);
+      profiles[k].push(T, 0.0);
+      return Result::Working;
+    }
+    const double t_k = synchronized ? T : minimum_durations[k];
+    const FeasibleDurations::MinimumProfile* found =
+        t_k == scratch[k].minimum() ? &scratch[k].minimum_profile : nullptr;
+    if (!minimum_only && scratch[k].pending.minimum_only) {
+      ErrorInfo ignored;
+      if (is_error(step2(d, static_cast<int>(k), t_k, profiles[k], ignored, found)) ||
+          !reaches_target(d, profiles[k])) {
+        blocked = k;
+        return Result::ErrorNumerical;
+      }
+      return Result::Working;
+    }
+    // T just past the end of one of the DOF's intervals (within the synchronization's
+    // tolerance): the DOF arrives at that end, a little early. Profiles of exactly T may
+    // exist there too, but only within the solver's tolerances, and re-planned every
+    // cycle their errors would add up; the early arrival keeps the DOF on its motion.
+    Result r = Result::ErrorNumerical;
+    if (synchronized && !scratch[k].contains(T, 0.0)) {
+      r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
+    }
+    if (is_error(r)) r = step2(d, static_cast<int>(k), t_k, profiles[k], error, found);
+    if (is_error(r) && synchronized) {
+      r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
+    }
+    return r;
+  };
+  // Every DOF: those whose minimum is unknown first, the longest estimated first (a DOF whose
+  // minimum turns out longer ends the round: the earlier the less work is lost), then the rest.
   auto plan = [&](std::size_t& blocked) {
     blocked = n;
+    double last = HUGE_VAL;
+    std::size_t last_k = n;
+    for (;;) {
+      std::size_t next = n;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!problems[k].enabled || !scratch[k].pending.unknown) continue;
+        const double e = scratch[k].pending.estimate;
+        const bool after = e < last || (e == last && (last_k == n || k > last_k));
+        if (after && (next == n || e > scratch[next].pending.estimate)) next = k;
+      }
+      if (next == n) break;
+      last = scratch[next].pending.estimate;
+      last_k = next;
+      const Result r = plan_dof(next, blocked);
+      if (is_error(r)) return r;
+    }
     for (std::size_t k = 0; k < n; ++k) {
-      const DofProblem& d = problems[k];
-      if (!d.enabled) {
-        profiles[k].reset(d.current);
-        profiles[k].push(T, 0.0);
-        continue;
-      }
-      const double t_k = synchronized ? T : minimum_durations[k];
-      const FeasibleDurations::MinimumProfile* found =
-          t_k == scratch[k].minimum() ? &scratch[k].minimum_profile : nullptr;
-      if (!minimum_only && scratch[k].pending.minimum_only) {
-        ErrorInfo ignored;
-        if (is_error(step2(d, static_cast<int>(k), t_k, profiles[k], ignored, found)) ||
-            !reaches_target(d, profiles[k])) {
-          blocked = k;
-          return Result::ErrorNumerical;
-        }
-        continue;
-      }
-      // T just past the end of one of the DOF's intervals (within the synchronization's
-      // tolerance): the DOF arrives at that end, a little early. Profiles of exactly T may
-      // exist there too, but only within the solver's tolerances, and re-planned every
-      // cycle their errors would add up; the early arrival keeps the DOF on its motion.
-      Result r = Result::ErrorNumerical;
-      if (synchronized && !scratch[k].contains(T, 0.0)) {
-        r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
-      }
-      if (is_error(r)) r = step2(d, static_cast<int>(k), t_k, profiles[k], error, found);
-      if (is_error(r) && synchronized) {
-        r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
-      }
+      if (problems[k].enabled && scratch[k].pending.unknown) continue;
+      const Result r = plan_dof(k, blocked);
       if (is_error(r)) return r;
     }
     return Result::Working;
   };
   Result r = Result::Working;
-  // No synchronized duration is shorter than the longest minimum (less the membership
-  // tolerance of synchronized_duration): a set worked out later needs no gap before it.
-  const double t_from = longest - 1e-6 * std::max(1.0, longest);
   T = longest;
-  // Each round either plans every DOF, fails, or completes one more DOF's set: at most n + 1.
+  // Each round either plans every DOF, fails, or learns one more DOF's minimum or completes
+  // one more DOF's set: at most 2 n + 1 rounds.
   for (;;) {
     if (!minimum_only) T = synchronized_duration(problems, scratch.first(n));
     if (too_long()) return Result::ErrorDurationTooLong;
     std::size_t blocked = n;
     r = plan(blocked);
     if (!is_error(r) || blocked == n) break;
+    // Its minimum first, when unknown: a longer one than T is the usual reason. Otherwise T
+    // is blocked for it (or reached only within tolerance): its set.
+    if (scratch[blocked].pending.unknown) {
+      r = minimum_of(blocked);
+      if (is_error(r)) return r;
+      if (minimum_durations[blocked] > T) continue;
+    }
+    // No synchronized duration is shorter than the longest minimum (less the membership
+    // tolerance of synchronized_duration): the set needs no gap before it.
+    const double t_from = longest - 1e-6 * std::max(1.0, longest);
     const int k = static_cast<int>(blocked);
     r = step1(problems[blocked], k, scratch[blocked], detail::SetMode::Deferred, error);
     if (!is_error(r)) r = resolve_step1(problems[blocked], k, scratch[blocked], t_from, error);

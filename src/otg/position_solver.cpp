@@ -653,6 +653,40 @@ bool feasible_at(const Prepared& q, const PositionCase& c, double T) noexcept {
 
 }  // namespace
 
+namespace {
+
+// Rest-to-rest time-optimal duration over a distance D >= 0 with |v| <= v, |a| <= 1 and
+// |j| <= 1: the acceleration and the velocity limit each reached or not.
+double rest_to_rest(double D, double v) noexcept {
+  const double t = std::cbrt(0.5 * D);  // no limit reached: D = 2 t^3, T = 4 t
+  if (t <= 1.0 && t * t <= v) return 4.0 * t;
+  if (t <= 1.0 || v <= 1.0) {
+    // The velocity limit before (or without) the acceleration's: cruise at v.
+    const double ramp = v <= 1.0 ? 2.0 * std::sqrt(v) : v + 1.0;
+    if (D >= v * ramp) return D / v + ramp;
+  }
+  // The acceleration limit reached: peak velocity vp with D = vp (vp + 1), T = 2 (vp + 1).
+  const double vp = 0.5 * (-1.0 + std::sqrt(1.0 + 4.0 * D));
+  if (vp <= v) return 2.0 * (vp + 1.0);
+  return D / v + v + 1.0;
+}
+
+}  // namespace
+
+double position_estimate(const PositionCase& c) noexcept {
+  Segments fastest;
+  if (!velocity_fastest({c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor}, fastest)) {
+    return HUGE_VAL;
+  }
+  State x{0.0, c.v0, c.a0};
+  for (int i = 0; i < fastest.n; ++i) x = advance(x, fastest.s[i]);
+  // The fastest change, and a rest-to-rest motion over the distance it leaves. (The cruise
+  // family's root where it exists, exact when the minimum cruises, orders random DOFs no
+  // better and costs twice as much.)
+  const double v = std::max(std::min(c.v_hi, -c.v_lo), 1e-300);
+  return fastest.duration() + rest_to_rest(std::abs(c.dp - x.p), v);
+}
+
 bool position_feasible(const PositionCase& c, FeasibleDurations& out, SetMode mode) noexcept {
   out.minimum_profile.valid = false;
   // No profile is faster than the fastest velocity change: family roots below it are its

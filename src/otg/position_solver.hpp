@@ -34,6 +34,10 @@ struct PositionCase {
 bool position_extremal(const PositionCase& c, double T, bool upper, Segments& out,
                        double& p_end) noexcept;
 
+/// An estimate of the minimum duration, for ordering DOFs (c.j == 1 and the larger
+/// acceleration bound 1, as the calculator normalizes).
+double position_estimate(const PositionCase& c) noexcept;
+
 /// Feasible durations: the minimum and the blocked intervals, as much of them as mode asks
 /// (one_dof.hpp).
 bool position_feasible(const PositionCase& c, FeasibleDurations& out,

@@ -102,6 +102,28 @@ TEST(Calculator, AllDisabled) {
   EXPECT_EQ(p.duration(), 0.0);
 }
 
+// Time-synchronized, the limiting DOF's minimum is found and the other's left NaN: a
+// profile of the synchronized duration shows it is no longer. minimum_duration() gives it.
+TEST(Calculator, MinimaTheSynchronizationDoesNotNeedAreLeftUnknown) {
+  const auto dofs = two_rest_to_rest();
+  std::vector<Profile> profiles(2);
+  std::vector<double> minimum(2, 0.0);
+  std::vector<FeasibleDurations> scratch(2);
+  CalculationSummary summary;
+  ErrorInfo error;
+  ASSERT_EQ(calculate(dofs, Synchronization::Time, profiles, minimum, scratch, summary, error),
+            Result::Working)
+      << error.message;
+  EXPECT_TRUE(near_rel(summary.duration, 8.0, kTol));
+  EXPECT_TRUE(near_rel(minimum[0], 8.0, kTol));
+  EXPECT_TRUE(std::isnan(minimum[1]));
+  EXPECT_TRUE(near_rel(minimum_duration(dofs[1]), 4.0, kTol));
+  // Without synchronization every DOF needs its own.
+  ASSERT_EQ(calculate(dofs, Synchronization::None, profiles, minimum, scratch, summary, error),
+            Result::Working);
+  EXPECT_TRUE(near_rel(minimum[1], 4.0, kTol));
+}
+
 TEST(Calculator, TooLittleRoom) {
   const auto dofs = two_rest_to_rest();
   std::vector<Profile> profiles(1);

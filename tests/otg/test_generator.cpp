@@ -384,5 +384,26 @@ TEST(Generator, CalculateGivesTheTrajectoryUpdateFollows) {
   }
 }
 
+// A synchronized DOF's minimum is left unknown by the calculation when it is not the
+// limiting one; the trajectory works it out when asked, and it is the DOF's minimum alone.
+TEST(Generator, TrajectoryGivesEveryMinimum) {
+  for (std::uint64_t seed = 30; seed < 40; ++seed) {
+    const auto dofs = six_dofs(seed);
+    Generator<6> g;
+    const auto in = make_input<6>(dofs);
+    Trajectory<6> t;
+    ASSERT_EQ(g.calculate(in, t), Result::Working) << g.error().message;
+    double longest = 0.0;
+    for (std::size_t k = 0; k < 6; ++k) {
+      const Plan alone = plan(dofs[k]);
+      ASSERT_EQ(alone.result, Result::Working) << alone.error.message;
+      EXPECT_TRUE(near_rel(t.minimum_duration(k), alone.duration(), 1e-12)) << "seed " << seed;
+      EXPECT_EQ(t.minimum_duration(k), t.minimum_duration(k));  // kept once worked out
+      longest = std::max(longest, t.minimum_duration(k));
+    }
+    EXPECT_GE(t.duration(), longest * (1.0 - 1e-12));
+  }
+}
+
 }  // namespace
 }  // namespace steady::otg::testing

@@ -56,6 +56,10 @@ inline Plan plan(std::span<const DofProblem> problems,
   p.minimum.assign(problems.size(), 0.0);
   p.feasible.resize(problems.size());
   p.result = calculate(problems, sync, p.profiles, p.minimum, p.feasible, p.summary, p.error);
+  // The minima the synchronization did not need are left NaN (calculator.hpp).
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    if (std::isnan(p.minimum[k])) p.minimum[k] = minimum_duration(problems[k]);
+  }
   return p;
 }
 

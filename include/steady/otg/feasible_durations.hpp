@@ -43,6 +43,8 @@ class FeasibleDurations {
     std::array<double, kCapacity> t{};
     std::uint8_t n{0};
     bool minimum_only{false};  // step 1 found the minimum alone: [minimum, inf) is a guess
+    bool unknown{false};       // step 1 not run: [0, inf) is a guess, estimate orders the DOFs
+    double estimate{0.0};
   };
   Pending pending{};
 

@@ -5,6 +5,7 @@
 //   (input) => validate => [changed?] step 1, synchronization, step 2 => sample(t + dt)
 //           => (output.new_*, result)
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <span>
@@ -144,6 +145,7 @@ class Generator {
   }
 
   Result compute(Synchronization sync, Trajectory<N>& out) noexcept {
+    std::copy(problems_.begin(), problems_.end(), out.mutable_problems().begin());
     CalculationSummary summary;
     const Result r = otg::calculate(std::span<const DofProblem>(problems_.data(), problems_.size()),
                                     sync, out.mutable_profiles(), out.mutable_minimum_durations(),

@@ -5,7 +5,9 @@
 #include <cstddef>
 #include <span>
 
+#include "steady/otg/calculator.hpp"
 #include "steady/otg/dof_array.hpp"
+#include "steady/otg/problem.hpp"
 #include "steady/otg/profile.hpp"
 
 namespace steady::otg {
@@ -15,15 +17,23 @@ class Trajectory {
  public:
   Trajectory() requires(N != kDynamicDofs) = default;
   explicit Trajectory(std::size_t dofs) requires(N == kDynamicDofs)
-      : profiles_(dofs), minimum_durations_(dofs, 0.0) {}
+      : profiles_(dofs), problems_(dofs), minimum_durations_(dofs, 0.0) {}
 
   std::size_t dofs() const noexcept { return profiles_.size(); }
   /// Time until every DOF has arrived.
   double duration() const noexcept { return duration_; }
   /// Each DOF's motion (brake pre-profile included).
   const Profile& profile(std::size_t dof) const noexcept { return profiles_[dof]; }
-  /// The shortest duration this DOF alone could reach (before synchronization).
-  double minimum_duration(std::size_t dof) const noexcept { return minimum_durations_[dof]; }
+  /// The shortest duration this DOF alone could reach (before synchronization). A
+  /// synchronized DOF other than the limiting one has a profile of the trajectory's duration,
+  /// which shows its minimum is no longer, and the calculation leaves the minimum itself
+  /// unknown: the first call works it out (one DOF's step 1: microseconds, no allocation) and
+  /// keeps it. So that call writes to the trajectory: not from two threads at once.
+  double minimum_duration(std::size_t dof) const noexcept {
+    double& m = minimum_durations_[dof];
+    if (m != m) m = otg::minimum_duration(problems_[dof]);  // NaN: not known yet
+    return m;
+  }
 
   /// State of one DOF at time t since the start.
   State at_time(std::size_t dof, double t) const noexcept { return profiles_[dof].at(t); }
@@ -41,11 +51,14 @@ class Trajectory {
   // Written by the calculator.
   std::span<Profile> mutable_profiles() noexcept { return profiles_; }
   std::span<double> mutable_minimum_durations() noexcept { return minimum_durations_; }
+  /// The problems it was planned for (minimum_duration works out an unknown one from them).
+  std::span<DofProblem> mutable_problems() noexcept { return problems_; }
   void set_duration(double duration) noexcept { duration_ = duration; }
 
  private:
   DofArray<Profile, N> profiles_{};
-  DofArray<double, N> minimum_durations_{};
+  DofArray<DofProblem, N> problems_{};
+  mutable DofArray<double, N> minimum_durations_{};
   double duration_{0.0};
 };
 
