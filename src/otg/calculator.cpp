@@ -117,6 +117,27 @@ bool unite(FeasibleDurations& a, const FeasibleDurations& b) noexcept {
   return true;
 }
 
+// Puts the brake's segments before the profile step 1 found for the minimum (capacity
+// permitting: it is dropped otherwise).
+void with_brake(FeasibleDurations::MinimumProfile& m, const Brake& brake) noexcept {
+  m.brake_n = 0;
+  if (!m.valid || brake.n == 0) return;
+  if (static_cast<std::size_t>(m.n + brake.n) > FeasibleDurations::MinimumProfile::kCapacity) {
+    m.valid = false;
+    return;
+  }
+  for (int i = m.n - 1; i >= 0; --i) {
+    m.duration[i + brake.n] = m.duration[i];
+    m.jerk[i + brake.n] = m.jerk[i];
+  }
+  for (int i = 0; i < brake.n; ++i) {
+    m.duration[i] = brake.segments[i].duration;
+    m.jerk[i] = brake.segments[i].jerk;
+  }
+  m.n = static_cast<std::uint8_t>(m.n + brake.n);
+  m.brake_n = static_cast<std::uint8_t>(brake.n);
+}
+
 // Step 1 of one DOF: brake and feasible durations, in seconds from now, as much of them as
 // mode asks (one_dof.hpp).
 Result step1_sets(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode mode,
@@ -140,7 +161,7 @@ Result step1_sets(const DofProblem& d, int k, FeasibleDurations& out, detail::Se
   if (alternative && mode == detail::SetMode::Deferred) mode = detail::SetMode::Full;
   const bool ok = n.position ? detail::position_feasible(position_case(n, brake), out, mode)
                              : detail::velocity_feasible(velocity_case(n, brake.end), out, mode);
-  out.minimum_profile.braked = true;
+  with_brake(out.minimum_profile, brake);
   if (ok && !out.empty()) {
     out.scale(n.t_unit);
     out.shift(brake.duration() * n.t_unit);
@@ -150,7 +171,6 @@ Result step1_sets(const DofProblem& d, int k, FeasibleDurations& out, detail::Se
     // that its last interval ends, which is no defect here.
     FeasibleDurations direct;
     detail::position_feasible(position_case(n, no_brake(n)), direct, mode);
-    direct.minimum_profile.braked = false;
     if (!direct.empty()) {
       direct.scale(n.t_unit);
       if (!ok || out.empty()) {
@@ -306,16 +326,11 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& 
     profile.push(T, 0.0);
     return Result::Working;
   }
-  Brake brake;
-  detail::compute_brake(n.start, n.bounds, brake);
   if (found && found->valid) {
-    if (found->braked) {
-      push_scaled(profile, brake.segments, brake.n, n);
-      profile.mark_brake();
-    }
     bool fits = true;
     for (int i = 0; i < found->n && fits; ++i) {
       fits = profile.push(found->duration[i] * n.t_unit, found->jerk[i] * n.j_unit);
+      if (i + 1 == found->brake_n) profile.mark_brake();
     }
     if (fits) {
       finish(profile, d, n);
@@ -323,6 +338,8 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& 
     }
     profile.reset(d.current);
   }
+  Brake brake;
+  detail::compute_brake(n.start, n.bounds, brake);
   if (brake_may_be_skipped(n, brake)) {
     // Without the brake when a motion of duration T reaches the target directly.
     Segment main[2 * Profile::kCapacity];

@@ -331,7 +331,7 @@ int family_roots(const PositionCase& c, double t_from, bool minimum_only, double
     const double t_to = minimum_only ? smallest.t : HUGE_VAL;
     double pieces[2][2];
     const int n_pieces = plateau_pieces(f, c, lo, hi, pieces);
-    const Poly eq = family_equation(f, c);
+    Poly eq;  // built for the first piece that may hold a root
     double xs[2 * Poly::kMaxDegree];
     int nr = 0;
     for (int i = 0; i < n_pieces; ++i) {
@@ -341,6 +341,7 @@ int family_roots(const PositionCase& c, double t_from, bool minimum_only, double
       if (std::max(d_lo, d_hi) < t_from - margin || std::min(d_lo, d_hi) > t_to + margin) {
         continue;
       }
+      if (eq.degree() == 0) eq = family_equation(f, c);
       nr += real_roots(eq, pieces[i][0], pieces[i][1], xs + nr);
     }
     if (nr == 0) continue;

@@ -52,11 +52,11 @@ class FeasibleDurations {
   /// solver units), kept when it reaches the target to step 2's precision. Step 2 asked
   /// for exactly the minimum takes it instead of solving again.
   struct MinimumProfile {
-    static constexpr std::size_t kCapacity = 8;
+    static constexpr std::size_t kCapacity = 10;  // 2 brake segments and 8 more
     std::array<double, kCapacity> duration{}, jerk{};
     std::uint8_t n{0};
+    std::uint8_t brake_n{0};  // the first brake_n segments are the brake pre-profile
     bool valid{false};
-    bool braked{true};  // follows the brake pre-profile (false: the motion without it)
   };
   MinimumProfile minimum_profile{};
 
