@@ -318,7 +318,9 @@ bool reaches_target(const DofProblem& d, const Profile& profile) noexcept {
 }
 
 // found: step 1's profile of the minimum, when T is exactly that minimum.
-Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& error,
+// error: where a failure is explained (nullptr: a trial, whose failure needs no message;
+// formatting one costs more than the trial).
+Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* error,
              const FeasibleDurations::MinimumProfile* found = nullptr) noexcept {
   profile.reset(d.current);
   const Normalized n = normalize(d);
@@ -359,12 +361,16 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo& 
                         ? detail::position_profile(position_case(n, brake), t_main, main)
                         : detail::velocity_profile(velocity_case(n, brake.end), t_main, main);
   if (count < 0) {
-    set_error(error, Result::ErrorNumerical, k, T,
-              "DOF %d: no profile of duration %.17g s (a solver defect; please report)", k, T);
+    if (error) {
+      set_error(*error, Result::ErrorNumerical, k, T,
+                "DOF %d: no profile of duration %.17g s (a solver defect; please report)", k, T);
+    }
     return Result::ErrorNumerical;
   }
   if (!push_scaled(profile, main, count, n)) {
-    set_error(error, Result::ErrorNumerical, k, T, "DOF %d: profile capacity exceeded", k);
+    if (error) {
+      set_error(*error, Result::ErrorNumerical, k, T, "DOF %d: profile capacity exceeded", k);
+    }
     return Result::ErrorNumerical;
   }
   finish(profile, d, n);
@@ -384,8 +390,7 @@ Result step2_early(const DofProblem& d, int k, double T, const FeasibleDurations
   for (std::size_t i = set.size(); i-- > 0;) {
     const double end = set[i].hi;
     if (!(end < T) || T - end > tol) continue;
-    ErrorInfo ignored;
-    if (is_error(step2(d, k, end, profile, ignored))) break;
+    if (is_error(step2(d, k, end, profile, nullptr))) break;
     if (T > end && !profile.push(T - end, 0.0)) break;
     return Result::Working;
   }
@@ -520,7 +525,7 @@ void apply_phase_synchronization(std::span<const DofProblem> problems, std::span
   Profile path;
   if (is_error(step1(line, static_cast<int>(ref), set, detail::SetMode::MinimumOnly, ignored)) ||
       is_error(
-          step2(line, static_cast<int>(ref), set.minimum(), path, ignored, &set.minimum_profile)) ||
+          step2(line, static_cast<int>(ref), set.minimum(), path, nullptr, &set.minimum_profile)) ||
       path.brake_size() > 0) {
     return;
   }
@@ -693,8 +698,7 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     const FeasibleDurations::MinimumProfile* found =
         t_k == scratch[k].minimum() ? &scratch[k].minimum_profile : nullptr;
     if (!minimum_only && scratch[k].pending.minimum_only) {
-      ErrorInfo ignored;
-      if (is_error(step2(d, static_cast<int>(k), t_k, profiles[k], ignored, found)) ||
+      if (is_error(step2(d, static_cast<int>(k), t_k, profiles[k], nullptr, found)) ||
           !reaches_target(d, profiles[k])) {
         blocked = k;
         return Result::ErrorNumerical;
@@ -709,9 +713,13 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     if (synchronized && !scratch[k].contains(T, 0.0)) {
       r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
     }
-    if (is_error(r)) r = step2(d, static_cast<int>(k), t_k, profiles[k], error, found);
+    if (is_error(r)) {
+      // Explained only if nothing else works.
+      r = step2(d, static_cast<int>(k), t_k, profiles[k], synchronized ? nullptr : &error, found);
+    }
     if (is_error(r) && synchronized) {
       r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
+      if (is_error(r)) r = step2(d, static_cast<int>(k), t_k, profiles[k], &error, found);
     }
     return r;
   };
