@@ -1,8 +1,8 @@
 // No heap allocation in the per-cycle call (Drake's LimitMalloc idea): this binary links
 // tests/support/allocation_counter, which replaces the global operator new and delete with
 // counting versions, and counts the allocations inside Generator::update for recalculating,
-// sampling and error cycles, with 1 and 6 DOFs, compile-time and run-time DOF counts. The count
-// must be zero.
+// sampling and error cycles (and Trajectory::minimum_duration, which may work a minimum out),
+// with 1 and 6 DOFs, compile-time and run-time DOF counts. The count must be zero.
 
 #include <gtest/gtest.h>
 
@@ -58,14 +58,20 @@ void expect_no_allocation(L& loop) {
     loop.input.target_position[0] += 0.01;
     Result r;
     long n;
+    double minima = 0.0;
     {
       AllocationCounter c;
       r = loop.generator.update(loop.input, loop.output);
+      // The minima a synchronized calculation left unknown are worked out here.
+      for (std::size_t k = 0; k < loop.dofs; ++k) {
+        minima += loop.output.trajectory.minimum_duration(k);
+      }
       n = c.count();
     }
     ASSERT_FALSE(is_error(r)) << loop.generator.error().message;
     ASSERT_TRUE(loop.output.new_calculation);
-    EXPECT_EQ(n, 0) << "allocations in a recalculating cycle, DOFs " << loop.dofs;
+    EXPECT_TRUE(std::isfinite(minima));
+    EXPECT_EQ(n, 0) << "allocations in a recalculating cycle (and the minima), DOFs " << loop.dofs;
     loop.output.pass_to_input(loop.input);
   }
   // Sampling cycles.
