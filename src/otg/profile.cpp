@@ -38,6 +38,36 @@ State Profile::at(double t) const noexcept {
   return integrate(s, 0.0, t);
 }
 
+State Profile::at(double t, Cursor& cursor) const noexcept {
+  std::size_t i = 0;
+  State s = start_;
+  if (cursor.valid && cursor.index <= count_) {
+    // The same subtractions at(t) makes up to the cursor's segment (the integrations
+    // before it are what the cursor saves), and the same test of each segment.
+    double local = t;
+    std::size_t k = 0;
+    for (; k < cursor.index && !(local <= segments_[k].duration); ++k) {
+      local -= segments_[k].duration;
+    }
+    if (k == cursor.index) {
+      i = k;
+      s = cursor.start;
+      t = local;
+    }
+  }
+  for (; i < count_; ++i) {
+    const Segment& seg = segments_[i];
+    if (t <= seg.duration) {
+      cursor = {i, s, true};
+      return integrate(s, seg.jerk, std::max(t, 0.0));
+    }
+    s = integrate(s, seg.jerk, seg.duration);
+    t -= seg.duration;
+  }
+  cursor = {count_, s, true};
+  return integrate(s, 0.0, t);
+}
+
 State Profile::final_state() const noexcept {
   State s = start_;
   for (const Segment& seg : *this) s = integrate(s, seg.jerk, seg.duration);

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "steady/otg/profile.hpp"
 #include "steady/otg/state.hpp"
@@ -20,7 +23,7 @@ TEST(Profile, IntegrateIsExact) {
 
 TEST(Profile, PushDropsEmptySegmentsAndStopsWhenFull) {
   Profile p(State{0, 0, 0});
-  EXPECT_TRUE(p.push(0.0, 1.0));  // dropped
+  EXPECT_TRUE(p.push(0.0, 1.0));   // dropped
   EXPECT_TRUE(p.push(-1.0, 1.0));  // dropped
   EXPECT_EQ(p.size(), 0u);
   for (std::size_t i = 0; i < Profile::kCapacity; ++i) EXPECT_TRUE(p.push(1.0, 0.0));
@@ -70,6 +73,35 @@ TEST(Profile, SamplingAcrossSegmentsAndAfterTheEnd) {
   EXPECT_NEAR(h.p, 25.0 / 48.0, 1e-15);
   EXPECT_NEAR(h.v, 0.875, 1e-15);
   EXPECT_NEAR(h.a, 0.5, 1e-15);
+}
+
+// Sampling with a cursor gives at(t) bit for bit: forward in small and large steps, on
+// segment ends, past the end, and jumping back.
+TEST(Profile, CursorSamplingIsBitForBit) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> duration(0.0, 2.0), jerk(-5.0, 5.0), u(-1.0, 1.0);
+  std::size_t samples = 0;
+  for (int n = 0; n < 200; ++n) {
+    Profile p(State{u(rng), u(rng), u(rng)});
+    const int segments = 1 + static_cast<int>(rng() % Profile::kCapacity);
+    for (int i = 0; i < segments; ++i) p.push(duration(rng), jerk(rng));
+    Profile::Cursor cursor;
+    std::vector<double> times;
+    double end = 0.0;
+    for (const Segment& s : p) times.push_back(end += s.duration);  // segment ends exactly
+    for (double t = 0.0; t < end + 1.0; t += 0.001 + 0.05 * duration(rng)) times.push_back(t);
+    std::sort(times.begin(), times.end());
+    times.push_back(0.5 * end);  // back in time
+    times.push_back(end + 3.0);
+    for (const double t : times) {
+      const State a = p.at(t), b = p.at(t, cursor);
+      ASSERT_EQ(a.p, b.p) << "t " << t;
+      ASSERT_EQ(a.v, b.v) << "t " << t;
+      ASSERT_EQ(a.a, b.a) << "t " << t;
+      ++samples;
+    }
+  }
+  EXPECT_GT(samples, 10000u);
 }
 
 TEST(Profile, PositionExtremaInsideASegment) {

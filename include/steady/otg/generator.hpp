@@ -28,7 +28,12 @@ class Generator {
   Generator() requires(N != kDynamicDofs) = default;
   /// Run-time DOF count: every buffer is sized here, once.
   explicit Generator(std::size_t dofs) requires(N == kDynamicDofs)
-      : problems_(dofs), active_(dofs), scratch_(dofs), trajectory_(dofs), candidate_(dofs) {}
+      : problems_(dofs),
+        active_(dofs),
+        scratch_(dofs),
+        cursors_(dofs),
+        trajectory_(dofs),
+        candidate_(dofs) {}
 
   std::size_t dofs() const noexcept { return problems_.size(); }
 
@@ -57,12 +62,13 @@ class Generator {
       synchronization_ = input.synchronization;
       has_trajectory_ = true;
       time_ = 0.0;
+      std::fill(cursors_.begin(), cursors_.end(), Profile::Cursor{});
       output.trajectory = trajectory_;
       output.new_calculation = true;
     }
     time_ += input.cycle_time;
     for (std::size_t k = 0; k < dofs(); ++k) {
-      const State s = trajectory_.at_time(k, time_);
+      const State s = trajectory_.at_time(k, time_, cursors_[k]);
       output.new_position[k] = s.p;
       output.new_velocity[k] = s.v;
       output.new_acceleration[k] = s.a;
@@ -159,6 +165,7 @@ class Generator {
   DofArray<DofProblem, N> problems_{};  // this cycle's input, resolved
   DofArray<DofProblem, N> active_{};    // the input of the stored trajectory, advanced
   DofArray<FeasibleDurations, N> scratch_{};
+  DofArray<Profile::Cursor, N> cursors_{};  // where trajectory_ was last sampled
   Trajectory<N> trajectory_{};
   Trajectory<N> candidate_{};
   Synchronization synchronization_{Synchronization::Time};

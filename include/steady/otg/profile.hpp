@@ -50,6 +50,17 @@ class Profile {
   double duration() const noexcept;
   /// State at time t >= 0 since the start; after the end the motion goes on with zero jerk.
   State at(double t) const noexcept;
+
+  /// Where the last sample with it fell: the segment and the state at its start.
+  struct Cursor {
+    std::size_t index{0};
+    State start{};
+    bool valid{false};
+  };
+  /// at(t), bit for bit, for a caller that samples forward in time (a control loop): it
+  /// starts at the cursor's segment instead of integrating every segment before it, and
+  /// moves the cursor. An earlier t than the cursor's segment starts from the beginning.
+  State at(double t, Cursor& cursor) const noexcept;
   /// State after the last segment.
   State final_state() const noexcept;
   /// Smallest and largest position over [0, duration()] and when they occur.

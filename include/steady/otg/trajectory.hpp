@@ -37,6 +37,10 @@ class Trajectory {
 
   /// State of one DOF at time t since the start.
   State at_time(std::size_t dof, double t) const noexcept { return profiles_[dof].at(t); }
+  /// The same, sampled forward in time with a cursor per DOF (Profile::at).
+  State at_time(std::size_t dof, double t, Profile::Cursor& cursor) const noexcept {
+    return profiles_[dof].at(t, cursor);
+  }
   /// States of all DOFs at time t.
   template <class Vector>
   void at_time(double t, Vector& p, Vector& v, Vector& a) const noexcept {
