@@ -703,8 +703,10 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
         blocked = k;
         return Result::ErrorNumerical;
       }
+      scratch[k].pending.reached = true;
       return Result::Working;
     }
+    scratch[k].pending.reached = false;
     // T just past the end of one of the DOF's intervals (within the synchronization's
     // tolerance): the DOF arrives at that end, a little early. Profiles of exactly T may
     // exist there too, but only within the solver's tolerances, and re-planned every
@@ -780,7 +782,8 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
   // silent result (1e-6 relative: far outside the solver's own precision).
   for (std::size_t k = 0; k < n; ++k) {
     const DofProblem& d = problems[k];
-    if (!d.enabled) continue;
+    // A step 2 trial checked its profile more tightly already (reaches_target).
+    if (!d.enabled || (!minimum_only && scratch[k].pending.reached)) continue;
     const Profile& pr = profiles[k];
     double scale_p = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
     double scale_v = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});

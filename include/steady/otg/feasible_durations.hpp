@@ -45,6 +45,7 @@ class FeasibleDurations {
     bool minimum_only{false};  // step 1 found the minimum alone: [minimum, inf) is a guess
     bool unknown{false};       // step 1 not run: [0, inf) is a guess, estimate orders the DOFs
     double estimate{0.0};
+    bool reached{false};  // this plan's profile was checked to reach the target (step 2 trial)
   };
   Pending pending{};
 
