@@ -141,10 +141,11 @@ void with_brake(FeasibleDurations::MinimumProfile& m, const Brake& brake) noexce
 // Step 1 of one DOF: brake and feasible durations, in seconds from now, as much of them as
 // mode asks (one_dof.hpp).
 Result step1_sets(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode mode,
-                  ErrorInfo& error) noexcept {
+                  ErrorInfo& error, bool& trivial) noexcept {
   out.pending.n = 0;
   out.minimum_profile.valid = false;
   const Normalized n = normalize(d);
+  trivial = n.trivial;
   if (n.trivial) {
     out.clear();
     out.add(0.0, HUGE_VAL);
@@ -200,10 +201,11 @@ Result step1_sets(const DofProblem& d, int k, FeasibleDurations& out, detail::Se
 
 Result step1(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode mode,
              ErrorInfo& error) noexcept {
-  const Result r = step1_sets(d, k, out, mode, error);
+  bool trivial = false;
+  const Result r = step1_sets(d, k, out, mode, error, trivial);
   out.pending.unknown = false;
   // A trivial DOF's set [0, inf) is whole either way.
-  out.pending.minimum_only = mode == detail::SetMode::MinimumOnly && !normalize(d).trivial;
+  out.pending.minimum_only = mode == detail::SetMode::MinimumOnly && !trivial;
   return r;
 }
 

@@ -548,9 +548,9 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
     return !(std::abs(x.v - c.vf) <= 1e-8 * v_scale) ||
            !(std::abs(x.p - c.dp) <= 1e-8 * std::max({c.p_floor, std::abs(c.dp), p_max}));
   };
-  auto consider = [&](Segments& s) {
+  // p_end: where s ends (the plain integration's result), for the caller.
+  auto consider = [&](Segments& s, double& p_end) {
     const double gap = std::abs(s.duration() - T_hint);
-    double p_end;
     if (T_hint < 0.0 && misses(s, p_end)) return;
     Segments r;
     if (!change_reaches(c, T_hint, s, r)) return;
@@ -568,7 +568,8 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
     if (!(tau > 0.0)) continue;
     Segments s;
     s.add(tau, j);
-    consider(s);
+    double p_end;
+    consider(s, p_end);
   }
   const VelocityCase vc{c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor};
   FeasibleDurations set;
@@ -587,8 +588,12 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
       if (n <= 0 || n > 8) continue;
       Segments s;
       for (int k = 0; k < n; ++k) s.add(seg[k].duration, seg[k].jerk);
-      if (changes && i == 0 && T == set[0].lo) misses(s, changes->p_fastest);
-      consider(s);
+      double p_end = HUGE_VAL;
+      consider(s, p_end);
+      if (changes && i == 0 && T == set[0].lo) {
+        if (T_hint >= 0.0) misses(s, p_end);  // not integrated by consider then
+        changes->p_fastest = p_end;
+      }
     }
   }
   return found;
