@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "test_util.hpp"
@@ -122,6 +123,21 @@ TEST(Calculator, MinimaTheSynchronizationDoesNotNeedAreLeftUnknown) {
   ASSERT_EQ(calculate(dofs, Synchronization::None, profiles, minimum, scratch, summary, error),
             Result::Working);
   EXPECT_TRUE(near_rel(minimum[1], 4.0, kTol));
+}
+
+// minimum_duration() of a problem calculate() would reject is NaN, never a number; of a
+// disabled DOF 0.
+TEST(Calculator, MinimumDurationOfABadProblemIsNaN) {
+  DofProblem d = make_dof({0, 0, 0}, {1, 0, 0}, 1, 1, 1);
+  d.limits.j_max = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(minimum_duration(d)));
+  d.limits.j_max = -1.0;
+  EXPECT_TRUE(std::isnan(minimum_duration(d)));
+  d.limits.j_max = 1.0;
+  d.target.v = 2.0;  // outside v_max
+  EXPECT_TRUE(std::isnan(minimum_duration(d)));
+  d.enabled = false;
+  EXPECT_EQ(minimum_duration(d), 0.0);
 }
 
 TEST(Calculator, TooLittleRoom) {
