@@ -238,7 +238,8 @@ Result resolve_step1(const DofProblem& d, int k, FeasibleDurations& out, double 
 // a residue r of 1e-16 m/s^2 over a cruise of hours moves the end by micrometres. The
 // cruise's first 2^k seconds get the jerk -r / 2^k: dividing and multiplying by a power of
 // two is exact, so that sub-segment ends at a = r - r = 0 exactly.
-void make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcept {
+// Returns the final state, integrated as Profile::final_state does.
+State make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcept {
   State x = profile.start();
   for (std::size_t i = 0; i < profile.size(); ++i) {
     const Segment s = profile[i];
@@ -259,6 +260,7 @@ void make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcept
     }
     x = integrate(x, s.jerk, s.duration);
   }
+  return x;
 }
 
 // The velocity interface's long acceleration hold: its level comes out of the ramp before
@@ -266,8 +268,8 @@ void make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcept
 // of hours turns 1e-13 m/s^2 into 1e-8 m/s of final velocity. The level is corrected by the
 // final velocity's error over the hold's duration, with a short head segment of the
 // correcting jerk (a power of two long: a millionth of the hold), when that is a rounding-
-// level correction and makes the end closer.
-void make_hold_exact(Profile& profile, double vf, double a_scale, double j_max) noexcept {
+// level correction and makes the end closer. Returns the final state.
+State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max) noexcept {
   std::size_t hold = profile.size();
   for (std::size_t i = 0; i < profile.size(); ++i) {
     if (profile[i].jerk == 0.0 &&
@@ -275,17 +277,21 @@ void make_hold_exact(Profile& profile, double vf, double a_scale, double j_max) 
       hold = i;
     }
   }
-  if (hold == profile.size()) return;
+  const State end = profile.final_state();
+  if (hold == profile.size()) return end;
   const double T_h = profile[hold].duration;
-  const double error = profile.final_state().v - vf;
+  const double error = end.v - vf;
   const double da = -error / T_h;
-  if (error == 0.0 || !(std::abs(da) <= 1e-12 * a_scale) || T_h < 1.0) return;
+  if (error == 0.0 || !(std::abs(da) <= 1e-12 * a_scale) || T_h < 1.0) return end;
   const double head = std::ldexp(1.0, std::ilogb(T_h) - 20);
   const Segment fix{head, da / head};
-  if (!(std::abs(fix.jerk) <= 1e-9 * j_max)) return;
+  if (!(std::abs(fix.jerk) <= 1e-9 * j_max)) return end;
   Profile corrected = profile;
-  if (!corrected.split(hold, fix, {T_h - head, 0.0})) return;
-  if (std::abs(corrected.final_state().v - vf) < std::abs(error)) profile = corrected;
+  if (!corrected.split(hold, fix, {T_h - head, 0.0})) return end;
+  const State corrected_end = corrected.final_state();
+  if (!(std::abs(corrected_end.v - vf) < std::abs(error))) return end;
+  profile = corrected;
+  return corrected_end;
 }
 
 // Step 2 of one DOF: the profile of exactly duration T [s].
@@ -298,21 +304,18 @@ bool push_scaled(Profile& profile, const Segment* segments, int count,
   return true;
 }
 
-// The cruises or the hold made exact (above), as the interface asks.
-void finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcept {
+// The cruises or the hold made exact (above), as the interface asks. Returns the final
+// state, integrated as Profile::final_state does.
+State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcept {
   // The velocity interface's hold level is intended, however small; only the position
   // interface cruises at a = 0.
-  if (n.position) {
-    make_cruises_exact(profile, n.a_unit, n.j_unit);
-  } else {
-    make_hold_exact(profile, d.target.v, n.a_unit, n.j_unit);
-  }
+  if (n.position) return make_cruises_exact(profile, n.a_unit, n.j_unit);
+  return make_hold_exact(profile, d.target.v, n.a_unit, n.j_unit);
 }
 
 // The profile ends at the target within the precision promised (the solver may accept a
 // unique velocity change a little off: position_solver.cpp).
-bool reaches_target(const DofProblem& d, const Profile& profile) noexcept {
-  const State e = profile.final_state();
+bool reaches_target(const DofProblem& d, const State& e) noexcept {
   const double scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
   return (d.interface == Interface::Velocity || std::abs(e.p - d.target.p) <= 1e-8 * scale) &&
          std::abs(e.v - d.target.v) <= 1e-8 * std::max(1.0, std::abs(d.target.v)) &&
@@ -321,13 +324,18 @@ bool reaches_target(const DofProblem& d, const Profile& profile) noexcept {
 
 // found: step 1's profile of the minimum, when T is exactly that minimum.
 // error: where a failure is explained (nullptr: a trial, whose failure needs no message;
-// formatting one costs more than the trial).
+// formatting one costs more than the trial). end (if given): the profile's final state,
+// integrated as Profile::final_state does.
 Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* error,
-             const FeasibleDurations::MinimumProfile* found = nullptr) noexcept {
+             const FeasibleDurations::MinimumProfile* found = nullptr,
+             State* end = nullptr) noexcept {
   profile.reset(d.current);
   const Normalized n = normalize(d);
+  State reached;
+  if (!end) end = &reached;
   if (n.trivial) {
     profile.push(T, 0.0);
+    *end = profile.final_state();
     return Result::Working;
   }
   if (found && found->valid) {
@@ -337,7 +345,7 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
       if (i + 1 == found->brake_n) profile.mark_brake();
     }
     if (fits) {
-      finish(profile, d, n);
+      *end = finish(profile, d, n);
       return Result::Working;
     }
     profile.reset(d.current);
@@ -349,8 +357,8 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
     Segment main[2 * Profile::kCapacity];
     const int count = detail::position_profile(position_case(n, no_brake(n)), T / n.t_unit, main);
     const bool fits = count >= 0 && push_scaled(profile, main, count, n);
-    if (fits && reaches_target(d, profile)) {
-      make_cruises_exact(profile, n.a_unit, n.j_unit);
+    if (fits && reaches_target(d, profile.final_state())) {
+      *end = make_cruises_exact(profile, n.a_unit, n.j_unit);
       return Result::Working;
     }
     profile.reset(d.current);
@@ -375,7 +383,7 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
     }
     return Result::ErrorNumerical;
   }
-  finish(profile, d, n);
+  *end = finish(profile, d, n);
   return Result::Working;
 }
 
@@ -700,8 +708,9 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     const FeasibleDurations::MinimumProfile* found =
         t_k == scratch[k].minimum() ? &scratch[k].minimum_profile : nullptr;
     if (!minimum_only && scratch[k].pending.minimum_only) {
-      if (is_error(step2(d, static_cast<int>(k), t_k, profiles[k], nullptr, found)) ||
-          !reaches_target(d, profiles[k])) {
+      State end;
+      if (is_error(step2(d, static_cast<int>(k), t_k, profiles[k], nullptr, found, &end)) ||
+          !reaches_target(d, end)) {
         blocked = k;
         return Result::ErrorNumerical;
       }

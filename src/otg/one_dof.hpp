@@ -41,10 +41,11 @@ inline int sorted_candidates(double* cand, int n) noexcept {
 
 /// The feasible set from sorted boundary candidates and a membership test for durations
 /// between them; gaps that end at or below t_from are not tested (taken as feasible: the
-/// caller looks only at durations from t_from on).
+/// caller looks only at durations from t_from on). unbounded: durations after the last
+/// candidate are known to be feasible (not tested).
 template <class Feasible>
 bool resolve_feasible_set(const double* cand, int m, Feasible&& feasible_at, FeasibleDurations& out,
-                          double t_from = -HUGE_VAL) noexcept {
+                          double t_from = -HUGE_VAL, bool unbounded = false) noexcept {
   out.clear();
   if (m == 0) return false;
   double open_lo = 0.0;
@@ -55,7 +56,8 @@ bool resolve_feasible_set(const double* cand, int m, Feasible&& feasible_at, Fea
       open = true;
     }
     const double next = i + 1 < m ? cand[i + 1] : 2.0 * cand[i] + 1.0;
-    const bool gap_feasible = next <= t_from || feasible_at(0.5 * (cand[i] + next));
+    const bool gap_feasible =
+        next <= t_from || (unbounded && i + 1 == m) || feasible_at(0.5 * (cand[i] + next));
     if (!gap_feasible) {
       if (!out.add(open_lo, cand[i])) return false;
       open = false;
@@ -70,10 +72,10 @@ bool resolve_feasible_set(const double* cand, int m, Feasible&& feasible_at, Fea
 /// Builds the feasible set from the candidate boundary durations (all roots of both
 /// extremal equations, unsorted) and a membership test for durations between them. Every
 /// candidate is itself feasible (a profile of that duration was checked), so the smallest
-/// is the minimum.
+/// is the minimum. unbounded: as for resolve_feasible_set.
 template <class Feasible>
 bool build_feasible_set(double* cand, int n, Feasible&& feasible_at, FeasibleDurations& out,
-                        SetMode mode = SetMode::Full) noexcept {
+                        SetMode mode = SetMode::Full, bool unbounded = false) noexcept {
   out.clear();
   out.pending.n = 0;
   if (n == 0) return false;
@@ -84,7 +86,7 @@ bool build_feasible_set(double* cand, int n, Feasible&& feasible_at, FeasibleDur
     out.pending.n = static_cast<std::uint8_t>(m);
     return out.add(cand[0], HUGE_VAL);
   }
-  return resolve_feasible_set(cand, m, feasible_at, out);
+  return resolve_feasible_set(cand, m, feasible_at, out, -HUGE_VAL, unbounded);
 }
 
 /// Merges u.s[ub..ue) and l.s[lb..le) (walked forward, or backward from their ends) into

@@ -179,11 +179,23 @@ void family_segments(Family f, const PositionCase& c, double x, Segments& out) n
 // The duration of a family's profile at parameter x. Monotone in x over the family's
 // range: none 2m / J plus a constant; acc0 falls (dT/da5 = 2 (a5 / a_hi - 1) / J <= 0);
 // acc1 grows (dT/da1 = 2 (1 - a1 / a_lo) / J >= 0); acc0+1 grows (dT/dt2 = 1 - a_hi / a_lo).
+// The sums of family_segments' durations, in closed form (up to rounding).
 double family_duration(Family f, const PositionCase& c, double x) noexcept {
-  if (f == Family::None) return (2.0 * x + c.af - c.a0) / c.j;  // also at the pole m = 0
-  Segments s;
-  family_segments(f, c, x, s);
-  return s.duration();
+  const double J = c.j, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
+  const double dv = c.vf - c.v0;
+  switch (f) {
+    case Family::None:  // also at the pole m = 0
+      return (2.0 * x + af - a0) / J;
+    case Family::Acc0:
+      return (2.0 * ah - a0 + af - 2.0 * x) / J +
+             (2.0 * J * dv - 2.0 * ah * ah + a0 * a0 - af * af + 2.0 * x * x) / (2.0 * J * ah);
+    case Family::Acc1:
+      return (2.0 * x - a0 + af - 2.0 * al) / J +
+             (2.0 * J * dv + a0 * a0 - af * af + 2.0 * al * al - 2.0 * x * x) / (2.0 * J * al);
+    case Family::Acc0Acc1:
+      return (2.0 * ah - a0 + af - 2.0 * al) / J + x + (acc0_acc1_rhs(c) - ah * x) / al;
+  }
+  return 0.0;
 }
 
 // The parts of [lo, hi] (at most two, ascending) where the plateau of acc0 or acc1 does not
@@ -664,9 +676,10 @@ namespace {
 // Rest-to-rest time-optimal duration over a distance D >= 0 with |v| <= v, |a| <= 1 and
 // |j| <= 1: the acceleration and the velocity limit each reached or not.
 double rest_to_rest(double D, double v) noexcept {
-  const double t = std::cbrt(0.5 * D);  // no limit reached: D = 2 t^3, T = 4 t
-  if (t <= 1.0 && t * t <= v) return 4.0 * t;
-  if (t <= 1.0 || v <= 1.0) {
+  // No limit reached: D = 2 t^3, T = 4 t, when t <= 1 and t^2 <= v (h = t^3).
+  const double h = 0.5 * D;
+  if (h <= 1.0 && h * h <= v * v * v) return 4.0 * std::cbrt(h);
+  if (h <= 1.0 || v <= 1.0) {
     // The velocity limit before (or without) the acceleration's: cruise at v.
     const double ramp = v <= 1.0 ? 2.0 * std::sqrt(v) : v + 1.0;
     if (D >= v * ramp) return D / v + ramp;

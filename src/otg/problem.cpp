@@ -30,9 +30,39 @@ bool at_rest_at_target(const DofProblem& d) {
   return same_va && d.current.p == d.target.p && d.current.v == 0.0 && d.current.a == 0.0;
 }
 
+// A position target arriving at vf with af < 0 means the velocity was vf + af^2/(2 j_max)
+// when a was 0 (vf - af^2/(2 j_max) for af > 0): false when that lies outside the velocity
+// limits; needed is that velocity.
+bool arrival_reachable(const DofProblem& d, double& needed) noexcept {
+  const Limits& l = d.limits;
+  const double peak = d.target.v + d.target.a * d.target.a / (2.0 * l.j_max);
+  const double low = d.target.v - d.target.a * d.target.a / (2.0 * l.j_max);
+  const double tol = 1e-12 * std::fmax(1.0, std::fabs(d.target.v));
+  needed = d.target.a < 0.0 ? peak : low;
+  return !((d.target.a < 0.0 && peak > l.v_max + tol) || (d.target.a > 0.0 && low < l.v_min - tol));
+}
+
+// The common case, decided without naming anything: every value finite and in its range,
+// no limit zero, the target inside the limits and reachable. validate() finds no error
+// then; otherwise it looks at each value in turn.
+bool plainly_valid(const DofProblem& d) noexcept {
+  const Limits& l = d.limits;
+  auto in_range = [](double m) { return m >= 1e-12 && m <= 1e12; };
+  const State& c = d.current;
+  if (!(std::fabs(c.p) <= 1e15 && std::fabs(c.v) <= 1e15 && std::fabs(c.a) <= 1e15)) return false;
+  if (!in_range(l.a_max) || !in_range(-l.a_min) || !in_range(l.j_max)) return false;
+  if (!(d.target.a <= l.a_max && d.target.a >= l.a_min)) return false;
+  if (d.interface == Interface::Velocity) return std::isfinite(d.target.v);
+  if (!in_range(l.v_max) || !in_range(-l.v_min) || !std::isfinite(d.target.p)) return false;
+  if (!(d.target.v <= l.v_max && d.target.v >= l.v_min)) return false;
+  double needed;
+  return arrival_reachable(d, needed);
+}
+
 }  // namespace
 
 Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
+  if (plainly_valid(d)) return Result::Working;
   const bool position = d.interface == Interface::Position;
   const Named state[] = {{"current position", d.current.p},
                          {"current velocity", d.current.v},
@@ -117,18 +147,13 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
               l.a_max);
     return Result::ErrorTargetOutsideLimits;
   }
-  if (position && !zero) {
-    // Arriving at vf with af < 0 means the velocity was vf + af^2/(2 j_max) when a was 0.
-    const double peak = d.target.v + d.target.a * d.target.a / (2.0 * l.j_max);
-    const double low = d.target.v - d.target.a * d.target.a / (2.0 * l.j_max);
-    const double tol = 1e-12 * std::fmax(1.0, std::fabs(d.target.v));
-    if ((d.target.a < 0.0 && peak > l.v_max + tol) || (d.target.a > 0.0 && low < l.v_min - tol)) {
-      set_error(error, Result::ErrorTargetUnreachable, dof, d.target.a,
-                "DOF %d: target (v %.17g, a %.17g) needs a velocity of %.17g just before, "
-                "outside [%.17g, %.17g]",
-                dof, d.target.v, d.target.a, d.target.a < 0.0 ? peak : low, l.v_min, l.v_max);
-      return Result::ErrorTargetUnreachable;
-    }
+  double needed;
+  if (position && !zero && !arrival_reachable(d, needed)) {
+    set_error(error, Result::ErrorTargetUnreachable, dof, d.target.a,
+              "DOF %d: target (v %.17g, a %.17g) needs a velocity of %.17g just before, "
+              "outside [%.17g, %.17g]",
+              dof, d.target.v, d.target.a, needed, l.v_min, l.v_max);
+    return Result::ErrorTargetUnreachable;
   }
   return Result::Working;
 }

@@ -107,8 +107,10 @@ bool velocity_feasible(const VelocityCase& c, FeasibleDurations& out, SetMode mo
     const double vu = final_velocity(c, u), vl = final_velocity(c, l);
     return vl - tol <= c.vf && c.vf <= vu + tol;
   };
+  // Every duration after the last boundary is feasible: with T the upper extremal's final
+  // velocity grows without bound (a_hi per time unit), the lower one's falls (a_lo).
   return build_feasible_set(cand, n, feasible_at, out,
-                            mode == SetMode::Deferred ? SetMode::Full : mode);
+                            mode == SetMode::Deferred ? SetMode::Full : mode, true);
 }
 
 // Step 2: ramp to a level c, hold it, ramp to af, lasting T. The final velocity
