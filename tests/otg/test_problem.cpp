@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,8 @@ bool mentions_dof(const std::string& m, int k) {
     std::size_t i = at + 3;
     while (i < m.size() && (m[i] == ' ' || m[i] == '#')) ++i;
     if (m.compare(i, number.size(), number) == 0 &&
-        (i + number.size() == m.size() || !std::isdigit(static_cast<unsigned char>(m[i + number.size()])))) {
+        (i + number.size() == m.size() ||
+         !std::isdigit(static_cast<unsigned char>(m[i + number.size()])))) {
       return true;
     }
   }
@@ -228,6 +230,76 @@ TEST(Problem, ErrorsNeverCrashOnExtremeValues) {
       }
     }
   }
+}
+
+// The rules of validate(), restated plainly: the verdict the seeded test below expects.
+bool valid_by_the_rules(const DofProblem& d) {
+  const bool position = d.interface == Interface::Position;
+  const Limits& l = d.limits;
+  auto finite = [](double x) { return std::isfinite(x); };
+  for (double x : {d.current.p, d.current.v, d.current.a}) {
+    if (!finite(x) || std::abs(x) > 1e15) return false;
+  }
+  if (!finite(d.target.v) || !finite(d.target.a) || (position && !finite(d.target.p))) return false;
+  std::vector<double> limits = {l.a_max, l.a_min, l.j_max};
+  if (position) limits.insert(limits.end(), {l.v_max, l.v_min});
+  for (double x : limits) {
+    if (!finite(x) || (x != 0.0 && (std::abs(x) < 1e-12 || std::abs(x) > 1e12))) return false;
+  }
+  if (l.a_max < 0.0 || l.a_min > 0.0 || l.j_max < 0.0) return false;
+  if (position && (l.v_max < 0.0 || l.v_min > 0.0)) return false;
+  const bool zero = l.a_max == 0.0 || l.a_min == 0.0 || l.j_max == 0.0 ||
+                    (position && l.v_max == 0.0 && l.v_min == 0.0);
+  if (zero) {
+    const bool same = d.current.v == d.target.v && d.current.a == d.target.a;
+    const bool rest =
+        position ? same && d.current.p == d.target.p && d.current.v == 0.0 && d.current.a == 0.0
+                 : same && d.current.a == 0.0;
+    if (!rest) return false;
+  }
+  if (position && (d.target.v > l.v_max || d.target.v < l.v_min)) return false;
+  if (d.target.a > l.a_max || d.target.a < l.a_min) return false;
+  if (position && !zero) {
+    const double shift = d.target.a * d.target.a / (2.0 * l.j_max);
+    const double tol = 1e-12 * std::max(1.0, std::abs(d.target.v));
+    if (d.target.a < 0.0 && d.target.v + shift > l.v_max + tol) return false;
+    if (d.target.a > 0.0 && d.target.v - shift < l.v_min - tol) return false;
+  }
+  return true;
+}
+
+TEST(Problem, VerdictFollowsTheRulesOnRandomEdgeValues) {
+  // Every field drawn from ordinary values and the edges of each rule (zero, the range
+  // limits and just beyond, NaN, Inf, huge states), several fields at a time: validate()
+  // accepts exactly what the rules accept, and an error names the DOF.
+  const double edges[] = {0.0,     1.0,    -1.0, 0.5,   -0.5,   2.0,     -2.0, 1e-12, -1e-12,
+                          9e-13,   -9e-13, 1e12, -1e12, 1.1e12, -1.1e12, 1e15, -1e15, 1.1e15,
+                          -1.1e15, kNan,   kInf, -kInf, 3.0,    -3.0,    1e-3, -1e-3};
+  std::mt19937_64 rng(20261212);
+  std::uniform_int_distribution<int> field(0, std::size(kFields) - 1),
+      edge(0, std::size(edges) - 1);
+  std::uniform_int_distribution<int> how_many(1, 3);
+  int accepted = 0, rejected = 0;
+  for (int i = 0; i < 20000; ++i) {
+    DofProblem d = make_dof({0.5, 0.2, -0.1}, {3, 0.3, 0.1}, 2, 1, 1);
+    d.interface = i % 4 == 3 ? Interface::Velocity : Interface::Position;
+    for (int m = how_many(rng); m > 0; --m) kFields[field(rng)].set(d, edges[edge(rng)]);
+    ErrorInfo e;
+    const Result r = validate(d, 4, e);
+    const bool expected = valid_by_the_rules(d);
+    ASSERT_EQ(!is_error(r), expected)
+        << to_string(r) << ": " << e.message << "\n"
+        << to_json_line("x", std::span<const DofProblem>(&d, 1), Synchronization::Time);
+    if (is_error(r)) {
+      EXPECT_TRUE(mentions_dof(lower(e.message), 4)) << e.message;
+      ++rejected;
+    } else {
+      ++accepted;
+    }
+  }
+  // Both verdicts are common, so both paths were exercised.
+  EXPECT_GT(accepted, 1000);
+  EXPECT_GT(rejected, 1000);
 }
 
 TEST(Problem, GeneratorKeepsItsLastValidOutputAfterAnError) {
