@@ -83,13 +83,17 @@ double magnitude(const double* c, double x) noexcept {
   return r;
 }
 
-// Root on [a, b] where the polynomial is monotone and f(a), f(b) differ in sign: Newton steps
-// kept inside the bracket, bisection when a step leaves it; near the root, with the curvature
-// correction (third order). Starts at the false-position point: on a monotone piece it is much
-// nearer than the midpoint when the piece is nearly linear, as most are. Stops, relative to the
-// root (a root near 0 in a wide bracket keeps its digits), when the Taylor expansion at x bounds
-// the error of the corrected step below 1e-17 of the root (a tenth of its rounding), when a
-// step is below 1e-15 of it, or when the bracket is that narrow.
+// The root in [a, b] where f(a) = fa and f(b) = fb differ in sign and f has no other root:
+// steps kept inside the bracket, bisection when a step leaves it. Far from the root,
+// Laguerre's step: where f is flat over most of the bracket (a quartic dominated by x^4
+// with its root near the end at 0), Newton's step overshoots or creeps (six steps on
+// average on the roots step 1 finds, against four). Near it, Newton's step with the
+// curvature correction (third order). Starts at the false-position point: the midpoint,
+// a little faster, left twice as many spurious roots beside touching critical points
+// (double roots) in the polynomial tests. Stops, relative to the root (a root near 0 in a
+// wide bracket keeps its digits), when the Taylor expansion at x bounds the error of the
+// corrected step below 1e-17 of the root (a tenth of its rounding), when a step is below
+// 1e-15 of it, or when the bracket is that narrow.
 template <int N>
 double bracketed_root(const double* c, double a, double b, double fa, double fb) noexcept {
   double x = a - fa * (b - a) / (fb - fa);
@@ -117,11 +121,16 @@ double bracketed_root(const double* c, double a, double b, double fa, double fb)
     const double s = -fx / t[1];  // Newton
     const double inv = 1.0 / t[1];
     const double r2 = t[2] * inv;
-    double next, error;
-    if (std::abs(r2 * s) <= 0.5) {
+    double next, error = HUGE_VAL;
+    const double as = std::abs(s);
+    if (!(std::abs(r2 * s) <= 0.5 && as <= 0.0625 * std::abs(x))) {
+      // Laguerre's step; a negative discriminant (complex roots near) leaves Newton's.
+      const double disc = (N - 1) * ((N - 1) * t[1] * t[1] - 2.0 * N * fx * t[2]);
+      next = disc >= 0.0 ? x - N * fx / (t[1] + std::copysign(std::sqrt(disc), t[1])) : x + s;
+    } else {
       // f(x + sc) = (t3 - 2 t2 r2) s^3 + t2 r2^2 s^4 + t4 sc^4 + ... with sc = s - r2 s^2.
       const double sc = s - r2 * s * s;
-      const double as = std::abs(s), asc = std::abs(sc);
+      const double asc = std::abs(sc);
       double residual =
           std::abs(2.0 * t[2] * r2) * as * as * as + std::abs(t[2] * r2 * r2) * as * as * as * as;
       double power = asc * asc;
@@ -130,13 +139,10 @@ double bracketed_root(const double* c, double a, double b, double fa, double fb)
         residual += std::abs(t[k]) * power;
       }
       next = x + sc;
-      error = 2.0 * residual * std::abs(inv);  // 2: room for f' varying over the step
-      // Only a step small against x stops: then x, next and the root are alike, and neither
-      // the rounding of s nor that of f(x) is larger than at the root.
-      if (!(as <= 0.0625 * std::abs(x))) error = HUGE_VAL;
-    } else {
-      next = x + s;
-      error = HUGE_VAL;
+      // 2: room for f' varying over the step. Only a step small against x stops (as here):
+      // then x, next and the root are alike, and neither the rounding of s nor that of f(x)
+      // is larger than at the root.
+      error = 2.0 * residual * std::abs(inv);
     }
     if (!(next > a && next < b)) {
       if (next == x) return x;  // a step below the rounding of x
