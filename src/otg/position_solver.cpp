@@ -357,7 +357,6 @@ int family_roots(const PositionCase& c, double t_from, bool minimum_only, double
       nr += real_roots(eq, pieces[i][0], pieces[i][1], xs + nr);
     }
     if (nr == 0) continue;
-    const Poly deq = eq.derivative();
     for (int r = 0; r < nr; ++r) {
       double x = xs[r];
       if (none && !(x > 0.0)) continue;  // m = 0 is the pole of the none family
@@ -374,24 +373,31 @@ int family_roots(const PositionCase& c, double t_from, bool minimum_only, double
       // (eq' ~ 0) a Newton step can go astray: keep the best iterate.
       // Far below the acceptance tolerance: a polished root stops there.
       const double good_enough = 1e-3 * p_tolerance(c, 0.0);
-      double best_x = x, best_err = HUGE_VAL;
-      for (int it = 0; it < 4; ++it) {
-        family_segments(f, c, x, s);
-        State end{0.0, c.v0, c.a0};
-        for (int i = 0; i < s.n; ++i) end = advance(end, s.s[i]);
-        const double err = end.p - c.dp;
-        if (std::abs(err) < best_err) best_x = x, best_err = std::abs(err);
-        const double slope = deq(x);
-        if (std::abs(err) <= good_enough || slope == 0.0) break;
-        const double nx = x - err * equation_scale(f, x) / slope;
-        if (!(nx >= lo && nx <= hi) || (none && !(nx > 0.0))) break;
-        x = nx;
-      }
-      x = best_x;
-      family_segments(f, c, x, s);
-      const Tolerances tol = tolerances(c, s.duration());
+      // Most roots need no polish: s (of x) is checked as it is first.
+      Tolerances tol = tolerances(c, s.duration());
       double p = 0.0, scale = 0.0;
-      if (evaluate(c, s, tol, p, &scale) && std::abs(p - c.dp) <= root_p_tolerance(c, scale)) {
+      bool ok = evaluate(c, s, tol, p, &scale);
+      if (!ok || !(std::abs(p - c.dp) <= good_enough)) {
+        const Poly deq = eq.derivative();
+        double best_x = x, best_err = HUGE_VAL;
+        for (int it = 0; it < 4; ++it) {
+          family_segments(f, c, x, s);
+          State end{0.0, c.v0, c.a0};
+          for (int i = 0; i < s.n; ++i) end = advance(end, s.s[i]);
+          const double err = end.p - c.dp;
+          if (std::abs(err) < best_err) best_x = x, best_err = std::abs(err);
+          const double slope = deq(x);
+          if (std::abs(err) <= good_enough || slope == 0.0) break;
+          const double nx = x - err * equation_scale(f, x) / slope;
+          if (!(nx >= lo && nx <= hi) || (none && !(nx > 0.0))) break;
+          x = nx;
+        }
+        x = best_x;
+        family_segments(f, c, x, s);
+        tol = tolerances(c, s.duration());
+        ok = evaluate(c, s, tol, p, &scale);
+      }
+      if (ok && std::abs(p - c.dp) <= root_p_tolerance(c, scale)) {
         const double T = s.duration();  // durations a rounding below zero clamped
         if (T < t_from) continue;
         roots[count++] = T;
