@@ -660,9 +660,11 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     if (!minimum_only && problems[k].interface == Interface::Position) {
       scratch[k].clear();
       scratch[k].add(0.0, HUGE_VAL);
-      scratch[k].pending = {};
-      scratch[k].pending.unknown = scratch[k].pending.minimum_only = true;
-      scratch[k].pending.estimate = estimated_minimum(problems[k]);
+      FeasibleDurations::Pending& pending = scratch[k].pending;
+      pending.n = 0;
+      pending.reached = false;
+      pending.unknown = pending.minimum_only = true;
+      pending.estimate = estimated_minimum(problems[k]);
       scratch[k].minimum_profile.valid = false;
       minimum_durations[k] = std::numeric_limits<double>::quiet_NaN();
       if (first == n || scratch[k].pending.estimate > scratch[first].pending.estimate) first = k;

@@ -89,38 +89,36 @@ bool build_feasible_set(double* cand, int n, Feasible&& feasible_at, FeasibleDur
   return resolve_feasible_set(cand, m, feasible_at, out, -HUGE_VAL, unbounded);
 }
 
-/// Merges u.s[ub..ue) and l.s[lb..le) (walked forward, or backward from their ends) into
-/// segments of jerk lambda*ju + (1-lambda)*jl; a list that ends first continues with zero
-/// jerk (the other's cruise). Appends to out (in walking order); returns the new count.
-inline int merge_segments(const Segments& u, int ub, int ue, const Segments& l, int lb, int le,
-                          double lambda, bool backward, Segment* out, int n) noexcept {
-  int iu = backward ? ue - 1 : ub, il = backward ? le - 1 : lb;
-  const int step = backward ? -1 : 1;
-  auto in_u = [&] { return backward ? iu >= ub : iu < ue; };
-  auto in_l = [&] { return backward ? il >= lb : il < le; };
-  double ru = in_u() ? u.s[iu].duration : 0.0, rl = in_l() ? l.s[il].duration : 0.0;
-  while (in_u() || in_l()) {
-    const double ju = in_u() ? u.s[iu].jerk : 0.0, jl = in_l() ? l.s[il].jerk : 0.0;
-    const double dt = !in_u() ? rl : !in_l() ? ru : std::min(ru, rl);
-    const double j = lambda * ju + (1.0 - lambda) * jl;
-    if (dt > 0.0) {
-      if (n > 0 && out[n - 1].jerk == j) {
-        out[n - 1].duration += dt;
-      } else {
-        out[n++] = {dt, j};
-      }
-    }
-    if (in_u()) ru -= dt;
-    if (in_l()) rl -= dt;
-    if (in_u() && ru <= 0.0) {
-      iu += step;
-      ru = in_u() ? u.s[iu].duration : 0.0;
-    }
-    if (in_l() && rl <= 0.0) {
-      il += step;
-      rl = in_l() ? l.s[il].duration : 0.0;
-    }
+/// Appends a segment of duration dt > 0 to out[0 .. n), joined to the last one when its
+/// jerk is the same.
+inline void append_joined(Segment* out, int& n, double dt, double j) noexcept {
+  if (!(dt > 0.0)) return;
+  if (n > 0 && out[n - 1].jerk == j) {
+    out[n - 1].duration += dt;
+  } else {
+    out[n++] = {dt, j};
   }
+}
+
+/// Merges u[0 .. nu) and l[0 .. nl) into segments of jerk lambda*ju + (1-lambda)*jl; the list
+/// that ends first continues with zero jerk (the other's cruise). Appends to out (joined as
+/// append_joined does); returns the new count.
+inline int merge_segments(const Segment* u, int nu, const Segment* l, int nl, double lambda,
+                          Segment* out, int n) noexcept {
+  const double mu = 1.0 - lambda;
+  int iu = 0, il = 0;
+  double ru = nu > 0 ? u[0].duration : 0.0, rl = nl > 0 ? l[0].duration : 0.0;
+  while (iu < nu && il < nl) {
+    const double dt = std::min(ru, rl);
+    append_joined(out, n, dt, lambda * u[iu].jerk + mu * l[il].jerk);
+    ru -= dt;
+    rl -= dt;
+    if (ru <= 0.0 && ++iu < nu) ru = u[iu].duration;
+    if (rl <= 0.0 && ++il < nl) rl = l[il].duration;
+  }
+  for (; iu < nu; ru = ++iu < nu ? u[iu].duration : 0.0)
+    append_joined(out, n, ru, lambda * u[iu].jerk);
+  for (; il < nl; rl = ++il < nl ? l[il].duration : 0.0) append_joined(out, n, rl, mu * l[il].jerk);
   return n;
 }
 
@@ -150,29 +148,26 @@ inline int blend(const Segments& u, const Segments& l, double lambda, Segment* o
     double pre_u = 0.0, pre_l = 0.0, post_u = 0.0, post_l = 0.0;
     for (int i = 0; i < cu; ++i) pre_u += u.s[i].duration;
     for (int i = 0; i < cl; ++i) pre_l += l.s[i].duration;
-    for (int i = cu + 1; i < u.n; ++i) post_u += u.s[i].duration;
-    for (int i = cl + 1; i < l.n; ++i) post_l += l.s[i].duration;
+    // The tails after the coasts, reversed (merged from the end).
+    Segment tail_u[8], tail_l[8];
+    const int nu = u.n - cu - 1, nl = l.n - cl - 1;
+    for (int i = 0; i < nu; ++i) tail_u[i] = u.s[u.n - 1 - i], post_u += tail_u[i].duration;
+    for (int i = 0; i < nl; ++i) tail_l[i] = l.s[l.n - 1 - i], post_l += tail_l[i].duration;
     const double middle = u.duration() - std::max(pre_u, pre_l) - std::max(post_u, post_l);
     if (middle > 0.0) {
-      int n = merge_segments(u, 0, cu, l, 0, cl, lambda, false, out, 0);
+      int n = merge_segments(u.s.data(), cu, l.s.data(), cl, lambda, out, 0);
       if (n > 0 && out[n - 1].jerk == 0.0) {
         out[n - 1].duration += middle;
       } else {
         out[n++] = {middle, 0.0};
       }
       Segment tail[16];
-      const int m = merge_segments(u, cu + 1, u.n, l, cl + 1, l.n, lambda, true, tail, 0);
-      for (int i = m - 1; i >= 0; --i) {
-        if (out[n - 1].jerk == tail[i].jerk) {
-          out[n - 1].duration += tail[i].duration;
-        } else {
-          out[n++] = tail[i];
-        }
-      }
+      const int m = merge_segments(tail_u, nu, tail_l, nl, lambda, tail, 0);
+      for (int i = m - 1; i >= 0; --i) append_joined(out, n, tail[i].duration, tail[i].jerk);
       return n;
     }
   }
-  return merge_segments(u, 0, u.n, l, 0, l.n, lambda, false, out, 0);
+  return merge_segments(u.s.data(), u.n, l.s.data(), l.n, lambda, out, 0);
 }
 
 /// The weight of the upper profile that reaches x_f, clamped to [0, 1].

@@ -650,12 +650,14 @@ struct Prepared {
   }
 
  private:
-  static constexpr Cruise kNoCruise{};
+  static const Cruise kNoCruise;
   // Left unbuilt (and unwritten) until asked for.
   mutable std::optional<Cruise> cruise_[2];
   mutable HalfDurations durations_[2];
   mutable bool known_[2]{false, false};
 };
+
+const Cruise Prepared::kNoCruise{};
 
 }  // namespace
 

@@ -5,13 +5,6 @@
 
 namespace steady::otg {
 
-bool Profile::push(double duration, double jerk) noexcept {
-  if (!(duration > 0.0)) return true;
-  if (count_ >= kCapacity) return false;
-  segments_[count_++] = {duration, jerk};
-  return true;
-}
-
 bool Profile::split(std::size_t i, const Segment& first, const Segment& second) noexcept {
   if (count_ >= kCapacity || i >= count_) return false;
   for (std::size_t k = count_; k > i + 1; --k) segments_[k] = segments_[k - 1];

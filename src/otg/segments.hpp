@@ -13,8 +13,19 @@ namespace steady::otg::detail {
 
 /// Up to 8 segments: the 7 of a full profile plus room for a degenerate split.
 struct Segments {
-  std::array<Segment, 8> s{};
+  std::array<Segment, 8> s;  // s[0 .. n) are set; the rest is not read
   int n{0};
+
+  Segments() noexcept = default;
+  // Only the segments in use are copied.
+  Segments(const Segments& o) noexcept : n(o.n) {
+    std::copy(o.s.begin(), o.s.begin() + n, s.begin());
+  }
+  Segments& operator=(const Segments& o) noexcept {
+    n = o.n;
+    std::copy(o.s.begin(), o.s.begin() + n, s.begin());
+    return *this;
+  }
 
   void add(double duration, double jerk) noexcept { s[n++] = {duration, jerk}; }
   double duration() const noexcept {

@@ -7,10 +7,11 @@
 
 namespace steady::otg {
 
-/// A closed interval of durations [lo, hi]; hi may be +infinity.
+/// A closed interval of durations [lo, hi]; hi may be +infinity. A plain aggregate, as
+/// Segment is.
 struct DurationInterval {
-  double lo{0.0};
-  double hi{0.0};
+  double lo;
+  double hi;
 };
 
 /// Feasible durations of one DOF, as a sorted union of disjoint closed intervals. The last
@@ -40,29 +41,32 @@ class FeasibleDurations {
   /// units) whose gaps are tested only when time synchronization needs them.
   struct Pending {
     static constexpr std::size_t kCapacity = 32;
-    std::array<double, kCapacity> t{};
+    std::array<double, kCapacity> t;  // t[0 .. n) are set
     std::uint8_t n{0};
     bool minimum_only{false};  // step 1 found the minimum alone: [minimum, inf) is a guess
     bool unknown{false};       // step 1 not run: [0, inf) is a guess, estimate orders the DOFs
     double estimate{0.0};
     bool reached{false};  // this plan's profile was checked to reach the target (step 2 trial)
   };
-  Pending pending{};
+  Pending pending;
 
   /// Internal to the calculator: the profile step 1 found for the minimum (in the DOF's
   /// solver units), kept when it reaches the target to step 2's precision. Step 2 asked
   /// for exactly the minimum takes it instead of solving again.
   struct MinimumProfile {
-    static constexpr std::size_t kCapacity = 10;  // 2 brake segments and 8 more
-    std::array<double, kCapacity> duration{}, jerk{};
+    static constexpr std::size_t kCapacity = 10;   // 2 brake segments and 8 more
+    std::array<double, kCapacity> duration, jerk;  // [0 .. n) are set
     std::uint8_t n{0};
     std::uint8_t brake_n{0};  // the first brake_n segments are the brake pre-profile
     bool valid{false};
   };
-  MinimumProfile minimum_profile{};
+  MinimumProfile minimum_profile;
+
+  // The arrays' entries past their counts are left unset: a set is declared on every
+  // calculation's hot path, where clearing them all cost more than the work.
 
  private:
-  std::array<DurationInterval, kCapacity> intervals_{};
+  std::array<DurationInterval, kCapacity> intervals_;
   std::uint8_t count_{0};
 };
 

@@ -32,7 +32,12 @@ class Profile {
     brake_count_ = 0;
   }
   /// Appends a segment; zero-length segments are dropped. Returns false when full.
-  bool push(double duration, double jerk) noexcept;
+  bool push(double duration, double jerk) noexcept {
+    if (!(duration > 0.0)) return true;
+    if (count_ >= kCapacity) return false;
+    segments_[count_++] = {duration, jerk};
+    return true;
+  }
   /// Replaces segment i by two (used to make accelerations exact, see calculator).
   /// Returns false when full.
   bool split(std::size_t i, const Segment& first, const Segment& second) noexcept;

@@ -10,10 +10,12 @@ struct State {
   double a{0.0};
 };
 
-/// One piece of a profile: constant jerk for a duration.
+/// One piece of a profile: constant jerk for a duration. A plain aggregate: Segment{} is
+/// zero, a default-initialized Segment is left unset (the solvers' scratch lists are not
+/// cleared on every use).
 struct Segment {
-  double duration{0.0};
-  double jerk{0.0};
+  double duration;
+  double jerk;
 };
 
 /// Exact integration of constant jerk j over time t from (p, v, a).
