@@ -202,13 +202,30 @@ double family_duration(Family f, const PositionCase& c, double x) noexcept {
 // last less than zero: acc0's plateau is (K + 2 a5^2) / (2 j a_hi), K = 2 j dv - 2 a_hi^2 +
 // a0^2 - af^2, acc1's (K' - 2 a1^2) / (2 j a_lo), K' = 2 j dv + a0^2 - af^2 + 2 a_lo^2: both
 // hold where x^2 >= r^2. The band (-r, r) left out is narrowed by far more than the rounding
-// of r (a root on its edge is where the family meets another). Other families: [lo, hi].
+// of r (a root on its edge is where the family meets another). The none family: the part
+// where its peaks keep the acceleration bounds (a1 <= a_hi, a5 >= a_lo), widened by as much.
+// Acc0+1: [lo, hi].
 int plateau_pieces(Family f, const PositionCase& c, double lo, double hi,
                    double (&pieces)[2][2]) noexcept {
   pieces[0][0] = lo;
   pieces[0][1] = hi;
-  if (f != Family::Acc0 && f != Family::Acc1) return 1;
+  if (f == Family::Acc0Acc1) return 1;
   const double J = c.j, a0 = c.a0, af = c.af, dv = c.vf - c.v0;
+  if (f == Family::None) {
+    // a1 = (m + k/m)/2 <= a_hi + w  <=>  m^2 - 2 (a_hi + w) m + k <= 0, and
+    // a5 = (k/m - m)/2 >= a_lo - w  <=>  m^2 - 2 (w - a_lo) m - k <= 0 (m > 0).
+    const double k = 0.5 * (2.0 * J * dv + a0 * a0 - af * af);
+    const double terms =
+        std::abs(2.0 * J * dv) + a0 * a0 + af * af + c.a_hi * c.a_hi + c.a_lo * c.a_lo;
+    const double w = 1e-6 * std::max(1.0, std::sqrt(terms));
+    const double h = c.a_hi + w, l = w - c.a_lo;
+    const double d1 = h * h - k, d2 = l * l + k;
+    if (!(d1 >= 0.0 && d2 >= 0.0)) return 0;
+    const double r1 = std::sqrt(d1), r2 = std::sqrt(d2);
+    pieces[0][0] = std::max({lo, h - r1, l - r2});
+    pieces[0][1] = std::min({hi, h + r1, l + r2});
+    return pieces[0][0] <= pieces[0][1] ? 1 : 0;
+  }
   const double b = f == Family::Acc0 ? c.a_hi : c.a_lo;
   const double r2 = f == Family::Acc0 ? -(2.0 * J * dv - 2.0 * b * b + a0 * a0 - af * af) / 2.0
                                       : (2.0 * J * dv + a0 * a0 - af * af + 2.0 * b * b) / 2.0;
