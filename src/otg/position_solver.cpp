@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
+#include <new>
+#include <type_traits>
 
 #include "one_dof.hpp"
 #include "polynomial.hpp"
@@ -651,7 +652,7 @@ struct Prepared {
   // them is asked for (none: an empty Cruise).
   const Cruise& halves(bool upper, double T) const noexcept {
     const int i = upper ? 0 : 1;
-    if (!cruise_[i]) {
+    if (!built_[i]) {
       const PositionCase& c = upper ? up : down;
       // A bound first: each half brings the acceleration to zero (at most j per time unit)
       // and changes the velocity at most at the larger acceleration bound.
@@ -661,17 +662,25 @@ struct Prepared {
       if (T < (1.0 - 1e-9) * bound) return kNoCruise;
       if (!known_[i]) durations_[i] = half_durations(c), known_[i] = true;
       if (T < (1.0 - 1e-9) * durations_[i].total()) return kNoCruise;
-      cruise_[i] = cruise_halves(c, durations_[i]);
+      new (&cruise_[i].value) Cruise(cruise_halves(c, durations_[i]));
+      built_[i] = true;
     }
-    return *cruise_[i];
+    return cruise_[i].value;
   }
 
  private:
   static const Cruise kNoCruise;
-  // Left unbuilt (and unwritten) until asked for.
-  mutable std::optional<Cruise> cruise_[2];
-  mutable HalfDurations durations_[2];
+  // Storage left unwritten until built (a std::optional's flags, spread between the values,
+  // had the constructor clear the whole object).
+  union Unbuilt {
+    Unbuilt() noexcept {}
+    Cruise value;
+  };
+  static_assert(std::is_trivially_destructible_v<Cruise>);
+  mutable bool built_[2]{false, false};
   mutable bool known_[2]{false, false};
+  mutable Unbuilt cruise_[2];
+  mutable HalfDurations durations_[2];
 };
 
 const Cruise Prepared::kNoCruise{};
