@@ -20,12 +20,13 @@ STEADY_OTG := $(BUILD)/apps/steady-otg/steady-otg
 # Everything the build, the tests, the demo and the fuzzer need from Debian.
 DEB_PACKAGES := g++ make cmake python3 python3-matplotlib gzip \
   nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libeigen3-dev \
-  libmujoco-dev libqhull-dev libyaml-cpp-dev liborocos-kdl-dev clang libclang-rt-14-dev clang-format
+  libmujoco-dev libqhull-dev libyaml-cpp-dev liborocos-kdl-dev clang libclang-rt-14-dev clang-format \
+  valgrind
 
 CMAKE_FLAGS ?=
 
 .PHONY: all deps build test demo bench campaign figures format clean \
-        test-release test-asan test-consumer test-fuzz
+        test-release test-asan test-memcheck test-consumer test-fuzz
 
 all: build
 
@@ -53,7 +54,7 @@ build:
 # --- make test: every step runs; the failed ones are listed at the end --------------------------
 test: deps
 	@failed=""; passed=0; start=$$SECONDS; \
-	for step in test-release test-asan test-consumer test-fuzz; do \
+	for step in test-release test-asan test-memcheck test-consumer test-fuzz; do \
 	  t0=$$SECONDS; echo "=== $$step"; \
 	  if $(MAKE) --no-print-directory $$step; then \
 	    echo "=== $$step passed ($$((SECONDS - t0)) s)"; passed=$$((passed + 1)); \
@@ -90,6 +91,23 @@ test-asan:
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(BUILD_ASAN) --output-on-failure -j$(JOBS) || status=$$?; \
 	$(call test_summaries,$(BUILD_ASAN)); exit $$status
+
+# Valgrind's memcheck on the Release build's OTG unit tests and a short property run: the
+# solvers' scratch arrays are left unset past their counts (no clearing on the hot path), and a
+# read of an unset entry is an error here (ASan does not see it). The allocation test is left
+# out (valgrind replaces the allocator it counts), and so are the two longest re-planning tests.
+MEMCHECK_TESTS := calculator generator position_solver velocity_solver feasible_durations \
+  profile brake problem polynomial checker
+MEMCHECK := valgrind -q --error-exitcode=99 --track-origins=yes
+test-memcheck: build
+	@for t in $(MEMCHECK_TESTS); do \
+	  echo "memcheck: steady_otg_test_$$t"; \
+	  $(MEMCHECK) $(BUILD)/tests/otg/steady_otg_test_$$t --gtest_brief=1 \
+	    --gtest_filter=-Generator.ReplanEveryCycleSixDofs:Generator.ReplanEveryCycleRandomProblems; \
+	done; \
+	echo "memcheck: steady_otg_test_property (20000 cases)"; \
+	$(MEMCHECK) $(BUILD)/tests/otg/steady_otg_test_property --count 20000 --seed 11 --jobs $(JOBS) \
+	  --gtest_brief=1
 
 # `cmake --install` into a temporary prefix, then a consumer project uses find_package(steady).
 test-consumer: build
