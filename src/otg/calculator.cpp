@@ -719,7 +719,6 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
       scratch[k].pending.reached = true;
       return Result::Working;
     }
-    scratch[k].pending.reached = false;
     // T just past the end of one of the DOF's intervals (within the synchronization's
     // tolerance): the DOF arrives at that end, a little early. Profiles of exactly T may
     // exist there too, but only within the solver's tolerances, and re-planned every
@@ -728,14 +727,24 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     if (synchronized && !scratch[k].contains(T, 0.0)) {
       r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
     }
+    State end;
+    bool with_end = false;  // end is the profile's final state
     if (is_error(r)) {
       // Explained only if nothing else works.
-      r = step2(d, static_cast<int>(k), t_k, profiles[k], synchronized ? nullptr : &error, found);
+      r = step2(d, static_cast<int>(k), t_k, profiles[k], synchronized ? nullptr : &error, found,
+                &end);
+      with_end = true;
     }
     if (is_error(r) && synchronized) {
       r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
-      if (is_error(r)) r = step2(d, static_cast<int>(k), t_k, profiles[k], &error, found);
+      with_end = false;
+      if (is_error(r)) {
+        r = step2(d, static_cast<int>(k), t_k, profiles[k], &error, found, &end);
+        with_end = true;
+      }
     }
+    // Checked as tightly as a trial's profile: the final check below can skip it.
+    scratch[k].pending.reached = !is_error(r) && with_end && reaches_target(d, end);
     return r;
   };
   // Every DOF: those whose minimum is unknown first, the longest estimated first (a DOF whose
@@ -795,8 +804,9 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
   // silent result (1e-6 relative: far outside the solver's own precision).
   for (std::size_t k = 0; k < n; ++k) {
     const DofProblem& d = problems[k];
-    // A step 2 trial checked its profile more tightly already (reaches_target).
-    if (!d.enabled || (!minimum_only && scratch[k].pending.reached)) continue;
+    // Profiles checked more tightly already (reaches_target: every trial's, and others' where
+    // step 2 gave the final state).
+    if (!d.enabled || scratch[k].pending.reached) continue;
     const Profile& pr = profiles[k];
     double scale_p = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
     double scale_v = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});

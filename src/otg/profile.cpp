@@ -23,42 +23,39 @@ double Profile::duration() const noexcept {
 
 State Profile::at(double t) const noexcept {
   State s = start_;
+  double t0 = 0.0;
   for (const Segment& seg : *this) {
-    if (t <= seg.duration) return integrate(s, seg.jerk, std::max(t, 0.0));
+    const double local = t - t0;
+    if (local <= seg.duration) return integrate(s, seg.jerk, std::max(local, 0.0));
     s = integrate(s, seg.jerk, seg.duration);
-    t -= seg.duration;
+    t0 += seg.duration;
   }
-  return integrate(s, 0.0, t);
+  return integrate(s, 0.0, t - t0);
 }
 
 State Profile::at(double t, Cursor& cursor) const noexcept {
   std::size_t i = 0;
   State s = start_;
-  if (cursor.valid && cursor.index <= count_) {
-    // The same subtractions at(t) makes up to the cursor's segment (the integrations
-    // before it are what the cursor saves), and the same test of each segment.
-    double local = t;
-    std::size_t k = 0;
-    for (; k < cursor.index && !(local <= segments_[k].duration); ++k) {
-      local -= segments_[k].duration;
-    }
-    if (k == cursor.index) {
-      i = k;
-      s = cursor.start;
-      t = local;
-    }
+  double t0 = 0.0;
+  // Every segment before the cursor's ended before the last t (t_last - t0_k > d_k, the
+  // test below), so also before a later t: the subtraction is monotone.
+  if (cursor.valid && cursor.index <= count_ && t >= cursor.t_last) {
+    i = cursor.index;
+    s = cursor.start;
+    t0 = cursor.t_start;
   }
   for (; i < count_; ++i) {
     const Segment& seg = segments_[i];
-    if (t <= seg.duration) {
-      cursor = {i, s, true};
-      return integrate(s, seg.jerk, std::max(t, 0.0));
+    const double local = t - t0;
+    if (local <= seg.duration) {
+      cursor = {i, t0, t, s, true};
+      return integrate(s, seg.jerk, std::max(local, 0.0));
     }
     s = integrate(s, seg.jerk, seg.duration);
-    t -= seg.duration;
+    t0 += seg.duration;
   }
-  cursor = {count_, s, true};
-  return integrate(s, 0.0, t);
+  cursor = {count_, t0, t, s, true};
+  return integrate(s, 0.0, t - t0);
 }
 
 State Profile::final_state() const noexcept {

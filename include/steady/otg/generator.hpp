@@ -6,8 +6,10 @@
 //           => (output.new_*, result)
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <utility>
 
@@ -135,19 +137,27 @@ class Generator {
     return Result::Working;
   }
 
+  // Bit for bit: a NaN never matches the (validated) stored input, and a zero of the other
+  // sign only recomputes the same trajectory. Without a branch per field: the per-cycle
+  // call compares every field of an unchanged input anyway.
   bool same_problems() const noexcept {
+    std::uint64_t diff = 0;
+    auto bits = [](double x) noexcept { return std::bit_cast<std::uint64_t>(x); };
     for (std::size_t k = 0; k < dofs(); ++k) {
       const DofProblem& a = problems_[k];
       const DofProblem& b = active_[k];
-      const bool same =
-          a.current.p == b.current.p && a.current.v == b.current.v && a.current.a == b.current.a &&
-          a.target.p == b.target.p && a.target.v == b.target.v && a.target.a == b.target.a &&
-          a.limits.v_max == b.limits.v_max && a.limits.v_min == b.limits.v_min &&
-          a.limits.a_max == b.limits.a_max && a.limits.a_min == b.limits.a_min &&
-          a.limits.j_max == b.limits.j_max && a.enabled == b.enabled && a.interface == b.interface;
-      if (!same) return false;
+      diff |= (bits(a.current.p) ^ bits(b.current.p)) | (bits(a.current.v) ^ bits(b.current.v)) |
+              (bits(a.current.a) ^ bits(b.current.a)) | (bits(a.target.p) ^ bits(b.target.p)) |
+              (bits(a.target.v) ^ bits(b.target.v)) | (bits(a.target.a) ^ bits(b.target.a)) |
+              (bits(a.limits.v_max) ^ bits(b.limits.v_max)) |
+              (bits(a.limits.v_min) ^ bits(b.limits.v_min)) |
+              (bits(a.limits.a_max) ^ bits(b.limits.a_max)) |
+              (bits(a.limits.a_min) ^ bits(b.limits.a_min)) |
+              (bits(a.limits.j_max) ^ bits(b.limits.j_max)) |
+              static_cast<std::uint64_t>(a.enabled != b.enabled) |
+              static_cast<std::uint64_t>(a.interface != b.interface);
     }
-    return true;
+    return diff == 0;
   }
 
   Result compute(Synchronization sync, Trajectory<N>& out) noexcept {

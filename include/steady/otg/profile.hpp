@@ -54,17 +54,21 @@ class Profile {
   /// Sum of the segment durations.
   double duration() const noexcept;
   /// State at time t >= 0 since the start; after the end the motion goes on with zero jerk.
+  /// Segment k is sampled at t - (d_0 + ... + d_{k-1}), the sum taken in that order.
   State at(double t) const noexcept;
 
-  /// Where the last sample with it fell: the segment and the state at its start.
+  /// Where the last sample with it fell: the segment, its start time and state, and the
+  /// time sampled.
   struct Cursor {
     std::size_t index{0};
+    double t_start{0.0};
+    double t_last{0.0};
     State start{};
     bool valid{false};
   };
-  /// at(t), bit for bit, for a caller that samples forward in time (a control loop): it
-  /// starts at the cursor's segment instead of integrating every segment before it, and
-  /// moves the cursor. An earlier t than the cursor's segment starts from the beginning.
+  /// at(t), bit for bit, for a caller that samples forward in time (a control loop): a t no
+  /// earlier than the last starts at the cursor's segment instead of integrating every
+  /// segment before it, and moves the cursor; an earlier t starts from the beginning.
   State at(double t, Cursor& cursor) const noexcept;
   /// State after the last segment.
   State final_state() const noexcept;
