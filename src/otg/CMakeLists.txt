@@ -16,3 +16,6 @@ target_include_directories(steady_otg PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(steady_otg PUBLIC cxx_std_20)
 target_link_libraries(steady_otg PRIVATE $<BUILD_INTERFACE:steady_warnings>)
+# errno is never read: sqrt compiles to the instruction alone, without a branch to the
+# library call that would set errno for a negative argument (results are unchanged).
+target_compile_options(steady_otg PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)

@@ -99,11 +99,16 @@ double bracketed_root(const double* c, double a, double b, double fa, double fb)
   double x = a - fa * (b - a) / (fb - fa);
   if (!(x > a && x < b)) x = 0.5 * (a + b);
   for (int it = 0; it < 80; ++it) {
-    // Taylor coefficients at x: f(x + s) = t[0] + t[1] s + ... + t[N] s^N.
+    // Taylor coefficients at x: f(x + s) = t[0] + t[1] s + ... + t[N] s^N. The loops are
+    // unrolled by request: left as loops, GCC 12 kept t in memory, a chain of stores and
+    // loads in every iteration (a fifth of a 1-DOF calculation's time went there).
     double t[N + 1];
     t[0] = c[N];
+#pragma GCC unroll 8
     for (int k = 1; k <= N; ++k) t[k] = 0.0;
+#pragma GCC unroll 8
     for (int i = N - 1; i >= 0; --i) {
+#pragma GCC unroll 8
       for (int k = N - i; k >= 1; --k) t[k] = t[k] * x + t[k - 1];
       t[0] = t[0] * x + c[i];
     }
@@ -178,26 +183,36 @@ inline void append_root(double x, double* roots, int& count) noexcept {
 template <int N>
 int certain_variations(const double* c, double lo, double hi, double eps) noexcept {
   // a: p(lo + w t) in powers of t, m: the same on |c| and |lo| (bounds the rounding).
+  // Unrolled for the reason bracketed_root's loops are.
   double a[N + 1], m[N + 1];
+#pragma GCC unroll 8
   for (int i = 0; i <= N; ++i) a[i] = c[i], m[i] = std::abs(c[i]);
   const double alo = std::abs(lo);
+#pragma GCC unroll 8
   for (int k = 0; k < N; ++k) {
+#pragma GCC unroll 8
     for (int i = N - 1; i >= k; --i) a[i] += lo * a[i + 1], m[i] += alo * m[i + 1];
   }
   const double w = hi - lo;
   double power = 1.0;
+#pragma GCC unroll 8
   for (int i = 0; i <= N; ++i, power *= w) a[i] *= power, m[i] *= power;
   // q(y) = sum a_i (1 + y)^(N - i): the reversed coefficients shifted by 1.
   double q[N + 1], qm[N + 1];
+#pragma GCC unroll 8
   for (int i = 0; i <= N; ++i) q[i] = a[N - i], qm[i] = m[N - i];
+#pragma GCC unroll 8
   for (int k = 0; k < N; ++k) {
+#pragma GCC unroll 8
     for (int i = N - 1; i >= k; --i) q[i] += q[i + 1], qm[i] += qm[i + 1];
   }
   // p + s eps adds s eps (1 + y)^N: s eps C(N, k) to q_k.
   int counts[2] = {0, 0};
+#pragma GCC unroll 8
   for (int side = 0; side < 2; ++side) {
     const double shift = side == 0 ? eps : -eps;
     double binomial = 1.0, previous = 0.0;
+#pragma GCC unroll 8
     for (int k = 0; k <= N; ++k) {
       const double x = q[k] + shift * binomial;
       if (!(std::abs(x) > 1e-13 * (qm[k] + eps * binomial))) return -1;
