@@ -361,18 +361,20 @@ int family_roots(const PositionCase& c, double t_from, bool minimum_only, double
     const double t_to = minimum_only ? smallest.t : HUGE_VAL;
     double pieces[2][2];
     const int n_pieces = plateau_pieces(f, c, lo, hi, pieces);
-    Poly eq;  // built for the first piece that may hold a root
-    double xs[2 * Poly::kMaxDegree];
-    int nr = 0;
+    bool searched[2] = {false, false};
     for (int i = 0; i < n_pieces; ++i) {
       const double d_lo = family_duration(f, c, pieces[i][0]);
       const double d_hi = pieces[i][1] < 1e300 ? family_duration(f, c, pieces[i][1]) : HUGE_VAL;
       const double margin = 1e-6 * std::max({1.0, std::abs(d_lo), std::abs(d_hi)});
-      if (std::max(d_lo, d_hi) < t_from - margin || std::min(d_lo, d_hi) > t_to + margin) {
-        continue;
-      }
-      if (eq.degree() == 0) eq = family_equation(f, c);
-      nr += real_roots(eq, pieces[i][0], pieces[i][1], xs + nr);
+      searched[i] =
+          !(std::max(d_lo, d_hi) < t_from - margin || std::min(d_lo, d_hi) > t_to + margin);
+    }
+    if (!searched[0] && !searched[1]) continue;
+    const Poly eq = family_equation(f, c);  // built in place (a copy of it stalled)
+    double xs[2 * Poly::kMaxDegree];
+    int nr = 0;
+    for (int i = 0; i < n_pieces; ++i) {
+      if (searched[i]) nr += real_roots(eq, pieces[i][0], pieces[i][1], xs + nr);
     }
     if (nr == 0) continue;
     for (int r = 0; r < nr; ++r) {
