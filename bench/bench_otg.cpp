@@ -3,7 +3,8 @@
 //     (non-zero v and a, current and target inside the limits), a different problem each call;
 //   * one per-cycle call that only samples (6 DOFs, output fed back as the next input).
 //
-//   (seed) => problems => time single calls => counters median_ns, p99_ns
+//   (seed) => problems => time single calls => counters median_ns, p99_ns (over all calls)
+//                                                and p99_problem_ns (over the problems' medians)
 //
 // The clock (steady_clock, ~30 ns per reading on a VM) costs as much as a sampling call: a
 // calculation is timed alone, less the median cost of reading the clock (counter clock_ns); the
@@ -50,6 +51,12 @@ double clock_overhead_ns() {
   return ns[ns.size() / 2];
 }
 
+// The q-quantile of sorted values (nearest rank).
+double percentile(const std::vector<double>& sorted, double q) {
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(sorted.size())));
+  return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
+}
+
 // Per-call times of one run; reported as counters.
 class Samples {
  public:
@@ -59,15 +66,26 @@ class Samples {
   void add(double ns) {
     if (ns_.size() < kMaxSamples) ns_.push_back(ns);
   }
-  void report(benchmark::State& state) {
+  // median_ns, p99_ns: over all calls. With problems > 0 (sample i timed problem
+  // i % problems), also p99_problem_ns: the 99th percentile over the problems of each one's
+  // median time, the tail that the input makes, without the machine's interruptions.
+  void report(benchmark::State& state, std::size_t problems = 0) {
     if (ns_.empty()) return;
+    if (problems > 0 && ns_.size() >= 8 * problems) {
+      std::vector<double> medians(problems);
+      std::vector<double> own;
+      for (std::size_t k = 0; k < problems; ++k) {
+        own.clear();
+        for (std::size_t i = k; i < ns_.size(); i += problems) own.push_back(ns_[i]);
+        std::nth_element(own.begin(), own.begin() + own.size() / 2, own.end());
+        medians[k] = own[own.size() / 2];
+      }
+      std::sort(medians.begin(), medians.end());
+      state.counters["p99_problem_ns"] = percentile(medians, 0.99);
+    }
     std::sort(ns_.begin(), ns_.end());
-    auto at = [this](double q) {
-      const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(ns_.size())));
-      return ns_[std::clamp<std::size_t>(rank, 1, ns_.size()) - 1];
-    };
-    state.counters["median_ns"] = at(0.5);
-    state.counters["p99_ns"] = at(0.99);
+    state.counters["median_ns"] = percentile(ns_, 0.5);
+    state.counters["p99_ns"] = percentile(ns_, 0.99);
   }
 
  private:
@@ -147,7 +165,7 @@ void calculate(benchmark::State& state) {
     samples.add(ns);
     if (steady::otg::is_error(result)) ++errors;
   }
-  samples.report(state);
+  samples.report(state, kProblems);
   state.counters["clock_ns"] = clock_ns;
   state.counters["errors"] = static_cast<double>(errors);
 }
