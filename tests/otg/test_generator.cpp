@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 #include <vector>
@@ -115,6 +116,80 @@ TEST(Generator, ChangedInputRecomputes) {
   in.max_jerk[0] = 1.5;
   ASSERT_EQ(g.update(in, out), Result::Working);
   EXPECT_TRUE(out.new_calculation);
+}
+
+// Every field of the input, changed alone in one DOF (the third of six), recomputes; the
+// same input fed back does not. Both DOF-count kinds, with and without the optional
+// asymmetric bounds (absent, they are the negated maxima: setting them to exactly that is no
+// change).
+template <std::size_t N>
+void every_field_counts() {
+  const std::vector<DofProblem> dofs = six_dofs(5);
+  using Field = std::function<void(InputParameters<N>&)>;
+  const std::vector<std::pair<const char*, Field>> changes = {
+      {"current_position", [](auto& in) { in.current_position[2] += 1e-9; }},
+      {"current_velocity", [](auto& in) { in.current_velocity[2] += 1e-9; }},
+      {"current_acceleration", [](auto& in) { in.current_acceleration[2] += 1e-9; }},
+      {"target_position", [](auto& in) { in.target_position[2] += 1e-9; }},
+      {"target_velocity", [](auto& in) { in.target_velocity[2] *= 0.5; }},
+      {"target_acceleration", [](auto& in) { in.target_acceleration[2] *= 0.5; }},
+      {"max_velocity", [](auto& in) { in.max_velocity[2] *= 1.5; }},
+      {"max_acceleration", [](auto& in) { in.max_acceleration[2] *= 1.5; }},
+      {"max_jerk", [](auto& in) { in.max_jerk[2] *= 1.5; }},
+      {"min_velocity",
+       [](auto& in) {
+         in.min_velocity = in.max_velocity;
+         for (double& v : *in.min_velocity) v = -v;
+         (*in.min_velocity)[2] *= 1.5;
+       }},
+      {"min_acceleration",
+       [](auto& in) {
+         in.min_acceleration = in.max_acceleration;
+         for (double& a : *in.min_acceleration) a = -a;
+         (*in.min_acceleration)[2] *= 1.5;
+       }},
+      {"enabled", [](auto& in) { in.enabled[2] = false; }},
+      {"interface", [](auto& in) { in.interface[2] = Interface::Velocity; }},
+  };
+  for (const auto& [name, change] : changes) {
+    Generator<N> g = [&] {
+      if constexpr (N == kDynamicDofs)
+        return Generator<N>(dofs.size());
+      else
+        return Generator<N>();
+    }();
+    InputParameters<N> in = make_input<N>(dofs);
+    in.min_velocity.reset();  // absent: the negated maxima
+    in.min_acceleration.reset();
+    OutputParameters<N> out = [&] {
+      if constexpr (N == kDynamicDofs)
+        return OutputParameters<N>(dofs.size());
+      else
+        return OutputParameters<N>();
+    }();
+    ASSERT_FALSE(is_error(g.update(in, out))) << name;
+    for (int i = 0; i < 3; ++i) {
+      out.pass_to_input(in);
+      ASSERT_FALSE(is_error(g.update(in, out))) << name;
+      EXPECT_FALSE(out.new_calculation) << name << ": unchanged, cycle " << i;
+    }
+    // The optional bounds given as exactly the negated maxima: the same problems.
+    out.pass_to_input(in);
+    InputParameters<N> same = in;
+    same.min_velocity = in.max_velocity;
+    for (double& v : *same.min_velocity) v = -v;
+    ASSERT_FALSE(is_error(g.update(same, out))) << name;
+    EXPECT_FALSE(out.new_calculation) << name << ": explicit symmetric bounds";
+    out.pass_to_input(in);
+    change(in);
+    ASSERT_FALSE(is_error(g.update(in, out))) << name;
+    EXPECT_TRUE(out.new_calculation) << name << " changed alone";
+  }
+}
+
+TEST(Generator, EveryInputFieldCountsAsAChange) {
+  every_field_counts<6>();
+  every_field_counts<kDynamicDofs>();
 }
 
 template <std::size_t N>

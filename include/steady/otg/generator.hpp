@@ -43,16 +43,18 @@ class Generator {
   Result update(const InputParameters<N>& input, OutputParameters<N>& output) noexcept {
     output.new_calculation = false;
     output.calculation_duration_us = 0.0;
-    Result r = load(input);
+    Result r = check_sizes(input);
     if (is_error(r)) return r;
     if (!(input.cycle_time > 0.0) || !(input.cycle_time < 1e300)) {
       set_error(error_, Result::ErrorInvalidCycleTime, -1, input.cycle_time,
                 "cycle time %.17g s must be positive and finite", input.cycle_time);
       return Result::ErrorInvalidCycleTime;
     }
+    // The input is compared where it is; it is copied only when it changed.
     const bool changed =
-        !has_trajectory_ || synchronization_ != input.synchronization || !same_problems();
+        !has_trajectory_ || synchronization_ != input.synchronization || !same_input(input);
     if (changed) {
+      copy_input(input);
       const auto start = std::chrono::steady_clock::now();
       r = compute(input.synchronization, candidate_);
       const auto stop = std::chrono::steady_clock::now();
@@ -83,8 +85,9 @@ class Generator {
 
   /// One calculation without the cycle bookkeeping (batch tools, planning).
   Result calculate(const InputParameters<N>& input, Trajectory<N>& trajectory) noexcept {
-    const Result r = load(input);
+    const Result r = check_sizes(input);
     if (is_error(r)) return r;
+    copy_input(input);
     return compute(input.synchronization, trajectory);
   }
 
@@ -92,7 +95,7 @@ class Generator {
   const ErrorInfo& error() const noexcept { return error_; }
 
  private:
-  Result load(const InputParameters<N>& in) noexcept {
+  Result check_sizes(const InputParameters<N>& in) noexcept {
     const std::size_t n = in.current_position.size();
     if (n > dofs()) {
       set_error(error_, Result::ErrorCapacity, -1, static_cast<double>(n),
@@ -119,10 +122,15 @@ class Generator {
         return Result::ErrorSizeMismatch;
       }
     }
+    return Result::Working;
+  }
+
+  // The input resolved into problems_ (sizes checked).
+  void copy_input(const InputParameters<N>& in) noexcept {
     // Pointers taken once: g++ 12 warns (falsely, bug 80635) on optional access in the loop.
     const auto* min_v = in.min_velocity ? &*in.min_velocity : nullptr;
     const auto* min_a = in.min_acceleration ? &*in.min_acceleration : nullptr;
-    for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t k = 0; k < dofs(); ++k) {
       DofProblem& d = problems_[k];
       d.current = {in.current_position[k], in.current_velocity[k], in.current_acceleration[k]};
       d.target = {in.target_position[k], in.target_velocity[k], in.target_acceleration[k]};
@@ -134,28 +142,34 @@ class Generator {
       d.enabled = in.enabled[k];
       d.interface = in.interface[k];
     }
-    return Result::Working;
   }
 
-  // Bit for bit: a NaN never matches the (validated) stored input, and a zero of the other
-  // sign only recomputes the same trajectory. Without a branch per field: the per-cycle
-  // call compares every field of an unchanged input anyway.
-  bool same_problems() const noexcept {
+  // The input (sizes checked) is the stored trajectory's, advanced to now. Bit for bit: a NaN
+  // never matches the (validated) stored input, and a zero of the other sign only recomputes
+  // the same trajectory. Without a branch per field: an unchanged input, the per-cycle case,
+  // has every field compared anyway.
+  bool same_input(const InputParameters<N>& in) const noexcept {
+    const auto* min_v = in.min_velocity ? &*in.min_velocity : nullptr;
+    const auto* min_a = in.min_acceleration ? &*in.min_acceleration : nullptr;
     std::uint64_t diff = 0;
-    auto bits = [](double x) noexcept { return std::bit_cast<std::uint64_t>(x); };
+    auto differ = [](double x, double y) noexcept {
+      return std::bit_cast<std::uint64_t>(x) ^ std::bit_cast<std::uint64_t>(y);
+    };
     for (std::size_t k = 0; k < dofs(); ++k) {
-      const DofProblem& a = problems_[k];
       const DofProblem& b = active_[k];
-      diff |= (bits(a.current.p) ^ bits(b.current.p)) | (bits(a.current.v) ^ bits(b.current.v)) |
-              (bits(a.current.a) ^ bits(b.current.a)) | (bits(a.target.p) ^ bits(b.target.p)) |
-              (bits(a.target.v) ^ bits(b.target.v)) | (bits(a.target.a) ^ bits(b.target.a)) |
-              (bits(a.limits.v_max) ^ bits(b.limits.v_max)) |
-              (bits(a.limits.v_min) ^ bits(b.limits.v_min)) |
-              (bits(a.limits.a_max) ^ bits(b.limits.a_max)) |
-              (bits(a.limits.a_min) ^ bits(b.limits.a_min)) |
-              (bits(a.limits.j_max) ^ bits(b.limits.j_max)) |
-              static_cast<std::uint64_t>(a.enabled != b.enabled) |
-              static_cast<std::uint64_t>(a.interface != b.interface);
+      const double v_min = min_v ? (*min_v)[k] : -in.max_velocity[k];
+      const double a_min = min_a ? (*min_a)[k] : -in.max_acceleration[k];
+      diff |= differ(in.current_position[k], b.current.p) |
+              differ(in.current_velocity[k], b.current.v) |
+              differ(in.current_acceleration[k], b.current.a) |
+              differ(in.target_position[k], b.target.p) |
+              differ(in.target_velocity[k], b.target.v) |
+              differ(in.target_acceleration[k], b.target.a) |
+              differ(in.max_velocity[k], b.limits.v_max) | differ(v_min, b.limits.v_min) |
+              differ(in.max_acceleration[k], b.limits.a_max) | differ(a_min, b.limits.a_min) |
+              differ(in.max_jerk[k], b.limits.j_max) |
+              static_cast<std::uint64_t>(static_cast<bool>(in.enabled[k]) != b.enabled) |
+              static_cast<std::uint64_t>(in.interface[k] != b.interface);
     }
     return diff == 0;
   }
