@@ -294,6 +294,56 @@ State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max)
   return corrected_end;
 }
 
+// The position interface's long cruise: the segments in SI carry the rounding of the
+// velocities their ramps pass through (1e-16 of them), and a cruise multiplies the error of
+// its velocity into the final position: 1e-14 m/s over 1e6 s is 1e-8 m. When the profile,
+// integrated as every consumer does, misses p_target, the velocity of the longest cruise is
+// corrected by the miss over the time from there to the end, with a pulse at the cruise's
+// start: jerk +jc then -jc, each for a power of two tau (a millionth of the cruise), so that
+// the second segment undoes the first's acceleration exactly. A cruise is a zero-jerk
+// segment entered at a = 0 exactly (make_cruises_exact), not an acceleration plateau. Only a
+// rounding-level correction is made (below 1e-12 of v_scale, the acceleration it passes
+// through below 1e-12 of a_scale, |jc| below 1e-9 j_max), and only when it brings the end
+// closer. Takes and returns the final state.
+State make_position_exact(Profile& profile, const State& end, double p_target, double v_scale,
+                          double a_scale, double j_max) noexcept {
+  const double error = end.p - p_target;
+  // Far inside the precision promised (1e-8): nothing to correct.
+  if (!(std::abs(error) > 1e-12 * std::max({1.0, std::abs(p_target), std::abs(end.p)}))) {
+    return end;
+  }
+  std::size_t hold = profile.size();
+  State x = profile.start();
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    if (profile[i].jerk == 0.0 && x.a == 0.0 &&
+        (hold == profile.size() || profile[i].duration > profile[hold].duration)) {
+      hold = i;
+    }
+    x = integrate(x, profile[i].jerk, profile[i].duration);
+  }
+  if (hold == profile.size() || profile[hold].duration < 1.0) return end;
+  const double T_h = profile[hold].duration;
+  const double tau = std::ldexp(1.0, std::ilogb(T_h) - 20);
+  double rest = 0.0;  // from the pulse's middle to the end
+  for (std::size_t i = hold; i < profile.size(); ++i) rest += profile[i].duration;
+  rest -= tau;
+  const double dv = -error / rest;
+  const double jc = dv / (tau * tau);
+  if (!(std::abs(dv) <= 1e-12 * v_scale) || !(std::abs(jc * tau) <= 1e-12 * a_scale) ||
+      !(std::abs(jc) <= 1e-9 * j_max)) {
+    return end;
+  }
+  Profile corrected = profile;
+  if (!corrected.split(hold, {tau, jc}, {T_h - tau, 0.0}) ||
+      !corrected.split(hold + 1, {tau, -jc}, {T_h - 2.0 * tau, 0.0})) {
+    return end;
+  }
+  const State corrected_end = corrected.final_state();
+  if (!(std::abs(corrected_end.p - p_target) < std::abs(error))) return end;
+  profile = corrected;
+  return corrected_end;
+}
+
 // Step 2 of one DOF: the profile of exactly duration T [s].
 // Appends normalized segments in SI units; false when the profile is full.
 bool push_scaled(Profile& profile, const Segment* segments, int count,
@@ -306,11 +356,21 @@ bool push_scaled(Profile& profile, const Segment* segments, int count,
 
 // The cruises or the hold made exact (above), as the interface asks. Returns the final
 // state, integrated as Profile::final_state does.
-State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcept {
+State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max) noexcept {
   // The velocity interface's hold level is intended, however small; only the position
   // interface cruises at a = 0.
-  if (n.position) return make_cruises_exact(profile, n.a_unit, n.j_unit);
-  return make_hold_exact(profile, d.target.v, n.a_unit, n.j_unit);
+  if (d.interface == Interface::Position) {
+    const Limits& l = d.limits;
+    const double v_scale =
+        std::max({1.0, std::abs(d.current.v), std::abs(d.target.v), l.v_max, -l.v_min});
+    return make_position_exact(profile, make_cruises_exact(profile, a_scale, j_max), d.target.p,
+                               v_scale, a_scale, j_max);
+  }
+  return make_hold_exact(profile, d.target.v, a_scale, j_max);
+}
+
+State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcept {
+  return finish(profile, d, n.a_unit, n.j_unit);
 }
 
 // The profile ends at the target within the precision promised (the solver may accept a
@@ -358,7 +418,7 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
     const int count = detail::position_profile(position_case(n, no_brake(n)), T / n.t_unit, main);
     const bool fits = count >= 0 && push_scaled(profile, main, count, n);
     if (fits && reaches_target(d, profile.final_state())) {
-      *end = make_cruises_exact(profile, n.a_unit, n.j_unit);
+      *end = finish(profile, d, n);
       return Result::Working;
     }
     profile.reset(d.current);
@@ -476,7 +536,8 @@ bool scaled_profile(const Profile& ref, const DofProblem& d, double ratio, Profi
     if (!out.push(s.duration, j)) return false;
     x = y;
   }
-  return true;
+  // Scaled jerks round differently: the cruises and the end made exact again, and checked.
+  return reaches_target(d, finish(out, d, std::max(l.a_max, -l.a_min), l.j_max));
 }
 
 // Writes path (a profile of the reference DOF) scaled to every enabled DOF, if every

@@ -10,9 +10,11 @@
 //     the largest minimum, some DOF must be unable to reach the durations in between (checked
 //     with the feasibility probe of test_util.hpp);
 //   * phase synchronization of collinear in-limit states moves on a straight line.
-// Case i of a test uses std::mt19937_64 seeded with (test seed + i), so that a failure is
-// reproducible: it is printed with its seed, index and the full input as a batch-format JSON
-// line (`steady-otg batch` reads it; add it to data/property_regressions.jsonl to keep it).
+// Case i of a test uses std::mt19937_64 seeded with case_seed(test seed, i), a mix of both, so
+// that a failure is reproducible: it is printed with its seed, index and the full input as a
+// batch-format JSON line (`steady-otg batch` reads it; add it to
+// data/property_regressions.jsonl to keep it). Seeds a few apart draw different cases (with
+// seed + i they drew the same ones, shifted).
 //
 // Count: `--count N` or STEADY_PROPERTY_COUNT=N is the total number of trajectories over all
 // property tests of the run (each test takes its share, see kTests), default kDefaultCount.
@@ -67,6 +69,18 @@ Config g_config;
 // Random problems.
 
 using Rng = std::mt19937_64;
+
+// The seed of case i of a test with base seed s: s + (i + 1) times the golden ratio's 64-bit
+// fraction, through SplitMix64's finalizer (a bijection). Two pairs (s, i) collide only when
+// s1 - s2 = 0x9E37...7C15 (i2 - i1) modulo 2^64, and for index differences up to 1e9 that
+// product is at least 1.2e10 away from zero (checked by enumeration): seeds closer than that,
+// as all of these are, never draw the same case.
+std::uint64_t case_seed(std::uint64_t s, std::uint64_t i) {
+  std::uint64_t z = s + 0x9E3779B97F4A7C15ull * (i + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
 
 double uniform(Rng& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
@@ -639,7 +653,7 @@ void run(const TestSpec& spec, MakeCase make, Check check_one) {
       Case c;
       Rng rng;
       for (std::uint64_t i = job; i < count; i += jobs) {
-        rng.seed(seed + i);
+        rng.seed(case_seed(seed, i));
         make(rng, c);
         const std::string problems = check_one(state, c, i, tally);
         tally.cases.fetch_add(1);
@@ -846,7 +860,7 @@ TEST(Property, NeverSlowerThanABruteForceSearch) {
   std::string shown;
   Rng rng;
   for (std::uint64_t i = 0; i < count; ++i) {
-    rng.seed(seed + i);
+    rng.seed(case_seed(seed, i));
     DofProblem d;
     random_dof(rng, d, chance(rng, 0.5) ? Start::Rest : Start::Inside, chance(rng, 0.3));
     d.target.a = 0.0;
