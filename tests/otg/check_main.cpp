@@ -123,10 +123,14 @@ int main(int argc, char** argv) {
     }
     const auto it = results.find(c.id);
     const OracleResult* r = it == results.end() ? nullptr : &it->second;
-    if (r == nullptr) ++missing;
-    else if (c.expect_error) ++expected_errors;
-    else if (r->result == "ok") ++ok;
-    else ++failed;
+    if (r == nullptr)
+      ++missing;
+    else if (c.expect_error)
+      ++expected_errors;
+    else if (r->result == "ok")
+      ++ok;
+    else
+      ++failed;
     const auto verdict = steady::otg::testing::check_oracle_case(c, r, duration_tol, options);
     worst_final = std::max(worst_final, verdict.report.worst_final_error);
     if (verdict.gap) {
@@ -141,11 +145,12 @@ int main(int argc, char** argv) {
       }
     }
   }
-  std::printf("cases %zu: ok %zu, failed %zu, missing %zu, expected errors %zu, slower than "
-              "reference %zu, faster than reference %zu, worst relative duration gap %.3g, "
-              "worst final error %.3g\n",
-              case_lines.size(), ok, failed, missing, expected_errors, slower, faster, worst_gap,
-              worst_final);
+  std::printf(
+      "cases %zu: ok %zu, failed %zu, missing %zu, expected errors %zu, slower than "
+      "reference %zu, faster than reference %zu, worst relative duration gap %.3g, "
+      "worst final error %.3g\n",
+      case_lines.size(), ok, failed, missing, expected_errors, slower, faster, worst_gap,
+      worst_final);
   std::printf("%zu passed, %zu failed\n", case_lines.size() - bad, bad);
   return bad == 0 ? 0 : 1;
 }

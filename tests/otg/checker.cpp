@@ -125,9 +125,12 @@ const char* interface_name(Interface i) {
 
 const char* sync_name(Synchronization s) {
   switch (s) {
-    case Synchronization::Time: return "time";
-    case Synchronization::Phase: return "phase";
-    case Synchronization::None: return "none";
+    case Synchronization::Time:
+      return "time";
+    case Synchronization::Phase:
+      return "phase";
+    case Synchronization::None:
+      return "none";
   }
   return "time";
 }
@@ -219,9 +222,9 @@ Report check_motion_t(std::span<const DofProblem> problems, Synchronization sync
         }
         if (position &&
             (v_hi > l.v_max + tol_of(l.v_max, o) || v_lo < l.v_min - tol_of(l.v_min, o))) {
-          report.add(dof, fmt("segment %zu: velocity range [%.17g, %.17g] outside [%.17g, %.17g]",
-                              i, static_cast<double>(v_lo), static_cast<double>(v_hi), l.v_min,
-                              l.v_max));
+          report.add(dof,
+                     fmt("segment %zu: velocity range [%.17g, %.17g] outside [%.17g, %.17g]", i,
+                         static_cast<double>(v_lo), static_cast<double>(v_hi), l.v_min, l.v_max));
           ++reported_limit_violations;
         }
       }
@@ -240,11 +243,11 @@ Report check_motion_t(std::span<const DofProblem> problems, Synchronization sync
     const double ea = static_cast<double>(std::abs(s.a - Real(d.target.a)) / scale_a);
     report.worst_final_error = std::max({report.worst_final_error, ep, ev, ea});
     if (ep > o.final_pv_tol || ev > o.final_pv_tol || ea > o.final_a_tol) {
-      report.add(dof, fmt("final state (%.17g, %.17g, %.17g), target (%.17g, %.17g, %.17g): "
-                          "off by (p %.3g, v %.3g, a %.3g) relative",
-                          static_cast<double>(s.p), static_cast<double>(s.v),
-                          static_cast<double>(s.a), d.target.p, d.target.v, d.target.a, ep, ev,
-                          ea));
+      report.add(dof,
+                 fmt("final state (%.17g, %.17g, %.17g), target (%.17g, %.17g, %.17g): "
+                     "off by (p %.3g, v %.3g, a %.3g) relative",
+                     static_cast<double>(s.p), static_cast<double>(s.v), static_cast<double>(s.a),
+                     d.target.p, d.target.v, d.target.a, ep, ev, ea));
     }
   }
 
@@ -255,8 +258,8 @@ Report check_motion_t(std::span<const DofProblem> problems, Synchronization sync
   report.segments_duration = longest;
   if (!std::isfinite(reported_duration) ||
       std::abs(reported_duration - longest) > o.sync_tol * std::max(1.0, longest)) {
-    report.add(-1, fmt("reported duration %.17g but the segments last %.17g", reported_duration,
-                       longest));
+    report.add(
+        -1, fmt("reported duration %.17g but the segments last %.17g", reported_duration, longest));
   }
   if (!any_enabled) return report;
   const double tol = o.sync_tol * std::max(1.0, reported_duration);
@@ -274,14 +277,14 @@ Report check_motion_t(std::span<const DofProblem> problems, Synchronization sync
     }
     if (d.interface == Interface::Position || o.sync_velocity_dofs) {
       if (std::abs(end_time[k] - reported_duration) > tol) {
-        report.add(dof, fmt("%s-synchronized %s DOF ends at %.17g, the trajectory at %.17g",
-                            sync_name(sync), interface_name(d.interface), end_time[k],
-                            reported_duration));
+        report.add(
+            dof, fmt("%s-synchronized %s DOF ends at %.17g, the trajectory at %.17g",
+                     sync_name(sync), interface_name(d.interface), end_time[k], reported_duration));
       }
     }
     if (t_min && *t_min > reported_duration + tol) {
-      report.add(dof, fmt("minimum duration %.17g exceeds the synchronized duration %.17g",
-                          *t_min, reported_duration));
+      report.add(dof, fmt("minimum duration %.17g exceeds the synchronized duration %.17g", *t_min,
+                          reported_duration));
     }
   }
   return report;
@@ -348,11 +351,11 @@ Report check_profiles_t(std::span<const DofProblem> problems, Synchronization sy
       if (std::abs(got.p - e.p) > o.sample_tol * scale_p + scale_v * dt ||
           std::abs(got.v - e.v) > o.sample_tol * scale_v + scale_a * dt ||
           std::abs(got.a - e.a) > o.sample_tol * scale_a + j_abs * dt) {
-        report.add(dof, fmt("%sstate at t = %.17g is (%.17g, %.17g, %.17g), the integrated "
-                            "segments give (%.17g, %.17g, %.17g)",
-                            d.enabled ? "sampled " : "disabled, sampled ", times[i], got.p, got.v,
-                            got.a, static_cast<double>(e.p), static_cast<double>(e.v),
-                            static_cast<double>(e.a)));
+        report.add(
+            dof, fmt("%sstate at t = %.17g is (%.17g, %.17g, %.17g), the integrated "
+                     "segments give (%.17g, %.17g, %.17g)",
+                     d.enabled ? "sampled " : "disabled, sampled ", times[i], got.p, got.v, got.a,
+                     static_cast<double>(e.p), static_cast<double>(e.v), static_cast<double>(e.a)));
         break;
       }
     }
@@ -374,8 +377,8 @@ Report check_profiles_t(std::span<const DofProblem> problems, Synchronization sy
                           ex.p_min, ex.p_max, static_cast<double>(lo), static_cast<double>(hi)));
     } else if (std::abs(state_at<Real>(st, segments, ex.t_min).p - lo) > tol_p ||
                std::abs(state_at<Real>(st, segments, ex.t_max).p - hi) > tol_p) {
-      report.add(dof, fmt("position extrema times %.17g, %.17g do not hold the extrema",
-                          ex.t_min, ex.t_max));
+      report.add(dof, fmt("position extrema times %.17g, %.17g do not hold the extrema", ex.t_min,
+                          ex.t_max));
     }
   }
   return report;
@@ -499,9 +502,12 @@ bool parse_case(const std::string& line, OracleCase& out, std::string& error) {
   }
   if (const auto it = j.find("synchronization"); it != j.end()) {
     const std::string s = it->is_string() ? it->get<std::string>() : "";
-    if (s == "time") out.synchronization = Synchronization::Time;
-    else if (s == "phase") out.synchronization = Synchronization::Phase;
-    else if (s == "none") out.synchronization = Synchronization::None;
+    if (s == "time")
+      out.synchronization = Synchronization::Time;
+    else if (s == "phase")
+      out.synchronization = Synchronization::Phase;
+    else if (s == "none")
+      out.synchronization = Synchronization::None;
     else {
       error = "\"synchronization\" must be \"time\", \"phase\" or \"none\"";
       return false;
@@ -509,7 +515,8 @@ bool parse_case(const std::string& line, OracleCase& out, std::string& error) {
   }
   std::vector<bool> enabled(n, true);
   if (const auto it = j.find("enabled"); it != j.end() && it->is_array()) {
-    for (std::size_t k = 0; k < n && k < it->size(); ++k) enabled[k] = (*it)[k].is_boolean() ? (*it)[k].get<bool>() : true;
+    for (std::size_t k = 0; k < n && k < it->size(); ++k)
+      enabled[k] = (*it)[k].is_boolean() ? (*it)[k].get<bool>() : true;
   }
   if (const auto it = j.find("expected_result"); it != j.end() && it->is_string()) {
     out.expect_error = it->get<std::string>() != "ok";
@@ -651,8 +658,9 @@ OracleVerdict check_oracle_case(const OracleCase& c, const OracleResult* result,
     const double gap = (verdict.report.segments_duration - ref) / std::max(1.0, ref);
     verdict.gap = gap;
     if (gap > duration_tol) {
-      verdict.report.add(-1, fmt("duration %.17g is longer than the reference %.17g (relative %.3g)",
-                                 verdict.report.segments_duration, ref, gap));
+      verdict.report.add(-1,
+                         fmt("duration %.17g is longer than the reference %.17g (relative %.3g)",
+                             verdict.report.segments_duration, ref, gap));
     }
   }
   return verdict;

@@ -87,8 +87,7 @@ Report check_motion(std::span<const DofProblem> problems, Synchronization synchr
 /// (Profile::at), its continuity at every segment boundary and the position extrema.
 Report check_profiles(std::span<const DofProblem> problems, Synchronization synchronization,
                       double reported_duration, std::span<const Profile* const> profiles,
-                      std::span<const double> minimum_durations,
-                      const CheckOptions& options = {});
+                      std::span<const double> minimum_durations, const CheckOptions& options = {});
 
 /// Checks a computed Trajectory.
 template <std::size_t N>
@@ -144,8 +143,8 @@ std::string to_json_line(const std::string& id, std::span<const DofProblem> prob
 /// reference within duration_tol relative to max(1, reference), then check_motion).
 struct OracleVerdict {
   Report report;
-  bool solved = false;           ///< result "ok"
-  std::optional<double> gap;     ///< (duration - reference) / max(1, reference)
+  bool solved = false;        ///< result "ok"
+  std::optional<double> gap;  ///< (duration - reference) / max(1, reference)
 };
 OracleVerdict check_oracle_case(const OracleCase& c, const OracleResult* result,
                                 double duration_tol, const CheckOptions& options = {});

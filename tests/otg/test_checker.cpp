@@ -46,16 +46,16 @@ TEST(Checker, AcceptsAValidMotion) {
 TEST(Checker, FlagsJerkAboveTheLimit) {
   std::vector<DofProblem> problems{rest_to_rest(10.0)};
   problems[0].limits.j_max = 0.999;
-  const Report r = check_motion(problems, Synchronization::Time, 8.0,
-                                std::vector<Motion>{optimal_motion()});
+  const Report r =
+      check_motion(problems, Synchronization::Time, 8.0, std::vector<Motion>{optimal_motion()});
   EXPECT_TRUE(mentions(r, "|jerk|")) << r.str();
 }
 
 TEST(Checker, FlagsVelocityAndAccelerationAboveTheLimits) {
   std::vector<DofProblem> problems{rest_to_rest(10.0)};
   problems[0].limits.v_max = 1.99;
-  Report r = check_motion(problems, Synchronization::Time, 8.0,
-                          std::vector<Motion>{optimal_motion()});
+  Report r =
+      check_motion(problems, Synchronization::Time, 8.0, std::vector<Motion>{optimal_motion()});
   EXPECT_TRUE(mentions(r, "velocity range")) << r.str();
   problems[0].limits.v_max = 2.0;
   problems[0].limits.a_min = -0.99;  // the deceleration plateau at -1 violates it
@@ -105,8 +105,8 @@ TEST(Checker, IgnoresLimitsUntilTheMotionIsInside) {
 
 TEST(Checker, FlagsAMissedTarget) {
   std::vector<DofProblem> problems{rest_to_rest(10.0 + 1e-6)};
-  Report r = check_motion(problems, Synchronization::Time, 8.0,
-                          std::vector<Motion>{optimal_motion()});
+  Report r =
+      check_motion(problems, Synchronization::Time, 8.0, std::vector<Motion>{optimal_motion()});
   EXPECT_TRUE(mentions(r, "final state")) << r.str();
   // 1e-9 off in p is within the 1e-8 (relative to 10) tolerance.
   problems[0].target.p = 10.0 + 1e-9;
@@ -121,8 +121,7 @@ TEST(Checker, FlagsAMissedTarget) {
 TEST(Checker, FlagsUnsynchronizedEnds) {
   // DOF 1 goes over 2 in 4 s (4-segment triangle, j 1): ends before DOF 0's 8 s.
   std::vector<DofProblem> problems{rest_to_rest(10.0), rest_to_rest(2.0)};
-  const std::vector<Motion> motions{optimal_motion(),
-                                    {{{1, 1}, {1, -1}, {1, -1}, {1, 1}}, 4.0}};
+  const std::vector<Motion> motions{optimal_motion(), {{{1, 1}, {1, -1}, {1, -1}, {1, 1}}, 4.0}};
   Report r = check_motion(problems, Synchronization::Time, 8.0, motions);
   EXPECT_TRUE(mentions(r, "dof 1: time-synchronized")) << r.str();
   r = check_motion(problems, Synchronization::None, 8.0, motions);

@@ -27,7 +27,7 @@ TEST(PositionSolver, RestToRestReachingVelocityAndAccelerationLimits) {
   EXPECT_TRUE(state_is(p, 0, 1.0, 1.0 / 6.0, 0.5, 1.0));
   EXPECT_TRUE(state_is(p, 0, 2.0, 7.0 / 6.0, 1.5, 1.0));
   EXPECT_TRUE(state_is(p, 0, 3.0, 3.0, 2.0, 0.0));
-  EXPECT_TRUE(state_is(p, 0, 5.0, 7.0, 2.0, 0.0));           // 3 + 2 * 2
+  EXPECT_TRUE(state_is(p, 0, 5.0, 7.0, 2.0, 0.0));                // 3 + 2 * 2
   EXPECT_TRUE(state_is(p, 0, 6.0, 10.0 - 7.0 / 6.0, 1.5, -1.0));  // mirror of t = 2
   EXPECT_TRUE(state_is(p, 0, 8.0, 10.0, 0.0, 0.0));
   const Report r = check_plan(d, p);
@@ -144,7 +144,7 @@ TEST(PositionSolver, ReachesATargetAcceleration) {
 TEST(PositionSolver, ScalesWithTheUnits) {
   // The first case in units of length L and time s: v = 2 L/s, a = L/s^2, j = L/s^3,
   // dp = 10 L. Every duration scales by s: T = 8 s; the 3-s mark is at p = 3 L, v = 2 L/s.
-  const double units[][2] = {{1e-4, 1.0}, {1e6, 1.0},   {1.0, 1e-3}, {1.0, 1e2},
+  const double units[][2] = {{1e-4, 1.0},  {1e6, 1.0}, {1.0, 1e-3}, {1.0, 1e2},
                              {1e-4, 1e-2}, {1e3, 1e2}, {1e6, 1e-1}, {1e-3, 30.0}};
   for (const auto& u : units) {
     const double L = u[0], s = u[1];
