@@ -263,6 +263,21 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcep
   return x;
 }
 
+// The longest zero-jerk segment (profile.size(): none); at_rest: only one entered at a = 0
+// exactly (a cruise, not an acceleration plateau).
+std::size_t longest_hold(const Profile& profile, bool at_rest) noexcept {
+  std::size_t hold = profile.size();
+  State x = profile.start();
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    if (profile[i].jerk == 0.0 && (!at_rest || x.a == 0.0) &&
+        (hold == profile.size() || profile[i].duration > profile[hold].duration)) {
+      hold = i;
+    }
+    if (at_rest) x = integrate(x, profile[i].jerk, profile[i].duration);
+  }
+  return hold;
+}
+
 // The velocity interface's long acceleration hold: its level comes out of the ramp before
 // it with the rounding of that ramp's larger accelerations (a - a0 = j t in SI), and a hold
 // of hours turns 1e-13 m/s^2 into 1e-8 m/s of final velocity. The level is corrected by the
@@ -270,13 +285,7 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcep
 // correcting jerk (a power of two long: a millionth of the hold), when that is a rounding-
 // level correction and makes the end closer. Returns the final state.
 State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max) noexcept {
-  std::size_t hold = profile.size();
-  for (std::size_t i = 0; i < profile.size(); ++i) {
-    if (profile[i].jerk == 0.0 &&
-        (hold == profile.size() || profile[i].duration > profile[hold].duration)) {
-      hold = i;
-    }
-  }
+  const std::size_t hold = longest_hold(profile, false);
   const State end = profile.final_state();
   if (hold == profile.size()) return end;
   const double T_h = profile[hold].duration;
@@ -312,15 +321,7 @@ State make_position_exact(Profile& profile, const State& end, double p_target, d
   if (!(std::abs(error) > 1e-12 * std::max({1.0, std::abs(p_target), std::abs(end.p)}))) {
     return end;
   }
-  std::size_t hold = profile.size();
-  State x = profile.start();
-  for (std::size_t i = 0; i < profile.size(); ++i) {
-    if (profile[i].jerk == 0.0 && x.a == 0.0 &&
-        (hold == profile.size() || profile[i].duration > profile[hold].duration)) {
-      hold = i;
-    }
-    x = integrate(x, profile[i].jerk, profile[i].duration);
-  }
+  const std::size_t hold = longest_hold(profile, true);
   if (hold == profile.size() || profile[hold].duration < 1.0) return end;
   const double T_h = profile[hold].duration;
   const double tau = std::ldexp(1.0, std::ilogb(T_h) - 20);

@@ -22,15 +22,8 @@ double Profile::duration() const noexcept {
 }
 
 State Profile::at(double t) const noexcept {
-  State s = start_;
-  double t0 = 0.0;
-  for (const Segment& seg : *this) {
-    const double local = t - t0;
-    if (local <= seg.duration) return integrate(s, seg.jerk, std::max(local, 0.0));
-    s = integrate(s, seg.jerk, seg.duration);
-    t0 += seg.duration;
-  }
-  return integrate(s, 0.0, t - t0);
+  Cursor from_start;  // invalid: the walk starts at the first segment
+  return at(t, from_start);
 }
 
 State Profile::at(double t, Cursor& cursor) const noexcept {
