@@ -610,6 +610,31 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
     consider(s, p_end);
   }
   const VelocityCase vc{c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor};
+  // Without a blocked interval the set's only finite boundary is the fastest change, whose
+  // profile is an extremal: no set to build, no profile to solve for.
+  {
+    double T;
+    Segments s;
+    if (velocity_fastest_unblocked(vc, T, s)) {
+      if (!std::isfinite(T)) return found;
+      if (changes) {
+        changes->fastest = T;
+        changes->one_interval = true;
+        if (T == 0.0) changes->p_fastest = 0.0;
+      }
+      if (!(T > 0.0) ||
+          (T_hint >= 0.0 && std::abs(T - T_hint) > 2e-7 * std::max(T, 1e6 * c.t_floor))) {
+        return found;
+      }
+      double p_end = HUGE_VAL;
+      consider(s, p_end);
+      if (changes) {
+        if (T_hint >= 0.0) misses(s, p_end);  // not integrated by consider then
+        changes->p_fastest = p_end;
+      }
+      return found;
+    }
+  }
   FeasibleDurations set;
   if (!velocity_feasible(vc, set)) return found;
   if (changes) {

@@ -80,10 +80,19 @@ bool velocity_extremal(const VelocityCase& c, double T, bool upper, Segments& ou
   return true;
 }
 
-bool velocity_feasible(const VelocityCase& c, FeasibleDurations& out, SetMode mode) noexcept {
-  double cand[24];  // at most 7 used; room keeps GCC's bounds analysis of std::sort quiet
+namespace {
+
+// What a boundary candidate of the feasible set is: a root of the upper or the lower
+// extremal's equation, the start's own full-jerk arc, or no motion at all.
+enum class Boundary : unsigned char { Upper, Lower, Arc, Zero };
+
+// The boundary candidates of the feasible set (unsorted, at most 8), and what each is.
+int boundary_candidates(const VelocityCase& c, double* cand, Boundary* kind) noexcept {
   int n = upper_roots(c, cand);
-  n += upper_roots(mirrored(c), cand + n);
+  std::fill(kind, kind + n, Boundary::Upper);
+  const int m = n + upper_roots(mirrored(c), cand + n);
+  std::fill(kind + n, kind + m, Boundary::Lower);
+  n = m;
   // A target on the start's own full-jerk arc is an isolated duration where the extremals
   // meet in a double root: a start a rounding off it (a state sampled off the previous plan
   // when re-planning every cycle) loses the root. The arc is tested directly, its final
@@ -94,12 +103,30 @@ bool velocity_feasible(const VelocityCase& c, FeasibleDurations& out, SetMode mo
     if (!(tau > 0.0)) continue;
     const double v_end = c.v0 + c.a0 * tau + 0.5 * j * tau * tau;
     if (std::abs(v_end - c.vf) <= 1e-11 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)})) {
+      kind[n] = Boundary::Arc;
       cand[n++] = tau;
     }
   }
   if (std::abs(c.v0 - c.vf) <= tol_for(c, 0.0) && std::abs(c.a0 - c.af) <= 1e-12) {
+    kind[n] = Boundary::Zero;
     cand[n++] = 0.0;
   }
+  return n;
+}
+
+// Unless a0 and af are both non-zero on the same side, every duration after the minimum is
+// feasible: a profile then has a = 0 somewhere (at its start, at its end, or between by
+// continuity), and a hold of any length inserted there keeps every limit and the end state.
+bool may_block(const VelocityCase& c) noexcept {
+  return (c.a0 > 0.0 && c.af > 0.0) || (c.a0 < 0.0 && c.af < 0.0);
+}
+
+}  // namespace
+
+bool velocity_feasible(const VelocityCase& c, FeasibleDurations& out, SetMode mode) noexcept {
+  double cand[24];  // at most 8 used; room keeps GCC's bounds analysis of std::sort quiet
+  Boundary kind[24];
+  const int n = boundary_candidates(c, cand, kind);
   auto feasible_at = [&c](double T) {
     const double tol = tol_for(c, T);
     Segments u, l;
@@ -108,9 +135,37 @@ bool velocity_feasible(const VelocityCase& c, FeasibleDurations& out, SetMode mo
     return vl - tol <= c.vf && c.vf <= vu + tol;
   };
   // Every duration after the last boundary is feasible: with T the upper extremal's final
-  // velocity grows without bound (a_hi per time unit), the lower one's falls (a_lo).
+  // velocity grows without bound (a_hi per time unit), the lower one's falls (a_lo). Without
+  // a possible block (may_block), so is every duration after the minimum.
+  if (!may_block(c)) mode = SetMode::MinimumOnly;
   return build_feasible_set(cand, n, feasible_at, out,
                             mode == SetMode::Deferred ? SetMode::Full : mode, true);
+}
+
+bool velocity_fastest_unblocked(const VelocityCase& c, double& T, Segments& out) noexcept {
+  out.n = 0;
+  if (may_block(c)) return false;
+  double cand[12];  // at most 8 used
+  Boundary kind[12];
+  const int n = boundary_candidates(c, cand, kind);
+  if (n == 0) {
+    T = HUGE_VAL;  // velocity_feasible finds no set either
+    return true;
+  }
+  const int best = static_cast<int>(std::min_element(cand, cand + n) - cand);
+  T = cand[best];
+  switch (kind[best]) {
+    case Boundary::Zero:
+      return true;
+    case Boundary::Arc:
+      out.add(T, c.af >= c.a0 ? c.j : -c.j);
+      return true;
+    case Boundary::Upper:
+    case Boundary::Lower:
+      if (velocity_extremal(c, T, kind[best] == Boundary::Upper, out)) return true;
+      break;
+  }
+  return false;
 }
 
 // Step 2: ramp to a level c, hold it, ramp to af, lasting T. The final velocity

@@ -23,7 +23,8 @@ struct VelocityCase {
 bool velocity_extremal(const VelocityCase& c, double T, bool upper, Segments& out) noexcept;
 
 /// Feasible durations: the minimum and the blocked intervals, as much of them as mode asks
-/// (one_dof.hpp; Deferred is Full here: the membership tests are cheap).
+/// (one_dof.hpp; Deferred is Full here: the membership tests are cheap). Unless a0 and af are
+/// both non-zero on the same side, the set is [minimum, inf) whatever mode asks.
 bool velocity_feasible(const VelocityCase& c, FeasibleDurations& out,
                        SetMode mode = SetMode::Full) noexcept;
 
@@ -39,5 +40,10 @@ bool velocity_fastest(const VelocityCase& c, Segments& out) noexcept;
 
 /// Its duration alone (HUGE_VAL if none); upper: whether it is the upper extremal.
 double velocity_fastest_duration(const VelocityCase& c, bool* upper = nullptr) noexcept;
+
+/// When no duration after the minimum can be blocked (a0 and af not both non-zero on the same
+/// side), the minimum of velocity_feasible (T; HUGE_VAL: no set) and the profile of it
+/// (empty for T = 0), without building the set; false otherwise.
+bool velocity_fastest_unblocked(const VelocityCase& c, double& T, Segments& out) noexcept;
 
 }  // namespace steady::otg::detail

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "test_util.hpp"
 
@@ -139,6 +140,45 @@ TEST(FeasibleDurations, ReportedSetAgreesWithTheProbe) {
     }
   }
   RecordProperty("gaps", gaps);
+}
+
+TEST(FeasibleDurations, VelocityChangesThroughZeroAccelerationBlockNothing) {
+  // A velocity change whose start and target accelerations are not both non-zero on the same
+  // side passes through a = 0, where a hold of any length fits: every duration after the
+  // minimum is reachable, and step 1 reports the one interval without testing gaps. Checked
+  // with the probe at random durations; the same-side cases, drawn alike, do have gaps (the
+  // count below shows the probe tells them apart).
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.2, 3.0), stretch(1.0, 4.0);
+  int same_side_gaps = 0;
+  for (int n = 0; n < 600; ++n) {
+    const double a_max = pos(rng), j = pos(rng);
+    double a0 = u(rng) * a_max, af = u(rng) * a_max;
+    const int kind = n % 4;  // a0 = 0, af = 0, opposite sides, same side
+    if (kind == 0) a0 = 0.0;
+    if (kind == 1) af = 0.0;
+    if (kind == 2 && (a0 > 0.0) == (af > 0.0)) af = -af;
+    if (kind == 3 && (a0 > 0.0) != (af > 0.0)) af = -af;
+    const DofProblem d = make_velocity_dof(u(rng) * 2.0, a0, u(rng) * 2.0, af, a_max, j);
+    const std::string json = to_json_line("v", {&d, 1}, Synchronization::Time);
+    FeasibleDurations f;
+    ErrorInfo error;
+    ASSERT_EQ(feasible_durations(d, f, error), Result::Working) << error.message << json;
+    if (kind == 3) {
+      same_side_gaps += f.size() > 1 ? 1 : 0;
+      continue;
+    }
+    ASSERT_EQ(f.size(), 1u) << json;
+    EXPECT_TRUE(std::isinf(f[0].hi)) << json;
+    for (int i = 0; i < 3; ++i) {
+      const double T = f.minimum() * stretch(rng) + 0.01;
+      Report r;
+      EXPECT_TRUE(near_rel(probe(d, T, &r), T, 1e-9)) << "T = " << T << ": " << json;
+      EXPECT_TRUE(r.ok()) << r.str() << json;
+    }
+  }
+  EXPECT_GT(same_side_gaps, 0);
+  RecordProperty("same_side_gaps", same_side_gaps);
 }
 
 }  // namespace
