@@ -78,11 +78,25 @@ detail::VelocityCase velocity_case(const Normalized& n, const State& s) noexcept
 // large acceleration near a velocity bound is such a state, and re-planning from it must
 // find that arc again. So for such a start the motion without brake is tried as well: its
 // durations join the feasible set, and step 2 prefers it.
+//
+// Only when the target can be on such an arc at all: while a > 0, P = v + a^2 / 2j (the
+// velocity reached if a fell at full jerk from now on) never decreases, its rate being
+// a (1 + jerk / j) >= 0. So from a start with P beyond v_hi, a stays positive to the end
+// (v = P > v_hi where it reached zero), and the target's own P is no smaller than the
+// start's; mirrored for a < 0 below v_lo. On the plan's last arc (jerk -j) P is constant:
+// compared with a margin far above its rounding.
 bool brake_may_be_skipped(const Normalized& n, const Brake& brake) noexcept {
   const detail::BrakeBounds& b = n.bounds;
   const State& s = n.start;
-  return n.position && brake.n > 0 && s.v <= b.v_hi && s.v >= b.v_lo && s.a <= b.a_hi &&
-         s.a >= b.a_lo;
+  if (!(n.position && brake.n > 0 && s.v <= b.v_hi && s.v >= b.v_lo && s.a <= b.a_hi &&
+        s.a >= b.a_lo)) {
+    return false;
+  }
+  const double p0 = s.v + 0.5 * s.a * std::abs(s.a), pf = n.vf + 0.5 * n.af * std::abs(n.af);
+  const double margin = 1e-6 * std::max({1.0, std::abs(p0), std::abs(pf)});
+  if (s.a > 0.0 && p0 > b.v_hi) return pf >= p0 - margin;
+  if (s.a < 0.0 && p0 < b.v_lo) return pf <= p0 + margin;
+  return true;
 }
 
 // An estimate of a position DOF's minimum duration [s] (its order among the DOFs is what

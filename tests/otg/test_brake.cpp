@@ -134,6 +134,23 @@ TEST(Brake, NotNeededWhenTheTargetComesBeforeTheOvershoot) {
   EXPECT_TRUE(r.ok()) << r.str();
 }
 
+TEST(Brake, NotNeededOnAnArcThatKeepsTheOvershootConstant) {
+  // (v 0, a 1), j 1, v_max 0.45: v + a^2/(2j) = 0.5 > 0.45, the brake's criterion. On the arc
+  // of jerk -1 that v + a^2/2 stays 0.5: after t, a = 1 - t, v = t - t^2/2. A target there
+  // is that arc, without brake, for every t before v reaches 0.45 (t = 1 - sqrt(0.1)); the
+  // solver must not rule such a target out (its v + a^2/2 equals the start's only up to
+  // rounding).
+  for (const double t : {0.05, 0.2, 0.4, 0.6}) {
+    const State end{t * t / 2.0 - t * t * t / 6.0, t - t * t / 2.0, 1.0 - t};
+    const DofProblem d = make_dof({0, 0, 1}, {end.p, end.v, end.a}, 0.45, 2, 1);
+    const Plan p = plan(d, Synchronization::None);
+    ASSERT_EQ(p.result, Result::Working) << p.error.message;
+    EXPECT_TRUE(near_rel(p.duration(), t, 1e-9)) << t << ": " << p.duration();
+    EXPECT_EQ(p.profiles[0].brake_size(), 0u) << t;
+    EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+  }
+}
+
 TEST(Brake, BothAboveTheLimits) {
   // v0 = 4 > v_max = 1 and a0 = 2 > a_max = 1, j 1. The checker verifies that once inside,
   // the limits hold; the end state is the target at rest, and no stop can be faster than the
