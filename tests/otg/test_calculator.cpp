@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "test_util.hpp"
@@ -163,6 +166,33 @@ TEST(Calculator, SynchronizedDurationSkipsABlockedInterval) {
   EXPECT_TRUE(near_rel(p.minimum[1], 2.0, 1e-12));
   const Report r = check_plan(dofs, Synchronization::Time, p);
   EXPECT_TRUE(r.ok()) << r.str();
+}
+
+TEST(Calculator, SlowCruiseAfterFastRampsEndsExactlyAtItsTarget) {
+  // DOF 1 starts at 20-40 m/s with a large acceleration bound, stops within a few
+  // centimetres and then, synchronized with DOF 0 (rest to rest over 3e5-9e5 m at 1 m/s),
+  // creeps for days at micrometres per second to a target about a metre away. The ramps'
+  // segments in SI carry about 1e-16 of 40 m/s of rounding into the creep's velocity, which
+  // its 1e6 s turn into 1e-9 m and more: the cruise's velocity is corrected at its start
+  // (calculator.cpp, make_position_exact), so the profile integrated as a consumer does ends
+  // within the promised 1e-8.
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double worst = 0.0;
+  for (int n = 0; n < 100; ++n) {
+    const double far = 3e5 + 6e5 * u(rng);
+    const double v0 = (u(rng) < 0.5 ? -1.0 : 1.0) * (20.0 + 20.0 * u(rng));
+    const double p0 = u(rng) - 0.5, pf = u(rng) - 0.5;
+    const std::vector<DofProblem> dofs{make_dof({0, 0, 0}, {far, 0, 0}, 1, 1, 1),
+                                       make_dof({p0, v0, 0}, {pf, 0, 0}, 50, 1e4, 1e6)};
+    const Plan p = plan(dofs, Synchronization::Time);
+    const std::string json = to_json_line("creep", dofs, Synchronization::Time);
+    ASSERT_EQ(p.result, Result::Working) << p.error.message << json;
+    const Report r = check_plan(dofs, Synchronization::Time, p);
+    EXPECT_TRUE(r.ok()) << r.str() << json;
+    worst = std::max(worst, std::abs(p.profiles[1].final_state().p - pf));
+  }
+  RecordProperty("worst_final_p_error", std::to_string(worst));
 }
 
 }  // namespace
