@@ -528,7 +528,10 @@ bool scaled_profile(const Profile& ref, const DofProblem& d, double ratio, Profi
   const Limits& l = d.limits;
   const bool position = d.interface == Interface::Position;
   const double tol_a = 1e-10 * std::max(l.a_max, -l.a_min);
-  const double tol_v = 1e-10 * std::max(l.v_max, -l.v_min);
+  // Each velocity bound to its own precision (floored at 1 m/s), plus the rounding of the
+  // other's magnitude.
+  const double tol_v_hi = 1e-10 * std::max(1.0, l.v_max) - 1e-14 * l.v_min;
+  const double tol_v_lo = 1e-10 * std::max(1.0, -l.v_min) + 1e-14 * l.v_max;
   out.reset(d.current);
   State x = d.current;
   for (const Segment& s : ref) {
@@ -546,7 +549,7 @@ bool scaled_profile(const Profile& ref, const DofProblem& d, double ratio, Profi
           hi = std::max(hi, vc);
         }
       }
-      if (hi > l.v_max + tol_v || lo < l.v_min - tol_v) return false;
+      if (hi > l.v_max + tol_v_hi || lo < l.v_min - tol_v_lo) return false;
     }
     if (!out.push(s.duration, j)) return false;
     x = y;

@@ -22,16 +22,20 @@ PositionCase mirrored(const PositionCase& c) noexcept {
 // at one SI unit (what the precision requirement is relative to). The position tolerance
 // comes from the profile itself (p_tolerance).
 struct Tolerances {
-  double t, v_limit, v_final, a;
+  double t, v_lo, v_hi, v_final, a;
 };
 
 Tolerances tolerances(const PositionCase& c, double T) noexcept {
-  const double v_lim = std::max({c.v_floor, std::abs(c.v_hi), std::abs(c.v_lo), std::abs(c.v0)});
+  // Each velocity bound to 1e-11 of itself, floored at one SI unit, plus the rounding of
+  // the largest velocity the motion may pass through (the other bound, the start).
+  const double v_lo = std::abs(c.v_lo), v_hi = std::abs(c.v_hi), v0 = std::abs(c.v0);
   const double v_mot = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
   // Durations a little below zero are clamped: a target on a single arc of the start's
   // motion (common when re-planning near the end) is a double root of its family, found to
   // about the square root of the rounding; the end-state checks still guard the result.
-  return {1e-8 * std::max(T, c.t_floor), 1e-11 * v_lim, 1e-9 * v_mot, 1e-11};
+  return {1e-8 * std::max(T, c.t_floor),
+          1e-11 * std::max(c.v_floor, v_lo) + 1e-14 * std::max(v_hi, v0),
+          1e-11 * std::max(c.v_floor, v_hi) + 1e-14 * std::max(v_lo, v0), 1e-9 * v_mot, 1e-11};
 }
 
 // Reaching dp within this, for a profile passing through positions up to p_scale.
@@ -60,7 +64,7 @@ double cruise_p_tolerance(const PositionCase& c, double p_scale, double cruise) 
 }
 
 Box box_for(const PositionCase& c, const Tolerances& tol) noexcept {
-  return {c.v_lo, c.v_hi, c.a_lo, c.a_hi, true, tol.v_limit, tol.a, tol.t};
+  return {c.v_lo, c.v_hi, c.a_lo, c.a_hi, true, tol.v_lo, tol.v_hi, tol.a, tol.t};
 }
 
 // Integrates and checks the limits; p_end is the displacement reached.
@@ -197,6 +201,60 @@ double family_duration(Family f, const PositionCase& c, double x) noexcept {
       return (2.0 * ah - a0 + af - 2.0 * al) / J + x + (acc0_acc1_rhs(c) - ah * x) / al;
   }
   return 0.0;
+}
+
+// Narrows a family's parameter range [lo, hi] to where its profile keeps the velocity below
+// v_hi (widened by far more than any rounding: the rest is left to evaluate). In each family
+// the velocity peaks where the acceleration falls through zero on its -j arc, and nowhere
+// else above the bound for a start inside the limits (brake.hpp) and a target in them:
+//   none    a1 -> a5 = a1 - m on that arc; when a1 > 0 > a5 the peak is
+//           v0 + (2 a1^2 - a0^2) / 2j, so a1 <= sqrt(S), S = (2 j (v_hi - v0) + a0^2) / 2,
+//           or a5 >= 0 (no crossing). In m (a1 = (m + k/m) / 2, convex with its minimum
+//           sqrt(k) at m = sqrt(k), where a5 = 0) both sets start at 0: the union is (0, U].
+//   acc1    x = a1, the same peak: x <= sqrt(S).
+//   acc0    x = a5, the peak seen from the end: vf + (2 a5^2 - af^2) / 2j when a5 < 0, so
+//           x >= -sqrt(R), R = (2 j (v_hi - vf) + af^2) / 2.
+//   acc0+1  x = t2 (at a_hi): the peak v0 + (2 a_hi^2 - a0^2) / 2j + a_hi t2 bounds t2.
+// A start at the cruise velocity limit meets the cruise family at the range's new end.
+void velocity_range(Family f, const PositionCase& c, double& lo, double& hi) noexcept {
+  const double J = c.j, a0 = c.a0, af = c.af, ah = c.a_hi;
+  const double v_hi =
+      c.v_hi + 1e-9 * std::max({c.v_floor, std::abs(c.v_hi), std::abs(c.v0), std::abs(c.vf)});
+  // Each bound is tested at the range's end first: most ranges keep it, without a root taken.
+  switch (f) {
+    case Family::None: {
+      const double S = std::max(0.5 * (2.0 * J * (v_hi - c.v0) + a0 * a0), 0.0);
+      const double w = 1e-6 * std::max({1.0, ah, S});
+      const double k = 0.5 * (2.0 * J * (c.vf - c.v0) + a0 * a0 - af * af);
+      const double a1 = 0.5 * (hi + k / hi), a5 = a1 - hi;
+      if (!(hi > 0.0) || !(a1 > 0.0) || a1 * a1 <= S || a5 >= -w) return;
+      const double hv = std::sqrt(S) + w;
+      double U = 0.0;
+      if (hv * hv - k >= 0.0) U = hv + std::sqrt(hv * hv - k);          // a1 <= hv
+      if (w * w + k >= 0.0) U = std::max(U, w + std::sqrt(w * w + k));  // a5 >= -w
+      hi = std::min(hi, U);
+      return;
+    }
+    case Family::Acc1: {
+      const double S = 0.5 * (2.0 * J * (v_hi - c.v0) + a0 * a0);
+      const double w = 1e-6 * std::max({1.0, ah, S});
+      if (!(hi > 0.0) || hi * hi <= S) return;
+      hi = std::min(hi, std::sqrt(std::max(S, 0.0)) + w);
+      return;
+    }
+    case Family::Acc0: {
+      const double R = 0.5 * (2.0 * J * (v_hi - c.vf) + af * af);
+      const double w = 1e-6 * std::max({1.0, ah, R});
+      if (!(lo < 0.0) || lo * lo <= R) return;
+      lo = std::max(lo, -std::sqrt(std::max(R, 0.0)) - w);
+      return;
+    }
+    case Family::Acc0Acc1: {
+      const double t2 = (v_hi - c.v0 - (2.0 * ah * ah - a0 * a0) / (2.0 * J)) / ah;
+      hi = std::min(hi, t2 + 1e-6 * std::max(1.0, std::abs(t2)));
+      return;
+    }
+  }
 }
 
 // The parts of [lo, hi] (at most two, ascending) where the plateau of acc0 or acc1 does not
@@ -360,7 +418,10 @@ int family_roots(const PositionCase& c, double t_from, bool minimum_only, double
     // its parameter (family_duration; margin 1e-6 relative).
     const double t_to = minimum_only ? smallest.t : HUGE_VAL;
     double pieces[2][2];
-    const int n_pieces = plateau_pieces(f, c, lo, hi, pieces);
+    double v_lo = lo, v_hi = hi;
+    velocity_range(f, c, v_lo, v_hi);
+    if (!(v_lo <= v_hi)) continue;
+    const int n_pieces = plateau_pieces(f, c, v_lo, v_hi, pieces);
     bool searched[2] = {false, false};
     for (int i = 0; i < n_pieces; ++i) {
       const double d_lo = family_duration(f, c, pieces[i][0]);
@@ -733,6 +794,26 @@ bool feasible_at(const Prepared& q, const PositionCase& c, double T) noexcept {
   return pl - tol <= c.dp && c.dp <= pu + tol;
 }
 
+// The first feasible duration after t_from (-1: none found), by bisection on the membership
+// test: a slow last resort (about 150 pairs of extremals) for when no family gives a root.
+double first_feasible(const Prepared& q, const PositionCase& c, double t_from) noexcept {
+  double lo = std::max(t_from, 0.0);
+  double step = 1e-9 * std::max(lo, c.t_floor);
+  double hi = lo + step;
+  for (int it = 0; !feasible_at(q, c, hi); ++it, step *= 4.0, hi = lo + step) {
+    if (it == 40) return -1.0;
+  }
+  for (int it = 0; it < 200 && hi - lo > 4e-16 * hi; ++it) {
+    const double mid = lo + 0.5 * (hi - lo);
+    if (feasible_at(q, c, mid)) {
+      hi = mid;
+    } else {
+      lo = mid;
+    }
+  }
+  return hi;
+}
+
 }  // namespace
 
 namespace {
@@ -819,6 +900,16 @@ bool position_feasible(const PositionCase& c, FeasibleDurations& out, SetMode mo
       std::abs(c.a0 - c.af) <= tol0.a) {
     cand[n++] = 0.0;
     smallest.offer(0.0, Segments{}, true, false);
+  }
+  if (n == 0) {
+    // No boundary found: every family's root lost in the rounding of its equation. That
+    // happens where the target is a little off the fastest change's end and the motion
+    // passes through positions orders of magnitude larger (a velocity reversal at hundreds
+    // of m/s, ending millimetres from its start): the equations' coefficients carry the
+    // rounding of those magnitudes. The extremals themselves are integrated to that
+    // precision, so the first feasible duration is searched on them directly.
+    const double t = first_feasible(q, c, changes.fastest);
+    if (t >= 0.0) cand[n++] = t;
   }
   const bool ok = build_feasible_set(
       cand, n, [&q, &c](double T) { return feasible_at(q, c, T); }, out, mode);

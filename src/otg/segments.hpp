@@ -43,11 +43,13 @@ inline State advance(State x, const Segment& sg) noexcept {
   return integrate(x, sg.jerk, sg.duration);
 }
 
-/// Bounds a profile must respect, with their tolerances.
+/// Bounds a profile must respect, with their tolerances (each velocity bound its own: a
+/// tolerance of the larger one would let the smaller one be broken by more than its
+/// precision when they differ by orders of magnitude).
 struct Box {
   double v_lo, v_hi, a_lo, a_hi;
   bool check_velocity;
-  double tol_v, tol_a, tol_t;
+  double tol_v_lo, tol_v_hi, tol_a, tol_t;
 };
 
 /// Integrates segs from start; false if a duration is negative beyond tol_t or a limit is
@@ -60,7 +62,7 @@ inline bool integrate_checked(Segments& segs, const State& start, const Box& box
   // A start outside the velocity band (after a brake) heads into it; the band holds from
   // the end of the segment that enters it.
   bool entered =
-      !box.check_velocity || (x.v <= box.v_hi + box.tol_v && x.v >= box.v_lo - box.tol_v);
+      !box.check_velocity || (x.v <= box.v_hi + box.tol_v_hi && x.v >= box.v_lo - box.tol_v_lo);
   for (int i = 0; i < segs.n; ++i) {
     Segment& sg = segs.s[i];
     if (!(sg.duration >= -box.tol_t)) return false;
@@ -78,15 +80,15 @@ inline bool integrate_checked(Segments& segs, const State& start, const Box& box
     }
     if (!entered) {
       // Entering from below (or above) must end inside and not cross to the far side.
-      if (x.v < box.v_lo && hi >= box.v_lo - box.tol_v) {
-        if (hi > box.v_hi + box.tol_v || y.v < box.v_lo - box.tol_v) return false;
+      if (x.v < box.v_lo && hi >= box.v_lo - box.tol_v_lo) {
+        if (hi > box.v_hi + box.tol_v_hi || y.v < box.v_lo - box.tol_v_lo) return false;
         entered = true;
-      } else if (x.v > box.v_hi && lo <= box.v_hi + box.tol_v) {
-        if (lo < box.v_lo - box.tol_v || y.v > box.v_hi + box.tol_v) return false;
+      } else if (x.v > box.v_hi && lo <= box.v_hi + box.tol_v_hi) {
+        if (lo < box.v_lo - box.tol_v_lo || y.v > box.v_hi + box.tol_v_hi) return false;
         entered = true;
       }
     } else if (box.check_velocity) {
-      if (hi > box.v_hi + box.tol_v || lo < box.v_lo - box.tol_v) return false;
+      if (hi > box.v_hi + box.tol_v_hi || lo < box.v_lo - box.tol_v_lo) return false;
     }
     x = y;
     p_max = std::max(p_max, std::abs(x.p));

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "test_util.hpp"
@@ -169,6 +172,65 @@ TEST(PositionSolver, LongCruise) {
   ASSERT_EQ(p.result, Result::Working) << p.error.message;
   EXPECT_TRUE(near_rel(p.duration(), 1e6 + 2.0, 1e-12));
   EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
+// The largest velocity a profile passes through (at segment ends and where a crosses zero).
+double peak_velocity(const Profile& profile) {
+  State x = profile.start();
+  double peak = x.v;
+  for (const Segment& s : profile) {
+    if (s.jerk != 0.0) {
+      const double t = -x.a / s.jerk;
+      if (t > 0.0 && t < s.duration) peak = std::max(peak, integrate(x, s.jerk, t).v);
+    }
+    x = integrate(x, s.jerk, s.duration);
+    peak = std::max(peak, x.v);
+  }
+  return peak;
+}
+
+TEST(PositionSolver, VelocityLimitAtTheMotionsOwnPeak) {
+  // A motion planned without a velocity limit peaks at v_p. With v_max at v_p or a little
+  // above, the same duration is the minimum; a little below, a cruise at v_max takes a
+  // little longer, continuously. The families' parameter ranges are cut where their peak
+  // passes v_max (position_solver.cpp, velocity_range): a cut one rounding too tight would
+  // lose the root here and jump to a longer profile or fail.
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.3, 3.0);
+  int tested = 0;
+  for (int n = 0; n < 300; ++n) {
+    const double a_max = pos(rng), j = pos(rng);
+    // Asymmetric acceleration bounds in half the cases: acc0 or acc1 alone.
+    const double a_min = u(rng) < 0.0 ? -a_max * pos(rng) : -a_max;
+    auto accel = [&] { return a_min + (a_max - a_min) * 0.5 * (u(rng) + 1.0); };
+    DofProblem d = make_dof({0, u(rng), accel()}, {pos(rng) * 3.0, u(rng), accel()}, 1e3, a_max, j);
+    d.limits.a_min = a_min;
+    const Plan free = plan(d);
+    ASSERT_EQ(free.result, Result::Working) << free.error.message;
+    const double T0 = free.duration(), vp = peak_velocity(free.profiles[0]);
+    if (!(vp > 1.001 * std::max({std::abs(d.current.v), std::abs(d.target.v), 0.01}))) continue;
+    // Neither the start nor the target may overshoot the new limit on its own arc (the
+    // start's is the brake's case, the target's is unreachable).
+    if (d.current.v + d.current.a * std::abs(d.current.a) / (2.0 * j) > 0.999 * vp) continue;
+    if (d.target.v - d.target.a * std::abs(d.target.a) / (2.0 * j) > 0.999 * vp) continue;
+    ++tested;
+    for (const double eps : {1e-7, 1e-9, 1e-11, 0.0, -1e-11, -1e-9, -1e-7, -1e-5}) {
+      d.limits.v_max = vp * (1.0 + eps);
+      const std::string json = to_json_line("peak", {&d, 1}, Synchronization::Time);
+      const Plan p = plan(d);
+      ASSERT_EQ(p.result, Result::Working) << p.error.message << json;
+      if (eps >= 0.0) {
+        EXPECT_TRUE(near_rel(p.duration(), T0, 1e-9)) << eps << ": " << p.duration() << json;
+      } else {
+        EXPECT_GE(p.duration(), T0 * (1.0 - 1e-12)) << eps << json;
+        EXPECT_LE(p.duration(), T0 * (1.0 + 1e3 * -eps) + 1e-9) << eps << json;
+      }
+      const Report r = check_plan(d, p);
+      EXPECT_TRUE(r.ok()) << r.str() << json;
+    }
+  }
+  EXPECT_GT(tested, 100);
+  RecordProperty("tested", tested);
 }
 
 }  // namespace
