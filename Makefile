@@ -148,7 +148,7 @@ bench: deps build
 	  done; \
 	fi
 
-# --- the random-test campaign: CAMPAIGN_COUNT (1e8) trajectories, hours on 2 cores -------------
+# --- the random-test campaign: CAMPAIGN_COUNT (1e8) trajectories, about 15 min on 2 cores -----
 # (tests/otg/test_property.cpp: --count is the total over all property tests, --jobs threads.)
 campaign: deps build
 	$(BUILD)/tests/otg/steady_otg_test_property --count $(CAMPAIGN_COUNT) --jobs $(JOBS)

@@ -87,11 +87,13 @@ namespace {
 enum class Boundary : unsigned char { Upper, Lower, Arc, Zero };
 
 // The boundary candidates of the feasible set (unsorted, at most 8), and what each is.
+// kind may be null: the candidates alone.
 int boundary_candidates(const VelocityCase& c, double* cand, Boundary* kind) noexcept {
   int n = upper_roots(c, cand);
-  std::fill(kind, kind + n, Boundary::Upper);
   const int m = n + upper_roots(mirrored(c), cand + n);
-  std::fill(kind + n, kind + m, Boundary::Lower);
+  if (kind) {
+    for (int i = 0; i < m; ++i) kind[i] = i < n ? Boundary::Upper : Boundary::Lower;
+  }
   n = m;
   // A target on the start's own full-jerk arc is an isolated duration where the extremals
   // meet in a double root: a start a rounding off it (a state sampled off the previous plan
@@ -103,12 +105,12 @@ int boundary_candidates(const VelocityCase& c, double* cand, Boundary* kind) noe
     if (!(tau > 0.0)) continue;
     const double v_end = c.v0 + c.a0 * tau + 0.5 * j * tau * tau;
     if (std::abs(v_end - c.vf) <= 1e-11 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)})) {
-      kind[n] = Boundary::Arc;
+      if (kind) kind[n] = Boundary::Arc;
       cand[n++] = tau;
     }
   }
   if (std::abs(c.v0 - c.vf) <= tol_for(c, 0.0) && std::abs(c.a0 - c.af) <= 1e-12) {
-    kind[n] = Boundary::Zero;
+    if (kind) kind[n] = Boundary::Zero;
     cand[n++] = 0.0;
   }
   return n;
@@ -125,8 +127,7 @@ bool may_block(const VelocityCase& c) noexcept {
 
 bool velocity_feasible(const VelocityCase& c, FeasibleDurations& out, SetMode mode) noexcept {
   double cand[24];  // at most 8 used; room keeps GCC's bounds analysis of std::sort quiet
-  Boundary kind[24];
-  const int n = boundary_candidates(c, cand, kind);
+  const int n = boundary_candidates(c, cand, nullptr);
   auto feasible_at = [&c](double T) {
     const double tol = tol_for(c, T);
     Segments u, l;
