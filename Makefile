@@ -144,7 +144,7 @@ bench: deps build
 	  tmp=$$(mktemp -d); trap 'rm -rf "$$tmp"' EXIT; \
 	  for set in position-1dof position-6dof velocity-1dof velocity-6dof; do \
 	    zcat "$$shared/oracle/$$set.jsonl.gz" >"$$tmp/$$set.jsonl"; \
-	    echo "steady-otg bench $$set:"; $(STEADY_OTG) bench --input "$$tmp/$$set.jsonl" --repeat 10; \
+	    echo "steady-otg bench $$set:"; $(STEADY_OTG) bench --input "$$tmp/$$set.jsonl" --repeat 50; \
 	  done; \
 	fi
 

@@ -162,26 +162,51 @@ int run_bench(const std::string& input_path, int repeat, std::ostream& out) {
     return 2;
   }
 
-  // Timed: `repeat` calculations per problem, one clock reading before and after.
-  std::vector<double> ns_per_calculation(jobs.size());
+  // Timed: `repeat` calculations per problem, in up to five blocks of at least ten (one
+  // block below twenty), a clock reading before and after each block. A problem's time is
+  // the mean over all its calculations, and also the median of its blocks' means: a block
+  // that the machine interrupted (a VM's steal time, a timer) then does not count, which
+  // leaves the tail that the input makes.
+  const int blocks = std::clamp(repeat / 10, 1, 5);
+  std::vector<double> ns_per_calculation(jobs.size()), ns_block_median(jobs.size());
   std::size_t errors = 0;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     Job& job = jobs[i];
     otg::Result result = otg::Result::Working;
-    const auto start = std::chrono::steady_clock::now();
-    for (int r = 0; r < repeat; ++r) {
-      result = job.workspace->generator.calculate(job.input, job.workspace->trajectory);
+    double block_ns[5];
+    double total = 0.0;
+    for (int b = 0; b < blocks; ++b) {
+      const int count = repeat / blocks + (b < repeat % blocks ? 1 : 0);
+      const auto start = std::chrono::steady_clock::now();
+      for (int r = 0; r < count; ++r) {
+        result = job.workspace->generator.calculate(job.input, job.workspace->trajectory);
+      }
+      const auto stop = std::chrono::steady_clock::now();
+      const double ns = std::chrono::duration<double, std::nano>(stop - start).count();
+      total += ns;
+      block_ns[b] = ns / count;
     }
-    const auto stop = std::chrono::steady_clock::now();
-    ns_per_calculation[i] = std::chrono::duration<double, std::nano>(stop - start).count() / repeat;
+    ns_per_calculation[i] = total / repeat;
+    // Insertion sort (std::sort on five draws GCC 12's array-bounds warning).
+    for (int b = 1; b < blocks; ++b) {
+      for (int k = b; k > 0 && block_ns[k] < block_ns[k - 1]; --k) {
+        std::swap(block_ns[k], block_ns[k - 1]);
+      }
+    }
+    ns_block_median[i] = blocks % 2 == 1 ? block_ns[blocks / 2]
+                                         : 0.5 * (block_ns[blocks / 2 - 1] + block_ns[blocks / 2]);
     if (otg::is_error(result)) ++errors;
   }
 
   std::sort(ns_per_calculation.begin(), ns_per_calculation.end());
+  std::sort(ns_block_median.begin(), ns_block_median.end());
   out << "problems " << jobs.size() << " (malformed " << malformed << ", errors " << errors
       << "), repeat " << repeat << '\n';
   out << "median " << percentile(ns_per_calculation, 0.5) << " ns, p99 "
       << percentile(ns_per_calculation, 0.99) << " ns per calculation\n";
+  out << "median of " << blocks << " blocks per problem: median "
+      << percentile(ns_block_median, 0.5) << " ns, p99 " << percentile(ns_block_median, 0.99)
+      << " ns per calculation\n";
   return 0;
 }
 
