@@ -26,16 +26,18 @@ struct Tolerances {
 };
 
 Tolerances tolerances(const PositionCase& c, double T) noexcept {
-  // Each velocity bound to 1e-11 of itself, floored at one SI unit, plus the rounding of
-  // the largest velocity the motion may pass through (the other bound, the start).
+  // Each velocity bound to 1e-11 of itself, floored at one SI unit, plus the rounding of the
+  // terms its velocity is summed from: the other bound, the start, and a ramp's own a t and
+  // j t^2 / 2 (of order one here: the larger acceleration bound is 1, and they cancel where a
+  // passes zero, leaving velocities far smaller than the terms).
   const double v_lo = std::abs(c.v_lo), v_hi = std::abs(c.v_hi), v0 = std::abs(c.v0);
+  const double rounding = 1e-14 * std::max({1.0, v_lo, v_hi, v0});
   const double v_mot = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
   // Durations a little below zero are clamped: a target on a single arc of the start's
   // motion (common when re-planning near the end) is a double root of its family, found to
   // about the square root of the rounding; the end-state checks still guard the result.
-  return {1e-8 * std::max(T, c.t_floor),
-          1e-11 * std::max(c.v_floor, v_lo) + 1e-14 * std::max(v_hi, v0),
-          1e-11 * std::max(c.v_floor, v_hi) + 1e-14 * std::max(v_lo, v0), 1e-9 * v_mot, 1e-11};
+  return {1e-8 * std::max(T, c.t_floor), 1e-11 * std::max(c.v_floor, v_lo) + rounding,
+          1e-11 * std::max(c.v_floor, v_hi) + rounding, 1e-9 * v_mot, 1e-11};
 }
 
 // Reaching dp within this, for a profile passing through positions up to p_scale.
@@ -1010,6 +1012,17 @@ bool cruise_profile(const PositionCase& c, double T, Segments& out) noexcept {
   return evaluate_ok(c, out, T);
 }
 
+// The largest |position| a profile passes through from the case's start.
+double passed_through(const PositionCase& c, const Segments& s) noexcept {
+  State x{0.0, c.v0, c.a0};
+  double p_max = 0.0;
+  for (int i = 0; i < s.n; ++i) {
+    x = advance(x, s.s[i]);
+    p_max = std::max(p_max, std::abs(x.p));
+  }
+  return p_max;
+}
+
 }  // namespace
 
 int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
@@ -1054,8 +1067,15 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
       return s.n;
     }
   }
-  const double tol = root_p_tolerance(c, std::max(std::abs(pu), std::abs(pl)));
-  if (c.dp < pl - tol || c.dp > pu + tol) return unique_change();  // outside by more than rounding
+  double tol = root_p_tolerance(c, std::max(std::abs(pu), std::abs(pl)));
+  if (c.dp < pl - tol || c.dp > pu + tol) {
+    // Judged against the positions the extremals pass through, as step 1 judged the root
+    // (evaluate's scale): a motion far out and back (a reversal at thousands of m/s ending
+    // where it started) ends only to the rounding of those positions.
+    tol = root_p_tolerance(c, std::max(passed_through(c, u), passed_through(c, l)));
+    if (c.dp < pl - tol || c.dp > pu + tol)
+      return unique_change();  // outside by more than rounding
+  }
   return blend(u, l, blend_weight(pl, pu, c.dp), out);
 }
 
