@@ -529,9 +529,11 @@ bool scaled_profile(const Profile& ref, const DofProblem& d, double ratio, Profi
   const bool position = d.interface == Interface::Position;
   const double tol_a = 1e-10 * std::max(l.a_max, -l.a_min);
   // Each velocity bound to its own precision (floored at 1 m/s), plus the rounding of the
-  // terms velocities are summed from: the bounds, and a ramp's a t (up to a_max^2 / j_max).
-  const double A = std::max(l.a_max, -l.a_min);
-  const double rounding = 1e-14 * std::max({l.v_max, -l.v_min, A * A / l.j_max});
+  // terms velocities are summed from: the bounds, and a ramp's a t (of the order of a^2 / j
+  // for the accelerations the motion reaches: the start's and the target's, or what the
+  // velocity band lets it build up).
+  const double rounding = 1e-14 * std::max({l.v_max, -l.v_min, d.current.a * d.current.a / l.j_max,
+                                            d.target.a * d.target.a / l.j_max});
   const double tol_v_hi = 1e-10 * std::max(1.0, l.v_max) + rounding;
   const double tol_v_lo = 1e-10 * std::max(1.0, -l.v_min) + rounding;
   out.reset(d.current);

@@ -26,12 +26,20 @@ struct Tolerances {
 };
 
 Tolerances tolerances(const PositionCase& c, double T) noexcept {
-  // Each velocity bound to 1e-11 of itself, floored at one SI unit, plus the rounding of the
-  // terms its velocity is summed from: the other bound, the start, and a ramp's own a t and
-  // j t^2 / 2 (of order one here: the larger acceleration bound is 1, and they cancel where a
-  // passes zero, leaving velocities far smaller than the terms).
-  const double v_lo = std::abs(c.v_lo), v_hi = std::abs(c.v_hi), v0 = std::abs(c.v0);
-  const double rounding = 1e-14 * std::max({1.0, v_lo, v_hi, v0});
+  // Each velocity bound to 1e-11 of itself, floored at one SI unit, plus:
+  //  * the rounding of the terms a velocity is summed from: the other bound, and a ramp's
+  //    own a t and j t^2 / 2, which cancel where a passes zero and leave velocities far
+  //    smaller than themselves; they are of the order of a^2 / 2j for the accelerations the
+  //    motion reaches, the start's and the target's or what the velocity band lets it
+  //    build up (the bounds' term covers that);
+  //  * for a start outside the band (a brake's end, heading into it), 1e-11 of how far
+  //    outside: the profile's durations carry that relative precision, and the velocity
+  //    change back into the band multiplies it.
+  const double v_lo = std::abs(c.v_lo), v_hi = std::abs(c.v_hi);
+  const double outside = std::max({0.0, c.v0 - c.v_hi, c.v_lo - c.v0});
+  const double rounding =
+      1e-14 * std::max({v_lo, v_hi, std::abs(c.v0), c.a0 * c.a0 / c.j, c.af * c.af / c.j}) +
+      1e-11 * outside;
   const double v_mot = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
   // Durations a little below zero are clamped: a target on a single arc of the start's
   // motion (common when re-planning near the end) is a double root of its family, found to
