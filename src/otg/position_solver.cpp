@@ -104,6 +104,12 @@ struct FamilyInputs {
 #include "position_families.inc"
 
 enum class Family { None, Acc0, Acc1, Acc0Acc1 };
+
+// The none family's k = (2 j dv + a0^2 - af^2) / 2: its peaks are a1 = (m + k/m) / 2 and
+// a5 = (k/m - m) / 2.
+double none_k(const PositionCase& c) noexcept {
+  return 0.5 * (2.0 * c.j * (c.vf - c.v0) + c.a0 * c.a0 - c.af * c.af);
+}
 // The cheapest first: its root bounds the others' durations when only the minimum is wanted.
 constexpr Family kFamilies[] = {Family::Acc0Acc1, Family::None, Family::Acc0, Family::Acc1};
 
@@ -160,7 +166,7 @@ void family_segments(Family f, const PositionCase& c, double x, Segments& out) n
   out.n = 0;
   switch (f) {
     case Family::None: {
-      const double k = 0.5 * (2.0 * J * dv + a0 * a0 - af * af);
+      const double k = none_k(c);
       const double a1 = 0.5 * (x + k / x), a5 = 0.5 * (k / x - x);
       out.add((a1 - a0) / J, J);
       out.add(x / J, -J);
@@ -235,7 +241,7 @@ void velocity_range(Family f, const PositionCase& c, double& lo, double& hi) noe
     case Family::None: {
       const double S = std::max(0.5 * (2.0 * J * (v_hi - c.v0) + a0 * a0), 0.0);
       const double w = 1e-6 * std::max({1.0, ah, S});
-      const double k = 0.5 * (2.0 * J * (c.vf - c.v0) + a0 * a0 - af * af);
+      const double k = none_k(c);
       const double a1 = 0.5 * (hi + k / hi), a5 = a1 - hi;
       if (!(hi > 0.0) || !(a1 > 0.0) || a1 * a1 <= S || a5 >= -w) return;
       const double hv = std::sqrt(S) + w;
@@ -283,7 +289,7 @@ int plateau_pieces(Family f, const PositionCase& c, double lo, double hi,
   if (f == Family::None) {
     // a1 = (m + k/m)/2 <= a_hi + w  <=>  m^2 - 2 (a_hi + w) m + k <= 0, and
     // a5 = (k/m - m)/2 >= a_lo - w  <=>  m^2 - 2 (w - a_lo) m - k <= 0 (m > 0).
-    const double k = 0.5 * (2.0 * J * dv + a0 * a0 - af * af);
+    const double k = none_k(c);
     const double terms =
         std::abs(2.0 * J * dv) + a0 * a0 + af * af + c.a_hi * c.a_hi + c.a_lo * c.a_lo;
     const double w = 1e-6 * std::max(1.0, std::sqrt(terms));
@@ -530,7 +536,7 @@ bool upper_extremal(const PositionCase& c, const Cruise& h, double T, Segments& 
   {  // none
     const double m = 0.5 * (J * T + a0 - af);
     if (m > 0.0) {
-      const double k = 0.5 * (2.0 * J * dv + a0 * a0 - af * af);
+      const double k = none_k(c);
       const double a1 = 0.5 * (m + k / m), a5 = 0.5 * (k / m - m);
       s.n = 0;
       s.add((a1 - a0) / J, J);
@@ -684,6 +690,10 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
     consider(s, p_end);
   }
   const VelocityCase vc{c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor};
+  // A boundary T of the velocity change's feasible set: far from a duration asked for?
+  auto off_hint = [&](double T) {
+    return T_hint >= 0.0 && std::abs(T - T_hint) > 2e-7 * std::max(T, 1e6 * c.t_floor);
+  };
   // Without a blocked interval the set's only finite boundary is the fastest change, whose
   // profile is an extremal: no set to build, no profile to solve for.
   {
@@ -696,10 +706,7 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
         changes->one_interval = true;
         if (T == 0.0) changes->p_fastest = 0.0;
       }
-      if (!(T > 0.0) ||
-          (T_hint >= 0.0 && std::abs(T - T_hint) > 2e-7 * std::max(T, 1e6 * c.t_floor))) {
-        return found;
-      }
+      if (!(T > 0.0) || off_hint(T)) return found;
       double p_end = HUGE_VAL;
       consider(s, p_end);
       if (changes) {
@@ -718,8 +725,7 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   }
   for (std::size_t i = 0; i < set.size(); ++i) {
     for (const double T : {set[i].lo, set[i].hi}) {
-      if (!(T > 0.0) || !std::isfinite(T)) continue;
-      if (T_hint >= 0.0 && std::abs(T - T_hint) > 2e-7 * std::max(T, 1e6 * c.t_floor)) continue;
+      if (!(T > 0.0) || !std::isfinite(T) || off_hint(T)) continue;
       Segment seg[16];
       const int n = velocity_profile(vc, T, seg);
       if (n <= 0 || n > 8) continue;
