@@ -453,7 +453,11 @@ struct Tally {
   std::mutex mutex;
   std::atomic<std::uint64_t> cases{0}, failures{0}, blocked{0}, exact_checked{0}, fragile{0},
       known{0};
+  // The long-double check by magnitude (Magnitude's order): checked, and missed.
+  std::atomic<std::uint64_t> exact_by_magnitude[4]{}, fragile_by_magnitude[4]{};
   std::string fragile_example;
+  // Which miss it shows: the mildest magnitude's (Magnitude's order), then the first case.
+  std::pair<std::size_t, std::uint64_t> fragile_rank{SIZE_MAX, 0};
   std::map<std::string, std::uint64_t> by_category;
   std::vector<std::string> shown;
 
@@ -523,10 +527,19 @@ std::string check_case(const Case& c, Planner<N>& planner, std::uint64_t index, 
     CheckOptions exact = options;
     exact.exact = true;
     tally.exact_checked.fetch_add(1);
+    const auto m = static_cast<std::size_t>(c.magnitude);
+    tally.exact_by_magnitude[m].fetch_add(1);
     const Report e = check_trajectory<N>(c.problems, c.sync, t, exact);
-    if (!e.ok() && tally.fragile.fetch_add(1) == 0) {
+    if (!e.ok()) {
+      tally.fragile.fetch_add(1);
+      tally.fragile_by_magnitude[m].fetch_add(1);
       std::lock_guard<std::mutex> lock(tally.mutex);
-      tally.fragile_example = e.str() + to_json_line("fragile", c.problems, c.sync) + "\n";
+      if (std::make_pair(m, index) < tally.fragile_rank) {
+        tally.fragile_rank = {m, index};
+        tally.fragile_example = std::string("  case ") + std::to_string(index) + " (" + c.category +
+                                "):\n" + e.str() + to_json_line("fragile", c.problems, c.sync) +
+                                "\n";
+      }
     }
   }
 
@@ -675,11 +688,20 @@ void run(const TestSpec& spec, MakeCase make, Check check_one) {
       static_cast<unsigned long long>(seed), static_cast<unsigned long long>(tally.failures.load()),
       static_cast<unsigned long long>(tally.blocked.load()));
   if (tally.fragile.load() > 0) {
+    std::string by;
+    for (const Magnitude m :
+         {Magnitude::Normal, Magnitude::Scaled, Magnitude::Extreme, Magnitude::Discrete}) {
+      const auto i = static_cast<std::size_t>(m);
+      by += std::string(by.empty() ? "" : ", ") + name(m) + " " +
+            std::to_string(tally.fragile_by_magnitude[i].load()) + " of " +
+            std::to_string(tally.exact_by_magnitude[i].load());
+    }
     std::printf(
         "[ property ] %s: %llu of %llu cases integrated in long double miss (they pass "
-        "only under double rounding), e.g.\n%s",
+        "only under double rounding; %s); the mildest:\n%s",
         spec.name, static_cast<unsigned long long>(tally.fragile.load()),
-        static_cast<unsigned long long>(tally.exact_checked.load()), tally.fragile_example.c_str());
+        static_cast<unsigned long long>(tally.exact_checked.load()), by.c_str(),
+        tally.fragile_example.c_str());
   }
   ::testing::Test::RecordProperty("cases", static_cast<int>(tally.cases.load()));
   EXPECT_EQ(tally.failures.load(), 0u) << "failures by category:\n"
