@@ -133,10 +133,10 @@ bool unite(FeasibleDurations& a, const FeasibleDurations& b) noexcept {
 
 // Puts the brake's segments before the profile step 1 found for the minimum (capacity
 // permitting: it is dropped otherwise).
-void with_brake(FeasibleDurations::MinimumProfile& m, const Brake& brake) noexcept {
+void with_brake(detail::MinimumProfile& m, const Brake& brake) noexcept {
   m.brake_n = 0;
   if (!m.valid || brake.n == 0) return;
-  if (static_cast<std::size_t>(m.n + brake.n) > FeasibleDurations::MinimumProfile::kCapacity) {
+  if (static_cast<std::size_t>(m.n + brake.n) > detail::MinimumProfile::kCapacity) {
     m.valid = false;
     return;
   }
@@ -154,7 +154,7 @@ void with_brake(FeasibleDurations::MinimumProfile& m, const Brake& brake) noexce
 
 // Step 1 of one DOF: brake and feasible durations, in seconds from now, as much of them as
 // mode asks (one_dof.hpp).
-Result step1_sets(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode mode,
+Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::SetMode mode,
                   ErrorInfo& error, bool& trivial) noexcept {
   out.pending.n = 0;
   out.minimum_profile.valid = false;
@@ -184,7 +184,7 @@ Result step1_sets(const DofProblem& d, int k, FeasibleDurations& out, detail::Se
   if (alternative) {
     // Without the brake the set is bounded (long motions overshoot): the solver reports
     // that its last interval ends, which is no defect here.
-    FeasibleDurations direct;
+    CalculationScratch direct;
     detail::position_feasible(position_case(n, no_brake(n)), direct, mode);
     if (!direct.empty()) {
       direct.scale(n.t_unit);
@@ -213,7 +213,7 @@ Result step1_sets(const DofProblem& d, int k, FeasibleDurations& out, detail::Se
   return Result::Working;
 }
 
-Result step1(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode mode,
+Result step1(const DofProblem& d, int k, CalculationScratch& out, detail::SetMode mode,
              ErrorInfo& error) noexcept {
   bool trivial = false;
   const Result r = step1_sets(d, k, out, mode, error, trivial);
@@ -225,7 +225,7 @@ Result step1(const DofProblem& d, int k, FeasibleDurations& out, detail::SetMode
 
 // Completes a set that step 1 deferred, from t_from [s] on: the gaps before it are not
 // tested, as no synchronized duration lies there.
-Result resolve_step1(const DofProblem& d, int k, FeasibleDurations& out, double t_from,
+Result resolve_step1(const DofProblem& d, int k, CalculationScratch& out, double t_from,
                      ErrorInfo& error) noexcept {
   if (out.pending.n == 0) return Result::Working;
   const Normalized n = normalize(d);
@@ -402,8 +402,7 @@ bool reaches_target(const DofProblem& d, const State& e) noexcept {
 // formatting one costs more than the trial). end (if given): the profile's final state,
 // integrated as Profile::final_state does.
 Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* error,
-             const FeasibleDurations::MinimumProfile* found = nullptr,
-             State* end = nullptr) noexcept {
+             const detail::MinimumProfile* found = nullptr, State* end = nullptr) noexcept {
   profile.reset(d.current);
   const Normalized n = normalize(d);
   State reached;
@@ -614,7 +613,7 @@ void apply_phase_synchronization(std::span<const DofProblem> problems, std::span
   if (scale_to_all(problems, profiles, ref, profiles[ref])) return;
   ErrorInfo ignored;
   if (is_error(validate(line, static_cast<int>(ref), ignored))) return;
-  FeasibleDurations set;
+  CalculationScratch set;
   Profile path;
   if (is_error(step1(line, static_cast<int>(ref), set, detail::SetMode::MinimumOnly, ignored)) ||
       is_error(
@@ -640,7 +639,7 @@ void apply_phase_synchronization(std::span<const DofProblem> problems, std::span
 // then raised to the latest start within the tolerance, so that no DOF is asked to arrive
 // before its own set begins.
 double synchronized_duration(std::span<const DofProblem> problems,
-                             std::span<const FeasibleDurations> sets) noexcept {
+                             std::span<const CalculationScratch> sets) noexcept {
   constexpr double kRelTol = 1e-7;
   double lower = 0.0;
   for (std::size_t k = 0; k < problems.size(); ++k) {
@@ -683,7 +682,7 @@ double minimum_duration(const DofProblem& problem) noexcept {
   ErrorInfo error;
   if (!problem.enabled) return 0.0;
   if (is_error(validate(problem, 0, error))) return std::numeric_limits<double>::quiet_NaN();
-  FeasibleDurations set;
+  CalculationScratch set;
   if (is_error(step1(problem, 0, set, detail::SetMode::MinimumOnly, error))) {
     return std::numeric_limits<double>::quiet_NaN();
   }
@@ -695,12 +694,15 @@ Result feasible_durations(const DofProblem& problem, FeasibleDurations& out,
   out.clear();
   const Result r = validate(problem, 0, error);
   if (is_error(r)) return r;
-  return step1(problem, 0, out, detail::SetMode::Full, error);
+  CalculationScratch set;
+  const Result s = step1(problem, 0, set, detail::SetMode::Full, error);
+  if (!is_error(s)) out = set;  // the set alone
+  return s;
 }
 
 Result calculate(std::span<const DofProblem> problems, Synchronization synchronization,
                  std::span<Profile> profiles, std::span<double> minimum_durations,
-                 std::span<FeasibleDurations> scratch, CalculationSummary& summary,
+                 std::span<CalculationScratch> scratch, CalculationSummary& summary,
                  ErrorInfo& error) noexcept {
   const std::size_t n = problems.size();
   if (profiles.size() < n || minimum_durations.size() < n || scratch.size() < n) {
@@ -743,7 +745,7 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     if (!minimum_only && problems[k].interface == Interface::Position) {
       scratch[k].clear();
       scratch[k].add(0.0, HUGE_VAL);
-      FeasibleDurations::Pending& pending = scratch[k].pending;
+      detail::PendingBoundaries& pending = scratch[k].pending;
       pending.n = 0;
       pending.reached = false;
       pending.unknown = pending.minimum_only = true;
@@ -790,7 +792,7 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
       return Result::Working;
     }
     const double t_k = synchronized ? T : minimum_durations[k];
-    const FeasibleDurations::MinimumProfile* found =
+    const detail::MinimumProfile* found =
         t_k == scratch[k].minimum() ? &scratch[k].minimum_profile : nullptr;
     if (!minimum_only && scratch[k].pending.minimum_only) {
       State end;

@@ -16,7 +16,7 @@
 #include <cmath>
 
 #include "segments.hpp"
-#include "steady/otg/feasible_durations.hpp"
+#include "steady/otg/calculation_scratch.hpp"
 
 namespace steady::otg::detail {
 
@@ -44,8 +44,9 @@ inline int sorted_candidates(double* cand, int n) noexcept {
 /// caller looks only at durations from t_from on). unbounded: durations after the last
 /// candidate are known to be feasible (not tested).
 template <class Feasible>
-bool resolve_feasible_set(const double* cand, int m, Feasible&& feasible_at, FeasibleDurations& out,
-                          double t_from = -HUGE_VAL, bool unbounded = false) noexcept {
+bool resolve_feasible_set(const double* cand, int m, Feasible&& feasible_at,
+                          CalculationScratch& out, double t_from = -HUGE_VAL,
+                          bool unbounded = false) noexcept {
   out.clear();
   if (m == 0) return false;
   double open_lo = 0.0;
@@ -74,14 +75,14 @@ bool resolve_feasible_set(const double* cand, int m, Feasible&& feasible_at, Fea
 /// candidate is itself feasible (a profile of that duration was checked), so the smallest
 /// is the minimum. unbounded: as for resolve_feasible_set.
 template <class Feasible>
-bool build_feasible_set(double* cand, int n, Feasible&& feasible_at, FeasibleDurations& out,
+bool build_feasible_set(double* cand, int n, Feasible&& feasible_at, CalculationScratch& out,
                         SetMode mode = SetMode::Full, bool unbounded = false) noexcept {
   out.clear();
   out.pending.n = 0;
   if (n == 0) return false;
   if (mode == SetMode::MinimumOnly) return out.add(*std::min_element(cand, cand + n), HUGE_VAL);
   const int m = sorted_candidates(cand, n);
-  if (mode == SetMode::Deferred && m <= static_cast<int>(FeasibleDurations::Pending::kCapacity)) {
+  if (mode == SetMode::Deferred && m <= static_cast<int>(detail::PendingBoundaries::kCapacity)) {
     std::copy(cand, cand + m, out.pending.t.begin());
     out.pending.n = static_cast<std::uint8_t>(m);
     return out.add(cand[0], HUGE_VAL);

@@ -377,7 +377,7 @@ void cruise_segments(const Cruise& h, double cruise, Segments& out) noexcept {
 
 // The smallest boundary candidate step 1 has found and its profile. Exact: it reaches dp
 // within p_tolerance, the precision step 2 gives a profile of that duration; only such a
-// profile is handed on to step 2 (FeasibleDurations::MinimumProfile).
+// profile is handed on to step 2 (CalculationScratch::minimum_profile).
 struct Smallest {
   double t{HUGE_VAL};
   Segments s;
@@ -716,7 +716,7 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
       return found;
     }
   }
-  FeasibleDurations set;
+  CalculationScratch set;
   if (!velocity_feasible(vc, set)) return found;
   if (changes) {
     changes->fastest = set.minimum();
@@ -867,7 +867,7 @@ double position_estimate(const PositionCase& c) noexcept {
   return fastest.duration() + rest_to_rest(std::abs(c.dp - x.p), v);
 }
 
-bool position_feasible(const PositionCase& c, FeasibleDurations& out, SetMode mode) noexcept {
+bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode mode) noexcept {
   out.minimum_profile.valid = false;
   // No profile is faster than the fastest velocity change: family roots below it are its
   // double root found to about the square root of the rounding (the exact duration is
@@ -930,7 +930,7 @@ bool position_feasible(const PositionCase& c, FeasibleDurations& out, SetMode mo
   const bool ok = build_feasible_set(
       cand, n, [&q, &c](double T) { return feasible_at(q, c, T); }, out, mode);
   if (ok && smallest.exact && smallest.t == out.minimum()) {
-    FeasibleDurations::MinimumProfile& m = out.minimum_profile;
+    MinimumProfile& m = out.minimum_profile;
     m.n = static_cast<std::uint8_t>(smallest.s.n);
     for (int i = 0; i < smallest.s.n; ++i) {
       m.duration[i] = smallest.s.s[i].duration;
@@ -941,9 +941,9 @@ bool position_feasible(const PositionCase& c, FeasibleDurations& out, SetMode mo
   return ok;
 }
 
-bool position_resolve(const PositionCase& c, FeasibleDurations& out, double t_from) noexcept {
+bool position_resolve(const PositionCase& c, CalculationScratch& out, double t_from) noexcept {
   const Prepared q(c);
-  double cand[FeasibleDurations::Pending::kCapacity];
+  double cand[PendingBoundaries::kCapacity];
   const int m = out.pending.n;
   std::copy(out.pending.t.begin(), out.pending.t.begin() + m, cand);
   out.pending.n = 0;

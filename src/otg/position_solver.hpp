@@ -19,7 +19,7 @@
 
 #include "one_dof.hpp"
 #include "segments.hpp"
-#include "steady/otg/feasible_durations.hpp"
+#include "steady/otg/calculation_scratch.hpp"
 
 namespace steady::otg::detail {
 
@@ -40,12 +40,12 @@ double position_estimate(const PositionCase& c) noexcept;
 
 /// Feasible durations: the minimum and the blocked intervals, as much of them as mode asks
 /// (one_dof.hpp).
-bool position_feasible(const PositionCase& c, FeasibleDurations& out,
+bool position_feasible(const PositionCase& c, CalculationScratch& out,
                        SetMode mode = SetMode::Full) noexcept;
 
 /// Resolves a set that position_feasible deferred (out.pending), testing only the gaps that
 /// end after t_from.
-bool position_resolve(const PositionCase& c, FeasibleDurations& out, double t_from) noexcept;
+bool position_resolve(const PositionCase& c, CalculationScratch& out, double t_from) noexcept;
 
 /// A profile of exactly duration T (T feasible). out has room for 16 segments.
 int position_profile(const PositionCase& c, double T, Segment* out) noexcept;

@@ -112,7 +112,7 @@ TEST(Calculator, MinimaTheSynchronizationDoesNotNeedAreLeftUnknown) {
   const auto dofs = two_rest_to_rest();
   std::vector<Profile> profiles(2);
   std::vector<double> minimum(2, 0.0);
-  std::vector<FeasibleDurations> scratch(2);
+  std::vector<CalculationScratch> scratch(2);
   CalculationSummary summary;
   ErrorInfo error;
   ASSERT_EQ(calculate(dofs, Synchronization::Time, profiles, minimum, scratch, summary, error),
@@ -147,7 +147,7 @@ TEST(Calculator, TooLittleRoom) {
   const auto dofs = two_rest_to_rest();
   std::vector<Profile> profiles(1);
   std::vector<double> minimum(2);
-  std::vector<FeasibleDurations> scratch(2);
+  std::vector<CalculationScratch> scratch(2);
   CalculationSummary summary;
   ErrorInfo error;
   EXPECT_EQ(calculate(dofs, Synchronization::Time, profiles, minimum, scratch, summary, error),

@@ -42,7 +42,7 @@ struct Plan {
   CalculationSummary summary;
   std::vector<Profile> profiles;
   std::vector<double> minimum;
-  std::vector<FeasibleDurations> feasible;
+  std::vector<CalculationScratch> feasible;
   ErrorInfo error;
 
   double duration() const { return summary.duration; }

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <span>
 
+#include "steady/otg/calculation_scratch.hpp"
 #include "steady/otg/feasible_durations.hpp"
 #include "steady/otg/limits.hpp"
 #include "steady/otg/problem.hpp"
@@ -24,14 +25,14 @@ struct CalculationSummary {
 
 /// Plans all DOFs. problems, profiles, minimum_durations and scratch have one entry per DOF.
 /// Validates first; on error fills error and leaves profiles unspecified (the generator
-/// keeps its own last valid trajectory). Allocates nothing, throws nothing. scratch holds
-/// what step 1 found of each DOF's feasible durations (only as much as the synchronization
-/// needed). minimum_durations[k] is DOF k's minimum duration, or NaN where the synchronized
-/// duration did not need it (the DOF has a profile of it, so its minimum is no longer):
-/// minimum_duration() works it out.
+/// keeps its own last valid trajectory). Allocates nothing, throws nothing. scratch is the
+/// working storage (calculation_scratch.hpp): what step 1 found of each DOF's feasible
+/// durations, only as much as the synchronization needed. minimum_durations[k] is DOF k's minimum
+/// duration, or NaN where the synchronized duration did not need it (the DOF has a profile of it,
+/// so its minimum is no longer): minimum_duration() works it out.
 Result calculate(std::span<const DofProblem> problems, Synchronization synchronization,
                  std::span<Profile> profiles, std::span<double> minimum_durations,
-                 std::span<FeasibleDurations> scratch, CalculationSummary& summary,
+                 std::span<CalculationScratch> scratch, CalculationSummary& summary,
                  ErrorInfo& error) noexcept;
 
 /// One DOF's minimum duration [s] (0 when disabled, NaN when the problem is invalid): what

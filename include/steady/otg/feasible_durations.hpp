@@ -37,32 +37,7 @@ class FeasibleDurations {
   /// True when t lies in one of the intervals, with a relative tolerance.
   bool contains(double t, double rel_tol = 1e-12) const noexcept;
 
-  /// Internal to the calculator: step 1's boundary durations (sorted, in the DOF's solver
-  /// units) whose gaps are tested only when time synchronization needs them.
-  struct Pending {
-    static constexpr std::size_t kCapacity = 32;
-    std::array<double, kCapacity> t;  // t[0 .. n) are set
-    std::uint8_t n{0};
-    bool minimum_only{false};  // step 1 found the minimum alone: [minimum, inf) is a guess
-    bool unknown{false};       // step 1 not run: [0, inf) is a guess, estimate orders the DOFs
-    double estimate{0.0};
-    bool reached{false};  // this plan's profile was checked to reach the target (step 2 trial)
-  };
-  Pending pending;
-
-  /// Internal to the calculator: the profile step 1 found for the minimum (in the DOF's
-  /// solver units), kept when it reaches the target to step 2's precision. Step 2 asked
-  /// for exactly the minimum takes it instead of solving again.
-  struct MinimumProfile {
-    static constexpr std::size_t kCapacity = 10;   // 2 brake segments and 8 more
-    std::array<double, kCapacity> duration, jerk;  // [0 .. n) are set
-    std::uint8_t n{0};
-    std::uint8_t brake_n{0};  // the first brake_n segments are the brake pre-profile
-    bool valid{false};
-  };
-  MinimumProfile minimum_profile;
-
-  // The arrays' entries past their counts are left unset: a set is declared on every
+  // The intervals' entries past the count are left unset: a set is declared on every
   // calculation's hot path, where clearing them all cost more than the work.
 
  private:

@@ -179,7 +179,7 @@ class Generator {
     CalculationSummary summary;
     const Result r = otg::calculate(std::span<const DofProblem>(problems_.data(), problems_.size()),
                                     sync, out.mutable_profiles(), out.mutable_minimum_durations(),
-                                    std::span<FeasibleDurations>(scratch_.data(), scratch_.size()),
+                                    std::span<CalculationScratch>(scratch_.data(), scratch_.size()),
                                     summary, error_);
     if (is_error(r)) return r;
     out.set_duration(summary.duration);
@@ -188,7 +188,7 @@ class Generator {
 
   DofArray<DofProblem, N> problems_{};  // this cycle's input, resolved
   DofArray<DofProblem, N> active_{};    // the input of the stored trajectory, advanced
-  DofArray<FeasibleDurations, N> scratch_{};
+  DofArray<CalculationScratch, N> scratch_{};
   DofArray<Profile::Cursor, N> cursors_{};  // where trajectory_ was last sampled
   Trajectory<N> trajectory_{};
   Trajectory<N> candidate_{};

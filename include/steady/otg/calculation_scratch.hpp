@@ -1,0 +1,50 @@
+#pragma once
+// Working storage of calculate(), one per DOF: what step 1 found of the DOF's feasible
+// durations, and the calculator's notes on them. A caller of calculate() provides the storage
+// (Generator<N> holds its own); the contents are the calculator's and may change between
+// versions. The public result of step 1 is FeasibleDurations (feasible_durations()).
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "steady/otg/feasible_durations.hpp"
+
+namespace steady::otg {
+
+namespace detail {
+
+/// Step 1's boundary durations (sorted, in the DOF's solver units) whose gaps are tested
+/// only when time synchronization needs them.
+struct PendingBoundaries {
+  static constexpr std::size_t kCapacity = 32;
+  std::array<double, kCapacity> t;  // t[0 .. n) are set
+  std::uint8_t n{0};
+  bool minimum_only{false};  // step 1 found the minimum alone: [minimum, inf) is a guess
+  bool unknown{false};       // step 1 not run: [0, inf) is a guess, estimate orders the DOFs
+  double estimate{0.0};
+  bool reached{false};  // this plan's profile was checked to reach the target (step 2 trial)
+};
+
+/// The profile step 1 found for the minimum (in the DOF's solver units), kept when it
+/// reaches the target to step 2's precision. Step 2 asked for exactly the minimum takes it
+/// instead of solving again.
+struct MinimumProfile {
+  static constexpr std::size_t kCapacity = 10;   // 2 brake segments and 8 more
+  std::array<double, kCapacity> duration, jerk;  // [0 .. n) are set
+  std::uint8_t n{0};
+  std::uint8_t brake_n{0};  // the first brake_n segments are the brake pre-profile
+  bool valid{false};
+};
+
+}  // namespace detail
+
+/// One DOF's working storage of calculate(): the feasible set as far as step 1 worked it out,
+/// with its notes. Its arrays' entries past their counts are left unset (a scratch is
+/// declared on every calculation's hot path).
+struct CalculationScratch : FeasibleDurations {
+  detail::PendingBoundaries pending;
+  detail::MinimumProfile minimum_profile;
+};
+
+}  // namespace steady::otg
