@@ -200,11 +200,47 @@ void sample(benchmark::State& state) {
   state.counters["recalculations"] = static_cast<double>(recalculations);
 }
 
+// What a control loop pays per cycle when its input changes every cycle (a target that a
+// sensor moves, re-planning from the last output): update() with a new problem each call,
+// which recomputes, reads the clock twice for output.calculation_duration_us, and samples.
+// Timed in blocks of 16 calls, so the benchmark's own clock reads count for little.
+template <std::size_t N>
+void update_changed(benchmark::State& state) {
+  const std::vector<InputParameters<N>> problems = random_problems<N>(kProblems, 1000 + N);
+  Generator<N> otg;
+  OutputParameters<N> output;
+  Samples samples(state.max_iterations);
+  std::size_t i = 0;
+  std::size_t recalculations = 0, calls = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    for (int b = 0; b < kSampleBlock; ++b) {
+      benchmark::DoNotOptimize(otg.update(problems[i++ % kProblems], output));
+      recalculations += output.new_calculation ? 1 : 0;
+    }
+    const auto t1 = Clock::now();
+    calls += kSampleBlock;
+    const double ns = nanoseconds(t1 - t0) / kSampleBlock;
+    state.SetIterationTime(ns * 1e-9);
+    samples.add(ns);
+  }
+  state.SetItemsProcessed(state.iterations() * kSampleBlock);
+  samples.report(state);
+  // Must equal the calls: every input differs from the one before.
+  state.counters["recalculated"] = calls > 0 ? static_cast<double>(recalculations) / calls : 0.0;
+}
+
 BENCHMARK(calculate<1>)->Name("calculate/1dof")->UseManualTime();
 BENCHMARK(calculate<3>)->Name("calculate/3dof")->UseManualTime();
 BENCHMARK(calculate<6>)->Name("calculate/6dof")->UseManualTime();
 BENCHMARK(calculate<7>)->Name("calculate/7dof")->UseManualTime();
 BENCHMARK(sample)->Name("sample/6dof (per call, blocks of 16)")->UseManualTime();
+BENCHMARK(update_changed<1>)
+    ->Name("update/1dof new input (per call, blocks of 16)")
+    ->UseManualTime();
+BENCHMARK(update_changed<6>)
+    ->Name("update/6dof new input (per call, blocks of 16)")
+    ->UseManualTime();
 
 }  // namespace
 
