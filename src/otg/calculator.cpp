@@ -404,25 +404,29 @@ bool reaches_target(const DofProblem& d, const State& e) noexcept {
 Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* error,
              const detail::MinimumProfile* found = nullptr, State* end = nullptr) noexcept {
   profile.reset(d.current);
-  const Normalized n = normalize(d);
   State reached;
   if (!end) end = &reached;
+  if (found && found->valid) {
+    // Only the units (normalize's, computed the same way); a valid profile means the DOF
+    // was not trivial.
+    const double a_unit = std::max(d.limits.a_max, -d.limits.a_min), j_unit = d.limits.j_max;
+    const double t_unit = a_unit / j_unit;
+    bool fits = true;
+    for (int i = 0; i < found->n && fits; ++i) {
+      fits = profile.push(found->duration[i] * t_unit, found->jerk[i] * j_unit);
+      if (i + 1 == found->brake_n) profile.mark_brake();
+    }
+    if (fits) {
+      *end = finish(profile, d, a_unit, j_unit);
+      return Result::Working;
+    }
+    profile.reset(d.current);
+  }
+  const Normalized n = normalize(d);
   if (n.trivial) {
     profile.push(T, 0.0);
     *end = profile.final_state();
     return Result::Working;
-  }
-  if (found && found->valid) {
-    bool fits = true;
-    for (int i = 0; i < found->n && fits; ++i) {
-      fits = profile.push(found->duration[i] * n.t_unit, found->jerk[i] * n.j_unit);
-      if (i + 1 == found->brake_n) profile.mark_brake();
-    }
-    if (fits) {
-      *end = finish(profile, d, n);
-      return Result::Working;
-    }
-    profile.reset(d.current);
   }
   Brake brake;
   detail::compute_brake(n.start, n.bounds, brake);
