@@ -27,19 +27,31 @@ struct Normalized {
   bool trivial{false};  // a zero limit with nothing to do
 };
 
+// The units of acceleration, jerk and time (the larger acceleration bound, j_max, and
+// their ratio): what normalize() starts from, and all step 2 needs to scale a profile that
+// step 1 found.
+struct Units {
+  double a, j, t;
+};
+
+Units units(const Limits& l) noexcept {
+  const double A = std::max(l.a_max, -l.a_min);
+  return {A, l.j_max, A / l.j_max};
+}
+
 Normalized normalize(const DofProblem& d) noexcept {
   Normalized n;
   const Limits& l = d.limits;
   n.position = d.interface == Interface::Position;
-  const double A = std::max(l.a_max, -l.a_min);
-  const double J = l.j_max;
-  if (!(A > 0.0) || !(J > 0.0) || !(l.a_max > 0.0) || !(l.a_min < 0.0)) {
+  const Units u = units(l);
+  const double A = u.a;
+  if (!(A > 0.0) || !(u.j > 0.0) || !(l.a_max > 0.0) || !(l.a_min < 0.0)) {
     n.trivial = true;
     return n;
   }
-  n.j_unit = J;
+  n.j_unit = u.j;
   n.a_unit = A;
-  n.t_unit = A / J;
+  n.t_unit = u.t;
   n.v_unit = A * n.t_unit;
   n.p_unit = n.v_unit * n.t_unit;
   n.start = {0.0, d.current.v / n.v_unit, d.current.a / n.a_unit};
@@ -407,17 +419,15 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
   State reached;
   if (!end) end = &reached;
   if (found && found->valid) {
-    // Only the units (normalize's, computed the same way); a valid profile means the DOF
-    // was not trivial.
-    const double a_unit = std::max(d.limits.a_max, -d.limits.a_min), j_unit = d.limits.j_max;
-    const double t_unit = a_unit / j_unit;
+    // The units alone (a valid profile means the DOF was not trivial).
+    const Units u = units(d.limits);
     bool fits = true;
     for (int i = 0; i < found->n && fits; ++i) {
-      fits = profile.push(found->duration[i] * t_unit, found->jerk[i] * j_unit);
+      fits = profile.push(found->duration[i] * u.t, found->jerk[i] * u.j);
       if (i + 1 == found->brake_n) profile.mark_brake();
     }
     if (fits) {
-      *end = finish(profile, d, a_unit, j_unit);
+      *end = finish(profile, d, u.a, u.j);
       return Result::Working;
     }
     profile.reset(d.current);

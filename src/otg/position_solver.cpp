@@ -77,6 +77,18 @@ Box box_for(const PositionCase& c, const Tolerances& tol) noexcept {
   return {c.v_lo, c.v_hi, c.a_lo, c.a_hi, true, tol.v_lo, tol.v_hi, tol.a, tol.t};
 }
 
+// The end of s from the case's start, integrated segment after segment without checks;
+// p_max: the largest |position| at a segment's end.
+State integrate_plain(const PositionCase& c, const Segments& s, double& p_max) noexcept {
+  State x{0.0, c.v0, c.a0};
+  p_max = 0.0;
+  for (int i = 0; i < s.n; ++i) {
+    x = advance(x, s.s[i]);
+    p_max = std::max(p_max, std::abs(x.p));
+  }
+  return x;
+}
+
 // Integrates and checks the limits; p_end is the displacement reached.
 bool evaluate(const PositionCase& c, Segments& s, const Tolerances& tol, double& p_end,
               double* p_scale = nullptr) noexcept {
@@ -656,12 +668,8 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   // position it ends at.
   const double v_scale = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)});
   auto misses = [&](const Segments& s, double& p_end) {
-    State x{0.0, c.v0, c.a0};
-    double p_max = 0.0;
-    for (int k = 0; k < s.n; ++k) {
-      x = advance(x, s.s[k]);
-      p_max = std::max(p_max, std::abs(x.p));
-    }
+    double p_max;
+    const State x = integrate_plain(c, s, p_max);
     p_end = x.p;
     return !(std::abs(x.v - c.vf) <= 1e-8 * v_scale) ||
            !(std::abs(x.p - c.dp) <= 1e-8 * std::max({c.p_floor, std::abs(c.dp), p_max}));
@@ -1028,12 +1036,8 @@ bool cruise_profile(const PositionCase& c, double T, Segments& out) noexcept {
 
 // The largest |position| a profile passes through from the case's start.
 double passed_through(const PositionCase& c, const Segments& s) noexcept {
-  State x{0.0, c.v0, c.a0};
-  double p_max = 0.0;
-  for (int i = 0; i < s.n; ++i) {
-    x = advance(x, s.s[i]);
-    p_max = std::max(p_max, std::abs(x.p));
-  }
+  double p_max;
+  integrate_plain(c, s, p_max);
   return p_max;
 }
 
