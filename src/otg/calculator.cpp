@@ -195,9 +195,14 @@ Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::S
   }
   if (alternative) {
     // Without the brake the set is bounded (long motions overshoot): the solver reports
-    // that its last interval ends, which is no defect here.
+    // that its last interval ends, which is no defect here. Often there is no such motion
+    // at all (the start's acceleration carries it past the velocity bound before any
+    // target can be met), and then no family has a root: the plan with the brake stands,
+    // without the solver's last-resort search of the extremals (it costs ten times a
+    // calculation, and found nothing in any such case of the property runs).
     CalculationScratch direct;
-    detail::position_feasible(position_case(n, no_brake(n)), direct, mode);
+    detail::position_feasible(position_case(n, no_brake(n)), direct, mode,
+                              detail::LastResort::None);
     if (!direct.empty()) {
       direct.scale(n.t_unit);
       if (!ok || out.empty()) {

@@ -875,7 +875,8 @@ double position_estimate(const PositionCase& c) noexcept {
   return fastest.duration() + rest_to_rest(std::abs(c.dp - x.p), v);
 }
 
-bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode mode) noexcept {
+bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode mode,
+                       LastResort last_resort) noexcept {
   out.minimum_profile.valid = false;
   // No profile is faster than the fastest velocity change: family roots below it are its
   // double root found to about the square root of the rounding (the exact duration is
@@ -925,7 +926,7 @@ bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode m
     cand[n++] = 0.0;
     smallest.offer(0.0, Segments{}, true, false);
   }
-  if (n == 0) {
+  if (n == 0 && last_resort == LastResort::Search) {
     // No boundary found: every family's root lost in the rounding of its equation. That
     // happens where the target is a little off the fastest change's end and the motion
     // passes through positions orders of magnitude larger (a velocity reversal at hundreds

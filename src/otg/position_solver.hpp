@@ -38,10 +38,15 @@ bool position_extremal(const PositionCase& c, double T, bool upper, Segments& ou
 /// acceleration bound 1, as the calculator normalizes).
 double position_estimate(const PositionCase& c) noexcept;
 
+/// Whether position_feasible, finding no boundary candidate at all, searches the extremals
+/// directly for the first feasible duration (a slow last resort against roots lost in
+/// rounding), or reports an empty set: for a plan the caller can do without.
+enum class LastResort : unsigned char { Search, None };
+
 /// Feasible durations: the minimum and the blocked intervals, as much of them as mode asks
 /// (one_dof.hpp).
-bool position_feasible(const PositionCase& c, CalculationScratch& out,
-                       SetMode mode = SetMode::Full) noexcept;
+bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode mode = SetMode::Full,
+                       LastResort last_resort = LastResort::Search) noexcept;
 
 /// Resolves a set that position_feasible deferred (out.pending), testing only the gaps that
 /// end after t_from.

@@ -144,6 +144,33 @@ TEST(PositionSolver, ReachesATargetAcceleration) {
   EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
 }
 
+TEST(PositionSolver, StartCarriedPastTheVelocityLimit) {
+  // (0, 0.9, 0.8) -> (dp, 1, 0.7), v 1, a 1, j 1. With full jerk -1 the acceleration falls to
+  // zero when the velocity is 0.9 + 0.8^2 / 2 = 1.22: the velocity passes v_max whatever the
+  // plan, so a brake comes first. On that arc v + a^2 / 2 stays 1.22, and v - a^2 / 2 (the
+  // velocity once a is back at zero under +1) falls to 1 where a = -sqrt(0.22), after
+  // 0.8 + sqrt(0.22) s. The start is inside the box (v 0.9, a 0.8), so the plan without the
+  // brake is tried too (calculator.cpp, brake_may_be_skipped), and has no solution: the
+  // target's acceleration cannot be met before the overshoot. Beyond some distance the plan
+  // cruises at v_max, so each further 45 m adds 45 s.
+  double previous = 0.0;
+  for (const double dp : {5.0, 50.0, 95.0}) {
+    const DofProblem d = make_dof({0, 0.9, 0.8}, {dp, 1.0, 0.7}, 1, 1, 1);
+    const Plan p = plan(d);
+    ASSERT_EQ(p.result, Result::Working) << p.error.message;
+    ASSERT_GE(p.profiles[0].size(), 2u);
+    EXPECT_TRUE(near_rel(p.profiles[0][0].duration, 0.8 + std::sqrt(0.22), kTol)) << dp;
+    EXPECT_EQ(p.profiles[0][0].jerk, -1.0) << dp;
+    EXPECT_EQ(p.profiles[0].brake_size(), 1u) << dp;
+    if (previous > 0.0) {
+      EXPECT_TRUE(near_rel(p.duration() - previous, 45.0, kTol)) << dp;
+    }
+    previous = p.duration();
+    const Report r = check_plan(d, p);
+    EXPECT_TRUE(r.ok()) << r.str();
+  }
+}
+
 TEST(PositionSolver, ScalesWithTheUnits) {
   // The first case in units of length L and time s: v = 2 L/s, a = L/s^2, j = L/s^3,
   // dp = 10 L. Every duration scales by s: T = 8 s; the 3-s mark is at p = 3 L, v = 2 L/s.
