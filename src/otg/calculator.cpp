@@ -97,6 +97,22 @@ detail::VelocityCase velocity_case(const Normalized& n, const State& s) noexcept
 // (v = P > v_hi where it reached zero), and the target's own P is no smaller than the
 // start's; mirrored for a < 0 below v_lo. On the plan's last arc (jerk -j) P is constant:
 // compared with a margin far above its rounding.
+//
+// And only when the target is near enough to be reached before the overshoot. No jerk holds
+// the velocity's rise back more than -j does: every motion has v(t) >= v0 + a0 t - j t^2 / 2,
+// which passes v_hi (plus a margin far above the limits' tolerance) at t1. So a motion
+// without brake ends by t1, having moved at most max(v_hi, -v_lo) t1. Mirrored for a < 0.
+bool near_enough(const Normalized& n, double v_bound, double sign) noexcept {
+  const detail::BrakeBounds& b = n.bounds;
+  const double v0 = sign * n.start.v, a0 = sign * n.start.a, v_hi = sign * v_bound;
+  const double w = 1e-6 * std::max({b.v_floor, std::abs(b.v_hi), std::abs(b.v_lo), std::abs(v0)});
+  const double room = v_hi - v0 + w;  // j = 1: v0 + a0 t - t^2 / 2 = v_hi + w
+  const double d = a0 * a0 - 2.0 * room;
+  if (!(room > 0.0 && d > 0.0)) return true;
+  const double t1 = 2.0 * room / (a0 + std::sqrt(d));
+  return std::abs(n.dp) <= (1.0 + 1e-6) * std::max(b.v_hi, -b.v_lo) * t1;
+}
+
 bool brake_may_be_skipped(const Normalized& n, const Brake& brake) noexcept {
   const detail::BrakeBounds& b = n.bounds;
   const State& s = n.start;
@@ -106,8 +122,8 @@ bool brake_may_be_skipped(const Normalized& n, const Brake& brake) noexcept {
   }
   const double p0 = s.v + 0.5 * s.a * std::abs(s.a), pf = n.vf + 0.5 * n.af * std::abs(n.af);
   const double margin = 1e-6 * std::max({1.0, std::abs(p0), std::abs(pf)});
-  if (s.a > 0.0 && p0 > b.v_hi) return pf >= p0 - margin;
-  if (s.a < 0.0 && p0 < b.v_lo) return pf <= p0 + margin;
+  if (s.a > 0.0 && p0 > b.v_hi) return pf >= p0 - margin && near_enough(n, b.v_hi, 1.0);
+  if (s.a < 0.0 && p0 < b.v_lo) return pf <= p0 + margin && near_enough(n, b.v_lo, -1.0);
   return true;
 }
 

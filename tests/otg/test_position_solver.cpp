@@ -151,8 +151,9 @@ TEST(PositionSolver, StartCarriedPastTheVelocityLimit) {
   // velocity once a is back at zero under +1) falls to 1 where a = -sqrt(0.22), after
   // 0.8 + sqrt(0.22) s. The start is inside the box (v 0.9, a 0.8), so the plan without the
   // brake is tried too (calculator.cpp, brake_may_be_skipped), and has no solution: the
-  // target's acceleration cannot be met before the overshoot. Beyond some distance the plan
-  // cruises at v_max, so each further 45 m adds 45 s.
+  // target's acceleration cannot be met before the overshoot: every motion from this start
+  // passes v_max by t = 0.8 - sqrt(0.44) = 0.137 s (calculator.cpp, near_enough), too soon for
+  // 5 m. Beyond some distance the plan cruises at v_max, so each further 45 m adds 45 s.
   double previous = 0.0;
   for (const double dp : {5.0, 50.0, 95.0}) {
     const DofProblem d = make_dof({0, 0.9, 0.8}, {dp, 1.0, 0.7}, 1, 1, 1);
@@ -169,6 +170,19 @@ TEST(PositionSolver, StartCarriedPastTheVelocityLimit) {
     const Report r = check_plan(d, p);
     EXPECT_TRUE(r.ok()) << r.str();
   }
+  // A target on the start's own arc of jerk -1, 0.05 s ahead (before the velocity passes
+  // v_max, at t = 0.8 - sqrt(0.44) = 0.137 s): a = 0.75, v = 0.9 + 0.04 - 0.00125 = 0.93875,
+  // p = 0.045 + 0.001 - 0.05^3 / 6. The acceleration needs 0.05 s to fall by 0.05: that arc
+  // is the fastest motion, without brake.
+  const double p_arc = 0.046 - 0.05 * 0.05 * 0.05 / 6.0;
+  const DofProblem d = make_dof({0, 0.9, 0.8}, {p_arc, 0.93875, 0.75}, 1, 1, 1);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 0.05, 1e-7)) << p.duration();
+  EXPECT_EQ(p.profiles[0].brake_size(), 0u);
+  EXPECT_TRUE(state_is(p, 0, 0.05, p_arc, 0.93875, 0.75));
+  const Report r = check_plan(d, p);
+  EXPECT_TRUE(r.ok()) << r.str();
 }
 
 TEST(PositionSolver, ScalesWithTheUnits) {
