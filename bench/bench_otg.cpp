@@ -1,7 +1,9 @@
 // Speed of steady::otg (issue 2, "Speed"): median and p99 wall-clock time of
 //   * one calculation from scratch for 1, 3, 6 and 7 DOFs, on seeded random full target states
 //     (non-zero v and a, current and target inside the limits), a different problem each call;
-//   * one per-cycle call that only samples (6 DOFs, output fed back as the next input).
+//   * one per-cycle call that only samples (6 DOFs, output fed back as the next input);
+//   * the backup generator's calculation at a takeover (takeover_problems): from states in
+//     and beyond the limits, to rest at a pose or to zero velocity.
 //
 //   (seed) => problems => time single calls => counters median_ns, p99_ns (over all calls)
 //                                                and p99_problem_ns (over the problems' medians)
@@ -145,9 +147,30 @@ std::vector<InputParameters<N>> random_problems(std::size_t count, unsigned seed
   return out;
 }
 
+// The backup generator's problems at a takeover (design.md, control): the state a sensor
+// controller left, anywhere within 1.5 times the limits, so that about half the DOFs start
+// outside them or with an unavoidable velocity overshoot (the brake), taken to rest at a safe
+// pose (position interface) or to zero velocity (velocity interface).
 template <std::size_t N>
-void calculate(benchmark::State& state) {
-  const std::vector<InputParameters<N>> problems = random_problems<N>(kProblems, 1000 + N);
+std::vector<InputParameters<N>> takeover_problems(std::size_t count, unsigned seed,
+                                                  steady::otg::Interface interface) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  std::vector<InputParameters<N>> out = random_problems<N>(count, seed);
+  for (InputParameters<N>& in : out) {
+    for (std::size_t k = 0; k < N; ++k) {
+      in.current_velocity[k] = in.max_velocity[k] * u(rng);
+      in.current_acceleration[k] = in.max_acceleration[k] * u(rng);
+      in.target_velocity[k] = 0.0;
+      in.target_acceleration[k] = 0.0;
+      in.interface[k] = interface;
+    }
+  }
+  return out;
+}
+
+template <std::size_t N>
+void time_calculations(benchmark::State& state, const std::vector<InputParameters<N>>& problems) {
   Generator<N> otg;
   Trajectory<N> trajectory;
   const double clock_ns = clock_overhead_ns();
@@ -155,7 +178,7 @@ void calculate(benchmark::State& state) {
   std::size_t i = 0;
   std::size_t errors = 0;
   for (auto _ : state) {
-    const InputParameters<N>& input = problems[i++ % kProblems];
+    const InputParameters<N>& input = problems[i++ % problems.size()];
     const auto t0 = Clock::now();
     const Result result = otg.calculate(input, trajectory);
     const auto t1 = Clock::now();
@@ -165,9 +188,19 @@ void calculate(benchmark::State& state) {
     samples.add(ns);
     if (steady::otg::is_error(result)) ++errors;
   }
-  samples.report(state, kProblems);
+  samples.report(state, problems.size());
   state.counters["clock_ns"] = clock_ns;
   state.counters["errors"] = static_cast<double>(errors);
+}
+
+template <std::size_t N>
+void calculate(benchmark::State& state) {
+  time_calculations<N>(state, random_problems<N>(kProblems, 1000 + N));
+}
+
+template <std::size_t N, steady::otg::Interface I>
+void takeover(benchmark::State& state) {
+  time_calculations<N>(state, takeover_problems<N>(kProblems, 3000 + N, I));
 }
 
 // A 6-DOF motion far longer than any run (~1e5 s or more), followed cycle by cycle.
@@ -234,6 +267,15 @@ BENCHMARK(calculate<1>)->Name("calculate/1dof")->UseManualTime();
 BENCHMARK(calculate<3>)->Name("calculate/3dof")->UseManualTime();
 BENCHMARK(calculate<6>)->Name("calculate/6dof")->UseManualTime();
 BENCHMARK(calculate<7>)->Name("calculate/7dof")->UseManualTime();
+BENCHMARK(takeover<1, steady::otg::Interface::Position>)
+    ->Name("takeover/1dof to rest at a pose")
+    ->UseManualTime();
+BENCHMARK(takeover<6, steady::otg::Interface::Position>)
+    ->Name("takeover/6dof to rest at a pose")
+    ->UseManualTime();
+BENCHMARK(takeover<6, steady::otg::Interface::Velocity>)
+    ->Name("takeover/6dof to zero velocity")
+    ->UseManualTime();
 BENCHMARK(sample)->Name("sample/6dof (per call, blocks of 16)")->UseManualTime();
 BENCHMARK(update_changed<1>)
     ->Name("update/1dof new input (per call, blocks of 16)")

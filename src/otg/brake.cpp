@@ -117,8 +117,10 @@ bool inside_limits(const State& s, const BrakeBounds& b) noexcept {
 }
 
 bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {
+  // All of it set: out may hold another DOF's brake (the calculator's notes).
   out.n = 0;
   out.end = s;
+  out.end_p_low = 0.0;
   if (inside_limits(s, b)) return true;
   const double J = b.j;
   double jerk = 0.0, level = 0.0;

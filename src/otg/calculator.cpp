@@ -127,14 +127,27 @@ bool brake_may_be_skipped(const Normalized& n, const Brake& brake) noexcept {
   return true;
 }
 
+// The DOF's brake (nullptr: the limits cannot be entered), from its note when this
+// calculation has worked it out before; notes may be null (nothing kept).
+const Brake* brake_of(const Normalized& n, CalculationScratch* notes, Brake& local) noexcept {
+  if (!notes) return detail::compute_brake(n.start, n.bounds, local) ? &local : nullptr;
+  detail::BrakeNote& note = notes->brake_note;
+  if (!note.known) {
+    note.ok = detail::compute_brake(n.start, n.bounds, note.brake);
+    note.known = true;
+  }
+  return note.ok ? &note.brake : nullptr;
+}
+
 // An estimate of a position DOF's minimum duration [s] (its order among the DOFs is what
 // counts): the brake, then position_estimate.
-double estimated_minimum(const DofProblem& d) noexcept {
+double estimated_minimum(const DofProblem& d, CalculationScratch& notes) noexcept {
   const Normalized n = normalize(d);
   if (n.trivial) return 0.0;
-  Brake brake;
-  if (!detail::compute_brake(n.start, n.bounds, brake)) return HUGE_VAL;
-  return (brake.duration() + detail::position_estimate(position_case(n, brake))) * n.t_unit;
+  Brake local;
+  const Brake* brake = brake_of(n, &notes, local);
+  if (!brake) return HUGE_VAL;
+  return (brake->duration() + detail::position_estimate(position_case(n, *brake))) * n.t_unit;
 }
 
 Brake no_brake(const Normalized& n) noexcept {
@@ -193,13 +206,15 @@ Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::S
     out.add(0.0, HUGE_VAL);
     return Result::Working;
   }
-  Brake brake;
-  if (!detail::compute_brake(n.start, n.bounds, brake)) {
+  Brake local;
+  const Brake* found_brake = brake_of(n, &out, local);
+  if (!found_brake) {
     set_error(error, Result::ErrorNumerical, k, d.current.v,
               "DOF %d: cannot bring (v %.17g, a %.17g) inside the limits", k, d.current.v,
               d.current.a);
     return Result::ErrorNumerical;
   }
+  const Brake& brake = *found_brake;  // out.brake_note, kept when out is overwritten below
   const bool alternative = brake_may_be_skipped(n, brake);
   if (alternative && mode == detail::SetMode::Deferred) mode = detail::SetMode::Full;
   const bool ok = n.position ? detail::position_feasible(position_case(n, brake), out, mode)
@@ -221,11 +236,12 @@ Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::S
                               detail::LastResort::None);
     if (!direct.empty()) {
       direct.scale(n.t_unit);
-      if (!ok || out.empty()) {
+      if (!ok || out.empty() ||
+          (mode == detail::SetMode::MinimumOnly && direct.minimum() <= out.minimum())) {
+        const detail::BrakeNote note = out.brake_note;
         out = direct;
-      } else if (mode == detail::SetMode::MinimumOnly) {
-        if (direct.minimum() <= out.minimum()) out = direct;
-      } else {
+        out.brake_note = note;
+      } else if (mode != detail::SetMode::MinimumOnly) {
         if (direct.minimum() <= out.minimum()) out.minimum_profile = direct.minimum_profile;
         // Its last interval is reported unbounded after one membership test beyond the
         // last boundary; without the brake long motions overshoot, so only its start is kept.
@@ -262,8 +278,10 @@ Result resolve_step1(const DofProblem& d, int k, CalculationScratch& out, double
                      ErrorInfo& error) noexcept {
   if (out.pending.n == 0) return Result::Working;
   const Normalized n = normalize(d);
-  Brake brake;
-  detail::compute_brake(n.start, n.bounds, brake);
+  Brake local;
+  const Brake* found_brake = brake_of(n, &out, local);
+  if (!found_brake) return Result::ErrorNumerical;  // step 1 explained it
+  const Brake& brake = *found_brake;
   const double t_brake = brake.duration() * n.t_unit;
   if (out.pending.t[out.pending.n - 1] * n.t_unit + t_brake <= t_from) {
     out.pending.n = 0;  // every boundary lies before t_from: [minimum, inf) is the answer
@@ -433,9 +451,11 @@ bool reaches_target(const DofProblem& d, const State& e) noexcept {
 // found: step 1's profile of the minimum, when T is exactly that minimum.
 // error: where a failure is explained (nullptr: a trial, whose failure needs no message;
 // formatting one costs more than the trial). end (if given): the profile's final state,
-// integrated as Profile::final_state does.
+// integrated as Profile::final_state does. notes: the DOF's scratch, for its brake (may be
+// null).
 Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* error,
-             const detail::MinimumProfile* found = nullptr, State* end = nullptr) noexcept {
+             const detail::MinimumProfile* found = nullptr, State* end = nullptr,
+             CalculationScratch* notes = nullptr) noexcept {
   profile.reset(d.current);
   State reached;
   if (!end) end = &reached;
@@ -459,8 +479,17 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
     *end = profile.final_state();
     return Result::Working;
   }
-  Brake brake;
-  detail::compute_brake(n.start, n.bounds, brake);
+  Brake local;
+  const Brake* found_brake = brake_of(n, notes, local);
+  if (!found_brake) {
+    if (error) {
+      set_error(*error, Result::ErrorNumerical, k, d.current.v,
+                "DOF %d: cannot bring (v %.17g, a %.17g) inside the limits", k, d.current.v,
+                d.current.a);
+    }
+    return Result::ErrorNumerical;
+  }
+  const Brake& brake = *found_brake;
   if (brake_may_be_skipped(n, brake)) {
     // Without the brake when a motion of duration T reaches the target directly.
     Segment main[2 * Profile::kCapacity];
@@ -503,13 +532,13 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
 // the end of its interval and goes on with the target's acceleration (zero jerk) for the
 // rest: it arrives at most that much early, and its final position and velocity move by
 // the target's velocity and acceleration times the difference.
-Result step2_early(const DofProblem& d, int k, double T, const FeasibleDurations& set,
+Result step2_early(const DofProblem& d, int k, double T, CalculationScratch& set,
                    Profile& profile) noexcept {
   const double tol = 2e-7 * std::max(1.0, T);
   for (std::size_t i = set.size(); i-- > 0;) {
     const double end = set[i].hi;
     if (!(end < T) || T - end > tol) continue;
-    if (is_error(step2(d, k, end, profile, nullptr))) break;
+    if (is_error(step2(d, k, end, profile, nullptr, nullptr, nullptr, &set))) break;
     if (T > end && !profile.push(T - end, 0.0)) break;
     return Result::Working;
   }
@@ -776,6 +805,7 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
   std::size_t first = n;  // the position DOF estimated longest (synchronized only)
   for (std::size_t k = 0; k < n; ++k) {
     minimum_durations[k] = 0.0;
+    scratch[k].brake_note.known = false;  // the notes are this calculation's
     if (!problems[k].enabled) continue;
     if (!minimum_only && problems[k].interface == Interface::Position) {
       scratch[k].clear();
@@ -784,7 +814,7 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
       pending.n = 0;
       pending.reached = false;
       pending.unknown = pending.minimum_only = true;
-      pending.estimate = estimated_minimum(problems[k]);
+      pending.estimate = estimated_minimum(problems[k], scratch[k]);
       scratch[k].minimum_profile.valid = false;
       minimum_durations[k] = std::numeric_limits<double>::quiet_NaN();
       if (first == n || scratch[k].pending.estimate > scratch[first].pending.estimate) first = k;
@@ -831,7 +861,8 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
         t_k == scratch[k].minimum() ? &scratch[k].minimum_profile : nullptr;
     if (!minimum_only && scratch[k].pending.minimum_only) {
       State end;
-      if (is_error(step2(d, static_cast<int>(k), t_k, profiles[k], nullptr, found, &end)) ||
+      if (is_error(
+              step2(d, static_cast<int>(k), t_k, profiles[k], nullptr, found, &end, &scratch[k])) ||
           !reaches_target(d, end)) {
         blocked = k;
         return Result::ErrorNumerical;
@@ -852,14 +883,14 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     if (is_error(r)) {
       // Explained only if nothing else works.
       r = step2(d, static_cast<int>(k), t_k, profiles[k], synchronized ? nullptr : &error, found,
-                &end);
+                &end, &scratch[k]);
       with_end = true;
     }
     if (is_error(r) && synchronized) {
       r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
       with_end = false;
       if (is_error(r)) {
-        r = step2(d, static_cast<int>(k), t_k, profiles[k], &error, found, &end);
+        r = step2(d, static_cast<int>(k), t_k, profiles[k], &error, found, &end, &scratch[k]);
         with_end = true;
       }
     }

@@ -397,6 +397,37 @@ TEST(Generator, ReplanEveryCycleRandomProblems) {
   }
 }
 
+// The generator keeps working storage per DOF between calculations (its scratch, with notes
+// such as a DOF's brake); none of it may carry over. Each problem is calculated once by a
+// generator that has solved the ones before, once by a fresh one: the trajectories must be
+// the same to the bit. The problems mix, slot by slot, starts inside the limits and starts
+// that need a brake, and both interfaces.
+TEST(Generator, ACalculationDoesNotDependOnTheOnesBefore) {
+  Generator<kDynamicDofs> used(7);
+  int compared = 0;
+  for (std::uint64_t seed = 0; seed < 400; ++seed) {
+    const auto dofs = random_dofs(seed);
+    if (dofs.size() != 7) continue;
+    const auto in = make_input<kDynamicDofs>(dofs);
+    Trajectory<kDynamicDofs> after(7), alone(7);
+    Generator<kDynamicDofs> fresh(7);
+    const Result r = used.calculate(in, after);
+    ASSERT_EQ(r, fresh.calculate(in, alone)) << seed;
+    if (is_error(r)) continue;
+    ++compared;
+    ASSERT_EQ(after.duration(), alone.duration()) << seed;
+    for (std::size_t k = 0; k < 7; ++k) {
+      const Profile &x = after.profile(k), &y = alone.profile(k);
+      ASSERT_EQ(x.size(), y.size()) << seed << " DOF " << k;
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        EXPECT_EQ(x[i].duration, y[i].duration) << seed << " DOF " << k << " segment " << i;
+        EXPECT_EQ(x[i].jerk, y[i].jerk) << seed << " DOF " << k << " segment " << i;
+      }
+    }
+  }
+  EXPECT_GT(compared, 30);
+}
+
 TEST(Generator, ReplanEveryCycleVelocityInterface) {
   std::vector<DofProblem> dofs{make_velocity_dof(0, 0, 3, 0, 1, 1),
                                make_velocity_dof(1, 3, 6.5, 0, 1, 1),

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "steady/otg/feasible_durations.hpp"
+#include "steady/otg/state.hpp"
 
 namespace steady::otg {
 
@@ -37,6 +38,25 @@ struct MinimumProfile {
   bool valid{false};
 };
 
+/// A brake pre-profile (src/otg/brake.hpp), in the DOF's solver units: at most two segments.
+struct Brake {
+  Segment segments[2]{};
+  int n{0};
+  State end{};
+  double end_p_low{0.0};  // end.p + end_p_low is the end position to twice the precision
+  double duration() const noexcept {
+    return n == 0 ? 0.0 : segments[0].duration + (n > 1 ? segments[1].duration : 0.0);
+  }
+};
+
+/// The DOF's brake, worked out once per calculation: step 1, its estimate and step 2 each
+/// need it, and for a start outside the limits it costs as much as a solver call.
+struct BrakeNote {
+  Brake brake;
+  bool known{false};  // brake and ok are set (calculate() clears this first)
+  bool ok{false};     // the limits can be entered
+};
+
 }  // namespace detail
 
 /// One DOF's working storage of calculate(): the feasible set as far as step 1 worked it out,
@@ -45,6 +65,7 @@ struct MinimumProfile {
 struct CalculationScratch : FeasibleDurations {
   detail::PendingBoundaries pending;
   detail::MinimumProfile minimum_profile;
+  detail::BrakeNote brake_note;
 };
 
 }  // namespace steady::otg
