@@ -55,6 +55,14 @@ double first_inside(const State& s, double j, double t_max, const BrakeBounds& b
   std::sort(cand, cand + n);
   for (int i = 0; i < n; ++i) {
     if (inside_limits(integrate(s, j, cand[i]), b)) return cand[i];
+    // A root is found to the rounding of its terms: after a hold of hours at a velocity far
+    // beyond a narrow band, v + a t misses the band's edge by more than the band's own
+    // tolerance at the root, and is inside a few roundings later (the set, once entered,
+    // lasts far longer than that).
+    for (const double nudge : {1e-15, 1e-14, 1e-13}) {
+      const double t = cand[i] * (1.0 + nudge);
+      if (t <= t_max && inside_limits(integrate(s, j, t), b)) return t;
+    }
   }
   return -1.0;
 }
@@ -162,6 +170,26 @@ bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {
   out.segments[out.n++] = {t, 0.0};
   precise_end(s, out);
   return true;
+}
+
+// The acceleration changes at most at j, so entering [a_lo, a_hi] from above takes at least
+// t_a = (a - a_hi) / j, and the velocity is then at least v_a = v + (a^2 - a_hi^2) / 2j (it
+// rises least under -j). From there it falls at most at -a_lo, and must end in the band.
+// Mirrored from below. With a inside its bounds and v outside the band: the way into the
+// band at the acceleration bound that helps.
+double entry_lower_bound(const State& s, const BrakeBounds& b) noexcept {
+  double t_a = 0.0, v = s.v;
+  if (s.a > b.a_hi) {
+    t_a = (s.a - b.a_hi) / b.j;
+    v = s.v + (s.a - b.a_hi) * (s.a + b.a_hi) / (2.0 * b.j);
+  } else if (s.a < b.a_lo) {
+    t_a = (b.a_lo - s.a) / b.j;
+    v = s.v - (b.a_lo - s.a) * -(s.a + b.a_lo) / (2.0 * b.j);
+  }
+  if (!b.check_velocity) return t_a;
+  if (v > b.v_hi) return t_a + (v - b.v_hi) / -b.a_lo;
+  if (v < b.v_lo) return t_a + (b.v_lo - v) / b.a_hi;
+  return t_a;
 }
 
 }  // namespace steady::otg::detail

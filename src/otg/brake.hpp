@@ -24,7 +24,13 @@ struct BrakeBounds {
 bool inside_limits(const State& s, const BrakeBounds& b) noexcept;
 
 /// Computes the brake from s; false if the limits cannot be entered (a velocity band too
-/// narrow for the acceleration bound).
+/// narrow for the acceleration bound, or too narrow for double precision at the velocities
+/// the brake passes through).
 bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept;
+
+/// A lower bound of the time any motion from s takes to enter the limits (a position DOF's
+/// velocity band included when b.check_velocity), in b's units: for explaining a brake that
+/// cannot be computed.
+double entry_lower_bound(const State& s, const BrakeBounds& b) noexcept;
 
 }  // namespace steady::otg::detail

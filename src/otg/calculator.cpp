@@ -193,6 +193,72 @@ void with_brake(detail::MinimumProfile& m, const Brake& brake) noexcept {
   m.brake_n = static_cast<std::uint8_t>(brake.n);
 }
 
+// A lower bound of the DOF's duration [s], for any motion that starts with its brake and
+// then keeps the limits: a in [a_min, a_max] throughout, and v in [v_min, v_max] from the
+// moment it enters that band (the brake may end outside it, heading in).
+//   position: ending above v_max at v_b, the velocity falls at most at -a_min, so it takes at
+//     least t_over = (v_b - v_max) / -a_min to enter, moving forward at least
+//     d_over = (v_b^2 - v_max^2) / (2 (-a_min)) meanwhile; what is left beyond the target then
+//     takes at least its length over max(v_max, -v_min). Mirrored below v_min. Ending inside
+//     the band: the whole distance left at that speed.
+//   velocity: the change left at the larger acceleration bound.
+double duration_lower_bound(const DofProblem& d, const Normalized& n, const Brake& brake) noexcept {
+  const Limits& l = d.limits;
+  const double t_brake = brake.duration() * n.t_unit;
+  const double v = brake.end.v * n.v_unit;
+  if (!n.position) return t_brake + std::abs(d.target.v - v) / std::max(l.a_max, -l.a_min);
+  const double left = ((n.dp - brake.end.p) - brake.end_p_low) * n.p_unit;  // signed
+  const double speed = std::max(l.v_max, -l.v_min);
+  if (v > l.v_max) {
+    const double t_over = (v - l.v_max) / -l.a_min;
+    const double d_over = (v - l.v_max) * (v + l.v_max) / (2.0 * -l.a_min);
+    return t_brake + t_over + std::max(0.0, d_over - left) / speed;
+  }
+  if (v < l.v_min) {
+    const double t_over = (l.v_min - v) / l.a_max;
+    const double d_over = (l.v_min - v) * -(v + l.v_min) / (2.0 * l.a_max);
+    return t_brake + t_over + std::max(0.0, d_over + left) / speed;
+  }
+  return t_brake + std::abs(left) / speed;
+}
+
+// Step 1's failure to find a profile: an explicit ErrorDurationTooLong when the DOF's motion
+// cannot fit the supported duration anyway (motions of astronomical length, such as a brake
+// of a thousand hours that leaves the DOF 1e16 m from its target at millimetres per second,
+// lose the solver's precision long before), else ErrorNumerical, a solver defect.
+Result no_profile(const DofProblem& d, int k, const Normalized& n, const Brake& brake,
+                  ErrorInfo& error) noexcept {
+  const double bound = duration_lower_bound(d, n, brake);
+  if (bound > kMaxDuration) {
+    set_error(error, Result::ErrorDurationTooLong, k, bound,
+              "DOF %d: the motion would last at least %.17g s, more than the supported %.17g s", k,
+              bound, kMaxDuration);
+    return Result::ErrorDurationTooLong;
+  }
+  set_error(error, Result::ErrorNumerical, k, d.target.p,
+            "DOF %d: no profile found (a solver defect; please report the input)", k);
+  return Result::ErrorNumerical;
+}
+
+// The brake cannot be computed: ErrorDurationTooLong when any motion into the limits takes
+// longer than kMaxDuration anyway (a start far outside narrow limits: the brake would pass
+// through velocities that leave a band of 1e-19 in its units below double precision), else
+// ErrorNumerical.
+Result no_brake_found(const DofProblem& d, int k, const Normalized& n, ErrorInfo& error) noexcept {
+  const double bound = detail::entry_lower_bound(n.start, n.bounds) * n.t_unit;
+  if (bound > kMaxDuration) {
+    set_error(error, Result::ErrorDurationTooLong, k, bound,
+              "DOF %d: entering the limits from (v %.17g, a %.17g) takes at least %.17g s, more "
+              "than the supported %.17g s",
+              k, d.current.v, d.current.a, bound, kMaxDuration);
+    return Result::ErrorDurationTooLong;
+  }
+  set_error(error, Result::ErrorNumerical, k, d.current.v,
+            "DOF %d: cannot bring (v %.17g, a %.17g) inside the limits", k, d.current.v,
+            d.current.a);
+  return Result::ErrorNumerical;
+}
+
 // Step 1 of one DOF: brake and feasible durations, in seconds from now, as much of them as
 // mode asks (one_dof.hpp).
 Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::SetMode mode,
@@ -208,12 +274,7 @@ Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::S
   }
   Brake local;
   const Brake* found_brake = brake_of(n, &out, local);
-  if (!found_brake) {
-    set_error(error, Result::ErrorNumerical, k, d.current.v,
-              "DOF %d: cannot bring (v %.17g, a %.17g) inside the limits", k, d.current.v,
-              d.current.a);
-    return Result::ErrorNumerical;
-  }
+  if (!found_brake) return no_brake_found(d, k, n, error);
   const Brake& brake = *found_brake;  // out.brake_note, kept when out is overwritten below
   const bool alternative = brake_may_be_skipped(n, brake);
   if (alternative && mode == detail::SetMode::Deferred) mode = detail::SetMode::Full;
@@ -254,11 +315,7 @@ Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::S
       return Result::Working;
     }
   }
-  if (!ok || out.empty()) {
-    set_error(error, Result::ErrorNumerical, k, d.target.p,
-              "DOF %d: no profile found (a solver defect; please report the input)", k);
-    return Result::ErrorNumerical;
-  }
+  if (!ok || out.empty()) return no_profile(d, k, n, brake, error);
   return Result::Working;
 }
 
@@ -289,9 +346,7 @@ Result resolve_step1(const DofProblem& d, int k, CalculationScratch& out, double
   }
   if (!detail::position_resolve(position_case(n, brake), out, (t_from - t_brake) / n.t_unit) ||
       out.empty()) {
-    set_error(error, Result::ErrorNumerical, k, d.target.p,
-              "DOF %d: no profile found (a solver defect; please report the input)", k);
-    return Result::ErrorNumerical;
+    return no_profile(d, k, n, brake, error);
   }
   out.scale(n.t_unit);
   out.shift(t_brake);

@@ -1,12 +1,13 @@
 // The brake pre-profile: a start outside the limits enters them as fast as the jerk allows,
-// and from then on the limits hold. Through the public calculate() API; expected numbers are
-// derived beside each assertion.
+// and from then on the limits hold. Through the public calculate() API (and compute_brake
+// itself where rounding is the point); expected numbers are derived beside each assertion.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
+#include "brake.hpp"
 #include "test_util.hpp"
 
 namespace steady::otg::testing {
@@ -187,6 +188,65 @@ TEST(Brake, BeyondTheSupportedDurationIsAnError) {
   const DofProblem d = make_dof({1e8, 1000, 0}, {0, 0, 0}, 1, 0.01, 1);
   const Plan p = plan(d);
   EXPECT_EQ(p.result, Result::ErrorDurationTooLong) << p.error.message;
+}
+
+// Starts far outside narrow limits: motions that cannot fit kMaxDuration (1e7 s) get
+// ErrorDurationTooLong with the DOF and a lower bound of the duration, not ErrorNumerical.
+
+TEST(Brake, FarOutsideNarrowLimitsIsTooLongNotADefect) {
+  // a0 = -76,500 with a_max 5,455 and j 0.055: the acceleration alone takes 1.3e6 s to come
+  // back within its bound, while the velocity falls by about a0^2 / 2j = 5e10 m/s; the brake
+  // then ends at speeds of that order, far from the target, and coming back at v_max 1.6e-3
+  // takes about 1e18 s.
+  DofProblem d = make_dof({-0.059764079837018716, -0.007866530100941873, -76500.7089251913},
+                          {2206.8929614344147, 0.0002217802059387188, 0}, 0.0016431073864210015,
+                          5454.589527836538, 0.055235322650650225);
+  const Plan p = plan(d);
+  EXPECT_EQ(p.result, Result::ErrorDurationTooLong) << p.error.message;
+  EXPECT_EQ(p.error.dof, 0);
+  EXPECT_GT(p.error.value, kMaxDuration);
+  EXPECT_NE(std::string(p.error.message).find("at least"), std::string::npos) << p.error.message;
+}
+
+TEST(Brake, EnteringALimitBandBelowDoublePrecisionIsTooLong) {
+  // In normalized units (jerk 1, the larger acceleration bound 1) this start has a = 22 and
+  // a velocity band 8.5e-19 wide: the brake would hold a_min until v + a|a| / 2j lands in a
+  // window of 8e-18 time units after a hold of thousands, which no double can hit. Its first
+  // ramp alone, (a0 - a_max) / j = 1.75e11 s, is beyond kMaxDuration.
+  DofProblem d = make_dof({0, -0.005545478104605627, 4304777.633624767}, {1, 0, 0},
+                          0.00021570714947440902, 195926.22842265203, 2.3434650842256604e-05);
+  d.limits.v_min = -0.0011813277664412315;
+  d.limits.a_min = -21148.36213320023;
+  const Plan p = plan(d);
+  EXPECT_EQ(p.result, Result::ErrorDurationTooLong) << p.error.message;
+  EXPECT_GT(p.error.value, 1.7e11);
+  EXPECT_NE(std::string(p.error.message).find("entering the limits"), std::string::npos)
+      << p.error.message;
+}
+
+TEST(Brake, EntersABandEdgeFoundToRounding) {
+  // Normalized: v0 1.03e-4, a0 7.98, band [-4.5e-6, 1.05e-5], a_lo -0.0617. The ramp to a_lo
+  // leaves v = 31.9; the hold at a_lo brings v - a^2 / 2 into the band after about 516 time
+  // units, where v + a t carries a rounding of 31.9 * 1e-16, more than the band's tolerance
+  // there. The brake must still end (a few roundings after the root, where the plainly
+  // integrated state is inside), on the band's edge to the rounding of those velocities.
+  const double v_max = 0.4940252240265384, v_min = -0.21009299233001014;
+  const double a_max = 20271.90963109117, a_min = -1251.6899888642129, j = 8760.366008557638;
+  const double A = std::max(a_max, -a_min), t_unit = A / j, v_unit = A * t_unit;
+  const detail::BrakeBounds b{v_max / v_unit, v_min / v_unit, a_max / A, a_min / A, 1.0,
+                              true,           1.0 / v_unit};
+  const State s{0.0, 4.852029840621932 / v_unit, 161859.1562574311 / A};
+  detail::Brake brake;
+  ASSERT_TRUE(detail::compute_brake(s, b, brake));
+  ASSERT_EQ(brake.n, 2);
+  EXPECT_EQ(brake.segments[0].jerk, -1.0);
+  EXPECT_EQ(brake.segments[1].jerk, 0.0);
+  EXPECT_NEAR(brake.segments[1].duration, 516.0, 2.0);
+  // The end state the solvers start from (integrated in double-double): v + a|a| / 2 on the
+  // upper edge of the band, to 1e-13 of the velocities the hold started from.
+  const State& e = brake.end;
+  EXPECT_LT(e.a, 0.0);
+  EXPECT_NEAR(e.v + e.a * std::abs(e.a) / 2.0, b.v_hi, 1e-13 * 31.9) << e.v << " " << e.a;
 }
 
 }  // namespace

@@ -452,7 +452,7 @@ const std::set<std::string>& known_defects() {
 struct Tally {
   std::mutex mutex;
   std::atomic<std::uint64_t> cases{0}, failures{0}, blocked{0}, exact_checked{0}, fragile{0},
-      known{0};
+      known{0}, too_long{0};
   // The long-double check by magnitude (Magnitude's order): checked, and missed.
   std::atomic<std::uint64_t> exact_by_magnitude[4]{}, fragile_by_magnitude[4]{};
   std::string fragile_example;
@@ -633,6 +633,31 @@ std::string check_case(const Case& c, Planner<N>& planner, std::uint64_t index, 
   return report.str();
 }
 
+/// Starts far outside the limits: each DOF's limits over ten decades each (as extreme_dof),
+/// its velocity and acceleration up to 30 times their bounds, the target inside the limits.
+/// Many such motions last longer than kMaxDuration (a brake of years, or one that leaves the
+/// DOF at astronomical distances from its target): the result must then be
+/// ErrorDurationTooLong, never another error.
+void far_case(Rng& rng, std::size_t n, Case& c) {
+  c.problems.assign(n, DofProblem{});
+  c.collinear = false;
+  c.magnitude = Magnitude::Extreme;
+  c.sync = chance(rng, 0.7) ? Synchronization::Time : Synchronization::None;
+  // One interface for the whole case, as the batch format has it (a failing case's line then
+  // replays it).
+  const Interface interface = chance(rng, 0.75) ? Interface::Position : Interface::Velocity;
+  for (DofProblem& d : c.problems) {
+    d.interface = interface;
+    d.enabled = true;
+    extreme_dof(rng, d, Start::Inside, chance(rng, 0.3));
+    const double f =
+        std::array<double, 4>{1.5, 3.0, 10.0, 30.0}[std::uniform_int_distribution<int>(0, 3)(rng)];
+    d.current.v = uniform(rng, -f, f) * d.limits.v_max;
+    d.current.a = uniform(rng, -f, f) * d.limits.a_max;
+  }
+  c.category = "far/" + std::string(c.sync == Synchronization::Time ? "time" : "none");
+}
+
 struct TestSpec {
   const char* name;
   double share;        // of the total count
@@ -646,6 +671,7 @@ constexpr TestSpec kSixDofs{"SixDofs", 0.15, 6000006};
 constexpr TestSpec kSevenDofs{"SevenDofs", 0.10, 7000007};
 constexpr TestSpec kRunTime{"RunTimeDofs", 0.10, 9000009};
 constexpr TestSpec kCollinear{"PhaseCollinear", 0.05, 5000005};
+constexpr TestSpec kFar{"FarOutside", 0.02, 8000008};
 
 std::uint64_t share(const TestSpec& spec) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(g_config.count * spec.share));
@@ -687,6 +713,10 @@ void run(const TestSpec& spec, MakeCase make, Check check_one) {
       spec.name, static_cast<unsigned long long>(tally.cases.load()),
       static_cast<unsigned long long>(seed), static_cast<unsigned long long>(tally.failures.load()),
       static_cast<unsigned long long>(tally.blocked.load()));
+  if (tally.too_long.load() > 0) {
+    std::printf("[ property ] %s: %llu cases longer than kMaxDuration (ErrorDurationTooLong)\n",
+                spec.name, static_cast<unsigned long long>(tally.too_long.load()));
+  }
   if (tally.fragile.load() > 0) {
     std::string by;
     for (const Magnitude m :
@@ -714,6 +744,27 @@ struct FixedCheck {
   Planner<N> make_state() const { return Planner<N>(); }
   std::string operator()(Planner<N>& p, const Case& c, std::uint64_t i, Tally& t) const {
     return check_case<N>(c, p, i, t);
+  }
+};
+
+/// check_case, with ErrorDurationTooLong counted as a pass (far_case).
+struct FarCheck {
+  struct State {
+    std::vector<Planner<kDynamicDofs>> planners;
+  };
+  State make_state() const {
+    State s;
+    for (std::size_t n = 0; n <= 7; ++n) s.planners.emplace_back(n);
+    return s;
+  }
+  std::string operator()(State& s, const Case& c, std::uint64_t i, Tally& t) const {
+    Planner<kDynamicDofs>& planner = s.planners[c.problems.size()];
+    std::string problems = check_case<kDynamicDofs>(c, planner, i, t);
+    if (!problems.empty() && planner.generator.error().code == Result::ErrorDurationTooLong) {
+      t.too_long.fetch_add(1);
+      problems.clear();
+    }
+    return problems;
   }
 };
 
@@ -758,6 +809,11 @@ TEST(Property, PhaseCollinear) {
         collinear_case(rng, std::uniform_int_distribution<std::size_t>(2, 7)(rng), c);
       },
       DynamicCheck{});
+}
+
+TEST(Property, FarOutside) {
+  run(
+      kFar, [](Rng& rng, Case& c) { far_case(rng, chance(rng, 0.5) ? 1 : 6, c); }, FarCheck{});
 }
 
 TEST(Property, Regressions) {
