@@ -55,10 +55,12 @@ double first_inside(const State& s, double j, double t_max, const BrakeBounds& b
   std::sort(cand, cand + n);
   for (int i = 0; i < n; ++i) {
     if (inside_limits(integrate(s, j, cand[i]), b)) return cand[i];
-    // A root is found to the rounding of its terms: after a hold of hours at a velocity far
-    // beyond a narrow band, v + a t misses the band's edge by more than the band's own
-    // tolerance at the root, and is inside a few roundings later (the set, once entered,
-    // lasts far longer than that).
+  }
+  // None inside. A root is found to the rounding of its terms: after a hold of hours at a
+  // velocity far beyond a narrow band, v + a t misses the band's edge by more than the band's
+  // own tolerance at the root, and is inside a few roundings later (the set, once entered,
+  // lasts far longer than that).
+  for (int i = 0; i < n; ++i) {
     for (const double nudge : {1e-15, 1e-14, 1e-13}) {
       const double t = cand[i] * (1.0 + nudge);
       if (t <= t_max && inside_limits(integrate(s, j, t), b)) return t;
