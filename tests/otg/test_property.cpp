@@ -747,27 +747,6 @@ struct FixedCheck {
   }
 };
 
-/// check_case, with ErrorDurationTooLong counted as a pass (far_case).
-struct FarCheck {
-  struct State {
-    std::vector<Planner<kDynamicDofs>> planners;
-  };
-  State make_state() const {
-    State s;
-    for (std::size_t n = 0; n <= 7; ++n) s.planners.emplace_back(n);
-    return s;
-  }
-  std::string operator()(State& s, const Case& c, std::uint64_t i, Tally& t) const {
-    Planner<kDynamicDofs>& planner = s.planners[c.problems.size()];
-    std::string problems = check_case<kDynamicDofs>(c, planner, i, t);
-    if (!problems.empty() && planner.generator.error().code == Result::ErrorDurationTooLong) {
-      t.too_long.fetch_add(1);
-      problems.clear();
-    }
-    return problems;
-  }
-};
-
 struct DynamicCheck {
   struct State {
     std::vector<Planner<kDynamicDofs>> planners;
@@ -779,6 +758,19 @@ struct DynamicCheck {
   }
   std::string operator()(State& s, const Case& c, std::uint64_t i, Tally& t) const {
     return check_case<kDynamicDofs>(c, s.planners[c.problems.size()], i, t);
+  }
+};
+
+/// check_case, with ErrorDurationTooLong counted as a pass (far_case).
+struct FarCheck : DynamicCheck {
+  std::string operator()(State& s, const Case& c, std::uint64_t i, Tally& t) const {
+    Planner<kDynamicDofs>& planner = s.planners[c.problems.size()];
+    std::string problems = check_case<kDynamicDofs>(c, planner, i, t);
+    if (!problems.empty() && planner.generator.error().code == Result::ErrorDurationTooLong) {
+      t.too_long.fetch_add(1);
+      problems.clear();
+    }
+    return problems;
   }
 };
 
