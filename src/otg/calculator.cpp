@@ -536,14 +536,7 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
   }
   Brake local;
   const Brake* found_brake = brake_of(n, notes, local);
-  if (!found_brake) {
-    if (error) {
-      set_error(*error, Result::ErrorNumerical, k, d.current.v,
-                "DOF %d: cannot bring (v %.17g, a %.17g) inside the limits", k, d.current.v,
-                d.current.a);
-    }
-    return Result::ErrorNumerical;
-  }
+  if (!found_brake) return error ? no_brake_found(d, k, n, *error) : Result::ErrorNumerical;
   const Brake& brake = *found_brake;
   if (brake_may_be_skipped(n, brake)) {
     // Without the brake when a motion of duration T reaches the target directly.
