@@ -122,27 +122,24 @@ enum class Family { None, Acc0, Acc1, Acc0Acc1 };
 double none_k(const PositionCase& c) noexcept {
   return 0.5 * (2.0 * c.j * (c.vf - c.v0) + c.a0 * c.a0 - c.af * c.af);
 }
-// The cheapest first: its root bounds the others' durations when only the minimum is wanted.
-constexpr Family kFamilies[] = {Family::Acc0Acc1, Family::None, Family::Acc0, Family::Acc1};
+// Each family's helpers below take it as a template argument: family_roots runs one
+// specialized copy per family, without a switch on it in every helper call.
 
-Poly family_equation(Family f, const PositionCase& c) noexcept {
+template <Family F>
+Poly family_equation(const PositionCase& c) noexcept {
   const FamilyInputs in{c.v0, c.a0, c.vf, c.af, c.dp, c.a_hi, c.a_lo, c.j};
-  switch (f) {
-    case Family::None:
-      return none_equation(in);
-    case Family::Acc0:
-      return acc0_equation(in);
-    case Family::Acc1:
-      return acc1_equation(in);
-    case Family::Acc0Acc1:
-      return acc0_acc1_equation(in);
-  }
-  return Poly{};
+  if constexpr (F == Family::None) return none_equation(in);
+  if constexpr (F == Family::Acc0) return acc0_equation(in);
+  if constexpr (F == Family::Acc1) return acc1_equation(in);
+  if constexpr (F == Family::Acc0Acc1) return acc0_acc1_equation(in);
 }
 
 // equation(x) = scale(x) * (p(x) - dp): the none family's equation was divided by m^2
 // from (2m)^3.
-double equation_scale(Family f, double x) noexcept { return f == Family::None ? 8.0 * x : 1.0; }
+template <Family F>
+double equation_scale(double x) noexcept {
+  return F == Family::None ? 8.0 * x : 1.0;
+}
 
 double acc0_acc1_rhs(const PositionCase& c) noexcept {
   const double ah = c.a_hi, al = c.a_lo;
@@ -151,61 +148,50 @@ double acc0_acc1_rhs(const PositionCase& c) noexcept {
 }
 
 // The parameter range where every duration can be non-negative.
-void family_range(Family f, const PositionCase& c, double& lo, double& hi) noexcept {
-  switch (f) {
-    case Family::None:  // m = a1 - a5
-      lo = 0.0;
-      hi = c.a_hi - c.a_lo;
-      return;
-    case Family::Acc0:  // x = a5
-      lo = c.a_lo;
-      hi = std::min(c.af, c.a_hi);
-      return;
-    case Family::Acc1:  // x = a1
-      lo = std::max(c.a0, c.a_lo);
-      hi = c.a_hi;
-      return;
-    case Family::Acc0Acc1:  // x = first plateau
-      lo = std::max(0.0, acc0_acc1_rhs(c) / c.a_hi);
-      hi = HUGE_VAL;
-      return;
+template <Family F>
+void family_range(const PositionCase& c, double& lo, double& hi) noexcept {
+  if constexpr (F == Family::None) {  // m = a1 - a5
+    lo = 0.0;
+    hi = c.a_hi - c.a_lo;
+  } else if constexpr (F == Family::Acc0) {  // x = a5
+    lo = c.a_lo;
+    hi = std::min(c.af, c.a_hi);
+  } else if constexpr (F == Family::Acc1) {  // x = a1
+    lo = std::max(c.a0, c.a_lo);
+    hi = c.a_hi;
+  } else {  // acc0+1, x = first plateau
+    lo = std::max(0.0, acc0_acc1_rhs(c) / c.a_hi);
+    hi = HUGE_VAL;
   }
 }
 
-void family_segments(Family f, const PositionCase& c, double x, Segments& out) noexcept {
+template <Family F>
+void family_segments(const PositionCase& c, double x, Segments& out) noexcept {
   const double J = c.j, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
   const double dv = c.vf - c.v0;
   out.n = 0;
-  switch (f) {
-    case Family::None: {
-      const double k = none_k(c);
-      const double a1 = 0.5 * (x + k / x), a5 = 0.5 * (k / x - x);
-      out.add((a1 - a0) / J, J);
-      out.add(x / J, -J);
-      out.add((af - a5) / J, J);
-      return;
-    }
-    case Family::Acc0:
-      out.add((ah - a0) / J, J);
-      out.add((2.0 * J * dv - 2.0 * ah * ah + a0 * a0 - af * af + 2.0 * x * x) / (2.0 * J * ah),
-              0.0);
-      out.add((ah - x) / J, -J);
-      out.add((af - x) / J, J);
-      return;
-    case Family::Acc1:
-      out.add((x - a0) / J, J);
-      out.add((x - al) / J, -J);
-      out.add((2.0 * J * dv + a0 * a0 - af * af + 2.0 * al * al - 2.0 * x * x) / (2.0 * J * al),
-              0.0);
-      out.add((af - al) / J, J);
-      return;
-    case Family::Acc0Acc1:
-      out.add((ah - a0) / J, J);
-      out.add(x, 0.0);
-      out.add((ah - al) / J, -J);
-      out.add((acc0_acc1_rhs(c) - ah * x) / al, 0.0);
-      out.add((af - al) / J, J);
-      return;
+  if constexpr (F == Family::None) {
+    const double k = none_k(c);
+    const double a1 = 0.5 * (x + k / x), a5 = 0.5 * (k / x - x);
+    out.add((a1 - a0) / J, J);
+    out.add(x / J, -J);
+    out.add((af - a5) / J, J);
+  } else if constexpr (F == Family::Acc0) {
+    out.add((ah - a0) / J, J);
+    out.add((2.0 * J * dv - 2.0 * ah * ah + a0 * a0 - af * af + 2.0 * x * x) / (2.0 * J * ah), 0.0);
+    out.add((ah - x) / J, -J);
+    out.add((af - x) / J, J);
+  } else if constexpr (F == Family::Acc1) {
+    out.add((x - a0) / J, J);
+    out.add((x - al) / J, -J);
+    out.add((2.0 * J * dv + a0 * a0 - af * af + 2.0 * al * al - 2.0 * x * x) / (2.0 * J * al), 0.0);
+    out.add((af - al) / J, J);
+  } else {
+    out.add((ah - a0) / J, J);
+    out.add(x, 0.0);
+    out.add((ah - al) / J, -J);
+    out.add((acc0_acc1_rhs(c) - ah * x) / al, 0.0);
+    out.add((af - al) / J, J);
   }
 }
 
@@ -213,22 +199,21 @@ void family_segments(Family f, const PositionCase& c, double x, Segments& out) n
 // range: none 2m / J plus a constant; acc0 falls (dT/da5 = 2 (a5 / a_hi - 1) / J <= 0);
 // acc1 grows (dT/da1 = 2 (1 - a1 / a_lo) / J >= 0); acc0+1 grows (dT/dt2 = 1 - a_hi / a_lo).
 // The sums of family_segments' durations, in closed form (up to rounding).
-double family_duration(Family f, const PositionCase& c, double x) noexcept {
+template <Family F>
+double family_duration(const PositionCase& c, double x) noexcept {
   const double J = c.j, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
   const double dv = c.vf - c.v0;
-  switch (f) {
-    case Family::None:  // also at the pole m = 0
-      return (2.0 * x + af - a0) / J;
-    case Family::Acc0:
-      return (2.0 * ah - a0 + af - 2.0 * x) / J +
-             (2.0 * J * dv - 2.0 * ah * ah + a0 * a0 - af * af + 2.0 * x * x) / (2.0 * J * ah);
-    case Family::Acc1:
-      return (2.0 * x - a0 + af - 2.0 * al) / J +
-             (2.0 * J * dv + a0 * a0 - af * af + 2.0 * al * al - 2.0 * x * x) / (2.0 * J * al);
-    case Family::Acc0Acc1:
-      return (2.0 * ah - a0 + af - 2.0 * al) / J + x + (acc0_acc1_rhs(c) - ah * x) / al;
+  if constexpr (F == Family::None) {  // also at the pole m = 0
+    return (2.0 * x + af - a0) / J;
+  } else if constexpr (F == Family::Acc0) {
+    return (2.0 * ah - a0 + af - 2.0 * x) / J +
+           (2.0 * J * dv - 2.0 * ah * ah + a0 * a0 - af * af + 2.0 * x * x) / (2.0 * J * ah);
+  } else if constexpr (F == Family::Acc1) {
+    return (2.0 * x - a0 + af - 2.0 * al) / J +
+           (2.0 * J * dv + a0 * a0 - af * af + 2.0 * al * al - 2.0 * x * x) / (2.0 * J * al);
+  } else {
+    return (2.0 * ah - a0 + af - 2.0 * al) / J + x + (acc0_acc1_rhs(c) - ah * x) / al;
   }
-  return 0.0;
 }
 
 // Narrows a family's parameter range [lo, hi] to where its profile keeps the velocity below
@@ -244,44 +229,39 @@ double family_duration(Family f, const PositionCase& c, double x) noexcept {
 //           x >= -sqrt(R), R = (2 j (v_hi - vf) + af^2) / 2.
 //   acc0+1  x = t2 (at a_hi): the peak v0 + (2 a_hi^2 - a0^2) / 2j + a_hi t2 bounds t2.
 // A start at the cruise velocity limit meets the cruise family at the range's new end.
-void velocity_range(Family f, const PositionCase& c, double& lo, double& hi) noexcept {
+// v_hi: the case's bound widened by widened_v_hi.
+double widened_v_hi(const PositionCase& c) noexcept {
+  return c.v_hi + 1e-9 * std::max({c.v_floor, std::abs(c.v_hi), std::abs(c.v0), std::abs(c.vf)});
+}
+
+template <Family F>
+void velocity_range(const PositionCase& c, double v_hi, double& lo, double& hi) noexcept {
   const double J = c.j, a0 = c.a0, af = c.af, ah = c.a_hi;
-  const double v_hi =
-      c.v_hi + 1e-9 * std::max({c.v_floor, std::abs(c.v_hi), std::abs(c.v0), std::abs(c.vf)});
   // Each bound is tested at the range's end first: most ranges keep it, without a root taken.
-  switch (f) {
-    case Family::None: {
-      const double S = std::max(0.5 * (2.0 * J * (v_hi - c.v0) + a0 * a0), 0.0);
-      const double w = 1e-6 * std::max({1.0, ah, S});
-      const double k = none_k(c);
-      const double a1 = 0.5 * (hi + k / hi), a5 = a1 - hi;
-      if (!(hi > 0.0) || !(a1 > 0.0) || a1 * a1 <= S || a5 >= -w) return;
-      const double hv = std::sqrt(S) + w;
-      double U = 0.0;
-      if (hv * hv - k >= 0.0) U = hv + std::sqrt(hv * hv - k);          // a1 <= hv
-      if (w * w + k >= 0.0) U = std::max(U, w + std::sqrt(w * w + k));  // a5 >= -w
-      hi = std::min(hi, U);
-      return;
-    }
-    case Family::Acc1: {
-      const double S = 0.5 * (2.0 * J * (v_hi - c.v0) + a0 * a0);
-      const double w = 1e-6 * std::max({1.0, ah, S});
-      if (!(hi > 0.0) || hi * hi <= S) return;
-      hi = std::min(hi, std::sqrt(std::max(S, 0.0)) + w);
-      return;
-    }
-    case Family::Acc0: {
-      const double R = 0.5 * (2.0 * J * (v_hi - c.vf) + af * af);
-      const double w = 1e-6 * std::max({1.0, ah, R});
-      if (!(lo < 0.0) || lo * lo <= R) return;
-      lo = std::max(lo, -std::sqrt(std::max(R, 0.0)) - w);
-      return;
-    }
-    case Family::Acc0Acc1: {
-      const double t2 = (v_hi - c.v0 - (2.0 * ah * ah - a0 * a0) / (2.0 * J)) / ah;
-      hi = std::min(hi, t2 + 1e-6 * std::max(1.0, std::abs(t2)));
-      return;
-    }
+  if constexpr (F == Family::None) {
+    const double S = std::max(0.5 * (2.0 * J * (v_hi - c.v0) + a0 * a0), 0.0);
+    const double w = 1e-6 * std::max({1.0, ah, S});
+    const double k = none_k(c);
+    const double a1 = 0.5 * (hi + k / hi), a5 = a1 - hi;
+    if (!(hi > 0.0) || !(a1 > 0.0) || a1 * a1 <= S || a5 >= -w) return;
+    const double hv = std::sqrt(S) + w;
+    double U = 0.0;
+    if (hv * hv - k >= 0.0) U = hv + std::sqrt(hv * hv - k);          // a1 <= hv
+    if (w * w + k >= 0.0) U = std::max(U, w + std::sqrt(w * w + k));  // a5 >= -w
+    hi = std::min(hi, U);
+  } else if constexpr (F == Family::Acc1) {
+    const double S = 0.5 * (2.0 * J * (v_hi - c.v0) + a0 * a0);
+    const double w = 1e-6 * std::max({1.0, ah, S});
+    if (!(hi > 0.0) || hi * hi <= S) return;
+    hi = std::min(hi, std::sqrt(std::max(S, 0.0)) + w);
+  } else if constexpr (F == Family::Acc0) {
+    const double R = 0.5 * (2.0 * J * (v_hi - c.vf) + af * af);
+    const double w = 1e-6 * std::max({1.0, ah, R});
+    if (!(lo < 0.0) || lo * lo <= R) return;
+    lo = std::max(lo, -std::sqrt(std::max(R, 0.0)) - w);
+  } else {
+    const double t2 = (v_hi - c.v0 - (2.0 * ah * ah - a0 * a0) / (2.0 * J)) / ah;
+    hi = std::min(hi, t2 + 1e-6 * std::max(1.0, std::abs(t2)));
   }
 }
 
@@ -292,13 +272,13 @@ void velocity_range(Family f, const PositionCase& c, double& lo, double& hi) noe
 // of r (a root on its edge is where the family meets another). The none family: the part
 // where its peaks keep the acceleration bounds (a1 <= a_hi, a5 >= a_lo), widened by as much.
 // Acc0+1: [lo, hi].
-int plateau_pieces(Family f, const PositionCase& c, double lo, double hi,
-                   double (&pieces)[2][2]) noexcept {
+template <Family F>
+int plateau_pieces(const PositionCase& c, double lo, double hi, double (&pieces)[2][2]) noexcept {
   pieces[0][0] = lo;
   pieces[0][1] = hi;
-  if (f == Family::Acc0Acc1) return 1;
+  if constexpr (F == Family::Acc0Acc1) return 1;
   const double J = c.j, a0 = c.a0, af = c.af, dv = c.vf - c.v0;
-  if (f == Family::None) {
+  if constexpr (F == Family::None) {
     // a1 = (m + k/m)/2 <= a_hi + w  <=>  m^2 - 2 (a_hi + w) m + k <= 0, and
     // a5 = (k/m - m)/2 >= a_lo - w  <=>  m^2 - 2 (w - a_lo) m - k <= 0 (m > 0).
     const double k = none_k(c);
@@ -313,8 +293,8 @@ int plateau_pieces(Family f, const PositionCase& c, double lo, double hi,
     pieces[0][1] = std::min({hi, h + r1, l + r2});
     return pieces[0][0] <= pieces[0][1] ? 1 : 0;
   }
-  const double b = f == Family::Acc0 ? c.a_hi : c.a_lo;
-  const double r2 = f == Family::Acc0 ? -(2.0 * J * dv - 2.0 * b * b + a0 * a0 - af * af) / 2.0
+  const double b = F == Family::Acc0 ? c.a_hi : c.a_lo;
+  const double r2 = F == Family::Acc0 ? -(2.0 * J * dv - 2.0 * b * b + a0 * a0 - af * af) / 2.0
                                       : (2.0 * J * dv + a0 * a0 - af * af + 2.0 * b * b) / 2.0;
   const double terms = std::abs(2.0 * J * dv) + 2.0 * b * b + a0 * a0 + af * af;
   const double w = 1e-6 * std::max(1.0, std::sqrt(terms));
@@ -429,94 +409,104 @@ int cruise_root(const PositionCase& c, const Cruise& h, double t_from, double* r
   return 0;
 }
 
+// One family's share of family_roots: its roots appended to roots[count ..).
+template <Family F>
+void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, bool minimum_only,
+                     double* roots, int& count, Smallest& smallest, bool negate) noexcept {
+  double f_lo = 0.0, f_hi = -1.0;
+  family_range<F>(c, f_lo, f_hi);
+  if (!(f_lo <= f_hi)) return;
+  constexpr bool none = F == Family::None;
+  // Widened a little: a root on the edge of a family's range (two families meeting,
+  // common with round-number inputs) must not fall between both by rounding.
+  const double lo = none ? f_lo : f_lo - 1e-9 * std::max(1.0, std::abs(f_lo));
+  const double hi = std::isfinite(f_hi) ? f_hi + 1e-9 * std::max(1.0, std::abs(f_hi)) : 1e300;
+  // The parts of [lo, hi] where the family's plateau lasts (plateau_pieces), and of them
+  // those whose durations reach into [t_from, t_to]: each family's duration is monotone in
+  // its parameter (family_duration; margin 1e-6 relative).
+  const double t_to = minimum_only ? smallest.t : HUGE_VAL;
+  double pieces[2][2];
+  double v_lo = lo, v_hi = hi;
+  velocity_range<F>(c, v_hi_widened, v_lo, v_hi);
+  if (!(v_lo <= v_hi)) return;
+  const int n_pieces = plateau_pieces<F>(c, v_lo, v_hi, pieces);
+  bool searched[2] = {false, false};
+  for (int i = 0; i < n_pieces; ++i) {
+    const double d_lo = family_duration<F>(c, pieces[i][0]);
+    const double d_hi = pieces[i][1] < 1e300 ? family_duration<F>(c, pieces[i][1]) : HUGE_VAL;
+    const double margin = 1e-6 * std::max({1.0, std::abs(d_lo), std::abs(d_hi)});
+    searched[i] = !(std::max(d_lo, d_hi) < t_from - margin || std::min(d_lo, d_hi) > t_to + margin);
+  }
+  if (!searched[0] && !searched[1]) return;
+  const Poly eq = family_equation<F>(c);  // built in place (a copy of it stalled)
+  double xs[2 * Poly::kMaxDegree];
+  int nr = 0;
+  for (int i = 0; i < n_pieces; ++i) {
+    if (searched[i]) nr += real_roots(eq, pieces[i][0], pieces[i][1], xs + nr);
+  }
+  if (nr == 0) return;
+  for (int r = 0; r < nr; ++r) {
+    double x = xs[r];
+    if (none && !(x > 0.0)) continue;  // m = 0 is the pole of the none family
+    Segments s;
+    // A root whose profile has a duration far below zero is none: polishing moves it by
+    // orders of magnitude less than this.
+    family_segments<F>(c, x, s);
+    const double t_neg = -1e-6 * std::max(1.0, s.duration());
+    if (std::any_of(s.s.begin(), s.s.begin() + s.n,
+                    [t_neg](const Segment& g) { return !(g.duration >= t_neg); })) {
+      continue;
+    }
+    // Polish on the exact integration: eq(x) = scale(x) (p(x) - dp). Near a double root
+    // (eq' ~ 0) a Newton step can go astray: keep the best iterate.
+    // Far below the acceptance tolerance: a polished root stops there.
+    const double good_enough = 1e-3 * p_tolerance(c, 0.0);
+    // Most roots need no polish: s (of x) is checked as it is first. A profile that breaks
+    // a limit is dropped as it is: polishing moves x by the position's error, far less
+    // than such a profile is off (it rescued none of 19,000 on the oracle files).
+    Tolerances tol = tolerances(c, s.duration());
+    double p = 0.0, scale = 0.0;
+    bool ok = evaluate(c, s, tol, p, &scale);
+    if (!ok) continue;
+    if (!(std::abs(p - c.dp) <= good_enough)) {
+      const Poly deq = eq.derivative();
+      double best_x = x, best_err = HUGE_VAL;
+      for (int it = 0; it < 4; ++it) {
+        family_segments<F>(c, x, s);
+        State end{0.0, c.v0, c.a0};
+        for (int i = 0; i < s.n; ++i) end = advance(end, s.s[i]);
+        const double err = end.p - c.dp;
+        if (std::abs(err) < best_err) best_x = x, best_err = std::abs(err);
+        const double slope = deq(x);
+        if (std::abs(err) <= good_enough || slope == 0.0) break;
+        const double nx = x - err * equation_scale<F>(x) / slope;
+        if (!(nx >= lo && nx <= hi) || (none && !(nx > 0.0))) break;
+        x = nx;
+      }
+      x = best_x;
+      family_segments<F>(c, x, s);
+      tol = tolerances(c, s.duration());
+      ok = evaluate(c, s, tol, p, &scale);
+    }
+    if (ok && std::abs(p - c.dp) <= root_p_tolerance(c, scale)) {
+      const double T = s.duration();  // durations a rounding below zero clamped
+      if (T < t_from) continue;
+      roots[count++] = T;
+      smallest.offer(T, s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
+    }
+  }
+}
+
+// The families in order, the cheapest first: its root bounds the others' durations when
+// only the minimum is wanted.
 int family_roots(const PositionCase& c, double t_from, bool minimum_only, double* roots,
                  Smallest& smallest, bool negate) noexcept {
   int count = 0;
-  for (const Family f : kFamilies) {
-    double f_lo = 0.0, f_hi = -1.0;
-    family_range(f, c, f_lo, f_hi);
-    if (!(f_lo <= f_hi)) continue;
-    const bool none = f == Family::None;
-    // Widened a little: a root on the edge of a family's range (two families meeting,
-    // common with round-number inputs) must not fall between both by rounding.
-    const double lo = none ? f_lo : f_lo - 1e-9 * std::max(1.0, std::abs(f_lo));
-    const double hi = std::isfinite(f_hi) ? f_hi + 1e-9 * std::max(1.0, std::abs(f_hi)) : 1e300;
-    // The parts of [lo, hi] where the family's plateau lasts (plateau_pieces), and of them
-    // those whose durations reach into [t_from, t_to]: each family's duration is monotone in
-    // its parameter (family_duration; margin 1e-6 relative).
-    const double t_to = minimum_only ? smallest.t : HUGE_VAL;
-    double pieces[2][2];
-    double v_lo = lo, v_hi = hi;
-    velocity_range(f, c, v_lo, v_hi);
-    if (!(v_lo <= v_hi)) continue;
-    const int n_pieces = plateau_pieces(f, c, v_lo, v_hi, pieces);
-    bool searched[2] = {false, false};
-    for (int i = 0; i < n_pieces; ++i) {
-      const double d_lo = family_duration(f, c, pieces[i][0]);
-      const double d_hi = pieces[i][1] < 1e300 ? family_duration(f, c, pieces[i][1]) : HUGE_VAL;
-      const double margin = 1e-6 * std::max({1.0, std::abs(d_lo), std::abs(d_hi)});
-      searched[i] =
-          !(std::max(d_lo, d_hi) < t_from - margin || std::min(d_lo, d_hi) > t_to + margin);
-    }
-    if (!searched[0] && !searched[1]) continue;
-    const Poly eq = family_equation(f, c);  // built in place (a copy of it stalled)
-    double xs[2 * Poly::kMaxDegree];
-    int nr = 0;
-    for (int i = 0; i < n_pieces; ++i) {
-      if (searched[i]) nr += real_roots(eq, pieces[i][0], pieces[i][1], xs + nr);
-    }
-    if (nr == 0) continue;
-    for (int r = 0; r < nr; ++r) {
-      double x = xs[r];
-      if (none && !(x > 0.0)) continue;  // m = 0 is the pole of the none family
-      Segments s;
-      // A root whose profile has a duration far below zero is none: polishing moves it by
-      // orders of magnitude less than this.
-      family_segments(f, c, x, s);
-      const double t_neg = -1e-6 * std::max(1.0, s.duration());
-      if (std::any_of(s.s.begin(), s.s.begin() + s.n,
-                      [t_neg](const Segment& g) { return !(g.duration >= t_neg); })) {
-        continue;
-      }
-      // Polish on the exact integration: eq(x) = scale(x) (p(x) - dp). Near a double root
-      // (eq' ~ 0) a Newton step can go astray: keep the best iterate.
-      // Far below the acceptance tolerance: a polished root stops there.
-      const double good_enough = 1e-3 * p_tolerance(c, 0.0);
-      // Most roots need no polish: s (of x) is checked as it is first. A profile that breaks
-      // a limit is dropped as it is: polishing moves x by the position's error, far less
-      // than such a profile is off (it rescued none of 19,000 on the oracle files).
-      Tolerances tol = tolerances(c, s.duration());
-      double p = 0.0, scale = 0.0;
-      bool ok = evaluate(c, s, tol, p, &scale);
-      if (!ok) continue;
-      if (!(std::abs(p - c.dp) <= good_enough)) {
-        const Poly deq = eq.derivative();
-        double best_x = x, best_err = HUGE_VAL;
-        for (int it = 0; it < 4; ++it) {
-          family_segments(f, c, x, s);
-          State end{0.0, c.v0, c.a0};
-          for (int i = 0; i < s.n; ++i) end = advance(end, s.s[i]);
-          const double err = end.p - c.dp;
-          if (std::abs(err) < best_err) best_x = x, best_err = std::abs(err);
-          const double slope = deq(x);
-          if (std::abs(err) <= good_enough || slope == 0.0) break;
-          const double nx = x - err * equation_scale(f, x) / slope;
-          if (!(nx >= lo && nx <= hi) || (none && !(nx > 0.0))) break;
-          x = nx;
-        }
-        x = best_x;
-        family_segments(f, c, x, s);
-        tol = tolerances(c, s.duration());
-        ok = evaluate(c, s, tol, p, &scale);
-      }
-      if (ok && std::abs(p - c.dp) <= root_p_tolerance(c, scale)) {
-        const double T = s.duration();  // durations a rounding below zero clamped
-        if (T < t_from) continue;
-        roots[count++] = T;
-        smallest.offer(T, s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
-      }
-    }
-  }
+  const double v_hi = widened_v_hi(c);
+  roots_of_family<Family::Acc0Acc1>(c, v_hi, t_from, minimum_only, roots, count, smallest, negate);
+  roots_of_family<Family::None>(c, v_hi, t_from, minimum_only, roots, count, smallest, negate);
+  roots_of_family<Family::Acc0>(c, v_hi, t_from, minimum_only, roots, count, smallest, negate);
+  roots_of_family<Family::Acc1>(c, v_hi, t_from, minimum_only, roots, count, smallest, negate);
   return count;
 }
 
