@@ -497,14 +497,14 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
   }
 }
 
-// The families in order, the cheapest first: its root bounds the others' durations when
-// only the minimum is wanted.
+// The families in order, the most frequent minimum first (none: two thirds of the 1-DOF
+// oracle problems): when only the minimum is wanted, its root bounds the others' durations.
 int family_roots(const PositionCase& c, double t_from, bool minimum_only, double* roots,
                  Smallest& smallest, bool negate) noexcept {
   int count = 0;
   const double v_hi = widened_v_hi(c);
-  roots_of_family<Family::Acc0Acc1>(c, v_hi, t_from, minimum_only, roots, count, smallest, negate);
   roots_of_family<Family::None>(c, v_hi, t_from, minimum_only, roots, count, smallest, negate);
+  roots_of_family<Family::Acc0Acc1>(c, v_hi, t_from, minimum_only, roots, count, smallest, negate);
   roots_of_family<Family::Acc0>(c, v_hi, t_from, minimum_only, roots, count, smallest, negate);
   roots_of_family<Family::Acc1>(c, v_hi, t_from, minimum_only, roots, count, smallest, negate);
   return count;
@@ -679,11 +679,18 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   };
   // A single full-jerk arc is degenerate for the velocity solver too (a rounding-level
   // offset sends it to a profile of another shape): tried on its own.
+  // Most arcs end far from vf: the arc of jerk j changes v by (af^2 - a0^2) / 2j, against
+  // which misses' test (1e-8 of the velocities) is tested first, with room for the rounding
+  // of both.
+  const double arc_dv = 0.5 * (c.af * c.af - c.a0 * c.a0) / c.j;
+  const double arc_room = 1e-6 * std::max({v_scale, c.a0 * c.a0 / c.j, c.af * c.af / c.j});
   for (const double j : {c.j, -c.j}) {
-    const double tau = (c.af - c.a0) / j;
-    if (!(tau > 0.0)) continue;
+    if (!((c.af - c.a0) * j > 0.0)) continue;
+    if (T_hint < 0.0 && !(std::abs(c.v0 + (j > 0.0 ? arc_dv : -arc_dv) - c.vf) <= arc_room)) {
+      continue;
+    }
     Segments s;
-    s.add(tau, j);
+    s.add((c.af - c.a0) / j, j);
     double p_end;
     consider(s, p_end);
   }
