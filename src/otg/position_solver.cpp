@@ -747,6 +747,23 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   return found;
 }
 
+// A lower bound of the cruise family's duration from the halves' shapes without the
+// acceleration bound. For a start inside the limits, v0 + a0 |a0| / 2j <= v_hi, the first
+// half rises to a peak ap and falls to zero: v_hi - v0 = (2 ap^2 - a0^2) / 2j, lasting
+// (2 ap - a0) / j; for a target in them, vf + af |af| / 2j <= v_hi, the second falls to a
+// valley -aq and rises to af: v_hi - vf = (2 aq^2 - af^2) / 2j, lasting (2 aq + af) / j. An
+// acceleration bound below the peak only lengthens them. The radicands are lowered by their
+// rounding, so the bound never exceeds the exact one.
+double peak_bound(const PositionCase& c) noexcept {
+  auto ramp = [&c](double dv, double a) {
+    const double exact = c.j * dv + 0.5 * a * a;
+    const double rounding = 1e-15 * (c.j * (std::abs(c.v_hi) + std::abs(dv)) + a * a);
+    return std::sqrt(std::max(exact - rounding, 0.0));
+  };
+  const double ap = ramp(c.v_hi - c.v0, c.a0), aq = ramp(c.v_hi - c.vf, c.af);
+  return (std::max(2.0 * ap - c.a0, 0.0) + std::max(2.0 * aq + c.af, 0.0)) / c.j;
+}
+
 // Both directions of one case, with the cruise halves computed once.
 struct Prepared {
   PositionCase up, down;
@@ -772,6 +789,7 @@ struct Prepared {
       const double bound = std::max(std::abs(c.a0) / c.j, std::abs(c.v_hi - c.v0) / A) +
                            std::max(std::abs(c.af) / c.j, std::abs(c.vf - c.v_hi) / A);
       if (T < (1.0 - 1e-9) * bound) return kNoCruise;
+      if (T < (1.0 - 1e-9) * peak_bound(c)) return kNoCruise;
       if (!known_[i]) durations_[i] = half_durations(c), known_[i] = true;
       if (T < (1.0 - 1e-9) * durations_[i].total()) return kNoCruise;
       new (&cruise_[i].value) Cruise(cruise_halves(c, durations_[i]));
@@ -917,9 +935,9 @@ bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode m
     }
   }
   for (int e = 0; e < changes.n; ++e) cand[n++] = changes.t[e];
-  const Tolerances tol0 = tolerances(c, 0.0);
-  if (std::abs(c.dp) <= p_tolerance(c, 0.0) && std::abs(c.v0 - c.vf) <= tol0.v_final &&
-      std::abs(c.a0 - c.af) <= tol0.a) {
+  if (std::abs(c.dp) <= p_tolerance(c, 0.0) &&
+      std::abs(c.v0 - c.vf) <= tolerances(c, 0.0).v_final &&
+      std::abs(c.a0 - c.af) <= tolerances(c, 0.0).a) {
     cand[n++] = 0.0;
     smallest.offer(0.0, Segments{}, true, false);
   }
