@@ -86,16 +86,46 @@ double magnitude(const double* c, double x) noexcept {
 // The root in [a, b] where f(a) = fa and f(b) = fb differ in sign and f has no other root:
 // steps kept inside the bracket, bisection when a step leaves it. Far from the root,
 // Laguerre's step: where f is flat over most of the bracket (a quartic dominated by x^4
-// with its root near the end at 0), Newton's step overshoots or creeps (six steps on
-// average on the roots step 1 finds, against four). Near it, Newton's step with the
-// curvature correction (third order). Starts at the false-position point: the midpoint,
-// a little faster, left twice as many spurious roots beside touching critical points
-// (double roots) in the polynomial tests. Stops, relative to the root (a root near 0 in a
-// wide bracket keeps its digits), when the Taylor expansion at x bounds the error of the
-// corrected step below 1e-17 of the root (a tenth of its rounding), when a step is below
-// 1e-15 of it, or when the bracket is that narrow.
-template <int N>
+// with its root near the end at 0), Newton's step overshoots or creeps. Near it, Newton's
+// step with the curvature correction (third order). Stops, relative to the root (a root
+// near 0 in a wide bracket keeps its digits), when the Taylor expansion at x bounds the
+// error of the corrected step below 1e-17 of the root (a tenth of its rounding), when a
+// step is below 1e-15 of it, or when the bracket is that narrow.
+//
+// The iterations are serial, each a polynomial evaluation and a division long, and they lie
+// on a calculation's critical path. Certain: f is known to stay away from zero everywhere but
+// at its one simple root (certain_variations), so its signs can be trusted anywhere in the
+// bracket; then the work goes into needing fewer iterations:
+//  * the start: f at the bracket's quartiles, evaluated together (independent chains, at
+//    about the latency of one), narrows the bracket to a quarter, and the false-position
+//    point of that quarter starts within a few percent of the root (that of the whole
+//    bracket of a quartic dominated by x^4 starts near the bracket's end, 90% off);
+//  * the step near the root: with the third-order term of the series reversion as well
+//    (fourth order), which from a few percent off reaches full precision in two evaluations.
+// Otherwise (a bracket between critical points, maybe next to a double root whose
+// neighbourhood is rounding noise) the false-position start and the third-order step, whose
+// results there the polynomial tests hold to the reference.
+template <int N, bool Certain = false>
 double bracketed_root(const double* c, double a, double b, double fa, double fb) noexcept {
+  if constexpr (Certain) {
+    const double h = 0.25 * (b - a);
+    const double x1 = a + h, x2 = a + 2.0 * h, x3 = b - h;
+    const double f1 = value<N>(c, x1), f2 = value<N>(c, x2), f3 = value<N>(c, x3);
+    const bool below = fa < 0.0;
+    // A quartile at exactly zero is the root; else one of the quarters has the sign change.
+    if (f1 == 0.0) return x1;
+    if (f2 == 0.0) return x2;
+    if (f3 == 0.0) return x3;
+    if ((f1 < 0.0) != below) {
+      b = x1, fb = f1;
+    } else if ((f2 < 0.0) != below) {
+      a = x1, fa = f1, b = x2, fb = f2;
+    } else if ((f3 < 0.0) != below) {
+      a = x2, fa = f2, b = x3, fb = f3;
+    } else {
+      a = x3, fa = f3;
+    }
+  }
   double x = a - fa * (b - a) / (fb - fa);
   if (!(x > a && x < b)) x = 0.5 * (a + b);
   for (int it = 0; it < 80; ++it) {
@@ -126,13 +156,17 @@ double bracketed_root(const double* c, double a, double b, double fa, double fb)
     const double s = -fx / t[1];  // Newton
     const double inv = 1.0 / t[1];
     const double r2 = t[2] * inv;
+    double r3 = 0.0;
+    if constexpr (N >= 3) r3 = t[3] * inv;
     double next, error = HUGE_VAL;
     const double as = std::abs(s);
+    // The third-order term's coefficient: with it the step is s - r2 s^2 + beta s^3.
+    const double beta = 2.0 * r2 * r2 - r3;
     if (!(std::abs(r2 * s) <= 0.5 && as <= 0.0625 * std::abs(x))) {
       // Laguerre's step; a negative discriminant (complex roots near) leaves Newton's.
       const double disc = (N - 1) * ((N - 1) * t[1] * t[1] - 2.0 * N * fx * t[2]);
       next = disc >= 0.0 ? x - N * fx / (t[1] + std::copysign(std::sqrt(disc), t[1])) : x + s;
-    } else {
+    } else if (!Certain || !(std::abs(beta * s * s) <= 0.25)) {
       // f(x + sc) = (t3 - 2 t2 r2) s^3 + t2 r2^2 s^4 + t4 sc^4 + ... with sc = s - r2 s^2.
       const double sc = s - r2 * s * s;
       const double asc = std::abs(sc);
@@ -148,6 +182,27 @@ double bracketed_root(const double* c, double a, double b, double fa, double fb)
       // then x, next and the root are alike, and neither the rounding of s nor that of f(x)
       // is larger than at the root.
       error = 2.0 * residual * std::abs(inv);
+    } else {
+      // sg = s - r2 s^2 + beta s^3 cancels f's terms up to s^3 (t0 = -t1 s, t2 = t1 r2,
+      // t3 = t1 r3): f(x + sg) = t2 ((r2^2 + 2 beta) s^4 - 2 r2 beta s^5 + beta^2 s^6)
+      //   + t3 (sg^3 - s^3) + t4 sg^4 + ..., and sg^3 - s^3 = d (sg^2 + sg s + s^2) with
+      // d = sg - s = (beta s - r2) s^2.
+      const double d = (beta * s - r2) * s * s;
+      const double sg = s + d;
+      const double asg = std::abs(sg);
+      const double s4 = as * as * as * as;
+      double residual =
+          std::abs(t[2]) * (std::abs(r2 * r2 + 2.0 * beta) * s4 +
+                            std::abs(2.0 * r2 * beta) * s4 * as + beta * beta * s4 * as * as);
+      if constexpr (N >= 3) residual += std::abs(t[3] * d) * (asg * asg + asg * as + as * as);
+      double power = asg * asg * asg;
+#pragma GCC unroll 8
+      for (int k = 4; k <= N; ++k) {
+        power *= asg;
+        residual += std::abs(t[k]) * power;
+      }
+      next = x + sg;
+      error = 2.0 * residual * std::abs(inv);  // as for the third-order step
     }
     if (!(next > a && next < b)) {
       if (next == x) return x;  // a step below the rounding of x
@@ -261,7 +316,7 @@ int roots_of(const double* c, double lo, double hi, double* roots) noexcept {
       const int v = certain_variations<N>(c, lo, hi, eps);
       if (v == 0) return 0;
       if (v == 1) {
-        roots[0] = bracketed_root<N>(c, lo, hi, value<N>(c, lo), value<N>(c, hi));
+        roots[0] = bracketed_root<N, true>(c, lo, hi, value<N>(c, lo), value<N>(c, hi));
         return 1;
       }
     }
