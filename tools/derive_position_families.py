@@ -62,7 +62,7 @@ for name, (durs, jerks, den) in families.items():
     print(f"// family {name}: degree {len(coeffs) - 1}")
     print(f"inline Poly {name}_equation(const FamilyInputs& in) noexcept {{")
     print("  const double v0 = in.v0, a0 = in.a0, vf = in.vf, af = in.af, dp = in.dp;")
-    print("  const double ah = in.ah, al = in.al, J = in.J;")
+    print("  const double ah = in.ah, al = in.al, J = kJ;")
     used = set().union(*[e.free_symbols for e in exprs])
     unused = [str(v) for v in (v0, a0, vf, af, dp, ah, al, J) if v not in used]
     if unused:

@@ -74,14 +74,13 @@ detail::PositionCase position_case(const Normalized& n, const Brake& b) noexcept
           n.bounds.v_lo,
           n.bounds.a_hi,
           n.bounds.a_lo,
-          1.0,
           1.0 / n.p_unit,
           1.0 / n.v_unit,
           1e-6 / n.t_unit};
 }
 
 detail::VelocityCase velocity_case(const Normalized& n, const State& s) noexcept {
-  return {s.v, s.a, n.vf, n.af, n.bounds.a_hi, n.bounds.a_lo, 1.0, 1.0 / n.v_unit};
+  return {s.v, s.a, n.vf, n.af, n.bounds.a_hi, n.bounds.a_lo, 1.0 / n.v_unit};
 }
 
 // The brake's criterion for the velocity (v + a|a|/2j beyond the band) assumes the motion

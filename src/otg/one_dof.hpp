@@ -20,6 +20,11 @@
 
 namespace steady::otg::detail {
 
+/// The jerk bound in the solvers' units: the calculator normalizes every DOF to jerk 1 and
+/// the larger acceleration bound 1 (calculator.cpp, normalize). A constant rather than a
+/// field, so the formulas keep their j at no cost (a division by it is none).
+inline constexpr double kJ = 1.0;
+
 /// How much of a DOF's feasible set step 1 works out.
 enum class SetMode {
   Full,         // the minimum and every blocked interval

@@ -4,7 +4,7 @@
 // family none: degree 4
 inline Poly none_equation(const FamilyInputs& in) noexcept {
   const double v0 = in.v0, a0 = in.a0, vf = in.vf, af = in.af, dp = in.dp;
-  const double ah = in.ah, al = in.al, J = in.J;
+  const double ah = in.ah, al = in.al, J = kJ;
   (void)ah, (void)al;
   const double t0 = (J*J);
   const double t1 = 1.0/t0;
@@ -20,7 +20,7 @@ inline Poly none_equation(const FamilyInputs& in) noexcept {
 // family acc0: degree 4
 inline Poly acc0_equation(const FamilyInputs& in) noexcept {
   const double v0 = in.v0, a0 = in.a0, vf = in.vf, af = in.af, dp = in.dp;
-  const double ah = in.ah, al = in.al, J = in.J;
+  const double ah = in.ah, al = in.al, J = kJ;
   (void)al;
   const double t0 = (J*J);
   const double t1 = (a0*a0);
@@ -38,7 +38,7 @@ inline Poly acc0_equation(const FamilyInputs& in) noexcept {
 // family acc1: degree 4
 inline Poly acc1_equation(const FamilyInputs& in) noexcept {
   const double v0 = in.v0, a0 = in.a0, vf = in.vf, af = in.af, dp = in.dp;
-  const double ah = in.ah, al = in.al, J = in.J;
+  const double ah = in.ah, al = in.al, J = kJ;
   (void)ah;
   const double t0 = J*v0;
   const double t1 = (J*J);
@@ -56,7 +56,7 @@ inline Poly acc1_equation(const FamilyInputs& in) noexcept {
 // family acc0_acc1: degree 2
 inline Poly acc0_acc1_equation(const FamilyInputs& in) noexcept {
   const double v0 = in.v0, a0 = in.a0, vf = in.vf, af = in.af, dp = in.dp;
-  const double ah = in.ah, al = in.al, J = in.J;
+  const double ah = in.ah, al = in.al, J = kJ;
   const double t0 = (J*J);
   const double t1 = 1.0/al;
   const double t2 = J*v0;

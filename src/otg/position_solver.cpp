@@ -14,8 +14,8 @@ namespace steady::otg::detail {
 namespace {
 
 PositionCase mirrored(const PositionCase& c) noexcept {
-  return {-c.v0,   -c.a0,   -c.dp, -c.vf,     -c.af,     -c.v_lo,  -c.v_hi,
-          -c.a_lo, -c.a_hi, c.j,   c.p_floor, c.v_floor, c.t_floor};
+  return {-c.v0,   -c.a0,   -c.dp,   -c.vf,     -c.af,     -c.v_lo,
+          -c.v_hi, -c.a_lo, -c.a_hi, c.p_floor, c.v_floor, c.t_floor};
 }
 
 // Tolerances relative to the magnitudes the motion of duration T passes through, floored
@@ -38,7 +38,7 @@ Tolerances tolerances(const PositionCase& c, double T) noexcept {
   const double v_lo = std::abs(c.v_lo), v_hi = std::abs(c.v_hi);
   const double outside = std::max({0.0, c.v0 - c.v_hi, c.v_lo - c.v0});
   const double rounding =
-      1e-14 * std::max({v_lo, v_hi, std::abs(c.v0), c.a0 * c.a0 / c.j, c.af * c.af / c.j}) +
+      1e-14 * std::max({v_lo, v_hi, std::abs(c.v0), c.a0 * c.a0 / kJ, c.af * c.af / kJ}) +
       1e-11 * outside;
   const double v_mot = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
   // Durations a little below zero are clamped: a target on a single arc of the start's
@@ -110,7 +110,7 @@ bool evaluate_ok(const PositionCase& c, Segments& s, double T) noexcept {
 // its final-position equation is a polynomial in x whose coefficients are derived offline
 // (tools/derive_position_families.py).
 struct FamilyInputs {
-  double v0, a0, vf, af, dp, ah, al, J;
+  double v0, a0, vf, af, dp, ah, al;
 };
 
 #include "position_families.inc"
@@ -120,14 +120,14 @@ enum class Family { None, Acc0, Acc1, Acc0Acc1 };
 // The none family's k = (2 j dv + a0^2 - af^2) / 2: its peaks are a1 = (m + k/m) / 2 and
 // a5 = (k/m - m) / 2.
 double none_k(const PositionCase& c) noexcept {
-  return 0.5 * (2.0 * c.j * (c.vf - c.v0) + c.a0 * c.a0 - c.af * c.af);
+  return 0.5 * (2.0 * kJ * (c.vf - c.v0) + c.a0 * c.a0 - c.af * c.af);
 }
 // Each family's helpers below take it as a template argument: family_roots runs one
 // specialized copy per family, without a switch on it in every helper call.
 
 template <Family F>
 Poly family_equation(const PositionCase& c) noexcept {
-  const FamilyInputs in{c.v0, c.a0, c.vf, c.af, c.dp, c.a_hi, c.a_lo, c.j};
+  const FamilyInputs in{c.v0, c.a0, c.vf, c.af, c.dp, c.a_hi, c.a_lo};
   if constexpr (F == Family::None) return none_equation(in);
   if constexpr (F == Family::Acc0) return acc0_equation(in);
   if constexpr (F == Family::Acc1) return acc1_equation(in);
@@ -144,7 +144,7 @@ double equation_scale(double x) noexcept {
 double acc0_acc1_rhs(const PositionCase& c) noexcept {
   const double ah = c.a_hi, al = c.a_lo;
   return c.vf - c.v0 -
-         ((ah * ah - c.a0 * c.a0) + (ah * ah - al * al) + (c.af * c.af - al * al)) / (2.0 * c.j);
+         ((ah * ah - c.a0 * c.a0) + (ah * ah - al * al) + (c.af * c.af - al * al)) / (2.0 * kJ);
 }
 
 // The parameter range where every duration can be non-negative.
@@ -167,7 +167,7 @@ void family_range(const PositionCase& c, double& lo, double& hi) noexcept {
 
 template <Family F>
 void family_segments(const PositionCase& c, double x, Segments& out) noexcept {
-  const double J = c.j, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
+  const double J = kJ, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
   const double dv = c.vf - c.v0;
   out.n = 0;
   if constexpr (F == Family::None) {
@@ -201,7 +201,7 @@ void family_segments(const PositionCase& c, double x, Segments& out) noexcept {
 // The sums of family_segments' durations, in closed form (up to rounding).
 template <Family F>
 double family_duration(const PositionCase& c, double x) noexcept {
-  const double J = c.j, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
+  const double J = kJ, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
   const double dv = c.vf - c.v0;
   if constexpr (F == Family::None) {  // also at the pole m = 0
     return (2.0 * x + af - a0) / J;
@@ -236,7 +236,7 @@ double widened_v_hi(const PositionCase& c) noexcept {
 
 template <Family F>
 void velocity_range(const PositionCase& c, double v_hi, double& lo, double& hi) noexcept {
-  const double J = c.j, a0 = c.a0, af = c.af, ah = c.a_hi;
+  const double J = kJ, a0 = c.a0, af = c.af, ah = c.a_hi;
   // Each bound is tested at the range's end first: most ranges keep it, without a root taken.
   if constexpr (F == Family::None) {
     const double S = std::max(0.5 * (2.0 * J * (v_hi - c.v0) + a0 * a0), 0.0);
@@ -277,7 +277,7 @@ int plateau_pieces(const PositionCase& c, double lo, double hi, double (&pieces)
   pieces[0][0] = lo;
   pieces[0][1] = hi;
   if constexpr (F == Family::Acc0Acc1) return 1;
-  const double J = c.j, a0 = c.a0, af = c.af, dv = c.vf - c.v0;
+  const double J = kJ, a0 = c.a0, af = c.af, dv = c.vf - c.v0;
   if constexpr (F == Family::None) {
     // a1 = (m + k/m)/2 <= a_hi + w  <=>  m^2 - 2 (a_hi + w) m + k <= 0, and
     // a5 = (k/m - m)/2 >= a_lo - w  <=>  m^2 - 2 (w - a_lo) m - k <= 0 (m > 0).
@@ -316,10 +316,10 @@ struct Cruise {
 
 // The two velocity changes of the cruise family.
 VelocityCase first_half(const PositionCase& c) noexcept {
-  return {c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.j, c.v_floor};
+  return {c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.v_floor};
 }
 VelocityCase second_half(const PositionCase& c) noexcept {
-  return {c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor};
+  return {c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor};
 }
 
 // Their durations (HUGE_VAL: none) and which extremal each is: enough to tell whether a
@@ -513,7 +513,7 @@ int family_roots(const PositionCase& c, double t_from, bool minimum_only, double
 // The upper extremal of duration T: the candidate of largest final position.
 bool upper_extremal(const PositionCase& c, const Cruise& h, double T, Segments& out,
                     double& p_end) noexcept {
-  const double J = c.j, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
+  const double J = kJ, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
   const double dv = c.vf - c.v0;
   const Tolerances tol = tolerances(c, T);
   bool found = false;
@@ -682,9 +682,9 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   // Most arcs end far from vf: the arc of jerk j changes v by (af^2 - a0^2) / 2j, against
   // which misses' test (1e-8 of the velocities) is tested first, with room for the rounding
   // of both.
-  const double arc_dv = 0.5 * (c.af * c.af - c.a0 * c.a0) / c.j;
-  const double arc_room = 1e-6 * std::max({v_scale, c.a0 * c.a0 / c.j, c.af * c.af / c.j});
-  for (const double j : {c.j, -c.j}) {
+  const double arc_dv = 0.5 * (c.af * c.af - c.a0 * c.a0) / kJ;
+  const double arc_room = 1e-6 * std::max({v_scale, c.a0 * c.a0 / kJ, c.af * c.af / kJ});
+  for (const double j : {kJ, -kJ}) {
     if (!((c.af - c.a0) * j > 0.0)) continue;
     if (T_hint < 0.0 && !(std::abs(c.v0 + (j > 0.0 ? arc_dv : -arc_dv) - c.vf) <= arc_room)) {
       continue;
@@ -694,7 +694,7 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
     double p_end;
     consider(s, p_end);
   }
-  const VelocityCase vc{c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor};
+  const VelocityCase vc{c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor};
   // A boundary T of the velocity change's feasible set: far from a duration asked for?
   auto off_hint = [&](double T) {
     return T_hint >= 0.0 && std::abs(T - T_hint) > 2e-7 * std::max(T, 1e6 * c.t_floor);
@@ -756,12 +756,12 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
 // rounding, so the bound never exceeds the exact one.
 double peak_bound(const PositionCase& c) noexcept {
   auto ramp = [&c](double dv, double a) {
-    const double exact = c.j * dv + 0.5 * a * a;
-    const double rounding = 1e-15 * (c.j * (std::abs(c.v_hi) + std::abs(dv)) + a * a);
+    const double exact = kJ * dv + 0.5 * a * a;
+    const double rounding = 1e-15 * (kJ * (std::abs(c.v_hi) + std::abs(dv)) + a * a);
     return std::sqrt(std::max(exact - rounding, 0.0));
   };
   const double ap = ramp(c.v_hi - c.v0, c.a0), aq = ramp(c.v_hi - c.vf, c.af);
-  return (std::max(2.0 * ap - c.a0, 0.0) + std::max(2.0 * aq + c.af, 0.0)) / c.j;
+  return (std::max(2.0 * ap - c.a0, 0.0) + std::max(2.0 * aq + c.af, 0.0)) / kJ;
 }
 
 // Both directions of one case, with the cruise halves computed once.
@@ -786,8 +786,8 @@ struct Prepared {
       // A bound first: each half brings the acceleration to zero (at most j per time unit)
       // and changes the velocity at most at the larger acceleration bound.
       const double A = std::max(c.a_hi, -c.a_lo);
-      const double bound = std::max(std::abs(c.a0) / c.j, std::abs(c.v_hi - c.v0) / A) +
-                           std::max(std::abs(c.af) / c.j, std::abs(c.vf - c.v_hi) / A);
+      const double bound = std::max(std::abs(c.a0) / kJ, std::abs(c.v_hi - c.v0) / A) +
+                           std::max(std::abs(c.af) / kJ, std::abs(c.vf - c.v_hi) / A);
       if (T < (1.0 - 1e-9) * bound) return kNoCruise;
       if (T < (1.0 - 1e-9) * peak_bound(c)) return kNoCruise;
       if (!known_[i]) durations_[i] = half_durations(c), known_[i] = true;
@@ -878,7 +878,7 @@ double rest_to_rest(double D, double v) noexcept {
 
 double position_estimate(const PositionCase& c) noexcept {
   Segments fastest;
-  if (!velocity_fastest({c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor}, fastest)) {
+  if (!velocity_fastest({c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor}, fastest)) {
     return HUGE_VAL;
   }
   State x{0.0, c.v0, c.a0};
@@ -981,8 +981,8 @@ namespace {
 // f = final position - dp. False when the changes alone last longer than T.
 bool cruise_at(const PositionCase& c, double T, double vc, Segments& out, double& f) noexcept {
   Segments first, second;
-  if (!velocity_fastest({c.v0, c.a0, vc, 0.0, c.a_hi, c.a_lo, c.j, c.v_floor}, first) ||
-      !velocity_fastest({vc, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.j, c.v_floor}, second)) {
+  if (!velocity_fastest({c.v0, c.a0, vc, 0.0, c.a_hi, c.a_lo, c.v_floor}, first) ||
+      !velocity_fastest({vc, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor}, second)) {
     return false;
   }
   const double cruise = T - first.duration() - second.duration();

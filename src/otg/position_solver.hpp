@@ -1,6 +1,6 @@
 #pragma once
 // Internal: the position interface for one DOF. Reaches (pf, vf, af) from (p0, v0, a0)
-// with v in [v_lo, v_hi], a in [a_lo, a_hi], |jerk| <= j, starting inside the limits
+// with v in [v_lo, v_hi], a in [a_lo, a_hi], |jerk| <= j = kJ, starting inside the limits
 // (the brake pre-profile, brake.hpp, gets it there first).
 //
 // Extremal profiles at a fixed duration T (final v and a fixed):
@@ -24,8 +24,8 @@
 namespace steady::otg::detail {
 
 struct PositionCase {
-  double v0, a0, dp, vf, af;  // dp = pf - p0
-  double v_hi, v_lo, a_hi, a_lo, j;
+  double v0, a0, dp, vf, af;      // dp = pf - p0
+  double v_hi, v_lo, a_hi, a_lo;  // the jerk bound is kJ (one_dof.hpp)
   // One SI unit (m, m/s) and one microsecond in these units: floors of the tolerances.
   double p_floor{1e-12}, v_floor{1e-12}, t_floor{1e-12};
 };
@@ -34,7 +34,7 @@ struct PositionCase {
 bool position_extremal(const PositionCase& c, double T, bool upper, Segments& out,
                        double& p_end) noexcept;
 
-/// An estimate of the minimum duration, for ordering DOFs (c.j == 1 and the larger
+/// An estimate of the minimum duration, for ordering DOFs (kJ == 1 and the larger
 /// acceleration bound 1, as the calculator normalizes).
 double position_estimate(const PositionCase& c) noexcept;
 

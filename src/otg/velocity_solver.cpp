@@ -11,7 +11,7 @@ namespace {
 
 // The mirror image: negate velocities and accelerations, swap the acceleration bounds.
 VelocityCase mirrored(const VelocityCase& c) noexcept {
-  return {-c.v0, -c.a0, -c.vf, -c.af, -c.a_lo, -c.a_hi, c.j, c.v_floor};
+  return {-c.v0, -c.a0, -c.vf, -c.af, -c.a_lo, -c.a_hi, c.v_floor};
 }
 
 double tol_for(const VelocityCase& c, double T) noexcept {
@@ -22,18 +22,18 @@ double tol_for(const VelocityCase& c, double T) noexcept {
 bool upper_extremal(const VelocityCase& c, double T, Segments& out) noexcept {
   out.n = 0;
   const double tol_t = 1e-12 * std::max(1.0, T);
-  double ap = 0.5 * (c.j * T + c.a0 + c.af);
+  double ap = 0.5 * (kJ * T + c.a0 + c.af);
   double plateau = 0.0;
   if (ap > c.a_hi) {
     ap = c.a_hi;
-    plateau = T - (2.0 * c.a_hi - c.a0 - c.af) / c.j;
+    plateau = T - (2.0 * c.a_hi - c.a0 - c.af) / kJ;
   }
-  const double t1 = (ap - c.a0) / c.j;
-  const double t3 = (ap - c.af) / c.j;
+  const double t1 = (ap - c.a0) / kJ;
+  const double t3 = (ap - c.af) / kJ;
   if (t1 < -tol_t || t3 < -tol_t || plateau < -tol_t) return false;
-  out.add(std::max(t1, 0.0), c.j);
+  out.add(std::max(t1, 0.0), kJ);
   out.add(std::max(plateau, 0.0), 0.0);
-  out.add(std::max(t3, 0.0), -c.j);
+  out.add(std::max(t3, 0.0), -kJ);
   return true;
 }
 
@@ -48,25 +48,24 @@ int upper_roots(const VelocityCase& c, double* roots) noexcept {
   int n = 0;
   const double tol_a = 1e-12;
   // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0).
-  const double x = 0.5 * (c.a0 * c.a0 + c.af * c.af) + c.j * (c.vf - c.v0);
+  const double x = 0.5 * (c.a0 * c.a0 + c.af * c.af) + kJ * (c.vf - c.v0);
   // A touching start (the velocity reaches vf exactly as the acceleration reaches zero)
   // gives x = 0 up to the rounding of its terms.
-  const double x_tol =
-      1e-13 * (c.a0 * c.a0 + c.af * c.af + c.j * (std::abs(c.vf) + std::abs(c.v0)));
+  const double x_tol = 1e-13 * (c.a0 * c.a0 + c.af * c.af + kJ * (std::abs(c.vf) + std::abs(c.v0)));
   if (x >= -x_tol) {
     const double r = std::sqrt(std::max(x, 0.0));
     for (double ap : {r, -r}) {
       if (ap >= std::max(c.a0, c.af) - tol_a && ap <= c.a_hi + tol_a) {
         // Never shorter than the plain ramp from a0 to af (rounding in ap can make it so).
-        roots[n++] = std::max(std::abs(c.af - c.a0) / c.j, (2.0 * ap - c.a0 - c.af) / c.j);
+        roots[n++] = std::max(std::abs(c.af - c.a0) / kJ, (2.0 * ap - c.a0 - c.af) / kJ);
       }
     }
   }
   // With a plateau at a_hi.
   if (c.a_hi > 0.0) {
-    const double dv_ramps = (2.0 * c.a_hi * c.a_hi - c.a0 * c.a0 - c.af * c.af) / (2.0 * c.j);
+    const double dv_ramps = (2.0 * c.a_hi * c.a_hi - c.a0 * c.a0 - c.af * c.af) / (2.0 * kJ);
     const double plateau = (c.vf - c.v0 - dv_ramps) / c.a_hi;
-    if (plateau >= 0.0) roots[n++] = (2.0 * c.a_hi - c.a0 - c.af) / c.j + plateau;
+    if (plateau >= 0.0) roots[n++] = (2.0 * c.a_hi - c.a0 - c.af) / kJ + plateau;
   }
   return n;
 }
@@ -100,7 +99,7 @@ int boundary_candidates(const VelocityCase& c, double* cand, Boundary* kind) noe
   // when re-planning every cycle) loses the root. The arc is tested directly, its final
   // velocity within 1e-11 of the scale: enough for the offsets re-planning leaves, and
   // tight enough not to cut a from-scratch problem short of its exact solution.
-  for (const double j : {c.j, -c.j}) {
+  for (const double j : {kJ, -kJ}) {
     const double tau = (c.af - c.a0) / j;
     if (!(tau > 0.0)) continue;
     const double v_end = c.v0 + c.a0 * tau + 0.5 * j * tau * tau;
@@ -159,7 +158,7 @@ bool velocity_fastest_unblocked(const VelocityCase& c, double& T, Segments& out)
     case Boundary::Zero:
       return true;
     case Boundary::Arc:
-      out.add(T, c.af >= c.a0 ? c.j : -c.j);
+      out.add(T, c.af >= c.a0 ? kJ : -kJ);
       return true;
     case Boundary::Upper:
     case Boundary::Lower:
@@ -174,7 +173,7 @@ bool velocity_fastest_unblocked(const VelocityCase& c, double& T, Segments& out)
 // grows with c (dv/dc = T - |c - a0| - |c - af| is the hold time, >= 0), from the lower
 // extremal to the upper one, so a feasible T has exactly one level. Unlike a blend of the
 // two extremals (whose velocities differ by about a_max T), it keeps the precision of the
-// final velocity for long durations. In normalized units (c.j == 1, as the calculator
+// final velocity for long durations. In normalized units (kJ == 1, as the calculator
 // passes).
 int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
   if (T <= 0.0) return 0;  // already at the target (0 is in the feasible set)
@@ -232,10 +231,10 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
   }
   const double t1 = std::abs(x - c.a0), t3 = std::abs(c.af - x);
   int n = 0;
-  if (t1 > 0.0) out[n++] = {t1, x >= c.a0 ? c.j : -c.j};
+  if (t1 > 0.0) out[n++] = {t1, x >= c.a0 ? kJ : -kJ};
   const double hold = T - t1 - t3;
   if (hold > 0.0) out[n++] = {hold, 0.0};
-  if (t3 > 0.0) out[n++] = {t3, c.af >= x ? c.j : -c.j};
+  if (t3 > 0.0) out[n++] = {t3, c.af >= x ? kJ : -kJ};
   return n;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Internal: the velocity-based OTG for one DOF (the paper's Types III-V). Reaches (vf, af)
-// from (v0, a0) with a in [a_lo, a_hi] and |j| <= j; the position is free.
+// from (v0, a0) with a in [a_lo, a_hi] and |jerk| <= j = kJ; the position is free.
 //
 // Extremal profiles at a fixed duration T (final acceleration af):
 //   upper: +j, plateau, -j   (PosTri / PosTrap): the largest final velocity;
@@ -15,7 +15,7 @@ namespace steady::otg::detail {
 
 struct VelocityCase {
   double v0, a0, vf, af;
-  double a_hi, a_lo, j;
+  double a_hi, a_lo;      // the jerk bound is kJ (one_dof.hpp)
   double v_floor{1e-12};  // one SI unit of velocity in these units
 };
 
