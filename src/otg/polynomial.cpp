@@ -279,6 +279,31 @@ int certain_variations(const double* c, double lo, double hi, double eps) noexce
   return counts[0] == counts[1] && counts[0] <= 1 ? counts[0] : -1;
 }
 
+// The sign p'' (a quadratic for N <= 4) keeps on [lo, hi], by a margin far above the
+// rounding of its terms: +1, -1, or 0 when it may change or vanish. Tested at the ends, and
+// at the vertex when it lies inside and p'' opens away from the sign at the ends (upward
+// there and positive at both ends, it may still dip below zero between them).
+template <int N>
+int curvature_sign(const double* c, double lo, double hi) noexcept {
+  static_assert(N == 3 || N == 4);
+  double q2 = 0.0;  // p''(x) = q2 x^2 + q1 x + q0
+  if constexpr (N == 4) q2 = 12.0 * c[4];
+  const double q1 = 6.0 * c[3], q0 = 2.0 * c[2];
+  auto sign_at = [&](double x) {
+    const double v = (q2 * x + q1) * x + q0;
+    const double margin =
+        1e-10 * ((std::abs(q2) * std::abs(x) + std::abs(q1)) * std::abs(x) + std::abs(q0));
+    return v > margin ? 1 : v < -margin ? -1 : 0;
+  };
+  const int s = sign_at(lo);
+  if (s == 0 || sign_at(hi) != s) return 0;
+  if (q2 != 0.0 && (q2 > 0.0) == (s > 0)) {
+    const double vertex = -q1 / (2.0 * q2);
+    if (vertex > lo && vertex < hi && sign_at(vertex) != s) return 0;
+  }
+  return s;
+}
+
 // real_roots for degree N.
 template <int N>
 int roots_of(const double* c, double lo, double hi, double* roots) noexcept {
@@ -313,6 +338,24 @@ int roots_of(const double* c, double lo, double hi, double* roots) noexcept {
     // shift is what counts as touching zero below (double roots).
     if (lo < hi) {
       const double eps = 1e-12 * magnitude<N>(c, std::max(std::abs(lo), std::abs(hi)));
+      if constexpr (N <= 4) {
+        // Cheaper still, when p is convex or concave on [lo, hi] and beyond eps at both ends:
+        // with a sign change it has one simple root there and comes within eps of zero
+        // nowhere else (what Descartes' count 1 guarantees); without one, on the side its
+        // curvature bends away from (convex and negative at both ends, concave and positive),
+        // it stays beyond eps throughout: no root.
+        const double f_lo = value<N>(c, lo), f_hi = value<N>(c, hi);
+        const int s_lo = f_lo > eps ? 1 : f_lo < -eps ? -1 : 0;
+        const int s_hi = f_hi > eps ? 1 : f_hi < -eps ? -1 : 0;
+        if (s_lo != 0 && s_hi != 0) {
+          const int curvature = curvature_sign<N>(c, lo, hi);
+          if (curvature != 0 && s_lo != s_hi) {
+            roots[0] = bracketed_root<N, true>(c, lo, hi, f_lo, f_hi);
+            return 1;
+          }
+          if (curvature != 0 && s_lo == -curvature) return 0;
+        }
+      }
       const int v = certain_variations<N>(c, lo, hi, eps);
       if (v == 0) return 0;
       if (v == 1) {

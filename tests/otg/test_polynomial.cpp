@@ -231,6 +231,21 @@ TEST(RealRoots, HandCases) {
   // x^4 - 1 on [0, 1]: the root at the end; x^4 + 1: none.
   EXPECT_EQ(roots_of(Poly::from({-1, 0, 0, 0, 1}), 0, 1), (std::vector<double>{1}));
   EXPECT_TRUE(roots_of(Poly::from({1, 0, 0, 0, 1}), -5, 5).empty());
+  // Convex or concave over the interval (decided without Descartes' count): x^4 + x^2 - 3 on
+  // [-1, 1] is negative at both ends and convex, so no root; x^4 + x^2 - 0.5, positive at
+  // both ends, has two; 1 - x^4 on [0.5, 2] is concave with a sign change: one.
+  EXPECT_TRUE(roots_of(Poly::from({-3, 0, 1, 0, 1}), -1, 1).empty());
+  const auto r2 = roots_of(Poly::from({-0.5, 0, 1, 0, 1}), -1, 1);
+  const double x2 = std::sqrt(0.5 * (std::sqrt(3.0) - 1.0));
+  ASSERT_EQ(r2.size(), 2u);
+  EXPECT_NEAR(r2[0], -x2, 1e-15);
+  EXPECT_NEAR(r2[1], x2, 1e-15);
+  EXPECT_EQ(roots_of(Poly::from({1, 0, 0, 0, -1}), 0.5, 2), (std::vector<double>{1}));
+  // x^4 - 6 x^2 on [-2, 2]: convex at the ends but not between (p'' < 0 on (-1, 1)), and
+  // negative at both ends; the double root 0 inside.
+  const auto r0 = roots_of(Poly::from({0, 0, -6, 0, 1}), -2, 2);
+  ASSERT_EQ(r0.size(), 1u);
+  EXPECT_NEAR(r0[0], 0.0, 1e-7);
   // Zero leading coefficients are trimmed: x^2 - 4 written as a quartic.
   EXPECT_EQ(roots_of(Poly::from({-4, 0, 1, 0, 0}), -3, 3), (std::vector<double>{-2, 2}));
   // (x - 1)^2 (x + 2)(x - 3) = x^4 - 3x^3 - 3x^2 + 11x - 6: -2, 1 (double), 3.
