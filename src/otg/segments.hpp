@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 
 #include "steady/otg/profile.hpp"
 #include "steady/otg/state.hpp"
@@ -17,13 +18,12 @@ struct Segments {
   int n{0};
 
   Segments() noexcept = default;
-  // Only the segments in use are copied.
-  Segments(const Segments& o) noexcept : n(o.n) {
-    std::copy(o.s.begin(), o.s.begin() + n, s.begin());
-  }
+  // The whole array is copied as bytes (a fixed size, so a few vector moves rather than a
+  // call for a variable length; the unused entries' bytes are never read as values).
+  Segments(const Segments& o) noexcept : n(o.n) { std::memcpy(s.data(), o.s.data(), sizeof s); }
   Segments& operator=(const Segments& o) noexcept {
     n = o.n;
-    std::copy(o.s.begin(), o.s.begin() + n, s.begin());
+    std::memcpy(s.data(), o.s.data(), sizeof s);
     return *this;
   }
 
