@@ -133,14 +133,25 @@ double bracketed_root(const double* c, double a, double b, double fa, double fb)
     // unrolled by request: left as loops, GCC 12 kept t in memory, a chain of stores and
     // loads in every iteration (a fifth of a 1-DOF calculation's time went there).
     double t[N + 1];
-    t[0] = c[N];
+    if constexpr (Certain && N == 4) {
+      // The quartic's Taylor coefficients in pairs (Estrin's scheme): half the dependent
+      // multiply-adds of the nested Horner loops below, on the iteration's critical path.
+      const double x2 = x * x;
+      t[0] = (c[0] + c[1] * x) + x2 * ((c[2] + c[3] * x) + c[4] * x2);
+      t[1] = (c[1] + 2.0 * c[2] * x) + x2 * (3.0 * c[3] + 4.0 * c[4] * x);
+      t[2] = (c[2] + 3.0 * c[3] * x) + 6.0 * c[4] * x2;
+      t[3] = c[3] + 4.0 * c[4] * x;
+      t[4] = c[4];
+    } else {
+      t[0] = c[N];
 #pragma GCC unroll 8
-    for (int k = 1; k <= N; ++k) t[k] = 0.0;
+      for (int k = 1; k <= N; ++k) t[k] = 0.0;
 #pragma GCC unroll 8
-    for (int i = N - 1; i >= 0; --i) {
+      for (int i = N - 1; i >= 0; --i) {
 #pragma GCC unroll 8
-      for (int k = N - i; k >= 1; --k) t[k] = t[k] * x + t[k - 1];
-      t[0] = t[0] * x + c[i];
+        for (int k = N - i; k >= 1; --k) t[k] = t[k] * x + t[k - 1];
+        t[0] = t[0] * x + c[i];
+      }
     }
     const double fx = t[0];
     if (fx == 0.0) return x;
