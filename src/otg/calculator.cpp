@@ -811,6 +811,84 @@ Result feasible_durations(const DofProblem& problem, FeasibleDurations& out,
   return s;
 }
 
+// The last line of defence for one DOF's profile (1e-6 relative: far outside the solver's
+// own precision): ErrorNumerical when it misses the target.
+Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {
+  double scale_p = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
+  double scale_v = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
+  State e = pr.start();  // integrated as Profile::final_state does
+  for (const Segment& sg : pr) {
+    e = integrate(e, sg.jerk, sg.duration);
+    scale_p = std::max(scale_p, std::abs(e.p));
+    scale_v = std::max(scale_v, std::abs(e.v));
+  }
+  const bool off =
+      (d.interface == Interface::Position && !(std::abs(e.p - d.target.p) <= 1e-6 * scale_p)) ||
+      !(std::abs(e.v - d.target.v) <= 1e-6 * scale_v) ||
+      !(std::abs(e.a - d.target.a) <= 1e-6 * std::max(1.0, std::abs(d.target.a)));
+  if (!off) return Result::Working;
+  set_error(error, Result::ErrorNumerical, k, e.p,
+            "DOF %d: the planned motion ends at (%.17g, %.17g, %.17g), not at the target "
+            "(a solver defect; please report the input)",
+            k, e.p, e.v, e.a);
+  return Result::ErrorNumerical;
+}
+
+Result duration_too_long(double T, std::size_t limiting_dof, ErrorInfo& error) noexcept {
+  set_error(error, Result::ErrorDurationTooLong, static_cast<int>(limiting_dof), T,
+            "the motion would last %.17g s, more than the supported %.17g s", T, kMaxDuration);
+  return Result::ErrorDurationTooLong;
+}
+
+// calculate() for a single enabled DOF (validated): the general flow below without its
+// bookkeeping for several DOFs. Its minimum is the duration, so step 2 plans that, with step
+// 1's profile of it.
+Result calculate_one(std::span<const DofProblem> problems, Synchronization synchronization,
+                     std::span<Profile> profiles, double& minimum_duration,
+                     CalculationScratch& scratch, CalculationSummary& summary,
+                     ErrorInfo& error) noexcept {
+  const DofProblem& d = problems[0];
+  Profile& profile = profiles[0];
+  summary = {};
+  minimum_duration = 0.0;
+  scratch.brake_note.known = false;  // the notes are this calculation's
+  Result r = step1(d, 0, scratch, detail::SetMode::MinimumOnly, error);
+  if (is_error(r)) return r;
+  double T = scratch.minimum();  // phase synchronization may adjust it
+  minimum_duration = T;
+  if (T > kMaxDuration) return duration_too_long(T, 0, error);
+  // As plan_dof below: a duration just past the end of an interval arrives early.
+  const bool synchronized = synchronization != Synchronization::None;
+  const detail::MinimumProfile* found = &scratch.minimum_profile;
+  r = Result::ErrorNumerical;
+  if (synchronized && !scratch.contains(T, 0.0)) r = step2_early(d, 0, T, scratch, profile);
+  State end;
+  bool with_end = false;
+  if (is_error(r)) {
+    r = step2(d, 0, T, profile, synchronized ? nullptr : &error, found, &end, &scratch);
+    with_end = true;
+  }
+  if (is_error(r) && synchronized) {
+    r = step2_early(d, 0, T, scratch, profile);
+    with_end = false;
+    if (is_error(r)) {
+      r = step2(d, 0, T, profile, &error, found, &end, &scratch);
+      with_end = true;
+    }
+  }
+  scratch.pending.reached = !is_error(r) && with_end && reaches_target(d, end);
+  if (is_error(r)) return r;
+  if (!scratch.pending.reached) {
+    r = misses_target(d, 0, profile, error);
+    if (is_error(r)) return r;
+  }
+  if (synchronization == Synchronization::Phase) {
+    apply_phase_synchronization(problems.first(1), profiles.first(1), 0, T);
+  }
+  summary.duration = T;
+  return Result::Working;
+}
+
 Result calculate(std::span<const DofProblem> problems, Synchronization synchronization,
                  std::span<Profile> profiles, std::span<double> minimum_durations,
                  std::span<CalculationScratch> scratch, CalculationSummary& summary,
@@ -825,6 +903,10 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     // Disabled DOFs are validated too: their targets must be reachable when enabled later.
     const Result r = validate(problems[k], static_cast<int>(k), error);
     if (is_error(r)) return r;
+  }
+  if (n == 1 && problems[0].enabled) {
+    return calculate_one(problems, synchronization, profiles, minimum_durations[0], scratch[0],
+                         summary, error);
   }
   // Step 1: per DOF, its minimum duration. Without synchronization, or with one DOF, that is
   // all. Synchronized, the duration must be at least every DOF's minimum and blocked for
@@ -888,8 +970,7 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
   double T = 0.0;
   auto too_long = [&] {
     if (T <= kMaxDuration) return false;
-    set_error(error, Result::ErrorDurationTooLong, static_cast<int>(summary.limiting_dof), T,
-              "the motion would last %.17g s, more than the supported %.17g s", T, kMaxDuration);
+    duration_too_long(T, summary.limiting_dof, error);
     return true;
   };
   // Step 2 of one DOF: a profile of the chosen duration. A synchronized DOF whose set is a
@@ -999,32 +1080,12 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
   }
   if (is_error(r)) return r;
   // The last line of defence: a trajectory that misses its target is an error, never a
-  // silent result (1e-6 relative: far outside the solver's own precision).
+  // silent result. Profiles checked more tightly already (reaches_target: every trial's, and
+  // others' where step 2 gave the final state) are not integrated again.
   for (std::size_t k = 0; k < n; ++k) {
-    const DofProblem& d = problems[k];
-    // Profiles checked more tightly already (reaches_target: every trial's, and others' where
-    // step 2 gave the final state).
-    if (!d.enabled || scratch[k].pending.reached) continue;
-    const Profile& pr = profiles[k];
-    double scale_p = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
-    double scale_v = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
-    State e = pr.start();  // integrated as Profile::final_state does
-    for (const Segment& sg : pr) {
-      e = integrate(e, sg.jerk, sg.duration);
-      scale_p = std::max(scale_p, std::abs(e.p));
-      scale_v = std::max(scale_v, std::abs(e.v));
-    }
-    const bool off =
-        (d.interface == Interface::Position && !(std::abs(e.p - d.target.p) <= 1e-6 * scale_p)) ||
-        !(std::abs(e.v - d.target.v) <= 1e-6 * scale_v) ||
-        !(std::abs(e.a - d.target.a) <= 1e-6 * std::max(1.0, std::abs(d.target.a)));
-    if (off) {
-      set_error(error, Result::ErrorNumerical, static_cast<int>(k), e.p,
-                "DOF %d: the planned motion ends at (%.17g, %.17g, %.17g), not at the target "
-                "(a solver defect; please report the input)",
-                static_cast<int>(k), e.p, e.v, e.a);
-      return Result::ErrorNumerical;
-    }
+    if (!problems[k].enabled || scratch[k].pending.reached) continue;
+    const Result off = misses_target(problems[k], static_cast<int>(k), profiles[k], error);
+    if (is_error(off)) return off;
   }
   if (synchronization == Synchronization::Phase && any) {
     apply_phase_synchronization(problems, profiles.first(n), summary.limiting_dof, T);
