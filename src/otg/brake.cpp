@@ -53,18 +53,30 @@ double first_inside(const State& s, double j, double t_max, const BrakeBounds& b
   }
   cand[n++] = t_max;
   std::sort(cand, cand + n);
-  for (int i = 0; i < n; ++i) {
-    if (inside_limits(integrate(s, j, cand[i]), b)) return cand[i];
-  }
-  // None inside. A root is found to the rounding of its terms: after a hold of hours at a
-  // velocity far beyond a narrow band, v + a t misses the band's edge by more than the band's
-  // own tolerance at the root, and is inside a few roundings later (the set, once entered,
-  // lasts far longer than that).
-  for (int i = 0; i < n; ++i) {
+  // A root is found to the rounding of its terms: after a hold of hours at a velocity far
+  // beyond a narrow band, v + a t misses the band's edge by more than the band's own
+  // tolerance at the root, and is inside a few roundings later (the set, once entered, lasts
+  // far longer than that). So a candidate that is not inside is looked at a few roundings
+  // later, before any later candidate counts: else a band narrower than a^2 / 2j, missed so
+  // at its near edge, would be crossed to its far edge, where only one motion stays inside.
+  auto nudged = [&](double c) {
     for (const double nudge : {1e-15, 1e-14, 1e-13}) {
-      const double t = cand[i] * (1.0 + nudge);
+      const double t = c * (1.0 + nudge);
       if (t <= t_max && inside_limits(integrate(s, j, t), b)) return t;
     }
+    return -1.0;
+  };
+  for (int i = 0; i < n; ++i) {
+    if (!inside_limits(integrate(s, j, cand[i]), b)) continue;
+    for (int k = 0; k < i; ++k) {
+      const double t = nudged(cand[k]);
+      if (t >= 0.0) return t;
+    }
+    return cand[i];
+  }
+  for (int i = 0; i < n; ++i) {
+    const double t = nudged(cand[i]);
+    if (t >= 0.0) return t;
   }
   return -1.0;
 }

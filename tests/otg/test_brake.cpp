@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "brake.hpp"
+#include "steady/otg/generator.hpp"
 #include "test_util.hpp"
 
 namespace steady::otg::testing {
@@ -247,6 +248,49 @@ TEST(Brake, EntersABandEdgeFoundToRounding) {
   const State& e = brake.end;
   EXPECT_LT(e.a, 0.0);
   EXPECT_NEAR(e.v + e.a * std::abs(e.a) / 2.0, b.v_hi, 1e-13 * 31.9) << e.v << " " << e.a;
+}
+
+TEST(Brake, ANearEdgeMissedByRoundingIsNotCrossedToTheFarEdge) {
+  // Normalized: a0 25.7, band [-1.73e-3, 6.35e-4] (narrower than a_lo^2 / 2 = 4.17e-3),
+  // a_lo -0.0914. The hold at a_lo brings v - a^2 / 2 to the band's upper edge after about
+  // 3601.525 time units, where the plainly integrated state misses it by 8e-15, above the
+  // band's tolerance there; a few roundings later it is inside. Taking the next candidate
+  // instead (v - a^2 / 2 at the lower edge, 0.026 later) left a start from which only one
+  // motion stays inside, and the position solver found none (a property case of 2026-12-18).
+  const double v_max = 0.1118559032761447, v_min = -0.3044317662021934;
+  const double a_max = 12198.277162796561, a_min = -1114.5795752682868, j = 844234.2496121406;
+  const double A = std::max(a_max, -a_min), t_unit = A / j, v_unit = A * t_unit;
+  const detail::BrakeBounds b{v_max / v_unit, v_min / v_unit, a_max / A, a_min / A, 1.0,
+                              true,           1.0 / v_unit};
+  const State s{0.0, -2.584751849161129 / v_unit, 312952.6211440671 / A};
+  detail::Brake brake;
+  ASSERT_TRUE(detail::compute_brake(s, b, brake));
+  ASSERT_EQ(brake.n, 2);
+  EXPECT_EQ(brake.segments[1].jerk, 0.0);
+  EXPECT_NEAR(brake.segments[1].duration, 3601.525, 1e-3);
+  const State& e = brake.end;
+  EXPECT_LT(e.a, 0.0);
+  EXPECT_NEAR(e.v + e.a * std::abs(e.a) / 2.0, b.v_hi, 1e-13 * 330.0) << e.v << " " << e.a;
+}
+
+TEST(Brake, TheStartOfThatCaseIsPlanned) {
+  // The whole problem of the test above, through the generator: it has a trajectory.
+  Generator<1> g;
+  InputParameters<1> in;
+  in.current_position = {-0.07933000345325666};
+  in.current_velocity = {-2.584751849161129};
+  in.current_acceleration = {312952.6211440671};
+  in.target_position = {0.7901536175593612};
+  in.target_velocity = {-0.08974874180929814};
+  in.target_acceleration = {418.77307165851187};
+  in.max_velocity = {0.1118559032761447};
+  in.min_velocity = std::array<double, 1>{-0.3044317662021934};
+  in.max_acceleration = {12198.277162796561};
+  in.min_acceleration = std::array<double, 1>{-1114.5795752682868};
+  in.max_jerk = {844234.2496121406};
+  in.synchronization = Synchronization::None;
+  Trajectory<1> t;
+  EXPECT_FALSE(is_error(g.calculate(in, t))) << g.error().message;
 }
 
 }  // namespace
