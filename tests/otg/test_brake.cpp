@@ -225,18 +225,28 @@ TEST(Brake, EnteringALimitBandBelowDoublePrecisionIsTooLong) {
       << p.error.message;
 }
 
+// A DOF's limits and start (SI) in the solver's units, as the calculator normalizes them
+// (jerk 1, the larger acceleration bound 1).
+struct NormalizedStart {
+  detail::BrakeBounds b;
+  State s;
+};
+NormalizedStart normalized(double v_max, double v_min, double a_max, double a_min, double j,
+                           double v0, double a0) {
+  const double A = std::max(a_max, -a_min), t_unit = A / j, v_unit = A * t_unit;
+  return {{v_max / v_unit, v_min / v_unit, a_max / A, a_min / A, 1.0, true, 1.0 / v_unit},
+          {0.0, v0 / v_unit, a0 / A}};
+}
+
 TEST(Brake, EntersABandEdgeFoundToRounding) {
   // Normalized: v0 1.03e-4, a0 7.98, band [-4.5e-6, 1.05e-5], a_lo -0.0617. The ramp to a_lo
   // leaves v = 31.9; the hold at a_lo brings v - a^2 / 2 into the band after about 516 time
   // units, where v + a t carries a rounding of 31.9 * 1e-16, more than the band's tolerance
   // there. The brake must still end (a few roundings after the root, where the plainly
   // integrated state is inside), on the band's edge to the rounding of those velocities.
-  const double v_max = 0.4940252240265384, v_min = -0.21009299233001014;
-  const double a_max = 20271.90963109117, a_min = -1251.6899888642129, j = 8760.366008557638;
-  const double A = std::max(a_max, -a_min), t_unit = A / j, v_unit = A * t_unit;
-  const detail::BrakeBounds b{v_max / v_unit, v_min / v_unit, a_max / A, a_min / A, 1.0,
-                              true,           1.0 / v_unit};
-  const State s{0.0, 4.852029840621932 / v_unit, 161859.1562574311 / A};
+  const auto [b, s] =
+      normalized(0.4940252240265384, -0.21009299233001014, 20271.90963109117, -1251.6899888642129,
+                 8760.366008557638, 4.852029840621932, 161859.1562574311);
   detail::Brake brake;
   ASSERT_TRUE(detail::compute_brake(s, b, brake));
   ASSERT_EQ(brake.n, 2);
@@ -257,12 +267,9 @@ TEST(Brake, ANearEdgeMissedByRoundingIsNotCrossedToTheFarEdge) {
   // band's tolerance there; a few roundings later it is inside. Taking the next candidate
   // instead (v - a^2 / 2 at the lower edge, 0.026 later) left a start from which only one
   // motion stays inside, and the position solver found none (a property case of 2026-12-18).
-  const double v_max = 0.1118559032761447, v_min = -0.3044317662021934;
-  const double a_max = 12198.277162796561, a_min = -1114.5795752682868, j = 844234.2496121406;
-  const double A = std::max(a_max, -a_min), t_unit = A / j, v_unit = A * t_unit;
-  const detail::BrakeBounds b{v_max / v_unit, v_min / v_unit, a_max / A, a_min / A, 1.0,
-                              true,           1.0 / v_unit};
-  const State s{0.0, -2.584751849161129 / v_unit, 312952.6211440671 / A};
+  const auto [b, s] =
+      normalized(0.1118559032761447, -0.3044317662021934, 12198.277162796561, -1114.5795752682868,
+                 844234.2496121406, -2.584751849161129, 312952.6211440671);
   detail::Brake brake;
   ASSERT_TRUE(detail::compute_brake(s, b, brake));
   ASSERT_EQ(brake.n, 2);
