@@ -840,6 +840,37 @@ Result duration_too_long(double T, std::size_t limiting_dof, ErrorInfo& error) n
   return Result::ErrorDurationTooLong;
 }
 
+// Step 2 of an enabled DOF whose set is known, at the calculation's duration T (t_k: its own
+// minimum when nothing is synchronized; found: step 1's profile of t_k, or null). T just past
+// the end of one of the DOF's intervals (within the synchronization's tolerance): the DOF
+// arrives at that end, a little early. Profiles of exactly T may exist there too, but only
+// within the solver's tolerances, and re-planned every cycle their errors would add up; the
+// early arrival keeps the DOF on its motion. Sets scratch.pending.reached when the profile
+// was checked against the target as tightly as a trial's (the final check can skip it).
+Result plan_at(const DofProblem& d, int k, double T, double t_k, bool synchronized,
+               const detail::MinimumProfile* found, Profile& profile, CalculationScratch& scratch,
+               ErrorInfo& error) noexcept {
+  Result r = Result::ErrorNumerical;
+  if (synchronized && !scratch.contains(T, 0.0)) r = step2_early(d, k, T, scratch, profile);
+  State end;
+  bool with_end = false;  // end is the profile's final state
+  if (is_error(r)) {
+    // Explained only if nothing else works.
+    r = step2(d, k, t_k, profile, synchronized ? nullptr : &error, found, &end, &scratch);
+    with_end = true;
+  }
+  if (is_error(r) && synchronized) {
+    r = step2_early(d, k, T, scratch, profile);
+    with_end = false;
+    if (is_error(r)) {
+      r = step2(d, k, t_k, profile, &error, found, &end, &scratch);
+      with_end = true;
+    }
+  }
+  scratch.pending.reached = !is_error(r) && with_end && reaches_target(d, end);
+  return r;
+}
+
 // calculate() for a single enabled DOF (validated): the general flow below without its
 // bookkeeping for several DOFs. Its minimum is the duration, so step 2 plans that, with step
 // 1's profile of it.
@@ -857,26 +888,8 @@ Result calculate_one(std::span<const DofProblem> problems, Synchronization synch
   double T = scratch.minimum();  // phase synchronization may adjust it
   minimum_duration = T;
   if (T > kMaxDuration) return duration_too_long(T, 0, error);
-  // As plan_dof below: a duration just past the end of an interval arrives early.
-  const bool synchronized = synchronization != Synchronization::None;
-  const detail::MinimumProfile* found = &scratch.minimum_profile;
-  r = Result::ErrorNumerical;
-  if (synchronized && !scratch.contains(T, 0.0)) r = step2_early(d, 0, T, scratch, profile);
-  State end;
-  bool with_end = false;
-  if (is_error(r)) {
-    r = step2(d, 0, T, profile, synchronized ? nullptr : &error, found, &end, &scratch);
-    with_end = true;
-  }
-  if (is_error(r) && synchronized) {
-    r = step2_early(d, 0, T, scratch, profile);
-    with_end = false;
-    if (is_error(r)) {
-      r = step2(d, 0, T, profile, &error, found, &end, &scratch);
-      with_end = true;
-    }
-  }
-  scratch.pending.reached = !is_error(r) && with_end && reaches_target(d, end);
+  r = plan_at(d, 0, T, T, synchronization != Synchronization::None, &scratch.minimum_profile,
+              profile, scratch, error);
   if (is_error(r)) return r;
   if (!scratch.pending.reached) {
     r = misses_target(d, 0, profile, error);
@@ -998,33 +1011,8 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
       scratch[k].pending.reached = true;
       return Result::Working;
     }
-    // T just past the end of one of the DOF's intervals (within the synchronization's
-    // tolerance): the DOF arrives at that end, a little early. Profiles of exactly T may
-    // exist there too, but only within the solver's tolerances, and re-planned every
-    // cycle their errors would add up; the early arrival keeps the DOF on its motion.
-    Result r = Result::ErrorNumerical;
-    if (synchronized && !scratch[k].contains(T, 0.0)) {
-      r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
-    }
-    State end;
-    bool with_end = false;  // end is the profile's final state
-    if (is_error(r)) {
-      // Explained only if nothing else works.
-      r = step2(d, static_cast<int>(k), t_k, profiles[k], synchronized ? nullptr : &error, found,
-                &end, &scratch[k]);
-      with_end = true;
-    }
-    if (is_error(r) && synchronized) {
-      r = step2_early(d, static_cast<int>(k), T, scratch[k], profiles[k]);
-      with_end = false;
-      if (is_error(r)) {
-        r = step2(d, static_cast<int>(k), t_k, profiles[k], &error, found, &end, &scratch[k]);
-        with_end = true;
-      }
-    }
-    // Checked as tightly as a trial's profile: the final check below can skip it.
-    scratch[k].pending.reached = !is_error(r) && with_end && reaches_target(d, end);
-    return r;
+    return plan_at(d, static_cast<int>(k), T, t_k, synchronized, found, profiles[k], scratch[k],
+                   error);
   };
   // Every DOF: those whose minimum is unknown first, the longest estimated first (a DOF whose
   // minimum turns out longer ends the round: the earlier the less work is lost), then the rest.
