@@ -349,13 +349,13 @@ int roots_of(const double* c, double lo, double hi, double* roots) noexcept {
     // shift is what counts as touching zero below (double roots).
     if (lo < hi) {
       const double eps = 1e-12 * magnitude<N>(c, std::max(std::abs(lo), std::abs(hi)));
+      const double f_lo = value<N>(c, lo), f_hi = value<N>(c, hi);
       if constexpr (N <= 4) {
         // Cheaper still, when p is convex or concave on [lo, hi] and beyond eps at both ends:
         // with a sign change it has one simple root there and comes within eps of zero
         // nowhere else (what Descartes' count 1 guarantees); without one, on the side its
         // curvature bends away from (convex and negative at both ends, concave and positive),
         // it stays beyond eps throughout: no root.
-        const double f_lo = value<N>(c, lo), f_hi = value<N>(c, hi);
         const int s_lo = f_lo > eps ? 1 : f_lo < -eps ? -1 : 0;
         const int s_hi = f_hi > eps ? 1 : f_hi < -eps ? -1 : 0;
         if (s_lo != 0 && s_hi != 0) {
@@ -370,7 +370,7 @@ int roots_of(const double* c, double lo, double hi, double* roots) noexcept {
       const int v = certain_variations<N>(c, lo, hi, eps);
       if (v == 0) return 0;
       if (v == 1) {
-        roots[0] = bracketed_root<N, true>(c, lo, hi, value<N>(c, lo), value<N>(c, hi));
+        roots[0] = bracketed_root<N, true>(c, lo, hi, f_lo, f_hi);
         return 1;
       }
     }
