@@ -1,5 +1,6 @@
 #include "json_io.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -59,21 +60,65 @@ std::string_view string_field(const json& object, const char* key, std::string_v
   return field->get_ref<const std::string&>();
 }
 
-otg::Interface read_interface(const json& object) {
-  const std::string_view name = string_field(object, "interface", "position");
+otg::Interface interface_named(std::string_view name, const std::string& key) {
   if (name == "position") return otg::Interface::Position;
   if (name == "velocity") return otg::Interface::Velocity;
-  throw std::invalid_argument("interface must be \"position\" or \"velocity\", not \"" +
+  throw std::invalid_argument(key + " must be \"position\" or \"velocity\", not \"" +
                               std::string(name) + "\"");
 }
 
-otg::Synchronization read_synchronization(const json& object) {
-  const std::string_view name = string_field(object, "synchronization", "time");
+otg::Synchronization synchronization_named(std::string_view name, const std::string& key) {
   if (name == "time") return otg::Synchronization::Time;
   if (name == "phase") return otg::Synchronization::Phase;
   if (name == "none") return otg::Synchronization::None;
-  throw std::invalid_argument("synchronization must be \"time\", \"phase\" or \"none\", not \"" +
+  if (name == "time_if_necessary") return otg::Synchronization::TimeIfNecessary;
+  throw std::invalid_argument(key +
+                              " must be \"time\", \"phase\", \"none\" or \"time_if_necessary\", "
+                              "not \"" +
                               std::string(name) + "\"");
+}
+
+// A field that is one name for every DOF or an array of one name per DOF (kept at the length
+// given: the generator reports a size mismatch). Absent: empty.
+template <class T, class Named>
+std::vector<T> names(const json& object, const char* key, Named named) {
+  const json* field = find(object, key);
+  if (field == nullptr) return {};
+  if (field->is_string()) return {named(field->get_ref<const std::string&>(), key)};
+  if (!field->is_array()) {
+    throw std::invalid_argument(std::string(key) + " must be a string or an array of strings");
+  }
+  std::vector<T> out;
+  for (std::size_t i = 0; i < field->size(); ++i) {
+    const std::string item = std::string(key) + "[" + std::to_string(i) + "]";
+    if (!(*field)[i].is_string()) throw std::invalid_argument(item + " must be a string");
+    out.push_back(named((*field)[i].get_ref<const std::string&>(), item));
+  }
+  return out;
+}
+
+double number_field(const json& object, const char* key, double fallback) {
+  const json* field = find(object, key);
+  if (field == nullptr) return fallback;
+  if (!field->is_number()) throw std::invalid_argument(std::string(key) + " must be a number");
+  return field->get<double>();
+}
+
+// The optional fields of the durations (contract: "Optional fields").
+void read_durations(const json& object, DynamicInput& in) {
+  if (find(object, "minimum_duration") != nullptr) {
+    in.minimum_duration = number_field(object, "minimum_duration", 0.0);
+  }
+  in.cycle_time = number_field(object, "cycle_time", in.cycle_time);
+  const std::string_view discretization =
+      string_field(object, "duration_discretization", "continuous");
+  if (discretization == "discrete") {
+    in.duration_discretization = otg::DurationDiscretization::Discrete;
+  } else if (discretization != "continuous") {
+    throw std::invalid_argument(
+        "duration_discretization must be \"continuous\" or \"discrete\", not \"" +
+        std::string(discretization) + "\"");
+  }
 }
 
 void read_enabled(const json& object, std::vector<bool>& enabled) {
@@ -93,7 +138,12 @@ void read_enabled(const json& object, std::vector<bool>& enabled) {
 DynamicInput read_input(const json& object) {
   std::vector<double> p0 = required_numbers(object, "current_position");
   if (p0.empty()) throw std::invalid_argument("current_position is empty: no DOFs");
-  const otg::Interface interface = read_interface(object);
+  const std::vector<otg::Interface> interfaces =
+      names<otg::Interface>(object, "interface", interface_named);
+  const bool all_velocity =
+      !interfaces.empty() && std::all_of(interfaces.begin(), interfaces.end(), [](otg::Interface i) {
+        return i == otg::Interface::Velocity;
+      });
 
   DynamicInput in(p0.size());
   in.current_position = std::move(p0);
@@ -104,7 +154,7 @@ DynamicInput read_input(const json& object) {
   read_numbers(object, "target_acceleration", in.target_acceleration);
   if (find(object, "max_velocity") != nullptr) {
     in.max_velocity = required_numbers(object, "max_velocity");
-  } else if (interface == otg::Interface::Velocity) {
+  } else if (all_velocity) {
     // Not used by the velocity interface: no bound.
     in.max_velocity.assign(in.dofs(), std::numeric_limits<double>::infinity());
   } else {
@@ -119,8 +169,19 @@ DynamicInput read_input(const json& object) {
     in.min_acceleration = number_array(*field, "min_acceleration");
   }
   read_enabled(object, in.enabled);
-  in.set_interface(interface);
-  in.synchronization = read_synchronization(object);
+  if (interfaces.size() == 1 && !find(object, "interface")->is_array()) {
+    in.set_interface(interfaces[0]);
+  } else if (!interfaces.empty()) {
+    in.interface = interfaces;
+  }
+  const std::vector<otg::Synchronization> syncs =
+      names<otg::Synchronization>(object, "synchronization", synchronization_named);
+  if (syncs.size() == 1 && !find(object, "synchronization")->is_array()) {
+    in.synchronization = syncs[0];
+  } else if (!syncs.empty()) {
+    in.per_dof_synchronization = syncs;
+  }
+  read_durations(object, in);
   return in;
 }
 

@@ -7,6 +7,7 @@ add_library(steady_otg
   problem.cpp
   profile.cpp
   result.cpp
+  synchronization.cpp
   velocity_solver.cpp)
 add_library(steady::otg ALIAS steady_otg)
 set_target_properties(steady_otg PROPERTIES EXPORT_NAME otg OUTPUT_NAME steady_otg

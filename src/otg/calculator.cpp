@@ -694,8 +694,11 @@ bool scale_to_all(std::span<const DofProblem> problems, std::span<Profile> profi
 // line (each DOF's limits divided by its ratio, intersected), scaled to every DOF. Keeps
 // the time-synchronized profiles when the states are not collinear, a start is outside its
 // limits, or the line's limits leave nothing to move with.
+// keep_duration: the duration may not change (a minimum or a discrete duration was asked), so
+// only the time-synchronized profile of the reference DOF is tried scaled.
 void apply_phase_synchronization(std::span<const DofProblem> problems, std::span<Profile> profiles,
-                                 std::size_t ref, double& duration) noexcept {
+                                 std::size_t ref, double& duration,
+                                 bool keep_duration = false) noexcept {
   const DofProblem& r = problems[ref];
   DofProblem line = r;
   Limits& l = line.limits;
@@ -721,7 +724,7 @@ void apply_phase_synchronization(std::span<const DofProblem> problems, std::span
   }
   // First the reference DOF's own time-synchronized profile: when it fits every DOF scaled,
   // the line costs no time at all.
-  if (scale_to_all(problems, profiles, ref, profiles[ref])) return;
+  if (scale_to_all(problems, profiles, ref, profiles[ref]) || keep_duration) return;
   ErrorInfo ignored;
   if (is_error(validate(line, static_cast<int>(ref), ignored))) return;
   CalculationScratch set;
@@ -739,52 +742,6 @@ void apply_phase_synchronization(std::span<const DofProblem> problems, std::span
     profiles[k].push(set.minimum(), 0.0);
   }
   duration = set.minimum();
-}
-
-// The smallest duration in every enabled DOF's feasible set.
-//
-// Membership is judged with a relative tolerance of 1e-7: a feasible set can shrink to a
-// single duration (a DOF whose target lies exactly on its current constant-jerk arc, as at
-// the end of every plan when it is re-planned), found only to the precision of a double
-// root, and DOFs that arrive together must still be recognised as such. The duration is
-// then raised to the latest start within the tolerance, so that no DOF is asked to arrive
-// before its own set begins.
-double synchronized_duration(std::span<const DofProblem> problems,
-                             std::span<const CalculationScratch> sets) noexcept {
-  constexpr double kRelTol = 1e-7;
-  double lower = 0.0;
-  for (std::size_t k = 0; k < problems.size(); ++k) {
-    if (problems[k].enabled) lower = std::max(lower, sets[k].minimum());
-  }
-  auto feasible_everywhere = [&](double t) {
-    for (std::size_t k = 0; k < problems.size(); ++k) {
-      if (problems[k].enabled && !sets[k].contains(t, kRelTol)) return false;
-    }
-    return true;
-  };
-  double best = HUGE_VAL;
-  if (feasible_everywhere(lower)) {
-    best = lower;
-  } else {
-    // Candidates: every interval start above the lower bound.
-    for (std::size_t k = 0; k < problems.size(); ++k) {
-      if (!problems[k].enabled) continue;
-      for (std::size_t i = 0; i < sets[k].size(); ++i) {
-        const double t = sets[k][i].lo;
-        if (t > lower && t < best && feasible_everywhere(t)) best = t;
-      }
-    }
-  }
-  if (!(best < HUGE_VAL)) return best;
-  const double t_max = best * (1.0 + 2.0 * kRelTol);
-  for (std::size_t k = 0; k < problems.size(); ++k) {
-    if (!problems[k].enabled) continue;
-    for (std::size_t i = 0; i < sets[k].size(); ++i) {
-      const double t = sets[k][i].lo;
-      if (t > best && t <= t_max) best = t;
-    }
-  }
-  return best;
 }
 
 }  // namespace
@@ -875,7 +832,7 @@ Result plan_at(const DofProblem& d, int k, double T, double t_k, bool synchroniz
 // bookkeeping for several DOFs. Its minimum is the duration, so step 2 plans that, with step
 // 1's profile of it.
 Result calculate_one(std::span<const DofProblem> problems, Synchronization synchronization,
-                     std::span<Profile> profiles, double& minimum_duration,
+                     bool synchronized, std::span<Profile> profiles, double& minimum_duration,
                      CalculationScratch& scratch, CalculationSummary& summary,
                      ErrorInfo& error) noexcept {
   const DofProblem& d = problems[0];
@@ -888,8 +845,7 @@ Result calculate_one(std::span<const DofProblem> problems, Synchronization synch
   double T = scratch.minimum();  // phase synchronization may adjust it
   minimum_duration = T;
   if (T > kMaxDuration) return duration_too_long(T, 0, error);
-  r = plan_at(d, 0, T, T, synchronization != Synchronization::None, &scratch.minimum_profile,
-              profile, scratch, error);
+  r = plan_at(d, 0, T, T, synchronized, &scratch.minimum_profile, profile, scratch, error);
   if (is_error(r)) return r;
   if (!scratch.pending.reached) {
     r = misses_target(d, 0, profile, error);
@@ -906,6 +862,15 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
                  std::span<Profile> profiles, std::span<double> minimum_durations,
                  std::span<CalculationScratch> scratch, CalculationSummary& summary,
                  ErrorInfo& error) noexcept {
+  SynchronizationOptions options;
+  options.synchronization = synchronization;
+  return calculate(problems, options, profiles, minimum_durations, scratch, summary, error);
+}
+
+Result calculate(std::span<const DofProblem> problems, const SynchronizationOptions& options,
+                 std::span<Profile> profiles, std::span<double> minimum_durations,
+                 std::span<CalculationScratch> scratch, CalculationSummary& summary,
+                 ErrorInfo& error) noexcept {
   const std::size_t n = problems.size();
   if (profiles.size() < n || minimum_durations.size() < n || scratch.size() < n) {
     set_error(error, Result::ErrorCapacity, -1, static_cast<double>(n), "%zu DOFs but room for %zu",
@@ -917,9 +882,15 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     const Result r = validate(problems[k], static_cast<int>(k), error);
     if (is_error(r)) return r;
   }
-  if (n == 1 && problems[0].enabled) {
-    return calculate_one(problems, synchronization, profiles, minimum_durations[0], scratch[0],
-                         summary, error);
+  {
+    const Result r = validate(options, n, error);
+    if (is_error(r)) return r;
+  }
+  const bool constrained = options.constrained();
+  if (n == 1 && problems[0].enabled && !constrained) {
+    const Synchronization s = options.of(0);
+    return calculate_one(problems, s, is_synchronized(s, problems[0]), profiles,
+                         minimum_durations[0], scratch[0], summary, error);
   }
   // Step 1: per DOF, its minimum duration. Without synchronization, or with one DOF, that is
   // all. Synchronized, the duration must be at least every DOF's minimum and blocked for
@@ -930,12 +901,25 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
   // without one gets step 1: a longer minimum raises the duration, a shorter one means the
   // duration is blocked for it, and its set is worked out from the longest minimum on.
   // Velocity DOFs' sets are cheap: complete from the start.
+  //
+  // Only the synchronized DOFs (synchronization.hpp) share the duration; every other DOF takes
+  // its own minimum, which the duration is no shorter than. So is a minimum duration asked. With
+  // a discrete duration and no synchronized DOF, the DOF of the longest minimum is synchronized
+  // alone (to the next multiple it can reach).
   summary = {};
   double longest = 0.0;
   bool any = false;
-  const bool minimum_only = synchronization == Synchronization::None ||
-                            std::count_if(problems.begin(), problems.end(),
-                                          [](const DofProblem& d) { return d.enabled; }) <= 1;
+  std::size_t enabled = 0, synchronized_count = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    scratch[k].synchronized =
+        problems[k].enabled && is_synchronized(options.of(k), problems[k]);
+    enabled += problems[k].enabled ? 1 : 0;
+    synchronized_count += scratch[k].synchronized ? 1 : 0;
+  }
+  const bool discrete = options.discretization == DurationDiscretization::Discrete;
+  const bool stretch_longest = synchronized_count == 0 && discrete && enabled > 0;
+  const bool minimum_only = (synchronized_count == 0 && !stretch_longest) ||
+                            (enabled <= 1 && synchronized_count == enabled && !constrained);
   auto known = [&](std::size_t k) {
     minimum_durations[k] = scratch[k].minimum();
     if (!any || minimum_durations[k] > longest) {
@@ -949,7 +933,7 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     minimum_durations[k] = 0.0;
     scratch[k].brake_note.known = false;  // the notes are this calculation's
     if (!problems[k].enabled) continue;
-    if (!minimum_only && problems[k].interface == Interface::Position) {
+    if (!minimum_only && scratch[k].synchronized && problems[k].interface == Interface::Position) {
       scratch[k].clear();
       scratch[k].add(0.0, HUGE_VAL);
       detail::PendingBoundaries& pending = scratch[k].pending;
@@ -962,8 +946,9 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
       if (first == n || scratch[k].pending.estimate > scratch[first].pending.estimate) first = k;
       continue;
     }
-    const detail::SetMode mode =
-        minimum_only ? detail::SetMode::MinimumOnly : detail::SetMode::Full;  // velocity DOFs
+    const detail::SetMode mode = minimum_only || !scratch[k].synchronized
+                                     ? detail::SetMode::MinimumOnly
+                                     : detail::SetMode::Full;  // velocity DOFs
     const Result r = step1(problems[k], static_cast<int>(k), scratch[k], mode, error);
     if (is_error(r)) return r;
     known(k);
@@ -979,7 +964,17 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     const Result r = minimum_of(first);
     if (is_error(r)) return r;
   }
-  const bool synchronized = synchronization != Synchronization::None;
+  if (stretch_longest) scratch[summary.limiting_dof].synchronized = true;
+  // What the synchronized duration is at least besides the synchronized DOFs' own minima.
+  double lower = 0.0;
+  if (!minimum_only) {
+    lower = options.minimum_duration;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (problems[k].enabled && !scratch[k].synchronized) {
+        lower = std::max(lower, minimum_durations[k]);
+      }
+    }
+  }
   double T = 0.0;
   auto too_long = [&] {
     if (T <= kMaxDuration) return false;
@@ -997,10 +992,11 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
       profiles[k].push(T, 0.0);
       return Result::Working;
     }
+    const bool synchronized = scratch[k].synchronized;
     const double t_k = synchronized ? T : minimum_durations[k];
     const detail::MinimumProfile* found =
         t_k == scratch[k].minimum() ? &scratch[k].minimum_profile : nullptr;
-    if (!minimum_only && scratch[k].pending.minimum_only) {
+    if (!minimum_only && synchronized && scratch[k].pending.minimum_only) {
       State end;
       if (is_error(
               step2(d, static_cast<int>(k), t_k, profiles[k], nullptr, found, &end, &scratch[k])) ||
@@ -1046,7 +1042,7 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
   // Each round either plans every DOF, fails, or learns one more DOF's minimum or completes
   // one more DOF's set: at most 2 n + 1 rounds.
   for (;;) {
-    if (!minimum_only) T = synchronized_duration(problems, scratch.first(n));
+    if (!minimum_only) T = detail::synchronized_duration(scratch.first(n), lower, options);
     if (too_long()) return Result::ErrorDurationTooLong;
     std::size_t blocked = n;
     r = plan(blocked);
@@ -1060,7 +1056,8 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     }
     // No synchronized duration is shorter than the longest minimum (less the membership
     // tolerance of synchronized_duration): the set needs no gap before it.
-    const double t_from = longest - 1e-6 * std::max(1.0, longest);
+    const double from = std::max(longest, lower);
+    const double t_from = from - 1e-6 * std::max(1.0, from);
     const int k = static_cast<int>(blocked);
     r = step1(problems[blocked], k, scratch[blocked], detail::SetMode::Deferred, error);
     if (!is_error(r)) r = resolve_step1(problems[blocked], k, scratch[blocked], t_from, error);
@@ -1075,8 +1072,13 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
     const Result off = misses_target(problems[k], static_cast<int>(k), profiles[k], error);
     if (is_error(off)) return off;
   }
-  if (synchronization == Synchronization::Phase && any) {
-    apply_phase_synchronization(problems, profiles.first(n), summary.limiting_dof, T);
+  // Phase synchronization when every enabled DOF asks for it.
+  bool phase = any && !stretch_longest;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (problems[k].enabled && options.of(k) != Synchronization::Phase) phase = false;
+  }
+  if (phase) {
+    apply_phase_synchronization(problems, profiles.first(n), summary.limiting_dof, T, constrained);
   }
   summary.duration = T;
   return Result::Working;

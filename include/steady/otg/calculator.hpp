@@ -11,6 +11,7 @@
 #include "steady/otg/problem.hpp"
 #include "steady/otg/profile.hpp"
 #include "steady/otg/result.hpp"
+#include "steady/otg/synchronization.hpp"
 
 namespace steady::otg {
 
@@ -31,6 +32,13 @@ struct CalculationSummary {
 /// duration, or NaN where the synchronized duration did not need it (the DOF has a profile of it,
 /// so its minimum is no longer): minimum_duration() works it out.
 Result calculate(std::span<const DofProblem> problems, Synchronization synchronization,
+                 std::span<Profile> profiles, std::span<double> minimum_durations,
+                 std::span<CalculationScratch> scratch, CalculationSummary& summary,
+                 ErrorInfo& error) noexcept;
+
+/// The same with the durations' options (synchronization.hpp): per-DOF synchronization, a
+/// minimum duration, discrete durations. Validates the options too.
+Result calculate(std::span<const DofProblem> problems, const SynchronizationOptions& options,
                  std::span<Profile> profiles, std::span<double> minimum_durations,
                  std::span<CalculationScratch> scratch, CalculationSummary& summary,
                  ErrorInfo& error) noexcept;

@@ -35,7 +35,9 @@ class Generator {
         scratch_(dofs),
         cursors_(dofs),
         trajectory_(dofs),
-        candidate_(dofs) {}
+        candidate_(dofs),
+        per_dof_(dofs),
+        active_per_dof_(dofs) {}
 
   std::size_t dofs() const noexcept { return problems_.size(); }
 
@@ -51,19 +53,19 @@ class Generator {
       return Result::ErrorInvalidCycleTime;
     }
     // The input is compared where it is; it is copied only when it changed.
-    const bool changed =
-        !has_trajectory_ || synchronization_ != input.synchronization || !same_input(input);
+    const bool changed = !has_trajectory_ || !same_options(input) || !same_input(input);
     if (changed) {
       copy_input(input);
       const auto start = std::chrono::steady_clock::now();
-      r = compute(input.synchronization, candidate_);
+      r = compute(candidate_);
       const auto stop = std::chrono::steady_clock::now();
       output.calculation_duration_us =
           std::chrono::duration<double, std::micro>(stop - start).count();
       if (is_error(r)) return r;
       std::swap(trajectory_, candidate_);
       for (std::size_t k = 0; k < dofs(); ++k) active_[k] = problems_[k];
-      synchronization_ = input.synchronization;
+      active_options_ = options_;
+      for (std::size_t k = 0; k < dofs(); ++k) active_per_dof_[k] = per_dof_[k];
       has_trajectory_ = true;
       time_ = 0.0;
       std::fill(cursors_.begin(), cursors_.end(), Profile::Cursor{});
@@ -88,7 +90,7 @@ class Generator {
     const Result r = check_sizes(input);
     if (is_error(r)) return r;
     copy_input(input);
-    return compute(input.synchronization, trajectory);
+    return compute(trajectory);
   }
 
   /// Details of the last error.
@@ -113,7 +115,9 @@ class Generator {
                                  in.enabled.size(),
                                  in.interface.size(),
                                  in.min_velocity ? in.min_velocity->size() : n,
-                                 in.min_acceleration ? in.min_acceleration->size() : n};
+                                 in.min_acceleration ? in.min_acceleration->size() : n,
+                                 in.per_dof_synchronization ? in.per_dof_synchronization->size()
+                                                            : n};
     for (std::size_t s : sizes) {
       if (s != n || n != dofs()) {
         set_error(error_, Result::ErrorSizeMismatch, -1, static_cast<double>(s),
@@ -142,6 +146,34 @@ class Generator {
       d.enabled = in.enabled[k];
       d.interface = in.interface[k];
     }
+    options_.synchronization = in.synchronization;
+    options_.minimum_duration = in.minimum_duration ? *in.minimum_duration : 0.0;
+    options_.discretization = in.duration_discretization;
+    options_.cycle_time = in.cycle_time;
+    options_.per_dof = {};
+    if (const auto* per_dof = in.per_dof_synchronization ? &*in.per_dof_synchronization : nullptr) {
+      for (std::size_t k = 0; k < dofs(); ++k) per_dof_[k] = (*per_dof)[k];
+      options_.per_dof = std::span<const Synchronization>(per_dof_.data(), dofs());
+    }
+  }
+
+  // The options are those of the stored trajectory (the cycle time only matters for discrete
+  // durations).
+  bool same_options(const InputParameters<N>& in) const noexcept {
+    const SynchronizationOptions& o = active_options_;
+    if (in.synchronization != o.synchronization || in.duration_discretization != o.discretization ||
+        (in.duration_discretization == DurationDiscretization::Discrete &&
+         in.cycle_time != o.cycle_time) ||
+        (in.minimum_duration ? *in.minimum_duration : 0.0) != o.minimum_duration ||
+        in.per_dof_synchronization.has_value() == o.per_dof.empty()) {
+      return false;
+    }
+    if (const auto* per_dof = in.per_dof_synchronization ? &*in.per_dof_synchronization : nullptr) {
+      for (std::size_t k = 0; k < dofs(); ++k) {
+        if ((*per_dof)[k] != active_per_dof_[k]) return false;
+      }
+    }
+    return true;
   }
 
   // The input (sizes checked) is the stored trajectory's, advanced to now. Bit for bit: a NaN
@@ -174,11 +206,11 @@ class Generator {
     return diff == 0;
   }
 
-  Result compute(Synchronization sync, Trajectory<N>& out) noexcept {
+  Result compute(Trajectory<N>& out) noexcept {
     std::copy(problems_.begin(), problems_.end(), out.mutable_problems().begin());
     CalculationSummary summary;
     const Result r = otg::calculate(std::span<const DofProblem>(problems_.data(), problems_.size()),
-                                    sync, out.mutable_profiles(), out.mutable_minimum_durations(),
+                                    options_, out.mutable_profiles(), out.mutable_minimum_durations(),
                                     std::span<CalculationScratch>(scratch_.data(), scratch_.size()),
                                     summary, error_);
     if (is_error(r)) return r;
@@ -192,7 +224,10 @@ class Generator {
   DofArray<Profile::Cursor, N> cursors_{};  // where trajectory_ was last sampled
   Trajectory<N> trajectory_{};
   Trajectory<N> candidate_{};
-  Synchronization synchronization_{Synchronization::Time};
+  DofArray<Synchronization, N> per_dof_{};         // this cycle's per-DOF synchronization
+  DofArray<Synchronization, N> active_per_dof_{};  // the stored trajectory's
+  SynchronizationOptions options_{};               // this cycle's (per_dof: into per_dof_)
+  SynchronizationOptions active_options_{};        // the stored trajectory's (per_dof: a flag)
   ErrorInfo error_{};
   double time_{0.0};
   bool has_trajectory_{false};

@@ -25,6 +25,12 @@ struct InputParameters {
   DofArray<Interface, N> interface;
 
   Synchronization synchronization{Synchronization::Time};
+  /// One synchronization per DOF instead of `synchronization` for all (synchronization.hpp).
+  std::optional<DofArray<Synchronization, N>> per_dof_synchronization;
+  /// The synchronized duration is the smallest feasible one at or above this [s].
+  std::optional<double> minimum_duration;
+  /// Discrete: the duration is a multiple of cycle_time.
+  DurationDiscretization duration_discretization{DurationDiscretization::Continuous};
   double cycle_time{0.001};
 
   /// Compile-time DOF count.

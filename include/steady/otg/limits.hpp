@@ -14,6 +14,15 @@ enum class Synchronization {
   Time,   ///< all enabled DOFs arrive together at the smallest common duration
   Phase,  ///< one straight line in DOF space where the states allow it, else Time
   None,   ///< every DOF takes its own minimum duration
+  /// Time, except for a DOF whose target velocity and acceleration are zero: it takes its own
+  /// minimum duration (it rests at its target after that)
+  TimeIfNecessary,
+};
+
+/// Whether the duration is any real number or a multiple of the cycle time.
+enum class DurationDiscretization {
+  Continuous,  ///< the smallest feasible duration
+  Discrete,    ///< the smallest feasible integer multiple of the cycle time
 };
 
 /// Bounds of one DOF. v_min and a_min are negative (or zero for v_min); asymmetric bounds
