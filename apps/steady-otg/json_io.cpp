@@ -140,10 +140,10 @@ DynamicInput read_input(const json& object) {
   if (p0.empty()) throw std::invalid_argument("current_position is empty: no DOFs");
   const std::vector<otg::Interface> interfaces =
       names<otg::Interface>(object, "interface", interface_named);
-  const bool all_velocity =
-      !interfaces.empty() && std::all_of(interfaces.begin(), interfaces.end(), [](otg::Interface i) {
-        return i == otg::Interface::Velocity;
-      });
+  const bool all_velocity = !interfaces.empty() &&
+                            std::all_of(interfaces.begin(), interfaces.end(), [](otg::Interface i) {
+                              return i == otg::Interface::Velocity;
+                            });
 
   DynamicInput in(p0.size());
   in.current_position = std::move(p0);

@@ -911,8 +911,7 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
   bool any = false;
   std::size_t enabled = 0, synchronized_count = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    scratch[k].synchronized =
-        problems[k].enabled && is_synchronized(options.of(k), problems[k]);
+    scratch[k].synchronized = problems[k].enabled && is_synchronized(options.of(k), problems[k]);
     enabled += problems[k].enabled ? 1 : 0;
     synchronized_count += scratch[k].synchronized ? 1 : 0;
   }

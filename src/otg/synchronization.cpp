@@ -18,7 +18,8 @@ bool is_synchronized(Synchronization s, const DofProblem& problem) noexcept {
   return true;
 }
 
-Result validate(const SynchronizationOptions& options, std::size_t dofs, ErrorInfo& error) noexcept {
+Result validate(const SynchronizationOptions& options, std::size_t dofs,
+                ErrorInfo& error) noexcept {
   if (!options.per_dof.empty() && options.per_dof.size() != dofs) {
     set_error(error, Result::ErrorSizeMismatch, -1, static_cast<double>(options.per_dof.size()),
               "%zu per-DOF synchronization values for %zu DOFs", options.per_dof.size(), dofs);

@@ -131,6 +131,8 @@ const char* sync_name(Synchronization s) {
       return "phase";
     case Synchronization::None:
       return "none";
+    case Synchronization::TimeIfNecessary:
+      return "time_if_necessary";
   }
   return "time";
 }
@@ -268,7 +270,9 @@ Report check_motion_t(std::span<const DofProblem> problems, Synchronization sync
     if (!d.enabled) continue;
     const int dof = static_cast<int>(k);
     const std::optional<double>& t_min = motions[k].minimum_duration;
-    if (sync == Synchronization::None) {
+    // Time-if-necessary leaves a DOF at rest at its target unsynchronized (synchronization.hpp).
+    if (sync == Synchronization::None ||
+        (sync == Synchronization::TimeIfNecessary && d.target.v == 0.0 && d.target.a == 0.0)) {
       if (t_min && std::abs(end_time[k] - *t_min) > o.sync_tol * std::max(1.0, *t_min)) {
         report.add(dof, fmt("without synchronization ends at %.17g, its minimum is %.17g",
                             end_time[k], *t_min));

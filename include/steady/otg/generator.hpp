@@ -104,20 +104,20 @@ class Generator {
                 "%zu DOFs given, the generator was built for %zu", n, dofs());
       return Result::ErrorCapacity;
     }
-    const std::size_t sizes[] = {in.current_velocity.size(),
-                                 in.current_acceleration.size(),
-                                 in.target_position.size(),
-                                 in.target_velocity.size(),
-                                 in.target_acceleration.size(),
-                                 in.max_velocity.size(),
-                                 in.max_acceleration.size(),
-                                 in.max_jerk.size(),
-                                 in.enabled.size(),
-                                 in.interface.size(),
-                                 in.min_velocity ? in.min_velocity->size() : n,
-                                 in.min_acceleration ? in.min_acceleration->size() : n,
-                                 in.per_dof_synchronization ? in.per_dof_synchronization->size()
-                                                            : n};
+    const std::size_t sizes[] = {
+        in.current_velocity.size(),
+        in.current_acceleration.size(),
+        in.target_position.size(),
+        in.target_velocity.size(),
+        in.target_acceleration.size(),
+        in.max_velocity.size(),
+        in.max_acceleration.size(),
+        in.max_jerk.size(),
+        in.enabled.size(),
+        in.interface.size(),
+        in.min_velocity ? in.min_velocity->size() : n,
+        in.min_acceleration ? in.min_acceleration->size() : n,
+        in.per_dof_synchronization ? in.per_dof_synchronization->size() : n};
     for (std::size_t s : sizes) {
       if (s != n || n != dofs()) {
         set_error(error_, Result::ErrorSizeMismatch, -1, static_cast<double>(s),
@@ -209,10 +209,10 @@ class Generator {
   Result compute(Trajectory<N>& out) noexcept {
     std::copy(problems_.begin(), problems_.end(), out.mutable_problems().begin());
     CalculationSummary summary;
-    const Result r = otg::calculate(std::span<const DofProblem>(problems_.data(), problems_.size()),
-                                    options_, out.mutable_profiles(), out.mutable_minimum_durations(),
-                                    std::span<CalculationScratch>(scratch_.data(), scratch_.size()),
-                                    summary, error_);
+    const Result r = otg::calculate(
+        std::span<const DofProblem>(problems_.data(), problems_.size()), options_,
+        out.mutable_profiles(), out.mutable_minimum_durations(),
+        std::span<CalculationScratch>(scratch_.data(), scratch_.size()), summary, error_);
     if (is_error(r)) return r;
     out.set_duration(summary.duration);
     return Result::Working;
