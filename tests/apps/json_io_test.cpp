@@ -99,6 +99,46 @@ TEST(ParseProblem, KeepsArrayLengthsForTheGeneratorToCheck) {
   EXPECT_EQ(parsed.input->max_jerk.size(), 3u);
 }
 
+TEST(ParseProblem, ReadsTheOptionalDurationFields) {
+  const ParsedProblem parsed = parse_problem(
+      R"({"interface": ["position", "velocity"], "current_position": [0, 1],
+          "synchronization": ["time_if_necessary", "none"], "max_velocity": [1, 1],
+          "max_acceleration": [1, 1], "max_jerk": [1, 1], "minimum_duration": 2.5,
+          "duration_discretization": "discrete", "cycle_time": 0.004})");
+  ASSERT_TRUE(parsed.input) << parsed.error;
+  const DynamicInput& in = *parsed.input;
+  EXPECT_EQ(in.interface[0], otg::Interface::Position);
+  EXPECT_EQ(in.interface[1], otg::Interface::Velocity);
+  ASSERT_TRUE(in.per_dof_synchronization);
+  EXPECT_EQ((*in.per_dof_synchronization)[0], otg::Synchronization::TimeIfNecessary);
+  EXPECT_EQ((*in.per_dof_synchronization)[1], otg::Synchronization::None);
+  ASSERT_TRUE(in.minimum_duration);
+  EXPECT_EQ(*in.minimum_duration, 2.5);
+  EXPECT_EQ(in.duration_discretization, otg::DurationDiscretization::Discrete);
+  EXPECT_EQ(in.cycle_time, 0.004);
+}
+
+TEST(ParseProblem, OneSynchronizationForAllAndTheDurationDefaults) {
+  const ParsedProblem parsed = parse_problem(
+      R"({"synchronization": "time_if_necessary", "current_position": [0, 1],
+          "max_velocity": [1, 1], "max_acceleration": [1, 1], "max_jerk": [1, 1]})");
+  ASSERT_TRUE(parsed.input) << parsed.error;
+  const DynamicInput& in = *parsed.input;
+  EXPECT_EQ(in.synchronization, otg::Synchronization::TimeIfNecessary);
+  EXPECT_FALSE(in.per_dof_synchronization);
+  EXPECT_FALSE(in.minimum_duration);
+  EXPECT_EQ(in.duration_discretization, otg::DurationDiscretization::Continuous);
+  EXPECT_EQ(in.cycle_time, 0.001);
+}
+
+TEST(ParseProblem, VelocityInterfacePerDofNeedsNoVelocityLimit) {
+  const ParsedProblem parsed =
+      parse_problem(R"({"interface": ["velocity", "velocity"], "current_position": [0, 0],
+                        "max_acceleration": [2, 2], "max_jerk": [3, 3]})");
+  ASSERT_TRUE(parsed.input) << parsed.error;
+  EXPECT_TRUE(std::isinf(parsed.input->max_velocity[1]));
+}
+
 struct MalformedCase {
   const char* text;
   const char* error_mentions;
@@ -129,6 +169,18 @@ INSTANTIATE_TEST_SUITE_P(
         MalformedCase{R"({"current_position": [1], "max_velocity": [1], "max_acceleration": [1],
                          "max_jerk": [1], "enabled": [1]})",
                       "enabled[0]"},
+        MalformedCase{R"({"current_position": [1], "max_velocity": [1], "max_acceleration": [1],
+                         "max_jerk": [1], "synchronization": ["time", "soon"]})",
+                      "synchronization[1]"},
+        MalformedCase{R"({"current_position": [1], "max_velocity": [1], "max_acceleration": [1],
+                         "max_jerk": [1], "minimum_duration": "2"})",
+                      "minimum_duration must be a number"},
+        MalformedCase{R"({"current_position": [1], "max_velocity": [1], "max_acceleration": [1],
+                         "max_jerk": [1], "duration_discretization": "cycles"})",
+                      "duration_discretization"},
+        MalformedCase{R"({"current_position": [1], "max_velocity": [1], "max_acceleration": [1],
+                         "max_jerk": [1], "interface": ["position", 2]})",
+                      "interface[1] must be a string"},
         MalformedCase{R"({"current_position": [1], "max_velocity": [1], "max_acceleration": [1],
                          "max_jerk": [null]})",
                       "max_jerk[0]"}));

@@ -2,11 +2,13 @@
 // tests/support/allocation_counter, which replaces the global operator new and delete with
 // counting versions, and counts the allocations inside Generator::update for recalculating,
 // sampling and error cycles (and Trajectory::minimum_duration, which may work a minimum out),
-// with 1 and 6 DOFs, compile-time and run-time DOF counts. The count must be zero.
+// with 1 and 6 DOFs, compile-time and run-time DOF counts, also with the synchronization options
+// (minimum and discrete durations, per-DOF synchronization). The count must be zero.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -142,6 +144,32 @@ TEST(Allocation, OneDofRunTime) {
 
 TEST(Allocation, SixDofsRunTime) {
   Loop<0> loop(6);
+  expect_no_allocation(loop);
+}
+
+// The synchronization options: a minimum duration (a DOF's whole feasible set is then worked
+// out more often), discrete durations and per-DOF synchronization with time-if-necessary.
+TEST(Allocation, SynchronizationOptionsCompileTime) {
+  Loop<6> loop;
+  loop.input.minimum_duration = 4.0;
+  loop.input.duration_discretization = DurationDiscretization::Discrete;
+  loop.input.cycle_time = 0.004;
+  loop.input.per_dof_synchronization =
+      std::array{Synchronization::Time,  Synchronization::None, Synchronization::TimeIfNecessary,
+                 Synchronization::Phase, Synchronization::Time, Synchronization::TimeIfNecessary};
+  loop.input.target_velocity[2] = loop.input.target_acceleration[2] = 0.0;  // not synchronized
+  expect_no_allocation(loop);
+}
+
+TEST(Allocation, SynchronizationOptionsRunTime) {
+  Loop<0> loop(6);
+  loop.input.minimum_duration = 1.5;
+  loop.input.synchronization = Synchronization::TimeIfNecessary;
+  loop.input.target_velocity[3] = loop.input.target_acceleration[3] = 0.0;
+  expect_no_allocation(loop);
+  loop.input.per_dof_synchronization = std::vector<Synchronization>(6, Synchronization::None);
+  (*loop.input.per_dof_synchronization)[4] = Synchronization::Time;
+  loop.input.duration_discretization = DurationDiscretization::Discrete;
   expect_no_allocation(loop);
 }
 
