@@ -56,6 +56,13 @@ target_include_directories(steady_otg_test_brake PRIVATE ${PROJECT_SOURCE_DIR}/s
 steady_otg_test(test_calculator)
 steady_otg_test(test_generator)
 steady_otg_test(test_synchronization TIMEOUT 300 LABELS property)
+steady_otg_test(test_offline)
+# The optional Eigen header (include/steady/otg/eigen.hpp), where Eigen is installed.
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+if(Eigen3_FOUND)
+  steady_otg_test(test_eigen)
+  target_link_libraries(steady_otg_test_eigen PRIVATE Eigen3::Eigen steady_allocation_counter)
+endif()
 steady_otg_test(test_allocation)
 target_link_libraries(steady_otg_test_allocation PRIVATE steady_allocation_counter)
 steady_otg_test(test_property OWN_MAIN TIMEOUT 900 LABELS property)

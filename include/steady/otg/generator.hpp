@@ -93,6 +93,14 @@ class Generator {
     return compute(trajectory);
   }
 
+  /// Forgets the stored trajectory: the next update() calculates from its input even when the
+  /// input is unchanged, and its time starts at 0 again (e.g. after the robot was moved by
+  /// other means). Allocates nothing.
+  void reset() noexcept {
+    has_trajectory_ = false;
+    time_ = 0.0;
+  }
+
   /// Details of the last error.
   const ErrorInfo& error() const noexcept { return error_; }
 
