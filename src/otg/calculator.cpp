@@ -1059,6 +1059,9 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
   // one more DOF's set: at most 2 n + 1 rounds.
   for (;;) {
     if (!minimum_only) T = synchronized_duration(problems, scratch.first(n));
+    if (!(T < HUGE_VAL) && detail::bounded_set(problems, scratch.first(n), error)) {
+      return error.code;
+    }
     if (too_long()) return Result::ErrorDurationTooLong;
     std::size_t blocked = n;
     r = plan(blocked);
