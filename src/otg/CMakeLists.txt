@@ -8,6 +8,7 @@ add_library(steady_otg
   position_solver.cpp
   problem.cpp
   profile.cpp
+  queries.cpp
   result.cpp
   second_order.cpp
   synchronization.cpp

@@ -60,6 +60,7 @@ steady_otg_test(test_zero_limits)
 steady_otg_test(test_generator)
 steady_otg_test(test_synchronization TIMEOUT 300 LABELS property)
 steady_otg_test(test_offline)
+steady_otg_test(test_queries)
 # The optional Eigen header (include/steady/otg/eigen.hpp), where Eigen is installed.
 find_package(Eigen3 3.3 QUIET NO_MODULE)
 if(Eigen3_FOUND)

@@ -3,12 +3,14 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <optional>
 #include <span>
 
 #include "steady/otg/calculator.hpp"
 #include "steady/otg/dof_array.hpp"
 #include "steady/otg/problem.hpp"
 #include "steady/otg/profile.hpp"
+#include "steady/otg/queries.hpp"
 
 namespace steady::otg {
 
@@ -50,6 +52,23 @@ class Trajectory {
       v[k] = s.v;
       a[k] = s.a;
     }
+  }
+
+  /// Queries of one DOF's motion over [0, duration()] (queries.hpp): the first time it is at a
+  /// position (brake pre-profile included; nothing if never), its position extrema with their
+  /// times, its jerk and the index of its segment at time t (profile(dof).size() once it holds
+  /// after its end).
+  std::optional<double> first_time_at_position(std::size_t dof, double position) const noexcept {
+    return otg::first_time_at_position(profiles_[dof], position, duration_);
+  }
+  PositionExtrema position_extrema(std::size_t dof) const noexcept {
+    return otg::position_extrema(profiles_[dof], duration_);
+  }
+  double jerk_at(std::size_t dof, double t) const noexcept {
+    return otg::jerk_at(profiles_[dof], t);
+  }
+  std::size_t segment_index(std::size_t dof, double t) const noexcept {
+    return otg::segment_index(profiles_[dof], t);
   }
 
   // Written by the calculator.
