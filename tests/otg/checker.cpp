@@ -493,13 +493,21 @@ bool parse_case(const std::string& line, OracleCase& out, std::string& error) {
     return false;
   }
   Interface interface = Interface::Position;
+  std::vector<Interface> per_dof_interface;  // "interface" as an array (the contract's form)
   if (const auto it = j.find("interface"); it != j.end()) {
-    if (!it->is_string() || !parse_interface(it->get<std::string>(), interface)) {
-      error = "\"interface\" must be \"position\" or \"velocity\"";
+    bool ok = it->is_string() ? parse_interface(it->get<std::string>(), interface) : it->is_array();
+    for (std::size_t k = 0; ok && it->is_array() && k < it->size(); ++k) {
+      per_dof_interface.push_back(Interface::Position);
+      ok = (*it)[k].is_string() &&
+           parse_interface((*it)[k].get<std::string>(), per_dof_interface.back());
+    }
+    if (!ok || (it->is_array() && it->size() != n)) {
+      error = "\"interface\" must be \"position\" or \"velocity\", or one of them per DOF";
       return false;
     }
   }
   std::vector<Interface> interfaces(n, interface);
+  if (!per_dof_interface.empty()) interfaces = per_dof_interface;
   if (const auto it = j.find("interfaces"); it != j.end() && it->is_array()) {
     for (std::size_t k = 0; k < n && k < it->size(); ++k) {
       if (!(*it)[k].is_string() || !parse_interface((*it)[k].get<std::string>(), interfaces[k])) {
@@ -508,18 +516,41 @@ bool parse_case(const std::string& line, OracleCase& out, std::string& error) {
       }
     }
   }
-  if (const auto it = j.find("synchronization"); it != j.end()) {
-    const std::string s = it->is_string() ? it->get<std::string>() : "";
+  auto parse_sync = [](const json& v, Synchronization& sync) {
+    const std::string s = v.is_string() ? v.get<std::string>() : "";
     if (s == "time")
-      out.synchronization = Synchronization::Time;
+      sync = Synchronization::Time;
     else if (s == "phase")
-      out.synchronization = Synchronization::Phase;
+      sync = Synchronization::Phase;
     else if (s == "none")
-      out.synchronization = Synchronization::None;
-    else {
-      error = "\"synchronization\" must be \"time\", \"phase\" or \"none\"";
+      sync = Synchronization::None;
+    else if (s == "time_if_necessary")
+      sync = Synchronization::TimeIfNecessary;
+    else
+      return false;
+    return true;
+  };
+  if (const auto it = j.find("synchronization"); it != j.end()) {
+    bool ok = it->is_array() ? it->size() == n : parse_sync(*it, out.synchronization);
+    for (std::size_t k = 0; ok && it->is_array() && k < n; ++k) {
+      out.per_dof_synchronization.push_back(Synchronization::Time);
+      ok = parse_sync((*it)[k], out.per_dof_synchronization.back());
+    }
+    if (!ok) {
+      error =
+          "\"synchronization\" must be \"time\", \"phase\", \"none\" or \"time_if_necessary\", "
+          "or one of them per DOF";
       return false;
     }
+  }
+  if (const auto it = j.find("minimum_duration"); it != j.end() && it->is_number()) {
+    out.minimum_duration = it->get<double>();
+  }
+  if (const auto it = j.find("duration_discretization"); it != j.end() && it->is_string()) {
+    out.discrete = it->get<std::string>() == "discrete";
+  }
+  if (const auto it = j.find("cycle_time"); it != j.end() && it->is_number()) {
+    out.cycle_time = it->get<double>();
   }
   std::vector<bool> enabled(n, true);
   if (const auto it = j.find("enabled"); it != j.end() && it->is_array()) {
@@ -659,8 +690,40 @@ OracleVerdict check_oracle_case(const OracleCase& c, const OracleResult* result,
     for (const Segment& s : result->dofs[k].segments) t += s.duration;
     longest = std::max(longest, t);
   }
-  verdict.report = check_motion(c.problems, c.synchronization, result->duration.value_or(longest),
-                                result->dofs, options);
+  // Per-DOF synchronization: the limits and final states as without synchronization, then the
+  // synchronized DOFs' ends here (as verify_otg.py: they end together at the longest DOF's end).
+  const bool per_dof = !c.per_dof_synchronization.empty();
+  verdict.report = check_motion(c.problems, per_dof ? Synchronization::None : c.synchronization,
+                                result->duration.value_or(longest), result->dofs, options);
+  const double tol = options.sync_tol * std::max(1.0, longest);
+  bool any_synchronized = false;
+  for (std::size_t k = 0; k < result->dofs.size() && k < c.problems.size(); ++k) {
+    const DofProblem& d = c.problems[k];
+    const Synchronization s = per_dof ? c.per_dof_synchronization[k] : c.synchronization;
+    const bool synchronized =
+        s == Synchronization::Time || s == Synchronization::Phase ||
+        (s == Synchronization::TimeIfNecessary && !(d.target.v == 0.0 && d.target.a == 0.0));
+    if (!d.enabled || !synchronized) continue;
+    any_synchronized = true;
+    double t = 0.0;
+    for (const Segment& seg : result->dofs[k].segments) t += seg.duration;
+    if (per_dof && std::abs(t - longest) > tol) {
+      verdict.report.add(
+          static_cast<int>(k),
+          fmt("synchronized DOF ends at %.17g, the trajectory at %.17g", t, longest));
+    }
+  }
+  if (any_synchronized && longest < c.minimum_duration - tol) {
+    verdict.report.add(-1, fmt("duration %.17g is shorter than the minimum duration %.17g", longest,
+                               c.minimum_duration));
+  }
+  if (c.discrete) {
+    const double cycles = longest / c.cycle_time;
+    if (std::abs(cycles - std::round(cycles)) > 1e-9 * std::max(1.0, cycles)) {
+      verdict.report.add(-1, fmt("duration %.17g is not a multiple of the cycle time %.17g",
+                                 longest, c.cycle_time));
+    }
+  }
   if (c.expected_duration) {
     const double ref = *c.expected_duration;
     const double gap = (verdict.report.segments_duration - ref) / std::max(1.0, ref);

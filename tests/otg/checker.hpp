@@ -114,7 +114,12 @@ struct OracleCase {
   std::string id;
   std::vector<DofProblem> problems;
   Synchronization synchronization = Synchronization::Time;
-  bool expect_error = false;  ///< "expected_result" other than "ok"
+  /// "synchronization" as an array: one value per DOF (empty: synchronization for all).
+  std::vector<Synchronization> per_dof_synchronization;
+  double minimum_duration = 0.0;  ///< "minimum_duration" (0: none)
+  bool discrete = false;          ///< "duration_discretization": "discrete"
+  double cycle_time = 0.001;      ///< "cycle_time"
+  bool expect_error = false;      ///< "expected_result" other than "ok"
   std::optional<double> expected_duration;
   bool reference_failed = false;
 };
