@@ -921,10 +921,13 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
   double longest = 0.0;
   bool any = false;
   std::size_t enabled = 0, synchronized_count = 0;
+  std::size_t stretched = n;  // the DOF synchronized alone (see above), once known
+  auto synchronized = [&](std::size_t k) {
+    return problems[k].enabled && (k == stretched || is_synchronized(options.of(k), problems[k]));
+  };
   for (std::size_t k = 0; k < n; ++k) {
-    scratch[k].synchronized = problems[k].enabled && is_synchronized(options.of(k), problems[k]);
     enabled += problems[k].enabled ? 1 : 0;
-    synchronized_count += scratch[k].synchronized ? 1 : 0;
+    synchronized_count += synchronized(k) ? 1 : 0;
   }
   const bool discrete = options.discretization == DurationDiscretization::Discrete;
   const bool stretch_longest = synchronized_count == 0 && discrete && enabled > 0;
@@ -943,7 +946,7 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
     minimum_durations[k] = 0.0;
     scratch[k].brake_note.known = false;  // the notes are this calculation's
     if (!problems[k].enabled) continue;
-    if (!minimum_only && scratch[k].synchronized && problems[k].interface == Interface::Position &&
+    if (!minimum_only && synchronized(k) && problems[k].interface == Interface::Position &&
         detail::jerk_limited(problems[k])) {
       scratch[k].clear();
       scratch[k].add(0.0, HUGE_VAL);
@@ -957,7 +960,7 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
       if (first == n || scratch[k].pending.estimate > scratch[first].pending.estimate) first = k;
       continue;
     }
-    const detail::SetMode mode = minimum_only || !scratch[k].synchronized
+    const detail::SetMode mode = minimum_only || !synchronized(k)
                                      ? detail::SetMode::MinimumOnly
                                      : detail::SetMode::Full;  // velocity DOFs
     const Result r = step1(problems[k], static_cast<int>(k), scratch[k], mode, error);
@@ -975,13 +978,13 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
     const Result r = minimum_of(first);
     if (is_error(r)) return r;
   }
-  if (stretch_longest) scratch[summary.limiting_dof].synchronized = true;
+  if (stretch_longest) stretched = summary.limiting_dof;
   // What the synchronized duration is at least besides the synchronized DOFs' own minima.
   double lower = 0.0;
   if (!minimum_only) {
     lower = options.minimum_duration;
     for (std::size_t k = 0; k < n; ++k) {
-      if (problems[k].enabled && !scratch[k].synchronized) {
+      if (problems[k].enabled && !synchronized(k)) {
         lower = std::max(lower, minimum_durations[k]);
       }
     }
@@ -1003,11 +1006,11 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
       profiles[k].push(T, 0.0);
       return Result::Working;
     }
-    const bool synchronized = scratch[k].synchronized;
-    const double t_k = synchronized ? T : minimum_durations[k];
+    const bool synced = synchronized(k);
+    const double t_k = synced ? T : minimum_durations[k];
     const detail::MinimumProfile* found =
         t_k == scratch[k].minimum() ? &scratch[k].minimum_profile : nullptr;
-    if (!minimum_only && synchronized && scratch[k].pending.minimum_only) {
+    if (!minimum_only && synced && scratch[k].pending.minimum_only) {
       State end;
       if (is_error(
               step2(d, static_cast<int>(k), t_k, profiles[k], nullptr, found, &end, &scratch[k])) ||
@@ -1018,8 +1021,7 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
       scratch[k].pending.reached = true;
       return Result::Working;
     }
-    return plan_at(d, static_cast<int>(k), T, t_k, synchronized, found, profiles[k], scratch[k],
-                   error);
+    return plan_at(d, static_cast<int>(k), T, t_k, synced, found, profiles[k], scratch[k], error);
   };
   // Every DOF: those whose minimum is unknown first, the longest estimated first (a DOF whose
   // minimum turns out longer ends the round: the earlier the less work is lost), then the rest.
@@ -1053,7 +1055,10 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
   // Each round either plans every DOF, fails, or learns one more DOF's minimum or completes
   // one more DOF's set: at most 2 n + 1 rounds.
   for (;;) {
-    if (!minimum_only) T = detail::synchronized_duration(scratch.first(n), lower, options);
+    if (!minimum_only) {
+      T = detail::synchronized_duration(std::span<const CalculationScratch>(scratch.first(n)),
+                                        synchronized, lower, options);
+    }
     if (!(T < HUGE_VAL) && detail::bounded_set(problems, scratch.first(n), error)) {
       return error.code;
     }

@@ -45,107 +45,37 @@ Result validate(const SynchronizationOptions& options, std::size_t dofs,
 
 namespace detail {
 
-namespace {
+// Membership is judged with a relative tolerance of 1e-7 (kSynchronizationTolerance): a
+// feasible set can shrink to a single duration (a DOF whose target lies exactly on its current
+// constant-jerk arc, as at the end of every plan when it is re-planned), found only to the
+// precision of a double root, and DOFs that arrive together must still be recognised as such.
+// The continuous duration is then raised to the latest start within the tolerance, so that no
+// DOF is asked to arrive before its own set begins.
+//
+// Discrete durations: the smallest common duration is a multiple, so it cannot be raised to a
+// start within the tolerance. Instead a multiple counts for a DOF only from the start of one of
+// its intervals on (less the multiple's own rounding tolerance, 1e-11 relative); past an
+// interval's end the continuous tolerance holds (step 2 arrives at the end, that little early).
+// The smallest feasible multiple m is the multiple at or above one of the candidates (the lower
+// bound, or an interval start above it): the DOFs' intervals that contain m start at or before
+// it, the latest of those starts (or the lower bound) s has [s, m] in every set, and the
+// multiple at or above s lies there.
 
-// Membership is judged with a relative tolerance of 1e-7: a feasible set can shrink to a
-// single duration (a DOF whose target lies exactly on its current constant-jerk arc, as at the
-// end of every plan when it is re-planned), found only to the precision of a double root, and
-// DOFs that arrive together must still be recognised as such. The duration is then raised to
-// the latest start within the tolerance, so that no DOF is asked to arrive before its own set
-// begins.
-constexpr double kRelTol = 1e-7;
-
-double continuous_duration(std::span<const CalculationScratch> sets, double lower) noexcept {
-  auto feasible_everywhere = [&](double t) {
-    for (const CalculationScratch& s : sets) {
-      if (s.synchronized && !s.contains(t, kRelTol)) return false;
-    }
-    return true;
-  };
-  double best = HUGE_VAL;
-  if (feasible_everywhere(lower)) {
-    best = lower;
-  } else {
-    // Candidates: every interval start above the lower bound.
-    for (const CalculationScratch& s : sets) {
-      if (!s.synchronized) continue;
-      for (std::size_t i = 0; i < s.size(); ++i) {
-        const double t = s[i].lo;
-        if (t > lower && t < best && feasible_everywhere(t)) best = t;
-      }
-    }
-  }
-  if (!(best < HUGE_VAL)) return best;
-  const double t_max = best * (1.0 + 2.0 * kRelTol);
-  for (const CalculationScratch& s : sets) {
-    if (!s.synchronized) continue;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      const double t = s[i].lo;
-      if (t > best && t <= t_max) best = t;
-    }
-  }
-  return best;
-}
-
-// The smallest multiple of the cycle time at or above t. A quotient within 1e-12 above an
-// integer counts as that integer: t carries the rounding of the solvers (far below that), and
-// a duration one cycle longer for it would be no better. The multiple may thus lie up to 1e-12
-// relative below t, inside the solvers' tolerances.
+// A quotient within 1e-12 above an integer counts as that integer: t carries the rounding of
+// the solvers (far below that), and a duration one cycle longer for it would be no better. The
+// multiple may thus lie up to 1e-12 relative below t, inside the solvers' tolerances.
 double multiple_at_or_above(double t, double cycle) noexcept {
   const double q = t / cycle;
   return std::ceil(q - 1e-12 * std::max(1.0, q)) * cycle;
 }
 
-// Discrete durations: the smallest common duration is a multiple, so it cannot be raised to a
-// start within the tolerance as above. Instead a multiple counts for a DOF only when it lies
-// in one of its intervals from the interval's start on (less the multiple's own rounding
-// tolerance, 1e-11 relative); past an interval's end the continuous tolerance holds (step 2
-// arrives at the end, that little early).
-//
-// The smallest feasible multiple m is the multiple at or above one of the candidates (the
-// lower bound, or an interval start above it): the DOFs' intervals that contain m start at or
-// before it, the latest of those starts (or the lower bound) s has [s, m] in every set, and
-// the multiple at or above s lies there.
-double discrete_duration(std::span<const CalculationScratch> sets, double lower,
-                         double cycle) noexcept {
-  auto contains = [](const CalculationScratch& s, double t) {
-    const double tol_lo = 1e-11 * std::max(1.0, t), tol_hi = kRelTol * std::max(1.0, t);
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (t >= s[i].lo - tol_lo && t <= s[i].hi + tol_hi) return true;
-    }
-    return false;
-  };
-  auto feasible_everywhere = [&](double t) {
-    for (const CalculationScratch& s : sets) {
-      if (s.synchronized && !contains(s, t)) return false;
-    }
-    return true;
-  };
-  double best = multiple_at_or_above(lower, cycle);
-  if (feasible_everywhere(best)) return best;
-  best = HUGE_VAL;
-  for (const CalculationScratch& s : sets) {
-    if (!s.synchronized) continue;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (!(s[i].lo > lower)) continue;
-      const double t = multiple_at_or_above(s[i].lo, cycle);
-      if (t < best && feasible_everywhere(t)) best = t;
-    }
+bool contains_from_start(const FeasibleDurations& set, double t) noexcept {
+  const double tol_lo = 1e-11 * std::max(1.0, t);
+  const double tol_hi = kSynchronizationTolerance * std::max(1.0, t);
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (t >= set[i].lo - tol_lo && t <= set[i].hi + tol_hi) return true;
   }
-  return best;
-}
-
-}  // namespace
-
-double synchronized_duration(std::span<const CalculationScratch> sets, double lower,
-                             const SynchronizationOptions& options) noexcept {
-  for (const CalculationScratch& s : sets) {
-    if (s.synchronized) lower = std::max(lower, s.minimum());
-  }
-  if (options.discretization == DurationDiscretization::Discrete) {
-    return discrete_duration(sets, lower, options.cycle_time);
-  }
-  return continuous_duration(sets, lower);
+  return false;
 }
 
 }  // namespace detail

@@ -343,7 +343,8 @@ std::uint64_t case_seed(std::uint64_t s, std::uint64_t i) {  // SplitMix64, as t
 }
 
 // One DOF as the oracle files for the optional fields draw it (oracle README), with on top a
-// velocity interface w.p. 0.2, a start outside the velocity or acceleration limits w.p. 0.1,
+// velocity interface w.p. 0.2, a start outside the velocity or acceleration limits w.p. 0.1
+// (or inside them but heading past the velocity bound: the brake may be skipped, w.p. 0.1),
 // and w.p. 0.2 the "discrete" magnitudes (states in {-1, 0, 1}, limits in {1, 2}), whose
 // durations are often round numbers and blocked intervals common.
 DofProblem random_dof(Rng& rng) {
@@ -390,7 +391,13 @@ DofProblem random_dof(Rng& rng) {
     d.current.a = chance(rng, 0.8) ? normal(rng, 0.8) : 0.0;
     if (std::abs(d.current.v) <= d.limits.v_max && std::abs(d.current.a) <= d.limits.a_max) break;
   }
-  if (chance(rng, 0.1)) {
+  if (d.interface == Interface::Position && chance(rng, 0.1)) {
+    // Inside the limits but past the brake's velocity criterion (v + a^2 / 2j beyond v_max,
+    // for large a^2 / j): the calculator also tries the motion without the brake.
+    const double s = chance(rng, 0.5) ? 1.0 : -1.0;
+    d.current.v = s * uniform(rng, 0.5, 0.99) * d.limits.v_max;
+    d.current.a = s * uniform(rng, 0.5, 0.99) * d.limits.a_max;
+  } else if (chance(rng, 0.1)) {
     const double f = uniform(rng, 1.05, 2.0) * (chance(rng, 0.5) ? 1.0 : -1.0);
     if (d.interface == Interface::Position && chance(rng, 0.5)) {
       d.current.v = f * d.limits.v_max;

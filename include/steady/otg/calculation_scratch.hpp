@@ -66,7 +66,6 @@ struct CalculationScratch : FeasibleDurations {
   detail::PendingBoundaries pending;
   detail::MinimumProfile minimum_profile;
   detail::BrakeNote brake_note;
-  bool synchronized{true};  // the DOF is enabled and arrives at the common duration
 };
 
 }  // namespace steady::otg
