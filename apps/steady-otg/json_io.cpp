@@ -28,11 +28,20 @@ const json* find(const json& object, const char* key) {
   return it == object.end() ? nullptr : &*it;
 }
 
-std::vector<double> number_array(const json& field, const char* key) {
+// unbounded: a limit array, whose entries may also be the strings "inf" and "-inf".
+std::vector<double> number_array(const json& field, const char* key, bool unbounded = false) {
   if (!field.is_array()) throw std::invalid_argument(std::string(key) + " must be an array");
   std::vector<double> out;
   out.reserve(field.size());
   for (std::size_t i = 0; i < field.size(); ++i) {
+    if (unbounded && field[i].is_string()) {
+      const std::string& text = field[i].get_ref<const std::string&>();
+      if (text == "inf" || text == "-inf") {
+        out.push_back(text == "inf" ? std::numeric_limits<double>::infinity()
+                                    : -std::numeric_limits<double>::infinity());
+        continue;
+      }
+    }
     if (!field[i].is_number()) {
       throw std::invalid_argument(std::string(key) + "[" + std::to_string(i) +
                                   "] must be a number, not " + dump(field[i]));
@@ -47,10 +56,10 @@ void read_numbers(const json& object, const char* key, std::vector<double>& targ
   if (const json* field = find(object, key)) target = number_array(*field, key);
 }
 
-std::vector<double> required_numbers(const json& object, const char* key) {
+std::vector<double> required_numbers(const json& object, const char* key, bool unbounded = false) {
   const json* field = find(object, key);
   if (field == nullptr) throw std::invalid_argument(std::string(key) + " is required");
-  return number_array(*field, key);
+  return number_array(*field, key, unbounded);
 }
 
 std::string_view string_field(const json& object, const char* key, std::string_view fallback) {
@@ -153,20 +162,20 @@ DynamicInput read_input(const json& object) {
   read_numbers(object, "target_velocity", in.target_velocity);
   read_numbers(object, "target_acceleration", in.target_acceleration);
   if (find(object, "max_velocity") != nullptr) {
-    in.max_velocity = required_numbers(object, "max_velocity");
+    in.max_velocity = required_numbers(object, "max_velocity", true);
   } else if (all_velocity) {
     // Not used by the velocity interface: no bound.
     in.max_velocity.assign(in.dofs(), std::numeric_limits<double>::infinity());
   } else {
     throw std::invalid_argument("max_velocity is required for the position interface");
   }
-  in.max_acceleration = required_numbers(object, "max_acceleration");
-  in.max_jerk = required_numbers(object, "max_jerk");
+  in.max_acceleration = required_numbers(object, "max_acceleration", true);
+  in.max_jerk = required_numbers(object, "max_jerk", true);
   if (const json* field = find(object, "min_velocity")) {
-    in.min_velocity = number_array(*field, "min_velocity");
+    in.min_velocity = number_array(*field, "min_velocity", true);
   }
   if (const json* field = find(object, "min_acceleration")) {
-    in.min_acceleration = number_array(*field, "min_acceleration");
+    in.min_acceleration = number_array(*field, "min_acceleration", true);
   }
   read_enabled(object, in.enabled);
   if (interfaces.size() == 1 && !find(object, "interface")->is_array()) {
@@ -193,6 +202,16 @@ void append_segments(std::string& out, const otg::Profile& profile) {
     append_number(out, profile[i].duration);
     out += ",";
     append_number(out, profile[i].jerk);
+    // A step at the segment's start: the values that hold from there (the contract's 3- and
+    // 4-element segments). The free step at the end is not written.
+    if (const otg::Step* step = profile.step_at(i)) {
+      out += ",";
+      append_number(out, step->a);
+      if (step->sets_v) {
+        out += ",";
+        append_number(out, step->v);
+      }
+    }
     out += "]";
   }
   out += "]";

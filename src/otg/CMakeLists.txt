@@ -2,13 +2,17 @@ add_library(steady_otg
   brake.cpp
   calculator.cpp
   feasible_durations.cpp
+  first_order.cpp
+  lower_order.cpp
   polynomial.cpp
   position_solver.cpp
   problem.cpp
   profile.cpp
   result.cpp
+  second_order.cpp
   synchronization.cpp
-  velocity_solver.cpp)
+  velocity_solver.cpp
+  zero_limits.cpp)
 add_library(steady::otg ALIAS steady_otg)
 set_target_properties(steady_otg PROPERTIES EXPORT_NAME otg OUTPUT_NAME steady_otg
                       POSITION_INDEPENDENT_CODE ON)

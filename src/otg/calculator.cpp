@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "brake.hpp"
+#include "lower_order.hpp"
 #include "position_solver.hpp"
 #include "velocity_solver.hpp"
 
@@ -264,6 +265,10 @@ Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::S
                   ErrorInfo& error, bool& trivial) noexcept {
   out.pending.n = 0;
   out.minimum_profile.valid = false;
+  if (!detail::jerk_limited(d)) {
+    trivial = true;  // the whole set at once
+    return detail::lower_order_feasible(d, k, out, error);
+  }
   const Normalized n = normalize(d);
   trivial = n.trivial;
   if (n.trivial) {
@@ -510,9 +515,10 @@ bool reaches_target(const DofProblem& d, const State& e) noexcept {
 Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* error,
              const detail::MinimumProfile* found = nullptr, State* end = nullptr,
              CalculationScratch* notes = nullptr) noexcept {
-  profile.reset(d.current);
   State reached;
   if (!end) end = &reached;
+  if (!detail::jerk_limited(d)) return detail::lower_order_profile(d, k, T, profile, error, *end);
+  profile.reset(d.current);
   if (found && found->valid) {
     // The units alone (a valid profile means the DOF was not trivial).
     const Units u = units(d.limits);
@@ -699,6 +705,9 @@ bool scale_to_all(std::span<const DofProblem> problems, std::span<Profile> profi
 void apply_phase_synchronization(std::span<const DofProblem> problems, std::span<Profile> profiles,
                                  std::size_t ref, double& duration,
                                  bool keep_duration = false) noexcept {
+  for (const DofProblem& d : problems) {
+    if (d.enabled && !detail::jerk_limited(d)) return;  // profiles with steps: time sync
+  }
   const DofProblem& r = problems[ref];
   DofProblem line = r;
   Limits& l = line.limits;
@@ -774,11 +783,13 @@ Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& e
   double scale_p = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
   double scale_v = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
   State e = pr.start();  // integrated as Profile::final_state does
-  for (const Segment& sg : pr) {
-    e = integrate(e, sg.jerk, sg.duration);
+  for (std::size_t i = 0; i < pr.size(); ++i) {
+    if (pr.has_steps()) e = pr.enter(i, e);
+    e = integrate(e, pr[i].jerk, pr[i].duration);
     scale_p = std::max(scale_p, std::abs(e.p));
     scale_v = std::max(scale_v, std::abs(e.v));
   }
+  if (pr.has_steps()) e = pr.enter(pr.size(), e);
   const bool off =
       (d.interface == Interface::Position && !(std::abs(e.p - d.target.p) <= 1e-6 * scale_p)) ||
       !(std::abs(e.v - d.target.v) <= 1e-6 * scale_v) ||
@@ -932,7 +943,8 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
     minimum_durations[k] = 0.0;
     scratch[k].brake_note.known = false;  // the notes are this calculation's
     if (!problems[k].enabled) continue;
-    if (!minimum_only && scratch[k].synchronized && problems[k].interface == Interface::Position) {
+    if (!minimum_only && scratch[k].synchronized && problems[k].interface == Interface::Position &&
+        detail::jerk_limited(problems[k])) {
       scratch[k].clear();
       scratch[k].add(0.0, HUGE_VAL);
       detail::PendingBoundaries& pending = scratch[k].pending;

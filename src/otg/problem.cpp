@@ -4,6 +4,8 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include "lower_order.hpp"
+
 namespace steady::otg {
 
 void set_error(ErrorInfo& error, Result code, int dof, double value, const char* format,
@@ -23,12 +25,6 @@ struct Named {
   const char* name;
   double value;
 };
-
-bool at_rest_at_target(const DofProblem& d) {
-  const bool same_va = d.current.v == d.target.v && d.current.a == d.target.a;
-  if (d.interface == Interface::Velocity) return same_va && d.current.a == 0.0;
-  return same_va && d.current.p == d.target.p && d.current.v == 0.0 && d.current.a == 0.0;
-}
 
 // A position target arriving at vf with af < 0 means the velocity was vf + af^2/(2 j_max)
 // when a was 0 (vf - af^2/(2 j_max) for af > 0): false when that lies outside the velocity
@@ -74,16 +70,23 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
       return Result::ErrorNonFinite;
     }
   }
-  const Named values[] = {{"target position", position ? d.target.p : 0.0},
-                          {"target velocity", d.target.v},
-                          {"target acceleration", d.target.a},
-                          {"max velocity", position ? d.limits.v_max : 0.0},
-                          {"min velocity", position ? d.limits.v_min : 0.0},
-                          {"max acceleration", d.limits.a_max},
-                          {"min acceleration", d.limits.a_min},
-                          {"max jerk", d.limits.j_max}};
-  for (const Named& n : values) {
-    if (std::isnan(n.value) || std::isinf(n.value)) {
+  // Unbounded jerk and acceleration are allowed values (lower_order.hpp): +inf for a max
+  // limit, -inf for a min limit.
+  struct Checked {
+    const char* name;
+    double value;
+    double unbounded;  // the infinity allowed (0: none)
+  };
+  const Checked values[] = {{"target position", position ? d.target.p : 0.0, 0.0},
+                            {"target velocity", d.target.v, 0.0},
+                            {"target acceleration", d.target.a, 0.0},
+                            {"max velocity", position ? d.limits.v_max : 0.0, 0.0},
+                            {"min velocity", position ? d.limits.v_min : 0.0, 0.0},
+                            {"max acceleration", d.limits.a_max, HUGE_VAL},
+                            {"min acceleration", d.limits.a_min, -HUGE_VAL},
+                            {"max jerk", d.limits.j_max, HUGE_VAL}};
+  for (const Checked& n : values) {
+    if (std::isnan(n.value) || (std::isinf(n.value) && n.value != n.unbounded)) {
       set_error(error, Result::ErrorNonFinite, dof, n.value, "DOF %d: %s is %g", dof, n.name,
                 n.value);
       return Result::ErrorNonFinite;
@@ -112,7 +115,7 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
                           {"max jerk", l.j_max}};
   for (const Named& n : ranged) {
     const double m = std::fabs(n.value);
-    if (m != 0.0 && (m < 1e-12 || m > 1e12)) {
+    if (m != 0.0 && m != HUGE_VAL && (m < 1e-12 || m > 1e12)) {
       set_error(error, Result::ErrorOutOfRange, dof, n.value,
                 "DOF %d: %s %g outside the supported magnitudes [1e-12, 1e12]", dof, n.name,
                 n.value);
@@ -128,12 +131,9 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
   }
   const bool zero = l.a_max == 0.0 || l.a_min == 0.0 || l.j_max == 0.0 ||
                     (position && l.v_max == 0.0 && l.v_min == 0.0);
-  if (zero && !at_rest_at_target(d)) {
-    set_error(error, Result::ErrorZeroLimit, dof, 0.0,
-              "DOF %d: a zero limit (v_max %g, v_min %g, a_max %g, a_min %g, j_max %g) but the "
-              "DOF must move",
-              dof, l.v_max, l.v_min, l.a_max, l.a_min, l.j_max);
-    return Result::ErrorZeroLimit;
+  if (!detail::jerk_limited(d)) {
+    const Result r = detail::validate_lower_order(d, dof, error);
+    if (is_error(r)) return r;
   }
   if (position && (d.target.v > l.v_max || d.target.v < l.v_min)) {
     set_error(error, Result::ErrorTargetOutsideLimits, dof, d.target.v,

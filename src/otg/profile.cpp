@@ -11,6 +11,9 @@ bool Profile::split(std::size_t i, const Segment& first, const Segment& second) 
   segments_[i] = first;
   segments_[i + 1] = second;
   if (i < brake_count_) ++brake_count_;
+  for (std::size_t s = 0; s < step_count_; ++s) {
+    if (steps_[s].segment > i) ++steps_[s].segment;  // a step at i stays at the first part
+  }
   ++count_;
   return true;
 }
@@ -27,6 +30,7 @@ State Profile::at(double t) const noexcept {
 }
 
 State Profile::at(double t, Cursor& cursor) const noexcept {
+  if (step_count_ > 0) return at_stepped(t, cursor);
   std::size_t i = 0;
   State s = start_;
   double t0 = 0.0;
@@ -51,10 +55,40 @@ State Profile::at(double t, Cursor& cursor) const noexcept {
   return integrate(s, 0.0, t - t0);
 }
 
+// The cursor keeps the state at its segment's start before that segment's step.
+State Profile::at_stepped(double t, Cursor& cursor) const noexcept {
+  std::size_t i = 0;
+  State s = start_;
+  double t0 = 0.0;
+  if (cursor.valid && cursor.index <= count_ && t >= cursor.t_last) {
+    i = cursor.index;
+    s = cursor.start;
+    t0 = cursor.t_start;
+  }
+  for (; i < count_; ++i) {
+    const Segment& seg = segments_[i];
+    const double local = t - t0;
+    if (local <= seg.duration) {
+      cursor = {i, t0, t, s, true};
+      return integrate(enter(i, s), seg.jerk, std::max(local, 0.0));
+    }
+    s = integrate(enter(i, s), seg.jerk, seg.duration);
+    t0 += seg.duration;
+  }
+  cursor = {count_, t0, t, s, true};
+  return integrate(enter(count_, s), 0.0, std::max(t - t0, 0.0));
+}
+
 State Profile::final_state() const noexcept {
   State s = start_;
-  for (const Segment& seg : *this) s = integrate(s, seg.jerk, seg.duration);
-  return s;
+  if (step_count_ == 0) {
+    for (const Segment& seg : *this) s = integrate(s, seg.jerk, seg.duration);
+    return s;
+  }
+  for (std::size_t i = 0; i < count_; ++i) {
+    s = integrate(enter(i, s), segments_[i].jerk, segments_[i].duration);
+  }
+  return enter(count_, s);
 }
 
 PositionExtrema Profile::position_extrema() const noexcept {
@@ -65,7 +99,9 @@ PositionExtrema Profile::position_extrema() const noexcept {
   };
   State s = start_;
   double t0 = 0.0;
-  for (const Segment& seg : *this) {
+  for (std::size_t k = 0; k < count_; ++k) {
+    const Segment& seg = segments_[k];
+    s = enter(k, s);
     // Velocity roots inside the segment: v + a t + j t^2 / 2 = 0.
     const double j = seg.jerk;
     double roots[2];
