@@ -1054,6 +1054,9 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
   // one more DOF's set: at most 2 n + 1 rounds.
   for (;;) {
     if (!minimum_only) T = detail::synchronized_duration(scratch.first(n), lower, options);
+    if (!(T < HUGE_VAL) && detail::bounded_set(problems, scratch.first(n), error)) {
+      return error.code;
+    }
     if (too_long()) return Result::ErrorDurationTooLong;
     std::size_t blocked = n;
     r = plan(blocked);

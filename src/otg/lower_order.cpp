@@ -155,4 +155,20 @@ Result lower_order_profile(const DofProblem& d, int dof, double T, Profile& out,
   return Result::Working;
 }
 
+bool bounded_set(std::span<const DofProblem> problems, std::span<const CalculationScratch> sets,
+                 ErrorInfo& error) noexcept {
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    const FeasibleDurations& set = sets[k];
+    if (!sets[k].synchronized || set.empty() || !has_zero_limit(problems[k])) continue;
+    const double last = set[set.size() - 1].hi;
+    if (last < HUGE_VAL) {
+      set_error(error, Result::ErrorZeroLimit, static_cast<int>(k), last,
+                "DOF %d: %s, it arrives only at %.17g s, and another DOF needs longer",
+                static_cast<int>(k), zero_limit_name(problems[k]), last);
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace steady::otg::detail

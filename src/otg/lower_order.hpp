@@ -5,7 +5,9 @@
 // no deferred work), step 2 a profile with steps.
 
 #include <cmath>
+#include <span>
 
+#include "steady/otg/calculation_scratch.hpp"
 #include "steady/otg/feasible_durations.hpp"
 #include "steady/otg/problem.hpp"
 #include "steady/otg/profile.hpp"
@@ -13,8 +15,10 @@
 
 namespace steady::otg::detail {
 
-/// True for a DOF of the jerk-limited solvers: every limit finite (validated) and non-zero.
-/// The only test on their path, so a few comparisons.
+/// True for a DOF of the jerk-limited solvers: every limit finite and non-zero, for a DOF
+/// that validate() accepted (it refuses an unbounded acceleration with a bounded jerk, so
+/// the acceleration bounds need no test here). The only test on their path: a few
+/// comparisons.
 inline bool jerk_limited(const DofProblem& d) noexcept {
   const Limits& l = d.limits;
   return l.j_max > 0.0 && l.j_max < HUGE_VAL && l.a_max > 0.0 && l.a_min < 0.0 &&
@@ -34,5 +38,10 @@ Result lower_order_feasible(const DofProblem& d, int dof, FeasibleDurations& out
 /// final state (after the free step at the end).
 Result lower_order_profile(const DofProblem& d, int dof, double T, Profile& out, ErrorInfo* error,
                            State& end) noexcept;
+
+/// No duration is common to every DOF: when an enabled DOF's feasible durations end (a zero
+/// limit leaves one duration), names it in error (ErrorZeroLimit) and returns true.
+bool bounded_set(std::span<const DofProblem> problems, std::span<const CalculationScratch> sets,
+                 ErrorInfo& error) noexcept;
 
 }  // namespace steady::otg::detail

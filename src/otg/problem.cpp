@@ -131,7 +131,7 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
   }
   const bool zero = l.a_max == 0.0 || l.a_min == 0.0 || l.j_max == 0.0 ||
                     (position && l.v_max == 0.0 && l.v_min == 0.0);
-  if (!detail::jerk_limited(d)) {
+  if (!detail::jerk_limited(d) || std::isinf(l.a_max) || std::isinf(l.a_min)) {
     const Result r = detail::validate_lower_order(d, dof, error);
     if (is_error(r)) return r;
   }

@@ -6,10 +6,9 @@
 
 namespace steady::otg::detail {
 
-namespace {
+namespace {}  // namespace
 
-// Which zero limit it is, for the messages.
-const char* which(const DofProblem& d) noexcept {
+const char* zero_limit_name(const DofProblem& d) noexcept {
   const Limits& l = d.limits;
   if (l.j_max == 0.0) return "max jerk is 0";
   if (l.a_max == 0.0 && l.a_min == 0.0) return "the acceleration bounds are 0";
@@ -17,6 +16,8 @@ const char* which(const DofProblem& d) noexcept {
   if (l.a_min == 0.0) return "min acceleration is 0";
   return "the velocity bounds are 0";
 }
+
+namespace {
 
 // The held acceleration.
 double held_acceleration(const DofProblem& d) noexcept {
@@ -39,7 +40,8 @@ Result zero_limit_feasible(const DofProblem& d, int dof, FeasibleDurations& out,
   auto refuse = [&](double value, const char* why, double x, double y) {
     char reason[128];
     std::snprintf(reason, sizeof reason, why, x, y);
-    set_error(error, Result::ErrorZeroLimit, dof, value, "DOF %d: %s, %s", dof, which(d), reason);
+    set_error(error, Result::ErrorZeroLimit, dof, value, "DOF %d: %s, %s", dof, zero_limit_name(d),
+              reason);
     return Result::ErrorZeroLimit;
   };
   if (a > l.a_max || a < l.a_min) {

@@ -34,6 +34,9 @@ inline bool has_zero_limit(const DofProblem& d) noexcept {
          (d.interface == Interface::Position && l.v_max == 0.0 && l.v_min == 0.0);
 }
 
+/// Which zero limit it is, for messages ("max jerk is 0", ...).
+const char* zero_limit_name(const DofProblem& d) noexcept;
+
 /// Validation and step 1 of a DOF with a zero limit: its feasible set, or ErrorZeroLimit
 /// naming the DOF and why the target is not on the one motion it has.
 Result zero_limit_feasible(const DofProblem& d, int dof, FeasibleDurations& out,

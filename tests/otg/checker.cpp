@@ -447,6 +447,10 @@ bool parse_interface(const std::string& s, Interface& out) {
 }
 
 void append_number(std::string& out, double x) {
+  if (std::isinf(x)) {  // an unbounded limit, as the batch contract writes it
+    out += x > 0 ? "\"inf\"" : "\"-inf\"";
+    return;
+  }
   if (!std::isfinite(x)) {
     out += "null";
     return;

@@ -208,6 +208,52 @@ TEST(Allocation, ReplannedEveryCycleToTheEnd) {
   EXPECT_EQ(worst, 0) << "allocations in a cycle";
 }
 
+TEST(Allocation, UnboundedAndZeroLimits) {
+  // DOF 0 acceleration-limited (unbounded jerk), DOF 1 velocity-limited (unbounded jerk and
+  // acceleration), DOF 2 jerk-limited, all synchronized; then DOF 2 with zero jerk on its
+  // own constant-acceleration motion, and an error (zero jerk off that motion): recalculating
+  // and sampling cycles (steps sampled) allocate nothing.
+  Loop<3> loop;
+  loop.input.max_jerk[0] = HUGE_VAL;
+  loop.input.max_jerk[1] = HUGE_VAL;
+  loop.input.max_acceleration[1] = HUGE_VAL;
+  long worst = 0;
+  for (int i = 0; i < 300; ++i) {
+    if (i % 3 == 0) loop.input.target_position[0] += 0.01;  // a recalculation
+    Result r;
+    {
+      AllocationCounter c;
+      r = loop.generator.update(loop.input, loop.output);
+      worst = std::max(worst, c.count());
+    }
+    ASSERT_FALSE(is_error(r)) << "cycle " << i << ": " << loop.generator.error().message;
+    loop.output.pass_to_input(loop.input);
+  }
+  EXPECT_EQ(worst, 0) << "allocations with unbounded limits";
+  // Zero jerk at a0 = 1 from v0 = 0 to vf = 1: T* = 1, p = 0.5 ahead (unsynchronized: the
+  // other DOFs take longer).
+  loop.input.synchronization = Synchronization::None;
+  loop.input.max_jerk[2] = 0.0;
+  loop.input.current_velocity[2] = 0.0;
+  loop.input.current_acceleration[2] = 1.0;
+  loop.input.target_velocity[2] = 1.0;
+  loop.input.target_acceleration[2] = 1.0;
+  loop.input.target_position[2] = loop.input.current_position[2] + 0.5;
+  loop.input.max_velocity[2] = 2.0;
+  loop.input.max_acceleration[2] = 2.0;
+  for (double shift : {0.0, 1.0}) {  // on the motion, then off it (an error)
+    loop.input.target_position[2] += shift;
+    AllocationCounter c;
+    const Result r = loop.generator.update(loop.input, loop.output);
+    EXPECT_EQ(c.count(), 0);
+    if (shift == 0.0) {
+      EXPECT_FALSE(is_error(r)) << loop.generator.error().message;
+    } else {
+      EXPECT_EQ(r, Result::ErrorZeroLimit);
+    }
+  }
+}
+
 TEST(Allocation, CalculateOnly) {
   Generator<0> g(6);
   Loop<0> loop(6);

@@ -108,6 +108,11 @@ TEST(Problem, NonFiniteValues) {
       auto dofs = valid();
       f.set(dofs[2], bad);
       const Plan p = plan(dofs);
+      if (std::string(f.name) == "j_max" && bad == kInf) {
+        // An unbounded jerk is an allowed value: acceleration-limited motion.
+        EXPECT_EQ(p.result, Result::Working) << p.error.message;
+        continue;
+      }
       EXPECT_EQ(p.result, Result::ErrorNonFinite) << f.name << " = " << bad;
       EXPECT_TRUE(names(p.error, 2, bad)) << f.name << " = " << bad;
     }
@@ -143,12 +148,15 @@ TEST(Problem, ZeroLimitWhereTheMotionNeedsIt) {
       [](DofProblem& d, double) { d.limits.a_min = 0; },
       [](DofProblem& d, double) { d.limits.v_max = d.limits.v_min = 0; },
   };
+  // Each leaves the DOF at rest (0 -> 10 from rest: zero jerk or acceleration hold a = 0,
+  // v = 0; zero velocity bounds hold v = 0), so the position stays 0 and the error shows
+  // the target position 10 it cannot reach.
   for (std::size_t i = 0; i < std::size(zero); ++i) {
     auto dofs = valid();
     zero[i](dofs[0], 0);
     const Plan p = plan(dofs);
     EXPECT_EQ(p.result, Result::ErrorZeroLimit) << "case " << i;
-    EXPECT_TRUE(names(p.error, 0, 0.0)) << "case " << i;
+    EXPECT_TRUE(names(p.error, 0, 10.0)) << "case " << i;
   }
 }
 
@@ -241,7 +249,14 @@ bool valid_by_the_rules(const DofProblem& d) {
     if (!finite(x) || std::abs(x) > 1e15) return false;
   }
   if (!finite(d.target.v) || !finite(d.target.a) || (position && !finite(d.target.p))) return false;
-  std::vector<double> limits = {l.a_max, l.a_min, l.j_max};
+  // Unbounded: +inf for a_max and j_max, -inf for a_min; an unbounded acceleration needs an
+  // unbounded jerk, and both acceleration bounds unbounded or neither.
+  const bool inf_j = l.j_max == kInf, inf_a = l.a_max == kInf, inf_a_min = l.a_min == -kInf;
+  if ((inf_a || inf_a_min) && !inf_j) return false;
+  if (inf_a != inf_a_min) return false;
+  std::vector<double> limits;
+  if (!inf_a) limits.insert(limits.end(), {l.a_max, l.a_min});
+  if (!inf_j) limits.push_back(l.j_max);
   if (position) limits.insert(limits.end(), {l.v_max, l.v_min});
   for (double x : limits) {
     if (!finite(x) || (x != 0.0 && (std::abs(x) < 1e-12 || std::abs(x) > 1e12))) return false;
@@ -251,11 +266,34 @@ bool valid_by_the_rules(const DofProblem& d) {
   const bool zero = l.a_max == 0.0 || l.a_min == 0.0 || l.j_max == 0.0 ||
                     (position && l.v_max == 0.0 && l.v_min == 0.0);
   if (zero) {
-    const bool same = d.current.v == d.target.v && d.current.a == d.target.a;
-    const bool rest =
-        position ? same && d.current.p == d.target.p && d.current.v == 0.0 && d.current.a == 0.0
-                 : same && d.current.a == 0.0;
-    if (!rest) return false;
+    // The one motion a zero limit leaves: a held at a0 (at 0 with unbounded jerk).
+    auto close = [](double x, double y) {
+      return std::abs(x - y) <= 1e-12 * std::max({1.0, std::abs(x), std::abs(y)});
+    };
+    const double a = inf_j ? 0.0 : d.current.a, v0 = d.current.v, vf = d.target.v;
+    if (a > l.a_max || a < l.a_min) return false;
+    if (!inf_j && !close(d.target.a, a)) return false;
+    const bool one_sided = l.j_max != 0.0 && (l.a_max == 0.0) != (l.a_min == 0.0);
+    if (one_sided && !(a == 0.0 && close(v0, vf))) return false;
+    if (position && (v0 > l.v_max || v0 < l.v_min)) return false;
+    double t = 0.0;
+    if (a != 0.0) {
+      t = (vf - v0) / a;
+      if (t < 0.0 && !close(vf, v0)) return false;
+      t = std::max(t, 0.0);
+    } else if (!close(v0, vf)) {
+      return false;
+    } else if (position && v0 == 0.0) {
+      if (!close(d.current.p, d.target.p)) return false;
+    } else if (position) {
+      t = (d.target.p - d.current.p) / v0;
+      if (t < 0.0) return false;
+    }
+    const double p = d.current.p + t * (v0 + 0.5 * a * t);
+    const double scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
+    if (position && !(a == 0.0 && v0 == 0.0) && !(std::abs(p - d.target.p) <= 1e-10 * scale)) {
+      return false;
+    }
   }
   if (position && (d.target.v > l.v_max || d.target.v < l.v_min)) return false;
   if (d.target.a > l.a_max || d.target.a < l.a_min) return false;

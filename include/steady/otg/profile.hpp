@@ -130,10 +130,10 @@ class Profile {
   // at() for a profile with steps (kept apart: the jerk-limited loop stays as it was).
   State at_stepped(double t, Cursor& cursor) const noexcept;
 
-  std::array<PlacedStep, kStepCapacity> steps_;  // [0 .. step_count_) are set, by segment
   std::uint8_t count_{0};
   std::uint8_t brake_count_{0};
   std::uint8_t step_count_{0};
+  std::array<PlacedStep, kStepCapacity> steps_;  // [0 .. step_count_) are set, by segment
 };
 
 }  // namespace steady::otg
