@@ -25,7 +25,9 @@ struct Normalized {
   detail::BrakeBounds bounds{};
   double vf{0.0}, af{0.0}, dp{0.0};
   bool position{true};
-  bool trivial{false};  // a zero limit with nothing to do
+  // Not for the jerk-limited solvers (lower_order.hpp, jerk_limited): an unbounded jerk or a
+  // zero limit. Nothing else of Normalized is set then.
+  bool trivial{false};
 };
 
 // The units of acceleration, jerk and time (the larger acceleration bound, j_max, and
@@ -46,8 +48,9 @@ Normalized normalize(const DofProblem& d) noexcept {
   n.position = d.interface == Interface::Position;
   const Units u = units(l);
   const double A = u.a;
-  if (!(A > 0.0) || !(u.j > 0.0) || !(l.a_max > 0.0) || !(l.a_min < 0.0)) {
-    n.trivial = true;
+  if (!(A > 0.0) || !(u.j > 0.0) || !(l.a_max > 0.0) || !(l.a_min < 0.0) || !(u.j < HUGE_VAL) ||
+      (n.position && l.v_max == 0.0 && l.v_min == 0.0)) {
+    n.trivial = true;  // as !detail::jerk_limited(d), without testing the common case twice
     return n;
   }
   n.j_unit = u.j;
@@ -265,17 +268,9 @@ Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::S
                   ErrorInfo& error, bool& trivial) noexcept {
   out.pending.n = 0;
   out.minimum_profile.valid = false;
-  if (!detail::jerk_limited(d)) {
-    trivial = true;  // the whole set at once
-    return detail::lower_order_feasible(d, k, out, error);
-  }
   const Normalized n = normalize(d);
   trivial = n.trivial;
-  if (n.trivial) {
-    out.clear();
-    out.add(0.0, HUGE_VAL);
-    return Result::Working;
-  }
+  if (n.trivial) return detail::lower_order_feasible(d, k, out, error);  // the whole set
   Brake local;
   const Brake* found_brake = brake_of(n, &out, local);
   if (!found_brake) return no_brake_found(d, k, n, error);
@@ -328,7 +323,7 @@ Result step1(const DofProblem& d, int k, CalculationScratch& out, detail::SetMod
   bool trivial = false;
   const Result r = step1_sets(d, k, out, mode, error, trivial);
   out.pending.unknown = false;
-  // A trivial DOF's set [0, inf) is whole either way.
+  // A trivial DOF (lower_order.hpp) has its whole set either way.
   out.pending.minimum_only = mode == detail::SetMode::MinimumOnly && !trivial;
   return r;
 }
@@ -517,9 +512,8 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
              CalculationScratch* notes = nullptr) noexcept {
   State reached;
   if (!end) end = &reached;
-  if (!detail::jerk_limited(d)) return detail::lower_order_profile(d, k, T, profile, error, *end);
   profile.reset(d.current);
-  if (found && found->valid) {
+  if (found && found->valid) {  // only the jerk-limited solvers keep one
     // The units alone (a valid profile means the DOF was not trivial).
     const Units u = units(d.limits);
     bool fits = true;
@@ -534,11 +528,7 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
     profile.reset(d.current);
   }
   const Normalized n = normalize(d);
-  if (n.trivial) {
-    profile.push(T, 0.0);
-    *end = profile.final_state();
-    return Result::Working;
-  }
+  if (n.trivial) return detail::lower_order_profile(d, k, T, profile, error, *end);
   Brake local;
   const Brake* found_brake = brake_of(n, notes, local);
   if (!found_brake) return error ? no_brake_found(d, k, n, *error) : Result::ErrorNumerical;
