@@ -129,3 +129,83 @@ TEST(Profile, PositionExtremaAtTheStart) {
 
 }  // namespace
 }  // namespace steady::otg
+
+namespace steady::otg {
+namespace {
+
+// A second-order profile from (0, 0, 0): a = 2 for 1 s, a = 0 for 2 s, a = -1 for 2 s, then
+// the free step to a = 0.5 at the end. By hand: after 1 s (1, 2, 2); after 3 s (5, 2, 0);
+// after 5 s p = 5 + 2 * 2 - 4 / 2 = 7, v = 0; then a = 0.5.
+Profile stepped() {
+  Profile p(State{0.0, 0.0, 0.0});
+  p.push_step({2.0, 0.0, false});
+  p.push(1.0, 0.0);
+  p.push_step({0.0, 0.0, false});
+  p.push(2.0, 0.0);
+  p.push_step({-1.0, 0.0, false});
+  p.push(2.0, 0.0);
+  p.push_step({0.5, 0.0, false});
+  return p;
+}
+
+TEST(ProfileSteps, SamplingReportsTheSteppedValues) {
+  const Profile p = stepped();
+  ASSERT_TRUE(p.has_steps());
+  const State s0 = p.at(0.0);  // the first arc's acceleration from t = 0 on
+  EXPECT_EQ(s0.a, 2.0);
+  const State s1 = p.at(0.5);  // (a t^2 / 2, a t, a) = (0.25, 1, 2)
+  EXPECT_DOUBLE_EQ(s1.p, 0.25);
+  EXPECT_DOUBLE_EQ(s1.v, 1.0);
+  const State s2 = p.at(4.0);  // 1 s into the last arc: (5 + 2 - 0.5, 1, -1)
+  EXPECT_DOUBLE_EQ(s2.p, 6.5);
+  EXPECT_DOUBLE_EQ(s2.v, 1.0);
+  EXPECT_EQ(s2.a, -1.0);
+  const State f = p.final_state();  // (7, 0, 0.5): the step at the end applied
+  EXPECT_DOUBLE_EQ(f.p, 7.0);
+  EXPECT_NEAR(f.v, 0.0, 1e-15);
+  EXPECT_EQ(f.a, 0.5);
+  const State after = p.at(7.0);  // 2 s after the end at a = 0.5: p + a t^2 / 2 = 8
+  EXPECT_DOUBLE_EQ(after.p, 8.0);
+  EXPECT_DOUBLE_EQ(after.v, 1.0);
+  // The cursor gives the same bits sampling forward.
+  Profile::Cursor c;
+  for (double t = 0.0; t < 8.0; t += 0.01) {
+    const State a = p.at(t), b = p.at(t, c);
+    EXPECT_EQ(a.p, b.p);
+    EXPECT_EQ(a.v, b.v);
+    EXPECT_EQ(a.a, b.a);
+  }
+  EXPECT_DOUBLE_EQ(p.position_extrema().p_max, 7.0);
+}
+
+TEST(ProfileSteps, VelocityStepsAndReplacedSteps) {
+  // A velocity step to 3 (a = 0) held 2 s; a second step before the next segment replaces
+  // the first; a step before a dropped (zero) segment carries over to the next one.
+  Profile p(State{1.0, -1.0, 0.0});
+  p.push_step({0.0, 5.0, true});
+  p.push_step({0.0, 3.0, true});
+  p.push(2.0, 0.0);
+  p.push_step({0.0, 1.0, true});
+  p.push(0.0, 0.0);
+  p.push(1.0, 0.0);
+  ASSERT_NE(p.step_at(0), nullptr);
+  EXPECT_EQ(p.step_at(0)->v, 3.0);
+  ASSERT_NE(p.step_at(1), nullptr);
+  EXPECT_EQ(p.step_at(1)->v, 1.0);
+  EXPECT_EQ(p.step_at(2), nullptr);
+  const State f = p.final_state();  // 1 + 3 * 2 + 1 * 1 = 8
+  EXPECT_DOUBLE_EQ(f.p, 8.0);
+  EXPECT_EQ(f.v, 1.0);
+  // A split keeps each step at its segment: segment 0 split, the second step moves to 2.
+  ASSERT_TRUE(p.split(0, {1.0, 0.0}, {1.0, 0.0}));
+  EXPECT_NE(p.step_at(0), nullptr);
+  EXPECT_EQ(p.step_at(1), nullptr);
+  ASSERT_NE(p.step_at(2), nullptr);
+  EXPECT_DOUBLE_EQ(p.final_state().p, 8.0);
+  // reset forgets the steps.
+  p.reset(State{});
+  EXPECT_FALSE(p.has_steps());
+}
+
+}  // namespace
+}  // namespace steady::otg
