@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "steady/otg/generator.hpp"
 #include "stepped_check.hpp"
 #include "test_util.hpp"
 
@@ -165,17 +166,23 @@ TEST(SecondOrder, Property) {
     for (int k = 0; k < n; ++k) {
       const double r = u(0, 1);
       kind[k] = n > 1 && r < 0.2 ? 2 : r < 0.35 ? 1 : 0;
+      const double scale = u(0, 1) < 0.1 ? std::pow(10.0, u(-3, 4)) : 1.0;  // magnitudes
       Limits l;
       l.v_max = u(0.1, 16);
       l.v_min = u(0, 1) < 0.5 ? -l.v_max : -u(0.1, 16);
       l.a_max = u(0.1, 16);
       l.a_min = u(0, 1) < 0.5 ? -l.a_max : -u(0.1, 16);
       l.j_max = kind[k] == 2 ? u(0.1, 16) : kInf;
+      l = {l.v_max * scale, l.v_min * scale, l.a_max * scale, l.a_min * scale, l.j_max * scale};
       DofProblem& d = dofs[k];
       d.limits = l;
       d.interface = kind[k] == 1 ? Interface::Velocity : Interface::Position;
-      d.current = {normal(4), u(0, 1) < 0.8 ? u(l.v_min, l.v_max) : 0.0, 0.0};
-      d.target = {normal(4), u(0, 1) < 0.7 ? u(l.v_min, l.v_max) : 0.0, 0.0};
+      // With unbounded jerk the current acceleration is no state (any value, stepped away at
+      // once) and the target's is free at the end (any value inside the bounds).
+      const double a0 = kind[k] != 2 && u(0, 1) < 0.3 ? normal(5) : 0.0;
+      const double af = kind[k] != 2 && u(0, 1) < 0.3 ? u(l.a_min, l.a_max) : 0.0;
+      d.current = {normal(4), u(0, 1) < 0.8 ? u(l.v_min, l.v_max) : 0.0, a0};
+      d.target = {normal(4), u(0, 1) < 0.7 ? u(l.v_min, l.v_max) : 0.0, af};
       if (kind[k] == 2) d.current.v = d.target.v = 0.0;  // a reachable jerk-limited target
       if (kind[k] == 0 && u(0, 1) < 0.05) d.current.v = l.v_max * u(1.1, 3);  // a brake
       mixed += kind[k] == 2;
@@ -234,6 +241,51 @@ TEST(SecondOrder, Property) {
   // The family reaches what it is meant to: blocked intervals, jerk-limited partners.
   EXPECT_GT(blocked, 0);
   EXPECT_GT(mixed, 0);
+}
+
+TEST(SecondOrder, OnLineReplanningEveryCycle) {
+  // The generator re-planned every cycle from its own output (nudged by an ulp), for seeded
+  // acceleration-limited DOFs with a velocity DOF and a jerk-limited one: it finishes within a
+  // cycle of the first plan's duration, at the target, and each cycle's velocity change stays
+  // within the acceleration bound times the cycle.
+  std::mt19937_64 rng(0x0E11 + env_u64("STEADY_PROPERTY_SEED", 0));
+  auto u = [&](double lo, double hi) { return std::uniform_real_distribution<>(lo, hi)(rng); };
+  for (int c = 0; c < 20; ++c) {
+    Generator<3> g;
+    InputParameters<3> in;
+    in.min_velocity = in.max_velocity;
+    in.min_acceleration = in.max_acceleration;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const DofProblem d =
+          make_dof({u(-2, 2), u(-0.5, 0.5), 0}, {u(-2, 2), k == 1 ? u(-1, 1) : 0.0, 0}, u(1, 3),
+                   u(1, 3), k == 2 ? u(1, 3) : kInf);
+      set_dof(in, k, d);
+      (*in.min_acceleration)[k] = -u(1, 3);
+    }
+    in.interface[1] = Interface::Velocity;
+    OutputParameters<3> out;
+    Result r = g.update(in, out);
+    ASSERT_FALSE(is_error(r)) << g.error().message;
+    const double T = out.trajectory.duration();
+    int cycles = 1;
+    double v_prev = out.new_velocity[0];
+    for (; r == Result::Working && cycles < 100000; ++cycles) {
+      out.pass_to_input(in);
+      in.current_position[0] = std::nextafter(in.current_position[0], 1e9);
+      r = g.update(in, out);
+      ASSERT_FALSE(is_error(r)) << "case " << c << " cycle " << cycles << ": " << g.error().message;
+      const double dv = out.new_velocity[0] - v_prev;
+      EXPECT_LE(dv, in.max_acceleration[0] * in.cycle_time * (1 + 1e-9) + 1e-12) << c;
+      EXPECT_GE(dv, (*in.min_acceleration)[0] * in.cycle_time * (1 + 1e-9) - 1e-12) << c;
+      v_prev = out.new_velocity[0];
+    }
+    EXPECT_EQ(r, Result::Finished);
+    EXPECT_NEAR(cycles * in.cycle_time, T, 2 * in.cycle_time) << "case " << c;
+    EXPECT_NEAR(out.new_position[0], in.target_position[0], 1e-8);
+    EXPECT_NEAR(out.new_velocity[0], in.target_velocity[0], 1e-8);
+    EXPECT_NEAR(out.new_velocity[1], in.target_velocity[1], 1e-8);
+    EXPECT_NEAR(out.new_position[2], in.target_position[2], 1e-8);
+  }
 }
 
 }  // namespace
