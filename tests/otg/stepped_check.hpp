@@ -45,6 +45,9 @@ inline SteppedReport check_stepped(const DofProblem& d, const Profile& pr, doubl
                                        std::isinf(l.a_min) ? 1.0 : -l.a_min});
   State x = d.current;
   double t = 0.0;
+  // The final position's tolerance is relative to the largest position met (as verify_otg.py
+  // has it): a motion that passes 1e4 m away carries that rounding into its end.
+  double p_scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
   for (std::size_t i = 0; i <= pr.size(); ++i) {
     if (const Step* s = pr.step_at(i)) {
       if (std::abs(s->a - x.a) > a_tol && !std::isinf(l.j_max)) r.fail("acceleration step");
@@ -77,9 +80,9 @@ inline SteppedReport check_stepped(const DofProblem& d, const Profile& pr, doubl
     }
     x = y;
     t += sg.duration;
+    p_scale = std::max(p_scale, std::abs(x.p));
   }
   if (!close_rel(t, T, 1e-12)) r.fail("duration " + std::to_string(t));
-  const double p_scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
   if (position && std::abs(x.p - d.target.p) > 1e-8 * p_scale) {
     r.fail("final position " + std::to_string(x.p));
   }
