@@ -13,6 +13,10 @@
    duration steady-otg reports for it is marked.
 3. otg_synchronization.png: three DOFs without synchronization (each its own minimum) and with
    time synchronization (all arrive together), from `steady-otg batch`.
+4. otg_second_order.png: one acceleration-limited DOF (max_jerk "inf") with a blocked interval
+   (v0 = vf = 5, dp = 24, |a| <= 1: feasible [4, 8] and [12, inf)), planned by `steady-otg
+   batch` at its minimum 4 s, at 8 s and, asked for at least 10 s, at 12 s: acceleration steps,
+   velocity and position.
 """
 import json
 import math
@@ -253,6 +257,62 @@ def figure_synchronization(steady_otg):
     plt.close(fig)
 
 
+def sample_stepped(state, segments, t_end, af, n=2000):
+    """Samples (t, p, v, a) of segments that may set a (and v) at their start (the contract's
+    3- and 4-element segments); after the last one the motion goes on with zero jerk at the
+    target acceleration af (the free step at the end)."""
+    ts, ps, vs, accs = [], [], [], []
+    for i in range(n + 1):
+        t = t_end * i / n
+        p, v, a = state
+        rest = t
+        for seg in segments:
+            if len(seg) >= 3:
+                a = seg[2]
+            if len(seg) >= 4:
+                v = seg[3]
+            if rest <= seg[0]:
+                p, v, a = integrate(p, v, a, seg[1], rest)
+                rest = None
+                break
+            p, v, a = integrate(p, v, a, seg[1], seg[0])
+            rest -= seg[0]
+        if rest is not None:
+            p, v, a = integrate(p, v, af, 0.0, rest)
+        ts.append(t), ps.append(p), vs.append(v), accs.append(a)
+    return ts, ps, vs, accs
+
+
+def figure_second_order(steady_otg):
+    base = {"current_position": [0.0], "current_velocity": [5.0], "current_acceleration": [0.0],
+            "target_position": [24.0], "target_velocity": [5.0], "target_acceleration": [0.0],
+            "max_velocity": [10.0], "max_acceleration": [1.0], "max_jerk": ["inf"]}
+    runs = batch(steady_otg, [dict(base, id="minimum"), dict(base, id="8 s", minimum_duration=8.0),
+                              dict(base, id="at least 10 s", minimum_duration=10.0)])
+    fig, axes = plt.subplots(3, 1, sharex=True, figsize=(8, 7), constrained_layout=True)
+    t_end = 13.0
+    for k, r in enumerate(runs):
+        segs = r["dofs"][0]["segments"]
+        ts, ps, vs, accs = sample_stepped((0.0, 5.0, 0.0), segs, t_end, 0.0)
+        label = f"{r['id']}: T = {r['duration']:.3g} s"
+        axes[0].plot(ts, accs, color=f"C{k}", label=label)
+        axes[1].plot(ts, vs, color=f"C{k}")
+        axes[2].plot(ts, ps, color=f"C{k}")
+        for ax in axes:
+            ax.axvline(r["duration"], color=f"C{k}", linestyle=":", linewidth=0.9)
+    axes[0].set_ylabel("acceleration [m/s²]")
+    axes[1].set_ylabel("velocity [m/s]")
+    axes[2].set_ylabel("position [m]")
+    axes[2].set_xlabel("time [s]")
+    axes[0].legend(loc="upper right", fontsize="small")
+    axes[0].set_title("unbounded jerk: v0 = vf = 5, dp = 24, |a| ≤ 1; (8 s, 12 s) is blocked",
+                      fontsize="medium")
+    for ax in axes:
+        ax.grid(True, alpha=0.25)
+    fig.savefig(os.path.join(OUT, "otg_second_order.png"), dpi=100)
+    plt.close(fig)
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -261,8 +321,10 @@ def main():
     figure_profile(steady_otg)
     edges, t_min = figure_feasible_durations(steady_otg)
     figure_synchronization(steady_otg)
+    figure_second_order(steady_otg)
     print(f"feasible-set edges of the example (0.01 s grid): {edges}; steady-otg minimum {t_min}")
-    print(f"wrote {OUT}/otg_profile.png, otg_feasible_durations.png, otg_synchronization.png")
+    print(f"wrote {OUT}/otg_profile.png, otg_feasible_durations.png, otg_synchronization.png, "
+          "otg_second_order.png")
 
 
 if __name__ == "__main__":

@@ -162,9 +162,10 @@ bool bounded_set(std::span<const DofProblem> problems, std::span<const Calculati
     if (!sets[k].synchronized || set.empty() || !has_zero_limit(problems[k])) continue;
     const double last = set[set.size() - 1].hi;
     if (last < HUGE_VAL) {
-      set_error(error, Result::ErrorZeroLimit, static_cast<int>(k), last,
-                "DOF %d: %s, it arrives only at %.17g s, and another DOF needs longer",
-                static_cast<int>(k), zero_limit_name(problems[k]), last);
+      set_error(
+          error, Result::ErrorZeroLimit, static_cast<int>(k), last,
+          "DOF %d: %s, it arrives only at %.17g s, and the synchronized duration must be longer",
+          static_cast<int>(k), zero_limit_name(problems[k]), last);
       return true;
     }
   }
