@@ -185,6 +185,25 @@ INSTANTIATE_TEST_SUITE_P(
                          "max_jerk": [null]})",
                       "max_jerk[0]"}));
 
+TEST(ParseProblem, UnboundedLimitsAsStrings) {
+  // "inf" in the max arrays, "-inf" in the min arrays: infinite doubles, for the library's
+  // validation to judge (other strings stay malformed).
+  const ParsedProblem parsed = parse_problem(
+      R"({"current_position": [0, 0], "max_velocity": [1, 1], "max_acceleration": [2, "inf"],
+          "min_acceleration": [-2, "-inf"], "max_jerk": ["inf", "inf"]})");
+  ASSERT_TRUE(parsed.input) << parsed.error;
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(parsed.input->max_jerk[0], inf);
+  EXPECT_EQ(parsed.input->max_acceleration[0], 2.0);
+  EXPECT_EQ(parsed.input->max_acceleration[1], inf);
+  EXPECT_EQ((*parsed.input->min_acceleration)[1], -inf);
+  const ParsedProblem bad = parse_problem(
+      R"({"current_position": [0], "max_velocity": [1], "max_acceleration": ["infinite"],
+          "max_jerk": [1]})");
+  EXPECT_FALSE(bad.input);
+  EXPECT_NE(bad.error.find("max_acceleration[0]"), std::string::npos) << bad.error;
+}
+
 TEST(ResultName, OkForTrajectoriesElseTheErrorName) {
   EXPECT_EQ(result_name(otg::Result::Working), "ok");
   EXPECT_EQ(result_name(otg::Result::Finished), "ok");
@@ -238,6 +257,24 @@ TEST(FormatResult, TrajectoryWithSegmentsPerDof) {
   EXPECT_EQ(j["dofs"][1]["segments"].size(), 1u);
   // The text itself carries 17 digits.
   EXPECT_NE(line.find("[0.10000000000000001,3]"), std::string::npos) << line;
+}
+
+TEST(FormatResult, StepsAsThreeAndFourElementSegments) {
+  // An acceleration step (a = 2 from the first segment's start), a velocity step (a = 0,
+  // v = 1.5 from the second's), a plain segment, and the free step at the end (not written).
+  DynamicTrajectory trajectory(1);
+  otg::Profile& p = trajectory.mutable_profiles()[0];
+  p.reset(otg::State{});
+  p.push_step({2.0, 0.0, false});
+  p.push(0.5, 0.0);
+  p.push_step({0.0, 1.5, true});
+  p.push(1.0, 0.0);
+  p.push(0.25, 0.0);
+  p.push_step({0.0, 0.0, true});
+  trajectory.set_duration(1.75);
+  const json j =
+      json::parse(format_result("s", otg::Result::Working, otg::ErrorInfo{}, trajectory));
+  EXPECT_EQ(j["dofs"][0]["segments"], json::parse("[[0.5, 0, 2], [1, 0, 0, 1.5], [0.25, 0]]"));
 }
 
 TEST(FormatResult, ErrorHasNameAndMessageOnly) {
