@@ -672,6 +672,7 @@ constexpr TestSpec kSevenDofs{"SevenDofs", 0.10, 7000007};
 constexpr TestSpec kRunTime{"RunTimeDofs", 0.10, 9000009};
 constexpr TestSpec kCollinear{"PhaseCollinear", 0.05, 5000005};
 constexpr TestSpec kFar{"FarOutside", 0.02, 8000008};
+constexpr TestSpec kEdge{"EdgeStates", 0.02, 1700017};
 
 std::uint64_t share(const TestSpec& spec) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(g_config.count * spec.share));
@@ -679,7 +680,9 @@ std::uint64_t share(const TestSpec& spec) {
 
 /// Runs count cases of a test over the configured threads. make(rng, index, case) draws the
 /// case; Planner type fixed per test (N), run-time tests pick a planner per DOF count.
-template <class MakeCase, class Check>
+const Case& as_case(const Case& c) { return c; }
+
+template <class C = Case, class MakeCase, class Check>
 void run(const TestSpec& spec, MakeCase make, Check check_one) {
   const std::uint64_t count = share(spec);
   const std::uint64_t seed = spec.seed + g_config.seed;
@@ -689,14 +692,14 @@ void run(const TestSpec& spec, MakeCase make, Check check_one) {
   for (unsigned job = 0; job < jobs; ++job) {
     threads.emplace_back([&, job] {
       auto state = check_one.make_state();
-      Case c;
+      C c;
       Rng rng;
       for (std::uint64_t i = job; i < count; i += jobs) {
         rng.seed(case_seed(seed, i));
         make(rng, c);
         const std::string problems = check_one(state, c, i, tally);
         tally.cases.fetch_add(1);
-        if (!problems.empty()) tally.fail(c, seed, i, problems);
+        if (!problems.empty()) tally.fail(as_case(c), seed, i, problems);
       }
     });
   }
@@ -774,6 +777,312 @@ struct FarCheck : DynamicCheck {
   }
 };
 
+// ---------------------------------------------------------------------------------------
+// Edge states (issue 17): limits over seven decades each ([1e-3, 1e4]), current and target
+// states exactly at a bound or within rounding of it (one to a few ulps inside and outside,
+// 1e-12 relative), at the brake's and the arrival's edges (v -/+ a^2/2j on a bound), zero and
+// tiny velocities and accelerations, targets at the start or within 1e-15..1e-9 of it, targets
+// on the start's own arc of full jerk, and degenerate synchronization (exact copies of a DOF,
+// copies scaled by a power of two, which normalize to the very same problem, and copies in
+// other units). A target outside its bounds must give the error that names its DOF; a valid
+// case must give a trajectory the checker accepts. Independent bounds: a target on the
+// start's own arc (from a start inside the limits, the arc keeping them) is reached by that
+// arc, so the DOF's minimum is no longer than it; an exact copy has the same
+// minimum as its original.
+
+/// x moved by k ulps (k > 0 up, k < 0 down).
+double ulps(double x, int k) {
+  for (; k > 0; --k) x = std::nextafter(x, HUGE_VAL);
+  for (; k < 0; ++k) x = std::nextafter(x, -HUGE_VAL);
+  return x;
+}
+
+/// A value at, or within rounding of, b (on either side: the caller decides validity).
+double near_bound(Rng& rng, double b) {
+  const double x = uniform(rng, 0.0, 1.0);
+  if (x < 0.35) return b;
+  if (x < 0.75) return ulps(b, std::uniform_int_distribution<int>(-4, 4)(rng));
+  const double rel = chance(rng, 0.5) ? 1e-12 : log_uniform(rng, -15, -9);
+  return b * (1.0 + (chance(rng, 0.5) ? rel : -rel));
+}
+
+/// An acceleration of the edge menu within [lo, hi] (lo < 0 < hi) or, when outside is
+/// allowed, a rounding beyond them.
+double edge_acceleration(Rng& rng, double lo, double hi, bool outside) {
+  const double x = uniform(rng, 0.0, 1.0);
+  double a;
+  if (x < 0.25) {
+    a = 0.0;
+  } else if (x < 0.35) {
+    a = (chance(rng, 0.5) ? hi : lo) * log_uniform(rng, -16, -9);
+  } else if (x < 0.85) {
+    a = near_bound(rng, chance(rng, 0.5) ? hi : lo);
+  } else {
+    a = uniform(rng, lo, hi);
+  }
+  return outside ? a : std::clamp(a, lo, hi);
+}
+
+/// A velocity of the edge menu for acceleration a: 0, tiny, on or near a bound, on or near
+/// the edge where a ramp at full jerk from a ends on a bound (v + a|a|/2j: the brake's
+/// criterion for a current state, arrival reachability for a target, where the sign is
+/// reversed), or inside.
+double edge_velocity(Rng& rng, const Limits& l, double a, bool target) {
+  const double h = a * a / (2 * l.j_max);
+  const double x = uniform(rng, 0.0, 1.0);
+  if (x < 0.2) return 0.0;
+  if (x < 0.3) return (chance(rng, 0.5) ? l.v_max : l.v_min) * log_uniform(rng, -16, -9);
+  if (x < 0.55) return near_bound(rng, chance(rng, 0.5) ? l.v_max : l.v_min);
+  if (x < 0.85) {
+    // current: a > 0 heads for v_max (v_max - h), a < 0 for v_min; target: arriving with
+    // af < 0 came from v + h (so vf = v_max - h), af > 0 from v - h (vf = v_min + h).
+    const bool up = target ? a < 0 : a > 0;
+    return near_bound(rng, up ? l.v_max - h : l.v_min + h);
+  }
+  return uniform(rng, l.v_min, l.v_max);
+}
+
+enum class Validity { Valid, OutsideLimits, Unreachable };
+
+/// The documented validation of a target (problem.cpp, docs/otg.md "Errors"): vf and af
+/// inside their bounds exactly; the arrival velocity vf -/+ af^2/2j within the velocity
+/// bounds up to 1e-12 relative of vf (floored at 1).
+Validity target_validity(const DofProblem& d) {
+  const Limits& l = d.limits;
+  const bool position = d.interface == Interface::Position;
+  if (position && (d.target.v > l.v_max || d.target.v < l.v_min)) return Validity::OutsideLimits;
+  if (d.target.a > l.a_max || d.target.a < l.a_min) return Validity::OutsideLimits;
+  if (!position) return Validity::Valid;
+  const double h = d.target.a * d.target.a / (2 * l.j_max);
+  const double tol = 1e-12 * std::max(1.0, std::abs(d.target.v));
+  if ((d.target.a < 0 && d.target.v + h > l.v_max + tol) ||
+      (d.target.a > 0 && d.target.v - h < l.v_min - tol)) {
+    return Validity::Unreachable;
+  }
+  return Validity::Valid;
+}
+
+struct EdgeCase {
+  Case c;
+  std::vector<double> arc;  // per DOF: the duration of its own arc to the target, or NaN
+  std::vector<int> copy_of;  // per DOF: the DOF it is an exact copy of, or -1
+  int invalid_dof = -1;      // the first DOF whose target is invalid (in validation order)
+  Result expected = Result::Working;
+};
+
+/// One edge DOF, position or velocity interface.
+void edge_dof(Rng& rng, DofProblem& d, double& arc, bool allow_invalid) {
+  Limits& l = d.limits;
+  l.v_max = log_uniform(rng, -3, 4);
+  l.a_max = log_uniform(rng, -3, 4);
+  l.j_max = log_uniform(rng, -3, 4);
+  const bool asymmetric = chance(rng, 0.3);
+  l.v_min = asymmetric ? -l.v_max * log_uniform(rng, -1, 1) : -l.v_max;
+  l.a_min = asymmetric ? -l.a_max * log_uniform(rng, -1, 1) : -l.a_max;
+  const bool position = d.interface == Interface::Position;
+  const double t_unit = l.a_max / l.j_max, p_scale = l.v_max * t_unit;
+  arc = NAN;
+
+  // Current state: may lie outside the limits (by rounding or more: a brake).
+  State& s = d.current;
+  s.a = edge_acceleration(rng, l.a_min, l.a_max, true);
+  s.v = position ? edge_velocity(rng, l, s.a, false)
+                 : (chance(rng, 0.5) ? 0.0 : normal(rng, 2.0) * l.a_max * t_unit);
+  s.p = chance(rng, 0.2) ? 0.0 : normal(rng, 3.0) * p_scale * (chance(rng, 0.2) ? 1e3 : 1.0);
+
+  State& f = d.target;
+  const double x = uniform(rng, 0.0, 1.0);
+  if (x < 0.3) {
+    // At the start, or next to it.
+    f = s;
+    auto nudge = [&](double& y, double scale) {
+      const double u = uniform(rng, 0.0, 1.0);
+      if (u < 0.3) return;
+      if (u < 0.6) {
+        y = ulps(y, std::uniform_int_distribution<int>(-3, 3)(rng));
+      } else {
+        const double rel = log_uniform(rng, -15, -9);
+        y += (chance(rng, 0.5) ? rel : -rel) * std::max(std::abs(y), scale);
+      }
+    };
+    nudge(f.p, p_scale);
+    if (chance(rng, 0.5)) nudge(f.v, l.v_max);
+    if (chance(rng, 0.5)) nudge(f.a, l.a_max);
+  } else if (x < 0.5) {
+    // On the start's own arc of full jerk, reached after t (short or long).
+    const double jerk = chance(rng, 0.5) ? l.j_max : -l.j_max;
+    const double t = t_unit * (chance(rng, 0.5) ? log_uniform(rng, -9, -2) : uniform(rng, 0.0, 2.0));
+    f = integrate(s, jerk, t);
+    arc = t;
+    // The arc bounds the minimum when it is itself a motion within the limits: from a start
+    // inside them (no brake), its acceleration and velocity within the bounds throughout.
+    CheckOptions tight;
+    tight.limit_tol = 0.0;
+    tight.limit_floor = 0.0;
+    bool keeps = inside_limits(d, s.v, s.a, tight) && f.a <= l.a_max && f.a >= l.a_min;
+    if (keeps && position) {
+      double lo = std::min(s.v, f.v), hi = std::max(s.v, f.v);
+      const double tc = -s.a / jerk;
+      if (tc > 0 && tc < t) {
+        const double vc = s.v - s.a * s.a / (2 * jerk);
+        lo = std::min(lo, vc), hi = std::max(hi, vc);
+      }
+      keeps = lo >= l.v_min && hi <= l.v_max;
+    }
+    // (And when the target's rounding is far below the solver's precision: a target far
+    // from zero, near its start, is stored 1e-16 of |p| off the arc, and near the fastest
+    // velocity change that can take a duration off by the cube root of it.)
+    const double dp = std::abs(f.p - s.p);
+    if (!keeps || !(std::max(std::abs(s.p), std::abs(f.p)) <= 1e6 * dp)) arc = NAN;
+  } else {
+    f.a = edge_acceleration(rng, l.a_min, l.a_max, false);
+    if (position) {
+      const double reach = std::sqrt(l.j_max * (l.v_max - l.v_min) / 2.0);
+      f.a = std::clamp(f.a, -reach, reach);
+    }
+    f.v = position ? edge_velocity(rng, l, f.a, true)
+                   : (chance(rng, 0.5) ? 0.0 : normal(rng, 2.0) * l.a_max * t_unit);
+    f.p = chance(rng, 0.3) ? s.p : s.p + normal(rng, 3.0) * p_scale;
+  }
+  // Targets outside their bounds: kept only when invalid cases are wanted, else pulled in
+  // (to the bound itself, or a few ulps inside).
+  const State drawn = f;
+  if (!allow_invalid || chance(rng, 0.5)) {
+    f.a = std::clamp(f.a, l.a_min, l.a_max);
+    if (position) {
+      f.v = std::clamp(f.v, l.v_min, l.v_max);
+      const double h = f.a * f.a / (2 * l.j_max);
+      if (target_validity(d) == Validity::Unreachable) {
+        f.v = f.a < 0 ? l.v_max - h : l.v_min + h;
+        if (f.v > l.v_max || f.v < l.v_min || target_validity(d) != Validity::Valid) {
+          f = {f.p, 0.0, 0.0};
+        }
+      }
+    }
+    if (target_validity(d) != Validity::Valid) f = {f.p, 0.0, 0.0};
+  }
+  const bool moved = f.p != drawn.p || f.v != drawn.v || f.a != drawn.a;
+  if (moved || target_validity(d) != Validity::Valid) arc = NAN;
+}
+
+/// Copies of DOF m into DOF k: exact, scaled in length by a power of two (the same problem
+/// in normalized units), or in other units (length and time scaled by random factors).
+void copy_dof(Rng& rng, const DofProblem& m, DofProblem& d, bool& exact_copy) {
+  const bool enabled = d.enabled;
+  d = m;
+  d.enabled = enabled;
+  const double x = uniform(rng, 0.0, 1.0);
+  // (A power-of-two copy is the same normalized problem, but the precision promised is
+  // floored at one SI unit: a target within it of the start may differ in its minimum.)
+  exact_copy = x < 0.4;
+  if (x < 0.4) return;
+  const double L = x < 0.7 ? std::ldexp(1.0, std::uniform_int_distribution<int>(-6, 6)(rng))
+                           : log_uniform(rng, -1, 1);
+  const double s = x < 0.7 ? 1.0 : log_uniform(rng, -0.5, 0.5);
+  scale_dof(d, L, s);
+  if (x >= 0.7) clamp_target(d);
+}
+
+void edge_case(Rng& rng, std::size_t n, EdgeCase& e) {
+  Case& c = e.c;
+  c.problems.assign(n, DofProblem{});
+  c.collinear = false;
+  c.magnitude = Magnitude::Extreme;
+  const double s = uniform(rng, 0.0, 1.0);
+  c.sync = s < 0.45 ? Synchronization::Time : s < 0.75 ? Synchronization::Phase
+                                                      : Synchronization::None;
+  const double i = uniform(rng, 0.0, 1.0);
+  const int interface_mode = i < 0.6 ? 0 : (i < 0.8 || n == 1) ? 1 : 2;
+  e.arc.assign(n, NAN);
+  e.copy_of.assign(n, -1);
+  const bool allow_invalid = chance(rng, 0.1);
+  for (std::size_t k = 0; k < n; ++k) {
+    DofProblem& d = c.problems[k];
+    d.interface = interface_mode == 0   ? Interface::Position
+                  : interface_mode == 1 ? Interface::Velocity
+                                        : (chance(rng, 0.5) ? Interface::Position
+                                                            : Interface::Velocity);
+    d.enabled = n == 1 || !chance(rng, 0.1);
+    if (k > 0 && chance(rng, 0.3)) {
+      const std::size_t m = std::uniform_int_distribution<std::size_t>(0, k - 1)(rng);
+      bool exact = false;
+      copy_dof(rng, c.problems[m], d, exact);
+      if (exact) e.copy_of[k] = static_cast<int>(m);
+      e.arc[k] = exact ? e.arc[m] : NAN;
+      if (duration_estimate(d) < 1e5) continue;
+      e.copy_of[k] = -1;
+    }
+    for (int attempt = 0;; ++attempt) {
+      edge_dof(rng, d, e.arc[k], allow_invalid);
+      if (duration_estimate(d) < 1e5 || attempt > 50) break;
+    }
+  }
+  e.invalid_dof = -1;
+  e.expected = Result::Working;
+  for (std::size_t k = 0; k < n && e.invalid_dof < 0; ++k) {
+    const Validity v = target_validity(c.problems[k]);
+    if (v == Validity::Valid) continue;
+    e.invalid_dof = static_cast<int>(k);
+    e.expected = v == Validity::OutsideLimits ? Result::ErrorTargetOutsideLimits
+                                              : Result::ErrorTargetUnreachable;
+  }
+  c.category = std::string("edge/") +
+               (e.invalid_dof >= 0       ? "invalid"
+                : interface_mode == 0   ? "position"
+                : interface_mode == 1   ? "velocity"
+                                        : "mixed") +
+               "/" +
+               (c.sync == Synchronization::Time    ? "time"
+                : c.sync == Synchronization::Phase ? "phase"
+                                                   : "none") +
+               (n > 1 ? "/multi" : "/one");
+}
+
+/// check_case for edge cases, with the expected error of an invalid target and the
+/// independent bounds of arcs and copies.
+struct EdgeCheck : DynamicCheck {
+  std::string operator()(State& s, EdgeCase& e, std::uint64_t i, Tally& t) const {
+    const Case& c = e.c;
+    Planner<kDynamicDofs>& planner = s.planners[c.problems.size()];
+    if (e.invalid_dof >= 0) {
+      const Result r = planner.plan(c);
+      const ErrorInfo& error = planner.generator.error();
+      if (r == e.expected && error.dof == e.invalid_dof) return "";
+      return std::string("  expected ") + to_string(e.expected) + " for DOF " +
+             std::to_string(e.invalid_dof) + ", got " + to_string(r) + " (DOF " +
+             std::to_string(error.dof) + "): " + error.message + "\n";
+    }
+    std::string problems = check_case<kDynamicDofs>(c, planner, i, t);
+    if (!problems.empty()) return problems;
+    const Trajectory<kDynamicDofs>& trajectory = planner.trajectory;
+    char buffer[200];
+    for (std::size_t k = 0; k < c.problems.size(); ++k) {
+      if (!c.problems[k].enabled) continue;
+      const double minimum = trajectory.minimum_duration(k);
+      if (!std::isnan(e.arc[k]) && !(minimum <= e.arc[k] * (1 + 1e-9) + 1e-12)) {
+        std::snprintf(buffer, sizeof buffer,
+                      "  DOF %zu: minimum duration %.17g, but its own arc reaches the target "
+                      "after %.17g\n",
+                      k, minimum, e.arc[k]);
+        problems += buffer;
+      }
+      const int m = e.copy_of[k];
+      if (m >= 0 && c.problems[static_cast<std::size_t>(m)].enabled) {
+        const double original = trajectory.minimum_duration(static_cast<std::size_t>(m));
+        if (!(std::abs(minimum - original) <= 1e-12 * std::max(1.0, original))) {
+          std::snprintf(buffer, sizeof buffer,
+                        "  DOF %zu: minimum duration %.17g, its original DOF %d's %.17g\n", k,
+                        minimum, m, original);
+          problems += buffer;
+        }
+      }
+    }
+    return problems;
+  }
+};
+
+const Case& as_case(const EdgeCase& e) { return e.c; }
+
 template <std::size_t N>
 void run_fixed(const TestSpec& spec) {
   run(
@@ -806,6 +1115,15 @@ TEST(Property, PhaseCollinear) {
 TEST(Property, FarOutside) {
   run(
       kFar, [](Rng& rng, Case& c) { far_case(rng, chance(rng, 0.5) ? 1 : 6, c); }, FarCheck{});
+}
+
+TEST(Property, EdgeStates) {
+  run<EdgeCase>(
+      kEdge,
+      [](Rng& rng, EdgeCase& e) {
+        edge_case(rng, std::uniform_int_distribution<std::size_t>(1, 7)(rng), e);
+      },
+      EdgeCheck{});
 }
 
 TEST(Property, Regressions) {
