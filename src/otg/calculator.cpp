@@ -64,24 +64,60 @@ Normalized normalize(const DofProblem& d) noexcept {
   return n;
 }
 
+// The bounds the solvers get: the DOF's own, widened to contain exactly what lies inside
+// them only up to a rounding. The brake hands on a state inside the limits up to 1e-12 of
+// their scales (brake.cpp, inside_limits), and validation accepts a target whose arrival
+// needs a velocity up to 1e-12 of vf beyond the band (problem.cpp). The solvers' own
+// tolerances are of other kinds (durations, roots of 1e-12 in the acceleration), and such a
+// start or target a rounding outside their box left a family, or a whole feasible interval,
+// without a profile. Widened by at most those roundings, far inside the checks' 1e-9.
+struct SolverBounds {
+  double v_hi, v_lo, a_hi, a_lo;
+};
+
+SolverBounds solver_bounds(const Normalized& n, const State& s) noexcept {
+  const detail::BrakeBounds& b = n.bounds;
+  SolverBounds w{b.v_hi, b.v_lo, b.a_hi, b.a_lo};
+  constexpr double kTolA = 1e-12;  // the brake's, in these units
+  if (s.a > w.a_hi && s.a <= w.a_hi + kTolA) w.a_hi = s.a;
+  if (s.a < w.a_lo && s.a >= w.a_lo - kTolA) w.a_lo = s.a;
+  if (!n.position) return w;
+  // The velocity reached when a is brought to zero at full jerk (kJ = 1 here).
+  const double tol_v =
+      1e-12 * std::max({b.v_floor, std::abs(s.v), std::abs(b.v_hi), std::abs(b.v_lo)});
+  const double up = s.a > 0.0 ? s.v + 0.5 * s.a * s.a : s.v;
+  const double down = s.a < 0.0 ? s.v - 0.5 * s.a * s.a : s.v;
+  if (up > w.v_hi && up <= w.v_hi + tol_v) w.v_hi = up;
+  if (down < w.v_lo && down >= w.v_lo - tol_v) w.v_lo = down;
+  // The velocity the target is arrived at from (vf + af |af| / 2), as validate() accepts it.
+  const double tol_f =
+      1e-11 * std::max({b.v_floor, std::abs(n.vf), std::abs(b.v_hi), std::abs(b.v_lo)});
+  const double need = n.vf + 0.5 * n.af * std::abs(n.af);
+  if (n.af < 0.0 && need > w.v_hi && need <= w.v_hi + tol_f) w.v_hi = need;
+  if (n.af > 0.0 && need < w.v_lo && need >= w.v_lo - tol_f) w.v_lo = need;
+  return w;
+}
+
 detail::PositionCase position_case(const Normalized& n, const Brake& b) noexcept {
   const State& s = b.end;
+  const SolverBounds w = solver_bounds(n, s);
   return {s.v,
           s.a,
           (n.dp - s.p) - b.end_p_low,
           n.vf,
           n.af,
-          n.bounds.v_hi,
-          n.bounds.v_lo,
-          n.bounds.a_hi,
-          n.bounds.a_lo,
+          w.v_hi,
+          w.v_lo,
+          w.a_hi,
+          w.a_lo,
           1.0 / n.p_unit,
           1.0 / n.v_unit,
           1e-6 / n.t_unit};
 }
 
 detail::VelocityCase velocity_case(const Normalized& n, const State& s) noexcept {
-  return {s.v, s.a, n.vf, n.af, n.bounds.a_hi, n.bounds.a_lo, 1.0 / n.v_unit};
+  const SolverBounds w = solver_bounds(n, s);
+  return {s.v, s.a, n.vf, n.af, w.a_hi, w.a_lo, 1.0 / n.v_unit};
 }
 
 // The brake's criterion for the velocity (v + a|a|/2j beyond the band) assumes the motion

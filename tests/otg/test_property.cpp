@@ -864,7 +864,7 @@ Validity target_validity(const DofProblem& d) {
 
 struct EdgeCase {
   Case c;
-  std::vector<double> arc;  // per DOF: the duration of its own arc to the target, or NaN
+  std::vector<double> arc;   // per DOF: the duration of its own arc to the target, or NaN
   std::vector<int> copy_of;  // per DOF: the DOF it is an exact copy of, or -1
   int invalid_dof = -1;      // the first DOF whose target is invalid (in validation order)
   Result expected = Result::Working;
@@ -911,7 +911,8 @@ void edge_dof(Rng& rng, DofProblem& d, double& arc, bool allow_invalid) {
   } else if (x < 0.5) {
     // On the start's own arc of full jerk, reached after t (short or long).
     const double jerk = chance(rng, 0.5) ? l.j_max : -l.j_max;
-    const double t = t_unit * (chance(rng, 0.5) ? log_uniform(rng, -9, -2) : uniform(rng, 0.0, 2.0));
+    const double t =
+        t_unit * (chance(rng, 0.5) ? log_uniform(rng, -9, -2) : uniform(rng, 0.0, 2.0));
     f = integrate(s, jerk, t);
     arc = t;
     // The arc bounds the minimum when it is itself a motion within the limits: from a start
@@ -989,8 +990,9 @@ void edge_case(Rng& rng, std::size_t n, EdgeCase& e) {
   c.collinear = false;
   c.magnitude = Magnitude::Extreme;
   const double s = uniform(rng, 0.0, 1.0);
-  c.sync = s < 0.45 ? Synchronization::Time : s < 0.75 ? Synchronization::Phase
-                                                      : Synchronization::None;
+  c.sync = s < 0.45   ? Synchronization::Time
+           : s < 0.75 ? Synchronization::Phase
+                      : Synchronization::None;
   const double i = uniform(rng, 0.0, 1.0);
   const int interface_mode = i < 0.6 ? 0 : (i < 0.8 || n == 1) ? 1 : 2;
   e.arc.assign(n, NAN);
@@ -998,10 +1000,10 @@ void edge_case(Rng& rng, std::size_t n, EdgeCase& e) {
   const bool allow_invalid = chance(rng, 0.1);
   for (std::size_t k = 0; k < n; ++k) {
     DofProblem& d = c.problems[k];
-    d.interface = interface_mode == 0   ? Interface::Position
-                  : interface_mode == 1 ? Interface::Velocity
-                                        : (chance(rng, 0.5) ? Interface::Position
-                                                            : Interface::Velocity);
+    d.interface = interface_mode == 0 ? Interface::Position
+                  : interface_mode == 1
+                      ? Interface::Velocity
+                      : (chance(rng, 0.5) ? Interface::Position : Interface::Velocity);
     d.enabled = n == 1 || !chance(rng, 0.1);
     if (k > 0 && chance(rng, 0.3)) {
       const std::size_t m = std::uniform_int_distribution<std::size_t>(0, k - 1)(rng);
@@ -1027,10 +1029,10 @@ void edge_case(Rng& rng, std::size_t n, EdgeCase& e) {
                                               : Result::ErrorTargetUnreachable;
   }
   c.category = std::string("edge/") +
-               (e.invalid_dof >= 0       ? "invalid"
-                : interface_mode == 0   ? "position"
-                : interface_mode == 1   ? "velocity"
-                                        : "mixed") +
+               (e.invalid_dof >= 0    ? "invalid"
+                : interface_mode == 0 ? "position"
+                : interface_mode == 1 ? "velocity"
+                                      : "mixed") +
                "/" +
                (c.sync == Synchronization::Time    ? "time"
                 : c.sync == Synchronization::Phase ? "phase"
