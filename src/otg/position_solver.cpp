@@ -78,13 +78,16 @@ Box box_for(const PositionCase& c, const Tolerances& tol) noexcept {
 }
 
 // The end of s from the case's start, integrated segment after segment without checks;
-// p_max: the largest |position| at a segment's end.
+// p_max: the largest |position| it passes through (segment ends and turning points).
 State integrate_plain(const PositionCase& c, const Segments& s, double& p_max) noexcept {
   State x{0.0, c.v0, c.a0};
   p_max = 0.0;
   for (int i = 0; i < s.n; ++i) {
-    x = advance(x, s.s[i]);
-    p_max = std::max(p_max, std::abs(x.p));
+    const State y = advance(x, s.s[i]);
+    double lo, hi;
+    velocity_range_of(x, y, s.s[i], lo, hi);
+    p_max = std::max({p_max, std::abs(y.p), turning_p(x, s.s[i], lo, hi)});
+    x = y;
   }
   return x;
 }

@@ -43,6 +43,44 @@ inline State advance(State x, const Segment& sg) noexcept {
   return integrate(x, sg.jerk, sg.duration);
 }
 
+/// The range [lo, hi] of the velocity over a segment from x that ends at y.
+inline void velocity_range_of(const State& x, const State& y, const Segment& sg, double& lo,
+                              double& hi) noexcept {
+  lo = std::min(x.v, y.v), hi = std::max(x.v, y.v);
+  if (sg.jerk != 0.0) {
+    const double tc = -x.a / sg.jerk;
+    if (tc > 0.0 && tc < sg.duration) {
+      const double vc = x.v - x.a * x.a / (2.0 * sg.jerk);
+      lo = std::min(lo, vc);
+      hi = std::max(hi, vc);
+    }
+  }
+}
+
+/// The largest |position| inside a segment from x that ends at y, where the velocity passes
+/// through zero (lo < 0 < hi: the velocity's range over the segment): a reversal of 1e7
+/// velocity units turns 1e14 units out and back within one plateau, and a tolerance scaled
+/// by the segment ends alone (1e7) judged that motion's rounding (1e-16 of 1e14) a miss.
+inline double turning_p(const State& x, const Segment& sg, double lo, double hi) noexcept {
+  if (!(lo < 0.0 && hi > 0.0)) return 0.0;
+  const double v = x.v, a = x.a, j = sg.jerk, T = sg.duration;
+  double out = 0.0;
+  auto at = [&](double t) {
+    if (t > 0.0 && t < T)
+      out = std::max(out, std::abs(x.p + t * (v + t * (0.5 * a + t * j / 6.0))));
+  };
+  if (j == 0.0) {
+    if (a != 0.0) at(-v / a);
+    return out;
+  }
+  const double disc = a * a - 2.0 * j * v;  // v + a t + j t^2 / 2 = 0
+  if (!(disc >= 0.0)) return out;
+  const double q = -(a + std::copysign(std::sqrt(disc), a));
+  at(q / j);
+  if (q != 0.0) at(2.0 * v / q);
+  return out;
+}
+
 /// Bounds a profile must respect, with their tolerances (each velocity bound its own: a
 /// tolerance of the larger one would let the smaller one be broken by more than its
 /// precision when they differ by orders of magnitude).
@@ -69,15 +107,8 @@ inline bool integrate_checked(Segments& segs, const State& start, const Box& box
     if (sg.duration < 0.0) sg.duration = 0.0;
     const State y = advance(x, sg);
     if (y.a > box.a_hi + box.tol_a || y.a < box.a_lo - box.tol_a) return false;
-    double lo = std::min(x.v, y.v), hi = std::max(x.v, y.v);
-    if (sg.jerk != 0.0) {
-      const double tc = -x.a / sg.jerk;
-      if (tc > 0.0 && tc < sg.duration) {
-        const double vc = x.v - x.a * x.a / (2.0 * sg.jerk);
-        lo = std::min(lo, vc);
-        hi = std::max(hi, vc);
-      }
-    }
+    double lo, hi;
+    velocity_range_of(x, y, sg, lo, hi);
     if (!entered) {
       // Entering from below (or above) must end inside and not cross to the far side.
       if (x.v < box.v_lo && hi >= box.v_lo - box.tol_v_lo) {
@@ -90,6 +121,7 @@ inline bool integrate_checked(Segments& segs, const State& start, const Box& box
     } else if (box.check_velocity) {
       if (hi > box.v_hi + box.tol_v_hi || lo < box.v_lo - box.tol_v_lo) return false;
     }
+    if (p_scale) p_max = std::max(p_max, turning_p(x, sg, lo, hi));
     x = y;
     p_max = std::max(p_max, std::abs(x.p));
   }
