@@ -621,9 +621,26 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
 // the end of its interval and goes on with the target's acceleration (zero jerk) for the
 // rest: it arrives at most that much early, and its final position and velocity move by
 // the target's velocity and acceleration times the difference.
+//
+// Only as early as that keeps the final state within a tenth of the precision promised
+// (early_allowance): a target with a large acceleration drifts away from the DOF at once
+// (af = -2016 m/s^2 held for 1e-11 s moved the final velocity by 2e-8 m/s), while a target
+// at rest may be arrived at as early as the tolerance allows (the hold keeps it exactly).
+double early_allowance(const DofProblem& d) noexcept {
+  const double af = std::abs(d.target.a), vf = std::abs(d.target.v);
+  const double prec_v = 1e-9 * std::max(1.0, vf);
+  double dt = af > 0.0 ? prec_v / af : HUGE_VAL;
+  if (d.interface == Interface::Position) {
+    const double prec_p = 1e-9 * std::max({1.0, std::abs(d.target.p), std::abs(d.current.p)});
+    if (vf > 0.0) dt = std::min(dt, prec_p / vf);
+    if (af > 0.0) dt = std::min(dt, std::sqrt(2.0 * prec_p / af));
+  }
+  return dt;
+}
+
 Result step2_early(const DofProblem& d, int k, double T, CalculationScratch& set,
                    Profile& profile) noexcept {
-  const double tol = 2e-7 * std::max(1.0, T);
+  const double tol = std::min(2e-7 * std::max(1.0, T), early_allowance(d));
   for (std::size_t i = set.size(); i-- > 0;) {
     const double end = set[i].hi;
     if (!(end < T) || T - end > tol) continue;
@@ -959,6 +976,7 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
   std::size_t enabled = 0, synchronized_count = 0;
   for (std::size_t k = 0; k < n; ++k) {
     scratch[k].synchronized = problems[k].enabled && is_synchronized(options.of(k), problems[k]);
+    scratch[k].early = scratch[k].synchronized ? early_allowance(problems[k]) : HUGE_VAL;
     enabled += problems[k].enabled ? 1 : 0;
     synchronized_count += scratch[k].synchronized ? 1 : 0;
   }

@@ -55,10 +55,20 @@ namespace {
 // begins.
 constexpr double kRelTol = 1e-7;
 
+// Past the end of an interval only as far as the DOF may arrive early (CalculationScratch::
+// early): a target with a large acceleration drifts off at once.
+bool contains_continuous(const CalculationScratch& s, double t) noexcept {
+  const double tol = kRelTol * std::max(1.0, t), late = std::min(tol, s.early);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (t >= s[i].lo - tol && t <= s[i].hi + late) return true;
+  }
+  return false;
+}
+
 double continuous_duration(std::span<const CalculationScratch> sets, double lower) noexcept {
   auto feasible_everywhere = [&](double t) {
     for (const CalculationScratch& s : sets) {
-      if (s.synchronized && !s.contains(t, kRelTol)) return false;
+      if (s.synchronized && !contains_continuous(s, t)) return false;
     }
     return true;
   };
@@ -100,7 +110,7 @@ double multiple_at_or_above(double t, double cycle) noexcept {
 // start within the tolerance as above. Instead a multiple counts for a DOF only when it lies
 // in one of its intervals from the interval's start on (less the multiple's own rounding
 // tolerance, 1e-11 relative); past an interval's end the continuous tolerance holds (step 2
-// arrives at the end, that little early).
+// arrives at the end, that little early, as far as the DOF's allowance goes).
 //
 // The smallest feasible multiple m is the multiple at or above one of the candidates (the
 // lower bound, or an interval start above it): the DOFs' intervals that contain m start at or
@@ -109,7 +119,8 @@ double multiple_at_or_above(double t, double cycle) noexcept {
 double discrete_duration(std::span<const CalculationScratch> sets, double lower,
                          double cycle) noexcept {
   auto contains = [](const CalculationScratch& s, double t) {
-    const double tol_lo = 1e-11 * std::max(1.0, t), tol_hi = kRelTol * std::max(1.0, t);
+    const double tol_lo = 1e-11 * std::max(1.0, t);
+    const double tol_hi = std::min(kRelTol * std::max(1.0, t), s.early);
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (t >= s[i].lo - tol_lo && t <= s[i].hi + tol_hi) return true;
     }

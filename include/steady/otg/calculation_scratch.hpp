@@ -5,6 +5,7 @@
 // versions. The public result of step 1 is FeasibleDurations (feasible_durations()).
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -67,6 +68,9 @@ struct CalculationScratch : FeasibleDurations {
   detail::MinimumProfile minimum_profile;
   detail::BrakeNote brake_note;
   bool synchronized{true};  // the DOF is enabled and arrives at the common duration
+  // How far past the end of one of its intervals the DOF may be asked to arrive [s]: it
+  // arrives at the end and holds the target's acceleration, within the precision promised.
+  double early{HUGE_VAL};
 };
 
 }  // namespace steady::otg
