@@ -112,12 +112,13 @@ detail::PositionCase position_case(const Normalized& n, const Brake& b) noexcept
           w.a_lo,
           1.0 / n.p_unit,
           1.0 / n.v_unit,
-          1e-6 / n.t_unit};
+          1e-6 / n.t_unit,
+          1.0 / n.a_unit};
 }
 
 detail::VelocityCase velocity_case(const Normalized& n, const State& s) noexcept {
   const SolverBounds w = solver_bounds(n, s);
-  return {s.v, s.a, n.vf, n.af, w.a_hi, w.a_lo, 1.0 / n.v_unit};
+  return {s.v, s.a, n.vf, n.af, w.a_hi, w.a_lo, 1.0 / n.v_unit, 1.0 / n.a_unit};
 }
 
 // The brake's criterion for the velocity (v + a|a|/2j beyond the band) assumes the motion

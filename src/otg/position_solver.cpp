@@ -14,8 +14,8 @@ namespace steady::otg::detail {
 namespace {
 
 PositionCase mirrored(const PositionCase& c) noexcept {
-  return {-c.v0,   -c.a0,   -c.dp,   -c.vf,     -c.af,     -c.v_lo,
-          -c.v_hi, -c.a_lo, -c.a_hi, c.p_floor, c.v_floor, c.t_floor};
+  return {-c.v0,   -c.a0,   -c.dp,     -c.vf,     -c.af,     -c.v_lo,  -c.v_hi,
+          -c.a_lo, -c.a_hi, c.p_floor, c.v_floor, c.t_floor, c.a_floor};
 }
 
 // Tolerances relative to the magnitudes the motion of duration T passes through, floored
@@ -319,10 +319,10 @@ struct Cruise {
 
 // The two velocity changes of the cruise family.
 VelocityCase first_half(const PositionCase& c) noexcept {
-  return {c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.v_floor};
+  return {c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.v_floor, c.a_floor};
 }
 VelocityCase second_half(const PositionCase& c) noexcept {
-  return {c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor};
+  return {c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor};
 }
 
 // Their durations (HUGE_VAL: none) and which extremal each is: enough to tell whether a
@@ -697,7 +697,7 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
     double p_end;
     consider(s, p_end);
   }
-  const VelocityCase vc{c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor};
+  const VelocityCase vc{c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor};
   // A boundary T of the velocity change's feasible set: far from a duration asked for?
   auto off_hint = [&](double T) {
     return T_hint >= 0.0 && std::abs(T - T_hint) > 2e-7 * std::max(T, 1e6 * c.t_floor);
@@ -881,7 +881,7 @@ double rest_to_rest(double D, double v) noexcept {
 
 double position_estimate(const PositionCase& c) noexcept {
   Segments fastest;
-  if (!velocity_fastest({c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor}, fastest)) {
+  if (!velocity_fastest({c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor}, fastest)) {
     return HUGE_VAL;
   }
   State x{0.0, c.v0, c.a0};
@@ -938,9 +938,13 @@ bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode m
     }
   }
   for (int e = 0; e < changes.n; ++e) cand[n++] = changes.t[e];
+  // Already at the target, within rounding: the acceleration's relative to its own
+  // magnitude, floored at one SI unit (not at the larger bound: 1e-11 of 1e4 m/s^2 accepted
+  // a start at a = 0 for a target at 5.7e-9 m/s^2). A start further off is the start's own
+  // arc of |af - a0| / j (a unique change, above), which ends at af.
   if (std::abs(c.dp) <= p_tolerance(c, 0.0) &&
       std::abs(c.v0 - c.vf) <= tolerances(c, 0.0).v_final &&
-      std::abs(c.a0 - c.af) <= tolerances(c, 0.0).a) {
+      std::abs(c.a0 - c.af) <= 1e-11 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)})) {
     cand[n++] = 0.0;
     smallest.offer(0.0, Segments{}, true, false);
   }
@@ -984,8 +988,8 @@ namespace {
 // f = final position - dp. False when the changes alone last longer than T.
 bool cruise_at(const PositionCase& c, double T, double vc, Segments& out, double& f) noexcept {
   Segments first, second;
-  if (!velocity_fastest({c.v0, c.a0, vc, 0.0, c.a_hi, c.a_lo, c.v_floor}, first) ||
-      !velocity_fastest({vc, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor}, second)) {
+  if (!velocity_fastest({c.v0, c.a0, vc, 0.0, c.a_hi, c.a_lo, c.v_floor, c.a_floor}, first) ||
+      !velocity_fastest({vc, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor}, second)) {
     return false;
   }
   const double cruise = T - first.duration() - second.duration();

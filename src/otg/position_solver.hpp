@@ -26,8 +26,9 @@ namespace steady::otg::detail {
 struct PositionCase {
   double v0, a0, dp, vf, af;      // dp = pf - p0
   double v_hi, v_lo, a_hi, a_lo;  // the jerk bound is kJ (one_dof.hpp)
-  // One SI unit (m, m/s) and one microsecond in these units: floors of the tolerances.
+  // One SI unit (m, m/s, m/s^2) and one microsecond in these units: floors of the tolerances.
   double p_floor{1e-12}, v_floor{1e-12}, t_floor{1e-12};
+  double a_floor{1e-12};  // one SI unit of acceleration
 };
 
 /// Extremal profile of duration T; false when no profile of duration T reaches (vf, af).

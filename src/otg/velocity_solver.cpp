@@ -11,7 +11,7 @@ namespace {
 
 // The mirror image: negate velocities and accelerations, swap the acceleration bounds.
 VelocityCase mirrored(const VelocityCase& c) noexcept {
-  return {-c.v0, -c.a0, -c.vf, -c.af, -c.a_lo, -c.a_hi, c.v_floor};
+  return {-c.v0, -c.a0, -c.vf, -c.af, -c.a_lo, -c.a_hi, c.v_floor, c.a_floor};
 }
 
 double tol_for(const VelocityCase& c, double T) noexcept {
@@ -108,7 +108,10 @@ int boundary_candidates(const VelocityCase& c, double* cand, Boundary* kind) noe
       cand[n++] = tau;
     }
   }
-  if (std::abs(c.v0 - c.vf) <= tol_for(c, 0.0) && std::abs(c.a0 - c.af) <= 1e-12) {
+  // Already there, within rounding: the acceleration's relative to its magnitude, floored at
+  // one SI unit (a start further off takes the arc above, which ends at af).
+  if (std::abs(c.v0 - c.vf) <= tol_for(c, 0.0) &&
+      std::abs(c.a0 - c.af) <= 1e-12 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)})) {
     if (kind) kind[n] = Boundary::Zero;
     cand[n++] = 0.0;
   }

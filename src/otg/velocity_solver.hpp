@@ -17,6 +17,7 @@ struct VelocityCase {
   double v0, a0, vf, af;
   double a_hi, a_lo;      // the jerk bound is kJ (one_dof.hpp)
   double v_floor{1e-12};  // one SI unit of velocity in these units
+  double a_floor{1e-12};  // and of acceleration
 };
 
 /// Extremal profile of duration T; false when T < |af - a0| / j.
