@@ -102,6 +102,16 @@ bool evaluate(const PositionCase& c, Segments& s, const Tolerances& tol, double&
   return true;
 }
 
+// Already at the target, within rounding: the duration 0 is feasible. The acceleration's
+// rounding is taken relative to its own magnitude, floored at one SI unit (not at the larger
+// bound: 1e-11 of 1e4 m/s^2 accepted a start at a = 0 for a target at 5.7e-9 m/s^2); a start
+// further off is the start's own arc of |af - a0| / j (a unique change), which ends at af.
+bool at_target(const PositionCase& c) noexcept {
+  return std::abs(c.dp) <= p_tolerance(c, 0.0) &&
+         std::abs(c.v0 - c.vf) <= tolerances(c, 0.0).v_final &&
+         std::abs(c.a0 - c.af) <= 1e-11 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
+}
+
 // Limits held and the target reached within tolerance.
 bool evaluate_ok(const PositionCase& c, Segments& s, double T) noexcept {
   const Tolerances tol = tolerances(c, T);
@@ -938,13 +948,10 @@ bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode m
     }
   }
   for (int e = 0; e < changes.n; ++e) cand[n++] = changes.t[e];
-  // Already at the target, within rounding: the acceleration's relative to its own
-  // magnitude, floored at one SI unit (not at the larger bound: 1e-11 of 1e4 m/s^2 accepted
-  // a start at a = 0 for a target at 5.7e-9 m/s^2). A start further off is the start's own
-  // arc of |af - a0| / j (a unique change, above), which ends at af.
-  if (std::abs(c.dp) <= p_tolerance(c, 0.0) &&
-      std::abs(c.v0 - c.vf) <= tolerances(c, 0.0).v_final &&
-      std::abs(c.a0 - c.af) <= 1e-11 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)})) {
+  // No motion is decided by at_target alone, the test step 2 makes for it: a family's root
+  // at T = 0 (a double root there, accepted to ten times that tolerance) is dropped.
+  n = static_cast<int>(std::remove_if(cand, cand + n, [](double t) { return !(t > 0.0); }) - cand);
+  if (at_target(c)) {
     cand[n++] = 0.0;
     smallest.offer(0.0, Segments{}, true, false);
   }
@@ -1067,7 +1074,10 @@ double passed_through(const PositionCase& c, const Segments& s) noexcept {
 }  // namespace
 
 int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
-  if (T <= 0.0) return 0;  // already at the target (0 is in the feasible set)
+  // No motion: only for a DOF already at its target (step 1's own test; a synchronized
+  // duration of 0 asks every DOF for it, and one that is at its target only to the looser
+  // precision of the final check has a longer minimum).
+  if (T <= 0.0) return at_target(c) ? 0 : -1;
   const double T_asked = T;
   // T is one of the isolated durations of a unique velocity change, found with an offset.
   auto unique_change = [&c, T_asked, out] {

@@ -18,6 +18,13 @@ double tol_for(const VelocityCase& c, double T) noexcept {
   return 1e-12 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
 }
 
+// Already there, within rounding: the acceleration's relative to its magnitude, floored at
+// one SI unit (a start further off takes its own arc to af).
+bool at_target(const VelocityCase& c) noexcept {
+  return std::abs(c.v0 - c.vf) <= tol_for(c, 0.0) &&
+         std::abs(c.a0 - c.af) <= 1e-12 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
+}
+
 // +j to a_p, plateau at a_p, -j to af, lasting T.
 bool upper_extremal(const VelocityCase& c, double T, Segments& out) noexcept {
   out.n = 0;
@@ -108,10 +115,7 @@ int boundary_candidates(const VelocityCase& c, double* cand, Boundary* kind) noe
       cand[n++] = tau;
     }
   }
-  // Already there, within rounding: the acceleration's relative to its magnitude, floored at
-  // one SI unit (a start further off takes the arc above, which ends at af).
-  if (std::abs(c.v0 - c.vf) <= tol_for(c, 0.0) &&
-      std::abs(c.a0 - c.af) <= 1e-12 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)})) {
+  if (at_target(c)) {
     if (kind) kind[n] = Boundary::Zero;
     cand[n++] = 0.0;
   }
