@@ -75,24 +75,24 @@ struct SolverBounds {
   double v_hi, v_lo, a_hi, a_lo;
 };
 
-SolverBounds solver_bounds(const Normalized& n, const State& s) noexcept {
+inline SolverBounds solver_bounds(const Normalized& n, const State& s) noexcept {
   const detail::BrakeBounds& b = n.bounds;
   SolverBounds w{b.v_hi, b.v_lo, b.a_hi, b.a_lo};
   constexpr double kTolA = 1e-12;  // the brake's, in these units
   if (s.a > w.a_hi && s.a <= w.a_hi + kTolA) w.a_hi = s.a;
   if (s.a < w.a_lo && s.a >= w.a_lo - kTolA) w.a_lo = s.a;
   if (!n.position) return w;
-  // The velocity reached when a is brought to zero at full jerk (kJ = 1 here).
-  const double tol_v =
-      1e-12 * std::max({b.v_floor, std::abs(s.v), std::abs(b.v_hi), std::abs(b.v_lo)});
+  // The velocity reached when a is brought to zero at full jerk (kJ = 1 here), and the
+  // velocity the target is arrived at from (vf + af |af| / 2), as validate() accepts it.
   const double up = s.a > 0.0 ? s.v + 0.5 * s.a * s.a : s.v;
   const double down = s.a < 0.0 ? s.v - 0.5 * s.a * s.a : s.v;
+  const double need = n.vf + 0.5 * n.af * std::abs(n.af);
+  if (!(up > w.v_hi || down < w.v_lo || need > w.v_hi || need < w.v_lo)) return w;
+  const double scale = std::max({b.v_floor, std::abs(b.v_hi), std::abs(b.v_lo)});
+  const double tol_v = 1e-12 * std::max(scale, std::abs(s.v));
   if (up > w.v_hi && up <= w.v_hi + tol_v) w.v_hi = up;
   if (down < w.v_lo && down >= w.v_lo - tol_v) w.v_lo = down;
-  // The velocity the target is arrived at from (vf + af |af| / 2), as validate() accepts it.
-  const double tol_f =
-      1e-11 * std::max({b.v_floor, std::abs(n.vf), std::abs(b.v_hi), std::abs(b.v_lo)});
-  const double need = n.vf + 0.5 * n.af * std::abs(n.af);
+  const double tol_f = 1e-11 * std::max(scale, std::abs(n.vf));
   if (n.af < 0.0 && need > w.v_hi && need <= w.v_hi + tol_f) w.v_hi = need;
   if (n.af > 0.0 && need < w.v_lo && need >= w.v_lo - tol_f) w.v_lo = need;
   return w;
@@ -641,10 +641,10 @@ double early_allowance(const DofProblem& d) noexcept {
 
 Result step2_early(const DofProblem& d, int k, double T, CalculationScratch& set,
                    Profile& profile) noexcept {
-  const double tol = std::min(2e-7 * std::max(1.0, T), early_allowance(d));
+  const double tol = 2e-7 * std::max(1.0, T);
   for (std::size_t i = set.size(); i-- > 0;) {
     const double end = set[i].hi;
-    if (!(end < T) || T - end > tol) continue;
+    if (!(end < T) || T - end > tol || T - end > early_allowance(d)) continue;
     if (is_error(step2(d, k, end, profile, nullptr, nullptr, nullptr, &set))) break;
     if (T > end && !profile.push(T - end, 0.0)) break;
     return Result::Working;

@@ -78,10 +78,22 @@ Box box_for(const PositionCase& c, const Tolerances& tol) noexcept {
 }
 
 // The end of s from the case's start, integrated segment after segment without checks;
-// p_max: the largest |position| it passes through (segment ends and turning points).
+// p_max: the largest |position| at a segment's end.
 State integrate_plain(const PositionCase& c, const Segments& s, double& p_max) noexcept {
   State x{0.0, c.v0, c.a0};
   p_max = 0.0;
+  for (int i = 0; i < s.n; ++i) {
+    x = advance(x, s.s[i]);
+    p_max = std::max(p_max, std::abs(x.p));
+  }
+  return x;
+}
+
+// The largest |position| s passes through from the case's start: the segment ends and the
+// turning points inside segments, where the velocity passes zero.
+double passed_through(const PositionCase& c, const Segments& s) noexcept {
+  State x{0.0, c.v0, c.a0};
+  double p_max = 0.0;
   for (int i = 0; i < s.n; ++i) {
     const State y = advance(x, s.s[i]);
     double lo, hi;
@@ -89,7 +101,23 @@ State integrate_plain(const PositionCase& c, const Segments& s, double& p_max) n
     p_max = std::max({p_max, std::abs(y.p), turning_p(x, s.s[i], lo, hi)});
     x = y;
   }
-  return x;
+  return p_max;
+}
+
+// Whether s, ending at p, reaches dp within tol(scale): scale first the largest |position| at
+// a segment's end (what evaluate gives), and where that misses, what s passes through
+// inside its segments too (updated then). A reversal of 1e7 velocity units turns 3e14 out
+// within one plateau, and its rounding (0.36) judged against the ends' 5e7 lost the root, so
+// the reversal after a blocked interval was never found. (The second look costs only where
+// the first misses.)
+template <class Tol>
+bool reaches_dp(const PositionCase& c, const Segments& s, double p, double& scale,
+                Tol&& tol) noexcept {
+  if (std::abs(p - c.dp) <= tol(scale)) return true;
+  const double wide = passed_through(c, s);
+  if (!(wide > scale)) return false;
+  scale = wide;
+  return std::abs(p - c.dp) <= tol(scale);
 }
 
 // Integrates and checks the limits; p_end is the displacement reached.
@@ -116,7 +144,8 @@ bool at_target(const PositionCase& c) noexcept {
 bool evaluate_ok(const PositionCase& c, Segments& s, double T) noexcept {
   const Tolerances tol = tolerances(c, T);
   double p, scale;
-  return evaluate(c, s, tol, p, &scale) && std::abs(p - c.dp) <= p_tolerance(c, scale);
+  return evaluate(c, s, tol, p, &scale) &&
+         reaches_dp(c, s, p, scale, [&c](double sc) { return p_tolerance(c, sc); });
 }
 
 // The no-cruise families of the upper extremal (see the header). Each has one parameter x;
@@ -413,8 +442,9 @@ int cruise_root(const PositionCase& c, const Cruise& h, double t_from, double* r
   cruise_segments(h, std::max(cruise, 0.0), s);
   const Tolerances tol = tolerances(c, s.duration());
   double p, scale;
-  if (cruise >= -tol.t && evaluate(c, s, tol, p, &scale) &&
-      std::abs(p - c.dp) <= cruise_p_tolerance(c, scale, cruise) && s.duration() >= t_from) {
+  if (cruise >= -tol.t && evaluate(c, s, tol, p, &scale) && s.duration() >= t_from &&
+      reaches_dp(c, s, p, scale,
+                 [&c, cruise](double sc) { return cruise_p_tolerance(c, sc, cruise); })) {
     roots[0] = s.duration();
     smallest.offer(s.duration(), s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
     return 1;
@@ -501,7 +531,7 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
       tol = tolerances(c, s.duration());
       ok = evaluate(c, s, tol, p, &scale);
     }
-    if (ok && std::abs(p - c.dp) <= root_p_tolerance(c, scale)) {
+    if (ok && reaches_dp(c, s, p, scale, [&c](double sc) { return root_p_tolerance(c, sc); })) {
       const double T = s.duration();  // durations a rounding below zero clamped
       if (T < t_from) continue;
       roots[count++] = T;
@@ -644,7 +674,9 @@ bool change_reaches(const PositionCase& c, double T_hint, Segments& s, Segments&
   if (!integrate_checked(s, State{0.0, c.v0, c.a0}, box_for(c, tol), end, &scale)) return false;
   const double v_scale = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)});
   if (std::abs(end.v - c.vf) <= 5e-9 * v_scale && std::abs(end.a - c.af) <= 1e2 * tol.a &&
-      std::abs(end.p - c.dp) <= 5e-9 * std::max({c.p_floor, std::abs(c.dp), scale})) {
+      reaches_dp(c, s, end.p, scale, [&c](double sc) {
+        return 5e-9 * std::max({c.p_floor, std::abs(c.dp), sc});
+      })) {
     out = s;
     return true;
   }
@@ -1062,13 +1094,6 @@ bool cruise_profile(const PositionCase& c, double T, Segments& out) noexcept {
   }
   out = std::abs(fa) < std::abs(fb) ? sa : sb;
   return evaluate_ok(c, out, T);
-}
-
-// The largest |position| a profile passes through from the case's start.
-double passed_through(const PositionCase& c, const Segments& s) noexcept {
-  double p_max;
-  integrate_plain(c, s, p_max);
-  return p_max;
 }
 
 }  // namespace

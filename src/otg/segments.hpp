@@ -57,10 +57,8 @@ inline void velocity_range_of(const State& x, const State& y, const Segment& sg,
   }
 }
 
-/// The largest |position| inside a segment from x that ends at y, where the velocity passes
-/// through zero (lo < 0 < hi: the velocity's range over the segment): a reversal of 1e7
-/// velocity units turns 1e14 units out and back within one plateau, and a tolerance scaled
-/// by the segment ends alone (1e7) judged that motion's rounding (1e-16 of 1e14) a miss.
+/// The largest |position| inside a segment from x, where the velocity passes through zero
+/// (lo < 0 < hi: the velocity's range over the segment; 0 when it does not).
 inline double turning_p(const State& x, const Segment& sg, double lo, double hi) noexcept {
   if (!(lo < 0.0 && hi > 0.0)) return 0.0;
   const double v = x.v, a = x.a, j = sg.jerk, T = sg.duration;
@@ -121,7 +119,6 @@ inline bool integrate_checked(Segments& segs, const State& start, const Box& box
     } else if (box.check_velocity) {
       if (hi > box.v_hi + box.tol_v_hi || lo < box.v_lo - box.tol_v_lo) return false;
     }
-    if (p_scale) p_max = std::max(p_max, turning_p(x, sg, lo, hi));
     x = y;
     p_max = std::max(p_max, std::abs(x.p));
   }
