@@ -18,11 +18,11 @@ double tol_for(const VelocityCase& c, double T) noexcept {
   return 1e-12 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
 }
 
-// Already there, within rounding: the acceleration's relative to its magnitude, floored at
+// Already there, within rounding: the acceleration's to 1e-11 of its magnitude, floored at
 // one SI unit (a start further off takes its own arc to af).
 bool at_target(const VelocityCase& c) noexcept {
   return std::abs(c.v0 - c.vf) <= tol_for(c, 0.0) &&
-         std::abs(c.a0 - c.af) <= 1e-12 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
+         std::abs(c.a0 - c.af) <= 1e-11 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
 }
 
 // +j to a_p, plateau at a_p, -j to af, lasting T.

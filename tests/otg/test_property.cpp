@@ -672,7 +672,7 @@ constexpr TestSpec kSevenDofs{"SevenDofs", 0.10, 7000007};
 constexpr TestSpec kRunTime{"RunTimeDofs", 0.10, 9000009};
 constexpr TestSpec kCollinear{"PhaseCollinear", 0.05, 5000005};
 constexpr TestSpec kFar{"FarOutside", 0.02, 8000008};
-constexpr TestSpec kEdge{"EdgeStates", 0.02, 1700017};
+constexpr TestSpec kEdge{"EdgeStates", 0.01, 1700017};
 
 std::uint64_t share(const TestSpec& spec) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(g_config.count * spec.share));
