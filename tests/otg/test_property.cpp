@@ -4,8 +4,7 @@
 // |a0| > a_max, unavoidable overshoot); non-zero reachable targets; asymmetric limits;
 // disabled DOFs; magnitudes from 1e-4 to 1e6; edge states (EdgeStates: at, and within
 // rounding of, every bound and the start, with its own expected errors and bounds; issue 17).
-// Every trajectory goes through the independent
-// checker (checker.hpp); beyond it, per case:
+// Every trajectory goes through the independent checker (checker.hpp); beyond it, per case:
 //   * no error: every generated problem is valid and its duration is within range;
 //   * each DOF's minimum duration equals that DOF planned alone (every 8th case);
 //   * time/phase synchronization picks the smallest common duration: when it is longer than
