@@ -67,24 +67,61 @@ Normalized normalize(const DofProblem& d) noexcept {
   return n;
 }
 
+// The bounds the solvers get: the DOF's own, widened to contain exactly what lies inside
+// them only up to a rounding. The brake hands on a state inside the limits up to 1e-12 of
+// their scales (brake.cpp, inside_limits), and validation accepts a target whose arrival
+// needs a velocity up to 1e-12 of vf beyond the band (problem.cpp). The solvers' own
+// tolerances are of other kinds (durations, roots of 1e-12 in the acceleration), and such a
+// start or target a rounding outside their box left a family, or a whole feasible interval,
+// without a profile. Widened by at most those roundings, far inside the checks' 1e-9.
+struct SolverBounds {
+  double v_hi, v_lo, a_hi, a_lo;
+};
+
+inline SolverBounds solver_bounds(const Normalized& n, const State& s) noexcept {
+  const detail::BrakeBounds& b = n.bounds;
+  SolverBounds w{b.v_hi, b.v_lo, b.a_hi, b.a_lo};
+  constexpr double kTolA = 1e-12;  // the brake's, in these units
+  if (s.a > w.a_hi && s.a <= w.a_hi + kTolA) w.a_hi = s.a;
+  if (s.a < w.a_lo && s.a >= w.a_lo - kTolA) w.a_lo = s.a;
+  if (!n.position) return w;
+  // The velocity reached when a is brought to zero at full jerk (kJ = 1 here), and the
+  // velocity the target is arrived at from (vf + af |af| / 2), as validate() accepts it.
+  const double up = s.a > 0.0 ? s.v + 0.5 * s.a * s.a : s.v;
+  const double down = s.a < 0.0 ? s.v - 0.5 * s.a * s.a : s.v;
+  const double need = n.vf + 0.5 * n.af * std::abs(n.af);
+  if (!(up > w.v_hi || down < w.v_lo || need > w.v_hi || need < w.v_lo)) return w;
+  const double scale = std::max({b.v_floor, std::abs(b.v_hi), std::abs(b.v_lo)});
+  const double tol_v = 1e-12 * std::max(scale, std::abs(s.v));
+  if (up > w.v_hi && up <= w.v_hi + tol_v) w.v_hi = up;
+  if (down < w.v_lo && down >= w.v_lo - tol_v) w.v_lo = down;
+  const double tol_f = 1e-11 * std::max(scale, std::abs(n.vf));
+  if (n.af < 0.0 && need > w.v_hi && need <= w.v_hi + tol_f) w.v_hi = need;
+  if (n.af > 0.0 && need < w.v_lo && need >= w.v_lo - tol_f) w.v_lo = need;
+  return w;
+}
+
 detail::PositionCase position_case(const Normalized& n, const Brake& b) noexcept {
   const State& s = b.end;
+  const SolverBounds w = solver_bounds(n, s);
   return {s.v,
           s.a,
           (n.dp - s.p) - b.end_p_low,
           n.vf,
           n.af,
-          n.bounds.v_hi,
-          n.bounds.v_lo,
-          n.bounds.a_hi,
-          n.bounds.a_lo,
+          w.v_hi,
+          w.v_lo,
+          w.a_hi,
+          w.a_lo,
           1.0 / n.p_unit,
           1.0 / n.v_unit,
-          1e-6 / n.t_unit};
+          1e-6 / n.t_unit,
+          1.0 / n.a_unit};
 }
 
 detail::VelocityCase velocity_case(const Normalized& n, const State& s) noexcept {
-  return {s.v, s.a, n.vf, n.af, n.bounds.a_hi, n.bounds.a_lo, 1.0 / n.v_unit};
+  const SolverBounds w = solver_bounds(n, s);
+  return {s.v, s.a, n.vf, n.af, w.a_hi, w.a_lo, 1.0 / n.v_unit, 1.0 / n.a_unit};
 }
 
 // The brake's criterion for the velocity (v + a|a|/2j beyond the band) assumes the motion
@@ -575,12 +612,29 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
 // the end of its interval and goes on with the target's acceleration (zero jerk) for the
 // rest: it arrives at most that much early, and its final position and velocity move by
 // the target's velocity and acceleration times the difference.
+//
+// Only as early as that keeps the final state within a tenth of the precision promised
+// (early_allowance): a target with a large acceleration drifts away from the DOF at once
+// (af = -2016 m/s^2 held for 1e-11 s moved the final velocity by 2e-8 m/s), while a target
+// at rest may be arrived at as early as the tolerance allows (the hold keeps it exactly).
+double early_allowance(const DofProblem& d) noexcept {
+  const double af = std::abs(d.target.a), vf = std::abs(d.target.v);
+  const double prec_v = 1e-9 * std::max(1.0, vf);
+  double dt = af > 0.0 ? prec_v / af : HUGE_VAL;
+  if (d.interface == Interface::Position) {
+    const double prec_p = 1e-9 * std::max({1.0, std::abs(d.target.p), std::abs(d.current.p)});
+    if (vf > 0.0) dt = std::min(dt, prec_p / vf);
+    if (af > 0.0) dt = std::min(dt, std::sqrt(2.0 * prec_p / af));
+  }
+  return dt;
+}
+
 Result step2_early(const DofProblem& d, int k, double T, CalculationScratch& set,
                    Profile& profile) noexcept {
   const double tol = 2e-7 * std::max(1.0, T);
   for (std::size_t i = set.size(); i-- > 0;) {
     const double end = set[i].hi;
-    if (!(end < T) || T - end > tol) continue;
+    if (!(end < T) || T - end > tol || T - end > early_allowance(d)) continue;
     if (is_error(step2(d, k, end, profile, nullptr, nullptr, nullptr, &set))) break;
     if (T > end && !profile.push(T - end, 0.0)) break;
     return Result::Working;
@@ -916,6 +970,7 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
     return problems[k].enabled && (k == stretched || is_synchronized(options.of(k), problems[k]));
   };
   for (std::size_t k = 0; k < n; ++k) {
+    scratch[k].early = synchronized(k) ? early_allowance(problems[k]) : HUGE_VAL;
     enabled += problems[k].enabled ? 1 : 0;
     synchronized_count += synchronized(k) ? 1 : 0;
   }
@@ -1049,8 +1104,13 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
       T = detail::synchronized_duration(std::span<const CalculationScratch>(scratch.first(n)),
                                         synchronized, lower, options);
     }
-    if (!(T < HUGE_VAL) && detail::bounded_set(problems, scratch.first(n), error)) {
-      return error.code;
+    if (!(T < HUGE_VAL)) {
+      for (std::size_t k = 0; k < n; ++k) {
+        if (synchronized(k) &&
+            detail::bounded_set(problems[k], scratch[k], static_cast<int>(k), error)) {
+          return error.code;
+        }
+      }
     }
     if (too_long()) return Result::ErrorDurationTooLong;
     std::size_t blocked = n;

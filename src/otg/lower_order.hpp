@@ -39,9 +39,9 @@ Result lower_order_feasible(const DofProblem& d, int dof, FeasibleDurations& out
 Result lower_order_profile(const DofProblem& d, int dof, double T, Profile& out, ErrorInfo* error,
                            State& end) noexcept;
 
-/// No duration is common to every DOF: when an enabled DOF's feasible durations end (a zero
-/// limit leaves one duration), names it in error (ErrorZeroLimit) and returns true.
-bool bounded_set(std::span<const DofProblem> problems, std::span<const CalculationScratch> sets,
+/// No duration is common to every synchronized DOF: when DOF k's feasible durations (set) end
+/// because a zero limit leaves one duration, names it in error (ErrorZeroLimit) and returns true.
+bool bounded_set(const DofProblem& problem, const CalculationScratch& set, int k,
                  ErrorInfo& error) noexcept;
 
 }  // namespace steady::otg::detail

@@ -14,8 +14,8 @@ namespace steady::otg::detail {
 namespace {
 
 PositionCase mirrored(const PositionCase& c) noexcept {
-  return {-c.v0,   -c.a0,   -c.dp,   -c.vf,     -c.af,     -c.v_lo,
-          -c.v_hi, -c.a_lo, -c.a_hi, c.p_floor, c.v_floor, c.t_floor};
+  return {-c.v0,   -c.a0,   -c.dp,     -c.vf,     -c.af,     -c.v_lo,  -c.v_hi,
+          -c.a_lo, -c.a_hi, c.p_floor, c.v_floor, c.t_floor, c.a_floor};
 }
 
 // Tolerances relative to the magnitudes the motion of duration T passes through, floored
@@ -89,6 +89,37 @@ State integrate_plain(const PositionCase& c, const Segments& s, double& p_max) n
   return x;
 }
 
+// The largest |position| s passes through from the case's start: the segment ends and the
+// turning points inside segments, where the velocity passes zero.
+double passed_through(const PositionCase& c, const Segments& s) noexcept {
+  State x{0.0, c.v0, c.a0};
+  double p_max = 0.0;
+  for (int i = 0; i < s.n; ++i) {
+    const State y = advance(x, s.s[i]);
+    double lo, hi;
+    velocity_range_of(x, y, s.s[i], lo, hi);
+    p_max = std::max({p_max, std::abs(y.p), turning_p(x, s.s[i], lo, hi)});
+    x = y;
+  }
+  return p_max;
+}
+
+// Whether s, ending at p, reaches dp within tol(scale): scale first the largest |position| at
+// a segment's end (what evaluate gives), and where that misses, what s passes through
+// inside its segments too (updated then). A reversal of 1e7 velocity units turns 3e14 out
+// within one plateau, and its rounding (0.36) judged against the ends' 5e7 lost the root, so
+// the reversal after a blocked interval was never found. (The second look costs only where
+// the first misses.)
+template <class Tol>
+bool reaches_dp(const PositionCase& c, const Segments& s, double p, double& scale,
+                Tol&& tol) noexcept {
+  if (std::abs(p - c.dp) <= tol(scale)) return true;
+  const double wide = passed_through(c, s);
+  if (!(wide > scale)) return false;
+  scale = wide;
+  return std::abs(p - c.dp) <= tol(scale);
+}
+
 // Integrates and checks the limits; p_end is the displacement reached.
 bool evaluate(const PositionCase& c, Segments& s, const Tolerances& tol, double& p_end,
               double* p_scale = nullptr) noexcept {
@@ -99,11 +130,22 @@ bool evaluate(const PositionCase& c, Segments& s, const Tolerances& tol, double&
   return true;
 }
 
+// Already at the target, within rounding: the duration 0 is feasible. The acceleration's
+// rounding is taken relative to its own magnitude, floored at one SI unit (not at the larger
+// bound: 1e-11 of 1e4 m/s^2 accepted a start at a = 0 for a target at 5.7e-9 m/s^2); a start
+// further off is the start's own arc of |af - a0| / j (a unique change), which ends at af.
+bool at_target(const PositionCase& c) noexcept {
+  return std::abs(c.dp) <= p_tolerance(c, 0.0) &&
+         std::abs(c.v0 - c.vf) <= tolerances(c, 0.0).v_final &&
+         std::abs(c.a0 - c.af) <= 1e-11 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
+}
+
 // Limits held and the target reached within tolerance.
 bool evaluate_ok(const PositionCase& c, Segments& s, double T) noexcept {
   const Tolerances tol = tolerances(c, T);
   double p, scale;
-  return evaluate(c, s, tol, p, &scale) && std::abs(p - c.dp) <= p_tolerance(c, scale);
+  return evaluate(c, s, tol, p, &scale) &&
+         reaches_dp(c, s, p, scale, [&c](double sc) { return p_tolerance(c, sc); });
 }
 
 // The no-cruise families of the upper extremal (see the header). Each has one parameter x;
@@ -316,10 +358,10 @@ struct Cruise {
 
 // The two velocity changes of the cruise family.
 VelocityCase first_half(const PositionCase& c) noexcept {
-  return {c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.v_floor};
+  return {c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.v_floor, c.a_floor};
 }
 VelocityCase second_half(const PositionCase& c) noexcept {
-  return {c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor};
+  return {c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor};
 }
 
 // Their durations (HUGE_VAL: none) and which extremal each is: enough to tell whether a
@@ -400,8 +442,9 @@ int cruise_root(const PositionCase& c, const Cruise& h, double t_from, double* r
   cruise_segments(h, std::max(cruise, 0.0), s);
   const Tolerances tol = tolerances(c, s.duration());
   double p, scale;
-  if (cruise >= -tol.t && evaluate(c, s, tol, p, &scale) &&
-      std::abs(p - c.dp) <= cruise_p_tolerance(c, scale, cruise) && s.duration() >= t_from) {
+  if (cruise >= -tol.t && evaluate(c, s, tol, p, &scale) && s.duration() >= t_from &&
+      reaches_dp(c, s, p, scale,
+                 [&c, cruise](double sc) { return cruise_p_tolerance(c, sc, cruise); })) {
     roots[0] = s.duration();
     smallest.offer(s.duration(), s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
     return 1;
@@ -488,7 +531,7 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
       tol = tolerances(c, s.duration());
       ok = evaluate(c, s, tol, p, &scale);
     }
-    if (ok && std::abs(p - c.dp) <= root_p_tolerance(c, scale)) {
+    if (ok && reaches_dp(c, s, p, scale, [&c](double sc) { return root_p_tolerance(c, sc); })) {
       const double T = s.duration();  // durations a rounding below zero clamped
       if (T < t_from) continue;
       roots[count++] = T;
@@ -631,7 +674,9 @@ bool change_reaches(const PositionCase& c, double T_hint, Segments& s, Segments&
   if (!integrate_checked(s, State{0.0, c.v0, c.a0}, box_for(c, tol), end, &scale)) return false;
   const double v_scale = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)});
   if (std::abs(end.v - c.vf) <= 5e-9 * v_scale && std::abs(end.a - c.af) <= 1e2 * tol.a &&
-      std::abs(end.p - c.dp) <= 5e-9 * std::max({c.p_floor, std::abs(c.dp), scale})) {
+      reaches_dp(c, s, end.p, scale, [&c](double sc) {
+        return 5e-9 * std::max({c.p_floor, std::abs(c.dp), sc});
+      })) {
     out = s;
     return true;
   }
@@ -694,7 +739,7 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
     double p_end;
     consider(s, p_end);
   }
-  const VelocityCase vc{c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor};
+  const VelocityCase vc{c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor};
   // A boundary T of the velocity change's feasible set: far from a duration asked for?
   auto off_hint = [&](double T) {
     return T_hint >= 0.0 && std::abs(T - T_hint) > 2e-7 * std::max(T, 1e6 * c.t_floor);
@@ -878,7 +923,7 @@ double rest_to_rest(double D, double v) noexcept {
 
 double position_estimate(const PositionCase& c) noexcept {
   Segments fastest;
-  if (!velocity_fastest({c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor}, fastest)) {
+  if (!velocity_fastest({c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor}, fastest)) {
     return HUGE_VAL;
   }
   State x{0.0, c.v0, c.a0};
@@ -935,9 +980,10 @@ bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode m
     }
   }
   for (int e = 0; e < changes.n; ++e) cand[n++] = changes.t[e];
-  if (std::abs(c.dp) <= p_tolerance(c, 0.0) &&
-      std::abs(c.v0 - c.vf) <= tolerances(c, 0.0).v_final &&
-      std::abs(c.a0 - c.af) <= tolerances(c, 0.0).a) {
+  // No motion is decided by at_target alone, the test step 2 makes for it: a family's root
+  // at T = 0 (a double root there, accepted to ten times that tolerance) is dropped.
+  n = static_cast<int>(std::remove_if(cand, cand + n, [](double t) { return !(t > 0.0); }) - cand);
+  if (at_target(c)) {
     cand[n++] = 0.0;
     smallest.offer(0.0, Segments{}, true, false);
   }
@@ -981,8 +1027,8 @@ namespace {
 // f = final position - dp. False when the changes alone last longer than T.
 bool cruise_at(const PositionCase& c, double T, double vc, Segments& out, double& f) noexcept {
   Segments first, second;
-  if (!velocity_fastest({c.v0, c.a0, vc, 0.0, c.a_hi, c.a_lo, c.v_floor}, first) ||
-      !velocity_fastest({vc, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor}, second)) {
+  if (!velocity_fastest({c.v0, c.a0, vc, 0.0, c.a_hi, c.a_lo, c.v_floor, c.a_floor}, first) ||
+      !velocity_fastest({vc, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor}, second)) {
     return false;
   }
   const double cruise = T - first.duration() - second.duration();
@@ -1050,17 +1096,13 @@ bool cruise_profile(const PositionCase& c, double T, Segments& out) noexcept {
   return evaluate_ok(c, out, T);
 }
 
-// The largest |position| a profile passes through from the case's start.
-double passed_through(const PositionCase& c, const Segments& s) noexcept {
-  double p_max;
-  integrate_plain(c, s, p_max);
-  return p_max;
-}
-
 }  // namespace
 
 int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
-  if (T <= 0.0) return 0;  // already at the target (0 is in the feasible set)
+  // No motion: only for a DOF already at its target (step 1's own test; a synchronized
+  // duration of 0 asks every DOF for it, and one that is at its target only to the looser
+  // precision of the final check has a longer minimum).
+  if (T <= 0.0) return at_target(c) ? 0 : -1;
   const double T_asked = T;
   // T is one of the isolated durations of a unique velocity change, found with an offset.
   auto unique_change = [&c, T_asked, out] {

@@ -55,7 +55,9 @@ namespace detail {
 // Discrete durations: the smallest common duration is a multiple, so it cannot be raised to a
 // start within the tolerance. Instead a multiple counts for a DOF only from the start of one of
 // its intervals on (less the multiple's own rounding tolerance, 1e-11 relative); past an
-// interval's end the continuous tolerance holds (step 2 arrives at the end, that little early).
+// interval's end the continuous tolerance holds (step 2 arrives at the end, that little early),
+// as far as the DOF's allowance goes (CalculationScratch::early: a target with a large
+// acceleration drifts off at once).
 // The smallest feasible multiple m is the multiple at or above one of the candidates (the lower
 // bound, or an interval start above it): the DOFs' intervals that contain m start at or before
 // it, the latest of those starts (or the lower bound) s has [s, m] in every set, and the
@@ -69,11 +71,20 @@ double multiple_at_or_above(double t, double cycle) noexcept {
   return std::ceil(q - 1e-12 * std::max(1.0, q)) * cycle;
 }
 
-bool contains_from_start(const FeasibleDurations& set, double t) noexcept {
+bool contains_from_start(const CalculationScratch& set, double t) noexcept {
   const double tol_lo = 1e-11 * std::max(1.0, t);
-  const double tol_hi = kSynchronizationTolerance * std::max(1.0, t);
+  const double tol_hi = std::min(kSynchronizationTolerance * std::max(1.0, t), set.early);
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (t >= set[i].lo - tol_lo && t <= set[i].hi + tol_hi) return true;
+  }
+  return false;
+}
+
+bool contains_continuous(const CalculationScratch& set, double t) noexcept {
+  const double tol = kSynchronizationTolerance * std::max(1.0, t);
+  const double late = std::min(tol, set.early);
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (t >= set[i].lo - tol && t <= set[i].hi + late) return true;
   }
   return false;
 }

@@ -11,11 +11,18 @@ namespace {
 
 // The mirror image: negate velocities and accelerations, swap the acceleration bounds.
 VelocityCase mirrored(const VelocityCase& c) noexcept {
-  return {-c.v0, -c.a0, -c.vf, -c.af, -c.a_lo, -c.a_hi, c.v_floor};
+  return {-c.v0, -c.a0, -c.vf, -c.af, -c.a_lo, -c.a_hi, c.v_floor, c.a_floor};
 }
 
 double tol_for(const VelocityCase& c, double T) noexcept {
   return 1e-12 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
+}
+
+// Already there, within rounding: the acceleration's to 1e-11 of its magnitude, floored at
+// one SI unit (a start further off takes its own arc to af).
+bool at_target(const VelocityCase& c) noexcept {
+  return std::abs(c.v0 - c.vf) <= tol_for(c, 0.0) &&
+         std::abs(c.a0 - c.af) <= 1e-11 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
 }
 
 // +j to a_p, plateau at a_p, -j to af, lasting T.
@@ -108,7 +115,7 @@ int boundary_candidates(const VelocityCase& c, double* cand, Boundary* kind) noe
       cand[n++] = tau;
     }
   }
-  if (std::abs(c.v0 - c.vf) <= tol_for(c, 0.0) && std::abs(c.a0 - c.af) <= 1e-12) {
+  if (at_target(c)) {
     if (kind) kind[n] = Boundary::Zero;
     cand[n++] = 0.0;
   }

@@ -5,6 +5,7 @@
 // versions. The public result of step 1 is FeasibleDurations (feasible_durations()).
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -66,6 +67,9 @@ struct CalculationScratch : FeasibleDurations {
   detail::PendingBoundaries pending;
   detail::MinimumProfile minimum_profile;
   detail::BrakeNote brake_note;
+  // How far past the end of one of its intervals the DOF may be asked to arrive [s]: it
+  // arrives at the end and holds the target's acceleration, within the precision promised.
+  double early{HUGE_VAL};
 };
 
 }  // namespace steady::otg

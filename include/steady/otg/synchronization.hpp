@@ -55,8 +55,13 @@ inline constexpr double kSynchronizationTolerance = 1e-7;
 double multiple_at_or_above(double t, double cycle) noexcept;
 
 /// Whether t lies in one of set's intervals: from 1e-11 (relative) below an interval's start to
-/// kSynchronizationTolerance past its end (discrete durations, synchronization.cpp).
-bool contains_from_start(const FeasibleDurations& set, double t) noexcept;
+/// kSynchronizationTolerance past its end, but no further than set.early (discrete durations,
+/// synchronization.cpp).
+bool contains_from_start(const CalculationScratch& set, double t) noexcept;
+
+/// Whether t lies in one of set's intervals within kSynchronizationTolerance, past an
+/// interval's end no further than set.early (continuous durations, synchronization.cpp).
+bool contains_continuous(const CalculationScratch& set, double t) noexcept;
 
 /// The smallest duration at or above lower that every synchronized DOF's feasible set contains
 /// (synchronized(k): DOF k takes part; sets[k] is what is known of its set so far,
@@ -73,8 +78,7 @@ double synchronized_duration(std::span<const CalculationScratch> sets, Synchroni
   auto feasible_everywhere = [&](double t) {
     for (std::size_t k = 0; k < sets.size(); ++k) {
       if (!synchronized(k)) continue;
-      if (discrete ? !contains_from_start(sets[k], t)
-                   : !sets[k].contains(t, kSynchronizationTolerance)) {
+      if (discrete ? !contains_from_start(sets[k], t) : !contains_continuous(sets[k], t)) {
         return false;
       }
     }
