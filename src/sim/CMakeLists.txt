@@ -15,6 +15,7 @@ add_library(steady_sim
   arm_dynamics.cpp
   cartesian.cpp
   cartesian_to_joint.cpp
+  contact_screen.cpp
   faults.cpp
   joint_controller.cpp
   log.cpp

@@ -45,6 +45,17 @@ double CartesianToJoint::damping_for(double sigma_min) const {
   return options_.lambda_max * std::sqrt(1.0 - r * r);
 }
 
+double CartesianToJoint::smallest_singular_value(const Matrix6& J) const {
+  // σ_min = 1/‖J⁻¹‖₂ ≥ 1/‖J⁻¹‖_F. Far from singularities that bound alone shows σ_min above
+  // the threshold (no damping, whatever its exact value), at the cost of one LU instead of a
+  // Jacobi SVD (a third of the IK's time). 1 % of slack covers the inverse's rounding.
+  const Eigen::PartialPivLU<Matrix6> lu(J);
+  const double bound = 1.0 / lu.inverse().norm();
+  if (std::isfinite(bound) && bound >= 1.01 * options_.sigma_threshold) return bound;
+  const Eigen::JacobiSVD<Matrix6> svd(J);
+  return svd.singularValues()(5);
+}
+
 Vector6 CartesianToJoint::solve_damped(const Matrix6& J, const Vector6& twist,
                                        double lambda) const {
   const Matrix6 A = J * J.transpose() + lambda * lambda * Matrix6::Identity();
@@ -75,8 +86,7 @@ IkReport CartesianToJoint::map(const CartesianState& command, JointCommand& out)
     e.tail<3>() = rotation_vector(target.R_WT * X.R_WT.transpose());
     report.residual = e.norm();
     if (report.residual < options_.tolerance) break;
-    const Eigen::JacobiSVD<Matrix6> svd(J);
-    lambda = damping_for(svd.singularValues()(5));
+    lambda = damping_for(smallest_singular_value(J));
     q += solve_damped(J, e, lambda);
     const JointVector q_clamped = q.cwiseMax(lim.q_min).cwiseMin(lim.q_max);
     if (q_clamped != q) clamped = true;
@@ -91,8 +101,7 @@ IkReport CartesianToJoint::map(const CartesianState& command, JointCommand& out)
     e.tail<3>() = rotation_vector(target.R_WT * X.R_WT.transpose());
     report.residual = e.norm();
   }
-  const Eigen::JacobiSVD<Matrix6> svd(J);
-  report.sigma_min = svd.singularValues()(5);
+  report.sigma_min = smallest_singular_value(J);
   lambda = damping_for(report.sigma_min);
   report.lambda = lambda;
 

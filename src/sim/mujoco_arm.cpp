@@ -68,13 +68,25 @@ MujocoArmModel::~MujocoArmModel() { mj_deleteModel(model_); }
 double MujocoArmModel::timestep() const noexcept { return model_->opt.timestep; }
 
 MujocoArm::MujocoArm(const MujocoArmModel& model)
-    : model_(&model), data_(mj_makeData(model.get())) {
-  if (data_ == nullptr) throw std::runtime_error("MuJoCo could not allocate mjData");
+    : model_(&model),
+      stepped_(mj_copyModel(nullptr, model.get())),
+      data_(mj_makeData(model.get())),
+      screen_(model.get()),
+      disable_flags_(model.get()->opt.disableflags) {
+  if (stepped_ == nullptr || data_ == nullptr) {
+    mj_deleteData(data_);
+    mj_deleteModel(stepped_);
+    throw std::runtime_error("MuJoCo could not allocate mjData");
+  }
 }
 
-MujocoArm::~MujocoArm() { mj_deleteData(data_); }
+MujocoArm::~MujocoArm() {
+  mj_deleteData(data_);
+  mj_deleteModel(stepped_);
+}
 
 void MujocoArm::reset(const JointVector& q) {
+  // The reference model: every geom, every sensor.
   const mjModel* m = model_->get();
   mj_resetData(m, data_);
   for (std::size_t k = 0; k < kJoints; ++k) data_->qpos[model_->ids().qpos[k]] = q[k];
@@ -87,10 +99,14 @@ void MujocoArm::reset(const JointVector& q) {
   mj_forward(m, data_);
 }
 
-void MujocoArm::step(const JointVector& tau) {
-  const mjModel* m = model_->get();
+void MujocoArm::step(const JointVector& tau, bool sense) {
   for (std::size_t k = 0; k < kJoints; ++k) data_->ctrl[model_->ids().actuator[k]] = tau[k];
-  mj_step(m, data_);
+  // (geom poses of the last step) => the geoms within reach => stepped_'s contype/conaffinity
+  const std::size_t kept = screen_.screen(data_, stepped_);
+  stepped_->opt.disableflags =
+      disable_flags_ | (sense ? 0 : mjDSBL_SENSOR) | (kept == 0 ? mjDSBL_CONTACT : 0);
+  // (qpos, qvel, ctrl) => (qpos, qvel of the next step; sensordata, site poses of this one)
+  mj_step(stepped_, data_);
 }
 
 double MujocoArm::time() const noexcept { return data_->time; }

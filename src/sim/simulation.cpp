@@ -578,7 +578,8 @@ bool Simulation::Impl::step() {
     const double elapsed = (s + 1) * h - dt;
     const JointCommand ref = JointController::interpolate(joint_command, elapsed);
     const JointTorques tau = joint_controller->update(ref, arm.q(), arm.qd());
-    arm.step(tau.tau);
+    // Only the last step's sensor values are read (at the next cycle's start).
+    arm.step(tau.tau, s == substeps - 1);
     rec.tau = tau.tau;
     rec.torque_ratio =
         rec.torque_ratio.cwiseMax(tau.demand.cwiseAbs().cwiseQuotient(joint_controller->tau_max()));

@@ -45,9 +45,11 @@ struct IkOptions {
 
 struct IkReport {
   IkStatus status{IkStatus::Ok};
-  double residual{0.0};   ///< |pose error| after the iterations
-  double sigma_min{0.0};  ///< smallest singular value of J at the solution
-  double lambda{0.0};     ///< damping used
+  double residual{0.0};  ///< |pose error| after the iterations
+  /// The smallest singular value of J at the solution when it is below sigma_threshold
+  /// (damped); above, a lower bound of it that is itself above the threshold.
+  double sigma_min{0.0};
+  double lambda{0.0};  ///< damping used
   int iterations{0};
 };
 
@@ -66,6 +68,8 @@ class CartesianToJoint {
   // (J) => J⁺_λ applied to a twist, with the damping of this J.
   Vector6 solve_damped(const Matrix6& J, const Vector6& twist, double lambda) const;
   double damping_for(double sigma_min) const;
+  // (J) => σ_min, or a lower bound of it when that bound already rules out damping.
+  double smallest_singular_value(const Matrix6& J) const;
 
   ArmDynamics* arm_;
   Eigen::Matrix3d R_WR_;

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "steady/sim/arm_description.hpp"
+#include "steady/sim/contact_screen.hpp"
 
 struct mjModel_;
 struct mjData_;
@@ -79,7 +80,11 @@ class MujocoArm {
   /// computed.
   void reset(const JointVector& q);
   /// One physics step with these joint torques (clamped again to the ctrlrange by MuJoCo).
-  void step(const JointVector& tau);
+  /// `sense` false skips MuJoCo's sensor stage (nothing else depends on it): sensordata then
+  /// keeps the values of the last sensed step, so readout() is meant for after a sensed one.
+  /// Geoms that cannot touch anything in the step are left out of collision detection
+  /// (ContactScreen); the step's result is the same as with all of them.
+  void step(const JointVector& tau, bool sense = true);
 
   double time() const noexcept;
   JointVector q() const noexcept;
@@ -91,7 +96,12 @@ class MujocoArm {
 
  private:
   const MujocoArmModel* model_;
+  /// This run's copy of the model: the screen and the sensor switch write its contype,
+  /// conaffinity and disable flags each step (the shared model stays untouched).
+  mjModel_* stepped_{nullptr};
   mjData_* data_{nullptr};
+  ContactScreen screen_;
+  int disable_flags_{0};  ///< the model's own
 };
 
 }  // namespace steady::sim

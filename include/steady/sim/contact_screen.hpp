@@ -1,0 +1,60 @@
+#pragma once
+// A broad phase of our own, in front of MuJoCo's: it proves, from the geoms' bounding spheres,
+// planes and boxes, that a geom cannot touch anything in the next physics step, and takes such
+// geoms out of MuJoCo's collision detection for that step. MuJoCo's collision stage (broad
+// phase, principal axes, convex narrow phase) was half of the cost of mj_step on the arm; most
+// of the time no link is anywhere near the table.
+//
+//   (geom_xpos, geom_xmat of the last step, geom sizes) => keep[g]: g may be within reach
+//
+// Exactness: a geom is dropped only when the lower bound of its distance to every geom it could
+// collide with exceeds both margins plus `safety`; MuJoCo would find no contact for it, so the
+// contact list, and every later stage, are the same as with all geoms. The bound is computed on
+// the poses of the previous step (mjData holds those after mj_step); `safety` covers the motion
+// over one step (5 mm: 50 m/s of a geom's point at 10 kHz, against the arm's few m/s).
+//
+// Lower bounds of the distance between two geoms a and b, with c the centre and r the bounding
+// radius (geom_rbound) of a geom:
+//   plane p, other o:  n_p · (c_o − c_p) − r_o        (n_p: the plane's z axis; below it: < 0)
+//   box x, other o:    |c_o − closest point of x to c_o| − r_o
+//   otherwise:         |c_a − c_b| − r_a − r_b
+
+#include <cstddef>
+#include <vector>
+
+struct mjModel_;
+struct mjData_;
+
+namespace steady::sim {
+
+class ContactScreen {
+ public:
+  static constexpr double kSafety = 0.005;  ///< [m], see above
+
+  /// Reads which geom pairs can collide at all (contype/conaffinity, not the same body, not
+  /// both fixed to the world). `model` is the reference; it is not changed.
+  explicit ContactScreen(const mjModel_* model);
+
+  /// Writes, for the next step, each geom's contype/conaffinity into `target` (a copy of the
+  /// reference model): the reference values for a geom that may be in reach, 0 for one that
+  /// cannot be. Returns the number of geoms kept (0: no contact is possible in the step).
+  /// No allocation.
+  std::size_t screen(const mjData_* data, mjModel_* target) noexcept;
+
+  /// The lower bound on the distance between geoms a and b (see above), from their poses in
+  /// `data`. For tests and for screen().
+  double distance_bound(const mjData_* data, int a, int b) const noexcept;
+
+ private:
+  struct Pair {
+    int a;
+    int b;
+    double reach;  ///< both margins + kSafety
+  };
+  const mjModel_* model_;
+  std::vector<Pair> pairs_;          ///< every pair that can collide; sized once
+  std::vector<int> geoms_;           ///< every geom in a pair
+  std::vector<unsigned char> keep_;  ///< scratch of screen(), one per geom; sized once
+};
+
+}  // namespace steady::sim
