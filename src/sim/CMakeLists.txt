@@ -15,11 +15,13 @@ add_library(steady_sim
   arm_dynamics.cpp
   cartesian.cpp
   cartesian_to_joint.cpp
+  chain_kinematics.cpp
   contact_screen.cpp
   faults.cpp
   joint_controller.cpp
   log.cpp
   mujoco_arm.cpp
+  newton_euler.cpp
   scenario.cpp
   sensor_channels.cpp
   sensors.cpp

@@ -83,11 +83,22 @@ struct ArmDynamics::Solvers {
 };
 
 ArmDynamics::ArmDynamics(const ArmDescription& description)
-    : description_(description), solvers_(std::make_unique<Solvers>(description)) {}
+    : description_(description),
+      kinematics_(description),
+      newton_euler_(description),
+      solvers_(std::make_unique<Solvers>(description)) {}
 
 ArmDynamics::~ArmDynamics() = default;
 
 Pose ArmDynamics::tcp_pose(const JointVector& q) {
+  Pose p;
+  kinematics_.tcp_pose(q, p.p_WT, p.R_WT);
+  return p;
+}
+
+Matrix6 ArmDynamics::jacobian(const JointVector& q) { return kinematics_.jacobian(q); }
+
+Pose ArmDynamics::tcp_pose_kdl(const JointVector& q) {
   Solvers& s = *solvers_;
   s.load(q, s.q);
   KDL::Frame f;
@@ -103,7 +114,7 @@ Pose ArmDynamics::flange_pose(const JointVector& q) {
   return to_pose(f * KDL::Frame(to_kdl(description_.p_6F)));
 }
 
-Matrix6 ArmDynamics::jacobian(const JointVector& q) {
+Matrix6 ArmDynamics::jacobian_kdl(const JointVector& q) {
   Solvers& s = *solvers_;
   s.load(q, s.q);
   s.jac_solver.JntToJac(s.q, s.jacobian);
@@ -123,6 +134,11 @@ Vector6 ArmDynamics::jacobian_dot_qdot(const JointVector& q, const JointVector& 
 
 JointVector ArmDynamics::inverse_dynamics(const JointVector& q, const JointVector& qd,
                                           const JointVector& qdd) {
+  return newton_euler_.torques(q, qd, qdd);
+}
+
+JointVector ArmDynamics::inverse_dynamics_kdl(const JointVector& q, const JointVector& qd,
+                                              const JointVector& qdd) {
   Solvers& s = *solvers_;
   s.load(q, s.q);
   s.load(qd, s.qd);

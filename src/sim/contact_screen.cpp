@@ -48,6 +48,18 @@ ContactScreen::ContactScreen(const mjModel* model) : model_(model) {
   std::sort(geoms_.begin(), geoms_.end());
   geoms_.erase(std::unique(geoms_.begin(), geoms_.end()), geoms_.end());
   keep_.assign(static_cast<std::size_t>(m->ngeom), 0);
+  // Offsets along the tree (a sum over all bodies bounds any one path), then the farthest
+  // point of a moving geom from its body's frame.
+  const mjtNum zero[3] = {0.0, 0.0, 0.0};
+  for (int b = 1; b < m->nbody; ++b) travel_reach_ += centre_distance(m->body_pos + 3 * b, zero);
+  for (int j = 0; j < m->njnt; ++j) travel_reach_ += centre_distance(m->jnt_pos + 3 * j, zero);
+  double geom_extent = 0.0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->body_weldid[m->geom_bodyid[g]] == 0) continue;  // fixed to the world
+    geom_extent =
+        std::max(geom_extent, centre_distance(m->geom_pos + 3 * g, zero) + m->geom_rbound[g]);
+  }
+  travel_reach_ += geom_extent;
 }
 
 double ContactScreen::distance_bound(const mjData* data, int a, int b) const noexcept {

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -89,6 +90,7 @@ void MujocoArm::reset(const JointVector& q) {
   // The reference model: every geom, every sensor.
   const mjModel* m = model_->get();
   mj_resetData(m, data_);
+  screened_ = false;
   for (std::size_t k = 0; k < kJoints; ++k) data_->qpos[model_->ids().qpos[k]] = q[k];
   mj_forward(m, data_);
   // Held at rest: the actuators balance gravity, so that the first sensor readout sees a
@@ -101,10 +103,20 @@ void MujocoArm::reset(const JointVector& q) {
 
 void MujocoArm::step(const JointVector& tau, bool sense) {
   for (std::size_t k = 0; k < kJoints; ++k) data_->ctrl[model_->ids().actuator[k]] = tau[k];
+  // (qvel) => the travel bound: this step collides at qpos, h·qvel past the last poses.
+  const mjModel* m = stepped_;
+  double rate = 0.0;
+  for (std::size_t k = 0; k < kJoints; ++k) rate += std::abs(data_->qvel[model_->ids().dof[k]]);
+  const double step_travel = m->opt.timestep * screen_.travel_reach() * rate;
+  travel_ += step_travel;
   // (geom poses of the last step) => the geoms within reach => stepped_'s contype/conaffinity
-  const std::size_t kept = screen_.screen(data_, stepped_);
+  if (!screened_ || travel_ > ContactScreen::kSafety) {
+    kept_ = screen_.screen(data_, stepped_);
+    travel_ = step_travel;
+    screened_ = true;
+  }
   stepped_->opt.disableflags =
-      disable_flags_ | (sense ? 0 : mjDSBL_SENSOR) | (kept == 0 ? mjDSBL_CONTACT : 0);
+      disable_flags_ | (sense ? 0 : mjDSBL_SENSOR) | (kept_ == 0 ? mjDSBL_CONTACT : 0);
   // (qpos, qvel, ctrl) => (qpos, qvel of the next step; sensordata, site poses of this one)
   mj_step(stepped_, data_);
 }

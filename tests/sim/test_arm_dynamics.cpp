@@ -99,6 +99,37 @@ TEST_F(ArmDynamicsTest, JacobianDotTimesVelocityIsTheDerivativeOfJ) {
   }
 }
 
+// The Newton–Euler recursion of the joint controllers against KDL's general solver on the
+// same chain: both compute M q̈ + c + g + friction exactly, so they agree to rounding (torques
+// of up to a few hundred N m; 1e-11 N m is a few hundred ulps).
+TEST_F(ArmDynamicsTest, NewtonEulerMatchesKdl) {
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 1000; ++trial) {
+    JointVector q, qd, qdd;
+    random_state(rng, q, qd, qdd);
+    const JointVector ne = dyn_.inverse_dynamics(q, qd, qdd);
+    const JointVector kdl = dyn_.inverse_dynamics_kdl(q, qd, qdd);
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_NEAR(ne[j], kdl[j], 1e-11 * (1.0 + std::abs(kdl[j])))
+          << "trial " << trial << " joint " << j;
+    }
+  }
+}
+
+// The written-out kinematics against KDL's solvers on the same chain (lengths below 1.2 m:
+// 1e-13 is a few hundred ulps).
+TEST_F(ArmDynamicsTest, ChainKinematicsMatchesKdl) {
+  std::mt19937_64 rng(13);
+  for (int trial = 0; trial < 1000; ++trial) {
+    JointVector q, qd, qdd;
+    random_state(rng, q, qd, qdd);
+    const Pose X = dyn_.tcp_pose(q), Xk = dyn_.tcp_pose_kdl(q);
+    EXPECT_LT((X.p_WT - Xk.p_WT).norm(), 1e-13) << "trial " << trial;
+    EXPECT_LT((X.R_WT - Xk.R_WT).norm(), 1e-13) << "trial " << trial;
+    EXPECT_LT((dyn_.jacobian(q) - dyn_.jacobian_kdl(q)).norm(), 1e-13) << "trial " << trial;
+  }
+}
+
 TEST_F(ArmDynamicsTest, GravityIsInverseDynamicsAtRestWithoutFriction) {
   std::mt19937_64 rng(3);
   JointVector q, qd, qdd;

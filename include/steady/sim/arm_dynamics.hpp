@@ -11,6 +11,8 @@
 #include <memory>
 
 #include "steady/sim/arm_description.hpp"
+#include "steady/sim/chain_kinematics.hpp"
+#include "steady/sim/newton_euler.hpp"
 
 namespace steady::sim {
 
@@ -35,10 +37,17 @@ class ArmDynamics {
   Pose flange_pose(const JointVector& q);
   /// (q) => J with [v_WT; ω_W] = J q̇ (linear rows first, world frame, reference point T).
   Matrix6 jacobian(const JointVector& q);
+  /// The same two by KDL's general solvers: the references of the tests.
+  Pose tcp_pose_kdl(const JointVector& q);
+  Matrix6 jacobian_kdl(const JointVector& q);
   /// (q, q̇) => J̇ q̇ in the same representation.
   Vector6 jacobian_dot_qdot(const JointVector& q, const JointVector& qd);
   /// (q, q̇, q̈) => τ = M(q) q̈ + c(q, q̇) + g(q) + friction(q̇), armature included.
+  /// By NewtonEuler (no allocation).
   JointVector inverse_dynamics(const JointVector& q, const JointVector& qd, const JointVector& qdd);
+  /// The same by KDL's general solver: the reference of the tests.
+  JointVector inverse_dynamics_kdl(const JointVector& q, const JointVector& qd,
+                                   const JointVector& qdd);
   /// (q) => M(q), armature included.
   Matrix6 mass_matrix(const JointVector& q);
   /// (q) => g(q)
@@ -47,6 +56,8 @@ class ArmDynamics {
  private:
   struct Solvers;
   ArmDescription description_;
+  ChainKinematics kinematics_;
+  NewtonEuler newton_euler_;
   std::unique_ptr<Solvers> solvers_;
 };
 

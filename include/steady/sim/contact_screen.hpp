@@ -9,9 +9,10 @@
 //
 // Exactness: a geom is dropped only when the lower bound of its distance to every geom it could
 // collide with exceeds both margins plus `safety`; MuJoCo would find no contact for it, so the
-// contact list, and every later stage, are the same as with all geoms. The bound is computed on
-// the poses of the previous step (mjData holds those after mj_step); `safety` covers the motion
-// over one step (5 mm: 50 m/s of a geom's point at 10 kHz, against the arm's few m/s).
+// contact list, and every later stage, are the same as with all geoms, as long as no geom has
+// moved by more than `safety` since the poses the screen read. MujocoArm screens again before
+// that can happen: a rotation by Δq_j about joint j moves a point at most L |Δq_j|, L the
+// chain's reach (travel_reach()), so Σ_steps h L Σ_j |q̇_j| bounds every geom's travel.
 //
 // Lower bounds of the distance between two geoms a and b, with c the centre and r the bounding
 // radius (geom_rbound) of a geom:
@@ -29,7 +30,7 @@ namespace steady::sim {
 
 class ContactScreen {
  public:
-  static constexpr double kSafety = 0.005;  ///< [m], see above
+  static constexpr double kSafety = 0.001;  ///< [m], see above
 
   /// Reads which geom pairs can collide at all (contype/conaffinity, not the same body, not
   /// both fixed to the world). `model` is the reference; it is not changed.
@@ -40,6 +41,11 @@ class ContactScreen {
   /// cannot be. Returns the number of geoms kept (0: no contact is possible in the step).
   /// No allocation.
   std::size_t screen(const mjData_* data, mjModel_* target) noexcept;
+
+  /// L: a bound on the distance of any point of a collidable geom from any joint's axis (the
+  /// sum of the bodies' and joints' offsets along the tree plus the largest geom offset and
+  /// bounding radius).
+  double travel_reach() const noexcept { return travel_reach_; }
 
   /// The lower bound on the distance between geoms a and b (see above), from their poses in
   /// `data`. For tests and for screen().
@@ -52,6 +58,7 @@ class ContactScreen {
     double reach;  ///< both margins + kSafety
   };
   const mjModel_* model_;
+  double travel_reach_{0.0};
   std::vector<Pair> pairs_;          ///< every pair that can collide; sized once
   std::vector<int> geoms_;           ///< every geom in a pair
   std::vector<unsigned char> keep_;  ///< scratch of screen(), one per geom; sized once

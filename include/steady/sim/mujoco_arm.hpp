@@ -101,6 +101,9 @@ class MujocoArm {
   mjModel_* stepped_{nullptr};
   mjData_* data_{nullptr};
   ContactScreen screen_;
+  double travel_{0.0};    ///< bound on any geom's travel since the screen's poses [m]
+  bool screened_{false};  ///< stepped_'s contype/conaffinity come from a screen
+  std::size_t kept_{0};   ///< geoms the screen kept
   int disable_flags_{0};  ///< the model's own
 };
 

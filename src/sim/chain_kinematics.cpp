@@ -1,0 +1,56 @@
+#include "steady/sim/chain_kinematics.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace steady::sim {
+
+Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& z, double theta) noexcept {
+  const double c = std::cos(theta), s = std::sin(theta), t = 1.0 - c;
+  Eigen::Matrix3d R;
+  R << t * z.x() * z.x() + c, t * z.x() * z.y() - s * z.z(), t * z.x() * z.z() + s * z.y(),
+      t * z.x() * z.y() + s * z.z(), t * z.y() * z.y() + c, t * z.y() * z.z() - s * z.x(),
+      t * z.x() * z.z() - s * z.y(), t * z.y() * z.z() + s * z.x(), t * z.z() * z.z() + c;
+  return R;
+}
+
+ChainKinematics::ChainKinematics(const ArmDescription& d) : p_6T_(d.p_6T) {
+  for (std::size_t i = 0; i < kJoints; ++i) {
+    p_[i] = d.joint_position[i];
+    z_[i] = d.joint_axis[i].normalized();
+  }
+}
+
+void ChainKinematics::tcp_pose(const JointVector& q, Eigen::Vector3d& p_WT,
+                               Eigen::Matrix3d& R_WT) const noexcept {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d o = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < kJoints; ++i) {
+    o += R * p_[i];
+    R = R * axis_rotation(z_[i], q[static_cast<Eigen::Index>(i)]);
+  }
+  p_WT = o + R * p_6T_;
+  R_WT = R;
+}
+
+Matrix6 ChainKinematics::jacobian(const JointVector& q) const noexcept {
+  std::array<Eigen::Vector3d, kJoints> z_W, o_W;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d o = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < kJoints; ++i) {
+    o += R * p_[i];
+    R = R * axis_rotation(z_[i], q[static_cast<Eigen::Index>(i)]);
+    o_W[i] = o;
+    z_W[i] = R * z_[i];
+  }
+  const Eigen::Vector3d p_WT = o + R * p_6T_;
+  Matrix6 J;
+  for (std::size_t i = 0; i < kJoints; ++i) {
+    const auto c = static_cast<Eigen::Index>(i);
+    J.block<3, 1>(0, c) = z_W[i].cross(p_WT - o_W[i]);
+    J.block<3, 1>(3, c) = z_W[i];
+  }
+  return J;
+}
+
+}  // namespace steady::sim
