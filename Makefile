@@ -21,7 +21,7 @@ STEADY_OTG := $(BUILD)/apps/steady-otg/steady-otg
 DEB_PACKAGES := g++ make cmake python3 python3-matplotlib gzip \
   nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libeigen3-dev \
   libmujoco-dev libqhull-dev libyaml-cpp-dev liborocos-kdl-dev clang libclang-rt-14-dev clang-format \
-  valgrind
+  valgrind libosmesa6-dev ffmpeg
 
 CMAKE_FLAGS ?=
 
@@ -126,14 +126,17 @@ test-fuzz:
 STEADY_SIM := $(BUILD)/apps/steady-sim/steady-sim
 demo: deps build
 	mkdir -p out
-	$(STEADY_SIM) run scenarios/paper-velocity-stop.yaml --out out/paper-velocity-stop
-	$(STEADY_SIM) run scenarios/paper-pose-stop.yaml --out out/paper-pose-stop
+	$(STEADY_SIM) run scenarios/paper-velocity-stop.yaml --out out/paper-velocity-stop --video
+	$(STEADY_SIM) run scenarios/paper-velocity-stop-sync.yaml --out out/paper-velocity-stop-sync
+	$(STEADY_SIM) run scenarios/paper-pose-stop.yaml --out out/paper-pose-stop --video
 	$(STEADY_SIM) run scenarios/paper-velocity-stop.yaml --out out/paper-velocity-stop-off \
-	  --supervisor off
-	$(STEADY_SIM) run scenarios/paper-pose-stop.yaml --out out/paper-pose-stop-off --supervisor off
+	  --supervisor off --video
+	$(STEADY_SIM) run scenarios/paper-pose-stop.yaml --out out/paper-pose-stop-off --supervisor off \
+	  --video
 	$(STEADY_OTG) plan examples/stop_6dof.json --cycle 0.001 --csv out/stop_6dof.csv \
 	  --plot out/stop_6dof.png
-	@echo "demo: wrote out/paper-{velocity,pose}-stop{,-off}/ (log.csv, events.jsonl, figures)" \
+	@echo "demo: wrote out/paper-{velocity,pose}-stop{,-off}/ (log.csv, events.jsonl, figures," \
+	  "video.mp4, keyframes.png), out/paper-velocity-stop-sync/" \
 	  "and out/stop_6dof.{csv,png}"
 
 # --- speed: Google Benchmark programs, and the CLI's timing of the oracle cases ----------------

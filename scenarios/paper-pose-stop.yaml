@@ -4,7 +4,7 @@
 #
 # The story on the simulated RX60: a hand camera (50 Hz, 3 ms latency) sees a target on the
 # table; image-based visual servoing centres it in x, y while distance control holds z from
-# the rangefinder, and the orientation is held. At t = 0.8 s the task switches x, y to a
+# the rangefinder, and the orientation is held. At t = 0.5 s the task switches x, y to a
 # visual servo with a gain too high for the camera's delay, asked to shift the target by 2 px
 # in the image: the loop oscillates with growing amplitude. When a commanded acceleration
 # exceeds 4 m/s², the position OTG takes every DOF to the safe pose (0.1 m above the start,
@@ -56,7 +56,7 @@ tasks:
       y: {submodule: visual_servo}
       z: {submodule: distance_control, distance: 0.115}
       others: {submodule: hold}
-    stop: {time: 0.8}
+    stop: {time: 0.5}
   - name: track_fast
     dofs:
       x: {submodule: visual_servo_fast}

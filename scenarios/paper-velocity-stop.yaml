@@ -4,13 +4,16 @@
 #
 # The story on the simulated RX60: the probe approaches the table, presses on it with a
 # well-tuned admittance (force control) in z and zero-torque control in rx, ry, while x, y
-# and rz slide at constant speed. At t = 1.0 s the task switches z, rx, ry to a second force
+# and rz slide at constant speed for 2.78 s (the paper's sensor-guided phase lasts 3.29 s). Then
+# the task switches z, rx, ry to a second force
 # controller whose gain is ten times higher (a tuning for a soft surface), and it asks for
 # twice the force. On the stiff table that loop is unstable: the probe starts to bounce
 # (contact, lift-off, impact). The commanded z velocity changes sign ever faster; the
 # switching-rate detector on the commanded velocities fires, and the velocity OTG stops all
-# six DOFs with a_max from the forward dynamics and the torque limits (eqn (11)),
-# time-synchronized: they reach zero velocity together.
+# six DOFs with a_max from the forward dynamics and the torque limits (eqn (11)), each DOF
+# by its own single-DOF algorithm (Sec. III-A, Fig. 2), unsynchronized, in its own minimum
+# time, as in the paper's Fig. 5. paper-velocity-stop-sync.yaml is the same run with the
+# time-synchronized stop (all DOFs reach zero velocity together).
 #
 # Run:  steady-sim run scenarios/paper-velocity-stop.yaml --out out/paper-velocity-stop
 #       (add --supervisor off to watch the bouncing go on)
@@ -18,7 +21,7 @@ name: paper-velocity-stop
 description: >
   Force control against a stiff table becomes unstable (bouncing); a velocity sign-change
   detector fires and the velocity OTG brings all six DOFs to rest.
-duration: 2.0          # simulated time [s]
+duration: 4.0          # simulated time [s]
 seed: 1
 cycle_time: 0.001      # the Cartesian switched controller runs at 1 kHz
 
@@ -59,7 +62,7 @@ tasks:
     dofs:
       z: {submodule: guarded_move, velocity: -0.1}
       others: {submodule: hold}  # hold the start pose
-    stop: {signal: force, dof: z, below: -3.0, time: 2.0}
+    stop: {signal: force, dof: z, below: -3.0, time: 4.0}
   - name: press_and_slide        # press with 10 N, slide along x, y and turn about z
     dofs:
       z: {submodule: force_control, force: -10}
@@ -68,7 +71,7 @@ tasks:
       x: {submodule: guarded_move, velocity: 0.05}
       y: {submodule: guarded_move, velocity: -0.03}
       rz: {submodule: guarded_move, velocity: 0.3}
-    stop: {time: 0.6}
+    stop: {time: 2.78}
   - name: press_harder           # 20 N with the fast controller: the loop goes unstable
     dofs:
       z: {submodule: force_control_fast, force: -20}
@@ -99,8 +102,9 @@ backup:
   scope: all                     # all six DOFs switch, as in the paper
   latch: true
   stop_velocity: 0
-  synchronization: time          # all six DOFs reach zero velocity in the same cycle: the
-                                 # faster stops are stretched to the slowest one (z here)
+  synchronization: none          # each DOF stops in its own minimum time (the paper's
+                                 # single-DOF velocity OTG); `time` stretches the faster stops
+                                 # to the slowest one (paper-velocity-stop-sync.yaml)
   acceleration_from_dynamics: true   # eqn (11) at the takeover instant
   torque_margin: 0.7                 # leave 30 % of each torque to the joint feedback
 

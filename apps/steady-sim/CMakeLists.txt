@@ -1,7 +1,7 @@
 find_package(CLI11 REQUIRED)
 
 add_executable(steady-sim main.cpp)
-target_link_libraries(steady-sim PRIVATE steady::sim CLI11::CLI11 steady_warnings)
+target_link_libraries(steady-sim PRIVATE steady::sim steady_sim_video CLI11::CLI11 steady_warnings)
 # Where the figures' script is: the installed copy first, then the source tree.
 target_compile_definitions(steady-sim PRIVATE
   STEADY_SIM_PLOT_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/plot_sim.py"

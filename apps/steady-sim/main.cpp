@@ -1,9 +1,13 @@
 // steady-sim: runs a scenario on the simulated arm and writes its logs and figures.
 //
 //   steady-sim run SCENARIO --out DIR [--supervisor on|off] [--seed N] [--no-figures]
+//                 [--video [--fps F]]
 //
 // DIR receives log.csv, events.jsonl, run.json (the summary as data), summary.txt and, unless
-// --no-figures, the figures (PNG and SVG) drawn by plot_sim.py with /usr/bin/python3.
+// --no-figures, the figures (PNG and SVG) drawn by plot_sim.py with /usr/bin/python3. With
+// --video also video.mp4 (the arm rendered off-screen at F frames per simulated second, 30 by
+// default) and keyframes.png (a strip of six of its frames); rendering happens between
+// cycles and is not part of the summary's timing.
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -19,6 +23,7 @@
 #include "steady/sim/log.hpp"
 #include "steady/sim/scenario.hpp"
 #include "steady/sim/simulation.hpp"
+#include "steady/sim/video.hpp"
 
 namespace {
 
@@ -84,23 +89,110 @@ std::string quoted(const std::string& s) {
   return q + "'";
 }
 
+// What the video's frames say: the run, the time, and what controls the arm.
+struct Caption {
+  std::string top;
+  std::string bottom;
+};
+
+Caption caption(const steady::sim::Simulation& sim, bool supervisor) {
+  char time[64];
+  std::snprintf(time, sizeof(time), "t = %.3f s", sim.time());
+  Caption c{sim.scenario().name + "  " + time,
+            std::string("supervisor ") + (supervisor ? "on" : "off") + ": "};
+  const steady::sim::SimEvent* takeover = nullptr;
+  const steady::sim::SimEvent* detection = nullptr;
+  for (const steady::sim::SimEvent& e : sim.events()) {
+    if (e.kind == "detection" && detection == nullptr) detection = &e;
+    if ((e.kind == "takeover" || e.kind == "guard") && takeover == nullptr) takeover = &e;
+  }
+  char at[96];
+  if (takeover != nullptr) {
+    std::snprintf(at, sizeof(at), "%s since %.3f s", takeover->to.c_str(), takeover->time);
+    c.bottom += at;
+  } else if (detection != nullptr) {
+    std::snprintf(at, sizeof(at), "sensor-guided; '%s' reported at %.3f s",
+                  detection->detector.c_str(), detection->time);
+    c.bottom += at;
+  } else {
+    c.bottom += "sensor-guided";
+  }
+  return c;
+}
+
+// The key frames of the strip: the start, halfway to the takeover, the takeover, halfway
+// through the stop, the end of the stop, the end (evenly spaced without a takeover).
+std::vector<double> key_times(const steady::sim::RunSummary& s) {
+  const double end = s.simulated;
+  if (!s.takeover_time) return {0.0, end / 5, 2 * end / 5, 3 * end / 5, 4 * end / 5, end};
+  const double t = *s.takeover_time;
+  const double done =
+      s.rest_time ? *s.rest_time : (s.arrival ? *s.arrival : std::min(end, t + 0.5));
+  return {0.0, t / 2, t, (t + done) / 2, done, end};
+}
+
 int run(const std::string& scenario_path, const std::string& out_dir, bool supervisor,
-        std::optional<std::uint64_t> seed, bool figures) {
+        std::optional<std::uint64_t> seed, bool figures, bool video, double fps) {
   const steady::sim::Scenario scenario = steady::sim::load_scenario(scenario_path);
   steady::sim::RunOptions options;
   options.supervisor = supervisor;
   options.seed = seed;
-
-  // Wall-clock time is measured for the report only; nothing in the run depends on it.
-  const auto t0 = std::chrono::steady_clock::now();
-  steady::sim::Simulation sim(scenario, options);
-  sim.run();
-  const auto t1 = std::chrono::steady_clock::now();
-  steady::sim::RunSummary summary = sim.summary();
-  summary.wall_seconds = std::chrono::duration<double>(t1 - t0).count();
-
   const fs::path dir(out_dir);
   fs::create_directories(dir);
+
+  // Wall-clock time is measured for the report only; nothing in the run depends on it. It
+  // counts the simulation's cycles, not the rendering between them.
+  auto t0 = std::chrono::steady_clock::now();
+  steady::sim::Simulation sim(scenario, options);
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::unique_ptr<steady::sim::OffscreenRenderer> renderer;
+  std::unique_ptr<steady::sim::VideoEncoder> encoder;
+  std::vector<steady::sim::Frame> thumbnails;  // every video frame at half size
+  std::vector<double> frame_times;
+  if (video) {
+    renderer = std::make_unique<steady::sim::OffscreenRenderer>(sim.plant().model().get());
+    encoder = std::make_unique<steady::sim::VideoEncoder>(
+        (dir / "video.mp4").string(), renderer->width(), renderer->height(), fps);
+  }
+  steady::sim::Frame frame;
+  std::size_t frames = 0;
+  for (bool more = true; more;) {
+    // A frame whenever the simulated time has reached the next frame's time.
+    if (video && sim.time() + 1e-9 >= static_cast<double>(frames) / fps) {
+      const Caption c = caption(sim, supervisor);
+      renderer->render(sim.plant().data(), c.top, c.bottom, frame);
+      encoder->add(frame);
+      thumbnails.push_back(steady::sim::downscaled(frame, 2));
+      frame_times.push_back(sim.time());
+      ++frames;
+    }
+    t0 = std::chrono::steady_clock::now();
+    more = sim.step();
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  steady::sim::RunSummary summary = sim.summary();
+  summary.wall_seconds = wall;
+  if (video) {
+    const Caption c = caption(sim, supervisor);
+    renderer->render(sim.plant().data(), c.top, c.bottom, frame);
+    encoder->add(frame);
+    thumbnails.push_back(steady::sim::downscaled(frame, 2));
+    frame_times.push_back(sim.time());
+    encoder->finish();
+    std::vector<steady::sim::Frame> keys;
+    for (double t : key_times(summary)) {
+      std::size_t best = 0;
+      for (std::size_t i = 1; i < frame_times.size(); ++i) {
+        if (std::abs(frame_times[i] - t) < std::abs(frame_times[best] - t)) best = i;
+      }
+      keys.push_back(thumbnails[best]);
+    }
+    steady::sim::write_strip_png((dir / "keyframes.png").string(), keys);
+    std::cout << "video      " << encoder->frames() << " frames of " << renderer->width() << "x"
+              << renderer->height() << " at " << fps << " fps: " << (dir / "video.mp4").string()
+              << ", keyframes.png\n";
+  }
+
   {
     std::ofstream csv(dir / "log.csv");
     steady::sim::write_csv(csv, sim.records(), sim.submodule_names());
@@ -146,12 +238,17 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"on", "off"}));
   CLI::Option* seed_opt = run_cmd->add_option("--seed", seed, "random seed (default: the file's)");
   run_cmd->add_flag("--no-figures", no_figures, "skip the figures");
+  bool video = false;
+  double fps = 30.0;
+  run_cmd->add_flag("--video", video, "render the arm off-screen: video.mp4 and keyframes.png");
+  run_cmd->add_option("--fps", fps, "video frames per simulated second")
+      ->check(CLI::Range(1.0, 1000.0));
   CLI11_PARSE(app, argc, argv);
 
   try {
     std::optional<std::uint64_t> s;
     if (seed_opt->count() > 0) s = seed;
-    return run(scenario, out_dir, supervisor == "on", s, !no_figures);
+    return run(scenario, out_dir, supervisor == "on", s, !no_figures, video, fps);
   } catch (const std::exception& e) {
     std::cerr << "steady-sim: " << e.what() << "\n";
     return 2;

@@ -38,3 +38,11 @@ target_compile_features(steady_sim PUBLIC cxx_std_20)
 target_link_libraries(steady_sim
   PUBLIC steady::control steady::otg mujoco::mujoco Eigen3::Eigen yaml-cpp
   PRIVATE ${orocos_kdl_LIBRARIES} $<BUILD_INTERFACE:steady_warnings>)
+
+# The view of the arm (steady-sim run --video, its tests): MuJoCo's renderer in an off-screen
+# OSMesa context (libosmesa6-dev), frames piped into ffmpeg. Not part of the installed
+# library, so that steady::sim users need no OpenGL.
+find_library(STEADY_OSMESA_LIBRARY OSMesa REQUIRED)
+add_library(steady_sim_video STATIC video.cpp)
+target_link_libraries(steady_sim_video PUBLIC steady_sim ${STEADY_OSMESA_LIBRARY}
+                      PRIVATE $<BUILD_INTERFACE:steady_warnings>)

@@ -624,6 +624,10 @@ const std::vector<std::string>& Simulation::submodule_names() const noexcept {
 const Scenario& Simulation::scenario() const noexcept { return impl_->scenario; }
 const DofValues& Simulation::safe_pose() const noexcept { return impl_->safe; }
 const DofValues& Simulation::start_pose() const noexcept { return impl_->start; }
+MujocoArm& Simulation::plant() noexcept { return impl_->arm; }
+double Simulation::time() const noexcept {
+  return static_cast<double>(impl_->cycle) * impl_->scenario.cycle_time;
+}
 
 RunSummary Simulation::summary() const {
   const Impl& m = *impl_;

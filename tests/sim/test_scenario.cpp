@@ -72,8 +72,9 @@ TEST(Scenario, BaseIsValid) {
 }
 
 TEST(Scenario, PaperScenariosLoad) {
-  for (const char* f : {"scenarios/paper-velocity-stop.yaml", "scenarios/paper-pose-stop.yaml",
-                        "scenarios/ft-freeze-stop.yaml"}) {
+  for (const char* f :
+       {"scenarios/paper-velocity-stop.yaml", "scenarios/paper-pose-stop.yaml",
+        "scenarios/paper-velocity-stop-sync.yaml", "scenarios/ft-freeze-stop.yaml"}) {
     const Scenario s = load_scenario(test::source_path(f));
     EXPECT_FALSE(s.tasks.empty()) << f;
     EXPECT_FALSE(s.detectors.empty()) << f;
@@ -168,9 +169,12 @@ TEST(Scenario, BackupSynchronization) {
     ASSERT_TRUE(s.backup.synchronization) << text;
     EXPECT_EQ(*s.backup.synchronization, value) << text;
   }
-  // The velocity experiment stops all six DOFs together.
+  // The velocity experiment stops each DOF by its own algorithm, as in the paper; its -sync
+  // variant stops all six together.
   const Scenario paper = load_scenario(test::source_path("scenarios/paper-velocity-stop.yaml"));
-  EXPECT_EQ(paper.backup.synchronization, otg::Synchronization::Time);
+  EXPECT_EQ(paper.backup.synchronization, otg::Synchronization::None);
+  const Scenario sync = load_scenario(test::source_path("scenarios/paper-velocity-stop-sync.yaml"));
+  EXPECT_EQ(sync.backup.synchronization, otg::Synchronization::Time);
 }
 
 TEST(Scenario, MissingFile) {

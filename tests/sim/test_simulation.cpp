@@ -3,12 +3,12 @@
 //
 // Expected numbers come from the scenarios' stories (see the comments in the files):
 // - paper-velocity-stop: the fast force controller starts once the approach (about 0.35 s)
-//   and the 0.6 s slide are over, near t = 0.95 s; the bouncing needs a few sign changes of
-//   the z velocity, so the detector fires between 1.0 and 1.3 s.
-// - paper-pose-stop: the fast visual servo starts at 0.8 s with a 2 px step of its target;
-//   the oscillation (about 8 Hz) grows by about a factor of two per period from the ~2.5 m/s²
-//   of the step response, so the 4 m/s² amplitude is crossed one to three periods later,
-//   between 0.9 and 1.2 s (over seeds 1..8: 0.98 to 1.09 s).
+//   and the 2.78 s slide are over, near t = 3.12 s; the bouncing needs a few sign changes of
+//   the z velocity, so the detector fires between 3.15 and 3.5 s (the paper: 3.293 s).
+// - paper-pose-stop: the fast visual servo starts at 0.5 s with a 2 px step of its target,
+//   while the slow servo is still centring; the oscillation (about 8 Hz) grows from the step
+//   response, so the 4 m/s² amplitude is crossed within about three periods, between 0.5 and
+//   0.9 s (the paper: 0.662 s).
 
 #include <gtest/gtest.h>
 
@@ -29,6 +29,7 @@ namespace steady::sim {
 namespace {
 
 constexpr const char* kVelocityStop = "scenarios/paper-velocity-stop.yaml";
+constexpr const char* kVelocityStopSync = "scenarios/paper-velocity-stop-sync.yaml";
 constexpr const char* kPoseStop = "scenarios/paper-pose-stop.yaml";
 
 struct SimRun {
@@ -138,8 +139,8 @@ TEST(PaperVelocityStop, DetectsTheInstabilityAndTakesOverInTheSameCycle) {
   const SimRun& r = run_of(kVelocityStop, true);
   ASSERT_TRUE(r.summary.detection_time);
   EXPECT_EQ(r.summary.detector, "velocity_sign_changes");
-  EXPECT_GT(*r.summary.detection_time, 1.0);
-  EXPECT_LT(*r.summary.detection_time, 1.3);
+  EXPECT_GT(*r.summary.detection_time, 3.15);
+  EXPECT_LT(*r.summary.detection_time, 3.5);
   ASSERT_TRUE(r.summary.takeover_time);
   EXPECT_EQ(*r.summary.takeover_time, *r.summary.detection_time);  // the same cycle
   EXPECT_EQ(r.summary.backup, "velocity_otg");
@@ -172,15 +173,14 @@ TEST(PaperVelocityStop, ComesToRest) {
     for (std::size_t k = 0; k < kCartesianDofs; ++k) ASSERT_LT(std::abs(rec[i].cmd_v[k]), 1e-6);
   }
   EXPECT_LT(*r.summary.rest_time - *r.summary.takeover_time, 0.5);
-  // The scenario's velocity backup is time-synchronized: every DOF that was moving at the
-  // takeover reaches |v| < 1e-6 within one cycle of the others (the slowest stop, z, sets
-  // the duration; the others' profiles are stretched to it).
-  ASSERT_EQ(r.sim->scenario().backup.synchronization, otg::Synchronization::Time);
+  // Each DOF by its own algorithm, as in the paper (no synchronization): every DOF that was
+  // moving at the takeover rests by the rest time, and they do not all arrive together (the
+  // rotations' stops are tens of cycles shorter than z's).
+  ASSERT_EQ(r.sim->scenario().backup.synchronization, otg::Synchronization::None);
   const long spread = arrival_spread(
       *r.sim, *r.summary.takeover_time,
       [](const CycleRecord& c, std::size_t k) { return std::abs(c.cmd_v[k]) < 1e-6; });
-  EXPECT_LE(spread, 1);
-  EXPECT_LE(r.summary.rest_spread, r.summary.cycle_time * 1.5);
+  EXPECT_GT(spread, 10);
   for (std::size_t k = 0; k < kCartesianDofs; ++k) {
     ASSERT_TRUE(r.summary.rest_time_dof[k]) << kCartesianDofNames[k];
     EXPECT_LE(*r.summary.rest_time_dof[k], *r.summary.rest_time) << kCartesianDofNames[k];
@@ -189,6 +189,27 @@ TEST(PaperVelocityStop, ComesToRest) {
   for (std::size_t k = 0; k < kCartesianDofs; ++k) {
     EXPECT_LT(r.summary.final_measured_speed[k], 2e-3) << kCartesianDofNames[k];
   }
+}
+
+TEST(PaperVelocityStopSync, AllDofsComeToRestTogether) {
+  const SimRun& r = run_of(kVelocityStopSync, true);
+  const SimRun& paper = run_of(kVelocityStop, true);
+  ASSERT_TRUE(r.summary.rest_time);
+  ASSERT_TRUE(r.summary.takeover_time);
+  // The same run up to the takeover (only the backup's synchronization differs).
+  EXPECT_EQ(*r.summary.takeover_time, *paper.summary.takeover_time);
+  expect_continuous(*r.sim);
+  expect_limits_held(*r.sim, r.summary);
+  // Time-synchronized: every DOF that was moving reaches |v| < 1e-6 within one cycle of the
+  // others (the slowest stop, z, sets the duration; the others are stretched to it), and the
+  // stop takes as long as the unsynchronized one's slowest DOF.
+  ASSERT_EQ(r.sim->scenario().backup.synchronization, otg::Synchronization::Time);
+  const long spread = arrival_spread(
+      *r.sim, *r.summary.takeover_time,
+      [](const CycleRecord& c, std::size_t k) { return std::abs(c.cmd_v[k]) < 1e-6; });
+  EXPECT_LE(spread, 1);
+  EXPECT_LE(r.summary.rest_spread, r.summary.cycle_time * 1.5);
+  EXPECT_NEAR(*r.summary.rest_time, *paper.summary.rest_time, 1.5 * r.summary.cycle_time);
 }
 
 TEST(PaperVelocityStop, WithoutTheSupervisorItKeepsBouncing) {
@@ -209,8 +230,8 @@ TEST(PaperPoseStop, DetectsTheAccelerationAndTakesOver) {
   const SimRun& r = run_of(kPoseStop, true);
   ASSERT_TRUE(r.summary.detection_time);
   EXPECT_EQ(r.summary.detector, "acceleration_amplitude");
-  EXPECT_GT(*r.summary.detection_time, 0.9);
-  EXPECT_LT(*r.summary.detection_time, 1.2);
+  EXPECT_GT(*r.summary.detection_time, 0.5);
+  EXPECT_LT(*r.summary.detection_time, 0.9);
   EXPECT_GT(r.summary.detection_value, r.summary.detection_threshold);
   ASSERT_TRUE(r.summary.takeover_time);
   EXPECT_EQ(*r.summary.takeover_time, *r.summary.detection_time);

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "steady/sim/log.hpp"
+#include "steady/sim/mujoco_arm.hpp"
 #include "steady/sim/scenario.hpp"
 
 namespace steady::sim {
@@ -106,6 +107,10 @@ class Simulation {
   const DofValues& safe_pose() const noexcept;
   /// The start pose of the six DOFs.
   const DofValues& start_pose() const noexcept;
+  /// The plant, for a view of it between cycles (the renderer reads its mjData).
+  MujocoArm& plant() noexcept;
+  /// Simulated time of the plant's state [s] (cycles run × cycle time).
+  double time() const noexcept;
 
  private:
   struct Impl;
