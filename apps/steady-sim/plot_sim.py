@@ -10,7 +10,9 @@ PNG and SVG into RUN_DIR:
                    limits dashed, the safe pose dotted (position backup);
   <prefix>-phase   each DOF's command in the velocity-acceleration plane from the switch on,
                    start and end marked;
-  <prefix>-sensors the sensor signals the controller saw (force, distance, image features).
+  <prefix>-sensors the sensor signals the controller saw (force, distance, image features);
+  <prefix>-jerk    (with a takeover) the commanded jerk of each DOF over the backup's motion,
+                   in units of its j_max: eqn (13), the OTG switching it among {-J, 0, +J}.
 The default prefix is "sim-<scenario>" (with "-off" when the supervisor was off).
 Needs matplotlib (Debian's python3-matplotlib; run with /usr/bin/python3, MPLBACKEND=Agg).
 """
@@ -185,6 +187,36 @@ def plot_phase(log, run, out, title):
     save(fig, out)
 
 
+def plot_jerk(log, run, out, title):
+    """Eqn (13): the backup's jerk, (a_i - a_{i-1}) / dt per DOF, over j_max."""
+    t = log["time"]
+    t0 = run["takeover_time"]
+    done = run.get("rest_time")
+    arr = [a for a in run.get("arrival_time", []) if a is not None]
+    if run.get("position_backup") and arr:
+        done = max(arr)
+    t1 = min(t[-1], (done if done is not None else t0 + 0.5) + 0.05)
+    i0 = max(1, next((i for i, x in enumerate(t) if x >= t0), 1) - 5)
+    i1 = next((i for i, x in enumerate(t) if x >= t1), len(t) - 1)
+    dt = run["cycle_time"]
+    fig, axes = plt.subplots(6, 1, figsize=(12, 9), sharex=True)
+    for j, d in enumerate(DOFS):
+        ax = axes[j]
+        a = log["cmd_a_" + d]
+        jerk = [(a[i] - a[i - 1]) / dt / run["j_max"][j] for i in range(i0, i1 + 1)]
+        ax.step(t[i0:i1 + 1], jerk, where="post", color="#d62728", lw=1.0)
+        ax.axvline(t0, color="black", ls=":", lw=0.8)
+        ax.set_yticks([-1, 0, 1])
+        ax.set_yticklabels(["-J", "0", "+J"])
+        ax.set_ylim(-1.3, 1.3)
+        ax.set_ylabel(d, rotation=0, labelpad=12)
+        ax.grid(True, lw=0.3)
+    axes[-1].set_xlabel("time [s] (dotted: the switch to %s)" % run.get("backup"))
+    fig.suptitle(title, fontsize=12)
+    fig.tight_layout(rect=(0, 0, 1, 0.94))
+    save(fig, out)
+
+
 def plot_sensors(log, run, out, title):
     t = log["time"]
     fig, axes = plt.subplots(2, 2, figsize=(14, 8), sharex=True)
@@ -248,7 +280,13 @@ def main():
     plot_phase(log, run, stem + "-phase",
                narrow + "\nvelocity-acceleration plane of the command from the switch on")
     plot_sensors(log, run, stem + "-sensors", narrow + "\nsensor signals as the controller saw them")
-    print("plot_sim: wrote %s-{pva,phase,sensors}.{png,svg}" % stem)
+    if run.get("takeover_time") is not None:
+        plot_jerk(log, run, stem + "-jerk",
+                  narrow + "\neqn (13): the commanded jerk over j_max from the switch on "
+                  "(values in {-J, 0, +J}; between them, a cycle holding a switch instant)")
+        print("plot_sim: wrote %s-{pva,phase,sensors,jerk}.{png,svg}" % stem)
+    else:
+        print("plot_sim: wrote %s-{pva,phase,sensors}.{png,svg}" % stem)
     return 0
 
 
