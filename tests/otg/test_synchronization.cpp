@@ -240,6 +240,29 @@ TEST(Synchronization, PerDof) {
   EXPECT_DOUBLE_EQ(q.profiles[3].duration(), 4.0);
 }
 
+TEST(Synchronization, PhaseWithAMinimumDurationKeepsTheLine) {
+  // DOF 1 is DOF 0 scaled by 2 (start, target and limits): phase-synchronized, DOF 0's profile
+  // of the minimum duration 5 s scaled by 2 is DOF 1's, so both move on one line and arrive at
+  // 5 s (the duration may not change: the line's own minimum, 2, is not taken).
+  const DofProblem d0 = dof_with_minimum(2.0);
+  DofProblem d1 = d0;
+  d1.target.p *= 2.0;
+  d1.limits = {2 * d0.limits.v_max, 2 * d0.limits.v_min, 2 * d0.limits.a_max, 2 * d0.limits.a_min,
+               2 * d0.limits.j_max};
+  const std::vector<DofProblem> dofs{d0, d1};
+  SynchronizationOptions o = with_minimum(5.0);
+  o.synchronization = Synchronization::Phase;
+  const Plan p = plan_with(dofs, o);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_DOUBLE_EQ(p.duration(), 5.0);
+  for (int i = 0; i <= 50; ++i) {
+    const double t = 0.1 * i;
+    EXPECT_NEAR(p.at(1, t).p, 2.0 * p.at(0, t).p, 1e-12) << t;
+  }
+  const Report r = check_synchronized(dofs, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
 TEST(Synchronization, GlobalTimeIfNecessary) {
   // Rest-to-rest DOFs end at their own minima: the duration is the longest, 3.
   const std::vector<DofProblem> dofs{dof_with_minimum(2.0), dof_with_minimum(3.0)};
