@@ -937,15 +937,18 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
     const Result r = validate(problems[k], static_cast<int>(k), error);
     if (is_error(r)) return r;
   }
-  {
+  // The default options (the common case) need no check.
+  const bool defaults = options.minimum_duration == 0.0 && options.per_dof.empty() &&
+                        options.discretization == DurationDiscretization::Continuous;
+  if (!defaults) {
     const Result r = validate(options, n, error);
     if (is_error(r)) return r;
   }
-  const bool constrained = options.constrained();
+  const bool constrained = !defaults && options.constrained();
   if (n == 1 && problems[0].enabled && !constrained) {
     const Synchronization s = options.of(0);
-    return calculate_one(problems, s, is_synchronized(s, problems[0]), profiles,
-                         minimum_durations[0], scratch[0], summary, error);
+    return calculate_one(problems, s, s != Synchronization::None && is_synchronized(s, problems[0]),
+                         profiles, minimum_durations[0], scratch[0], summary, error);
   }
   // Step 1: per DOF, its minimum duration. Without synchronization, or with one DOF, that is
   // all. Synchronized, the duration must be at least every DOF's minimum and blocked for
