@@ -97,5 +97,67 @@ TEST(MalfunctionDetector, RejectsNonPositiveThresholds) {
   EXPECT_THROW(MalfunctionDetector(c).configure(f.detector_setup()), std::invalid_argument);
 }
 
+// Issue 20.1: stuck counts only the time between new samples.
+TEST(MalfunctionDetector, SlowLiveSensorIsNotStuck) {
+  // A live sensor sampling every 25 ms (a new, different value each time) at 1 kHz with
+  // stuck_after 10 ms and stale_after 30 ms: never stuck, never stale (the old timer fired
+  // in cycle 11).
+  MalfunctionDetector::Config c = config();
+  c.stale_after = 0.030;
+  c.max_jump[0] = 1e9;
+  testing::ViewFixture f(1);
+  MalfunctionDetector d(c);
+  d.configure(f.detector_setup());
+  DetectorOutput out;
+  for (int i = 0; i < 1000; ++i) {
+    if (i % 25 == 0) f.signals.sample(Channel::Force, 0, 1.0 + 0.001 * i);
+    d.evaluate(f.view(), out);
+    f.advance();
+    ASSERT_FALSE(out.fired.contains(0)) << "cycle " << i << " " << d.reason_name(out.reason[0]);
+  }
+}
+
+TEST(MalfunctionDetector, SensorThatStopsIsStaleNotStuck) {
+  // stuck_after (10 ms) shorter than stale_after (20 ms): a sensor that stops sending is
+  // reported stale after 20 ms, and never stuck before.
+  MalfunctionDetector::Config c = config();
+  c.stale_after = 0.020;
+  testing::ViewFixture f(1);
+  MalfunctionDetector d(c);
+  d.configure(f.detector_setup());
+  DetectorOutput out;
+  f.signals.sample(Channel::Force, 0, 1.0);
+  for (int i = 0; i <= 20; ++i) {
+    d.evaluate(f.view(), out);
+    f.advance();
+    EXPECT_FALSE(out.fired.contains(0)) << i << " " << d.reason_name(out.reason[0]);
+  }
+  d.evaluate(f.view(), out);  // 21 ms without a new sample
+  EXPECT_TRUE(out.fired.contains(0));
+  EXPECT_STREQ(d.reason_name(out.reason[0]), "stale");
+}
+
+TEST(MalfunctionDetector, StuckCountsTimeBetweenIdenticalSamples) {
+  // A sensor sending the same value every 4 ms: the identical samples span 4, 8, 12 ms
+  // after the first; stuck_after 10 ms is exceeded at the fourth sample (12 ms), in cycle
+  // 12 (the cycles between add nothing).
+  MalfunctionDetector::Config c = config();
+  c.stale_after = 1.0;
+  testing::ViewFixture f(1);
+  MalfunctionDetector d(c);
+  d.configure(f.detector_setup());
+  DetectorOutput out;
+  int first = -1;
+  for (int i = 0; i < 40 && first < 0; ++i) {
+    if (i % 4 == 0) f.signals.sample(Channel::Force, 0, 2.5);
+    d.evaluate(f.view(), out);
+    f.advance();
+    if (out.fired.contains(0)) first = i;
+  }
+  EXPECT_EQ(first, 12);
+  EXPECT_STREQ(d.reason_name(out.reason[0]), "stuck");
+  EXPECT_NEAR(out.value[0], 0.012, 1e-12);
+}
+
 }  // namespace
 }  // namespace steady::control

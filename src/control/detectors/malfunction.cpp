@@ -41,9 +41,11 @@ void MalfunctionDetector::on_evaluate(const CycleView& view, DetectorOutput& out
     }
     const bool fresh = r.sequence != t.sequence;
     const double jump = std::abs(r.value - t.value);
+    // Stuck counts only time between new samples: a new sample with a bit-identical value
+    // (NaN never is) adds the time since the previous new sample; a cycle without a new
+    // sample adds nothing (that is staleness), a new different value starts again at zero.
+    if (fresh) t.same_for = r.value == t.value ? t.same_for + t.unchanged_for + view.dt : 0.0;
     t.unchanged_for = fresh ? 0.0 : t.unchanged_for + view.dt;
-    // Bit-identical value (NaN never is): the time it has not changed.
-    t.same_for = r.value == t.value ? t.same_for + view.dt : 0.0;
     t.sequence = r.sequence;
     t.value = r.value;
 

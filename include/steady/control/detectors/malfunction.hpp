@@ -4,7 +4,9 @@
 //   stale  no new sample (sequence counter unchanged) for longer than stale_after [s], or
 //          (use_stamps) a sample stamp older than stale_after;
 //   stuck  new samples whose value stays bit-identical for longer than stuck_after [s]
-//          (a live sensor has noise);
+//          (a live sensor has noise); only the time between new samples counts, from the
+//          first of the identical samples to the latest one, so that a live sensor slower
+//          than the cycle is not stuck and one that stops sending is stale, not stuck;
 //   jump   |x - x_prev| > max_jump between consecutive samples.
 // A check with an infinite threshold is off. value/threshold: the reading and 0 (nan),
 // the age and stale_after (stale), the time unchanged and stuck_after (stuck), the jump and
