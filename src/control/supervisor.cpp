@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "steady/control/tracking.hpp"
 
@@ -85,12 +86,13 @@ void Supervisor::configure(const SupervisorConfig& config) {
   }
   for (std::size_t k = 0; k < n; ++k) {
     const MotionLimits& l = config.limits[k];
-    if (!(l.v_max > 0.0) || !std::isfinite(l.v_max))
-      throw_invalid("supervisor", "v_max", k, l.v_max);
-    if (!(l.a_max > 0.0) || !std::isfinite(l.a_max))
-      throw_invalid("supervisor", "a_max", k, l.a_max);
-    if (!(l.j_max > 0.0) || !std::isfinite(l.j_max))
-      throw_invalid("supervisor", "j_max", k, l.j_max);
+    // The backups plan with the generator: limits outside its range would fail every cycle.
+    if (!MotionLimits::in_range(l.v_max))
+      throw_invalid("supervisor", "v_max (supported range [1e-12, 1e12])", k, l.v_max);
+    if (!MotionLimits::in_range(l.a_max))
+      throw_invalid("supervisor", "a_max (supported range [1e-12, 1e12])", k, l.a_max);
+    if (!MotionLimits::in_range(l.j_max))
+      throw_invalid("supervisor", "j_max (supported range [1e-12, 1e12])", k, l.j_max);
     if (!(std::abs(config.stop_velocity[k]) <= l.v_max)) {
       throw_invalid("supervisor", "stop_velocity (beyond v_max)", k, config.stop_velocity[k]);
     }
@@ -105,6 +107,7 @@ void Supervisor::configure(const SupervisorConfig& config) {
                     config.safe_acceleration[k]);
     }
   }
+  check_detector_tree();
   configured_ = false;
   active_ = false;
   config_ = config;
@@ -116,6 +119,31 @@ void Supervisor::configure(const SupervisorConfig& config) {
   const DetectorSetup detector_setup{n, config.cycle_time, limits};
   for (std::size_t i = 0; i < detector_count_; ++i) detectors_[i]->configure(detector_setup);
   configured_ = true;
+}
+
+// Every detector, top-level or a combinator's child, is evaluated once a cycle: one reached
+// twice (a child registered beside its combinator, or shared by two combinators) would count
+// its cycles twice, so it is refused.
+void Supervisor::check_detector_tree() const {
+  std::vector<const Detector*> seen;
+  std::vector<const Detector*> parent;
+  const auto visit = [&](const auto& self, const Detector* d, const Detector* from) -> void {
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      if (seen[i] != d) continue;
+      const auto where = [](const Detector* p) {
+        return p == nullptr ? std::string("registered with the supervisor")
+                            : "a child of " + std::string(p->name());
+      };
+      throw std::invalid_argument("supervisor: detector " + std::string(d->name()) +
+                                  " would be evaluated twice a cycle: it is " + where(parent[i]) +
+                                  " and " + where(from) +
+                                  " (a child belongs to one combinator only)");
+    }
+    seen.push_back(d);
+    parent.push_back(from);
+    for (const Detector* child : d->children()) self(self, child, d);
+  };
+  for (std::size_t i = 0; i < detector_count_; ++i) visit(visit, detectors_[i], nullptr);
 }
 
 bool Supervisor::activate(std::span<const otg::State> state, const Signals& signals) noexcept {
@@ -337,29 +365,21 @@ void Supervisor::apply_takeovers(const CycleView& view, const Requests& requests
   // stop velocity or the safe pose: that is its takeover.
   const DofSet newly = (velocity | position) - taken_over_;
   taken_over_ |= velocity | position;
+  // A DOF newly latched while a backup already drives it (the velocity OTG from activate,
+  // or a task's) is taken over all the same: its backup is set to the stop velocity or the
+  // safe pose and restarted from the last command, and a Takeover event reports it.
   DofSet on_backup{};
-  DofSet retarget{};
-  for (std::size_t k : all_dofs()) {
-    on_backup.set(k, is_backup(sigma_[k]));
-    retarget.set(k, newly.contains(k) && is_backup(sigma_[k]) && !at_backup_target(k));
-  }
+  for (std::size_t k : all_dofs()) on_backup.set(k, is_backup(sigma_[k]));
+  const DofSet retarget = newly & on_backup;
   velocity -= on_backup;
   position -= on_backup;
-  escalating_ |= escalate & velocity;
+  escalating_ |= escalate & (velocity | (retarget & owned_by(kVelocityOtg)));
   if (!velocity.empty()) take_over(view, velocity, kVelocityOtg, EventKind::Takeover);
   if (!position.empty()) take_over(view, position, kPositionOtg, EventKind::Takeover);
   for (SubmoduleId id : {kVelocityOtg, kPositionOtg}) {
     const DofSet group = retarget & owned_by(id);
     if (!group.empty()) take_over(view, group, id, EventKind::Takeover);
   }
-}
-
-// True when the backup driving DOF k already heads for the stop velocity or safe pose.
-bool Supervisor::at_backup_target(std::size_t k) const noexcept {
-  const Setpoint& s = submodules_[sigma_[k]]->setpoint(k);
-  if (sigma_[k] == kVelocityOtg) return s.velocity == config_.stop_velocity[k];
-  return s.value == config_.safe_position[k] && s.velocity == config_.safe_velocity[k] &&
-         s.acceleration == config_.safe_acceleration[k];
 }
 
 void Supervisor::escalate(const CycleView& view) noexcept {

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "steady/control/limits.hpp"
 #include "steady/sim/cartesian.hpp"
 
 namespace steady::sim {
@@ -288,10 +289,17 @@ void parse_limits(const Reader& r, const YAML::Node& n, Scenario& s) {
     const YAML::Node v = r.required(n, f, keys[i]);
     *out[i] = r.dof_values(v, Reader::sub(f, keys[i]), 0.0);
     for (std::size_t k = 0; k < kCartesianDofs; ++k) {
-      if (!((*out[i])[k] > 0.0)) {
+      const double x = (*out[i])[k];
+      if (!(x > 0.0)) {
         r.fail(v, Reader::sub(f, keys[i]),
                "DOF " + std::string(kCartesianDofNames[k]) + " must be positive, got " +
-                   std::to_string((*out[i])[k]));
+                   std::to_string(x));
+      }
+      if (!control::MotionLimits::in_range(x)) {
+        std::ostringstream m;
+        m << "DOF " << kCartesianDofNames[k] << " is " << x << ", outside the supported range ["
+          << control::kMinLimit << ", " << control::kMaxLimit << "]";
+        r.fail(v, Reader::sub(f, keys[i]), m.str());
       }
     }
   }

@@ -11,6 +11,7 @@
 #include "harness.hpp"
 #include "steady/control/controllers/force_control.hpp"
 #include "steady/control/controllers/otg_submodule.hpp"
+#include "steady/control/detectors/combinators.hpp"
 #include "steady/control/supervisor.hpp"
 #include "steady/control/tracking.hpp"
 #include "view.hpp"
@@ -122,7 +123,8 @@ TEST(Supervisor, ConfigureNamesTheBadDofAndValue) {
     s.configure(c);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "supervisor: j_max of DOF 1 is 0");
+    EXPECT_EQ(std::string(e.what()),
+              "supervisor: j_max (supported range [1e-12, 1e12]) of DOF 1 is 0");
   }
   c = base_config(3);
   c.stop_velocity[2] = 5.0;
@@ -413,6 +415,41 @@ TEST(Supervisor, InvalidCallbackLimitsAreRejected) {
   EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
 }
 
+// Issue 20.7: limits outside the generator's range [1e-12, 1e12] are refused at configure
+// (1e-300 was accepted; every cycle then ended in a submodule error and no takeover).
+TEST(Supervisor, ConfigureRefusesLimitsOutsideTheGeneratorRange) {
+  struct Case {
+    std::size_t dof;
+    double MotionLimits::*field;
+    double value;
+    const char* message;
+  };
+  const Case cases[] = {
+      {1, &MotionLimits::a_max, 1e-300,
+       "supervisor: a_max (supported range [1e-12, 1e12]) of DOF 1 is 1e-300"},
+      {0, &MotionLimits::j_max, 1e13,
+       "j_max (supported range [1e-12, 1e12]) of DOF 0 is 10000000000000"},
+      {2, &MotionLimits::v_max, 9e-13, "v_max (supported range [1e-12, 1e12]) of DOF 2 is 9e-13"},
+  };
+  for (const Case& c : cases) {
+    Supervisor s;
+    SupervisorConfig config = base_config(3);
+    config.limits[c.dof].*c.field = c.value;
+    try {
+      s.configure(config);
+      ADD_FAILURE() << "accepted " << c.value;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
+  // The ends of the range are accepted.
+  Supervisor s;
+  SupervisorConfig config = base_config(2);
+  config.limits[0] = {1e-12, 1e-12, 1e-12};
+  config.limits[1] = {1e12, 1e12, 1e12};
+  EXPECT_NO_THROW(s.configure(config));
+}
+
 TEST(Supervisor, GuardCatchesNonFiniteAndJumpingCommands) {
   for (int mode = 0; mode < 2; ++mode) {
     System sys(base_config(1));
@@ -442,7 +479,74 @@ TEST(Supervisor, DetectionEventsOnRisingEdgeOnly) {
   sys.loop->run(5);
   EXPECT_EQ(sys.loop->count(EventKind::Detection), 2u);
   EXPECT_EQ(sys.s().taken_over(), (DofSet{0, 1}));  // latched though already on a backup
-  EXPECT_EQ(sys.loop->count(EventKind::Takeover), 0u);
+  // Each latching is a takeover (issue 20.6), reported once: DOF 0 in the first cycle,
+  // DOF 1 five cycles later.
+  EXPECT_EQ(sys.loop->count(EventKind::Takeover), 2u);
+}
+
+// Issue 20.6: a detection in the very first update, while every DOF is still on the velocity
+// OTG from activate, is a takeover: status TookOver and a Takeover event. The primitive
+// pushed before it starts, but its DOFs stay latched on the backup until reset().
+TEST(Supervisor, DetectionInTheFirstUpdateIsATakeover) {
+  System sys(base_config(2));
+  sys.cruise_all(0.3);
+  sys.manual.on = DofSet{0, 1};
+  EXPECT_EQ(sys.loop->cycle(), Status::TookOver);
+  EXPECT_EQ(sys.s().last_takeover(), (DofSet{0, 1}));
+  const Event* e = sys.loop->find(EventKind::Takeover);
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->dofs, (DofSet{0, 1}));
+  EXPECT_EQ(e->detector.view(), "manual");
+  EXPECT_EQ(e->to.view(), "velocity_otg");
+  const Event* started = sys.loop->find(EventKind::PrimitiveStarted);
+  ASSERT_NE(started, nullptr);
+  EXPECT_TRUE(started->dofs.empty());  // it drives no DOF while they are latched
+  sys.loop->run(50);
+  EXPECT_EQ(sys.s().active_submodule_name(0), "velocity_otg");
+  // Once the detector is quiet and the latch cleared, the primitive gets its DOFs.
+  sys.manual.on = {};
+  sys.s().reset();
+  sys.loop->cycle();
+  EXPECT_EQ(sys.s().active_submodule_name(0), "cruise");
+  EXPECT_EQ(sys.s().active_submodule_name(1), "cruise");
+  sys.loop->run(500);
+  EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+}
+
+// Issue 20.5: a detector evaluated twice a cycle is refused at configure, with its name.
+TEST(Supervisor, RefusesADetectorEvaluatedTwice) {
+  const auto message = [](auto build) {
+    Supervisor s;
+    build(s);
+    try {
+      s.configure(base_config(1));
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  Manual child("child");
+  Manual other("other");
+  Persistent beside(child, 10, "persistent");
+  AnyOf first({&child, &other}, "first");
+  Persistent second(child, 3, "second");
+  // Registered beside its combinator.
+  std::string m = message([&](Supervisor& s) {
+    s.add_detector(beside);
+    s.add_detector(child);
+  });
+  EXPECT_NE(m.find("detector child would be evaluated twice"), std::string::npos) << m;
+  EXPECT_NE(m.find("a child of persistent"), std::string::npos) << m;
+  EXPECT_NE(m.find("registered with the supervisor"), std::string::npos) << m;
+  // Shared by two combinators.
+  m = message([&](Supervisor& s) {
+    s.add_detector(first);
+    s.add_detector(second);
+  });
+  EXPECT_NE(m.find("a child of first and a child of second"), std::string::npos) << m;
+  // A tree where every detector appears once is accepted.
+  m = message([&](Supervisor& s) { s.add_detector(first); });
+  EXPECT_EQ(m, "accepted");
 }
 
 TEST(Supervisor, EventsExportAsJsonLines) {

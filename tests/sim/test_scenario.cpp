@@ -153,6 +153,23 @@ TEST(Scenario, BadFilesNameLineAndField) {
   }
 }
 
+// Issue 20.7: limits outside the generator's range are refused with file:line, the field
+// and the supported range (1e-300 was accepted, and every cycle of the run then ended in a
+// submodule error).
+TEST(Scenario, LimitsOutsideTheGeneratorRange) {
+  for (const char* value : {"1e-300", "1e13"}) {
+    const ScenarioError e = parse_error(
+        replace(base(), "max_acceleration: 5", std::string("max_acceleration: ") + value));
+    const std::string msg = e.what();
+    EXPECT_EQ(e.line(), 8) << msg;
+    EXPECT_EQ(e.field(), "limits.max_acceleration") << msg;
+    EXPECT_NE(msg.find("outside the supported range [1e-12, 1e+12]"), std::string::npos) << msg;
+    EXPECT_EQ(msg.rfind("bad.yaml:8:", 0), 0u) << msg;
+  }
+  EXPECT_NO_THROW(parse_scenario(replace(base(), "max_acceleration: 5", "max_acceleration: 1e-12"),
+                                 "t.yaml", "."));
+}
+
 TEST(Scenario, BackupSynchronization) {
   // Unset: the control layer's defaults (velocity none, position time).
   EXPECT_FALSE(parse_scenario(base(), "base.yaml", ".").backup.synchronization);

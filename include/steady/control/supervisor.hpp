@@ -206,6 +206,8 @@ class Supervisor {
     DofSet escalate;  // of the velocity ones, those to go on to the position OTG at rest
   };
 
+  void check_detector_tree() const;
+
   // The stages of update(), in order.
   Requests evaluate_detectors(const CycleView& view) noexcept;
   void decide_switches(const CycleView& view, const Requests& requests) noexcept;
@@ -231,7 +233,6 @@ class Supervisor {
   DofSet owned_by(SubmoduleId id) const noexcept;
   DofSet guard(DofSet dofs, double dt) const noexcept;
   Backup backup_of(DetectorId id) const noexcept;
-  bool at_backup_target(std::size_t dof) const noexcept;
   DofSet all_dofs() const noexcept { return DofSet::first(config_.dofs); }
 
   SupervisorConfig config_{};

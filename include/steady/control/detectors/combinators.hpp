@@ -7,12 +7,14 @@
 //   Persistent fires for a DOF once the child has fired for it N consecutive cycles;
 //   Hysteresis turns on for a DOF after the child fired `on_cycles` consecutive cycles and
 //              off after the child was quiet `off_cycles` consecutive cycles.
-// A child evaluated by a combinator must not also be registered with the supervisor.
+// A child evaluated by a combinator must not also be registered with the supervisor nor be
+// the child of a second combinator: Supervisor::configure refuses both (children()).
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 #include <string_view>
 
 #include "steady/control/capacity.hpp"
@@ -28,6 +30,9 @@ class DetectorGroup : public Detector {
 
   /// Reason code i + 1 names child i.
   const char* reason_name(std::uint8_t reason) const noexcept override;
+  std::span<Detector* const> children() const noexcept override {
+    return {children_.data(), count_};
+  }
 
  protected:
   void on_configure(const DetectorSetup& setup) override;
@@ -62,6 +67,8 @@ class NotOf final : public Detector {
   explicit NotOf(Detector& child, std::string_view name = "not") noexcept
       : Detector(name), child_(&child) {}
 
+  std::span<Detector* const> children() const noexcept override { return {&child_, 1}; }
+
  private:
   void on_configure(const DetectorSetup& setup) override;
   void on_reset() noexcept override;
@@ -80,6 +87,8 @@ class Persistent final : public Detector {
   /// The child's reasons.
   const char* reason_name(std::uint8_t reason) const noexcept override;
 
+  std::span<Detector* const> children() const noexcept override { return {&child_, 1}; }
+
  private:
   void on_configure(const DetectorSetup& setup) override;
   void on_reset() noexcept override;
@@ -97,6 +106,8 @@ class Hysteresis final : public Detector {
   Hysteresis(Detector& child, std::size_t on_cycles, std::size_t off_cycles,
              std::string_view name = "hysteresis") noexcept
       : Detector(name), child_(&child), on_cycles_(on_cycles), off_cycles_(off_cycles) {}
+
+  std::span<Detector* const> children() const noexcept override { return {&child_, 1}; }
 
  private:
   void on_configure(const DetectorSetup& setup) override;

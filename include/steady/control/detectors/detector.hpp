@@ -6,7 +6,10 @@
 //   evaluate(view, out)  real-time: which DOFs fire, the value that crossed, its threshold
 //
 // Detectors compose (combinators.hpp): a combinator configures, resets and evaluates its
-// children, so a child is registered with its combinator only, not with the supervisor.
+// children, so a child is registered with its combinator only, not with the supervisor,
+// and belongs to one combinator only: Supervisor::configure refuses a detector reached
+// twice (registered beside its combinator, or shared by two), which would be evaluated
+// twice a cycle and count its cycles twice.
 
 #include <array>
 #include <cstddef>
@@ -73,6 +76,9 @@ class Detector {
 
   /// What a reason code means ("nan", "stale", ...); "" for detectors without codes.
   virtual const char* reason_name(std::uint8_t /*reason*/) const noexcept { return ""; }
+  /// The detectors this one configures, resets and evaluates (combinators); none by default.
+  /// The supervisor walks them at configure to refuse a detector evaluated twice a cycle.
+  virtual std::span<Detector* const> children() const noexcept { return {}; }
 
  protected:
   virtual void on_configure(const DetectorSetup& /*setup*/) {}
