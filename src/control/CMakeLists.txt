@@ -3,6 +3,7 @@ add_library(steady_control
   signals.cpp
   submodule.cpp
   supervisor.cpp
+  reachable.cpp
   tracking.cpp
   controllers/distance_control.cpp
   controllers/force_control.cpp

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "steady/control/reachable.hpp"
 #include "steady/control/tracking.hpp"
 
 namespace steady::control {
@@ -233,8 +234,12 @@ Status Supervisor::update(const Signals& signals, double dt) noexcept {
   const Requests requests = evaluate_detectors(view);
   // (requests, escalation, primitives, latch, σ) => switching => (σ', activations, events)
   decide_switches(view, requests);
-  // (σ', signals, last command) => submodules, guard => (command)
-  update_submodules(view);
+  // (σ', signals, last command) => closed-loop and task submodules => (command, failed)
+  update_task_submodules(view);
+  // (command, last command, failed) => guard => (command; takeover of the bad DOFs)
+  guard_commands(view);
+  // (σ', last command) => backups => (command)
+  update_backups(view);
 
   ++cycle_;
   ++primitive_cycles_;
@@ -291,36 +296,47 @@ void Supervisor::decide_switches(const CycleView& view, const Requests& requests
   release(view);
 }
 
-void Supervisor::update_submodules(const CycleView& view) noexcept {
-  const std::size_t n = config_.dofs;
+void Supervisor::update_task_submodules(const CycleView& view) noexcept {
   const SubmoduleContext context{view.signals, time_, view.dt, cycle_};
-  const std::span<otg::State> command(command_.data(), n);
-
-  // (σ', signals, last command) => closed-loop and task submodules => (command)
-  DofSet closed_loop{};
-  DofSet failed{};
+  const std::span<otg::State> command(command_.data(), config_.dofs);
+  // (σ', signals, last command) => closed-loop and task submodules => (command, failed)
+  task_dofs_.clear();
+  failed_.clear();
   for (std::size_t id = kFirstUserSubmodule; id < submodule_count_; ++id) {
     const DofSet owned = owned_by(static_cast<SubmoduleId>(id));
     if (owned.empty()) continue;
-    closed_loop |= owned;
+    task_dofs_ |= owned;
     if (submodules_[id]->update(context, owned, command) == SubmoduleStatus::Error) {
       emit(EventKind::SubmoduleError, owned, submodules_[id]->c_name(), "", 0.0, 0.0,
            static_cast<SubmoduleId>(id), kNoSubmodule);
     }
-    failed |= submodules_[id]->failed() & owned;
+    failed_ |= submodules_[id]->failed() & owned;
   }
-  // (command, last command, failures) => guard => a bad DOF is taken over from its last
-  // command
-  const DofSet bad = guard(closed_loop, view.dt) | failed;
-  if (!bad.empty()) {
-    for (std::size_t k : bad) {
-      command_[k] = last_command_[k];
-      cause_[k] = kNoDetector;
-    }
-    taken_over_ |= bad;
-    take_over(view, bad, kVelocityOtg, EventKind::Guard);
-  }
+}
 
+// (command, last command, failed) => guard => a DOF whose command one cycle of bounded jerk
+// cannot reach, or whose submodule failed, is taken over from its last command.
+void Supervisor::guard_commands(const CycleView& view) noexcept {
+  DofSet bad{};
+  for (std::size_t k : task_dofs_) {
+    GuardVerdict verdict = check_command(k, view.dt);
+    if (verdict.reason == nullptr && failed_.contains(k)) verdict = {"failed", 0.0, 0.0};
+    if (verdict.reason == nullptr) continue;
+    bad.insert(k);
+    command_[k] = last_command_[k];
+    cause_[k] = kNoDetector;
+    // One event per DOF: the variable that jumped, by how much, and the bound.
+    emit_switch(EventKind::Guard, DofSet{k}, kVelocityOtg, "guard", verdict.reason, verdict.value,
+                verdict.threshold);
+  }
+  if (bad.empty()) return;
+  taken_over_ |= bad;
+  hand_over(view, bad, kVelocityOtg);
+}
+
+void Supervisor::update_backups(const CycleView& view) noexcept {
+  const SubmoduleContext context{view.signals, time_, view.dt, cycle_};
+  const std::span<otg::State> command(command_.data(), config_.dofs);
   // (σ', last command) => backup OTGs => (command)
   DofSet backups{};
   for (SubmoduleId id : {kVelocityOtg, kPositionOtg}) {
@@ -332,14 +348,14 @@ void Supervisor::update_submodules(const CycleView& view) noexcept {
            kNoSubmodule);
     }
   }
-  // A backup that gave a bad command: a jerk-limited stop from the last command instead.
-  const DofSet bad_backup = guard(backups, view.dt);
-  for (std::size_t k : bad_backup) {
+  // A backup whose command one cycle cannot reach: a jerk-limited stop from the last
+  // command instead.
+  for (std::size_t k : backups) {
+    const GuardVerdict verdict = check_command(k, view.dt);
+    if (verdict.reason == nullptr) continue;
     command_[k] = step_toward_velocity(last_command_[k], 0.0, config_.limits[k], view.dt);
-  }
-  if (!bad_backup.empty()) {
-    emit(EventKind::Guard, bad_backup, "guard", "", 0.0, 0.0, sigma_[bad_backup.front()],
-         sigma_[bad_backup.front()]);
+    emit(EventKind::Guard, DofSet{k}, "guard", verdict.reason, verdict.value, verdict.threshold,
+         sigma_[k], sigma_[k]);
   }
 }
 
@@ -502,6 +518,13 @@ void Supervisor::take_over(const CycleView& view, DofSet dofs, SubmoduleId backu
   last_takeover_ |= dofs;
 }
 
+void Supervisor::hand_over(const CycleView& view, DofSet dofs, SubmoduleId backup) noexcept {
+  apply_takeover_limits(view, dofs, backup);
+  set_backup_setpoints(dofs, backup);
+  switch_dofs(dofs, backup, view.signals);
+  last_takeover_ |= dofs;
+}
+
 void Supervisor::apply_takeover_limits(const CycleView& view, DofSet dofs,
                                        SubmoduleId backup) noexcept {
   Submodule& target = *submodules_[backup];
@@ -583,19 +606,33 @@ DofSet Supervisor::owned_by(SubmoduleId id) const noexcept {
   return owned;
 }
 
-// A command is bad when it is not finite or its acceleration jumps by more than the jerk of
-// the DOF's submodule allows in one cycle.
-DofSet Supervisor::guard(DofSet dofs, double dt) const noexcept {
-  DofSet bad{};
-  for (std::size_t k : dofs) {
-    const otg::State& s = command_[k];
-    const otg::State& prev = last_command_[k];
-    const double j = std::max(submodules_[sigma_[k]]->limits(k).j_max, config_.limits[k].j_max);
-    const double da_max = config_.guard_factor * j * dt + 1e-12 * std::max(1.0, std::abs(prev.a));
-    const bool finite = std::isfinite(s.p) && std::isfinite(s.v) && std::isfinite(s.a);
-    if (!finite || !(std::abs(s.a - prev.a) <= da_max)) bad.insert(k);
-  }
-  return bad;
+// A command is bad when it is not finite or lies outside the states one cycle of jerk in
+// [-J, J] reaches from the last command (reachable.hpp), J the larger of the submodule's and
+// the configured j_max times guard_factor, each bound widened by a rounding tolerance.
+Supervisor::GuardVerdict Supervisor::check_command(std::size_t k, double dt) const noexcept {
+  const otg::State& s = command_[k];
+  const otg::State& prev = last_command_[k];
+  if (!std::isfinite(s.p)) return {"p not finite", s.p, 0.0};
+  if (!std::isfinite(s.v)) return {"v not finite", s.v, 0.0};
+  if (!std::isfinite(s.a)) return {"a not finite", s.a, 0.0};
+  const double j = config_.guard_factor *
+                   std::max(submodules_[sigma_[k]]->limits(k).j_max, config_.limits[k].j_max);
+  const OneCycleReach reach = reachable_in_one_cycle(prev, s.a, j, dt);
+  const auto outside = [](double x, const Interval& range, double reference, double tol) {
+    if (x >= range.lo - tol && x <= range.hi + tol) return GuardVerdict{};
+    // The jump from the middle path, and how far the bound lets it go on that side.
+    const double bound = x > reference ? range.hi - reference : reference - range.lo;
+    return GuardVerdict{"", x - reference, bound};
+  };
+  GuardVerdict v = outside(s.a, reach.a, prev.a, kGuardTolerance * std::max(1.0, std::abs(prev.a)));
+  if (v.reason != nullptr) return {"a", v.value, v.threshold};
+  v = outside(s.v, reach.v, reach.reference.v,
+              kGuardTolerance * std::max({1.0, std::abs(prev.v), std::abs(s.v)}));
+  if (v.reason != nullptr) return {"v", v.value, v.threshold};
+  v = outside(s.p, reach.p, reach.reference.p,
+              kGuardTolerance * std::max({1.0, std::abs(prev.p), std::abs(s.p)}));
+  if (v.reason != nullptr) return {"p", v.value, v.threshold};
+  return {};
 }
 
 Backup Supervisor::backup_of(DetectorId id) const noexcept {

@@ -52,6 +52,7 @@ steady_control_test(test_switching_rate)
 steady_control_test(test_workspace)
 # The supervisor and the system.
 steady_control_test(test_supervisor)
+steady_control_test(test_guard LABELS property)
 steady_control_test(test_plant)
 steady_control_test(test_scenarios)
 steady_control_test(test_fault_injection TIMEOUT 300 LABELS property)

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "continuity.hpp"
@@ -86,7 +87,14 @@ class Loop {
       }
     }
     Event e;
-    while (supervisor_.events().pop(e)) events_.push_back(e);
+    while (supervisor_.events().pop(e)) {
+      const std::string_view reason = e.reason;
+      if (forbid_jump_guards_ && e.kind == EventKind::Guard &&
+          (reason == "a" || reason == "v" || reason == "p")) {
+        fail(c, e.dofs.front(), "guard false alarm on a built-in submodule: " + to_json_line(e));
+      }
+      events_.push_back(e);
+    }
     plant_.step(supervisor_.command());
     ++cycles_;
     return status;
@@ -126,6 +134,9 @@ class Loop {
   Signals& signals() { return signals_; }
   /// For systems with monitoring-only detectors.
   void set_same_cycle_check(bool on) { same_cycle_check_ = on; }
+  /// For systems of built-in submodules only: a Guard event for a jump in p, v or a (not
+  /// a failed DOF or a non-finite command) is a failure, a false alarm of the guard.
+  void forbid_jump_guards(bool on = true) { forbid_jump_guards_ = on; }
   int cycles() const { return cycles_; }
 
  private:
@@ -138,6 +149,7 @@ class Loop {
     }
   }
 
+  bool forbid_jump_guards_{false};
   Supervisor& supervisor_;
   Plant& plant_;
   Signals signals_{};

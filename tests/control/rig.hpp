@@ -121,6 +121,7 @@ struct Rig {
     supervisor.add_detector(amplitude);
     supervisor.add_detector(trigger);
     supervisor.configure(c.supervisor);
+    loop.forbid_jump_guards();  // built-in submodules only: their commands are jerk-bounded
   }
 
   bool start(std::span<const otg::State> state) { return loop.start(state); }

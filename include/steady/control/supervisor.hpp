@@ -9,14 +9,27 @@
 //   push_primitive(p)             the task layer (same thread, between updates)
 //   update(signals, dt)           one real-time cycle
 //
-// One cycle, update(signals, dt):
-//   (signals, last command, σ)      => detectors          => (fired DOFs, events)
-//   (fired, primitives, latch, σ)   => switching          => (σ', activations, events)
-//   (σ', signals, last command)     => submodules         => (command)
-//   (command, last command)         => guard              => (command; takeover of bad DOFs)
-//   (command)                       => output             => (last command, cycle, time)
+// One cycle, update(signals, dt), stage by stage:
+//   (signals, last command, σ)        => evaluate_detectors     => (fired DOFs, events)
+//   (fired, primitives, latch, σ)     => decide_switches        => (σ', activations, events)
+//   (σ', signals, last command)       => update_task_submodules => (command, failed DOFs)
+//   (command, last command, failed)   => guard_commands         => (command; bad DOFs to
+//                                                                  the velocity OTG, events)
+//   (σ', last command)                => update_backups         => (command of backup DOFs)
+//   (command)                         => output                 => (last command, cycle, time)
 // A detection for DOF k switches σ_k to the configured backup in the same cycle; the backup
 // starts from the last commanded state and produces this cycle's command.
+//
+// The guard checks the whole state (p, v, a) of every task submodule's command against the
+// states one cycle of jerk in [-J, J] reaches from the last command (reachable.hpp: a1 in
+// [a - J·dt, a + J·dt]; given a1, v1 and p1 each in the exact interval the two extreme
+// bang-bang jerk motions bound), J = guard_factor · max(the submodule's j_max, the
+// configured j_max), each bound widened by kGuardTolerance·max(1, |x|). A command outside,
+// not finite, or of a DOF its submodule reported failed is replaced in the same cycle by the
+// velocity OTG from the last command, with one Guard event per DOF naming the variable
+// ("a", "v", "p", "p not finite", ..., "failed"), the jump from the constant-jerk middle
+// path (value) and how far one cycle lets it go on that side (threshold). A backup's own
+// command outside the set is replaced by a jerk-limited stop step (a Guard event, no switch).
 
 #include <array>
 #include <cstddef>
@@ -98,8 +111,9 @@ struct SupervisorConfig {
   otg::Synchronization position_synchronization{otg::Synchronization::Time};
   /// Optional limits at takeover.
   TakeoverLimits takeover_limits{};
-  /// Guard: a command whose |Δa| exceeds guard_factor·j_max·dt (or is not finite) is
-  /// replaced by a velocity-OTG takeover from the last command.
+  /// Guard: the jerk bound of the reachable set is guard_factor·j_max (>= 1; a command
+  /// outside it, or not finite, is replaced by a velocity-OTG takeover from the last
+  /// command; see the header).
   double guard_factor{1.0 + 1e-9};
 };
 
@@ -211,7 +225,9 @@ class Supervisor {
   // The stages of update(), in order.
   Requests evaluate_detectors(const CycleView& view) noexcept;
   void decide_switches(const CycleView& view, const Requests& requests) noexcept;
-  void update_submodules(const CycleView& view) noexcept;
+  void update_task_submodules(const CycleView& view) noexcept;
+  void guard_commands(const CycleView& view) noexcept;
+  void update_backups(const CycleView& view) noexcept;
 
   // Parts of decide_switches.
   void apply_takeovers(const CycleView& view, const Requests& requests) noexcept;
@@ -231,7 +247,17 @@ class Supervisor {
   void emit(EventKind kind, DofSet dofs, const char* source, const char* reason, double value,
             double threshold, SubmoduleId from, SubmoduleId to) noexcept;
   DofSet owned_by(SubmoduleId id) const noexcept;
-  DofSet guard(DofSet dofs, double dt) const noexcept;
+  /// Why the guard refuses a command: the variable ("p", "v", "a", "p not finite", ...,
+  /// "failed"), the jump from the middle path and its bound; reason nullptr when it passes.
+  struct GuardVerdict {
+    const char* reason{nullptr};
+    double value{0.0};
+    double threshold{0.0};
+  };
+  GuardVerdict check_command(std::size_t dof, double dt) const noexcept;
+  void hand_over(const CycleView& view, DofSet dofs, SubmoduleId backup) noexcept;
+  /// Relative rounding tolerance of the guard's bounds (of max(1, |x|) for variable x).
+  static constexpr double kGuardTolerance = 1e-12;
   Backup backup_of(DetectorId id) const noexcept;
   DofSet all_dofs() const noexcept { return DofSet::first(config_.dofs); }
 
@@ -260,6 +286,8 @@ class Supervisor {
   DofSet fired_now_{};   // DOFs any take-over detector fired for this cycle
   DofSet switched_{};    // σ changed in the last update
   DofSet last_takeover_{};
+  DofSet task_dofs_{};  // DOFs the closed-loop and task submodules drove this cycle
+  DofSet failed_{};     // of those, the ones their submodule reported failed
   std::uint64_t cycle_{0};
   double time_{0.0};
   bool configured_{false};
