@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "steady/control/detectors/frequency.hpp"
 #include "steady/control/limits.hpp"
 #include "steady/sim/cartesian.hpp"
 
@@ -597,10 +598,10 @@ void parse_detectors(const Reader& r, const YAML::Node& n, Scenario& s) {
                "must be 4 to " + std::to_string(control::kMaxFrequencyWindow) + " samples");
       }
       d.cutoff = r.positive_or(m, f, "cutoff", d.cutoff);
-      const double bin = 1.0 / (static_cast<double>(d.window_samples) * s.cycle_time);
-      if (d.cutoff >= 0.5 / s.cycle_time || d.cutoff <= bin) {
+      const double lowest = control::FrequencyDetector::min_cutoff(d.window_samples, s.cycle_time);
+      if (d.cutoff >= 0.5 / s.cycle_time || d.cutoff < lowest) {
         r.fail(m["cutoff"] ? m["cutoff"] : m, Reader::sub(f, "cutoff"),
-               "must be above one bin (" + std::to_string(bin) +
+               "must be at least 3 bins (" + std::to_string(lowest) +
                    " Hz for this window) and below the Nyquist frequency (" +
                    std::to_string(0.5 / s.cycle_time) + " Hz)");
       }

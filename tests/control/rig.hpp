@@ -49,7 +49,7 @@ struct RigConfig {
     servo.gain = 4.0;
     // Contact-force content above 10 Hz (bins of 7.8 Hz: 15.6 Hz and up) beyond 3 N.
     frequency.source = Source::Force;
-    frequency.window = 128;
+    frequency.window = 320;  // 3.125 Hz bins: a 10 Hz cutoff is 3.2 bins
     frequency.cutoff = 10.0;
     frequency.threshold = PlantConfig::filled(3.0);
     // More than one sign change of the commanded velocity (beyond ±2 mm/s) in 0.1 s.

@@ -22,7 +22,7 @@ TEST(Docs, DetectorExamplesConfigure) {
                               .max_rate = {15.0}});
   AmplitudeDetector fast({.source = Source::CommandedVelocity, .max = {0.3}});
   FrequencyDetector chatter(
-      {.source = Source::Force, .window = 128, .cutoff = 10.0, .threshold = {3.0}});
+      {.source = Source::Force, .window = 320, .cutoff = 10.0, .threshold = {3.0}});
   SensorRangeDetector range({.channel = Channel::Force, .lo = {-5.0}, .hi = {200.0}});
   WorkspaceDetector box({.source = Source::CommandedPosition,
                          .lo = {-0.3, -0.3, 0.0},
@@ -73,7 +73,7 @@ struct Example {
   void press(int cycles) {
     ForceControl force({.gain = {2e-3}, .damping = {12.0}});  // admittance
     FrequencyDetector oscillation(
-        {.source = Source::Force, .window = 64, .cutoff = 20.0, .threshold = {3.0}});
+        {.source = Source::Force, .window = 160, .cutoff = 20.0, .threshold = {3.0}});
     pressing = supervisor.add_submodule(force);
     supervisor.add_detector(oscillation);
     SupervisorConfig config;

@@ -55,7 +55,7 @@ Outcome run_scenario(std::uint64_t seed, Fault* fault_out) {
   const std::size_t dofs = 1 + static_cast<std::size_t>(pick(6));
   RigConfig c(dofs);
   c.plant.seed = seed;
-  c.frequency.window = 64;
+  c.frequency.window = 160;  // 20 Hz cutoff = 3.2 bins
   c.frequency.cutoff = 20.0;
   for (std::size_t k = 0; k < dofs; ++k) {
     c.supervisor.limits[k] = {uniform(0.05, 0.4), uniform(1.0, 10.0), uniform(50.0, 1000.0)};

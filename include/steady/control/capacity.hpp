@@ -22,8 +22,9 @@ inline constexpr std::size_t kMaxQueuedPrimitives = 16;
 inline constexpr std::size_t kEventCapacity = 1024;
 /// Longest sliding window of the switching-rate detector, in cycles (4 s at 1 kHz).
 inline constexpr std::size_t kMaxRateWindow = 4096;
-/// Longest window of the frequency detector, in samples (7.8 Hz resolution at 1 kHz).
-inline constexpr std::size_t kMaxFrequencyWindow = 128;
+/// Longest window of the frequency detector, in samples (1.95 Hz bins at 1 kHz; its
+/// lowest cutoff, 3 bins, is then 5.9 Hz).
+inline constexpr std::size_t kMaxFrequencyWindow = 512;
 /// Longest name of a submodule or detector, in characters.
 inline constexpr std::size_t kMaxNameLength = 31;
 

@@ -1,9 +1,16 @@
 #include "steady/control/detectors/frequency.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace steady::control {
+
+double FrequencyDetector::min_cutoff(std::size_t window, double cycle_time) noexcept {
+  return 3.0 / (static_cast<double>(window) * cycle_time);
+}
 
 void FrequencyDetector::on_configure(const DetectorSetup& setup) {
   const std::size_t n = config_.window;
@@ -13,22 +20,25 @@ void FrequencyDetector::on_configure(const DetectorSetup& setup) {
   }
   const double sample_rate = 1.0 / setup.cycle_time;
   const double bin_width = sample_rate / static_cast<double>(n);
-  if (!(config_.cutoff >= bin_width && config_.cutoff < sample_rate / 2.0)) {
-    throw_invalid_value(name(), "cutoff [Hz] (one bin .. Nyquist)", config_.cutoff);
+  const double lowest = min_cutoff(n, setup.cycle_time);
+  if (!(config_.cutoff >= lowest && config_.cutoff < sample_rate / 2.0)) {
+    char what[200];
+    std::snprintf(what, sizeof what,
+                  "cutoff [Hz] (from 3 bins, %g Hz for a window of %zu samples, to below "
+                  "Nyquist, %g Hz; a window of at least %.0f samples for this cutoff)",
+                  lowest, n, sample_rate / 2.0, std::ceil(3.0 * sample_rate / config_.cutoff));
+    throw_invalid_value(name(), what, config_.cutoff);
   }
-  // Bins strictly above the cutoff, up to Nyquist.
-  first_bin_ = static_cast<std::size_t>(std::floor(config_.cutoff / bin_width)) + 1;
+  // Bins strictly above the cutoff, up to Nyquist, and the one below (Hann's neighbour).
+  const std::size_t b0 = static_cast<std::size_t>(std::floor(config_.cutoff / bin_width)) + 1;
   const std::size_t last_bin = n / 2;
-  if (first_bin_ > last_bin) {
-    throw_invalid_value(name(), "cutoff [Hz] (no bin above it)", config_.cutoff);
-  }
+  if (b0 > last_bin) throw_invalid_value(name(), "cutoff [Hz] (no bin above it)", config_.cutoff);
+  first_bin_ = b0 - 1;
   bins_ = last_bin - first_bin_ + 1;
-  for (std::size_t b = 0; b < bins_; ++b) {
-    const std::size_t bin = first_bin_ + b;
-    const double w = 2.0 * std::numbers::pi * static_cast<double>(bin) / static_cast<double>(n);
-    twiddle_re_[b] = std::cos(w);
-    twiddle_im_[b] = std::sin(w);
-    weight_[b] = (n % 2 == 0 && bin == n / 2) ? 1.0 : 2.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double w = 2.0 * std::numbers::pi * static_cast<double>(j) / static_cast<double>(n);
+    cos_[j] = std::cos(w);
+    sin_[j] = std::sin(w);
   }
   for (std::size_t k : dofs()) {
     if (!(config_.threshold[k] > 0.0) || !std::isfinite(config_.threshold[k])) {
@@ -40,43 +50,84 @@ void FrequencyDetector::on_configure(const DetectorSetup& setup) {
 void FrequencyDetector::on_reset() noexcept {
   primed_ = false;
   head_ = 0;
-  for (auto& s : re_) s.fill(0.0);
-  for (auto& s : im_) s.fill(0.0);
+  sums_.fill(Sums{});
+  fresh_.fill(Sums{});
   amplitude_.fill(0.0);
 }
 
 double FrequencyDetector::amplitude(std::size_t dof) const noexcept { return amplitude_[dof]; }
 
-// (source) => sliding DFT, bins above the cutoff => amplitude > threshold => (fired)
+// (source) => sliding sums S_b and fresh sums at absolute phase => Hann bins above the
+// cutoff => amplitude > threshold => (fired)
 void FrequencyDetector::on_evaluate(const CycleView& view, DetectorOutput& out) noexcept {
   const std::size_t n = config_.window;
-  const double scale = std::sqrt(2.0) / static_cast<double>(n);
+  const std::size_t m = head_;     // this sample's absolute index mod N
+  const bool anchor = m + 1 == n;  // the fresh sums then cover exactly the window
+  // Window-relative phase of the oldest sample, index (m + 1) mod N: r = e^{i2π(m+1)/N}.
+  const std::size_t oldest = anchor ? 0 : m + 1;
+  const double r_re = cos_[oldest];
+  const double r_im = sin_[oldest];
+  const double scale = std::sqrt(16.0 / 3.0) / static_cast<double>(n);
+  const std::size_t b_nyquist = n / 2;
   for (std::size_t k : dofs()) {
     double x = view.read(config_.source, k);
     if (!std::isfinite(x)) x = 0.0;
     auto& samples = samples_[k];
     if (!primed_) {
-      // A constant window: no content outside DC, so every band bin starts at zero.
+      // A constant window before the first sample: no content outside DC, so every kept bin
+      // starts at zero (the constant's absolute-phase sums over a full period vanish).
       for (std::size_t i = 0; i < n; ++i) samples[i] = x;
     }
-    const double delta = x - samples[head_];
-    samples[head_] = x;
-    auto& re = re_[k];
-    auto& im = im_[k];
+    const double delta = x - samples[m];
+    samples[m] = x;
+    Sums& s = sums_[k];
+    Sums& f = fresh_[k];
+    // Twiddle of sample m in bin b: e^{-i2πbm/N}, table index b·m mod N, stepped by m.
+    std::size_t j = (first_bin_ * m) % n;
+    for (std::size_t i = 0; i < bins_; ++i) {
+      const double c = cos_[j];
+      const double sn = sin_[j];
+      s.re[i] += delta * c;
+      s.im[i] -= delta * sn;
+      f.re[i] += x * c;
+      f.im[i] -= x * sn;
+      j += m;
+      if (j >= n) j -= n;
+    }
+    if (anchor) {
+      s = f;
+      f = Sums{};
+    }
+    // Hann bins b0 .. N/2: |S_b/2 - (conj(r)·S_{b-1} + r·S_{b+1})/4|, S_{b+1} past N/2 being
+    // conj(S_{N-b-1}) (a real signal).
     double energy = 0.0;
-    for (std::size_t b = 0; b < bins_; ++b) {
-      // X <- (X + delta) · e^{iω}, written out (std::complex's operator* checks for NaN).
-      const double r = re[b] + delta;
-      const double i = im[b];
-      re[b] = r * twiddle_re_[b] - i * twiddle_im_[b];
-      im[b] = r * twiddle_im_[b] + i * twiddle_re_[b];
-      energy += weight_[b] * (re[b] * re[b] + im[b] * im[b]);
+    for (std::size_t i = 1; i < bins_; ++i) {
+      const std::size_t b = first_bin_ + i;
+      const double lo_re = s.re[i - 1];
+      const double lo_im = s.im[i - 1];
+      double hi_re;
+      double hi_im;
+      if (b + 1 <= b_nyquist) {
+        hi_re = s.re[i + 1];
+        hi_im = s.im[i + 1];
+      } else {
+        const std::size_t mirror = n - b - 1 - first_bin_;
+        hi_re = s.re[mirror];
+        hi_im = -s.im[mirror];
+      }
+      // conj(r)·lo + r·hi
+      const double side_re = (r_re * lo_re + r_im * lo_im) + (r_re * hi_re - r_im * hi_im);
+      const double side_im = (r_re * lo_im - r_im * lo_re) + (r_re * hi_im + r_im * hi_re);
+      const double h_re = 0.5 * s.re[i] - 0.25 * side_re;
+      const double h_im = 0.5 * s.im[i] - 0.25 * side_im;
+      const double weight = 2 * b == n ? 1.0 : 2.0;
+      energy += weight * (h_re * h_re + h_im * h_im);
     }
     amplitude_[k] = scale * std::sqrt(energy);
     if (amplitude_[k] > config_.threshold[k]) out.fire(k, amplitude_[k], config_.threshold[k]);
   }
   primed_ = true;
-  head_ = head_ + 1 == n ? 0 : head_ + 1;
+  head_ = anchor ? 0 : m + 1;
 }
 
 }  // namespace steady::control
