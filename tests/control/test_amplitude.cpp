@@ -41,6 +41,22 @@ TEST(AmplitudeDetector, MeasuredSource) {
   EXPECT_TRUE(out.fired.contains(0));
 }
 
+// Issue 20.8 (docs): a NaN fires, with value NaN (the header says so now).
+TEST(AmplitudeDetector, FiresOnNaN) {
+  testing::ViewFixture f(1);
+  AmplitudeDetector::Config c;
+  c.source = Source::CommandedVelocity;
+  c.max[0] = 0.5;
+  AmplitudeDetector d(c);
+  d.configure(f.detector_setup());
+  f.command[0].v = std::nan("");
+  DetectorOutput out;
+  d.evaluate(f.view(), out);
+  EXPECT_TRUE(out.fired.contains(0));
+  EXPECT_TRUE(std::isnan(out.value[0]));
+  EXPECT_EQ(out.threshold[0], 0.5);
+}
+
 TEST(AmplitudeDetector, RejectsZeroMaximum) {
   testing::ViewFixture f(2);
   AmplitudeDetector::Config c;

@@ -1,6 +1,7 @@
 #pragma once
 // Amplitude: fires for DOF k when |x_k| > max_k, x a commanded or measured motion variable
-// (p, v or a). value = |x|, threshold = max.
+// (p, v or a), and when x_k is NaN (not within the bound). value = |x| (NaN then),
+// threshold = max.
 
 #include <array>
 #include <string_view>

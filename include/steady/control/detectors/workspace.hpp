@@ -6,7 +6,8 @@
 // with the system's limits. The detector sees the command of the previous cycle and the
 // backup starts from it, so looking one cycle ahead lets the velocity backup (each DOF
 // stopping in its shortest distance) end inside the bounds.
-// value = the (predicted) position, threshold = the bound.
+// value = the (predicted) position, threshold = the bound it crossed, margin included:
+// hi - margin or lo + margin. A NaN position fires on the lower bound.
 
 #include <array>
 #include <cstddef>
