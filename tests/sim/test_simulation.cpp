@@ -293,6 +293,21 @@ TEST(SensorFault, NanForceReadingIsCaughtAndNeverReachesTheCommand) {
   EXPECT_TRUE(reason_nan);
 }
 
+// Issue 18.1: the guard checks p, v and a of every command against one cycle of bounded
+// jerk; the built-in submodules of the scenario files never trip it (a guard event for a
+// jump would be a false alarm), supervisor on and off.
+TEST(Guard, NoFalseAlarmOnTheBuiltInSubmodules) {
+  for (const char* file : {kVelocityStop, kPoseStop, "scenarios/ft-freeze-stop.yaml"}) {
+    for (const bool supervisor : {true, false}) {
+      for (const SimEvent& e : run_of(file, supervisor).sim->events()) {
+        EXPECT_FALSE(e.kind == "guard" && (e.reason == "a" || e.reason == "v" || e.reason == "p"))
+            << file << " supervisor " << supervisor << ": guard at t = " << e.time << " ("
+            << e.reason << " jumped by " << e.value << ", bound " << e.threshold << ")";
+      }
+    }
+  }
+}
+
 std::string csv_of(const Scenario& s, std::uint64_t seed) {
   RunOptions o;
   o.seed = seed;
