@@ -37,7 +37,7 @@ struct System {
   VisualServo servo{{}};
   SwitchingRateDetector rate{{Source::CommandedVelocity, filled(0.002), 0.1, filled(15.0)}};
   AmplitudeDetector amplitude{{Source::CommandedVelocity, filled(0.3)}};
-  FrequencyDetector frequency{{Source::Force, 64, 20.0, filled(3.0)}};
+  FrequencyDetector frequency{{Source::Force, 64, 50.0, filled(3.0)}};  // 3.2 bins
   SensorRangeDetector range{{Channel::Force, filled(-5.0), filled(200.0)}};
   WorkspaceDetector workspace{{Source::CommandedPosition, filled(-0.3), filled(0.3), 0.0, true}};
   SaturationDetector saturation{{filled(50.0), 0.99, 20}};

@@ -68,7 +68,16 @@ void FrequencyDetector::on_evaluate(const CycleView& view, DetectorOutput& out) 
   const double r_re = cos_[oldest];
   const double r_im = sin_[oldest];
   const double scale = std::sqrt(16.0 / 3.0) / static_cast<double>(n);
-  const std::size_t b_nyquist = n / 2;
+  const std::size_t last = bins_ - 1;                 // bin N/2
+  const double last_weight = n % 2 == 0 ? 1.0 : 2.0;  // the Nyquist bin counts once
+  // Twiddles of this sample, the same for every DOF: e^{-i2πbm/N} at table index b·m mod N.
+  std::size_t j = (first_bin_ * m) % n;
+  for (std::size_t i = 0; i < bins_; ++i) {
+    tw_re_[i] = cos_[j];
+    tw_im_[i] = sin_[j];
+    j += m;
+    if (j >= n) j -= n;
+  }
   for (std::size_t k : dofs()) {
     double x = view.read(config_.source, k);
     if (!std::isfinite(x)) x = 0.0;
@@ -82,47 +91,32 @@ void FrequencyDetector::on_evaluate(const CycleView& view, DetectorOutput& out) 
     samples[m] = x;
     Sums& s = sums_[k];
     Sums& f = fresh_[k];
-    // Twiddle of sample m in bin b: e^{-i2πbm/N}, table index b·m mod N, stepped by m.
-    std::size_t j = (first_bin_ * m) % n;
     for (std::size_t i = 0; i < bins_; ++i) {
-      const double c = cos_[j];
-      const double sn = sin_[j];
-      s.re[i] += delta * c;
-      s.im[i] -= delta * sn;
-      f.re[i] += x * c;
-      f.im[i] -= x * sn;
-      j += m;
-      if (j >= n) j -= n;
+      s.re[i] += delta * tw_re_[i];
+      s.im[i] -= delta * tw_im_[i];
+      f.re[i] += x * tw_re_[i];
+      f.im[i] -= x * tw_im_[i];
     }
     if (anchor) {
       s = f;
       f = Sums{};
     }
-    // Hann bins b0 .. N/2: |S_b/2 - (conj(r)·S_{b-1} + r·S_{b+1})/4|, S_{b+1} past N/2 being
-    // conj(S_{N-b-1}) (a real signal).
-    double energy = 0.0;
-    for (std::size_t i = 1; i < bins_; ++i) {
-      const std::size_t b = first_bin_ + i;
+    // Hann bins b0 .. N/2: |S_b/2 - (conj(r)·S_{b-1} + r·S_{b+1})/4|; for the last bin, S_{b+1}
+    // lies past N/2 and is conj(S_{N-b-1}) (a real signal).
+    const auto hann = [&](std::size_t i, double hi_re, double hi_im) {
       const double lo_re = s.re[i - 1];
       const double lo_im = s.im[i - 1];
-      double hi_re;
-      double hi_im;
-      if (b + 1 <= b_nyquist) {
-        hi_re = s.re[i + 1];
-        hi_im = s.im[i + 1];
-      } else {
-        const std::size_t mirror = n - b - 1 - first_bin_;
-        hi_re = s.re[mirror];
-        hi_im = -s.im[mirror];
-      }
       // conj(r)·lo + r·hi
       const double side_re = (r_re * lo_re + r_im * lo_im) + (r_re * hi_re - r_im * hi_im);
       const double side_im = (r_re * lo_im - r_im * lo_re) + (r_re * hi_im + r_im * hi_re);
       const double h_re = 0.5 * s.re[i] - 0.25 * side_re;
       const double h_im = 0.5 * s.im[i] - 0.25 * side_im;
-      const double weight = 2 * b == n ? 1.0 : 2.0;
-      energy += weight * (h_re * h_re + h_im * h_im);
-    }
+      return h_re * h_re + h_im * h_im;
+    };
+    double energy = 0.0;
+    for (std::size_t i = 1; i < last; ++i) energy += 2.0 * hann(i, s.re[i + 1], s.im[i + 1]);
+    const std::size_t mirror = n - (first_bin_ + last) - 1 - first_bin_;
+    energy += last_weight * hann(last, s.re[mirror], -s.im[mirror]);
     amplitude_[k] = scale * std::sqrt(energy);
     if (amplitude_[k] > config_.threshold[k]) out.fire(k, amplitude_[k], config_.threshold[k]);
   }

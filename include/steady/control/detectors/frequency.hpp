@@ -75,6 +75,8 @@ class FrequencyDetector final : public Detector {
   bool primed_{false};
   std::array<double, kMaxFrequencyWindow> cos_{};  // e^{-i2πj/N} = cos - i·sin
   std::array<double, kMaxFrequencyWindow> sin_{};
+  std::array<double, kMaxBins> tw_re_{};  // this cycle's twiddle per kept bin
+  std::array<double, kMaxBins> tw_im_{};
   struct Sums {
     std::array<double, kMaxBins> re{};
     std::array<double, kMaxBins> im{};
