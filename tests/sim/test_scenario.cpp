@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "sim_paths.hpp"
+#include "steady/control/detectors/frequency.hpp"
 #include "steady/otg/limits.hpp"
 #include "steady/sim/scenario.hpp"
 
@@ -168,6 +169,17 @@ TEST(Scenario, LimitsOutsideTheGeneratorRange) {
   }
   EXPECT_NO_THROW(parse_scenario(replace(base(), "max_acceleration: 5", "max_acceleration: 1e-12"),
                                  "t.yaml", "."));
+}
+
+// A frequency detector with the default window and cutoff is accepted (the cutoff is at
+// least 3 bins of the window, FrequencyDetector::min_cutoff).
+TEST(Scenario, FrequencyDefaultsAreAccepted) {
+  const Scenario s = parse_scenario(replace(base(), "{name: amp, type: amplitude, max: 3}",
+                                            "{name: f, type: frequency, threshold: 1}"),
+                                    "t.yaml", ".");
+  ASSERT_EQ(s.detectors.size(), 1u);
+  EXPECT_GE(s.detectors[0].cutoff,
+            control::FrequencyDetector::min_cutoff(s.detectors[0].window_samples, s.cycle_time));
 }
 
 TEST(Scenario, BackupSynchronization) {

@@ -101,7 +101,7 @@ struct DetectorSpec {
   control::Channel channel{control::Channel::Force};
   DofValues max{};                                              ///< amplitude
   DofValues threshold{};                                        ///< frequency
-  std::size_t window_samples{64};                               ///< frequency
+  std::size_t window_samples{160};                              ///< frequency (>= 3 bins)
   double cutoff{20.0};                                          ///< frequency [Hz]
   double window{0.1};                                           ///< switching rate [s]
   DofValues max_rate{};                                         ///< switching rate [Hz]
