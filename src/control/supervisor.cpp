@@ -4,7 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "steady/control/reachable.hpp"
 #include "steady/control/tracking.hpp"
 
 namespace steady::control {
@@ -85,12 +87,13 @@ void Supervisor::configure(const SupervisorConfig& config) {
   }
   for (std::size_t k = 0; k < n; ++k) {
     const MotionLimits& l = config.limits[k];
-    if (!(l.v_max > 0.0) || !std::isfinite(l.v_max))
-      throw_invalid("supervisor", "v_max", k, l.v_max);
-    if (!(l.a_max > 0.0) || !std::isfinite(l.a_max))
-      throw_invalid("supervisor", "a_max", k, l.a_max);
-    if (!(l.j_max > 0.0) || !std::isfinite(l.j_max))
-      throw_invalid("supervisor", "j_max", k, l.j_max);
+    // The backups plan with the generator: limits outside its range would fail every cycle.
+    if (!MotionLimits::in_range(l.v_max))
+      throw_invalid("supervisor", "v_max (supported range [1e-12, 1e12])", k, l.v_max);
+    if (!MotionLimits::in_range(l.a_max))
+      throw_invalid("supervisor", "a_max (supported range [1e-12, 1e12])", k, l.a_max);
+    if (!MotionLimits::in_range(l.j_max))
+      throw_invalid("supervisor", "j_max (supported range [1e-12, 1e12])", k, l.j_max);
     if (!(std::abs(config.stop_velocity[k]) <= l.v_max)) {
       throw_invalid("supervisor", "stop_velocity (beyond v_max)", k, config.stop_velocity[k]);
     }
@@ -105,6 +108,7 @@ void Supervisor::configure(const SupervisorConfig& config) {
                     config.safe_acceleration[k]);
     }
   }
+  check_detector_tree();
   configured_ = false;
   active_ = false;
   config_ = config;
@@ -116,6 +120,31 @@ void Supervisor::configure(const SupervisorConfig& config) {
   const DetectorSetup detector_setup{n, config.cycle_time, limits};
   for (std::size_t i = 0; i < detector_count_; ++i) detectors_[i]->configure(detector_setup);
   configured_ = true;
+}
+
+// Every detector, top-level or a combinator's child, is evaluated once a cycle: one reached
+// twice (a child registered beside its combinator, or shared by two combinators) would count
+// its cycles twice, so it is refused.
+void Supervisor::check_detector_tree() const {
+  std::vector<const Detector*> seen;
+  std::vector<const Detector*> parent;
+  const auto visit = [&](const auto& self, const Detector* d, const Detector* from) -> void {
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      if (seen[i] != d) continue;
+      const auto where = [](const Detector* p) {
+        return p == nullptr ? std::string("registered with the supervisor")
+                            : "a child of " + std::string(p->name());
+      };
+      throw std::invalid_argument("supervisor: detector " + std::string(d->name()) +
+                                  " would be evaluated twice a cycle: it is " + where(parent[i]) +
+                                  " and " + where(from) +
+                                  " (a child belongs to one combinator only)");
+    }
+    seen.push_back(d);
+    parent.push_back(from);
+    for (const Detector* child : d->children()) self(self, child, d);
+  };
+  for (std::size_t i = 0; i < detector_count_; ++i) visit(visit, detectors_[i], nullptr);
 }
 
 bool Supervisor::activate(std::span<const otg::State> state, const Signals& signals) noexcept {
@@ -205,8 +234,12 @@ Status Supervisor::update(const Signals& signals, double dt) noexcept {
   const Requests requests = evaluate_detectors(view);
   // (requests, escalation, primitives, latch, σ) => switching => (σ', activations, events)
   decide_switches(view, requests);
-  // (σ', signals, last command) => submodules, guard => (command)
-  update_submodules(view);
+  // (σ', signals, last command) => closed-loop and task submodules => (command, failed)
+  update_task_submodules(view);
+  // (command, last command, failed) => guard => (command; takeover of the bad DOFs)
+  guard_commands(view);
+  // (σ', last command) => backups => (command)
+  update_backups(view);
 
   ++cycle_;
   ++primitive_cycles_;
@@ -263,36 +296,47 @@ void Supervisor::decide_switches(const CycleView& view, const Requests& requests
   release(view);
 }
 
-void Supervisor::update_submodules(const CycleView& view) noexcept {
-  const std::size_t n = config_.dofs;
+void Supervisor::update_task_submodules(const CycleView& view) noexcept {
   const SubmoduleContext context{view.signals, time_, view.dt, cycle_};
-  const std::span<otg::State> command(command_.data(), n);
-
-  // (σ', signals, last command) => closed-loop and task submodules => (command)
-  DofSet closed_loop{};
-  DofSet failed{};
+  const std::span<otg::State> command(command_.data(), config_.dofs);
+  // (σ', signals, last command) => closed-loop and task submodules => (command, failed)
+  task_dofs_.clear();
+  failed_.clear();
   for (std::size_t id = kFirstUserSubmodule; id < submodule_count_; ++id) {
     const DofSet owned = owned_by(static_cast<SubmoduleId>(id));
     if (owned.empty()) continue;
-    closed_loop |= owned;
+    task_dofs_ |= owned;
     if (submodules_[id]->update(context, owned, command) == SubmoduleStatus::Error) {
       emit(EventKind::SubmoduleError, owned, submodules_[id]->c_name(), "", 0.0, 0.0,
            static_cast<SubmoduleId>(id), kNoSubmodule);
     }
-    failed |= submodules_[id]->failed() & owned;
+    failed_ |= submodules_[id]->failed() & owned;
   }
-  // (command, last command, failures) => guard => a bad DOF is taken over from its last
-  // command
-  const DofSet bad = guard(closed_loop, view.dt) | failed;
-  if (!bad.empty()) {
-    for (std::size_t k : bad) {
-      command_[k] = last_command_[k];
-      cause_[k] = kNoDetector;
-    }
-    taken_over_ |= bad;
-    take_over(view, bad, kVelocityOtg, EventKind::Guard);
-  }
+}
 
+// (command, last command, failed) => guard => a DOF whose command one cycle of bounded jerk
+// cannot reach, or whose submodule failed, is taken over from its last command.
+void Supervisor::guard_commands(const CycleView& view) noexcept {
+  DofSet bad{};
+  for (std::size_t k : task_dofs_) {
+    GuardVerdict verdict = check_command(k, view.dt);
+    if (verdict.reason == nullptr && failed_.contains(k)) verdict = {"failed", 0.0, 0.0};
+    if (verdict.reason == nullptr) continue;
+    bad.insert(k);
+    command_[k] = last_command_[k];
+    cause_[k] = kNoDetector;
+    // One event per DOF: the variable that jumped, by how much, and the bound.
+    emit_switch(EventKind::Guard, DofSet{k}, kVelocityOtg, "guard", verdict.reason, verdict.value,
+                verdict.threshold);
+  }
+  if (bad.empty()) return;
+  taken_over_ |= bad;
+  hand_over(view, bad, kVelocityOtg);
+}
+
+void Supervisor::update_backups(const CycleView& view) noexcept {
+  const SubmoduleContext context{view.signals, time_, view.dt, cycle_};
+  const std::span<otg::State> command(command_.data(), config_.dofs);
   // (σ', last command) => backup OTGs => (command)
   DofSet backups{};
   for (SubmoduleId id : {kVelocityOtg, kPositionOtg}) {
@@ -304,14 +348,14 @@ void Supervisor::update_submodules(const CycleView& view) noexcept {
            kNoSubmodule);
     }
   }
-  // A backup that gave a bad command: a jerk-limited stop from the last command instead.
-  const DofSet bad_backup = guard(backups, view.dt);
-  for (std::size_t k : bad_backup) {
+  // A backup whose command one cycle cannot reach: a jerk-limited stop from the last
+  // command instead.
+  for (std::size_t k : backups) {
+    const GuardVerdict verdict = check_command(k, view.dt);
+    if (verdict.reason == nullptr) continue;
     command_[k] = step_toward_velocity(last_command_[k], 0.0, config_.limits[k], view.dt);
-  }
-  if (!bad_backup.empty()) {
-    emit(EventKind::Guard, bad_backup, "guard", "", 0.0, 0.0, sigma_[bad_backup.front()],
-         sigma_[bad_backup.front()]);
+    emit(EventKind::Guard, DofSet{k}, "guard", verdict.reason, verdict.value, verdict.threshold,
+         sigma_[k], sigma_[k]);
   }
 }
 
@@ -337,29 +381,21 @@ void Supervisor::apply_takeovers(const CycleView& view, const Requests& requests
   // stop velocity or the safe pose: that is its takeover.
   const DofSet newly = (velocity | position) - taken_over_;
   taken_over_ |= velocity | position;
+  // A DOF newly latched while a backup already drives it (the velocity OTG from activate,
+  // or a task's) is taken over all the same: its backup is set to the stop velocity or the
+  // safe pose and restarted from the last command, and a Takeover event reports it.
   DofSet on_backup{};
-  DofSet retarget{};
-  for (std::size_t k : all_dofs()) {
-    on_backup.set(k, is_backup(sigma_[k]));
-    retarget.set(k, newly.contains(k) && is_backup(sigma_[k]) && !at_backup_target(k));
-  }
+  for (std::size_t k : all_dofs()) on_backup.set(k, is_backup(sigma_[k]));
+  const DofSet retarget = newly & on_backup;
   velocity -= on_backup;
   position -= on_backup;
-  escalating_ |= escalate & velocity;
+  escalating_ |= escalate & (velocity | (retarget & owned_by(kVelocityOtg)));
   if (!velocity.empty()) take_over(view, velocity, kVelocityOtg, EventKind::Takeover);
   if (!position.empty()) take_over(view, position, kPositionOtg, EventKind::Takeover);
   for (SubmoduleId id : {kVelocityOtg, kPositionOtg}) {
     const DofSet group = retarget & owned_by(id);
     if (!group.empty()) take_over(view, group, id, EventKind::Takeover);
   }
-}
-
-// True when the backup driving DOF k already heads for the stop velocity or safe pose.
-bool Supervisor::at_backup_target(std::size_t k) const noexcept {
-  const Setpoint& s = submodules_[sigma_[k]]->setpoint(k);
-  if (sigma_[k] == kVelocityOtg) return s.velocity == config_.stop_velocity[k];
-  return s.value == config_.safe_position[k] && s.velocity == config_.safe_velocity[k] &&
-         s.acceleration == config_.safe_acceleration[k];
 }
 
 void Supervisor::escalate(const CycleView& view) noexcept {
@@ -482,6 +518,13 @@ void Supervisor::take_over(const CycleView& view, DofSet dofs, SubmoduleId backu
   last_takeover_ |= dofs;
 }
 
+void Supervisor::hand_over(const CycleView& view, DofSet dofs, SubmoduleId backup) noexcept {
+  apply_takeover_limits(view, dofs, backup);
+  set_backup_setpoints(dofs, backup);
+  switch_dofs(dofs, backup, view.signals);
+  last_takeover_ |= dofs;
+}
+
 void Supervisor::apply_takeover_limits(const CycleView& view, DofSet dofs,
                                        SubmoduleId backup) noexcept {
   Submodule& target = *submodules_[backup];
@@ -563,19 +606,33 @@ DofSet Supervisor::owned_by(SubmoduleId id) const noexcept {
   return owned;
 }
 
-// A command is bad when it is not finite or its acceleration jumps by more than the jerk of
-// the DOF's submodule allows in one cycle.
-DofSet Supervisor::guard(DofSet dofs, double dt) const noexcept {
-  DofSet bad{};
-  for (std::size_t k : dofs) {
-    const otg::State& s = command_[k];
-    const otg::State& prev = last_command_[k];
-    const double j = std::max(submodules_[sigma_[k]]->limits(k).j_max, config_.limits[k].j_max);
-    const double da_max = config_.guard_factor * j * dt + 1e-12 * std::max(1.0, std::abs(prev.a));
-    const bool finite = std::isfinite(s.p) && std::isfinite(s.v) && std::isfinite(s.a);
-    if (!finite || !(std::abs(s.a - prev.a) <= da_max)) bad.insert(k);
-  }
-  return bad;
+// A command is bad when it is not finite or lies outside the states one cycle of jerk in
+// [-J, J] reaches from the last command (reachable.hpp), J the larger of the submodule's and
+// the configured j_max times guard_factor, each bound widened by a rounding tolerance.
+Supervisor::GuardVerdict Supervisor::check_command(std::size_t k, double dt) const noexcept {
+  const otg::State& s = command_[k];
+  const otg::State& prev = last_command_[k];
+  if (!std::isfinite(s.p)) return {"p not finite", s.p, 0.0};
+  if (!std::isfinite(s.v)) return {"v not finite", s.v, 0.0};
+  if (!std::isfinite(s.a)) return {"a not finite", s.a, 0.0};
+  const double j = config_.guard_factor *
+                   std::max(submodules_[sigma_[k]]->limits(k).j_max, config_.limits[k].j_max);
+  const OneCycleReach reach = reachable_in_one_cycle(prev, s.a, j, dt);
+  const auto outside = [](double x, const Interval& range, double reference, double tol) {
+    if (x >= range.lo - tol && x <= range.hi + tol) return GuardVerdict{};
+    // The jump from the middle path, and how far the bound lets it go on that side.
+    const double bound = x > reference ? range.hi - reference : reference - range.lo;
+    return GuardVerdict{"", x - reference, bound};
+  };
+  GuardVerdict v = outside(s.a, reach.a, prev.a, kGuardTolerance * std::max(1.0, std::abs(prev.a)));
+  if (v.reason != nullptr) return {"a", v.value, v.threshold};
+  v = outside(s.v, reach.v, reach.reference.v,
+              kGuardTolerance * std::max({1.0, std::abs(prev.v), std::abs(s.v)}));
+  if (v.reason != nullptr) return {"v", v.value, v.threshold};
+  v = outside(s.p, reach.p, reach.reference.p,
+              kGuardTolerance * std::max({1.0, std::abs(prev.p), std::abs(s.p)}));
+  if (v.reason != nullptr) return {"p", v.value, v.threshold};
+  return {};
 }
 
 Backup Supervisor::backup_of(DetectorId id) const noexcept {

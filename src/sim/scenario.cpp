@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string_view>
 
+#include "steady/control/detectors/frequency.hpp"
+#include "steady/control/limits.hpp"
 #include "steady/sim/cartesian.hpp"
 
 namespace steady::sim {
@@ -288,10 +290,17 @@ void parse_limits(const Reader& r, const YAML::Node& n, Scenario& s) {
     const YAML::Node v = r.required(n, f, keys[i]);
     *out[i] = r.dof_values(v, Reader::sub(f, keys[i]), 0.0);
     for (std::size_t k = 0; k < kCartesianDofs; ++k) {
-      if (!((*out[i])[k] > 0.0)) {
+      const double x = (*out[i])[k];
+      if (!(x > 0.0)) {
         r.fail(v, Reader::sub(f, keys[i]),
                "DOF " + std::string(kCartesianDofNames[k]) + " must be positive, got " +
-                   std::to_string((*out[i])[k]));
+                   std::to_string(x));
+      }
+      if (!control::MotionLimits::in_range(x)) {
+        std::ostringstream m;
+        m << "DOF " << kCartesianDofNames[k] << " is " << x << ", outside the supported range ["
+          << control::kMinLimit << ", " << control::kMaxLimit << "]";
+        r.fail(v, Reader::sub(f, keys[i]), m.str());
       }
     }
   }
@@ -589,10 +598,10 @@ void parse_detectors(const Reader& r, const YAML::Node& n, Scenario& s) {
                "must be 4 to " + std::to_string(control::kMaxFrequencyWindow) + " samples");
       }
       d.cutoff = r.positive_or(m, f, "cutoff", d.cutoff);
-      const double bin = 1.0 / (static_cast<double>(d.window_samples) * s.cycle_time);
-      if (d.cutoff >= 0.5 / s.cycle_time || d.cutoff <= bin) {
+      const double lowest = control::FrequencyDetector::min_cutoff(d.window_samples, s.cycle_time);
+      if (d.cutoff >= 0.5 / s.cycle_time || d.cutoff < lowest) {
         r.fail(m["cutoff"] ? m["cutoff"] : m, Reader::sub(f, "cutoff"),
-               "must be above one bin (" + std::to_string(bin) +
+               "must be at least 3 bins (" + std::to_string(lowest) +
                    " Hz for this window) and below the Nyquist frequency (" +
                    std::to_string(0.5 / s.cycle_time) + " Hz)");
       }

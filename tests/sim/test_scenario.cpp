@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "sim_paths.hpp"
+#include "steady/control/detectors/frequency.hpp"
 #include "steady/otg/limits.hpp"
 #include "steady/sim/scenario.hpp"
 
@@ -118,10 +119,10 @@ TEST(Scenario, BadFilesNameLineAndField) {
        "detectors[0].type", "unknown detector type"},
       {"detector field of another type", replace(base(), "max: 3}", "max: 3, cutoff: 5}"), 20,
        "detectors[0].cutoff", "unknown field for a amplitude detector"},
-      {"frequency cutoff below one bin",
+      {"frequency cutoff below three bins",
        replace(base(), "{name: amp, type: amplitude, max: 3}",
-               "{name: f, type: frequency, window: 64, cutoff: 10, threshold: 1}"),
-       20, "detectors[0].cutoff", "above one bin"},
+               "{name: f, type: frequency, window: 64, cutoff: 40, threshold: 1}"),
+       20, "detectors[0].cutoff", "at least 3 bins"},
       {"position backup without a safe pose",
        replace(base(), "strategy: velocity", "strategy: position"), 22, "backup",
        "needs a safe_pose"},
@@ -152,6 +153,34 @@ TEST(Scenario, BadFilesNameLineAndField) {
     EXPECT_NE(msg.find(c.message), std::string::npos) << c.what << ": " << msg;
     EXPECT_EQ(msg.rfind("bad.yaml:", 0), 0u) << c.what << ": " << msg;
   }
+}
+
+// Issue 20.7: limits outside the generator's range are refused with file:line, the field
+// and the supported range (1e-300 was accepted, and every cycle of the run then ended in a
+// submodule error).
+TEST(Scenario, LimitsOutsideTheGeneratorRange) {
+  for (const char* value : {"1e-300", "1e13"}) {
+    const ScenarioError e = parse_error(
+        replace(base(), "max_acceleration: 5", std::string("max_acceleration: ") + value));
+    const std::string msg = e.what();
+    EXPECT_EQ(e.line(), 8) << msg;
+    EXPECT_EQ(e.field(), "limits.max_acceleration") << msg;
+    EXPECT_NE(msg.find("outside the supported range [1e-12, 1e+12]"), std::string::npos) << msg;
+    EXPECT_EQ(msg.rfind("bad.yaml:8:", 0), 0u) << msg;
+  }
+  EXPECT_NO_THROW(parse_scenario(replace(base(), "max_acceleration: 5", "max_acceleration: 1e-12"),
+                                 "t.yaml", "."));
+}
+
+// A frequency detector with the default window and cutoff is accepted (the cutoff is at
+// least 3 bins of the window, FrequencyDetector::min_cutoff).
+TEST(Scenario, FrequencyDefaultsAreAccepted) {
+  const Scenario s = parse_scenario(replace(base(), "{name: amp, type: amplitude, max: 3}",
+                                            "{name: f, type: frequency, threshold: 1}"),
+                                    "t.yaml", ".");
+  ASSERT_EQ(s.detectors.size(), 1u);
+  EXPECT_GE(s.detectors[0].cutoff,
+            control::FrequencyDetector::min_cutoff(s.detectors[0].window_samples, s.cycle_time));
 }
 
 TEST(Scenario, BackupSynchronization) {
