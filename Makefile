@@ -19,7 +19,7 @@ STEADY_OTG := $(BUILD)/apps/steady-otg/steady-otg
 
 # Everything the build, the tests, the demo and the fuzzer need from Debian.
 DEB_PACKAGES := g++ make cmake python3 python3-matplotlib gzip \
-  nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libeigen3-dev \
+  python3-scipy nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libeigen3-dev \
   libmujoco-dev libqhull-dev libyaml-cpp-dev liborocos-kdl-dev clang libclang-rt-14-dev clang-format \
   valgrind libosmesa6-dev ffmpeg
 

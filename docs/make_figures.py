@@ -17,6 +17,10 @@
    (v0 = vf = 5, dp = 24, |a| <= 1: feasible [4, 8] and [12, inf)), planned by `steady-otg
    batch` at its minimum 4 s, at 8 s and, asked for at least 10 s, at 12 s: acceleration steps,
    velocity and position.
+5. otg_position_limits.png: one DOF without and with position limits, side by side (position
+   and velocity): the time-optimal motion passes below min_position before it arrives from
+   below; inside the limits the motion turns at the limit (v = 0 there) and arrives later.
+   From `steady-otg batch`.
 """
 import json
 import math
@@ -312,6 +316,41 @@ def figure_second_order(steady_otg):
     fig.savefig(os.path.join(OUT, "otg_second_order.png"), dpi=100)
     plt.close(fig)
 
+# --- 4. position limits ----------------------------------------------------------------------------
+def figure_position_limits(steady_otg):
+    base = {"current_position": [6.350514274869294], "current_velocity": [-1.093459527859975],
+            "current_acceleration": [0.4241074323825753], "target_position": [6.100614512493052],
+            "target_velocity": [0.0], "target_acceleration": [1.9607026905872236],
+            "max_velocity": [14.549453937048472], "max_acceleration": [8.434525974514514],
+            "max_jerk": [14.86760761312834]}
+    p_min, p_max = 6.0998252947205645, 6.896833944407762
+    runs = batch(steady_otg, [dict(base, id="without position limits"),
+                              dict(base, id="with position limits", min_position=[p_min],
+                                   max_position=[p_max])])
+    fig, axes = plt.subplots(2, 2, sharex=True, sharey="row", figsize=(11, 5.5),
+                             constrained_layout=True)
+    state = (base["current_position"][0], base["current_velocity"][0], base["current_acceleration"][0])
+    for col, r in enumerate(runs):
+        ts, ps, vs, _, _ = sample(state, [tuple(s) for s in r["dofs"][0]["segments"]], n=4000)
+        ax, axv = axes[0][col], axes[1][col]
+        ax.plot(ts, ps, color="C0")
+        for limit in (p_min, p_max):
+            ax.axhline(limit, color="C3", linestyle="--", linewidth=1.0)
+        ax.plot([r["duration"]], [base["target_position"][0]], "ko", markersize=4)
+        ax.set_title(f"{r['id']}: {r['duration']:.4f} s, lowest position "
+                     f"{min(ps) - p_min:+.1e} m from min_position", fontsize="medium")
+        axv.plot(ts, vs, color="C1")
+        axv.axhline(0.0, color="0.6", linewidth=0.8)
+        for a in (ax, axv):
+            a.axvline(r["duration"], color="0.4", linestyle=":", linewidth=0.9)
+            a.grid(True, alpha=0.25)
+        axv.set_xlabel("time [s]")
+    axes[0][0].set_ylabel("position [m]  (dashed: limits)")
+    axes[1][0].set_ylabel("velocity [m/s]")
+    fig.savefig(os.path.join(OUT, "otg_position_limits.png"), dpi=100)
+    plt.close(fig)
+    return [r["duration"] for r in runs]
+
 
 def main():
     if len(sys.argv) != 2:
@@ -322,9 +361,11 @@ def main():
     edges, t_min = figure_feasible_durations(steady_otg)
     figure_synchronization(steady_otg)
     figure_second_order(steady_otg)
+    limited = figure_position_limits(steady_otg)
+    print(f"position limits example: {limited[0]} s without, {limited[1]} s with the limits")
     print(f"feasible-set edges of the example (0.01 s grid): {edges}; steady-otg minimum {t_min}")
     print(f"wrote {OUT}/otg_profile.png, otg_feasible_durations.png, otg_synchronization.png, "
-          "otg_second_order.png")
+          "otg_second_order.png, otg_position_limits.png")
 
 
 if __name__ == "__main__":

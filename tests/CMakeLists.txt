@@ -35,3 +35,14 @@ foreach(file IN LISTS oracle_files)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/otg/oracle_check.sh ${oracle_args} ${file})
   set_tests_properties(oracle.${name} PROPERTIES LABELS oracle TIMEOUT 1200)
 endforeach()
+
+# Position limits: the independent optimality check (a linear program finds no clearly shorter
+# motion inside the limits; tests/otg/poslim_lp_check.py). Needs python3-scipy.
+execute_process(COMMAND /usr/bin/python3 -c "import scipy.optimize"
+                RESULT_VARIABLE steady_have_scipy OUTPUT_QUIET ERROR_QUIET)
+if(steady_have_scipy EQUAL 0)
+  add_test(NAME otg.poslim_lp_check
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/otg/poslim_lp_check.py
+                   --otg $<TARGET_FILE:steady-otg> --count 20 --seed 1)
+  set_tests_properties(otg.poslim_lp_check PROPERTIES LABELS "otg;property" TIMEOUT 600)
+endif()

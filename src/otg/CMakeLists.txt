@@ -5,6 +5,7 @@ add_library(steady_otg
   first_order.cpp
   lower_order.cpp
   polynomial.cpp
+  position_limits.cpp
   position_solver.cpp
   problem.cpp
   profile.cpp

@@ -6,6 +6,7 @@
 
 #include "brake.hpp"
 #include "lower_order.hpp"
+#include "position_limits.hpp"
 #include "position_solver.hpp"
 #include "velocity_solver.hpp"
 
@@ -922,10 +923,11 @@ Result calculate(std::span<const DofProblem> problems, Synchronization synchroni
   return calculate(problems, options, profiles, minimum_durations, scratch, summary, error);
 }
 
-Result calculate(std::span<const DofProblem> problems, const SynchronizationOptions& options,
-                 std::span<Profile> profiles, std::span<double> minimum_durations,
-                 std::span<CalculationScratch> scratch, CalculationSummary& summary,
-                 ErrorInfo& error) noexcept {
+Result detail::calculate_unlimited(std::span<const DofProblem> problems,
+                                   const SynchronizationOptions& options,
+                                   std::span<Profile> profiles, std::span<double> minimum_durations,
+                                   std::span<CalculationScratch> scratch,
+                                   CalculationSummary& summary, ErrorInfo& error) noexcept {
   const std::size_t n = problems.size();
   if (profiles.size() < n || minimum_durations.size() < n || scratch.size() < n) {
     set_error(error, Result::ErrorCapacity, -1, static_cast<double>(n), "%zu DOFs but room for %zu",
@@ -1153,6 +1155,41 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
     apply_phase_synchronization(problems, profiles.first(n), summary.limiting_dof, T, constrained);
   }
   summary.duration = T;
+  return Result::Working;
+}
+
+Result calculate(std::span<const DofProblem> problems, const SynchronizationOptions& options,
+                 std::span<Profile> profiles, std::span<double> minimum_durations,
+                 std::span<CalculationScratch> scratch, CalculationSummary& summary,
+                 ErrorInfo& error) noexcept {
+  const Result r = detail::calculate_unlimited(problems, options, profiles, minimum_durations,
+                                               scratch, summary, error);
+  if (is_error(r)) return r;
+  for (const DofProblem& d : problems) {
+    if (detail::has_position_limits(d)) {
+      return detail::enforce_position_limits(problems, options, profiles, minimum_durations,
+                                             scratch, summary, error);
+    }
+  }
+  return r;
+}
+
+Result detail::profile_of_duration(const DofProblem& d, int k, double T, Profile& profile,
+                                   CalculationScratch& scratch) noexcept {
+  ErrorInfo error;
+  scratch.brake_note.known = false;
+  if (is_error(step1(d, k, scratch, detail::SetMode::Full, error))) return Result::ErrorNumerical;
+  bool member = scratch.contains(T, 1e-9);
+  for (std::size_t i = 0; i < scratch.size() && !member; ++i) {
+    member = scratch[i].hi < T && T - scratch[i].hi <= 2e-7 * std::max(1.0, T);
+  }
+  if (!member) return Result::ErrorNumerical;
+  const double t_k = std::max(T, scratch.minimum());
+  const Result r = plan_at(d, k, t_k, t_k, true, nullptr, profile, scratch, error);
+  if (is_error(r)) return r;
+  if (!scratch.pending.reached && is_error(misses_target(d, k, profile, error))) {
+    return Result::ErrorNumerical;
+  }
   return Result::Working;
 }
 

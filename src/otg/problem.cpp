@@ -48,6 +48,7 @@ bool plainly_valid(const DofProblem& d) noexcept {
   if (!(std::fabs(c.p) <= 1e15 && std::fabs(c.v) <= 1e15 && std::fabs(c.a) <= 1e15)) return false;
   if (!in_range(l.a_max) || !in_range(-l.a_min) || !in_range(l.j_max)) return false;
   if (!(d.target.a <= l.a_max && d.target.a >= l.a_min)) return false;
+  if (!(l.p_min == -HUGE_VAL && l.p_max == HUGE_VAL)) return false;  // validate() looks at them
   if (d.interface == Interface::Velocity) return std::isfinite(d.target.v);
   if (!in_range(l.v_max) || !in_range(-l.v_min) || !std::isfinite(d.target.p)) return false;
   if (!(d.target.v <= l.v_max && d.target.v >= l.v_min)) return false;
@@ -146,6 +147,36 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
               "DOF %d: target acceleration %.17g outside [%.17g, %.17g]", dof, d.target.a, l.a_min,
               l.a_max);
     return Result::ErrorTargetOutsideLimits;
+  }
+  if (std::isnan(l.p_min) || std::isnan(l.p_max) || l.p_min == HUGE_VAL || l.p_max == -HUGE_VAL) {
+    const double bad = std::isnan(l.p_min) || l.p_min == HUGE_VAL ? l.p_min : l.p_max;
+    set_error(error, Result::ErrorNonFinite, dof, bad,
+              "DOF %d: position limits [%g, %g]: min_position must be < +inf and max_position "
+              "> -inf",
+              dof, l.p_min, l.p_max);
+    return Result::ErrorNonFinite;
+  }
+  if (l.p_min > l.p_max) {
+    set_error(error, Result::ErrorPositionLimits, dof, l.p_min,
+              "DOF %d: min_position %.17g above max_position %.17g", dof, l.p_min, l.p_max);
+    return Result::ErrorPositionLimits;
+  }
+  // Rounding of a position fed back from a trajectory that touches a limit is allowed.
+  const double p_tol =
+      1e-9 * std::fmax(1.0, std::fmax(std::fabs(d.current.p), std::fabs(d.target.p)));
+  if (d.current.p < l.p_min - p_tol || d.current.p > l.p_max + p_tol) {
+    const bool low = d.current.p < l.p_min;
+    set_error(error, Result::ErrorPositionLimits, dof, d.current.p,
+              "DOF %d: current position %.17g outside the position limits: %s_position %.17g", dof,
+              d.current.p, low ? "min" : "max", low ? l.p_min : l.p_max);
+    return Result::ErrorPositionLimits;
+  }
+  if (position && (d.target.p < l.p_min - p_tol || d.target.p > l.p_max + p_tol)) {
+    const bool low = d.target.p < l.p_min;
+    set_error(error, Result::ErrorPositionLimits, dof, d.target.p,
+              "DOF %d: target position %.17g outside the position limits: %s_position %.17g", dof,
+              d.target.p, low ? "min" : "max", low ? l.p_min : l.p_max);
+    return Result::ErrorPositionLimits;
   }
   double needed;
   if (position && !zero && !arrival_reachable(d, needed)) {

@@ -30,6 +30,8 @@ const char* to_string(Result result) noexcept {
       return "error_numerical";
     case Result::ErrorOutOfRange:
       return "error_out_of_range";
+    case Result::ErrorPositionLimits:
+      return "error_position_limits";
   }
   return "error_unknown";
 }

@@ -70,5 +70,6 @@ endif()
 steady_otg_test(test_allocation)
 target_link_libraries(steady_otg_test_allocation PRIVATE steady_allocation_counter)
 steady_otg_test(test_property OWN_MAIN TIMEOUT 900 LABELS property)
+steady_otg_test(test_position_limits OWN_MAIN TIMEOUT 900 LABELS property)
 target_compile_definitions(steady_otg_test_property PRIVATE
   STEADY_OTG_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

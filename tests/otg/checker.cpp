@@ -198,6 +198,7 @@ Report check_motion_t(std::span<const DofProblem> problems, Synchronization sync
     Real scale_v = std::max({Real(1), std::abs(s.v), std::abs(Real(d.target.v))});
     Real scale_a = std::max({Real(1), std::abs(s.a), std::abs(Real(d.target.a))});
     bool inside = inside_limits(d, d.current.v, d.current.a, o);
+    Real p_lo = s.p, p_hi = s.p;  // position range, for the position limits
     Real t_total = 0;
     int reported_limit_violations = 0;
     for (std::size_t i = 0; i < segments.size(); ++i) {
@@ -232,6 +233,8 @@ Report check_motion_t(std::span<const DofProblem> problems, Synchronization sync
       }
       const PositionRange<Real> pr = position_range(s, j, dt);
       scale_p = std::max({scale_p, std::abs(pr.lo), std::abs(pr.hi)});
+      p_lo = std::min(p_lo, pr.lo);
+      p_hi = std::max(p_hi, pr.hi);
       scale_v = std::max({scale_v, std::abs(v_lo), std::abs(v_hi)});
       scale_a = std::max(scale_a, std::abs(e.a));
       s = e;
@@ -239,6 +242,16 @@ Report check_motion_t(std::span<const DofProblem> problems, Synchronization sync
       if (!inside) inside = inside_limits(d, static_cast<double>(s.v), static_cast<double>(s.a), o);
     }
     end_time[k] = static_cast<double>(t_total);
+    // Position limits (as verify_otg.py: within the final-state tolerance of the largest
+    // position met), over the segments.
+    const Real p_tol_hi = o.final_pv_tol * std::max(scale_p, Real(std::abs(l.p_max)));
+    const Real p_tol_lo = o.final_pv_tol * std::max(scale_p, Real(std::abs(l.p_min)));
+    if ((std::isfinite(l.p_max) && p_hi > l.p_max + p_tol_hi) ||
+        (std::isfinite(l.p_min) && p_lo < l.p_min - p_tol_lo)) {
+      report.add(dof,
+                 fmt("position range [%.17g, %.17g] outside the position limits [%.17g, %.17g]",
+                     static_cast<double>(p_lo), static_cast<double>(p_hi), l.p_min, l.p_max));
+    }
     const double ep =
         position ? static_cast<double>(std::abs(s.p - Real(d.target.p)) / scale_p) : 0.0;
     const double ev = static_cast<double>(std::abs(s.v - Real(d.target.v)) / scale_v);
@@ -648,6 +661,20 @@ std::string to_json_line(const std::string& id, std::span<const DofProblem> prob
   field("max_acceleration", [](const DofProblem& d) { return d.limits.a_max; });
   field("min_acceleration", [](const DofProblem& d) { return d.limits.a_min; });
   field("max_jerk", [](const DofProblem& d) { return d.limits.j_max; });
+  bool position_limits = false;
+  for (const DofProblem& d : problems) {
+    position_limits =
+        position_limits || std::isfinite(d.limits.p_min) || std::isfinite(d.limits.p_max);
+  }
+  if (position_limits) {
+    // Finite stand-ins for an absent side (the JSON numbers have no infinity).
+    field("min_position", [](const DofProblem& d) {
+      return std::isfinite(d.limits.p_min) ? d.limits.p_min : -1e300;
+    });
+    field("max_position", [](const DofProblem& d) {
+      return std::isfinite(d.limits.p_max) ? d.limits.p_max : 1e300;
+    });
+  }
   out += ", \"enabled\": [";
   for (std::size_t k = 0; k < problems.size(); ++k) {
     out += k ? ", " : "";

@@ -252,6 +252,56 @@ TEST(Allocation, UnboundedAndZeroLimits) {
       EXPECT_EQ(r, Result::ErrorZeroLimit);
     }
   }
+TEST(Allocation, PositionLimits) {
+  // Position limits, compile-time and run-time DOF counts: limits the plain plan keeps; limits
+  // it leaves, so that the search replaces DOF 0's plan (its start heads down past
+  // min_position at 1.72 m/s, and the target must be approached from above: the motion turns
+  // at the limit, tests/otg/test_position_limits.cpp OvershootIsCutAtTheLimit); and a limit
+  // no motion keeps (the fastest turn passes -1.47 < -1.0): the error.
+  auto run = [](auto& loop) {
+    const std::size_t n = loop.dofs;
+    loop.input.min_position = loop.input.current_position;
+    loop.input.max_position = loop.input.current_position;
+    for (std::size_t k = 0; k < n; ++k) {
+      (*loop.input.min_position)[k] = -100.0;
+      (*loop.input.max_position)[k] = 100.0;
+    }
+    loop.input.current_position[0] = -0.18020453994385593;
+    loop.input.current_velocity[0] = -1.7183557787166184;
+    loop.input.current_acceleration[0] = 0.001860426483128421;
+    loop.input.target_position[0] = -0.89696655225301;
+    loop.input.target_velocity[0] = -0.5717246762422751;
+    loop.input.target_acceleration[0] = 0.0;
+    loop.input.max_velocity[0] = 5.853876014623062;
+    loop.input.max_acceleration[0] = 12.216590436243566;
+    loop.input.max_jerk[0] = 2.711244310428424;
+    const double limits[][2] = {
+        {-100.0, 100.0}, {-1.4703844977573188, 0.0225569515913841}, {-1.0, 100.0}};
+    for (const auto& l : limits) {
+      (*loop.input.min_position)[0] = l[0];
+      (*loop.input.max_position)[0] = l[1];
+      Result r;
+      long count;
+      {
+        AllocationCounter c;
+        r = loop.generator.update(loop.input, loop.output);
+        count = c.count();
+      }
+      if (l[0] == -1.0) {
+        EXPECT_EQ(r, Result::ErrorPositionLimits);
+      } else {
+        EXPECT_FALSE(is_error(r)) << loop.generator.error().message;
+        if (l[1] < 1.0) {
+          EXPECT_GT(loop.output.trajectory.duration(), 4.1);  // the search's plan
+        }
+      }
+      EXPECT_EQ(count, 0) << "allocations with min_position " << l[0] << ", DOFs " << n;
+    }
+  };
+  Loop<1> one;
+  run(one);
+  Loop<0> six(6);
+  run(six);
 }
 
 TEST(Allocation, CalculateOnly) {

@@ -125,7 +125,9 @@ class Generator {
         in.interface.size(),
         in.min_velocity ? in.min_velocity->size() : n,
         in.min_acceleration ? in.min_acceleration->size() : n,
-        in.per_dof_synchronization ? in.per_dof_synchronization->size() : n};
+        in.per_dof_synchronization ? in.per_dof_synchronization->size() : n,
+        in.min_position ? in.min_position->size() : n,
+        in.max_position ? in.max_position->size() : n};
     for (std::size_t s : sizes) {
       if (s != n || n != dofs()) {
         set_error(error_, Result::ErrorSizeMismatch, -1, static_cast<double>(s),
@@ -142,6 +144,9 @@ class Generator {
     // Pointers taken once: g++ 12 warns (falsely, bug 80635) on optional access in the loop.
     const auto* min_v = in.min_velocity ? &*in.min_velocity : nullptr;
     const auto* min_a = in.min_acceleration ? &*in.min_acceleration : nullptr;
+    const auto* min_p = in.min_position ? &*in.min_position : nullptr;
+    const auto* max_p = in.max_position ? &*in.max_position : nullptr;
+    constexpr double inf = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < dofs(); ++k) {
       DofProblem& d = problems_[k];
       d.current = {in.current_position[k], in.current_velocity[k], in.current_acceleration[k]};
@@ -151,6 +156,8 @@ class Generator {
       d.limits.j_max = in.max_jerk[k];
       d.limits.v_min = min_v ? (*min_v)[k] : -in.max_velocity[k];
       d.limits.a_min = min_a ? (*min_a)[k] : -in.max_acceleration[k];
+      d.limits.p_min = min_p ? (*min_p)[k] : -inf;
+      d.limits.p_max = max_p ? (*max_p)[k] : inf;
       d.enabled = in.enabled[k];
       d.interface = in.interface[k];
     }
@@ -191,6 +198,9 @@ class Generator {
   bool same_input(const InputParameters<N>& in) const noexcept {
     const auto* min_v = in.min_velocity ? &*in.min_velocity : nullptr;
     const auto* min_a = in.min_acceleration ? &*in.min_acceleration : nullptr;
+    const auto* min_p = in.min_position ? &*in.min_position : nullptr;
+    const auto* max_p = in.max_position ? &*in.max_position : nullptr;
+    constexpr double inf = std::numeric_limits<double>::infinity();
     std::uint64_t diff = 0;
     auto differ = [](double x, double y) noexcept {
       return std::bit_cast<std::uint64_t>(x) ^ std::bit_cast<std::uint64_t>(y);
@@ -199,7 +209,10 @@ class Generator {
       const DofProblem& b = active_[k];
       const double v_min = min_v ? (*min_v)[k] : -in.max_velocity[k];
       const double a_min = min_a ? (*min_a)[k] : -in.max_acceleration[k];
-      diff |= differ(in.current_position[k], b.current.p) |
+      const double p_min = min_p ? (*min_p)[k] : -inf;
+      const double p_max = max_p ? (*max_p)[k] : inf;
+      diff |= differ(p_min, b.limits.p_min) | differ(p_max, b.limits.p_max) |
+              differ(in.current_position[k], b.current.p) |
               differ(in.current_velocity[k], b.current.v) |
               differ(in.current_acceleration[k], b.current.a) |
               differ(in.target_position[k], b.target.p) |

@@ -20,6 +20,8 @@ struct InputParameters {
   Vector max_velocity, max_acceleration, max_jerk;
   /// Asymmetric lower bounds; absent means minus the maximum.
   std::optional<Vector> min_velocity, min_acceleration;
+  /// Position limits; absent means unbounded (an entry may be infinite).
+  std::optional<Vector> min_position, max_position;
   /// The selection vector: a disabled DOF keeps its state, integrated with zero jerk.
   DofArray<bool, N> enabled;
   DofArray<Interface, N> interface;

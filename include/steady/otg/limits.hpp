@@ -1,6 +1,8 @@
 #pragma once
 // Kinematic limits of one DOF and the enums that select what the generator does.
 
+#include <limits>
+
 namespace steady::otg {
 
 /// Which target a DOF is driven to.
@@ -33,6 +35,9 @@ struct Limits {
   double a_max{0.0};
   double a_min{0.0};
   double j_max{0.0};
+  /// Position limits: the motion stays inside [p_min, p_max] (infinite: none).
+  double p_min{-std::numeric_limits<double>::infinity()};
+  double p_max{std::numeric_limits<double>::infinity()};
 };
 
 }  // namespace steady::otg

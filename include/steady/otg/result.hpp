@@ -20,6 +20,7 @@ enum class Result : int {
   ErrorDurationTooLong = -108,      ///< the motion would last longer than the supported range
   ErrorNumerical = -109,            ///< no valid profile found (a solver defect; please report)
   ErrorOutOfRange = -110,           ///< a limit or state beyond the supported magnitudes
+  ErrorPositionLimits = -111,       ///< no motion inside the position limits reaches the target
 };
 
 /// Stable lower-case name, used by the CLI and the JSON contract ("ok" is not a Result).

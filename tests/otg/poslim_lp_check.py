@@ -1,0 +1,164 @@
+#!/usr/bin/env python3
+"""Independent optimality check of the position limits: no clearly shorter motion inside.
+
+Draws seeded 1-DOF problems as the oracle's "random" category does (p0, pf ~ N(0, 4^2), ...),
+plans each without position limits (steady-otg batch), and sets min_position/max_position
+so that they cut into that motion's range: between the extreme every motion passes (the
+fastest turn, forwards from the start and backwards from the target) and the range. The
+problems are planned again with the limits. For every trajectory steady-otg returns, a linear
+program decides whether a motion of 98% of its duration exists: jerk constant on N equal
+steps (|j| <= j_max), acceleration, velocity and position bounds at the step ends, the target
+state at the end. An LP solution is a motion inside up to the position between the step ends
+(a relaxation there of O(dt^3 j)), so a feasible LP at 0.98 T means a clearly shorter motion
+exists: the check fails. Errors are counted (an LP at long durations is reported, not
+failed: its relaxation between steps can pass a limit a long step jumps over).
+
+  poslim_lp_check.py --otg build/apps/steady-otg/steady-otg --count 20 --seed 1
+
+Needs numpy and scipy (Debian: python3-scipy). Exit status 0 when no check fails.
+"""
+import argparse
+import json
+import math
+import random
+import subprocess
+import sys
+
+import numpy as np
+from scipy.optimize import linprog
+
+
+def run(otg, cases):
+    inp = "".join(json.dumps(c) + "\n" for c in cases)
+    out = subprocess.run([otg, "batch"], input=inp, capture_output=True, text=True, check=True)
+    return [json.loads(line) for line in out.stdout.splitlines() if line.strip()]
+
+
+def position_range(c, segments):
+    """Exact extrema of the segments (end points and the roots of v(t) inside each)."""
+    p, v, a = c["current_position"][0], c["current_velocity"][0], c["current_acceleration"][0]
+    lo = hi = p
+    for dt, j in segments:
+        roots = []
+        if j != 0.0:
+            disc = a * a - 2.0 * j * v
+            if disc >= 0.0:
+                r = math.sqrt(disc)
+                roots = [(-a - r) / j, (-a + r) / j]
+        elif a != 0.0:
+            roots = [-v / a]
+        for s in roots + [dt]:
+            if 0.0 < s <= dt:
+                q = p + v * s + a * s * s / 2 + j * s ** 3 / 6
+                lo, hi = min(lo, q), max(hi, q)
+        p, v, a = p + v * dt + a * dt * dt / 2 + j * dt ** 3 / 6, v + a * dt + j * dt * dt / 2, a + j * dt
+    return lo, hi
+
+
+def forced_peak(p, v, a, a_min, j):
+    """Peak of the integral of max(a - j t, a_min): every motion from (p, v, a) passes it."""
+    t1 = (a - a_min) / j
+    disc = a * a + 2 * j * v
+    if disc < 0:
+        return p
+    t = (a + math.sqrt(disc)) / j
+    if t <= 0:
+        return p
+    if t <= t1:
+        return p + v * t + a * t * t / 2 - j * t ** 3 / 6
+    p1, v1 = p + v * t1 + a * t1 * t1 / 2 - j * t1 ** 3 / 6, v + a * t1 - j * t1 * t1 / 2
+    t2 = -v1 / a_min
+    return max(p, p1 + v1 * t2 + a_min * t2 * t2 / 2)
+
+
+def draw(r):
+    g = r.gauss
+    vf = g(0, 0.8) if r.random() < 0.7 else 0.0
+    af = g(0, 0.8) if r.random() < 0.6 else 0.0
+    vmax, amax, jmax = r.uniform(0.08, 16) + abs(vf), r.uniform(0.08, 16) + abs(af), r.uniform(0.08, 16)
+    p0, pf = g(0, 4), g(0, 4)
+    v0 = g(0, 0.8) if r.random() < 0.9 else 0.0
+    a0 = g(0, 0.8) if r.random() < 0.8 else 0.0
+    if (af < 0 and vf + af * af / (2 * jmax) > vmax) or (af > 0 and vf - af * af / (2 * jmax) < -vmax):
+        return None
+    if abs(v0) > vmax or abs(a0) > amax:
+        return None
+    return dict(current_position=[p0], current_velocity=[v0], current_acceleration=[a0],
+                target_position=[pf], target_velocity=[vf], target_acceleration=[af],
+                max_velocity=[vmax], max_acceleration=[amax], max_jerk=[jmax])
+
+
+def lp_feasible(c, T, N):
+    p0, v0, a0 = c["current_position"][0], c["current_velocity"][0], c["current_acceleration"][0]
+    pf, vf, af = c["target_position"][0], c["target_velocity"][0], c["target_acceleration"][0]
+    V, A, J = c["max_velocity"][0], c["max_acceleration"][0], c["max_jerk"][0]
+    lo, hi = c["min_position"][0], c["max_position"][0]
+    dt = T / N
+    k = np.arange(1, N + 1)[:, None]  # node index
+    i = np.arange(N)[None, :]         # step index
+    L = np.clip(k - i, 0, 1) * dt     # how long step i acts before node k (dt or 0)
+    rem = np.clip((k - i - 1) * dt, 0, None)  # time from the step's end to node k
+    Ma = L
+    Mv = L * L / 2 + L * rem
+    Mp = L ** 3 / 6 + L * L / 2 * rem + L * rem * rem / 2
+    t = k[:, 0] * dt
+    ba, bv, bp = a0 + 0 * t, v0 + a0 * t, p0 + v0 * t + a0 * t * t / 2
+    A_ub = np.vstack([Ma, -Ma, Mv, -Mv, Mp, -Mp])
+    b_ub = np.concatenate([A - ba, A + ba, V - bv, V + bv, hi - bp, -lo + bp])
+    A_eq = np.vstack([Ma[-1], Mv[-1], Mp[-1]])
+    b_eq = np.array([af - ba[-1], vf - bv[-1], pf - bp[-1]])
+    res = linprog(np.zeros(N), A_ub=A_ub, b_ub=b_ub, A_eq=A_eq, b_eq=b_eq,
+                  bounds=[(-J, J)] * N, method="highs")
+    return res.status == 0
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--otg", required=True)
+    ap.add_argument("--count", type=int, default=20)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--steps", type=int, default=240)
+    args = ap.parse_args()
+    r = random.Random(args.seed)
+    cases = []
+    while len(cases) < args.count:
+        base = [c for c in (draw(r) for _ in range(200)) if c]
+        for c, o in zip(base, run(args.otg, base)):
+            if o["result"] != "ok" or len(cases) >= args.count:
+                continue
+            lo, hi = position_range(c, o["dofs"][0]["segments"])
+            p0, v0, a0 = c["current_position"][0], c["current_velocity"][0], c["current_acceleration"][0]
+            pf, vf, af = c["target_position"][0], c["target_velocity"][0], c["target_acceleration"][0]
+            A, J = c["max_acceleration"][0], c["max_jerk"][0]
+            need_hi = max(p0, pf, forced_peak(p0, v0, a0, min(-A, a0), J), forced_peak(pf, -vf, af, min(-A, af), J))
+            need_lo = min(p0, pf, -forced_peak(-p0, -v0, -a0, min(-A, -a0), J),
+                          -forced_peak(-pf, vf, -af, min(-A, -af), J))
+            cut_hi, cut_lo = hi - need_hi > 1e-3, need_lo - lo > 1e-3
+            if not (cut_hi or cut_lo):
+                continue
+            c["max_position"] = [need_hi + r.random() * (hi - need_hi) if cut_hi else hi + r.random()]
+            c["min_position"] = [need_lo - r.random() * (need_lo - lo) if cut_lo else lo - r.random()]
+            c["id"] = f"lp-{args.seed}-{len(cases)}"
+            c["unconstrained_duration"] = o["duration"]
+            cases.append(c)
+    failed = ok = errors = 0
+    for c, o in zip(cases, run(args.otg, cases)):
+        if o["result"] != "ok":
+            errors += 1
+            continue
+        ok += 1
+        T = o["duration"]
+        lo, hi = position_range(c, o["dofs"][0]["segments"])
+        tol = 1e-8 * max(1.0, abs(lo), abs(hi))
+        if hi > c["max_position"][0] + tol or lo < c["min_position"][0] - tol:
+            failed += 1
+            print("OUTSIDE", json.dumps(c))
+        if lp_feasible(c, 0.98 * T, args.steps):
+            failed += 1
+            print(f"SHORTER: the LP finds a motion of {0.98 * T} s, steady-otg {T} s:", json.dumps(c))
+    print(f"poslim_lp_check: {len(cases)} cases, {ok} planned, {errors} errors, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

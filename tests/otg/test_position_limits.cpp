@@ -1,0 +1,373 @@
+// Position limits (Limits::p_min, p_max): unit cases with derived numbers, each new error,
+// the velocity interface, and a seeded property family that draws problems on purpose where
+// the unconstrained optimum leaves the limits.
+//
+// Count: `--count N` or STEADY_POSLIM_COUNT=N (cases per property test; default 300, the CI share);
+// `--seed S` shifts the seeds. A failure prints its seed, index and the JSON line.
+// The independent optimality check (a linear program over a fine grid of jerk values finds no
+// clearly shorter motion inside) is tests/otg/poslim_lp_check.py.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "steady/otg/generator.hpp"
+#include "test_util.hpp"
+
+namespace steady::otg::testing {
+namespace {
+
+std::uint64_t g_count = 300;
+std::uint64_t g_seed = 0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using Rng = std::mt19937_64;
+double uniform(Rng& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+double normal(Rng& rng, double s) { return std::normal_distribution<double>(0.0, s)(rng); }
+bool chance(Rng& rng, double p) { return uniform(rng, 0.0, 1.0) < p; }
+
+DofProblem with_limits(DofProblem d, double p_min, double p_max) {
+  d.limits.p_min = p_min;
+  d.limits.p_max = p_max;
+  return d;
+}
+
+// Position range of a profile (dense sampling plus the segment ends: the test's own view).
+void sampled_range(const Profile& p, double& lo, double& hi) {
+  lo = hi = p.start().p;
+  const double T = p.duration();
+  for (int i = 0; i <= 4000; ++i) {
+    const double x = p.at(T * i / 4000).p;
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Unit cases.
+
+TEST(PositionLimits, InactiveLimitsChangeNothing) {
+  // Rest to rest over 1 with v 1, a 1, j 1: the motion stays in [0, 1], so limits at 0 and 1
+  // (touched at the ends only) leave the time-optimal motion as it is.
+  const DofProblem free = make_dof({0, 0, 0}, {1, 0, 0}, 1, 1, 1);
+  const DofProblem limited = with_limits(free, 0.0, 1.0);
+  const Plan a = plan(free), b = plan(limited);
+  ASSERT_FALSE(is_error(b.result)) << b.error.message;
+  EXPECT_EQ(a.duration(), b.duration());
+  EXPECT_TRUE(check_plan(limited, b).ok()) << check_plan(limited, b).str();
+}
+
+TEST(PositionLimits, StartTooFastToTurnIsAnError) {
+  // From (0, v 1, a 0) with a 1, j 1: the fastest turn ramps a to -1 in 1 s (v 1/2, p 5/6),
+  // then holds -1 for 1/2 s until v = 0: p = 5/6 + 1/2 * 1/2 - 1/2 * 1/4 = 23/24. Every motion
+  // passes 23/24 (its velocity is never below the fastest turn's), so max_position 0.95 is an
+  // error naming DOF 0 and max_position; 0.96 leaves room.
+  const DofProblem d = make_dof({0, 1, 0}, {0, 0, 0}, 2, 1, 1);
+  const Plan bad = plan(with_limits(d, -10, 0.95));
+  EXPECT_EQ(bad.result, Result::ErrorPositionLimits);
+  EXPECT_EQ(bad.error.dof, 0);
+  EXPECT_EQ(bad.error.value, 0.95);
+  EXPECT_NE(std::strstr(bad.error.message, "max_position"), nullptr) << bad.error.message;
+  const DofProblem ok = with_limits(d, -10, 0.96);
+  const Plan good = plan(ok);
+  ASSERT_FALSE(is_error(good.result)) << good.error.message;
+  EXPECT_TRUE(check_plan(ok, good).ok()) << check_plan(ok, good).str();
+  double lo, hi;
+  sampled_range(good.profiles[0], lo, hi);
+  EXPECT_LE(hi, 0.96 + 1e-9);
+  EXPECT_GE(hi, 23.0 / 24.0 - 1e-6);  // no motion turns sooner (sampled: within 1e-6)
+}
+
+TEST(PositionLimits, TargetReachedOnlyFromBeyondIsAnError) {
+  // Arriving at rest with a = -1 (a 1, j 1): going back in time the acceleration rises to 1
+  // at most as fast as +1 per second, so 2 s before the arrival every motion was at or below
+  // p_f - 2^2/2 + 2^3/6 = p_f - 2/3. With min_position p_f - 1/2 that is beyond the limit.
+  const DofProblem d = make_dof({0, 0, 0}, {0, 0, -1}, 2, 1, 1);
+  const Plan bad = plan(with_limits(d, -0.5, 10));
+  EXPECT_EQ(bad.result, Result::ErrorPositionLimits);
+  EXPECT_EQ(bad.error.dof, 0);
+  EXPECT_EQ(bad.error.value, -0.5);
+  EXPECT_NE(std::strstr(bad.error.message, "min_position"), nullptr) << bad.error.message;
+  // With min_position -0.7 the dip fits: a motion exists and keeps the limit.
+  const DofProblem ok = with_limits(d, -0.7, 10);
+  const Plan good = plan(ok);
+  ASSERT_FALSE(is_error(good.result)) << good.error.message;
+  EXPECT_TRUE(check_plan(ok, good).ok()) << check_plan(ok, good).str();
+  double lo, hi;
+  sampled_range(good.profiles[0], lo, hi);
+  EXPECT_GE(lo, -0.7 - 1e-9);
+  EXPECT_LE(lo, -2.0 / 3.0 + 1e-6);
+}
+
+TEST(PositionLimits, InvalidLimitsAreErrors) {
+  const DofProblem d = make_dof({0, 0, 0}, {1, 0, 0}, 1, 1, 1);
+  Plan p = plan(with_limits(d, 2, 1));  // min above max
+  EXPECT_EQ(p.result, Result::ErrorPositionLimits);
+  p = plan(with_limits(d, 0.5, 2));  // current position below min_position
+  EXPECT_EQ(p.result, Result::ErrorPositionLimits);
+  EXPECT_EQ(p.error.value, 0.0);
+  p = plan(with_limits(d, -1, 0.5));  // target above max_position
+  EXPECT_EQ(p.result, Result::ErrorPositionLimits);
+  EXPECT_EQ(p.error.value, 1.0);
+  p = plan(with_limits(d, std::nan(""), 2));
+  EXPECT_EQ(p.result, Result::ErrorNonFinite);
+  EXPECT_STREQ(to_string(Result::ErrorPositionLimits), "error_position_limits");
+}
+
+TEST(PositionLimits, OvershootIsCutAtTheLimit) {
+  // A start heading down past min_position -1.47 and a target it must approach from above
+  // (arriving with v < 0): the unconstrained optimum (3.352 s) turns below -1.47; inside, the
+  // motion turns at the limit (v = 0 there) and comes back. An independent linear program
+  // over 240 constant-jerk steps (tests/otg/poslim_lp_check.py; node constraints only) finds
+  // motions inside down to 4.111 s and none at 4.110 s; the touch family gives 4.1303 s.
+  DofProblem d = make_dof({-0.18020453994385593, -1.7183557787166184, 0.001860426483128421},
+                          {-0.89696655225301, -0.5717246762422751, 0.0}, 5.853876014623062,
+                          12.216590436243566, 2.711244310428424);
+  const Plan a = plan(d);
+  ASSERT_FALSE(is_error(a.result));
+  EXPECT_NEAR(a.duration(), 3.3522026647886327, 1e-9);
+  d.limits.p_min = -1.4703844977573188;
+  d.limits.p_max = 0.0225569515913841;
+  const Plan b = plan(d);
+  ASSERT_FALSE(is_error(b.result)) << b.error.message;
+  EXPECT_TRUE(check_plan(d, b).ok()) << check_plan(d, b).str();
+  EXPECT_GE(b.duration(), 4.110);
+  EXPECT_LE(b.duration(), 4.111 * 1.005);
+  double lo, hi;
+  sampled_range(b.profiles[0], lo, hi);
+  EXPECT_GE(lo, d.limits.p_min - 1e-9);
+  EXPECT_NEAR(lo, d.limits.p_min, 1e-6);  // it touches the limit
+}
+
+TEST(PositionLimits, VelocityInterfaceStopsAtTheLimit) {
+  // A velocity DOF from rest to v 1 (a 1, j 1) passes p 1 after 2 s (1 s of ramps: p 1/6 +
+  // ... ); with max_position 0.5 it stops at rest at 0.5 instead.
+  DofProblem d = make_velocity_dof(0, 0, 1, 0, 1, 1);
+  d.limits.p_max = 0.5;
+  const DofProblem pair[] = {d, make_dof({0, 0, 0}, {4, 0, 0}, 1, 1, 1)};
+  const Plan p = plan(pair);
+  ASSERT_FALSE(is_error(p.result)) << p.error.message;
+  double lo, hi;
+  sampled_range(p.profiles[0], lo, hi);
+  EXPECT_LE(hi, 0.5 + 1e-9);
+  const State end = p.profiles[0].at(p.duration());
+  EXPECT_NEAR(end.p, 0.5, 1e-9);
+  EXPECT_NEAR(end.v, 0.0, 1e-9);
+  EXPECT_NEAR(end.a, 0.0, 1e-9);
+  EXPECT_NEAR(p.profiles[0].duration(), p.duration(), 1e-9);
+}
+
+TEST(PositionLimits, GeneratorAndInput) {
+  Generator<2> g;
+  InputParameters<2> in;
+  in.current_position = {0, 0};
+  in.current_velocity = {1, 0};
+  in.target_position = {0, 1};
+  in.max_velocity = {2, 1};
+  in.max_acceleration = {1, 1};
+  in.max_jerk = {1, 1};
+  in.min_position = InputParameters<2>::Vector{-10, -10};
+  in.max_position = InputParameters<2>::Vector{0.95, 10};
+  OutputParameters<2> out;
+  EXPECT_EQ(g.update(in, out), Result::ErrorPositionLimits);  // 23/24 > 0.95 (above)
+  (*in.max_position)[0] = 1.0;
+  ASSERT_FALSE(is_error(g.update(in, out))) << g.error().message;
+  // Followed cycle by cycle, the motion keeps the limit.
+  double hi = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const Result r = g.update(in, out);
+    ASSERT_FALSE(is_error(r)) << g.error().message;
+    hi = std::max(hi, out.new_position[0]);
+    out.pass_to_input(in);
+    if (r == Result::Finished) break;
+  }
+  EXPECT_LE(hi, 1.0 + 1e-9);
+}
+
+// ---------------------------------------------------------------------------------------
+// Property family: the unconstrained optimum leaves the limits.
+
+// The extremes every motion from s passes: the peak of the integral of max(a0 - j t, a_min)
+// (where its velocity turns from + to -) and, mirrored, the trough of that of
+// min(a0 + j t, a_max). In closed form: during the ramp v = v0 + a0 t - j t^2 / 2 is zero at
+// its larger root; after the ramp (t1 = (a0 - a_min) / j) at t1 - v1 / a_min.
+double forced_peak(State s, double a_min, double j) {
+  const double t1 = (s.a - a_min) / j;
+  const double disc = s.a * s.a + 2 * j * s.v;
+  if (disc < 0) return s.p;  // the velocity is never positive
+  const double t = (s.a + std::sqrt(disc)) / j;
+  if (t <= 0) return s.p;
+  if (t <= t1) return integrate(s, -j, t).p;
+  const State x = integrate(s, -j, t1);
+  return std::max(s.p, integrate(x, 0, -x.v / a_min).p);
+}
+
+void forced_extremes(const State& s, const Limits& l, double& lo, double& hi) {
+  hi = forced_peak(s, std::min(l.a_min, s.a), l.j_max);
+  lo = -forced_peak({-s.p, -s.v, -s.a}, std::min(-l.a_max, -s.a), l.j_max);
+}
+
+struct Drawn {
+  std::vector<DofProblem> dofs;
+  double unconstrained{0.0};
+};
+
+// One DOF as the oracle's random category draws it, with position limits cutting into the
+// unconstrained optimum's range (between what every motion must pass and that range), on
+// at least one side. False when the draw has no such cut.
+bool draw_dof(Rng& rng, DofProblem& d) {
+  d = {};
+  const double vf = chance(rng, 0.7) ? normal(rng, 0.8) : 0.0;
+  const double af = chance(rng, 0.6) ? normal(rng, 0.8) : 0.0;
+  d.limits.v_max = uniform(rng, 0.08, 16) + std::abs(vf);
+  d.limits.v_min = -d.limits.v_max;
+  d.limits.a_max = uniform(rng, 0.08, 16) + std::abs(af);
+  d.limits.a_min = -d.limits.a_max;
+  d.limits.j_max = uniform(rng, 0.08, 16);
+  const Limits& l = d.limits;
+  if (af < 0 && vf + af * af / (2 * l.j_max) > l.v_max) return false;
+  if (af > 0 && vf - af * af / (2 * l.j_max) < l.v_min) return false;
+  d.current = {normal(rng, 4), chance(rng, 0.9) ? normal(rng, 0.8) : 0.0,
+               chance(rng, 0.8) ? normal(rng, 0.8) : 0.0};
+  d.target = {normal(rng, 4), vf, af};
+  if (std::abs(d.current.v) > l.v_max || std::abs(d.current.a) > l.a_max) return false;
+  const Plan free = plan(d);
+  if (is_error(free.result)) return false;
+  double lo, hi;
+  sampled_range(free.profiles[0], lo, hi);
+  double f_lo, f_hi, b_lo, b_hi;
+  forced_extremes(d.current, l, f_lo, f_hi);
+  forced_extremes({d.target.p, -d.target.v, d.target.a}, l, b_lo, b_hi);
+  const double need_hi = std::max({d.current.p, d.target.p, f_hi, b_hi});
+  const double need_lo = std::min({d.current.p, d.target.p, f_lo, b_lo});
+  const bool cut_hi = hi - need_hi > 1e-3, cut_lo = need_lo - lo > 1e-3;
+  if (!cut_hi && !cut_lo) return false;
+  d.limits.p_max = cut_hi ? need_hi + uniform(rng, 0, 1) * (hi - need_hi)
+                          : (chance(rng, 0.3) ? kInf : hi + uniform(rng, 0, 1));
+  d.limits.p_min = cut_lo ? need_lo - uniform(rng, 0, 1) * (need_lo - lo)
+                          : (chance(rng, 0.3) ? -kInf : lo - uniform(rng, 0, 1));
+  return true;
+}
+
+std::string json_of(const std::vector<DofProblem>& dofs, std::uint64_t seed, std::uint64_t i) {
+  return to_json_line("poslim-" + std::to_string(seed) + "-" + std::to_string(i), dofs,
+                      Synchronization::Time);
+}
+
+struct Tally {
+  std::uint64_t ok = 0, proven = 0, not_found = 0, failed = 0;
+  std::string shown;
+  void fail(const std::string& what, const std::vector<DofProblem>& dofs, std::uint64_t seed,
+            std::uint64_t i) {
+    if (++failed <= 8)
+      shown += "  seed " + std::to_string(seed) + " index " + std::to_string(i) + ": " + what +
+               "\n  " + json_of(dofs, seed, i) + "\n";
+  }
+};
+
+void run_family(std::size_t n_dofs, std::uint64_t base_seed, Tally& t) {
+  const std::uint64_t seed = base_seed + g_seed;
+  Rng rng;
+  for (std::uint64_t i = 0; i < g_count; ++i) {
+    rng.seed(seed * 0x9E3779B97F4A7C15ull + i);
+    std::vector<DofProblem> dofs(n_dofs);
+    for (DofProblem& d : dofs) {
+      while (!draw_dof(rng, d)) {
+      }
+    }
+    std::vector<DofProblem> free = dofs;
+    for (DofProblem& d : free) d.limits.p_min = -kInf, d.limits.p_max = kInf;
+    const Plan u = plan(free);
+    const Plan p = plan(dofs);
+    if (p.result == Result::ErrorPositionLimits) {
+      if (std::strstr(p.error.message, "must pass")) {
+        ++t.proven;
+      } else {
+        ++t.not_found;
+        if (const char* f = std::getenv("STEADY_POSLIM_DUMP")) {
+          if (FILE* out = std::fopen(f, "a")) {
+            std::fprintf(out, "%s\n", json_of(dofs, seed, i).c_str());
+            std::fclose(out);
+          }
+        }
+      }
+      continue;
+    }
+    if (is_error(p.result)) {
+      t.fail(std::string(to_string(p.result)) + ": " + p.error.message, dofs, seed, i);
+      continue;
+    }
+    ++t.ok;
+    const Report r = check_plan(dofs, Synchronization::Time, p);
+    if (!r.ok()) t.fail(r.str(), dofs, seed, i);
+    // No motion inside is shorter than the unconstrained optimum.
+    if (p.duration() < u.duration() * (1 - 1e-9)) {
+      t.fail("shorter than the unconstrained optimum", dofs, seed, i);
+    }
+    for (std::size_t k = 0; k < n_dofs; ++k) {
+      double lo, hi;
+      sampled_range(p.profiles[k], lo, hi);
+      const double tol = 1e-8 * std::max({1.0, std::abs(lo), std::abs(hi)});
+      if (hi > dofs[k].limits.p_max + tol || lo < dofs[k].limits.p_min - tol) {
+        t.fail("sampled position outside the limits", dofs, seed, i);
+      }
+    }
+  }
+}
+
+// A proven error must be one: the envelope argument checked by the test's own integration.
+// (Covered in the family by construction: limits at or beyond what every motion passes; a
+// proven error is then the target's reachability within the envelopes, which the family does
+// not decide independently, so proven errors are only counted.)
+
+TEST(PositionLimitsProperty, OneDofLeavesTheLimits) {
+  Tally t;
+  run_family(1, 7001, t);
+  std::printf(
+      "[ poslim   ] 1 DOF: %llu cases: %llu ok, %llu proven infeasible, %llu not found, "
+      "%llu failed\n",
+      static_cast<unsigned long long>(g_count), static_cast<unsigned long long>(t.ok),
+      static_cast<unsigned long long>(t.proven), static_cast<unsigned long long>(t.not_found),
+      static_cast<unsigned long long>(t.failed));
+  EXPECT_EQ(t.failed, 0u) << t.shown;
+  EXPECT_GE(t.ok, g_count / 4);
+}
+
+TEST(PositionLimitsProperty, ThreeDofsSynchronized) {
+  Tally t;
+  run_family(3, 7003, t);
+  std::printf(
+      "[ poslim   ] 3 DOFs: %llu cases: %llu ok, %llu proven infeasible, %llu not found, "
+      "%llu failed\n",
+      static_cast<unsigned long long>(g_count), static_cast<unsigned long long>(t.ok),
+      static_cast<unsigned long long>(t.proven), static_cast<unsigned long long>(t.not_found),
+      static_cast<unsigned long long>(t.failed));
+  EXPECT_EQ(t.failed, 0u) << t.shown;
+}
+
+}  // namespace
+}  // namespace steady::otg::testing
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  using steady::otg::testing::g_count;
+  using steady::otg::testing::g_seed;
+  if (const char* s = std::getenv("STEADY_POSLIM_COUNT")) g_count = std::strtoull(s, nullptr, 10);
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], "--count") == 0)
+      g_count = std::strtoull(argv[++i], nullptr, 10);
+    else if (std::strcmp(argv[i], "--seed") == 0)
+      g_seed = std::strtoull(argv[++i], nullptr, 10);
+  }
+  return RUN_ALL_TESTS();
+}
