@@ -51,31 +51,6 @@ std::vector<double> number_array(const json& field, const char* key, bool unboun
   return out;
 }
 
-// A per-DOF array of limits whose entries may also be the strings "inf", "+inf", "-inf"
-// (unbounded).
-std::vector<double> limit_array(const json& field, const char* key) {
-  if (!field.is_array()) throw std::invalid_argument(std::string(key) + " must be an array");
-  std::vector<double> out;
-  out.reserve(field.size());
-  for (std::size_t i = 0; i < field.size(); ++i) {
-    const json& x = field[i];
-    if (x.is_string()) {
-      const std::string& s = x.get_ref<const std::string&>();
-      if (s == "inf" || s == "+inf" || s == "-inf") {
-        out.push_back(s == "-inf" ? -std::numeric_limits<double>::infinity()
-                                  : std::numeric_limits<double>::infinity());
-        continue;
-      }
-    }
-    if (!x.is_number()) {
-      throw std::invalid_argument(std::string(key) + "[" + std::to_string(i) +
-                                  "] must be a number or \"inf\"/\"-inf\", not " + dump(x));
-    }
-    out.push_back(x.get<double>());
-  }
-  return out;
-}
-
 // An optional per-DOF array: absent keeps `target` (already sized with the default).
 void read_numbers(const json& object, const char* key, std::vector<double>& target) {
   if (const json* field = find(object, key)) target = number_array(*field, key);
@@ -203,10 +178,10 @@ DynamicInput read_input(const json& object) {
     in.min_acceleration = number_array(*field, "min_acceleration", true);
   }
   if (const json* field = find(object, "min_position")) {
-    in.min_position = limit_array(*field, "min_position");
+    in.min_position = number_array(*field, "min_position", true);
   }
   if (const json* field = find(object, "max_position")) {
-    in.max_position = limit_array(*field, "max_position");
+    in.max_position = number_array(*field, "max_position", true);
   }
   read_enabled(object, in.enabled);
   if (interfaces.size() == 1 && !find(object, "interface")->is_array()) {

@@ -252,6 +252,8 @@ TEST(Allocation, UnboundedAndZeroLimits) {
       EXPECT_EQ(r, Result::ErrorZeroLimit);
     }
   }
+}
+
 TEST(Allocation, PositionLimits) {
   // Position limits, compile-time and run-time DOF counts: limits the plain plan keeps; limits
   // it leaves, so that the search replaces DOF 0's plan (its start heads down past
