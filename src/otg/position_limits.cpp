@@ -72,7 +72,9 @@ Range profile_range(const Profile& profile, double horizon) noexcept {
   State x = profile.start();
   r.lo = r.hi = x.p;
   double t = 0.0;
-  for (const Segment& sg : profile) {
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const Segment& sg = profile[i];
+    x = profile.enter(i, x);  // a lower-order DOF's step (the position never steps)
     double lo, hi;
     segment_extrema(x, sg.jerk, sg.duration, lo, hi);
     r.lo = std::min(r.lo, lo);
@@ -81,6 +83,7 @@ Range profile_range(const Profile& profile, double horizon) noexcept {
     t += sg.duration;
   }
   if (horizon > t) {
+    x = profile.enter(profile.size(), x);
     double lo, hi;
     segment_extrema(x, 0.0, horizon - t, lo, hi);
     r.lo = std::min(r.lo, lo);
@@ -133,13 +136,20 @@ bool of_duration(const DofProblem& d, const State& from, const State& to, double
 // ends) in out; false when it does not fit.
 bool join(const Profile& first, const Profile& second, double hold, Profile& out) noexcept {
   out.reset(first.start());
-  for (std::size_t i = 0; i < first.size(); ++i) {
+  // The steps of a lower-order DOF go with their segments; first's step at its end (onto the
+  // state second starts from) before second's segments, where second's own first step may
+  // replace it.
+  for (std::size_t i = 0; i <= first.size(); ++i) {
+    if (const Step* s = first.step_at(i); s && !out.push_step(*s)) return false;
+    if (i == first.size()) break;
     if (!out.push(first[i].duration, first[i].jerk)) return false;
     if (i + 1 == first.brake_size()) out.mark_brake();
   }
   if (hold > 0.0 && !out.push(hold, 0.0)) return false;
-  for (const Segment& sg : second) {
-    if (!out.push(sg.duration, sg.jerk)) return false;
+  for (std::size_t i = 0; i <= second.size(); ++i) {
+    if (const Step* s = second.step_at(i); s && !out.push_step(*s)) return false;
+    if (i == second.size()) break;
+    if (!out.push(second[i].duration, second[i].jerk)) return false;
   }
   return true;
 }
@@ -543,6 +553,12 @@ class Search {
 bool envelope_excludes(const State& s, const State& goal, const Limits& l,
                        int& limit_out) noexcept {
   const double j = l.j_max;
+  // Jerk-limited DOFs with finite acceleration bounds only (a lower-order or zero-limit DOF
+  // is left to the search).
+  if (!(j > 0.0 && j < kInf && l.a_max > 0.0 && l.a_max < kInf && l.a_min < 0.0 &&
+        l.a_min > -kInf)) {
+    return false;
+  }
   const double a_hi_cap = std::max(l.a_max, s.a), a_lo_cap = std::min(l.a_min, s.a);
   // Upper envelope: a = s.a + j t until a_hi_cap, then constant; lower: the mirror.
   auto envelope = [&](double t, double sign, double cap) {

@@ -167,6 +167,26 @@ TEST(PositionLimits, VelocityInterfaceStopsAtTheLimit) {
   EXPECT_NEAR(p.profiles[0].duration(), p.duration(), 1e-9);
 }
 
+TEST(PositionLimits, AccelerationLimitedDof) {
+  // Unbounded jerk, a 1: from (0, v 1) the fastest turn holds a = -1 from the start, so every
+  // motion passes v^2 / 2a = 1/2. max_position 0.45 cannot be kept; with 0.5 (plus a rounding)
+  // the time-optimal motion itself stays inside.
+  DofProblem d = make_dof({0, 1, 0}, {0, 0, 0}, 2, 1, HUGE_VAL);
+  const Plan bad = plan(with_limits(d, -10, 0.45));
+  EXPECT_EQ(bad.result, Result::ErrorPositionLimits);
+  EXPECT_EQ(bad.error.dof, 0);
+  const DofProblem ok = with_limits(d, -10, 0.5 + 1e-12);
+  const Plan good = plan(ok);
+  ASSERT_FALSE(is_error(good.result)) << good.error.message;
+  // (check_plan does not take a stepped profile: its own extrema and final state instead.)
+  const PositionExtrema e = good.profiles[0].position_extrema();
+  EXPECT_LE(e.p_max, 0.5 + 1e-9);
+  const State end = good.profiles[0].final_state();
+  EXPECT_NEAR(end.p, 0.0, 1e-9);
+  EXPECT_NEAR(end.v, 0.0, 1e-9);
+  EXPECT_EQ(good.duration(), plan(d).duration());
+}
+
 TEST(PositionLimits, GeneratorAndInput) {
   Generator<2> g;
   InputParameters<2> in;
