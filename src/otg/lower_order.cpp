@@ -13,9 +13,12 @@ namespace {
 
 enum class Order { Acceleration, Velocity, Zero };
 
+// Unbounded jerk with one acceleration bound unbounded is second order too: that side's
+// arcs are velocity steps (second_order.hpp).
 Order order_of(const DofProblem& d) noexcept {
   if (has_zero_limit(d)) return Order::Zero;
-  return std::isinf(d.limits.a_max) ? Order::Velocity : Order::Acceleration;
+  const bool up = std::isinf(d.limits.a_max), down = std::isinf(d.limits.a_min);
+  return up && down ? Order::Velocity : Order::Acceleration;
 }
 
 // A second-order position DOF whose velocity is outside its band brakes into it at the
@@ -80,13 +83,6 @@ Result validate_lower_order(const DofProblem& d, int dof, ErrorInfo& error) noex
               dof, inf_a_max ? "max" : "min", a, l.j_max);
     return Result::ErrorNonFinite;
   }
-  if (inf_a_max != inf_a_min) {
-    set_error(error, Result::ErrorNonFinite, dof, inf_a_max ? l.a_min : l.a_max,
-              "DOF %d: max acceleration %g and min acceleration %g: either both are unbounded "
-              "or neither",
-              dof, l.a_max, l.a_min);
-    return Result::ErrorNonFinite;
-  }
   if (has_zero_limit(d)) {
     FeasibleDurations unused;
     return zero_limit_feasible(d, dof, unused, error);
@@ -135,19 +131,24 @@ Result lower_order_profile(const DofProblem& d, int dof, double T, Profile& out,
       if (!second_order_profile(second_order_case(d, b), std::max(T - b.t, 0.0), arcs)) {
         return no_profile(dof, T, error);
       }
+      // An arc on an unbounded side is a velocity step (its acceleration infinite, its
+      // duration 0); the free step at the end then sets the target velocity too.
+      const bool one_sided = std::isinf(d.limits.a_max) || std::isinf(d.limits.a_min);
       out.reset(d.current);
       if (b.t > 0.0) {
         out.push_step({b.a, 0.0, false});
         out.push(b.t, 0.0);
         out.mark_brake();
+      } else if (b.v_end != d.current.v) {
+        out.push_step({0.0, b.v_end, true});  // the brake a step
       }
-      out.push_step({arcs.a1, 0.0, false});
+      out.push_step(std::isinf(arcs.a1) ? Step{0.0, arcs.vc, true} : Step{arcs.a1, 0.0, false});
       out.push(arcs.t1, 0.0);
       out.push_step({0.0, 0.0, false});
       out.push(arcs.tc, 0.0);
-      out.push_step({arcs.a3, 0.0, false});
+      out.push_step(std::isinf(arcs.a3) ? Step{0.0, d.target.v, true} : Step{arcs.a3, 0.0, false});
       out.push(arcs.t3, 0.0);
-      out.push_step({af, 0.0, false});
+      out.push_step({af, d.target.v, one_sided});
       break;
     }
   }

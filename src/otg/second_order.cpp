@@ -14,22 +14,23 @@ struct Intervals {
   void add(double lo, double hi) noexcept { i[n++] = {lo, hi}; }
 };
 
-// The shortest duration that changes v0 into vf with a in [-B, A].
-double velocity_change_time(double v0, double vf, double A, double B) noexcept {
-  return vf >= v0 ? (vf - v0) / A : (v0 - vf) / B;
+// The shortest duration that changes v0 into vf with a in [-B, A]; iA = 1/A, iB = 1/B.
+double velocity_change_time(double v0, double vf, double iA, double iB) noexcept {
+  return vf >= v0 ? (vf - v0) * iA : (v0 - vf) * iB;
 }
 
-// {T >= T_v : D_hi(T) >= dp} for the upper envelope of bounds (A, B, v_max) (header).
+// {T >= T_v : D_hi(T) >= dp} for the upper envelope of bounds (A, B, v_max) (header), with
+// iA = 1/A and iB = 1/B (0 for an unbounded side: its ramp is a step).
 // tol_p: a distance that counts as equal to dp (the rounding of the areas).
-Intervals upper_set(double v0, double vf, double dp, double v_max, double A, double B, double T_v,
+Intervals upper_set(double v0, double vf, double dp, double v_max, double iA, double iB, double T_v,
                     double tol_p) noexcept {
   Intervals out;
-  const double k = (A + B) / (2.0 * A * B);
-  const double c = v0 * v0 / (2.0 * A) + vf * vf / (2.0 * B);
+  const double k = 0.5 * (iA + iB);
+  const double c = 0.5 * (v0 * v0 * iA + vf * vf * iB);
   const double hi = std::max(v0, vf);
   const double D_v = k * hi * hi - c;  // D_hi(T_v): U is the single ramp, its peak is hi
   const double S = (dp + c) / k;
-  auto t_of = [&](double P) { return (P - v0) / A + (P - vf) / B; };
+  auto t_of = [&](double P) { return (P - v0) * iA + (P - vf) * iB; };
   // The rising root: P = +sqrt(S) on the first branch, else on the cruise at v_max.
   auto rising = [&](double& r) {
     const double P = std::sqrt(std::max(S, 0.0));
@@ -69,15 +70,15 @@ Intervals upper_set(double v0, double vf, double dp, double v_max, double A, dou
 
 bool second_order_feasible(const SecondOrderCase& c, FeasibleDurations& out) noexcept {
   out.clear();
-  const double A = c.a_max, B = -c.a_min;
-  const double T_v = velocity_change_time(c.v0, c.vf, A, B);
+  const double iA = 1.0 / c.a_max, iB = -1.0 / c.a_min;
+  const double T_v = velocity_change_time(c.v0, c.vf, iA, iB);
   if (!c.position) return out.add(T_v, HUGE_VAL);
   // Areas of order v^2 / a; their rounding is a few ulps of the largest term.
   const double v_scale = std::max({std::abs(c.v0), std::abs(c.vf), c.v_max, -c.v_min});
   const double tol_p =
-      1e-13 * std::max({std::abs(c.dp), v_scale * v_scale / std::min(A, B), 1e-300});
-  const Intervals hi = upper_set(c.v0, c.vf, c.dp, c.v_max, A, B, T_v, tol_p);
-  const Intervals lo = upper_set(-c.v0, -c.vf, -c.dp, -c.v_min, B, A, T_v, tol_p);
+      1e-13 * std::max({std::abs(c.dp), v_scale * v_scale * std::max(iA, iB), 1e-300});
+  const Intervals hi = upper_set(c.v0, c.vf, c.dp, c.v_max, iA, iB, T_v, tol_p);
+  const Intervals lo = upper_set(-c.v0, -c.vf, -c.dp, -c.v_min, iB, iA, T_v, tol_p);
   // The intersection, in order; an overlap short of a rounding counts (a target exactly on
   // the single ramp is reached at T_v alone).
   DurationInterval both[4];
@@ -99,33 +100,36 @@ bool second_order_feasible(const SecondOrderCase& c, FeasibleDurations& out) noe
 }
 
 bool second_order_profile(const SecondOrderCase& c, double T, SecondOrderArcs& out) noexcept {
-  const double A = c.a_max, B = -c.a_min;
+  const double iA = 1.0 / c.a_max, iB = -1.0 / c.a_min;
   const double v0 = c.v0, vf = c.vf;
   out = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   if (!c.position) {
-    // One arc of constant acceleration (vf - v0) / T, within the bounds for T >= T_v.
-    if (!(T > 0.0)) return vf == v0;
+    // One arc of constant acceleration (vf - v0) / T, within the bounds for T >= T_v; T = 0:
+    // no arc (the step to vf at the end, where that side is unbounded).
+    if (!(T > 0.0)) return vf == v0 || velocity_change_time(v0, vf, iA, iB) == 0.0;
     const double a = std::clamp((vf - v0) / T, c.a_min, c.a_max);
     out.t1 = T;
     out.a1 = a;
     return std::abs(v0 + a * T - vf) <= 1e-9 * std::max({1.0, std::abs(v0), std::abs(vf)});
   }
-  const double T_v = velocity_change_time(v0, vf, A, B);
+  const double T_v = velocity_change_time(v0, vf, iA, iB);
   if (T < T_v * (1.0 - 1e-9) - 1e-12) return false;
-  const double peak = std::min(c.v_max, (B * v0 + A * vf + A * B * T) / (A + B));
-  const double trough = std::max(c.v_min, (A * v0 + B * vf - A * B * T) / (A + B));
+  // P(T) and trough(T) of the header, numerator and denominator divided by A B.
+  const double peak = std::min(c.v_max, (v0 * iA + vf * iB + T) / (iA + iB));
+  const double trough = std::max(c.v_min, (v0 * iB + vf * iA - T) / (iA + iB));
   const double lo_b = std::min(v0, vf), hi_b = std::max(v0, vf);
-  // The arcs' accelerations for a cruise velocity in each piece, and D(vc) - dp there.
-  auto arcs = [&](double vc, double& a1, double& a3) {
-    a1 = vc >= v0 ? A : -B;
-    a3 = vf >= vc ? A : -B;
+  // The arcs' inverse accelerations 1/a1 and 1/a3 for a cruise velocity in each piece, and
+  // D(vc) - dp there.
+  auto arcs = [&](double vc, double& i1, double& i3) {
+    i1 = vc >= v0 ? iA : -iB;
+    i3 = vf >= vc ? iA : -iB;
   };
   auto excess = [&](double vc) {
-    double a1, a3;
-    arcs(vc, a1, a3);
-    const double t1 = (vc - v0) / a1, t3 = (vf - vc) / a3;
-    return (vc * vc - v0 * v0) / (2.0 * a1) + (vf * vf - vc * vc) / (2.0 * a3) +
-           vc * (T - t1 - t3) - c.dp;
+    double i1, i3;
+    arcs(vc, i1, i3);
+    const double t1 = (vc - v0) * i1, t3 = (vf - vc) * i3;
+    return 0.5 * (vc * vc - v0 * v0) * i1 + 0.5 * (vf * vf - vc * vc) * i3 + vc * (T - t1 - t3) -
+           c.dp;
   };
   // The piece that holds the root (D increases with vc).
   double from = trough, to = peak;
@@ -138,11 +142,11 @@ bool second_order_profile(const SecondOrderCase& c, double T, SecondOrderArcs& o
     from = hi_b;
   }
   if (to < from) to = from;
-  double a1, a3;
-  arcs(0.5 * (from + to), a1, a3);
-  const double alpha = 0.5 * (1.0 / a3 - 1.0 / a1);
-  const double beta = T + v0 / a1 - vf / a3;
-  const double gamma = vf * vf / (2.0 * a3) - v0 * v0 / (2.0 * a1) - c.dp;
+  double i1, i3;
+  arcs(0.5 * (from + to), i1, i3);
+  const double alpha = 0.5 * (i3 - i1);
+  const double beta = T + v0 * i1 - vf * i3;
+  const double gamma = 0.5 * (vf * vf * i3 - v0 * v0 * i1) - c.dp;
   double vc;
   if (alpha == 0.0) {
     vc = beta > 0.0 ? -gamma / beta : from;  // beta = 0: tc = 0, every vc of the piece
@@ -151,11 +155,12 @@ bool second_order_profile(const SecondOrderCase& c, double T, SecondOrderArcs& o
     vc = beta > 0.0 ? -2.0 * gamma / (beta + root) : (root - beta) / (2.0 * alpha);
   }
   vc = std::clamp(vc, from, to);
-  out.a1 = a1;
-  out.a3 = a3;
+  // An arc on an unbounded side (1/a = 0) is a step: its acceleration is reported infinite.
+  out.a1 = vc >= v0 ? c.a_max : c.a_min;
+  out.a3 = vf >= vc ? c.a_max : c.a_min;
   out.vc = vc;
-  out.t1 = std::max((vc - v0) / a1, 0.0);
-  out.t3 = std::max((vf - vc) / a3, 0.0);
+  out.t1 = std::max((vc - v0) * i1, 0.0);
+  out.t3 = std::max((vf - vc) * i3, 0.0);
   out.tc = std::max(T - out.t1 - out.t3, 0.0);
   return true;
 }

@@ -47,6 +47,12 @@
 // whose root with derivative 2 alpha vc + beta = tc >= 0 is taken. At the minimum duration
 // this is the time-optimal bang-(cruise)-bang profile; at longer T the cruise is lower (or
 // the acceleration arcs shorter), as the rest-to-rest case lowers its cruise velocity.
+//
+// One side unbounded (a_max = inf or a_min = -inf; the velocity then steps that way, at once):
+// everything above holds with 1/A = 0 (or 1/B = 0), so it is written with the inverse bounds
+// iA = 1/A, iB = 1/B: T_v = (vf - v0) iA or (v0 - vf) iB, P(T) = (v0 iA + vf iB + T) / (iA + iB),
+// D_hi = P^2 (iA + iB) / 2 - (v0^2 iA + vf^2 iB) / 2, T = (P - v0) iA + (P - vf) iB; an arc on
+// the unbounded side takes no time (a velocity step, its acceleration reported infinite).
 
 #include "steady/otg/feasible_durations.hpp"
 
@@ -60,7 +66,8 @@ struct SecondOrderCase {
 };
 
 /// The three arcs of a step-2 profile: acceleration a1 for t1, the cruise at vc for tc
-/// (acceleration 0), acceleration a3 for t3 (velocity interface: a1 for t1 alone).
+/// (acceleration 0), acceleration a3 for t3 (velocity interface: a1 for t1 alone). An
+/// infinite a1 or a3 is a velocity step (t1 or t3 is 0).
 struct SecondOrderArcs {
   double t1, a1, tc, vc, t3, a3;
 };

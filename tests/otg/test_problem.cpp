@@ -250,12 +250,12 @@ bool valid_by_the_rules(const DofProblem& d) {
   }
   if (!finite(d.target.v) || !finite(d.target.a) || (position && !finite(d.target.p))) return false;
   // Unbounded: +inf for a_max and j_max, -inf for a_min; an unbounded acceleration needs an
-  // unbounded jerk, and both acceleration bounds unbounded or neither.
+  // unbounded jerk.
   const bool inf_j = l.j_max == kInf, inf_a = l.a_max == kInf, inf_a_min = l.a_min == -kInf;
   if ((inf_a || inf_a_min) && !inf_j) return false;
-  if (inf_a != inf_a_min) return false;
   std::vector<double> limits;
-  if (!inf_a) limits.insert(limits.end(), {l.a_max, l.a_min});
+  if (!inf_a) limits.push_back(l.a_max);
+  if (!inf_a_min) limits.push_back(l.a_min);
   if (!inf_j) limits.push_back(l.j_max);
   if (position) limits.insert(limits.end(), {l.v_max, l.v_min});
   for (double x : limits) {

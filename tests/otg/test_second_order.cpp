@@ -123,14 +123,32 @@ TEST(SecondOrder, BrakeFromAboveTheVelocityBound) {
   EXPECT_TRUE(state_is(p, 0, 5.0, 12.5, 0.0, -1.0));
 }
 
-TEST(SecondOrder, OneSidedUnboundedAccelerationIsRefused) {
-  DofProblem d = second_order({0, 0, 0}, {1, 0, 0}, 1, 1);
-  d.limits.a_max = kInf;
-  const Plan p = plan(d);
-  EXPECT_EQ(p.result, Result::ErrorNonFinite);
-  EXPECT_NE(std::string(p.error.message).find("DOF 0"), std::string::npos) << p.error.message;
-  d.limits.j_max = 1.0;  // unbounded acceleration with bounded jerk
-  EXPECT_EQ(plan(d).result, Result::ErrorNonFinite);
+TEST(SecondOrder, OneSidedUnboundedAcceleration) {
+  // a_max = 1, a_min = -inf, rest to rest: up at 1 to a peak P, then a velocity step down to 0
+  // at the end: the area P^2 / 2 = dp = 2 gives P = 2 and T = 2.
+  DofProblem d = second_order({0, 0, 0}, {2, 0, 0}, 10, 1);
+  d.limits.a_min = -kInf;
+  Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 2.0, 1e-14));
+  EXPECT_TRUE(state_is(p, 0, 1.0, 0.5, 1.0, 1.0));
+  EXPECT_TRUE(state_is(p, 0, 3.0, 2.0, 0.0, 0.0));  // after the end: stepped to rest
+  EXPECT_TRUE(check_stepped(d, p.profiles[0], 2.0).ok);
+  // Backwards, dp = -2: the step down comes first (to -2 m/s), then up at 1 for 2 s: the area
+  // -2 * 2 / 2 = -2, T = 2; the first segment carries the velocity step.
+  d.target.p = -2.0;
+  p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 2.0, 1e-14));
+  EXPECT_TRUE(state_is(p, 0, 0.0, 0.0, -2.0, 1.0));
+  ASSERT_NE(p.profiles[0].step_at(0), nullptr);
+  EXPECT_TRUE(p.profiles[0].step_at(0)->sets_v);
+  EXPECT_TRUE(check_stepped(d, p.profiles[0], 2.0).ok);
+  // A bounded jerk with an unbounded acceleration is refused, naming the DOF.
+  d.limits.j_max = 1.0;
+  const Plan q = plan(d);
+  EXPECT_EQ(q.result, Result::ErrorNonFinite);
+  EXPECT_NE(std::string(q.error.message).find("DOF 0"), std::string::npos) << q.error.message;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -155,7 +173,7 @@ TEST(SecondOrder, Property) {
   const std::uint64_t count =
       std::max<std::uint64_t>(2000, env_u64("STEADY_PROPERTY_COUNT", 0) / 100);
   const std::uint64_t seed = 0x5EC0 + env_u64("STEADY_PROPERTY_SEED", 0);
-  int failures = 0, blocked = 0, mixed = 0;
+  int failures = 0, blocked = 0, mixed = 0, one_sided = 0;
   for (std::uint64_t i = 0; i < count && failures < 5; ++i) {
     std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + i);
     auto u = [&](double lo, double hi) { return std::uniform_real_distribution<>(lo, hi)(rng); };
@@ -174,17 +192,24 @@ TEST(SecondOrder, Property) {
       l.a_min = u(0, 1) < 0.5 ? -l.a_max : -u(0.1, 16);
       l.j_max = kind[k] == 2 ? u(0.1, 16) : kInf;
       l = {l.v_max * scale, l.v_min * scale, l.a_max * scale, l.a_min * scale, l.j_max * scale};
+      if (kind[k] != 2 && u(0, 1) < 0.1) {
+        (u(0, 1) < 0.5 ? l.a_max : l.a_min) *= kInf;  // one side unbounded: velocity steps
+        kind[k] += 3;  // 3, 4: checked by check_stepped only (the envelopes need finite bounds)
+        ++one_sided;
+      }
       DofProblem& d = dofs[k];
       d.limits = l;
-      d.interface = kind[k] == 1 ? Interface::Velocity : Interface::Position;
+      d.interface = kind[k] % 3 == 1 ? Interface::Velocity : Interface::Position;
       // With unbounded jerk the current acceleration is no state (any value, stepped away at
       // once) and the target's is free at the end (any value inside the bounds).
       const double a0 = kind[k] != 2 && u(0, 1) < 0.3 ? normal(5) : 0.0;
-      const double af = kind[k] != 2 && u(0, 1) < 0.3 ? u(l.a_min, l.a_max) : 0.0;
+      const double af = kind[k] != 2 && u(0, 1) < 0.3
+                            ? u(std::max(l.a_min, -16.0 * scale), std::min(l.a_max, 16.0 * scale))
+                            : 0.0;
       d.current = {normal(4), u(0, 1) < 0.8 ? u(l.v_min, l.v_max) : 0.0, a0};
       d.target = {normal(4), u(0, 1) < 0.7 ? u(l.v_min, l.v_max) : 0.0, af};
       if (kind[k] == 2) d.current.v = d.target.v = 0.0;  // a reachable jerk-limited target
-      if (kind[k] == 0 && u(0, 1) < 0.05) d.current.v = l.v_max * u(1.1, 3);  // a brake
+      if (kind[k] % 3 == 0 && u(0, 1) < 0.05) d.current.v = l.v_max * u(1.1, 3);  // a brake
       mixed += kind[k] == 2;
     }
     const Plan p = plan(dofs);
@@ -207,8 +232,8 @@ TEST(SecondOrder, Property) {
       bool some_cannot = !(t_below > 0.0);
       for (int k = 0; k < n && !some_cannot; ++k) {
         const DofProblem& d = dofs[k];
-        if (d.current.v > d.limits.v_max) {
-          some_cannot = true;  // the brake's DOF: not checked independently
+        if (d.current.v > d.limits.v_max || kind[k] >= 3) {
+          some_cannot = true;  // the brake's or a one-sided DOF: not checked independently
         } else if (kind[k] == 0) {
           some_cannot = !reachable_by_envelopes(d, t_below, 1e-9);
         } else if (kind[k] == 1) {
@@ -241,6 +266,7 @@ TEST(SecondOrder, Property) {
   // The family reaches what it is meant to: blocked intervals, jerk-limited partners.
   EXPECT_GT(blocked, 0);
   EXPECT_GT(mixed, 0);
+  EXPECT_GT(one_sided, 0);
 }
 
 TEST(SecondOrder, OnLineReplanningEveryCycle) {

@@ -53,11 +53,15 @@ class Profile {
     return true;
   }
   /// The next segment pushed (or, if none follows, the end of the profile) starts with a
-  /// step to `step`. A second step before that segment replaces the first. Returns false
-  /// when the steps are full.
+  /// step to `step`. A second step before that segment is composed with the first (its
+  /// acceleration, and its velocity where it sets one, else the first's). Returns false when
+  /// the steps are full.
   bool push_step(const Step& step) noexcept {
     if (step_count_ > 0 && steps_[step_count_ - 1].segment == count_) {
-      steps_[step_count_ - 1].step = step;
+      Step& last = steps_[step_count_ - 1].step;
+      last.a = step.a;
+      if (step.sets_v) last.v = step.v;
+      last.sets_v = last.sets_v || step.sets_v;
       return true;
     }
     if (step_count_ >= kStepCapacity) return false;
