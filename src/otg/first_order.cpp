@@ -7,6 +7,9 @@ namespace steady::otg::detail {
 
 namespace {
 
+// A duration short of the minimum that step 2 still plans (relative; the velocity is clamped).
+constexpr double kShortTol = 1e-9;
+
 // T_min of the header; HUGE_VAL when the bound in dp's direction is zero.
 double minimum_time(const FirstOrderCase& c) noexcept {
   if (!c.position || c.dp == 0.0) return 0.0;
@@ -32,7 +35,7 @@ bool first_order_velocity(const FirstOrderCase& c, double T, double& v) noexcept
     v = 0.0;
     return true;
   }
-  if (!(T > 0.0) || T < minimum_time(c) * (1.0 - 1e-9)) return false;
+  if (!(T > 0.0) || T < minimum_time(c) * (1.0 - kShortTol)) return false;
   v = std::clamp(c.dp / T, c.v_min, c.v_max);
   return true;
 }

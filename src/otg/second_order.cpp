@@ -7,6 +7,14 @@ namespace steady::otg::detail {
 
 namespace {
 
+// Tolerances, relative: a distance equal to dp (the areas' rounding, a few ulps of the largest
+// term); durations that meet (the intersection of the two envelope sets); a duration short of
+// the shortest that step 2 still plans (the synchronization's membership tolerance is far
+// larger: it clamps the cruise), and a velocity reached.
+constexpr double kAreaTol = 1e-13;
+constexpr double kMeetTol = 1e-12;
+constexpr double kShortTol = 1e-9;
+
 // At most two intervals of durations, sorted.
 struct Intervals {
   DurationInterval i[2];
@@ -76,7 +84,7 @@ bool second_order_feasible(const SecondOrderCase& c, FeasibleDurations& out) noe
   // Areas of order v^2 / a; their rounding is a few ulps of the largest term.
   const double v_scale = std::max({std::abs(c.v0), std::abs(c.vf), c.v_max, -c.v_min});
   const double tol_p =
-      1e-13 * std::max({std::abs(c.dp), v_scale * v_scale * std::max(iA, iB), 1e-300});
+      kAreaTol * std::max({std::abs(c.dp), v_scale * v_scale * std::max(iA, iB), 1e-300});
   const Intervals hi = upper_set(c.v0, c.vf, c.dp, c.v_max, iA, iB, T_v, tol_p);
   const Intervals lo = upper_set(-c.v0, -c.vf, -c.dp, -c.v_min, iB, iA, T_v, tol_p);
   // The intersection, in order; an overlap short of a rounding counts (a target exactly on
@@ -86,7 +94,7 @@ bool second_order_feasible(const SecondOrderCase& c, FeasibleDurations& out) noe
   for (int i = 0; i < hi.n; ++i) {
     for (int j = 0; j < lo.n; ++j) {
       const double l = std::max(hi.i[i].lo, lo.i[j].lo), h = std::min(hi.i[i].hi, lo.i[j].hi);
-      if (l <= h + 1e-12 * std::max(1.0, l)) both[m++] = {l, std::max(l, h)};
+      if (l <= h + kMeetTol * std::max(1.0, l)) both[m++] = {l, std::max(l, h)};
     }
   }
   // Insertion sort (std::sort on four draws GCC 12's array-bounds warning).
@@ -110,10 +118,10 @@ bool second_order_profile(const SecondOrderCase& c, double T, SecondOrderArcs& o
     const double a = std::clamp((vf - v0) / T, c.a_min, c.a_max);
     out.t1 = T;
     out.a1 = a;
-    return std::abs(v0 + a * T - vf) <= 1e-9 * std::max({1.0, std::abs(v0), std::abs(vf)});
+    return std::abs(v0 + a * T - vf) <= kShortTol * std::max({1.0, std::abs(v0), std::abs(vf)});
   }
   const double T_v = velocity_change_time(v0, vf, iA, iB);
-  if (T < T_v * (1.0 - 1e-9) - 1e-12) return false;
+  if (T < T_v * (1.0 - kShortTol) - kMeetTol) return false;
   // P(T) and trough(T) of the header, numerator and denominator divided by A B.
   const double peak = std::min(c.v_max, (v0 * iA + vf * iB + T) / (iA + iB));
   const double trough = std::max(c.v_min, (v0 * iB + vf * iA - T) / (iA + iB));

@@ -6,8 +6,6 @@
 
 namespace steady::otg::detail {
 
-namespace {}  // namespace
-
 const char* zero_limit_name(const DofProblem& d) noexcept {
   const Limits& l = d.limits;
   if (l.j_max == 0.0) return "max jerk is 0";
@@ -19,13 +17,18 @@ const char* zero_limit_name(const DofProblem& d) noexcept {
 
 namespace {
 
+// Tolerances, relative: two velocities (or accelerations) that are the same, and the position
+// the motion passes against the target's (far below the final check's 1e-8).
+constexpr double kSameTol = 1e-12;
+constexpr double kPositionTol = 1e-10;
+
 // The held acceleration.
 double held_acceleration(const DofProblem& d) noexcept {
   return std::isinf(d.limits.j_max) ? 0.0 : d.current.a;
 }
 
 bool close(double x, double y) noexcept {
-  return std::abs(x - y) <= 1e-12 * std::max({1.0, std::abs(x), std::abs(y)});
+  return std::abs(x - y) <= kSameTol * std::max({1.0, std::abs(x), std::abs(y)});
 }
 
 }  // namespace
@@ -84,7 +87,7 @@ Result zero_limit_feasible(const DofProblem& d, int dof, FeasibleDurations& out,
   if (position) {
     const double p = d.current.p + t * (v0 + 0.5 * a * t);
     const double scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
-    if (!(std::abs(p - d.target.p) <= 1e-10 * scale)) {
+    if (!(std::abs(p - d.target.p) <= kPositionTol * scale)) {
       return refuse(d.target.p,
                     "so the motion reaches the target velocity at position %.17g, "
                     "not the target's %.17g",
