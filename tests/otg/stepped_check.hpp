@@ -131,7 +131,12 @@ inline bool reachable_by_envelopes(const DofProblem& d, double T, double slack) 
   if (T < t_v) return false;
   const double hi = envelope_area({{v0, A}, {vf + B * T, -B}, {l.v_max, 0.0}}, T, +1.0);
   const double lo = envelope_area({{v0, -B}, {vf - A * T, A}, {l.v_min, 0.0}}, T, -1.0);
-  const double m = slack * std::max({1.0, std::abs(hi), std::abs(lo), std::abs(dp)});
+  // The margin is relative to the areas this T can make: the velocities met (at most |v0|,
+  // |vf| and what the larger bound reaches in T, below the band's) times T (a floor of 1 m
+  // would hide a tiny motion's optimum).
+  const double reach = std::min(std::max(A, B) * T, std::max(l.v_max, -l.v_min));
+  const double area = (std::abs(v0) + std::abs(vf) + reach) * T;
+  const double m = slack * std::max({std::abs(hi), std::abs(lo), std::abs(dp), area, 1e-300});
   return lo <= dp + m && dp <= hi + m;
 }
 
