@@ -335,9 +335,13 @@ Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::S
       direct.scale(n.t_unit);
       if (!ok || out.empty() ||
           (mode == detail::SetMode::MinimumOnly && direct.minimum() <= out.minimum())) {
+        // The set and its notes are the plan's; the brake and the early-arrival allowance
+        // (set by calculate()) stay the DOF's.
         const detail::BrakeNote note = out.brake_note;
+        const double early = out.early;
         out = direct;
         out.brake_note = note;
+        out.early = early;
       } else if (mode != detail::SetMode::MinimumOnly) {
         if (direct.minimum() <= out.minimum()) out.minimum_profile = direct.minimum_profile;
         // Its last interval is reported unbounded after one membership test beyond the
