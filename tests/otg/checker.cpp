@@ -635,9 +635,21 @@ std::string to_json_line(const std::string& id, std::span<const DofProblem> prob
   const Interface first = problems.empty() ? Interface::Position : problems[0].interface;
   bool mixed = false;
   for (const DofProblem& d : problems) mixed = mixed || d.interface != first;
-  out += ", \"interface\": \"";
-  out += interface_name(first);
-  out += "\", \"synchronization\": \"";
+  out += ", \"interface\": ";
+  if (mixed) {  // the contract's per-DOF form
+    out += "[";
+    for (std::size_t k = 0; k < problems.size(); ++k) {
+      out += k ? ", \"" : "\"";
+      out += interface_name(problems[k].interface);
+      out += "\"";
+    }
+    out += "]";
+  } else {
+    out += "\"";
+    out += interface_name(first);
+    out += "\"";
+  }
+  out += ", \"synchronization\": \"";
   out += sync_name(sync);
   out += "\"";
   auto field = [&](const char* name, auto get) {
@@ -681,15 +693,6 @@ std::string to_json_line(const std::string& id, std::span<const DofProblem> prob
     out += problems[k].enabled ? "true" : "false";
   }
   out += "]";
-  if (mixed) {
-    out += ", \"interfaces\": [";
-    for (std::size_t k = 0; k < problems.size(); ++k) {
-      out += k ? ", \"" : "\"";
-      out += interface_name(problems[k].interface);
-      out += "\"";
-    }
-    out += "]";
-  }
   out += "}";
   return out;
 }

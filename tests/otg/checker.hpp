@@ -139,8 +139,8 @@ bool parse_result(const std::string& line, OracleResult& out, std::string& error
 
 /// A problem as one batch-format line (17 significant digits), so that a failing random
 /// case can be replayed with `steady-otg batch`. Mixed interfaces are written as the
-/// contract's "interface" of DOF 0 plus an extra "interfaces" array (ignored by readers of
-/// the contract, read by parse_case).
+/// contract's per-DOF "interface" array (parse_case still reads the "interfaces" array of
+/// older regression lines).
 std::string to_json_line(const std::string& id, std::span<const DofProblem> problems,
                          Synchronization synchronization);
 
