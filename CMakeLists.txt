@@ -15,6 +15,7 @@ option(STEADY_BUILD_BENCH "Build the benchmarks" ON)
 option(STEADY_BUILD_SIM "Build the MuJoCo simulation layer" ON)
 option(STEADY_BUILD_EXAMPLES "Build the examples" ON)
 option(STEADY_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(STEADY_BUILD_PYTHON "Build the Python package steady (pybind11; python/)" OFF)
 # The oracle cases and their checker live beside the repository when it is checked out in the
 # project's workplace; a plain clone has none and the oracle test falls back to a subset.
 set(STEADY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
@@ -58,6 +59,9 @@ if(STEADY_BUILD_FUZZ)
 endif()
 if(STEADY_BUILD_EXAMPLES)
   list(APPEND steady_optional_dirs examples)
+endif()
+if(STEADY_BUILD_PYTHON)
+  list(APPEND steady_optional_dirs python)
 endif()
 foreach(dir IN LISTS steady_optional_dirs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
