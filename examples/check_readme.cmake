@@ -1,9 +1,12 @@
-# cmake -DREADME=README.md -DEXAMPLE=examples/01_control_loop.cpp -P check_readme.cmake
-# Fails unless the README's ```cpp block that starts with the example's first line is the
-# example file, byte for byte.
+# cmake -DREADME=README.md -DEXAMPLE=examples/01_control_loop.cpp [-DFENCE=python] -P check_readme.cmake
+# Fails unless the README's ```cpp (or ```FENCE) block that starts with the example's first line
+# is the example file, byte for byte.
+if(NOT DEFINED FENCE)
+  set(FENCE cpp)
+endif()
 file(READ ${README} readme)
 file(READ ${EXAMPLE} example)
-string(FIND "${readme}" "```cpp\n${example}```" at)
+string(FIND "${readme}" "```${FENCE}\n${example}```" at)
 if(at EQUAL -1)
-  message(FATAL_ERROR "README.md does not show ${EXAMPLE} verbatim in a ```cpp block")
+  message(FATAL_ERROR "README.md does not show ${EXAMPLE} verbatim in a ```${FENCE} block")
 endif()

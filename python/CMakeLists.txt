@@ -40,6 +40,10 @@ endif()
 # The pure-Python part next to the extension, so that PYTHONPATH=<build>/python works.
 file(GLOB steady_python_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/steady/*.py
      ${CMAKE_CURRENT_SOURCE_DIR}/steady/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/steady/py.typed)
+if(TARGET steady_sim)
+  # steady.sim draws the figures with it (figures=True).
+  list(APPEND steady_python_files ${PROJECT_SOURCE_DIR}/apps/steady-sim/plot_sim.py)
+endif()
 set(steady_python_copies)
 foreach(file IN LISTS steady_python_files)
   get_filename_component(name ${file} NAME)
@@ -76,7 +80,17 @@ if(STEADY_BUILD_TESTS)
     add_test(NAME python.example.${name}
              COMMAND ${Python3_EXECUTABLE} ${example} --out ${CMAKE_CURRENT_BINARY_DIR}/examples
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    # 77: skipped (no matplotlib, or no MuJoCo layer).
     set_tests_properties(python.example.${name} PROPERTIES LABELS "python;example"
-                         ENVIRONMENT "${steady_python_env}")
+                         ENVIRONMENT "${steady_python_env}" SKIP_RETURN_CODE 77)
   endforeach()
+endif()
+
+# The README shows examples/python/control_loop.py verbatim.
+if(STEADY_BUILD_TESTS)
+  add_test(NAME python.readme_in_sync
+           COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                   -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/python/control_loop.py -DFENCE=python
+                   -P ${PROJECT_SOURCE_DIR}/examples/check_readme.cmake)
+  set_tests_properties(python.readme_in_sync PROPERTIES LABELS "python;example")
 endif()
