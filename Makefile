@@ -21,7 +21,8 @@ STEADY_OTG := $(BUILD)/apps/steady-otg/steady-otg
 DEB_PACKAGES := g++ make cmake python3 python3-matplotlib gzip \
   python3-scipy nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libeigen3-dev \
   libmujoco-dev libqhull-dev libyaml-cpp-dev liborocos-kdl-dev clang libclang-rt-14-dev clang-format \
-  valgrind libosmesa6-dev ffmpeg
+  valgrind libosmesa6-dev ffmpeg pybind11-dev python3-pybind11 python3-dev python3-numpy \
+  python3-pytest python3-yaml python3-setuptools python3-venv
 
 CMAKE_FLAGS ?=
 
@@ -46,9 +47,10 @@ deps:
 	apt-get update -q; \
 	apt-get install -y -q --no-install-recommends $$missing
 
-# --- the Release build, warnings as errors -------------------------------------------------------
+# --- the Release build, warnings as errors (with the Python package: build/python) --------------
 build:
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DSTEADY_WERROR=ON $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DSTEADY_WERROR=ON -DSTEADY_BUILD_PYTHON=ON \
+	  $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j$(JOBS)
 
 # --- make test: every step runs; the failed ones are listed at the end --------------------------
@@ -72,7 +74,8 @@ test_summaries = echo "--- summaries ($(1))"; \
 	  $(1)/Testing/Temporary/LastTest.log || true
 
 # Release build; unit, property, example and oracle tests (the oracle runs every file of
-# ../shared/oracle when it is there, else the subset in tests/data/oracle-subset).
+# ../shared/oracle when it is there, else the subset in tests/data/oracle-subset), and the
+# Python package's pytest tests and examples (ctest -L python).
 test-release: build
 	@status=0; ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) || status=$$?; \
 	$(call test_summaries,$(BUILD)); exit $$status

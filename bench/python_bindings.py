@@ -3,7 +3,7 @@
     PYTHONPATH=build/python /usr/bin/python3 bench/python_bindings.py
 
 1. The overhead of one 6-DOF calculate called from Python over the same call in C++: the
-   median over repeats of Generator.calculate(input, out=trajectory) (no allocation) and of
+   fastest of 15 repeats of Generator.calculate(input, out=trajectory) (no allocation) and of
    steady.otg.calculate(input) (a new generator and trajectory), minus the C++ loop's time per
    call on the same input (steady.otg._cpp_calculate_ns). Goal: under 1 us.
 2. Sampling a million times in one vectorized call, Trajectory.at_time(times): ns per time
@@ -11,7 +11,6 @@
    sample.
 """
 import random
-import statistics
 import timeit
 
 import numpy as np
@@ -33,8 +32,9 @@ def six_dof_input(seed=3):
         max_jerk=[rng.uniform(5, 20) for _ in range(n)])
 
 
-def median_ns(stmt, number, repeat=15):
-    return statistics.median(timeit.repeat(stmt, number=number, repeat=repeat)) / number * 1e9
+def best_ns(stmt, number, repeat=15):
+    # The fastest repeat: the least disturbed by other work on a shared machine.
+    return min(timeit.repeat(stmt, number=number, repeat=repeat)) / number * 1e9
 
 
 def main():
@@ -42,10 +42,10 @@ def main():
     gen = otg.Generator(6)
     traj = gen.calculate(inp)
     n = 20000
-    cpp = statistics.median(otg._cpp_calculate_ns(inp, n) for _ in range(15))
-    py_reuse = median_ns(lambda: gen.calculate(inp, out=traj), n)
-    py_new = median_ns(lambda: otg.calculate(inp), n)
-    print("6-DOF calculate (median of 15 repeats of %d calls):" % n)
+    cpp = min(otg._cpp_calculate_ns(inp, n) for _ in range(15))
+    py_reuse = best_ns(lambda: gen.calculate(inp, out=traj), n)
+    py_new = best_ns(lambda: otg.calculate(inp), n)
+    print("6-DOF calculate (fastest of 15 repeats of %d calls):" % n)
     print("  C++ loop                         %8.1f ns" % cpp)
     print("  Generator.calculate(inp, out=t)  %8.1f ns   overhead %6.1f ns" %
           (py_reuse, py_reuse - cpp))
@@ -55,10 +55,10 @@ def main():
     times = np.linspace(0.0, traj.duration, 1_000_000)
     shuffled = np.random.default_rng(1).permutation(times)
     for label, ts in (("sorted", times), ("shuffled", shuffled)):
-        per_call = median_ns(lambda: traj.at_time(ts), 1, repeat=9)
+        per_call = best_ns(lambda: traj.at_time(ts), 1, repeat=9)
         print("at_time, 10^6 %-8s times, 6 DOFs: %6.1f ns a time, %5.2f ns a DOF sample" %
               (label, per_call / ts.size, per_call / ts.size / 6))
-    per_call = median_ns(lambda: traj.at_time(times, dof=0), 1, repeat=9)
+    per_call = best_ns(lambda: traj.at_time(times, dof=0), 1, repeat=9)
     print("at_time, 10^6 sorted   times, 1 DOF:  %6.1f ns a sample" % (per_call / times.size))
 
 

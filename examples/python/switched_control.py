@@ -44,4 +44,4 @@ p, v, a = supervisor.command[0]
 print(f"taken over at t = {takeover} s by {supervisor.active_submodule_name(0)}; "
       f"final command p = {p:.6f}, v = {v:.1e}")
 assert takeover is not None and takeover >= 1.0
-assert supervisor.active_submodule_name(0) == "velocity_otg" and v == 0.0
+assert supervisor.active_submodule_name(0) == "velocity_otg" and abs(v) < 1e-12

@@ -17,7 +17,7 @@ __all__ = ["otg", "control", "sim", "HAS_SIM"]
 def __getattr__(name):
     # steady.sim is imported on first use: it needs the MuJoCo layer in the build.
     if name == "sim":
-        from . import sim
+        import importlib
 
-        return sim
+        return importlib.import_module(".sim", __name__)
     raise AttributeError(f"module 'steady' has no attribute {name!r}")

@@ -15,7 +15,7 @@ call.
 """
 
 from ._steady.otg import *  # noqa: F401,F403
-from ._steady.otg import __doc__ as _doc  # noqa: F401
+from ._steady.otg import _cpp_calculate_ns  # noqa: F401  (bench/python_bindings.py)
 
 __all__ = [
     "Generator", "InputParameters", "OutputParameters", "Trajectory", "Profile", "State",

@@ -39,3 +39,16 @@ if [[ -n $sim_targets ]]; then
   "$tmp/build-sim/consumer_sim" "$scenario"
   echo "consumer: steady-sim, its data and find_package(steady COMPONENTS sim) work from an install"
 fi
+
+# The Python package, when the build has it (-DSTEADY_BUILD_PYTHON=ON): imported from the prefix
+# alone (the source and build trees out of reach), it plans a motion.
+py_pkg=$(find "$tmp/prefix" -path '*dist-packages/steady/__init__.py' -print -quit)
+if [[ -n $py_pkg ]]; then
+  (cd "$tmp" && PYTHONPATH=$(dirname "$(dirname "$py_pkg")") /usr/bin/python3 -c '
+import steady.otg as otg
+traj = otg.calculate(otg.InputParameters(current_position=[0.0], target_position=[1.0],
+                                         max_velocity=[1.0], max_acceleration=[1.0],
+                                         max_jerk=[1.0]))
+assert otg.__file__.startswith("'"$tmp"'/prefix"), otg.__file__
+print("consumer: the installed Python package plans a motion of %.6f s" % traj.duration)')
+fi

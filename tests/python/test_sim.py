@@ -83,7 +83,10 @@ def test_the_run_detects_and_takes_over(run):
     kinds = [e["kind"] for e in run.events]
     assert "detection" in kinds and "takeover" in kinds
     take = next(e for e in run.events if e["kind"] == "takeover")
-    assert take["to"] == "velocity_otg" and len(take["dofs"]) == 6
+    # One takeover event per submodule the DOFs came from, all in the same cycle: all six.
+    same = [e for e in run.events if e["kind"] == "takeover" and e["cycle"] == take["cycle"]]
+    assert {e["to"] for e in same} == {"velocity_otg"}
+    assert sorted(d for e in same for d in e["dofs"]) == sorted(["x", "y", "z", "rx", "ry", "rz"])
     assert run.summary["takeover_time"] == pytest.approx(take["time"])
     t = run.log["time"]
     assert t[0] == 0.0 and t[-1] == pytest.approx(DURATION - 0.001)
