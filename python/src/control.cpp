@@ -405,9 +405,9 @@ void bind_control(py::module_& m) {
         if (t.size() != 3) throw py::value_error("limits are (v_max, a_max, j_max)");
         return ctl::MotionLimits{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>()};
       }))
-      .def_readwrite("v_max", &ctl::MotionLimits::v_max)
-      .def_readwrite("a_max", &ctl::MotionLimits::a_max)
-      .def_readwrite("j_max", &ctl::MotionLimits::j_max)
+      .def_readwrite("v_max", &ctl::MotionLimits::v_max, "velocity limit")
+      .def_readwrite("a_max", &ctl::MotionLimits::a_max, "acceleration limit")
+      .def_readwrite("j_max", &ctl::MotionLimits::j_max, "jerk limit")
       .def("valid", &ctl::MotionLimits::valid, "True when every limit is finite and positive.")
       .def("__repr__", [](const ctl::MotionLimits& l) {
         return "MotionLimits(v_max=" + std::to_string(l.v_max) +
@@ -422,9 +422,9 @@ void bind_control(py::module_& m) {
              return ctl::Setpoint{value, velocity, acceleration};
            }),
            py::arg("value") = 0.0, py::arg("velocity") = 0.0, py::arg("acceleration") = 0.0)
-      .def_readwrite("value", &ctl::Setpoint::value)
-      .def_readwrite("velocity", &ctl::Setpoint::velocity)
-      .def_readwrite("acceleration", &ctl::Setpoint::acceleration)
+      .def_readwrite("value", &ctl::Setpoint::value, "force, distance or target position")
+      .def_readwrite("velocity", &ctl::Setpoint::velocity, "target velocity")
+      .def_readwrite("acceleration", &ctl::Setpoint::acceleration, "target acceleration")
       .def("__repr__", [](const ctl::Setpoint& s) {
         return "Setpoint(value=" + std::to_string(s.value) +
                ", velocity=" + std::to_string(s.velocity) +
@@ -498,7 +498,7 @@ void bind_control(py::module_& m) {
                              "call only: do not keep it).")
       .def_property_readonly(
           "signals", [](const ctl::CycleView& v) -> const ctl::Signals& { return v.signals; },
-          py::return_value_policy::reference_internal)
+          py::return_value_policy::reference_internal, "The signals of this cycle.")
       .def_property_readonly(
           "command", [](const ctl::CycleView& v) { return states_array(v.command); },
           "The last command, (dofs, 3) array of p, v, a (a copy).")
@@ -507,10 +507,10 @@ void bind_control(py::module_& m) {
           [](const ctl::CycleView& v) { return std::vector<int>(v.sigma.begin(), v.sigma.end()); },
           "The switching signal per DOF before this cycle's switches.")
       .def_readonly("switched", &ctl::CycleView::switched, "DOFs whose sigma changed last cycle")
-      .def_readonly("cycle", &ctl::CycleView::cycle)
-      .def_readonly("time", &ctl::CycleView::time)
-      .def_readonly("dt", &ctl::CycleView::dt)
-      .def_readonly("dofs", &ctl::CycleView::dofs)
+      .def_readonly("cycle", &ctl::CycleView::cycle, "Index of this cycle since activation.")
+      .def_readonly("time", &ctl::CycleView::time, "Supervisor time of this cycle [s].")
+      .def_readonly("dt", &ctl::CycleView::dt, "Cycle time of this update [s].")
+      .def_readonly("dofs", &ctl::CycleView::dofs, "DOF count.")
       .def("read", &ctl::CycleView::read, py::arg("source"), py::arg("dof"),
            "The value of a source for a DOF.");
 
@@ -520,9 +520,9 @@ void bind_control(py::module_& m) {
            }),
            py::arg("dofs"), py::arg("cycle_time") = 0.001,
            py::arg("limits") = std::vector<ctl::MotionLimits>{})
-      .def_readonly("dofs", &Setup::dofs)
-      .def_readonly("cycle_time", &Setup::cycle_time)
-      .def_readonly("limits", &Setup::limits);
+      .def_readonly("dofs", &Setup::dofs, "DOF count of the system")
+      .def_readonly("cycle_time", &Setup::cycle_time, "nominal cycle time [s]")
+      .def_readonly("limits", &Setup::limits, "MotionLimits per DOF");
 
   py::class_<ctl::SubmoduleContext>(m, "SubmoduleContext",
                                     "What a submodule's update sees besides its DOFs "
@@ -530,14 +530,15 @@ void bind_control(py::module_& m) {
       .def_property_readonly(
           "signals",
           [](const ctl::SubmoduleContext& c) -> const ctl::Signals& { return c.signals; },
-          py::return_value_policy::reference_internal)
-      .def_readonly("time", &ctl::SubmoduleContext::time)
-      .def_readonly("dt", &ctl::SubmoduleContext::dt)
-      .def_readonly("cycle", &ctl::SubmoduleContext::cycle);
+          py::return_value_policy::reference_internal, "The signals of this cycle.")
+      .def_readonly("time", &ctl::SubmoduleContext::time,
+                    "Supervisor time of the command being computed minus dt [s].")
+      .def_readonly("dt", &ctl::SubmoduleContext::dt, "Cycle time of this update [s].")
+      .def_readonly("cycle", &ctl::SubmoduleContext::cycle, "Index of this cycle.");
 
   py::class_<ctl::DetectorOutput>(m, "DetectorOutput", "Which DOFs a detector fired for.")
       .def(py::init<>())
-      .def_readwrite("fired", &ctl::DetectorOutput::fired)
+      .def_readwrite("fired", &ctl::DetectorOutput::fired, "The DOFs it fired for.")
       .def_property_readonly("value",
                              [](const ctl::DetectorOutput& o) {
                                return readonly_array(o.value.data(), ctl::kMaxDofs);
@@ -545,11 +546,13 @@ void bind_control(py::module_& m) {
       .def_property_readonly("threshold",
                              [](const ctl::DetectorOutput& o) {
                                return readonly_array(o.threshold.data(), ctl::kMaxDofs);
-                             })
+                             },
+                             "The threshold it crossed, per DOF.")
       .def_property_readonly("reason",
                              [](const ctl::DetectorOutput& o) {
                                return std::vector<int>(o.reason.begin(), o.reason.end());
-                             })
+                             },
+                             "The detector's reason code per DOF (reason_name explains it).")
       .def(
           "fire",
           [](ctl::DetectorOutput& o, std::size_t dof, double value, double threshold, int reason) {
@@ -558,7 +561,7 @@ void bind_control(py::module_& m) {
           },
           py::arg("dof"), py::arg("value"), py::arg("threshold"), py::arg("reason") = 0,
           "Fires for a DOF with the value that crossed and its threshold.")
-      .def("clear", &ctl::DetectorOutput::clear);
+      .def("clear", &ctl::DetectorOutput::clear, "Fires for no DOF.");
 
   // ---- detectors ---------------------------------------------------------------------
   py::class_<ctl::Detector, PyDetector>(m, "Detector", R"doc(
@@ -585,7 +588,7 @@ on_configure(setup) and on_reset() may be defined too. Do not keep view or out.
             d.configure({s.dofs, s.cycle_time, s.limits});
           },
           py::arg("setup"), "Validates (ValueError naming the DOF and the value).")
-      .def_property_readonly("configured", &ctl::Detector::configured)
+      .def_property_readonly("configured", &ctl::Detector::configured, "True after configure.")
       .def("reset", &ctl::Detector::reset, "Forgets the history.")
       .def(
           "reason_name",
@@ -763,23 +766,24 @@ valid during the call only. set_finished(dof) and mark_failed(dof) report per DO
             s.configure({setup.dofs, setup.cycle_time, setup.limits});
           },
           py::arg("setup"), "Validates and sizes (ValueError naming the DOF and the value).")
-      .def_property_readonly("configured", &ctl::Submodule::configured)
-      .def_property_readonly("dofs", &ctl::Submodule::dofs)
-      .def_property_readonly("cycle_time", &ctl::Submodule::cycle_time)
+      .def_property_readonly("configured", &ctl::Submodule::configured, "True after configure.")
+      .def_property_readonly("dofs", &ctl::Submodule::dofs, "DOF count given at configure.")
+      .def_property_readonly("cycle_time", &ctl::Submodule::cycle_time,
+                             "Nominal cycle time given at configure [s].")
       .def(
           "setpoint",
           [](const ctl::Submodule& s, std::size_t dof) {
             check_dof(dof);
             return s.setpoint(dof);
           },
-          py::arg("dof"))
+          py::arg("dof"), "The set-point of a DOF.")
       .def(
           "set_setpoint",
           [](ctl::Submodule& s, std::size_t dof, const ctl::Setpoint& p) {
             check_dof(dof);
             s.set_setpoint(dof, p);
           },
-          py::arg("dof"), py::arg("setpoint"))
+          py::arg("dof"), py::arg("setpoint"), "Sets the set-point of a DOF.")
       .def(
           "limits",
           [](const ctl::Submodule& s, std::size_t dof) {
@@ -793,15 +797,16 @@ valid during the call only. set_finished(dof) and mark_failed(dof) report per DO
             check_dof(dof);
             s.set_limits(dof, l);
           },
-          py::arg("dof"), py::arg("limits"))
+          py::arg("dof"), py::arg("limits"), "Limits used from now on for a DOF.")
       .def(
           "configured_limits",
           [](const ctl::Submodule& s, std::size_t dof) {
             check_dof(dof);
             return s.configured_limits(dof);
           },
-          py::arg("dof"))
-      .def("restore_limits", &ctl::Submodule::restore_limits, py::arg("dofs"))
+          py::arg("dof"), "The limits given at configure.")
+      .def("restore_limits", &ctl::Submodule::restore_limits, py::arg("dofs"),
+           "Restores the limits given at configure.")
       .def_property_readonly("finished", &ctl::Submodule::finished,
                              "DOFs whose motion is complete after the last update.")
       .def_property_readonly("failed", &ctl::Submodule::failed,
@@ -848,8 +853,10 @@ valid during the call only. set_finished(dof) and mark_failed(dof) report per DO
 
   py::class_<ctl::OtgSubmodule, ctl::Submodule>(m, "OtgSubmodule",
                                                 "A submodule driven by the trajectory generator.")
-      .def_property_readonly("interface", &ctl::OtgSubmodule::interface)
-      .def_property_readonly("synchronization", &ctl::OtgSubmodule::synchronization)
+      .def_property_readonly("interface", &ctl::OtgSubmodule::interface,
+                             "The OTG interface it drives (Position or Velocity).")
+      .def_property_readonly("synchronization", &ctl::OtgSubmodule::synchronization,
+                             "Synchronization of its generator.")
       .def("set_synchronization", &ctl::OtgSubmodule::set_synchronization, py::arg("value"),
            "Takes effect at the next configure.")
       .def_property_readonly("last_result", &ctl::OtgSubmodule::last_result,
@@ -1009,7 +1016,9 @@ The supervisor of the switched system.
           py::arg("detector"), py::arg("backup") = ctl::Backup::Default,
           py::arg("takes_over") = true, py::keep_alive<1, 2>(),
           "Registers a top-level detector (takes_over=False: it only reports); returns its id.")
-      .def("configure", &ctl::Supervisor::configure, py::arg("config"))
+      .def("configure", &ctl::Supervisor::configure, py::arg("config"),
+           "Validates the configuration and configures every submodule and detector;\n"
+           "ValueError naming the DOF and the value.")
       .def_property_readonly("config", &ctl::Supervisor::config, "A copy of the configuration.")
       .def(
           "activate",
@@ -1022,11 +1031,13 @@ The supervisor of the switched system.
           py::arg("states"), py::arg("signals"),
           "Seeds the command (State list or (dofs, 3) array); False when not configured or "
           "of the wrong size.")
-      .def_property_readonly("active", &ctl::Supervisor::active)
+      .def_property_readonly("active", &ctl::Supervisor::active, "True once activated.")
       .def("push_primitive", &ctl::Supervisor::push_primitive, py::arg("primitive"),
            "Queues a primitive; False when the queue is full.")
-      .def("clear_primitives", &ctl::Supervisor::clear_primitives)
-      .def_property_readonly("primitive_running", &ctl::Supervisor::primitive_running)
+      .def("clear_primitives", &ctl::Supervisor::clear_primitives,
+           "Drops the queued primitives (the running one keeps running).")
+      .def_property_readonly("primitive_running", &ctl::Supervisor::primitive_running,
+                             "True while a primitive runs.")
       .def("reset", &ctl::Supervisor::reset, "Clears the latch.")
       .def(
           "set_safe_pose",
@@ -1034,7 +1045,7 @@ The supervisor of the switched system.
             check_dof(dof);
             s.set_safe_pose(dof, pose);
           },
-          py::arg("dof"), py::arg("pose"))
+          py::arg("dof"), py::arg("pose"), "Sets the safe pose of the position OTG from now on.")
       .def(
           "update",
           [](ctl::Supervisor& s, const ctl::Signals& signals, double dt) {
@@ -1043,7 +1054,7 @@ The supervisor of the switched system.
             return status;
           },
           py::arg("signals"), py::arg("dt"), "One cycle; returns a Status.")
-      .def_property_readonly("dofs", &ctl::Supervisor::dofs)
+      .def_property_readonly("dofs", &ctl::Supervisor::dofs, "The configured DOF count.")
       .def_property_readonly(
           "command", [](const ctl::Supervisor& s) { return states_array(s.command()); },
           "This cycle's command: (dofs, 3) array of p, v, a.")
@@ -1053,7 +1064,7 @@ The supervisor of the switched system.
             if (dof >= s.dofs()) throw py::index_error("no DOF " + std::to_string(dof));
             return s.command()[dof];
           },
-          py::arg("dof"))
+          py::arg("dof"), "This cycle's command of one DOF as a State.")
       .def_property_readonly(
           "sigma",
           [](const ctl::Supervisor& s) {
@@ -1066,7 +1077,7 @@ The supervisor of the switched system.
             if (dof >= s.dofs()) throw py::index_error("no DOF " + std::to_string(dof));
             return std::string(s.active_submodule_name(dof));
           },
-          py::arg("dof"))
+          py::arg("dof"), "Name of the submodule driving a DOF.")
       .def(
           "submodule",
           [](ctl::Supervisor& s, int id) -> ctl::Submodule& {
@@ -1075,15 +1086,22 @@ The supervisor of the switched system.
             }
             return s.submodule(static_cast<ctl::SubmoduleId>(id));
           },
-          py::arg("id"), py::return_value_policy::reference_internal)
-      .def_property_readonly("submodule_count", &ctl::Supervisor::submodule_count)
+          py::arg("id"), py::return_value_policy::reference_internal,
+          "The submodule of an id (the value of sigma).")
+      .def_property_readonly("submodule_count", &ctl::Supervisor::submodule_count,
+                             "Submodules, the two backups included.")
       .def_property_readonly("velocity_otg", &ctl::Supervisor::velocity_otg,
-                             py::return_value_policy::reference_internal)
+                             py::return_value_policy::reference_internal,
+                             "The built-in velocity backup (id VELOCITY_OTG).")
       .def_property_readonly("position_otg", &ctl::Supervisor::position_otg,
-                             py::return_value_policy::reference_internal)
-      .def_property_readonly("taken_over", &ctl::Supervisor::taken_over)
-      .def_property_readonly("last_takeover", &ctl::Supervisor::last_takeover)
-      .def_property_readonly("last_switched", &ctl::Supervisor::last_switched)
+                             py::return_value_policy::reference_internal,
+                             "The built-in position backup (id POSITION_OTG).")
+      .def_property_readonly("taken_over", &ctl::Supervisor::taken_over,
+                             "DOFs on a backup because of a detection.")
+      .def_property_readonly("last_takeover", &ctl::Supervisor::last_takeover,
+                             "DOFs taken over in the last update.")
+      .def_property_readonly("last_switched", &ctl::Supervisor::last_switched,
+                             "DOFs whose sigma changed in the last update.")
       .def(
           "detector_output",
           [](const ctl::Supervisor& s, int id) {
@@ -1093,9 +1111,11 @@ The supervisor of the switched system.
             return s.detector_output(static_cast<ctl::DetectorId>(id));
           },
           py::arg("id"), "A copy of what a detector reported in the last update.")
-      .def_property_readonly("detector_count", &ctl::Supervisor::detector_count)
-      .def_property_readonly("cycle", &ctl::Supervisor::cycle)
-      .def_property_readonly("time", &ctl::Supervisor::time)
+      .def_property_readonly("detector_count", &ctl::Supervisor::detector_count,
+                             "Top-level detectors.")
+      .def_property_readonly("cycle", &ctl::Supervisor::cycle, "Updates since activation.")
+      .def_property_readonly("time", &ctl::Supervisor::time,
+                             "Supervisor time [s]: the time of the command.")
       .def(
           "drain_events",
           [](ctl::Supervisor& s) {

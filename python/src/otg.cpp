@@ -11,6 +11,8 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "common.hpp"
@@ -71,13 +73,13 @@ py::tuple sample(const Trajectory& traj, py::handle times, std::optional<std::si
   double* pp = p.mutable_data();
   double* vp = v.mutable_data();
   double* ap = a.mutable_data();
+  std::vector<otg::Profile::Cursor> cursors(width);
   {
     py::gil_scoped_release release;
-    for (std::size_t k = first; k < last; ++k) {
-      otg::Profile::Cursor cursor;
-      const std::size_t col = k - first;
-      for (std::size_t i = 0; i < n; ++i) {
-        const otg::State s = traj.at_time(k, tp[i], cursor);
+    // Time by time, so that the outputs are written in order (one pass over memory).
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t col = 0; col < width; ++col) {
+        const otg::State s = traj.at_time(first + col, tp[i], cursors[col]);
         pp[i * width + col] = s.p;
         vp[i * width + col] = s.v;
         ap[i * width + col] = s.a;
@@ -88,6 +90,57 @@ py::tuple sample(const Trajectory& traj, py::handle times, std::optional<std::si
     return py::make_tuple(p.attr("item")(), v.attr("item")(), a.attr("item")());
   }
   return py::make_tuple(p, v, a);
+}
+
+// The generator features of issue 14, developed on parallel branches: each binds itself once
+// its C++ field or enumerator exists (the names are fixed in the project's brief), so that
+// this file builds with and without them. A field is one line, as the others.
+template <class In, class F>
+void add_feature_fields(F& fields) {
+  if constexpr (requires(In& in) { in.minimum_duration; }) {
+    fields.add("minimum_duration", &In::minimum_duration,
+               "Shortest duration of the trajectory [s], or None.");
+  }
+  if constexpr (requires(In& in) { in.duration_discretization; }) {
+    fields.add("duration_discretization", &In::duration_discretization,
+               "Continuous, or Discrete: the duration a whole number of cycles.");
+  }
+  if constexpr (requires(In& in) { in.per_dof_synchronization; }) {
+    fields.add("per_dof_synchronization", &In::per_dof_synchronization,
+               "Synchronization per DOF (overrides synchronization), or None.");
+  }
+  if constexpr (requires(In& in) { in.min_position; }) {
+    fields.add("min_position", &In::min_position, "Lower position limit per DOF, or None.");
+  }
+  if constexpr (requires(In& in) { in.max_position; }) {
+    fields.add("max_position", &In::max_position, "Upper position limit per DOF, or None.");
+  }
+}
+
+template <class In>
+void add_feature_enums(py::module_& m) {
+  if constexpr (requires(In& in) { in.duration_discretization; }) {
+    using D = std::remove_cvref_t<decltype(std::declval<In&>().duration_discretization)>;
+    py::enum_<D>(m, "DurationDiscretization", "Whether the duration is a whole number of cycles.")
+        .value("Continuous", D::Continuous, "any duration")
+        .value("Discrete", D::Discrete, "a whole number of cycle_time");
+  }
+}
+
+template <class S>
+void add_feature_values(py::enum_<S>& sync) {
+  if constexpr (requires { S::TimeIfNecessary; }) {
+    sync.value("TimeIfNecessary", S::TimeIfNecessary,
+               "synchronized only where a DOF could not arrive alone (see the C++ docs)");
+  }
+}
+
+template <class R>
+void add_feature_results(py::enum_<R>& result) {
+  if constexpr (requires { R::ErrorPositionLimits; }) {
+    result.value("ErrorPositionLimits", R::ErrorPositionLimits,
+                 "no motion within the position limits");
+  }
 }
 
 }  // namespace
@@ -111,16 +164,20 @@ void bind_otg(py::module_& m) {
       .value("Position", otg::Interface::Position, "reach the target p with the target v and a")
       .value("Velocity", otg::Interface::Velocity,
              "reach the target v and a; the position is free and max_velocity unused");
-  py::enum_<otg::Synchronization>(m, "Synchronization", "How the DOFs' durations relate.")
+  py::enum_<otg::Synchronization> sync(m, "Synchronization", "How the DOFs' durations relate.");
+  sync
       .value("Time", otg::Synchronization::Time, "every enabled DOF arrives together")
       .value("Phase", otg::Synchronization::Phase,
              "one straight line in DOF space where the states allow it, else Time")
       // "None" is a keyword of Python: Synchronization.None_ (the string "none" works too).
       .value("None_", otg::Synchronization::None, "every DOF takes its own minimum duration");
+  add_feature_values(sync);
+  add_feature_enums<Input>(m);
 
-  py::enum_<otg::Result>(m, "Result",
-                         "What a calculation or an update returns; errors are negative.")
-      .value("Working", otg::Result::Working, "the trajectory is being followed")
+  py::enum_<otg::Result> result(m, "Result",
+                                "What a calculation or an update returns; errors are negative.");
+  add_feature_results(result);
+  result.value("Working", otg::Result::Working, "the trajectory is being followed")
       .value("Finished", otg::Result::Finished, "the target state is reached")
       .value("ErrorNonFinite", otg::Result::ErrorNonFinite, "NaN or Inf in the input")
       .value("ErrorNegativeLimit", otg::Result::ErrorNegativeLimit,
@@ -212,7 +269,8 @@ enabled also take one value for every DOF; enum fields also take their names as 
            "Selection per DOF: a disabled DOF keeps its state, integrated with zero jerk.")
       .add("interface", &Input::interface, "Interface per DOF (or one for all).")
       .add("synchronization", &Input::synchronization, "Synchronization of the DOFs.")
-      .add("cycle_time", &Input::cycle_time, "Control cycle [s] (update only).");
+      .add("cycle_time", &Input::cycle_time, "Control cycle [s].");
+  add_feature_fields<Input>(*fields);
   input
       .def(py::init([fields](std::optional<std::size_t> dofs, const py::kwargs& kwargs) {
              if (!dofs) {
@@ -242,10 +300,10 @@ enabled also take one value for every DOF; enum fields also take their names as 
   // ---- profiles and trajectories ------------------------------------------------------
   py::class_<otg::PositionExtrema>(m, "PositionExtrema",
                                    "Smallest and largest position of a DOF and when.")
-      .def_readonly("p_min", &otg::PositionExtrema::p_min)
-      .def_readonly("t_min", &otg::PositionExtrema::t_min)
-      .def_readonly("p_max", &otg::PositionExtrema::p_max)
-      .def_readonly("t_max", &otg::PositionExtrema::t_max)
+      .def_readonly("p_min", &otg::PositionExtrema::p_min, "smallest position")
+      .def_readonly("t_min", &otg::PositionExtrema::t_min, "when it occurs [s]")
+      .def_readonly("p_max", &otg::PositionExtrema::p_max, "largest position")
+      .def_readonly("t_max", &otg::PositionExtrema::t_max, "when it occurs [s]")
       .def("__repr__", [](const otg::PositionExtrema& e) {
         return "PositionExtrema(p_min=" + std::to_string(e.p_min) +
                ", t_min=" + std::to_string(e.t_min) + ", p_max=" + std::to_string(e.p_max) +

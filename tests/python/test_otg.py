@@ -197,13 +197,18 @@ def valid_one_dof(**change):
     return otg.InputParameters(**fields)
 
 
-# (input change, expected Result, the DOF the error names, the value it names)
+# (input change, expected Result, the DOF the error names, the value it names). Every error
+# code but ErrorNumerical (a solver defect, not reachable on purpose); ErrorCapacity and
+# ErrorInvalidCycleTime below.
 ERROR_CASES = [
     (dict(current_position=[math.nan]), otg.Result.ErrorNonFinite, 0, None),
     (dict(target_velocity=[math.inf]), otg.Result.ErrorNonFinite, 0, math.inf),
     (dict(max_acceleration=[-2.0]), otg.Result.ErrorNegativeLimit, 0, -2.0),
     (dict(max_jerk=[0.0]), otg.Result.ErrorZeroLimit, 0, 0.0),
     (dict(target_velocity=[3.0]), otg.Result.ErrorTargetOutsideLimits, 0, 3.0),
+    # Arriving at v = v_max = 1 with a = -0.5 needs v = 1 + 0.5^2 / (2 * 1) = 1.125 before.
+    (dict(target_velocity=[1.0], target_acceleration=[-0.5]), otg.Result.ErrorTargetUnreachable,
+     0, -0.5),
     (dict(max_jerk=[1.0, 1.0]), otg.Result.ErrorSizeMismatch, -1, None),
     (dict(max_jerk=[1e13]), otg.Result.ErrorOutOfRange, 0, 1e13),
     (dict(target_position=[1e9], max_velocity=[1e-6], max_acceleration=[1e-6],
