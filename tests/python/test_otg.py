@@ -277,3 +277,51 @@ def test_help_is_readable():
                 otg.calculate, otg.Trajectory.at_time):
         assert obj.__doc__ and len(obj.__doc__.strip()) > 20, obj
     assert otg.Generator.__module__ == "steady.otg"
+
+
+# The generator features of issue 14 (bound when the C++ input has them).
+def needs(field):
+    return pytest.mark.skipif(not hasattr(otg.InputParameters, field),
+                              reason=f"the C++ input has no {field} (yet)")
+
+
+@needs("minimum_duration")
+def test_minimum_duration_lengthens_the_trajectory():
+    inp = valid_one_dof()
+    assert inp.minimum_duration is None
+    free = otg.calculate(inp).duration
+    inp.minimum_duration = free + 1.5
+    assert otg.calculate(inp).duration == pytest.approx(free + 1.5, rel=1e-12)
+    inp.minimum_duration = None
+    assert otg.calculate(inp).duration == free
+
+
+@needs("duration_discretization")
+def test_discrete_durations_are_whole_cycles():
+    inp = valid_one_dof(cycle_time=0.01, duration_discretization="discrete")
+    assert inp.duration_discretization == otg.DurationDiscretization.Discrete
+    cycles = otg.calculate(inp).duration / 0.01
+    assert cycles == pytest.approx(round(cycles), abs=1e-9)
+
+
+@needs("per_dof_synchronization")
+def test_per_dof_synchronization_takes_a_list_of_names():
+    inp = six_dof_input()
+    inp.per_dof_synchronization = ["time"] * 3 + ["none"] * 3
+    assert inp.per_dof_synchronization[3] == otg.Synchronization.None_
+    traj = otg.calculate(inp)
+    assert traj.duration > 0
+    inp.per_dof_synchronization = None
+    assert inp.per_dof_synchronization is None
+
+
+@needs("max_position")
+def test_position_limits_are_per_dof_and_optional():
+    inp = valid_one_dof(min_position=[-0.5], max_position=[2.0])
+    traj = otg.calculate(inp)
+    e = traj.position_extrema(0)
+    assert e.p_min >= -0.5 and e.p_max <= 2.0
+    inp.max_position = [0.5]  # the target is outside: an error naming DOF 0
+    with pytest.raises(otg.InputError) as info:
+        otg.calculate(inp)
+    assert info.value.dof == 0
