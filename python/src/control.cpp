@@ -543,16 +543,18 @@ void bind_control(py::module_& m) {
                              [](const ctl::DetectorOutput& o) {
                                return readonly_array(o.value.data(), ctl::kMaxDofs);
                              })
-      .def_property_readonly("threshold",
-                             [](const ctl::DetectorOutput& o) {
-                               return readonly_array(o.threshold.data(), ctl::kMaxDofs);
-                             },
-                             "The threshold it crossed, per DOF.")
-      .def_property_readonly("reason",
-                             [](const ctl::DetectorOutput& o) {
-                               return std::vector<int>(o.reason.begin(), o.reason.end());
-                             },
-                             "The detector's reason code per DOF (reason_name explains it).")
+      .def_property_readonly(
+          "threshold",
+          [](const ctl::DetectorOutput& o) {
+            return readonly_array(o.threshold.data(), ctl::kMaxDofs);
+          },
+          "The threshold it crossed, per DOF.")
+      .def_property_readonly(
+          "reason",
+          [](const ctl::DetectorOutput& o) {
+            return std::vector<int>(o.reason.begin(), o.reason.end());
+          },
+          "The detector's reason code per DOF (reason_name explains it).")
       .def(
           "fire",
           [](ctl::DetectorOutput& o, std::size_t dof, double value, double threshold, int reason) {

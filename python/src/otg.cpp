@@ -6,6 +6,8 @@
 
 #include "steady/otg/otg.hpp"
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -97,29 +99,29 @@ py::tuple sample(const Trajectory& traj, py::handle times, std::optional<std::si
 // this file builds with and without them. A field is one line, as the others.
 template <class In, class F>
 void add_feature_fields(F& fields) {
-  if constexpr (requires(In& in) { in.minimum_duration; }) {
+  if constexpr (requires(In & in) { in.minimum_duration; }) {
     fields.add("minimum_duration", &In::minimum_duration,
                "Shortest duration of the trajectory [s], or None.");
   }
-  if constexpr (requires(In& in) { in.duration_discretization; }) {
+  if constexpr (requires(In & in) { in.duration_discretization; }) {
     fields.add("duration_discretization", &In::duration_discretization,
                "Continuous, or Discrete: the duration a whole number of cycles.");
   }
-  if constexpr (requires(In& in) { in.per_dof_synchronization; }) {
+  if constexpr (requires(In & in) { in.per_dof_synchronization; }) {
     fields.add("per_dof_synchronization", &In::per_dof_synchronization,
                "Synchronization per DOF (overrides synchronization), or None.");
   }
-  if constexpr (requires(In& in) { in.min_position; }) {
+  if constexpr (requires(In & in) { in.min_position; }) {
     fields.add("min_position", &In::min_position, "Lower position limit per DOF, or None.");
   }
-  if constexpr (requires(In& in) { in.max_position; }) {
+  if constexpr (requires(In & in) { in.max_position; }) {
     fields.add("max_position", &In::max_position, "Upper position limit per DOF, or None.");
   }
 }
 
 template <class In>
 void add_feature_enums(py::module_& m) {
-  if constexpr (requires(In& in) { in.duration_discretization; }) {
+  if constexpr (requires(In & in) { in.duration_discretization; }) {
     using D = std::remove_cvref_t<decltype(std::declval<In&>().duration_discretization)>;
     py::enum_<D>(m, "DurationDiscretization", "Whether the duration is a whole number of cycles.")
         .value("Continuous", D::Continuous, "any duration")
@@ -165,8 +167,7 @@ void bind_otg(py::module_& m) {
       .value("Velocity", otg::Interface::Velocity,
              "reach the target v and a; the position is free and max_velocity unused");
   py::enum_<otg::Synchronization> sync(m, "Synchronization", "How the DOFs' durations relate.");
-  sync
-      .value("Time", otg::Synchronization::Time, "every enabled DOF arrives together")
+  sync.value("Time", otg::Synchronization::Time, "every enabled DOF arrives together")
       .value("Phase", otg::Synchronization::Phase,
              "one straight line in DOF space where the states allow it, else Time")
       // "None" is a keyword of Python: Synchronization.None_ (the string "none" works too).
@@ -469,19 +470,27 @@ Trajectory or raises InputError (a ValueError) naming the DOF and the value.
       py::arg("input"),
       "Plans the motion of input (a generator of its size); raises InputError on bad input.");
 
-  // Timing helper for bench/python_bindings.py: n calculations of input in C++, [ns] each.
+  // Timing helpers for bench/python_bindings.py: n calculations of input in C++ [ns of this
+  // thread's CPU time each, so that other processes on the machine count less], and a call
+  // with calculate's arguments that does nothing (the binding's own cost).
   m.def(
       "_cpp_calculate_ns",
       [](const Input& in, std::size_t n) {
         Generator g(in.dofs());
         Trajectory out(in.dofs());
         py::gil_scoped_release release;
-        const auto t0 = std::chrono::steady_clock::now();
+        timespec t0{}, t1{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
         for (std::size_t i = 0; i < n; ++i) g.calculate(in, out);
-        const auto t1 = std::chrono::steady_clock::now();
-        return std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(n);
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+        const double ns = (static_cast<double>(t1.tv_sec - t0.tv_sec) * 1e9 +
+                           static_cast<double>(t1.tv_nsec - t0.tv_nsec));
+        return ns / static_cast<double>(n);
       },
       py::arg("input"), py::arg("n"));
+  m.def(
+      "_noop_calculate", [](Generator&, const Input&, Trajectory*) { return py::none(); },
+      py::arg("generator"), py::arg("input"), py::arg("out") = nullptr);
 }
 
 }  // namespace steady::python

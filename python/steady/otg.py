@@ -15,7 +15,7 @@ call.
 """
 
 from ._steady.otg import *  # noqa: F401,F403
-from ._steady.otg import _cpp_calculate_ns  # noqa: F401  (bench/python_bindings.py)
+from ._steady.otg import _cpp_calculate_ns, _noop_calculate  # noqa: F401  (bench/)
 
 __all__ = [
     "Generator", "InputParameters", "OutputParameters", "Trajectory", "Profile", "State",
