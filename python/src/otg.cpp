@@ -94,23 +94,11 @@ py::tuple sample(const Trajectory& traj, py::handle times, std::optional<std::si
   return py::make_tuple(p, v, a);
 }
 
-// The generator features of issue 14, developed on parallel branches: each binds itself once
-// its C++ field or enumerator exists (the names are fixed in the project's brief), so that
-// this file builds with and without them. A field is one line, as the others.
+// The position limits of issue 14 (feat-poslim, a parallel branch) bind themselves once their
+// C++ field and result code exist (the names are fixed in the project's brief), so that this
+// file builds with and without them. A field is one line, as the others.
 template <class In, class F>
-void add_feature_fields(F& fields) {
-  if constexpr (requires(In & in) { in.minimum_duration; }) {
-    fields.add("minimum_duration", &In::minimum_duration,
-               "Shortest duration of the trajectory [s], or None.");
-  }
-  if constexpr (requires(In & in) { in.duration_discretization; }) {
-    fields.add("duration_discretization", &In::duration_discretization,
-               "Continuous, or Discrete: the duration a whole number of cycles.");
-  }
-  if constexpr (requires(In & in) { in.per_dof_synchronization; }) {
-    fields.add("per_dof_synchronization", &In::per_dof_synchronization,
-               "Synchronization per DOF (overrides synchronization), or None.");
-  }
+void add_position_limit_fields(F& fields) {
   if constexpr (requires(In & in) { in.min_position; }) {
     fields.add("min_position", &In::min_position, "Lower position limit per DOF, or None.");
   }
@@ -119,26 +107,8 @@ void add_feature_fields(F& fields) {
   }
 }
 
-template <class In>
-void add_feature_enums(py::module_& m) {
-  if constexpr (requires(In & in) { in.duration_discretization; }) {
-    using D = std::remove_cvref_t<decltype(std::declval<In&>().duration_discretization)>;
-    py::enum_<D>(m, "DurationDiscretization", "Whether the duration is a whole number of cycles.")
-        .value("Continuous", D::Continuous, "any duration")
-        .value("Discrete", D::Discrete, "a whole number of cycle_time");
-  }
-}
-
-template <class S>
-void add_feature_values(py::enum_<S>& sync) {
-  if constexpr (requires { S::TimeIfNecessary; }) {
-    sync.value("TimeIfNecessary", S::TimeIfNecessary,
-               "synchronized only where a DOF could not arrive alone (see the C++ docs)");
-  }
-}
-
 template <class R>
-void add_feature_results(py::enum_<R>& result) {
+void add_position_limit_result(py::enum_<R>& result) {
   if constexpr (requires { R::ErrorPositionLimits; }) {
     result.value("ErrorPositionLimits", R::ErrorPositionLimits,
                  "no motion within the position limits");
@@ -171,13 +141,19 @@ void bind_otg(py::module_& m) {
       .value("Phase", otg::Synchronization::Phase,
              "one straight line in DOF space where the states allow it, else Time")
       // "None" is a keyword of Python: Synchronization.None_ (the string "none" works too).
-      .value("None_", otg::Synchronization::None, "every DOF takes its own minimum duration");
-  add_feature_values(sync);
-  add_feature_enums<Input>(m);
+      .value("None_", otg::Synchronization::None, "every DOF takes its own minimum duration")
+      .value("TimeIfNecessary", otg::Synchronization::TimeIfNecessary,
+             "Time, except for a DOF whose target v and a are zero: its own minimum duration");
+  py::enum_<otg::DurationDiscretization>(m, "DurationDiscretization",
+                                         "Whether the duration is any real or whole cycles.")
+      .value("Continuous", otg::DurationDiscretization::Continuous,
+             "the smallest feasible duration")
+      .value("Discrete", otg::DurationDiscretization::Discrete,
+             "the smallest feasible integer multiple of cycle_time");
 
   py::enum_<otg::Result> result(m, "Result",
                                 "What a calculation or an update returns; errors are negative.");
-  add_feature_results(result);
+  add_position_limit_result(result);
   result.value("Working", otg::Result::Working, "the trajectory is being followed")
       .value("Finished", otg::Result::Finished, "the target state is reached")
       .value("ErrorNonFinite", otg::Result::ErrorNonFinite, "NaN or Inf in the input")
@@ -270,8 +246,15 @@ enabled also take one value for every DOF; enum fields also take their names as 
            "Selection per DOF: a disabled DOF keeps its state, integrated with zero jerk.")
       .add("interface", &Input::interface, "Interface per DOF (or one for all).")
       .add("synchronization", &Input::synchronization, "Synchronization of the DOFs.")
-      .add("cycle_time", &Input::cycle_time, "Control cycle [s].");
-  add_feature_fields<Input>(*fields);
+      .add("per_dof_synchronization", &Input::per_dof_synchronization,
+           "One synchronization per DOF instead of synchronization for all, or None.")
+      .add("minimum_duration", &Input::minimum_duration,
+           "The duration is the smallest feasible one at or above this [s], or None.")
+      .add("duration_discretization", &Input::duration_discretization,
+           "Continuous, or Discrete: the duration a multiple of cycle_time.")
+      .add("cycle_time", &Input::cycle_time,
+           "Control cycle [s] (and the discrete durations' unit).");
+  add_position_limit_fields<Input>(*fields);
   input
       .def(py::init([fields](std::optional<std::size_t> dofs, const py::kwargs& kwargs) {
              if (!dofs) {
@@ -456,6 +439,9 @@ Trajectory or raises InputError (a ValueError) naming the DOF and the value.
           [](Generator& g, const Input& in, Trajectory& out) { return g.calculate(in, out); },
           py::arg("input"), py::arg("out"),
           "The non-throwing calculate: fills out, returns the Result (error has the details).")
+      .def("reset", &Generator::reset,
+           "Forgets the stored trajectory: the next update calculates from its input even when\n"
+           "it is unchanged, and its time starts at 0 again.")
       .def_property_readonly("error", &Generator::error, "Details of the last error.");
 
   m.def(

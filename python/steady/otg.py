@@ -19,6 +19,7 @@ from ._steady.otg import _cpp_calculate_ns, _noop_calculate  # noqa: F401  (benc
 
 __all__ = [
     "Generator", "InputParameters", "OutputParameters", "Trajectory", "Profile", "State",
-    "PositionExtrema", "ErrorInfo", "Result", "Interface", "Synchronization", "InputError",
+    "PositionExtrema", "ErrorInfo", "Result", "Interface", "Synchronization",
+    "DurationDiscretization", "InputError",
     "calculate", "integrate", "is_error", "to_string", "MAX_DURATION",
 ]

@@ -26,6 +26,11 @@ class Synchronization(enum.IntEnum):
     Time = 0
     Phase = 1
     None_ = 2
+    TimeIfNecessary = 3
+
+class DurationDiscretization(enum.IntEnum):
+    Continuous = 0
+    Discrete = 1
 
 class Result(enum.IntEnum):
     Working = 0
@@ -83,6 +88,9 @@ class InputParameters:
     enabled: List[bool]
     interface: List[Interface]
     synchronization: Synchronization
+    per_dof_synchronization: Optional[List[Synchronization]]
+    minimum_duration: Optional[float]
+    duration_discretization: DurationDiscretization
     cycle_time: float
     def __init__(self, dofs: Optional[int] = None, **fields: Any) -> None: ...
     @property
@@ -162,6 +170,7 @@ class Generator:
     @overload
     def calculate(self, input: InputParameters, out: Trajectory) -> None: ...
     def calculate_result(self, input: InputParameters, out: Trajectory) -> Result: ...
+    def reset(self) -> None: ...
     @property
     def error(self) -> ErrorInfo: ...
 

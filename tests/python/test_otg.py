@@ -42,35 +42,63 @@ def oracle_files(source_dir):
                                          "*.jsonl.gz")))
 
 
+def compare_with_cli(steady_otg, lines, path, strict):
+    """Each problem through steady.otg and through `steady-otg batch`: the same result and
+    the same duration, bit for bit. Returns how many durations were compared."""
+    cli = subprocess.run([steady_otg, "batch"], input="".join(lines), capture_output=True,
+                         text=True, check=True).stdout.splitlines()
+    assert len(cli) == len(lines), path
+    gen = None
+    compared = 0
+    for line, answer in zip(lines, cli):
+        problem = json.loads(line)
+        expected = json.loads(answer)
+        if not strict and expected["result"] == "invalid_input":
+            continue  # a field this build's CLI does not read yet
+        inp = input_from_problem(problem)
+        if gen is None or gen.dofs != inp.dofs:
+            gen = otg.Generator(inp.dofs)
+        traj = None
+        try:
+            traj = gen.calculate(inp)
+            result = "ok"
+        except otg.InputError as e:
+            result = e.result.to_string()
+        assert result == expected["result"], (path, problem.get("id"), gen.error.message)
+        if result == "ok":
+            # 17 significant digits read back to the same double: equal bit for bit.
+            assert traj.duration == float(expected["duration"]), (path, problem.get("id"))
+            compared += 1
+    return compared
+
+
 def test_oracle_subset_durations_equal_the_cli_bit_for_bit(source_dir, steady_otg):
     files = oracle_files(source_dir)
     assert files, "tests/data/oracle-subset is empty"
     compared = 0
     for path in files:
         with gzip.open(path, "rt") as f:
-            lines = [line for line in f if line.strip()]
-        cli = subprocess.run([steady_otg, "batch"], input="".join(lines), capture_output=True,
-                             text=True, check=True).stdout.splitlines()
-        assert len(cli) == len(lines), path
-        gen = None
-        for line, answer in zip(lines, cli):
-            problem = json.loads(line)
-            expected = json.loads(answer)
-            inp = input_from_problem(problem)
-            if gen is None or gen.dofs != inp.dofs:
-                gen = otg.Generator(inp.dofs)
-            traj = None
-            try:
-                traj = gen.calculate(inp)
-                result = "ok"
-            except otg.InputError as e:
-                result = e.result.to_string()
-            assert result == expected["result"], (path, problem.get("id"), gen.error.message)
-            if result == "ok":
-                # 17 significant digits read back to the same double: equal bit for bit.
-                assert traj.duration == float(expected["duration"]), (path, problem.get("id"))
-                compared += 1
+            compared += compare_with_cli(steady_otg, [x for x in f if x.strip()], path, True)
     assert compared > 1000
+
+
+def test_oracle_files_of_the_newer_kinds_equal_the_cli(source_dir, steady_otg):
+    """The first 300 problems of each file of ../shared/oracle without a copy in the subset
+    (the generator's newer options: their fields are bound as the CLI reads them)."""
+    shared = os.environ.get("STEADY_SHARED_DIR") or os.path.join(source_dir, "..", "shared")
+    subset = {os.path.basename(f) for f in oracle_files(source_dir)}
+    files = [f for f in sorted(glob.glob(os.path.join(shared, "oracle", "*.jsonl.gz")))
+             if os.path.basename(f) not in subset]
+    if not files:
+        pytest.skip("no ../shared/oracle beside the repository")
+    for path in files:
+        with gzip.open(path, "rt") as f:
+            lines = [x for _, x in zip(range(300), f)]
+        fields = set().union(*(json.loads(x).keys() for x in lines)) - NOT_FIELDS
+        fields = {k for k in fields if not k.startswith("expected")} - {"synchronization"}
+        if not all(hasattr(otg.InputParameters, k) for k in fields):
+            continue  # a feature not in this build (its fields are not bound)
+        compare_with_cli(steady_otg, lines, path, False)
 
 
 def six_dof_input(seed=3):
