@@ -12,7 +12,10 @@ find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
-set(STEADY_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE PATH
+# Debian's interpreter looks in /usr/local/lib/python3.X/dist-packages: with CMake's default
+# prefix (/usr/local) the installed package imports without PYTHONPATH.
+set(STEADY_PYTHON_INSTALL_DIR
+    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages" CACHE PATH
     "Where cmake --install puts the package steady, relative to the prefix")
 # setup.py asks for the extension in its own folder.
 set(STEADY_PYTHON_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/steady" CACHE PATH
@@ -62,7 +65,8 @@ install(FILES ${steady_python_files} DESTINATION ${STEADY_PYTHON_INSTALL_DIR}/st
 # Tests (pytest, Debian python3-pytest) and the Python examples, with the build tree's package.
 if(STEADY_BUILD_TESTS)
   set(steady_python_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "MPLBACKEND=Agg"
-      "STEADY_OTG=$<TARGET_FILE:steady-otg>" "STEADY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+      "STEADY_OTG=$<TARGET_FILE:steady-otg>" "STEADY_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      "STEADY_SHARED_DIR=${STEADY_SHARED_DIR}")
   if(TARGET steady-sim)
     list(APPEND steady_python_env "STEADY_SIM=$<TARGET_FILE:steady-sim>")
   endif()

@@ -78,13 +78,24 @@ py::tuple sample(const Trajectory& traj, py::handle times, std::optional<std::si
   std::vector<otg::Profile::Cursor> cursors(width);
   {
     py::gil_scoped_release release;
-    // Time by time, so that the outputs are written in order (one pass over memory).
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t col = 0; col < width; ++col) {
-        const otg::State s = traj.at_time(first + col, tp[i], cursors[col]);
-        pp[i * width + col] = s.p;
-        vp[i * width + col] = s.v;
-        ap[i * width + col] = s.a;
+    if (width == 1) {  // one DOF: its profile and cursor held in the loop
+      const otg::Profile& profile = traj.profile(first);
+      otg::Profile::Cursor& cursor = cursors[0];
+      for (std::size_t i = 0; i < n; ++i) {
+        const otg::State s = profile.at(tp[i], cursor);
+        pp[i] = s.p;
+        vp[i] = s.v;
+        ap[i] = s.a;
+      }
+    } else {
+      // Time by time, so that the outputs are written in order (one pass over memory).
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t col = 0; col < width; ++col) {
+          const otg::State s = traj.at_time(first + col, tp[i], cursors[col]);
+          pp[i * width + col] = s.p;
+          vp[i * width + col] = s.v;
+          ap[i * width + col] = s.a;
+        }
       }
     }
   }
