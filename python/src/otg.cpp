@@ -44,6 +44,11 @@ py::object& input_error_type() {
   throw py::error_already_set();
 }
 
+std::size_t checked_dof(const Trajectory& t, std::size_t dof) {
+  if (dof >= t.dofs()) throw py::index_error("no DOF " + std::to_string(dof));
+  return dof;
+}
+
 py::tuple state_tuple(const otg::State& s) { return py::make_tuple(s.p, s.v, s.a); }
 
 std::string state_repr(const otg::State& s) {
@@ -316,6 +321,20 @@ enabled also take one value for every DOF; enum fields also take their names as 
             return out;
           },
           "The segments as (duration, jerk) tuples, the brake's first.")
+      .def_property_readonly(
+          "steps",
+          [](const otg::Profile& p) {
+            py::list out;
+            for (std::size_t i = 0; i <= p.size(); ++i) {
+              if (const otg::Step* st = p.step_at(i)) {
+                out.append(py::make_tuple(
+                    i, st->a, st->sets_v ? py::object(py::float_(st->v)) : py::object(py::none())));
+              }
+            }
+            return out;
+          },
+          "Steps of an unbounded-jerk (or acceleration) DOF: (segment, a, v or None) at that\n"
+          "segment's start (segment == len(profile): at the end).")
       .def_property_readonly("brake_size", &otg::Profile::brake_size,
                              "How many leading segments are the brake pre-profile.")
       .def_property_readonly("duration", &otg::Profile::duration, "Sum of the segment durations.")
@@ -353,17 +372,34 @@ is released). With dof=k, only that DOF (shape t.shape, floats for a number).
       .def(
           "position_extrema",
           [](const Trajectory& t, std::optional<std::size_t> dof) -> py::object {
-            if (dof) {
-              if (*dof >= t.dofs()) throw py::index_error("no DOF " + std::to_string(*dof));
-              return py::cast(t.profile(*dof).position_extrema());
-            }
+            if (dof) return py::cast(t.position_extrema(checked_dof(t, *dof)));
             py::list out;
-            for (std::size_t k = 0; k < t.dofs(); ++k) {
-              out.append(t.profile(k).position_extrema());
-            }
+            for (std::size_t k = 0; k < t.dofs(); ++k) out.append(t.position_extrema(k));
             return py::object(out);
           },
-          py::arg("dof") = py::none(), "Position extrema of one DOF, or a list of every DOF's.")
+          py::arg("dof") = py::none(),
+          "Position extrema over [0, duration] of one DOF, or a list of every DOF's.")
+      .def(
+          "first_time_at_position",
+          [](const Trajectory& t, std::size_t dof, double position) {
+            return t.first_time_at_position(checked_dof(t, dof), position);
+          },
+          py::arg("dof"), py::arg("position"),
+          "The first time in [0, duration] a DOF is at a position, or None if never.")
+      .def(
+          "jerk_at",
+          [](const Trajectory& t, std::size_t dof, double time) {
+            return t.jerk_at(checked_dof(t, dof), time);
+          },
+          py::arg("dof"), py::arg("t"), "The jerk of a DOF at time t.")
+      .def(
+          "segment_index",
+          [](const Trajectory& t, std::size_t dof, double time) {
+            return t.segment_index(checked_dof(t, dof), time);
+          },
+          py::arg("dof"), py::arg("t"),
+          "Index of the segment of a DOF's profile at time t (its size once it holds after "
+          "its end).")
       .def(
           "minimum_duration",
           [](const Trajectory& t, std::size_t dof) {

@@ -353,3 +353,32 @@ def test_position_limits_are_per_dof_and_optional():
     with pytest.raises(otg.InputError) as info:
         otg.calculate(inp)
     assert info.value.dof == 0
+
+
+def test_trajectory_queries():
+    inp = six_dof_input()
+    traj = otg.calculate(inp)
+    for k in range(6):
+        prof = traj.profile(k)
+        # Halfway into the first segment: its index and its jerk.
+        d0, j0 = prof.segments[0]
+        assert traj.segment_index(k, d0 / 2) == 0 and traj.jerk_at(k, d0 / 2) == j0
+        assert traj.segment_index(k, traj.duration * 2) == len(prof)
+        target = inp.target_position[k]
+        t = traj.first_time_at_position(k, target)
+        assert t is not None and t <= traj.duration * (1 + 1e-12)
+        assert traj.at_time(t, dof=k)[0] == pytest.approx(target, abs=1e-9)
+        e = traj.position_extrema(k)
+        assert traj.first_time_at_position(k, e.p_max + 1.0) is None
+
+
+def test_unbounded_jerk_is_a_second_order_profile_with_steps():
+    inp = valid_one_dof(max_jerk=[math.inf])
+    traj = otg.calculate(inp)
+    # Rest to rest over 1 with v_max = a_max = 1, jerk unbounded: accelerate 1 s to v = 1
+    # (0.5 travelled), decelerate 1 s (0.5): 2 s.
+    assert traj.duration == pytest.approx(2.0, rel=1e-12)
+    steps = traj.profile(0).steps
+    assert steps and steps[0][0] == 0 and steps[0][1] == pytest.approx(1.0)
+    p, v, a = traj.at_time(np.array([0.5, 1.5]), dof=0)
+    assert a.tolist() == pytest.approx([1.0, -1.0])
