@@ -232,7 +232,8 @@ ERROR_CASES = [
     (dict(current_position=[math.nan]), otg.Result.ErrorNonFinite, 0, None),
     (dict(target_velocity=[math.inf]), otg.Result.ErrorNonFinite, 0, math.inf),
     (dict(max_acceleration=[-2.0]), otg.Result.ErrorNegativeLimit, 0, -2.0),
-    (dict(max_jerk=[0.0]), otg.Result.ErrorZeroLimit, 0, 0.0),
+    # j_max = 0 leaves one motion, the position staying at 0: the error names the target's 1.
+    (dict(max_jerk=[0.0]), otg.Result.ErrorZeroLimit, 0, 1.0),
     (dict(target_velocity=[3.0]), otg.Result.ErrorTargetOutsideLimits, 0, 3.0),
     # Arriving at v = v_max = 1 with a = -0.5 needs v = 1 + 0.5^2 / (2 * 1) = 1.125 before.
     (dict(target_velocity=[1.0], target_acceleration=[-0.5]), otg.Result.ErrorTargetUnreachable,
