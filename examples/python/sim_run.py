@@ -1,4 +1,4 @@
-"""Runs the paper's first experiment on the simulated arm (2 s simulated) and plots the
+"""Runs the paper's first experiment on the simulated arm (the whole scenario) and plots the
 commanded velocities with the takeover into OUT/sim_run.png (matplotlib, Agg). Exit code 77
 (skipped) without matplotlib or the MuJoCo layer."""
 import argparse

@@ -18,16 +18,18 @@ from steady import sim  # noqa: E402
 
 yaml = pytest.importorskip("yaml")
 
-DURATION = 1.3  # past the detection at about 1.1 s, short enough for CI
+# ft-freeze-stop.yaml: the force sensor freezes at 0.7 s, the malfunction detector fires 50 ms
+# later and the velocity OTG stops all six DOFs; 1.2 s simulated, short enough for CI.
+DURATION = 1.2
 
 
 @pytest.fixture(scope="module")
 def scenario(source_dir, tmp_path_factory):
-    """paper-velocity-stop.yaml cut to DURATION, as a file and as a dict."""
-    path = os.path.join(source_dir, "scenarios", "paper-velocity-stop.yaml")
+    """ft-freeze-stop.yaml as a file (its model path made absolute) and as a dict."""
+    path = os.path.join(source_dir, "scenarios", "ft-freeze-stop.yaml")
     with open(path) as f:
         data = yaml.safe_load(f)
-    data["duration"] = DURATION
+    assert data["duration"] == DURATION
     data["robot"]["model"] = os.path.join(source_dir, "models", "rx60.xml")
     d = tmp_path_factory.mktemp("scenario")
     file = d / "short.yaml"
