@@ -14,8 +14,8 @@ parser.add_argument("--out", default=None, help="unused (uniform example argumen
 parser.parse_args()
 
 force = control.ForceControl(gain=[2e-3], damping=[12.0])               # admittance
-oscillation = control.FrequencyDetector(source=Source.Force, window=64, cutoff=20.0,
-                                        threshold=[3.0])
+oscillation = control.FrequencyDetector(source=Source.Force, window=160,  # 20 Hz = 3.2 bins
+                                        cutoff=20.0, threshold=[3.0])
 supervisor = control.Supervisor()                   # has velocity_otg and position_otg
 pressing = supervisor.add_submodule(force)
 supervisor.add_detector(oscillation)

@@ -614,8 +614,10 @@ on_configure(setup) and on_reset() may be defined too. Do not keep view or out.
       [](auto& f) {
         using C = ctl::FrequencyDetector::Config;
         f.add("source", &C::source, "Source watched.")
-            .add("window", &C::window, "Window length N in samples (4 .. 128).")
-            .add("cutoff", &C::cutoff, "Frequencies above this are 'high' [Hz].")
+            .add("window", &C::window,
+                 "Window length N in samples (4 .. the C++ kMaxFrequencyWindow).")
+            .add("cutoff", &C::cutoff,
+                 "Frequencies above this are 'high' [Hz]: at least min_cutoff(window, dt).")
             .add("threshold", &C::threshold, "Largest tolerated amplitude per DOF (> 0).");
       });
   m.attr("FrequencyDetector").attr("amplitude") = py::cpp_function(
@@ -625,6 +627,9 @@ on_configure(setup) and on_reset() may be defined too. Do not keep view or out.
       },
       py::is_method(m.attr("FrequencyDetector")), py::arg("dof"),
       "The current high-frequency amplitude of a DOF.");
+  m.attr("FrequencyDetector").attr("min_cutoff") = py::staticmethod(py::cpp_function(
+      &ctl::FrequencyDetector::min_cutoff, py::arg("window"), py::arg("cycle_time"),
+      "The lowest cutoff [Hz] a window of `window` samples at `cycle_time` supports (3 bins)."));
   bind_configured_detector<ctl::MalfunctionDetector>(
       m, "MalfunctionDetector", "malfunction",
       "Sensor malfunction on one channel: nan (reason 1), stale (2), stuck (3), jump (4).\n"

@@ -180,7 +180,7 @@ def test_supervisor_error_statuses_and_configuration_errors():
 
 def test_every_builtin_detector_and_combinator_configures_and_evaluates():
     a = AmplitudeDetector(max=[0.05], source="commanded_velocity")
-    f = control.FrequencyDetector(source=Source.CommandedAcceleration, window=32, cutoff=50.0,
+    f = control.FrequencyDetector(source=Source.CommandedAcceleration, window=64, cutoff=50.0,
                                   threshold=1e3)
     mal = control.MalfunctionDetector(channel=Channel.Force, stale_after=0.05)
     sat = control.SaturationDetector(effort_max=[100.0], fraction=0.9, cycles=3)
@@ -198,10 +198,10 @@ def test_every_builtin_detector_and_combinator_configures_and_evaluates():
     sup.configure(cfg)
     signals = Signals(dofs=1)
     sup.activate([control.State()], signals)
-    # NotOf(f) fires while the frequency detector is quiet, so AnyOf does, in the first cycle
-    # (the DOF is on the velocity OTG already after activation: nothing to take over).
+    # NotOf(f) fires while the frequency detector is quiet, so AnyOf does, in the first cycle:
+    # the DOF (held by the velocity OTG after activation) is latched there, a takeover.
     signals.sample(Channel.Force, 0, 1.0)
-    assert sup.update(signals, DT) == Status.Ok
+    assert sup.update(signals, DT) == Status.TookOver
     assert sup.detector_output(cid).fired.tolist() == [0]
     first = sup.drain_events()
     assert [e["detector"] for e in first if e["kind"] == "detection"] == ["c"]
@@ -213,6 +213,7 @@ def test_every_builtin_detector_and_combinator_configures_and_evaluates():
     events = sup.drain_events()
     assert any(e["kind"] == "detection" and e["detector"] == "persistent" for e in events)
     assert f.amplitude(0) >= 0.0
+    assert control.FrequencyDetector.min_cutoff(64, 0.001) == pytest.approx(3 * 1000 / 64)
     assert mal.reason_name(2) == "stale"
 
 
