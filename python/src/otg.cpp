@@ -110,27 +110,6 @@ py::tuple sample(const Trajectory& traj, py::handle times, std::optional<std::si
   return py::make_tuple(p, v, a);
 }
 
-// The position limits of issue 14 (feat-poslim, a parallel branch) bind themselves once their
-// C++ field and result code exist (the names are fixed in the project's brief), so that this
-// file builds with and without them. A field is one line, as the others.
-template <class In, class F>
-void add_position_limit_fields(F& fields) {
-  if constexpr (requires(In & in) { in.min_position; }) {
-    fields.add("min_position", &In::min_position, "Lower position limit per DOF, or None.");
-  }
-  if constexpr (requires(In & in) { in.max_position; }) {
-    fields.add("max_position", &In::max_position, "Upper position limit per DOF, or None.");
-  }
-}
-
-template <class R>
-void add_position_limit_result(py::enum_<R>& result) {
-  if constexpr (requires { R::ErrorPositionLimits; }) {
-    result.value("ErrorPositionLimits", R::ErrorPositionLimits,
-                 "no motion within the position limits");
-  }
-}
-
 }  // namespace
 
 void bind_otg(py::module_& m) {
@@ -169,7 +148,8 @@ void bind_otg(py::module_& m) {
 
   py::enum_<otg::Result> result(m, "Result",
                                 "What a calculation or an update returns; errors are negative.");
-  add_position_limit_result(result);
+  result.value("ErrorPositionLimits", otg::Result::ErrorPositionLimits,
+               "no motion inside the position limits reaches the target");
   result.value("Working", otg::Result::Working, "the trajectory is being followed")
       .value("Finished", otg::Result::Finished, "the target state is reached")
       .value("ErrorNonFinite", otg::Result::ErrorNonFinite, "NaN or Inf in the input")
@@ -258,6 +238,8 @@ enabled also take one value for every DOF; enum fields also take their names as 
            "Lower velocity bound per DOF (<= 0), or None for -max_velocity.")
       .add("min_acceleration", &Input::min_acceleration,
            "Lower acceleration bound per DOF (< 0), or None for -max_acceleration.")
+      .add("min_position", &Input::min_position, "Lower position limit per DOF, or None.")
+      .add("max_position", &Input::max_position, "Upper position limit per DOF, or None.")
       .add("enabled", &Input::enabled,
            "Selection per DOF: a disabled DOF keeps its state, integrated with zero jerk.")
       .add("interface", &Input::interface, "Interface per DOF (or one for all).")
@@ -270,7 +252,6 @@ enabled also take one value for every DOF; enum fields also take their names as 
            "Continuous, or Discrete: the duration a multiple of cycle_time.")
       .add("cycle_time", &Input::cycle_time,
            "Control cycle [s] (and the discrete durations' unit).");
-  add_position_limit_fields<Input>(*fields);
   input
       .def(py::init([fields](std::optional<std::size_t> dofs, const py::kwargs& kwargs) {
              if (!dofs) {

@@ -46,6 +46,7 @@ class Result(enum.IntEnum):
     ErrorDurationTooLong = -108
     ErrorNumerical = -109
     ErrorOutOfRange = -110
+    ErrorPositionLimits = -111
     @property
     def is_error(self) -> bool: ...
     def to_string(self) -> str: ...
@@ -85,6 +86,8 @@ class InputParameters:
     max_jerk: _Array
     min_velocity: Optional[_Array]
     min_acceleration: Optional[_Array]
+    min_position: Optional[_Array]
+    max_position: Optional[_Array]
     enabled: List[bool]
     interface: List[Interface]
     synchronization: Synchronization
