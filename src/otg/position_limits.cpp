@@ -62,6 +62,9 @@ void segment_extrema(const State& x, double j, double t, double& lo, double& hi)
   }
 }
 
+// s with its velocity reversed (the same state seen backwards in time).
+State reversed(const State& s) noexcept { return {s.p, -s.v, s.a}; }
+
 struct Range {
   double lo{kInf}, hi{-kInf};
 };
@@ -133,23 +136,60 @@ bool of_duration(const DofProblem& d, const State& from, const State& to, double
 }
 
 // first followed by a hold at rest of duration hold and second (whose start is where first
-// ends) in out; false when it does not fit.
+// ends) in out; false when it does not fit. A segment that goes on with the jerk of the one
+// before (no step between, not the brake's end) is merged into it, so that chains of several
+// arcs fit the profile's capacity.
 bool join(const Profile& first, const Profile& second, double hold, Profile& out) noexcept {
-  out.reset(first.start());
+  struct Item {
+    double duration{0.0}, jerk{0.0};
+    const Step* steps[2]{nullptr, nullptr};  // at the item's start (composed in this order)
+    bool brake_end{false};                   // the brake pre-profile ends after it
+  };
+  constexpr std::size_t kMax = 2 * Profile::kCapacity + 2;
+  Item items[kMax];
+  std::size_t n = 0;
+  const Step* pending[2] = {nullptr, nullptr};
+  auto step = [&](const Step* s) {
+    if (!s) return;
+    (pending[0] ? pending[1] : pending[0]) = s;
+  };
+  auto add = [&](double duration, double jerk, bool brake_end) {
+    if (!(duration > 0.0)) return true;
+    if (n > 0 && !pending[0] && items[n - 1].jerk == jerk && !items[n - 1].brake_end) {
+      items[n - 1].duration += duration;
+      items[n - 1].brake_end = brake_end;
+      return true;
+    }
+    if (n >= kMax) return false;
+    items[n] = {duration, jerk, {pending[0], pending[1]}, brake_end};
+    ++n;
+    pending[0] = pending[1] = nullptr;
+    return true;
+  };
   // The steps of a lower-order DOF go with their segments; first's step at its end (onto the
-  // state second starts from) before second's segments, where second's own first step may
-  // replace it.
-  for (std::size_t i = 0; i <= first.size(); ++i) {
-    if (const Step* s = first.step_at(i); s && !out.push_step(*s)) return false;
-    if (i == first.size()) break;
-    if (!out.push(first[i].duration, first[i].jerk)) return false;
-    if (i + 1 == first.brake_size()) out.mark_brake();
+  // state second starts from) comes before second's own first step, which replaces what it
+  // sets (push_step composes steps at one place).
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    step(first.step_at(i));
+    if (!add(first[i].duration, first[i].jerk, i + 1 == first.brake_size())) return false;
   }
-  if (hold > 0.0 && !out.push(hold, 0.0)) return false;
-  for (std::size_t i = 0; i <= second.size(); ++i) {
-    if (const Step* s = second.step_at(i); s && !out.push_step(*s)) return false;
-    if (i == second.size()) break;
-    if (!out.push(second[i].duration, second[i].jerk)) return false;
+  step(first.step_at(first.size()));
+  if (hold > 0.0 && !add(hold, 0.0, false)) return false;
+  for (std::size_t i = 0; i < second.size(); ++i) {
+    step(second.step_at(i));
+    if (!add(second[i].duration, second[i].jerk, false)) return false;
+  }
+  step(second.step_at(second.size()));
+  out.reset(first.start());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const Step* s : items[i].steps) {
+      if (s && !out.push_step(*s)) return false;
+    }
+    if (!out.push(items[i].duration, items[i].jerk)) return false;
+    if (items[i].brake_end) out.mark_brake();
+  }
+  for (const Step* s : pending) {
+    if (s && !out.push_step(*s)) return false;
   }
   return true;
 }
@@ -203,25 +243,78 @@ class Search {
     }
   }
 
-  // A chain through touch states xs[0 .. k): the time-optimal motion between consecutive
-  // ones (start and target at the ends), each inside; its duration, or kInf.
-  double chain(const State* xs, int k, Best& best) const noexcept {
+  // The time-optimal motion from -> to whose velocity keeps the sign dir (+1: v >= 0, -1:
+  // v <= 0; a start of the other sign is braked into it first), inside the position limits.
+  // A motion of one velocity sign between two positions inside stays between them.
+  bool monotone(const State& from, const State& to, int dir, Profile& out,
+                double& t) const noexcept {
+    DofProblem m = d_;
+    if (dir > 0) {
+      if (!(m.limits.v_max > 0.0)) return false;
+      m.limits.v_min = 0.0;
+    } else {
+      if (!(m.limits.v_min < 0.0)) return false;
+      m.limits.v_max = 0.0;
+    }
+    return fastest(m, from, to, out, t) && inside(out) && ends_at(out, to);
+  }
+
+  // An arc of a chain: the time-optimal motion from -> to when it stays inside, else the
+  // time-optimal one of either velocity sign that does.
+  bool arc(const State& from, const State& to, Profile& out, double& t) const noexcept {
+    if (fastest(d_, from, to, out, t) && inside(out)) return true;
+    Profile other;
+    double t_other;
+    bool found = false;
+    for (int dir : {1, -1}) {
+      if (monotone(from, to, dir, other, t_other) && (!found || t_other < t)) {
+        out = other;
+        t = t_other;
+        found = true;
+      }
+    }
+    return found;
+  }
+
+  // The profile ends in state to (to 1e-9 of the scales).
+  bool ends_at(const Profile& profile, const State& to) const noexcept {
+    const State e = profile.final_state();
+    const double sp = std::max({1.0, std::abs(d_.current.p), std::abs(d_.target.p)});
+    const double sv = std::max({1.0, std::abs(d_.current.v), std::abs(d_.target.v)});
+    const double sa = std::max({1.0, std::abs(d_.target.a), std::abs(to.a)});
+    return std::abs(e.p - to.p) <= 2e-9 * sp && std::abs(e.v - to.v) <= 2e-9 * sv &&
+           std::abs(e.a - to.a) <= 2e-9 * sa;
+  }
+
+  // A chain through turn states xs[0 .. k): an arc between consecutive ones (start and
+  // target at the ends), each inside; its duration, or kInf.
+  // head (when given) is the first piece, from the start to where the chain goes on; tail
+  // (when given) the last, into the target.
+  double chain(const State* xs, int k, Best& best, const Profile* head = nullptr,
+               const Profile* tail = nullptr) const noexcept {
     Profile all(d_.current), piece, joined;
     State from = d_.current;
     double total = 0.0;
-    for (int i = 0; i <= k; ++i) {
-      const State& to = i < k ? xs[i] : d_.target;
-      double t;
-      if (!fastest(d_, from, to, piece, t) || !inside(piece)) return kInf;
-      if (i == 0) {
-        all = piece;
+    bool started = false;
+    auto append = [&](const Profile& p) {
+      if (!started) {
+        all = p;
+        started = true;
       } else {
-        if (!join(all, piece, 0.0, joined)) return kInf;
+        if (!join(all, p, 0.0, joined)) return false;
         all = joined;
       }
-      total += t;
+      total += p.duration();
       from = all.final_state();  // the next piece starts where this one really ends
+      return true;
+    };
+    if (head && !append(*head)) return kInf;
+    for (int i = 0; i <= k; ++i) {
+      const State& to = i < k ? xs[i] : (tail ? tail->start() : d_.target);
+      double t;
+      if (!arc(from, to, piece, t) || !append(piece)) return kInf;
     }
+    if (tail && !append(*tail)) return kInf;
     offer(all, best);
     return total;
   }
@@ -264,7 +357,7 @@ class Search {
   // One piece of a chain: the time-optimal motion from -> to inside (its duration in t).
   bool piece_inside(const State& from, const State& to, double& t) const noexcept {
     Profile piece;
-    return fastest(d_, from, to, piece, t) && inside(piece);
+    return arc(from, to, piece, t);
   }
 
   // The accelerations in [lo, hi] where inside(a) holds, as up to kMaxIntervals intervals:
@@ -272,32 +365,71 @@ class Search {
   // inside on a set of touch accelerations that is often narrow (the motion to a touch state
   // must not pass the limit before it, the motion from it must not pass the other one), so
   // the families are searched on these sets rather than on a grid alone.
-  static constexpr int kMaxIntervals = 3;
+  static constexpr int kMaxIntervals = 4;
   template <class Inside>
-  static int inside_intervals(double lo, double hi, Inside&& inside, double (*out)[2]) noexcept {
+  static int inside_intervals(double lo, double hi, Inside&& inside, double (*out)[2],
+                              double seed = std::nan("")) noexcept {
     constexpr int kGrid = 128;
     int n = 0;
     auto at = [&](int i) { return lo + (hi - lo) * i / kGrid; };
+    auto edge = [&](double l, double r, bool left_value) {
+      // The edge between l (inside(l) == left_value) and r (the other).
+      for (int it = 0; it < 48; ++it) {
+        const double m = 0.5 * (l + r);
+        (inside(m) == left_value ? l : r) = m;
+      }
+      return left_value ? l : r;
+    };
     bool prev = inside(lo);
     double open = lo;
     for (int i = 1; i <= kGrid; ++i) {
       const bool cur = inside(at(i));
       if (cur != prev) {
-        double l = at(i - 1), r = at(i);
-        for (int it = 0; it < 40; ++it) {
-          const double m = 0.5 * (l + r);
-          (inside(m) == prev ? l : r) = m;
-        }
+        const double e = edge(at(i - 1), at(i), prev);
         if (prev) {
-          if (n < kMaxIntervals) out[n][0] = open, out[n][1] = l, ++n;
+          if (n < kMaxIntervals) out[n][0] = open, out[n][1] = e, ++n;
         } else {
-          open = r;
+          open = e;
         }
         prev = cur;
       }
     }
     if (prev && n < kMaxIntervals) out[n][0] = open, out[n][1] = hi, ++n;
+    // The seed (a point known to be the likeliest inside, e.g. the envelope's turn): when it
+    // is inside but between grid points that are not, its interval by bisection to both
+    // sides (a set narrower than the grid's spacing is found so).
+    if (seed >= lo && seed <= hi && n < kMaxIntervals) {
+      for (int i = 0; i < n; ++i) {
+        if (seed >= out[i][0] && seed <= out[i][1]) return n;
+      }
+      if (inside(seed)) {
+        const double cell = (hi - lo) / kGrid;
+        const double l = std::max(lo, seed - cell), r = std::min(hi, seed + cell);
+        out[n][0] = inside(l) ? l : edge(seed, l, true);
+        out[n][1] = inside(r) ? r : edge(seed, r, true);
+        ++n;
+      }
+    }
     return n;
+  }
+
+  // The acceleration with which the motion turns (v = 0) at the envelope's extremum: the
+  // fastest turn from s towards limit upper (forwards; for the arrival at s, backwards in
+  // time: the state (p, -v, a)). NaN when s does not head that way.
+  double envelope_turn(const State& s, bool upper) const noexcept {
+    const double j = d_.limits.j_max;
+    if (!(j > 0.0 && j < kInf)) return std::nan("");
+    // Mirror the lower side onto the upper one.
+    const double sg = upper ? 1.0 : -1.0;
+    const double v = sg * s.v, a = sg * s.a;
+    const double cap = std::min(upper ? d_.limits.a_min : -d_.limits.a_max, a);
+    const double disc = a * a + 2.0 * j * v;
+    if (disc < 0.0) return std::nan("");
+    const double t = (a + std::sqrt(disc)) / j;  // v(t) = v + a t - j t^2 / 2 = 0
+    if (!(t >= 0.0)) return std::nan("");
+    const double t1 = (a - cap) / j;
+    const double a_turn = t <= t1 ? a - j * t : cap;
+    return sg * a_turn;
   }
 
   // The touch family's best: on each interval where both pieces stay inside, its ends and
@@ -312,14 +444,14 @@ class Search {
           double t;
           return piece_inside(d_.current, touch_state(upper, a), t);
         },
-        first);
+        first, envelope_turn(d_.current, upper));
     const int n2 = inside_intervals(
         a_from, a_to,
         [&](double a) {
           double t;
           return piece_inside(touch_state(upper, a), d_.target, t);
         },
-        second);
+        second, envelope_turn(reversed(d_.target), upper));
     auto f = [&](double x) { return touch(upper, x, best); };
     for (int i = 0; i < n1; ++i) {
       for (int k = 0; k < n2; ++k) {
@@ -348,7 +480,7 @@ class Search {
           double t;
           return piece_inside(d_.current, touch_state(upper_first, a), t);
         },
-        first);
+        first, envelope_turn(d_.current, upper_first));
     if (n1 == 0) return;
     const int n3 = inside_intervals(
         r1[0], r1[1],
@@ -356,7 +488,7 @@ class Search {
           double t;
           return piece_inside(touch_state(!upper_first, a), d_.target, t);
         },
-        last);
+        last, envelope_turn(reversed(d_.target), !upper_first));
     auto eval = [&](double a0, double a1) {
       const State xs[2] = {touch_state(upper_first, a0), touch_state(!upper_first, a1)};
       return chain(xs, 2, best);
@@ -472,6 +604,292 @@ class Search {
       two_touch_family(false, best);
     }
     stop_family(best);
+  }
+
+  // ---- The decision: does any motion inside exist? -----------------------------------
+  //
+  // Every motion is a chain of monotone arcs (velocity of one sign) between turn states
+  // (q, 0, a) (a <= 0 at a maximum, a >= 0 at a minimum); a monotone arc stays between its
+  // end positions, so only the turns must lie inside. For existence the turns may be moved
+  // to the limits (a monotone arc can be made longer, by a cruise), so a motion exists iff
+  //  (0) a monotone arc goes from the start to the target; or
+  //  (1) one turn at a limit: x0 -> X(limit, a) -> target, for some a; or
+  //  (2) the first turn s and the last turn e each allow an arc to the opposite limit:
+  //      from a turn with |a| = alpha every motion passes rho(alpha) = 2 alpha^3 / (3 j^2)
+  //      beyond it before it can turn again (the envelope a >= -alpha + j t from the turn),
+  //      so with rho < W = p_max - p_min for both, the turns' |a| can shrink turn by turn
+  //      to rest (the ladder below), rest moves anywhere inside, and the reversed ladder
+  //      reaches e. With rho(s) > W for every first turn s (or for every last one), no arc
+  //      after it can turn again inside, so only (0) and (1) remain.
+  // The turn sets are found on the turn accelerations' range (a grid, the envelope's turn
+  // as a seed, edges by bisection), each arc decided by the solver. Starts and targets whose
+  // first turn is forced at once (v and a of opposite signs, a^2 > 2 j |v|: the turn cannot
+  // be moved to the limit) are not covered by the proof.
+  enum class Decision { Feasible, Infeasible, Undecided };
+
+  static double rho(double alpha, double j) noexcept {
+    return 2.0 * alpha * alpha * alpha / (3.0 * j * j);
+  }
+
+  bool forced_turn(const State& s) const noexcept {
+    const double j = d_.limits.j_max;
+    return s.v != 0.0 && s.a * s.v < 0.0 && s.a * s.a > 2.0 * j * std::abs(s.v) * (1.0 - 1e-9);
+  }
+
+  // The smallest |a| of the turn states on side upper inside the intervals (NaN: none).
+  static double smallest(const double (*set)[2], int n) noexcept {
+    double best = kInf;
+    for (int i = 0; i < n; ++i) {
+      const double m = set[i][0] <= 0.0 && set[i][1] >= 0.0
+                           ? 0.0
+                           : std::min(std::abs(set[i][0]), std::abs(set[i][1]));
+      best = std::min(best, m);
+    }
+    return best;
+  }
+
+  // A point of the intervals with the smallest |a|.
+  static double smallest_point(const double (*set)[2], int n) noexcept {
+    double best = kInf, arg = std::nan("");
+    for (int i = 0; i < n; ++i) {
+      for (double a : {set[i][0], set[i][1]}) {
+        if (std::abs(a) < best) best = std::abs(a), arg = a;
+      }
+      if (set[i][0] <= 0.0 && set[i][1] >= 0.0) return 0.0;
+    }
+    return arg;
+  }
+
+  // Rest far on an unlimited side: where the fastest stop from s ends, pushed further.
+  State far_rest(const State& s, bool upper, int k) const noexcept {
+    const State stop = stop_point_free(s);
+    const double scale = 1.0 + std::abs(stop.p - s.p) + std::abs(s.p);
+    const double p = upper ? std::max(stop.p, s.p) : std::min(stop.p, s.p);
+    return {p + (upper ? 1.0 : -1.0) * scale * (k == 0 ? 0.0 : std::ldexp(1.0, 2 * k - 2)), 0.0,
+            0.0};
+  }
+
+  // The ladder from turn x (on side upper, or rest) to rest: turns on alternating sides
+  // with shrinking |a| until an arc reaches rest; forwards (x first) or backwards (x last,
+  // the arcs run into x). Appends the states after x (forwards) or before x (backwards,
+  // nearest x last) to xs; false when it does not get there.
+  bool ladder(State x, bool upper, bool forwards, State* xs, int& k, int capacity) const noexcept {
+    State found[8];
+    int m = 0;
+    for (int step = 0; step < 8; ++step) {
+      const bool other = !upper;  // the next arc heads to the other side
+      const double limit = other ? d_.limits.p_max : d_.limits.p_min;
+      Profile pr;
+      double t;
+      auto ok = [&](const State& y) {
+        return forwards ? arc(x, y, pr, t) : arc(y, x, pr, t);
+      };
+      State rest;
+      bool done = false;
+      if (std::isfinite(limit)) {
+        rest = {limit, 0.0, 0.0};
+        done = ok(rest);
+      } else {
+        for (int i = 0; i < 4 && !done; ++i) {
+          rest = far_rest(forwards ? x : reversed(x), forwards ? other : other, i);
+          done = ok(rest);
+        }
+      }
+      if (done) {
+        found[m++] = rest;
+        break;
+      }
+      if (!std::isfinite(limit)) return false;
+      // The next turn on the other side with the smallest |a| that an arc reaches.
+      double a_from, a_to;
+      touch_range(d_, other, a_from, a_to);
+      const double a_far = other ? a_from : a_to;  // the largest |a|
+      constexpr int kGrid = 32;
+      double prev = 0.0, hit = std::nan("");
+      for (int i = 1; i <= kGrid; ++i) {
+        const double a = a_far * i / kGrid;
+        if (ok({limit, 0.0, a})) {
+          double l = prev, r = a;  // ok(r), not ok(l)
+          for (int it = 0; it < 40; ++it) {
+            const double mid = 0.5 * (l + r);
+            (ok({limit, 0.0, mid}) ? r : l) = mid;
+          }
+          hit = r;
+          break;
+        }
+        prev = a;
+      }
+      if (std::isnan(hit)) return false;
+      x = {limit, 0.0, hit};
+      found[m++] = x;
+      upper = other;
+      if (m == 8) return false;
+    }
+    if (k + m > capacity) return false;
+    if (forwards) {
+      for (int i = 0; i < m; ++i) xs[k++] = found[i];
+    } else {
+      for (int i = m - 1; i >= 0; --i) xs[k++] = found[i];
+    }
+    return true;
+  }
+
+  // Where the fastest stop from s ends (position limits not looked at).
+  State stop_point_free(const State& s) const noexcept {
+    DofProblem p = unlimited(d_);
+    p.interface = Interface::Velocity;
+    p.current = s;
+    p.target = {0.0, 0.0, 0.0};
+    Profile out;
+    CalculationScratch scratch;
+    double minimum = 0.0;
+    CalculationSummary summary;
+    ErrorInfo error;
+    if (is_error(calculate_unlimited(std::span<const DofProblem>(&p, 1), SynchronizationOptions{},
+                                     std::span<Profile>(&out, 1), std::span<double>(&minimum, 1),
+                                     std::span<CalculationScratch>(&scratch, 1), summary, error))) {
+      return {s.p, 0.0, 0.0};
+    }
+    return {out.final_state().p, 0.0, 0.0};
+  }
+
+  Decision decide(Best& best, int& limit) const noexcept {
+    const Limits& l = d_.limits;
+    const double j = l.j_max;
+    if (!(j > 0.0 && j < kInf && l.a_max > 0.0 && l.a_max < kInf && l.a_min < 0.0 &&
+          l.a_min > -kInf)) {
+      return Decision::Undecided;
+    }
+    Profile pr;
+    double t;
+    // (0) one monotone arc.
+    for (int dir : {1, -1}) {
+      if (monotone(d_.current, d_.target, dir, pr, t)) {
+        offer(pr, best);
+        if (best.found()) return Decision::Feasible;
+      }
+    }
+    double S[2][kMaxIntervals][2], E[2][kMaxIntervals][2];
+    int nS[2] = {0, 0}, nE[2] = {0, 0};
+    for (int side = 0; side < 2; ++side) {
+      const bool upper = side == 0;
+      if (!std::isfinite(upper ? l.p_max : l.p_min)) continue;
+      double a_from, a_to;
+      touch_range(d_, upper, a_from, a_to);
+      nS[side] = inside_intervals(
+          a_from, a_to,
+          [&](double a) {
+            double t1;
+            return piece_inside(d_.current, touch_state(upper, a), t1);
+          },
+          S[side], envelope_turn(d_.current, upper));
+      nE[side] = inside_intervals(
+          a_from, a_to,
+          [&](double a) {
+            double t1;
+            return piece_inside(touch_state(upper, a), d_.target, t1);
+          },
+          E[side], envelope_turn(reversed(d_.target), upper));
+      // (1) one turn: where both sets overlap.
+      for (int i = 0; i < nS[side]; ++i) {
+        for (int k = 0; k < nE[side]; ++k) {
+          const double lo = std::max(S[side][i][0], E[side][k][0]);
+          const double hi = std::min(S[side][i][1], E[side][k][1]);
+          if (!(lo <= hi)) continue;
+          for (double a : {0.5 * (lo + hi), lo, hi}) {
+            touch(upper, a, best);
+            if (best.found()) return Decision::Feasible;
+          }
+        }
+      }
+    }
+    // (2) through rest. The first turn with the smallest |a| (a start heading to an
+    // unlimited side comes to rest there), and the last one likewise.
+    const double W = l.p_max - l.p_min;
+    const bool start_rest = d_.current.v == 0.0 && d_.current.a == 0.0;
+    const bool target_rest = d_.target.v == 0.0 && d_.target.a == 0.0;
+    const int dep = d_.current.v != 0.0 ? (d_.current.v > 0 ? 1 : -1)
+                                        : (d_.current.a > 0 ? 1 : (d_.current.a < 0 ? -1 : 0));
+    const int arr = d_.target.v != 0.0 ? (d_.target.v > 0 ? 1 : -1)
+                                       : (d_.target.a < 0 ? 1 : (d_.target.a > 0 ? -1 : 0));
+    double alpha_s = kInf, alpha_e = kInf;
+    int side_s = -1, side_e = -1;
+    for (int side = 0; side < 2; ++side) {
+      const double m = smallest(S[side], nS[side]);
+      if (m < alpha_s) alpha_s = m, side_s = side;
+      const double me = smallest(E[side], nE[side]);
+      if (me < alpha_e) alpha_e = me, side_e = side;
+    }
+    const bool free_start = start_rest || (dep > 0 && !std::isfinite(l.p_max)) ||
+                            (dep < 0 && !std::isfinite(l.p_min));
+    const bool free_target = target_rest || (arr > 0 && !std::isfinite(l.p_min)) ||
+                             (arr < 0 && !std::isfinite(l.p_max));
+    const bool via_rest_s = free_start || rho(alpha_s, j) < W;
+    const bool via_rest_e = free_target || rho(alpha_e, j) < W;
+    if (via_rest_s && via_rest_e) {
+      constexpr int kCap = 20;
+      State xs[kCap];
+      int k = 0;
+      bool ok = true;
+      // From the start to rest.
+      if (start_rest) {
+        // x0 is at rest already.
+      } else if (free_start && (side_s < 0 || !(rho(alpha_s, j) < W))) {
+        bool done = false;
+        for (int i = 0; i < 4 && !done; ++i) {
+          const State r = far_rest(d_.current, dep > 0, i);
+          done = piece_inside(d_.current, r, t);
+          if (done) xs[k++] = r;
+        }
+        ok = done;
+      } else {
+        const bool upper = side_s == 0;
+        const State s = touch_state(upper, smallest_point(S[side_s], nS[side_s]));
+        xs[k++] = s;
+        if (s.a != 0.0) ok = ladder(s, upper, true, xs, k, kCap);
+      }
+      // From rest to the target (built backwards).
+      State tail[kCap];
+      int kt = 0;
+      if (ok && !target_rest) {
+        if (free_target && (side_e < 0 || !(rho(alpha_e, j) < W))) {
+          bool done = false;
+          for (int i = 0; i < 4 && !done; ++i) {
+            const State r = far_rest(reversed(d_.target), arr < 0, i);
+            done = piece_inside(r, d_.target, t);
+            if (done) tail[kt++] = r;
+          }
+          ok = done;
+        } else {
+          const bool upper = side_e == 0;
+          const State e = touch_state(upper, smallest_point(E[side_e], nE[side_e]));
+          if (e.a != 0.0) ok = ladder(e, upper, false, tail, kt, kCap - 1);
+          if (ok) tail[kt++] = e;
+        }
+      }
+      if (ok && k + kt <= kCap) {
+        for (int i = 0; i < kt; ++i) {
+          // Two equal rest states in a row (the same limit): one of them.
+          if (k > 0 && tail[i].p == xs[k - 1].p && tail[i].v == 0.0 && tail[i].a == 0.0 &&
+              xs[k - 1].a == 0.0) {
+            continue;
+          }
+          xs[k++] = tail[i];
+        }
+        chain(xs, k, best);
+        if (best.found()) return Decision::Feasible;
+      }
+      return Decision::Undecided;
+    }
+    // Neither (0), (1) nor (2): infeasible, unless the proof does not cover the problem.
+    if (forced_turn(d_.current) || forced_turn(d_.target)) return Decision::Undecided;
+    // The limit named: the one a first (or last) turn passes, or the one it cannot turn at.
+    if (!via_rest_s) {
+      limit = side_s < 0 ? (dep >= 0 ? 1 : -1) : (side_s == 0 ? -1 : 1);
+    } else {
+      limit = side_e < 0 ? (arr <= 0 ? 1 : -1) : (side_e == 0 ? -1 : 1);
+    }
+    return Decision::Infeasible;
   }
 
   // A motion of exactly duration T inside, given the DOF's shortest (min, of duration
@@ -786,6 +1204,13 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
     double t_plain;
     if (changed && fastest(d, d.current, d.target, plain, t_plain)) search.offer(plain, best);
     search.minimum(best, profile_range(profiles[k], T0));
+    if (!best.found()) {
+      int decided_limit = 0;
+      const Search::Decision decision = search.decide(best, decided_limit);
+      if (decision == Search::Decision::Infeasible) {
+        return position_error(d, dof, decided_limit, true, error);
+      }
+    }
     if (!best.found()) {
       const Range r = profile_range(profiles[k], T0);
       return position_error(d, dof, r.hi > d.limits.p_max ? 1 : -1, false, error);
