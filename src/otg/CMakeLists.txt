@@ -1,12 +1,14 @@
 add_library(steady_otg
   brake.cpp
   calculator.cpp
+  extremal_profiles.cpp
   feasible_durations.cpp
   first_order.cpp
   lower_order.cpp
   polynomial.cpp
   position_limits.cpp
-  position_solver.cpp
+  position_step1.cpp
+  position_step2.cpp
   problem.cpp
   profile.cpp
   queries.cpp

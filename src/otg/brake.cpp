@@ -3,15 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tolerances.hpp"
+
 namespace steady::otg::detail {
 
 namespace {
 
 double tol_v(const State& s, const BrakeBounds& b) noexcept {
-  return 1e-12 * std::max({b.v_floor, std::abs(s.v), std::abs(b.v_hi), std::abs(b.v_lo)});
+  return kBrakeInside * std::max({b.v_floor, std::abs(s.v), std::abs(b.v_hi), std::abs(b.v_lo)});
 }
 
-constexpr double kTolA = 1e-12;  // normalized units: |a| bounds are of order 1
+constexpr double kTolA = kBrakeInside;  // normalized units: |a| bounds are of order 1
 
 // Roots of c0 + c1 t + c2 t^2 in (0, t_max], appended to out.
 void quadratic_roots(double c0, double c1, double c2, double t_max, double* out, int& n) noexcept {
@@ -60,7 +62,7 @@ double first_inside(const State& s, double j, double t_max, const BrakeBounds& b
   // later, before any later candidate counts: else a band narrower than a^2 / 2j, missed so
   // at its near edge, would be crossed to its far edge, where only one motion stays inside.
   auto nudged = [&](double c) {
-    for (const double nudge : {1e-15, 1e-14, 1e-13}) {
+    for (const double nudge : kBrakeRootNudges) {
       const double t = c * (1.0 + nudge);
       if (t <= t_max && inside_limits(integrate(s, j, t), b)) return t;
     }

@@ -8,6 +8,7 @@
 #include "lower_order.hpp"
 #include "position_limits.hpp"
 #include "position_solver.hpp"
+#include "tolerances.hpp"
 #include "velocity_solver.hpp"
 
 namespace steady::otg {
@@ -82,9 +83,8 @@ struct SolverBounds {
 inline SolverBounds solver_bounds(const Normalized& n, const State& s) noexcept {
   const detail::BrakeBounds& b = n.bounds;
   SolverBounds w{b.v_hi, b.v_lo, b.a_hi, b.a_lo};
-  constexpr double kTolA = 1e-12;  // the brake's, in these units
-  if (s.a > w.a_hi && s.a <= w.a_hi + kTolA) w.a_hi = s.a;
-  if (s.a < w.a_lo && s.a >= w.a_lo - kTolA) w.a_lo = s.a;
+  if (s.a > w.a_hi && s.a <= w.a_hi + detail::kBrakeInside) w.a_hi = s.a;
+  if (s.a < w.a_lo && s.a >= w.a_lo - detail::kBrakeInside) w.a_lo = s.a;
   if (!n.position) return w;
   // The velocity reached when a is brought to zero at full jerk (kJ = 1 here), and the
   // velocity the target is arrived at from (vf + af |af| / 2), as validate() accepts it.
@@ -93,10 +93,10 @@ inline SolverBounds solver_bounds(const Normalized& n, const State& s) noexcept 
   const double need = n.vf + 0.5 * n.af * std::abs(n.af);
   if (!(up > w.v_hi || down < w.v_lo || need > w.v_hi || need < w.v_lo)) return w;
   const double scale = std::max({b.v_floor, std::abs(b.v_hi), std::abs(b.v_lo)});
-  const double tol_v = 1e-12 * std::max(scale, std::abs(s.v));
+  const double tol_v = detail::kBrakeInside * std::max(scale, std::abs(s.v));
   if (up > w.v_hi && up <= w.v_hi + tol_v) w.v_hi = up;
   if (down < w.v_lo && down >= w.v_lo - tol_v) w.v_lo = down;
-  const double tol_f = 1e-11 * std::max(scale, std::abs(n.vf));
+  const double tol_f = detail::kTargetArrivalWidening * std::max(scale, std::abs(n.vf));
   if (n.af < 0.0 && need > w.v_hi && need <= w.v_hi + tol_f) w.v_hi = need;
   if (n.af > 0.0 && need < w.v_lo && need >= w.v_lo - tol_f) w.v_lo = need;
   return w;
@@ -116,7 +116,7 @@ detail::PositionCase position_case(const Normalized& n, const Brake& b) noexcept
           w.a_lo,
           1.0 / n.p_unit,
           1.0 / n.v_unit,
-          1e-6 / n.t_unit,
+          detail::kOneMicrosecond / n.t_unit,
           1.0 / n.a_unit};
 }
 
@@ -146,12 +146,13 @@ detail::VelocityCase velocity_case(const Normalized& n, const State& s) noexcept
 bool near_enough(const Normalized& n, double v_bound, double sign) noexcept {
   const detail::BrakeBounds& b = n.bounds;
   const double v0 = sign * n.start.v, a0 = sign * n.start.a, v_hi = sign * v_bound;
-  const double w = 1e-6 * std::max({b.v_floor, std::abs(b.v_hi), std::abs(b.v_lo), std::abs(v0)});
+  const double w = detail::kBrakeSkipMargin *
+                   std::max({b.v_floor, std::abs(b.v_hi), std::abs(b.v_lo), std::abs(v0)});
   const double room = v_hi - v0 + w;  // j = 1: v0 + a0 t - t^2 / 2 = v_hi + w
   const double d = a0 * a0 - 2.0 * room;
   if (!(room > 0.0 && d > 0.0)) return true;
   const double t1 = 2.0 * room / (a0 + std::sqrt(d));
-  return std::abs(n.dp) <= (1.0 + 1e-6) * std::max(b.v_hi, -b.v_lo) * t1;
+  return std::abs(n.dp) <= (1.0 + detail::kBrakeSkipMargin) * std::max(b.v_hi, -b.v_lo) * t1;
 }
 
 bool brake_may_be_skipped(const Normalized& n, const Brake& brake) noexcept {
@@ -162,7 +163,7 @@ bool brake_may_be_skipped(const Normalized& n, const Brake& brake) noexcept {
     return false;
   }
   const double p0 = s.v + 0.5 * s.a * std::abs(s.a), pf = n.vf + 0.5 * n.af * std::abs(n.af);
-  const double margin = 1e-6 * std::max({1.0, std::abs(p0), std::abs(pf)});
+  const double margin = detail::kBrakeSkipMargin * std::max({1.0, std::abs(p0), std::abs(pf)});
   if (s.a > 0.0 && p0 > b.v_hi) return pf >= p0 - margin && near_enough(n, b.v_hi, 1.0);
   if (s.a < 0.0 && p0 < b.v_lo) return pf <= p0 + margin && near_enough(n, b.v_lo, -1.0);
   return true;
@@ -404,14 +405,15 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcep
   State x = profile.start();
   for (std::size_t i = 0; i < profile.size(); ++i) {
     const Segment s = profile[i];
-    if (s.jerk == 0.0 && x.a != 0.0 && std::abs(x.a) <= 1e-13 * a_scale) {
+    if (s.jerk == 0.0 && x.a != 0.0 && std::abs(x.a) <= detail::kCruiseResidue * a_scale) {
       // The head changes the velocity by r head / 2, which the rest of the cruise (T) turns
       // into r head T / 2 of position: the head is kept short enough for 1e-12 m of that
       // (the precision is relative to magnitudes floored at 1 m) and to a millionth of the
       // cruise, but long enough for a jerk below 1e-9 j_max (a power of two either way).
       const double r = std::abs(x.a);
-      const double bound = std::min(std::ldexp(s.duration, -20), 2e-12 / (r * s.duration));
-      const double shortest = r / (1e-9 * j_max);
+      const double bound =
+          std::min(std::ldexp(s.duration, -20), detail::kCruiseHeadShift / (r * s.duration));
+      const double shortest = r / (detail::kCorrectionJerk * j_max);
       const double head = std::ldexp(1.0, std::max(std::ilogb(bound), std::ilogb(shortest) + 1));
       const Segment fix{head, -x.a / head};
       if (head < s.duration && profile.split(i, fix, {s.duration - head, 0.0})) {
@@ -452,10 +454,10 @@ State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max)
   const double T_h = profile[hold].duration;
   const double error = end.v - vf;
   const double da = -error / T_h;
-  if (error == 0.0 || !(std::abs(da) <= 1e-12 * a_scale) || T_h < 1.0) return end;
+  if (error == 0.0 || !(std::abs(da) <= detail::kCorrectionSize * a_scale) || T_h < 1.0) return end;
   const double head = std::ldexp(1.0, std::ilogb(T_h) - 20);
   const Segment fix{head, da / head};
-  if (!(std::abs(fix.jerk) <= 1e-9 * j_max)) return end;
+  if (!(std::abs(fix.jerk) <= detail::kCorrectionJerk * j_max)) return end;
   Profile corrected = profile;
   if (!corrected.split(hold, fix, {T_h - head, 0.0})) return end;
   const State corrected_end = corrected.final_state();
@@ -479,7 +481,8 @@ State make_position_exact(Profile& profile, const State& end, double p_target, d
                           double a_scale, double j_max) noexcept {
   const double error = end.p - p_target;
   // Far inside the precision promised (1e-8): nothing to correct.
-  if (!(std::abs(error) > 1e-12 * std::max({1.0, std::abs(p_target), std::abs(end.p)}))) {
+  if (!(std::abs(error) >
+        detail::kCorrectionSize * std::max({1.0, std::abs(p_target), std::abs(end.p)}))) {
     return end;
   }
   const std::size_t hold = longest_hold(profile, true);
@@ -491,8 +494,9 @@ State make_position_exact(Profile& profile, const State& end, double p_target, d
   rest -= tau;
   const double dv = -error / rest;
   const double jc = dv / (tau * tau);
-  if (!(std::abs(dv) <= 1e-12 * v_scale) || !(std::abs(jc * tau) <= 1e-12 * a_scale) ||
-      !(std::abs(jc) <= 1e-9 * j_max)) {
+  if (!(std::abs(dv) <= detail::kCorrectionSize * v_scale) ||
+      !(std::abs(jc * tau) <= detail::kCorrectionSize * a_scale) ||
+      !(std::abs(jc) <= detail::kCorrectionJerk * j_max)) {
     return end;
   }
   Profile corrected = profile;
@@ -536,12 +540,15 @@ State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcep
 }
 
 // The profile ends at the target within the precision promised (the solver may accept a
-// unique velocity change a little off: position_solver.cpp).
+// unique velocity change a little off: position_step1.cpp).
 bool reaches_target(const DofProblem& d, const State& e) noexcept {
   const double scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
-  return (d.interface == Interface::Velocity || std::abs(e.p - d.target.p) <= 1e-8 * scale) &&
-         std::abs(e.v - d.target.v) <= 1e-8 * std::max(1.0, std::abs(d.target.v)) &&
-         std::abs(e.a - d.target.a) <= 1e-9 * std::max(1.0, std::abs(d.target.a));
+  return (d.interface == Interface::Velocity ||
+          std::abs(e.p - d.target.p) <= detail::kPromisedPrecision * scale) &&
+         std::abs(e.v - d.target.v) <=
+             detail::kPromisedPrecision * std::max(1.0, std::abs(d.target.v)) &&
+         std::abs(e.a - d.target.a) <=
+             detail::kPromisedAccelerationPrecision * std::max(1.0, std::abs(d.target.a));
 }
 
 // found: step 1's profile of the minimum, when T is exactly that minimum.
@@ -624,10 +631,11 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
 // at rest may be arrived at as early as the tolerance allows (the hold keeps it exactly).
 double early_allowance(const DofProblem& d) noexcept {
   const double af = std::abs(d.target.a), vf = std::abs(d.target.v);
-  const double prec_v = 1e-9 * std::max(1.0, vf);
+  const double prec_v = detail::kEarlyArrivalPrecision * std::max(1.0, vf);
   double dt = af > 0.0 ? prec_v / af : HUGE_VAL;
   if (d.interface == Interface::Position) {
-    const double prec_p = 1e-9 * std::max({1.0, std::abs(d.target.p), std::abs(d.current.p)});
+    const double prec_p = detail::kEarlyArrivalPrecision *
+                          std::max({1.0, std::abs(d.target.p), std::abs(d.current.p)});
     if (vf > 0.0) dt = std::min(dt, prec_p / vf);
     if (af > 0.0) dt = std::min(dt, std::sqrt(2.0 * prec_p / af));
   }
@@ -636,7 +644,7 @@ double early_allowance(const DofProblem& d) noexcept {
 
 Result step2_early(const DofProblem& d, int k, double T, CalculationScratch& set,
                    Profile& profile) noexcept {
-  const double tol = 2e-7 * std::max(1.0, T);
+  const double tol = detail::kSynchronizationWindow * std::max(1.0, T);
   for (std::size_t i = set.size(); i-- > 0;) {
     const double end = set[i].hi;
     if (!(end < T) || T - end > tol || T - end > early_allowance(d)) continue;
@@ -661,7 +669,7 @@ bool collinear_ratio(const DofProblem& ref, const DofProblem& d, double& ratio) 
                        d.target.v, d.target.a};
   // A position difference carries the rounding of the positions themselves (cancellation
   // when they are far from zero); the other components are exact inputs.
-  constexpr double kEps = 2.2e-16;
+  constexpr double kEps = detail::kCollinearUlp;
   const double err_r =
       position ? 4.0 * kEps * (std::abs(ref.target.p) + std::abs(ref.current.p)) : 0.0;
   const double err_x = position ? 4.0 * kEps * (std::abs(d.target.p) + std::abs(d.current.p)) : 0.0;
@@ -669,8 +677,8 @@ bool collinear_ratio(const DofProblem& ref, const DofProblem& d, double& ratio) 
   int best = -1;
   double best_quality = 0.0, scale_x = 0.0;
   for (int i = 0; i < 5; ++i) {
-    const double quality =
-        std::abs(r[i]) / (i == 0 ? std::abs(r[i]) * 1e-16 + err_r : std::abs(r[i]) * 1e-16);
+    const double quality = std::abs(r[i]) / (i == 0 ? std::abs(r[i]) * detail::kExactInput + err_r
+                                                    : std::abs(r[i]) * detail::kExactInput);
     if (r[i] != 0.0 && (best < 0 || quality > best_quality ||
                         (quality == best_quality && std::abs(r[i]) > std::abs(r[best])))) {
       best = i;
@@ -681,8 +689,8 @@ bool collinear_ratio(const DofProblem& ref, const DofProblem& d, double& ratio) 
   if (best < 0) return false;
   ratio = x[best] / r[best];
   for (int i = 0; i < 5; ++i) {
-    const double tol =
-        1e-12 * std::max(scale_x, 1e-300) + (i == 0 ? err_x + std::abs(ratio) * err_r : 0.0);
+    const double tol = detail::kCollinear * std::max(scale_x, detail::kTiny) +
+                       (i == 0 ? err_x + std::abs(ratio) * err_r : 0.0);
     if (std::abs(x[i] - ratio * r[i]) > tol) return false;
   }
   return true;
@@ -692,20 +700,21 @@ bool collinear_ratio(const DofProblem& ref, const DofProblem& d, double& ratio) 
 bool scaled_profile(const Profile& ref, const DofProblem& d, double ratio, Profile& out) noexcept {
   const Limits& l = d.limits;
   const bool position = d.interface == Interface::Position;
-  const double tol_a = 1e-10 * std::max(l.a_max, -l.a_min);
+  const double tol_a = detail::kScaledLimits * std::max(l.a_max, -l.a_min);
   // Each velocity bound to its own precision (floored at 1 m/s), plus the rounding of the
   // terms velocities are summed from: the bounds, and a ramp's a t (of the order of a^2 / j
   // for the accelerations the motion reaches: the start's and the target's, or what the
   // velocity band lets it build up).
-  const double rounding = 1e-14 * std::max({l.v_max, -l.v_min, d.current.a * d.current.a / l.j_max,
-                                            d.target.a * d.target.a / l.j_max});
-  const double tol_v_hi = 1e-10 * std::max(1.0, l.v_max) + rounding;
-  const double tol_v_lo = 1e-10 * std::max(1.0, -l.v_min) + rounding;
+  const double rounding =
+      detail::kSumRounding * std::max({l.v_max, -l.v_min, d.current.a * d.current.a / l.j_max,
+                                       d.target.a * d.target.a / l.j_max});
+  const double tol_v_hi = detail::kScaledLimits * std::max(1.0, l.v_max) + rounding;
+  const double tol_v_lo = detail::kScaledLimits * std::max(1.0, -l.v_min) + rounding;
   out.reset(d.current);
   State x = d.current;
   for (const Segment& s : ref) {
     const double j = ratio * s.jerk;
-    if (std::abs(j) > l.j_max * (1.0 + 1e-12)) return false;
+    if (std::abs(j) > l.j_max * (1.0 + detail::kCollinear)) return false;
     const State y = integrate(x, j, s.duration);
     if (y.a > l.a_max + tol_a || y.a < l.a_min - tol_a) return false;
     if (position) {
@@ -840,9 +849,10 @@ Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& e
   }
   if (pr.has_steps()) e = pr.enter(pr.size(), e);
   const bool off =
-      (d.interface == Interface::Position && !(std::abs(e.p - d.target.p) <= 1e-6 * scale_p)) ||
-      !(std::abs(e.v - d.target.v) <= 1e-6 * scale_v) ||
-      !(std::abs(e.a - d.target.a) <= 1e-6 * std::max(1.0, std::abs(d.target.a)));
+      (d.interface == Interface::Position &&
+       !(std::abs(e.p - d.target.p) <= detail::kLastCheck * scale_p)) ||
+      !(std::abs(e.v - d.target.v) <= detail::kLastCheck * scale_v) ||
+      !(std::abs(e.a - d.target.a) <= detail::kLastCheck * std::max(1.0, std::abs(d.target.a)));
   if (!off) return Result::Working;
   set_error(error, Result::ErrorNumerical, k, e.p,
             "DOF %d: the planned motion ends at (%.17g, %.17g, %.17g), not at the target "
@@ -1135,7 +1145,7 @@ Result detail::calculate_unlimited(std::span<const DofProblem> problems,
     // No synchronized duration is shorter than the longest minimum (less the membership
     // tolerance of synchronized_duration): the set needs no gap before it.
     const double from = std::max(longest, lower);
-    const double t_from = from - 1e-6 * std::max(1.0, from);
+    const double t_from = from - detail::kResolveMargin * std::max(1.0, from);
     const int k = static_cast<int>(blocked);
     r = step1(problems[blocked], k, scratch[blocked], detail::SetMode::Deferred, error);
     if (!is_error(r)) r = resolve_step1(problems[blocked], k, scratch[blocked], t_from, error);
@@ -1183,9 +1193,10 @@ Result detail::profile_of_duration(const DofProblem& d, int k, double T, Profile
   ErrorInfo error;
   scratch.brake_note.known = false;
   if (is_error(step1(d, k, scratch, detail::SetMode::Full, error))) return Result::ErrorNumerical;
-  bool member = scratch.contains(T, 1e-9);
+  bool member = scratch.contains(T, detail::kSetMembership);
   for (std::size_t i = 0; i < scratch.size() && !member; ++i) {
-    member = scratch[i].hi < T && T - scratch[i].hi <= 2e-7 * std::max(1.0, T);
+    member =
+        scratch[i].hi < T && T - scratch[i].hi <= detail::kSynchronizationWindow * std::max(1.0, T);
   }
   if (!member) return Result::ErrorNumerical;
   const double t_k = std::max(T, scratch.minimum());

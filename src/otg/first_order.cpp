@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tolerances.hpp"
+
 namespace steady::otg::detail {
 
 namespace {
 
 // A duration short of the minimum that step 2 still plans (relative; the velocity is clamped).
-constexpr double kShortTol = 1e-9;
+constexpr double kShortTol = kLowerOrderShort;
 
 // T_min of the header; HUGE_VAL when the bound in dp's direction is zero.
 double minimum_time(const FirstOrderCase& c) noexcept {

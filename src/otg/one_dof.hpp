@@ -17,6 +17,7 @@
 
 #include "segments.hpp"
 #include "steady/otg/calculation_scratch.hpp"
+#include "tolerances.hpp"
 
 namespace steady::otg::detail {
 
@@ -38,7 +39,7 @@ inline int sorted_candidates(double* cand, int n) noexcept {
   std::sort(cand, cand + n);
   int m = 0;
   for (int i = 0; i < n; ++i) {
-    if (m > 0 && cand[i] - cand[m - 1] <= 1e-13 * std::max(1.0, cand[i])) continue;
+    if (m > 0 && cand[i] - cand[m - 1] <= kSameCandidate * std::max(1.0, cand[i])) continue;
     cand[m++] = cand[i];
   }
   return m;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tolerances.hpp"
+
 namespace steady::otg::detail {
 
 double Poly::operator()(double x) const noexcept {
@@ -221,8 +223,8 @@ double bracketed_root(const double* c, double a, double b, double fa, double fb)
       error = HUGE_VAL;
     }
     const double size = std::abs(next);
-    if (error <= 1e-17 * size || std::abs(next - x) <= 1e-15 * size ||
-        b - a <= 1e-15 * std::max(std::abs(a), std::abs(b))) {
+    if (error <= kRootResidual * size || std::abs(next - x) <= kRootStep * size ||
+        b - a <= kRootStep * std::max(std::abs(a), std::abs(b))) {
       return next;
     }
     x = next;
@@ -233,7 +235,7 @@ double bracketed_root(const double* c, double a, double b, double fa, double fb)
 // Appends x to the ascending roots[0 .. count) unless it repeats the last one (relative
 // 1e-14) or the capacity Poly::kMaxDegree is reached.
 inline void append_root(double x, double* roots, int& count) noexcept {
-  if (count > 0 && std::abs(x - roots[count - 1]) <= 1e-14 * std::max(1.0, std::abs(x))) return;
+  if (count > 0 && std::abs(x - roots[count - 1]) <= kSameRoot * std::max(1.0, std::abs(x))) return;
   if (count < Poly::kMaxDegree) roots[count++] = x;
 }
 
@@ -281,7 +283,7 @@ int certain_variations(const double* c, double lo, double hi, double eps) noexce
 #pragma GCC unroll 8
     for (int k = 0; k <= N; ++k) {
       const double x = q[k] + shift * binomial;
-      if (!(std::abs(x) > 1e-13 * (qm[k] + eps * binomial))) return -1;
+      if (!(std::abs(x) > kDescartesMargin * (qm[k] + eps * binomial))) return -1;
       if (k > 0 && (x < 0.0) != (previous < 0.0)) ++counts[side];
       previous = x;
       binomial = binomial * (N - k) / (k + 1);
@@ -303,7 +305,8 @@ int curvature_sign(const double* c, double lo, double hi) noexcept {
   auto sign_at = [&](double x) {
     const double v = (q2 * x + q1) * x + q0;
     const double margin =
-        1e-10 * ((std::abs(q2) * std::abs(x) + std::abs(q1)) * std::abs(x) + std::abs(q0));
+        kCurvatureMargin *
+        ((std::abs(q2) * std::abs(x) + std::abs(q1)) * std::abs(x) + std::abs(q0));
     return v > margin ? 1 : v < -margin ? -1 : 0;
   };
   const int s = sign_at(lo);
@@ -331,7 +334,7 @@ int roots_of(const double* c, double lo, double hi, double* roots) noexcept {
     if (disc < 0.0) {
       // A double root pushed below zero by rounding still counts.
       const double x = -b / (2.0 * a);
-      if (-disc <= 1e-12 * b * b && x >= lo && x <= hi) {
+      if (-disc <= kTouchesZero * b * b && x >= lo && x <= hi) {
         roots[0] = x;
         return 1;
       }
@@ -348,7 +351,7 @@ int roots_of(const double* c, double lo, double hi, double* roots) noexcept {
     // Most intervals hold no root or one: Descartes' rule tells them apart cheaply. The
     // shift is what counts as touching zero below (double roots).
     if (lo < hi) {
-      const double eps = 1e-12 * magnitude<N>(c, std::max(std::abs(lo), std::abs(hi)));
+      const double eps = kTouchesZero * magnitude<N>(c, std::max(std::abs(lo), std::abs(hi)));
       const double f_lo = value<N>(c, lo), f_hi = value<N>(c, hi);
       if constexpr (N <= 4) {
         // Cheaper still, when p is convex or concave on [lo, hi] and beyond eps at both ends:
@@ -396,7 +399,8 @@ int roots_of(const double* c, double lo, double hi, double* roots) noexcept {
         append_root(bracketed_root<N>(c, xa, xb, fa, fb), roots, count);
       }
       // A critical point that touches zero within rounding is a double root.
-      if (i < nc && std::abs(fb) <= 1e-12 * magnitude<N>(c, xb)) append_root(xb, roots, count);
+      if (i < nc && std::abs(fb) <= kTouchesZero * magnitude<N>(c, xb))
+        append_root(xb, roots, count);
       xa = xb;
       fa = fb;
     }

@@ -1,7 +1,7 @@
 #pragma once
 // Small dense polynomials with fixed capacity and all real roots on an interval.
 // Used by the position solver: every profile family with no cruise reduces to one
-// polynomial equation in one parameter (see position_solver.cpp).
+// polynomial equation in one parameter (see position_step1.cpp).
 
 #include <array>
 #include <cstddef>

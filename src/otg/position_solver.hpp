@@ -1,5 +1,12 @@
 #pragma once
-// Internal: the position interface for one DOF. Reaches (pf, vf, af) from (p0, v0, a0)
+// Internal: the position interface for one DOF, as the calculator calls it. The code is in
+// three files named for what they do: extremal_profiles.cpp (the upper and lower extremal of a
+// duration, with the tolerances both steps judge a profile by: extremal_profiles.hpp),
+// position_step1.cpp (step 1: the family roots, the unique velocity changes and the feasible
+// durations with their blocked intervals) and position_step2.cpp (step 2: the profile of one
+// duration).
+//
+// The position interface reaches (pf, vf, af) from (p0, v0, a0)
 // with v in [v_lo, v_hi], a in [a_lo, a_hi], |jerk| <= j = kJ, starting inside the limits
 // (the brake pre-profile, brake.hpp, gets it there first).
 //

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "lower_order.hpp"
+#include "tolerances.hpp"
 
 namespace steady::otg {
 
@@ -33,7 +34,7 @@ bool arrival_reachable(const DofProblem& d, double& needed) noexcept {
   const Limits& l = d.limits;
   const double peak = d.target.v + d.target.a * d.target.a / (2.0 * l.j_max);
   const double low = d.target.v - d.target.a * d.target.a / (2.0 * l.j_max);
-  const double tol = 1e-12 * std::fmax(1.0, std::fabs(d.target.v));
+  const double tol = detail::kTargetArrivalRounding * std::fmax(1.0, std::fabs(d.target.v));
   needed = d.target.a < 0.0 ? peak : low;
   return !((d.target.a < 0.0 && peak > l.v_max + tol) || (d.target.a > 0.0 && low < l.v_min - tol));
 }
@@ -43,9 +44,14 @@ bool arrival_reachable(const DofProblem& d, double& needed) noexcept {
 // then; otherwise it looks at each value in turn.
 bool plainly_valid(const DofProblem& d) noexcept {
   const Limits& l = d.limits;
-  auto in_range = [](double m) { return m >= 1e-12 && m <= 1e12; };
+  auto in_range = [](double m) {
+    return m >= detail::kSmallestLimit && m <= detail::kLargestLimit;
+  };
   const State& c = d.current;
-  if (!(std::fabs(c.p) <= 1e15 && std::fabs(c.v) <= 1e15 && std::fabs(c.a) <= 1e15)) return false;
+  if (!(std::fabs(c.p) <= detail::kLargestState && std::fabs(c.v) <= detail::kLargestState &&
+        std::fabs(c.a) <= detail::kLargestState)) {
+    return false;
+  }
   if (!in_range(l.a_max) || !in_range(-l.a_min) || !in_range(l.j_max)) return false;
   if (!(d.target.a <= l.a_max && d.target.a >= l.a_min)) return false;
   if (!(l.p_min == -HUGE_VAL && l.p_max == HUGE_VAL)) return false;  // validate() looks at them
@@ -116,7 +122,7 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
                           {"max jerk", l.j_max}};
   for (const Named& n : ranged) {
     const double m = std::fabs(n.value);
-    if (m != 0.0 && m != HUGE_VAL && (m < 1e-12 || m > 1e12)) {
+    if (m != 0.0 && m != HUGE_VAL && (m < detail::kSmallestLimit || m > detail::kLargestLimit)) {
       set_error(error, Result::ErrorOutOfRange, dof, n.value,
                 "DOF %d: %s %g outside the supported magnitudes [1e-12, 1e12]", dof, n.name,
                 n.value);
@@ -124,7 +130,7 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
     }
   }
   for (const Named& n : state) {
-    if (std::fabs(n.value) > 1e15) {
+    if (std::fabs(n.value) > detail::kLargestState) {
       set_error(error, Result::ErrorOutOfRange, dof, n.value,
                 "DOF %d: %s %g beyond the supported magnitude 1e15", dof, n.name, n.value);
       return Result::ErrorOutOfRange;
@@ -162,8 +168,8 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
     return Result::ErrorPositionLimits;
   }
   // Rounding of a position fed back from a trajectory that touches a limit is allowed.
-  const double p_tol =
-      1e-9 * std::fmax(1.0, std::fmax(std::fabs(d.current.p), std::fabs(d.target.p)));
+  const double p_tol = detail::kPositionLimitRounding *
+                       std::fmax(1.0, std::fmax(std::fabs(d.current.p), std::fabs(d.target.p)));
   if (d.current.p < l.p_min - p_tol || d.current.p > l.p_max + p_tol) {
     const bool low = d.current.p < l.p_min;
     set_error(error, Result::ErrorPositionLimits, dof, d.current.p,

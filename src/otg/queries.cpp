@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tolerances.hpp"
+
 namespace steady::otg {
 
 namespace {
@@ -67,7 +69,7 @@ double jerk_at(const Profile& profile, double t) noexcept {
 
 std::optional<double> first_time_at_position(const Profile& profile, double position,
                                              double horizon) noexcept {
-  const double band = 1e-12 * std::max(1.0, std::abs(position));
+  const double band = detail::kPositionReached * std::max(1.0, std::abs(position));
   std::optional<double> found;
   for_each_piece(profile, horizon, [&](const State& s, double j, double t0, double d) {
     double cuts[4] = {0.0, 0.0, 0.0, 0.0};

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tolerances.hpp"
+
 namespace steady::otg::detail {
 
 namespace {
@@ -11,9 +13,9 @@ namespace {
 // term); durations that meet (the intersection of the two envelope sets); a duration short of
 // the shortest that step 2 still plans (the synchronization's membership tolerance is far
 // larger: it clamps the cruise), and a velocity reached.
-constexpr double kAreaTol = 1e-13;
-constexpr double kMeetTol = 1e-12;
-constexpr double kShortTol = 1e-9;
+constexpr double kAreaTol = kAreaRounding;
+constexpr double kMeetTol = kDurationsMeet;
+constexpr double kShortTol = kLowerOrderShort;
 
 // At most two intervals of durations, sorted.
 struct Intervals {
@@ -84,7 +86,7 @@ bool second_order_feasible(const SecondOrderCase& c, FeasibleDurations& out) noe
   // Areas of order v^2 / a; their rounding is a few ulps of the largest term.
   const double v_scale = std::max({std::abs(c.v0), std::abs(c.vf), c.v_max, -c.v_min});
   const double tol_p =
-      kAreaTol * std::max({std::abs(c.dp), v_scale * v_scale * std::max(iA, iB), 1e-300});
+      kAreaTol * std::max({std::abs(c.dp), v_scale * v_scale * std::max(iA, iB), kTiny});
   const Intervals hi = upper_set(c.v0, c.vf, c.dp, c.v_max, iA, iB, T_v, tol_p);
   const Intervals lo = upper_set(-c.v0, -c.vf, -c.dp, -c.v_min, iB, iA, T_v, tol_p);
   // The intersection, in order; an overlap short of a rounding counts (a target exactly on

@@ -9,6 +9,7 @@
 
 #include "steady/otg/profile.hpp"
 #include "steady/otg/state.hpp"
+#include "tolerances.hpp"
 
 namespace steady::otg::detail {
 
@@ -39,7 +40,7 @@ struct Segments {
 /// cruise: it is integrated with a = 0 exactly, as the calculator makes it exact in the
 /// output (calculator.cpp, make_cruises_exact). Normalized units: |a| bounds are 1.
 inline State advance(State x, const Segment& sg) noexcept {
-  if (sg.jerk == 0.0 && std::abs(x.a) <= 1e-13) x.a = 0.0;
+  if (sg.jerk == 0.0 && std::abs(x.a) <= kZeroAcceleration) x.a = 0.0;
   return integrate(x, sg.jerk, sg.duration);
 }
 

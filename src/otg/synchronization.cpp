@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tolerances.hpp"
+
 namespace steady::otg {
 
 bool is_synchronized(Synchronization s, const DofProblem& problem) noexcept {
@@ -35,7 +37,8 @@ Result validate(const SynchronizationOptions& options, std::size_t dofs,
     return Result::ErrorNegativeLimit;
   }
   const double c = options.cycle_time;
-  if (options.discretization == DurationDiscretization::Discrete && !(c > 0.0 && c < 1e300)) {
+  if (options.discretization == DurationDiscretization::Discrete &&
+      !(c > 0.0 && c < detail::kUnbounded)) {
     set_error(error, Result::ErrorInvalidCycleTime, -1, c,
               "cycle time %.17g s must be positive and finite for discrete durations", c);
     return Result::ErrorInvalidCycleTime;
@@ -68,11 +71,11 @@ namespace detail {
 // multiple may thus lie up to 1e-12 relative below t, inside the solvers' tolerances.
 double multiple_at_or_above(double t, double cycle) noexcept {
   const double q = t / cycle;
-  return std::ceil(q - 1e-12 * std::max(1.0, q)) * cycle;
+  return std::ceil(q - kCycleQuotientRounding * std::max(1.0, q)) * cycle;
 }
 
 bool contains_from_start(const CalculationScratch& set, double t) noexcept {
-  const double tol_lo = 1e-11 * std::max(1.0, t);
+  const double tol_lo = kMultipleStartTolerance * std::max(1.0, t);
   const double tol_hi = std::min(kSynchronizationTolerance * std::max(1.0, t), set.early);
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (t >= set[i].lo - tol_lo && t <= set[i].hi + tol_hi) return true;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "tolerances.hpp"
+
 namespace steady::otg::detail {
 
 const char* zero_limit_name(const DofProblem& d) noexcept {
@@ -19,8 +21,8 @@ namespace {
 
 // Tolerances, relative: two velocities (or accelerations) that are the same, and the position
 // the motion passes against the target's (far below the final check's 1e-8).
-constexpr double kSameTol = 1e-12;
-constexpr double kPositionTol = 1e-10;
+constexpr double kSameTol = kZeroLimitsSame;
+constexpr double kPositionTol = kZeroLimitsPosition;
 
 // The held acceleration.
 double held_acceleration(const DofProblem& d) noexcept {

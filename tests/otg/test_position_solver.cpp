@@ -234,7 +234,7 @@ TEST(PositionSolver, VelocityLimitAtTheMotionsOwnPeak) {
   // A motion planned without a velocity limit peaks at v_p. With v_max at v_p or a little
   // above, the same duration is the minimum; a little below, a cruise at v_max takes a
   // little longer, continuously. The families' parameter ranges are cut where their peak
-  // passes v_max (position_solver.cpp, velocity_range): a cut one rounding too tight would
+  // passes v_max (position_step1.cpp, velocity_range): a cut one rounding too tight would
   // lose the root here and jump to a longer profile or fail.
   std::mt19937_64 rng(20261218);
   std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.3, 3.0);

@@ -1,152 +1,50 @@
-#include "position_solver.hpp"
+// Step 1 of the position interface: the feasible durations of one DOF. Their boundaries are
+// the roots of upper(T) = dp and lower(T) = dp, solved per profile family (the cruise family
+// and the four without a cruise), and the durations of the unique velocity changes that end
+// at dp; the blocked intervals between them are found by testing the extremals in each gap
+// (one_dof.hpp, build_feasible_set).
+
+#include "position_step1.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <new>
-#include <type_traits>
 
-#include "one_dof.hpp"
+#include "extremal_profiles.hpp"
 #include "polynomial.hpp"
-#include "velocity_solver.hpp"
 
 namespace steady::otg::detail {
 
-namespace {
+// The smallest boundary candidate step 1 has found and its profile. Exact: it reaches dp
+// within p_tolerance, the precision step 2 gives a profile of that duration; only such a
+// profile is handed on to step 2 (CalculationScratch::minimum_profile).
+struct Smallest {
+  double t{HUGE_VAL};
+  Segments s;
+  bool exact{false};
 
-PositionCase mirrored(const PositionCase& c) noexcept {
-  return {-c.v0,   -c.a0,   -c.dp,     -c.vf,     -c.af,     -c.v_lo,  -c.v_hi,
-          -c.a_lo, -c.a_hi, c.p_floor, c.v_floor, c.t_floor, c.a_floor};
-}
-
-// Tolerances relative to the magnitudes the motion of duration T passes through, floored
-// at one SI unit (what the precision requirement is relative to). The position tolerance
-// comes from the profile itself (p_tolerance).
-struct Tolerances {
-  double t, v_lo, v_hi, v_final, a;
+  // negate: the profile was found for the mirrored case.
+  void offer(double T, const Segments& profile, bool is_exact, bool negate) noexcept {
+    if (!(T < t || (T == t && is_exact && !exact))) return;
+    t = T;
+    exact = is_exact;
+    s = profile;
+    if (negate) {
+      for (int i = 0; i < s.n; ++i) s.s[i].jerk = -s.s[i].jerk;
+    }
+  }
 };
 
-Tolerances tolerances(const PositionCase& c, double T) noexcept {
-  // Each velocity bound to 1e-11 of itself, floored at one SI unit, plus:
-  //  * the rounding of the terms a velocity is summed from: the other bound, and a ramp's
-  //    own a t and j t^2 / 2, which cancel where a passes zero and leave velocities far
-  //    smaller than themselves; they are of the order of a^2 / 2j for the accelerations the
-  //    motion reaches, the start's and the target's or what the velocity band lets it
-  //    build up (the bounds' term covers that);
-  //  * for a start outside the band (a brake's end, heading into it), 1e-11 of how far
-  //    outside: the profile's durations carry that relative precision, and the velocity
-  //    change back into the band multiplies it.
-  const double v_lo = std::abs(c.v_lo), v_hi = std::abs(c.v_hi);
-  const double outside = std::max({0.0, c.v0 - c.v_hi, c.v_lo - c.v0});
-  const double rounding =
-      1e-14 * std::max({v_lo, v_hi, std::abs(c.v0), c.a0 * c.a0 / kJ, c.af * c.af / kJ}) +
-      1e-11 * outside;
-  const double v_mot = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
-  // Durations a little below zero are clamped: a target on a single arc of the start's
-  // motion (common when re-planning near the end) is a double root of its family, found to
-  // about the square root of the rounding; the end-state checks still guard the result.
-  return {1e-8 * std::max(T, c.t_floor), 1e-11 * std::max(c.v_floor, v_lo) + rounding,
-          1e-11 * std::max(c.v_floor, v_hi) + rounding, 1e-9 * v_mot, 1e-11};
-}
+// What step 1 learns from the velocity changes alone.
+struct Changes {
+  double t[16];  // durations of the unique changes that reach dp
+  int n{0};
+  double fastest{0.0};          // the fastest change's duration
+  double p_fastest{HUGE_VAL};   // and the position it reaches (HUGE_VAL: none found)
+  bool one_interval{false};     // no blocked velocity interval: every T >= fastest changes v
+  Smallest* smallest{nullptr};  // offered the durations in t
+};
 
-// Reaching dp within this, for a profile passing through positions up to p_scale.
-double p_tolerance(const PositionCase& c, double p_scale) noexcept {
-  return 1e-10 * std::max({c.p_floor, std::abs(c.dp), p_scale});
-}
-
-// A root of a family's equation is accepted within this: a target on a single arc of the
-// motion is a double root, found only to about the square root of the rounding, and step 2
-// then reaches dp to its own precision.
-double root_p_tolerance(const PositionCase& c, double p_scale) noexcept {
-  return 10.0 * p_tolerance(c, p_scale);
-}
-
-// The cruise family's root: the velocity the ramps end at carries the rounding of the
-// largest velocity they pass through, and the cruise multiplies it by its length. On a
-// cruise of millions of time units at a velocity band far below the ramps' (a 1e-4 m/s
-// limit after a brake from far outside) that exceeds the usual tolerance; it is accepted up
-// to 1e-9 of the scales, ten times inside the promised precision. Step 2 then reaches dp
-// exactly with a cruise velocity a rounding below the limit (cruise_profile).
-double cruise_p_tolerance(const PositionCase& c, double p_scale, double cruise) noexcept {
-  const double v_scale = std::max({1.0, std::abs(c.v0), std::abs(c.v_hi), std::abs(c.vf)});
-  const double rounding = 64.0 * 2.220446049250313e-16 * v_scale * std::max(cruise, 0.0);
-  const double cap = 1e-9 * std::max({c.p_floor, std::abs(c.dp), p_scale});
-  return std::max(p_tolerance(c, p_scale), std::min(rounding, cap));
-}
-
-Box box_for(const PositionCase& c, const Tolerances& tol) noexcept {
-  return {c.v_lo, c.v_hi, c.a_lo, c.a_hi, true, tol.v_lo, tol.v_hi, tol.a, tol.t};
-}
-
-// The end of s from the case's start, integrated segment after segment without checks;
-// p_max: the largest |position| at a segment's end.
-State integrate_plain(const PositionCase& c, const Segments& s, double& p_max) noexcept {
-  State x{0.0, c.v0, c.a0};
-  p_max = 0.0;
-  for (int i = 0; i < s.n; ++i) {
-    x = advance(x, s.s[i]);
-    p_max = std::max(p_max, std::abs(x.p));
-  }
-  return x;
-}
-
-// The largest |position| s passes through from the case's start: the segment ends and the
-// turning points inside segments, where the velocity passes zero.
-double passed_through(const PositionCase& c, const Segments& s) noexcept {
-  State x{0.0, c.v0, c.a0};
-  double p_max = 0.0;
-  for (int i = 0; i < s.n; ++i) {
-    const State y = advance(x, s.s[i]);
-    double lo, hi;
-    velocity_range_of(x, y, s.s[i], lo, hi);
-    p_max = std::max({p_max, std::abs(y.p), turning_p(x, s.s[i], lo, hi)});
-    x = y;
-  }
-  return p_max;
-}
-
-// Whether s, ending at p, reaches dp within tol(scale): scale first the largest |position| at
-// a segment's end (what evaluate gives), and where that misses, what s passes through
-// inside its segments too (updated then). A reversal of 1e7 velocity units turns 3e14 out
-// within one plateau, and its rounding (0.36) judged against the ends' 5e7 lost the root, so
-// the reversal after a blocked interval was never found. (The second look costs only where
-// the first misses.)
-template <class Tol>
-bool reaches_dp(const PositionCase& c, const Segments& s, double p, double& scale,
-                Tol&& tol) noexcept {
-  if (std::abs(p - c.dp) <= tol(scale)) return true;
-  const double wide = passed_through(c, s);
-  if (!(wide > scale)) return false;
-  scale = wide;
-  return std::abs(p - c.dp) <= tol(scale);
-}
-
-// Integrates and checks the limits; p_end is the displacement reached.
-bool evaluate(const PositionCase& c, Segments& s, const Tolerances& tol, double& p_end,
-              double* p_scale = nullptr) noexcept {
-  State end;
-  if (!integrate_checked(s, State{0.0, c.v0, c.a0}, box_for(c, tol), end, p_scale)) return false;
-  if (std::abs(end.v - c.vf) > tol.v_final || std::abs(end.a - c.af) > 1e2 * tol.a) return false;
-  p_end = end.p;
-  return true;
-}
-
-// Already at the target, within rounding: the duration 0 is feasible. The acceleration's
-// rounding is taken relative to its own magnitude, floored at one SI unit (not at the larger
-// bound: 1e-11 of 1e4 m/s^2 accepted a start at a = 0 for a target at 5.7e-9 m/s^2); a start
-// further off is the start's own arc of |af - a0| / j (a unique change), which ends at af.
-bool at_target(const PositionCase& c) noexcept {
-  return std::abs(c.dp) <= p_tolerance(c, 0.0) &&
-         std::abs(c.v0 - c.vf) <= tolerances(c, 0.0).v_final &&
-         std::abs(c.a0 - c.af) <= 1e-11 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
-}
-
-// Limits held and the target reached within tolerance.
-bool evaluate_ok(const PositionCase& c, Segments& s, double T) noexcept {
-  const Tolerances tol = tolerances(c, T);
-  double p, scale;
-  return evaluate(c, s, tol, p, &scale) &&
-         reaches_dp(c, s, p, scale, [&c](double sc) { return p_tolerance(c, sc); });
-}
+namespace {
 
 // The no-cruise families of the upper extremal (see the header). Each has one parameter x;
 // its final-position equation is a polynomial in x whose coefficients are derived offline
@@ -159,11 +57,6 @@ struct FamilyInputs {
 
 enum class Family { None, Acc0, Acc1, Acc0Acc1 };
 
-// The none family's k = (2 j dv + a0^2 - af^2) / 2: its peaks are a1 = (m + k/m) / 2 and
-// a5 = (k/m - m) / 2.
-double none_k(const PositionCase& c) noexcept {
-  return 0.5 * (2.0 * kJ * (c.vf - c.v0) + c.a0 * c.a0 - c.af * c.af);
-}
 // Each family's helpers below take it as a template argument: family_roots runs one
 // specialized copy per family, without a switch on it in every helper call.
 
@@ -273,7 +166,8 @@ double family_duration(const PositionCase& c, double x) noexcept {
 // A start at the cruise velocity limit meets the cruise family at the range's new end.
 // v_hi: the case's bound widened by widened_v_hi.
 double widened_v_hi(const PositionCase& c) noexcept {
-  return c.v_hi + 1e-9 * std::max({c.v_floor, std::abs(c.v_hi), std::abs(c.v0), std::abs(c.vf)});
+  return c.v_hi +
+         kRangeWidening * std::max({c.v_floor, std::abs(c.v_hi), std::abs(c.v0), std::abs(c.vf)});
 }
 
 template <Family F>
@@ -282,7 +176,7 @@ void velocity_range(const PositionCase& c, double v_hi, double& lo, double& hi) 
   // Each bound is tested at the range's end first: most ranges keep it, without a root taken.
   if constexpr (F == Family::None) {
     const double S = std::max(0.5 * (2.0 * J * (v_hi - c.v0) + a0 * a0), 0.0);
-    const double w = 1e-6 * std::max({1.0, ah, S});
+    const double w = kSearchMargin * std::max({1.0, ah, S});
     const double k = none_k(c);
     const double a1 = 0.5 * (hi + k / hi), a5 = a1 - hi;
     if (!(hi > 0.0) || !(a1 > 0.0) || a1 * a1 <= S || a5 >= -w) return;
@@ -293,17 +187,17 @@ void velocity_range(const PositionCase& c, double v_hi, double& lo, double& hi) 
     hi = std::min(hi, U);
   } else if constexpr (F == Family::Acc1) {
     const double S = 0.5 * (2.0 * J * (v_hi - c.v0) + a0 * a0);
-    const double w = 1e-6 * std::max({1.0, ah, S});
+    const double w = kSearchMargin * std::max({1.0, ah, S});
     if (!(hi > 0.0) || hi * hi <= S) return;
     hi = std::min(hi, std::sqrt(std::max(S, 0.0)) + w);
   } else if constexpr (F == Family::Acc0) {
     const double R = 0.5 * (2.0 * J * (v_hi - c.vf) + af * af);
-    const double w = 1e-6 * std::max({1.0, ah, R});
+    const double w = kSearchMargin * std::max({1.0, ah, R});
     if (!(lo < 0.0) || lo * lo <= R) return;
     lo = std::max(lo, -std::sqrt(std::max(R, 0.0)) - w);
   } else {
     const double t2 = (v_hi - c.v0 - (2.0 * ah * ah - a0 * a0) / (2.0 * J)) / ah;
-    hi = std::min(hi, t2 + 1e-6 * std::max(1.0, std::abs(t2)));
+    hi = std::min(hi, t2 + kSearchMargin * std::max(1.0, std::abs(t2)));
   }
 }
 
@@ -326,7 +220,7 @@ int plateau_pieces(const PositionCase& c, double lo, double hi, double (&pieces)
     const double k = none_k(c);
     const double terms =
         std::abs(2.0 * J * dv) + a0 * a0 + af * af + c.a_hi * c.a_hi + c.a_lo * c.a_lo;
-    const double w = 1e-6 * std::max(1.0, std::sqrt(terms));
+    const double w = kSearchMargin * std::max(1.0, std::sqrt(terms));
     const double h = c.a_hi + w, l = w - c.a_lo;
     const double d1 = h * h - k, d2 = l * l + k;
     if (!(d1 >= 0.0 && d2 >= 0.0)) return 0;
@@ -339,7 +233,7 @@ int plateau_pieces(const PositionCase& c, double lo, double hi, double (&pieces)
   const double r2 = F == Family::Acc0 ? -(2.0 * J * dv - 2.0 * b * b + a0 * a0 - af * af) / 2.0
                                       : (2.0 * J * dv + a0 * a0 - af * af + 2.0 * b * b) / 2.0;
   const double terms = std::abs(2.0 * J * dv) + 2.0 * b * b + a0 * a0 + af * af;
-  const double w = 1e-6 * std::max(1.0, std::sqrt(terms));
+  const double w = kSearchMargin * std::max(1.0, std::sqrt(terms));
   if (!(r2 > 0.0)) return 1;
   const double r = std::sqrt(r2);
   if (r <= w) return 1;
@@ -348,86 +242,6 @@ int plateau_pieces(const PositionCase& c, double lo, double hi, double (&pieces)
   if (hi >= r - w) pieces[n][0] = std::max(lo, r - w), pieces[n++][1] = hi;
   return n;
 }
-
-// The cruise family: fastest change to (v_hi, 0), cruise, fastest change to (vf, af).
-struct Cruise {
-  Segments first, second;
-  double t1{0.0}, t2{0.0}, d1{0.0}, d2{0.0};
-  bool ok{false};
-};
-
-// The two velocity changes of the cruise family.
-VelocityCase first_half(const PositionCase& c) noexcept {
-  return {c.v0, c.a0, c.v_hi, 0.0, c.a_hi, c.a_lo, c.v_floor, c.a_floor};
-}
-VelocityCase second_half(const PositionCase& c) noexcept {
-  return {c.v_hi, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor};
-}
-
-// Their durations (HUGE_VAL: none) and which extremal each is: enough to tell whether a
-// duration may cruise, before any profile is built.
-struct HalfDurations {
-  double t[2];
-  bool upper[2];
-  double total() const noexcept { return t[0] + t[1]; }
-};
-
-HalfDurations half_durations(const PositionCase& c) noexcept {
-  HalfDurations d;
-  d.t[0] = velocity_fastest_duration(first_half(c), &d.upper[0]);
-  d.t[1] = velocity_fastest_duration(second_half(c), &d.upper[1]);
-  return d;
-}
-
-Cruise cruise_halves(const PositionCase& c, const HalfDurations& d) noexcept {
-  Cruise h;
-  const VelocityCase halves[2] = {first_half(c), second_half(c)};
-  Segments* out[2] = {&h.first, &h.second};
-  for (int i = 0; i < 2; ++i) {
-    out[i]->n = 0;
-    if (d.t[i] == HUGE_VAL) return h;
-    if (d.t[i] > 0.0 && !velocity_extremal(halves[i], d.t[i], d.upper[i], *out[i])) return h;
-  }
-  State x{0.0, c.v0, c.a0};
-  for (int i = 0; i < h.first.n; ++i) x = advance(x, h.first.s[i]);
-  h.d1 = x.p;
-  h.t1 = h.first.duration();
-  x = State{0.0, c.v_hi, 0.0};
-  for (int i = 0; i < h.second.n; ++i) {
-    x = advance(x, h.second.s[i]);
-  }
-  h.d2 = x.p;
-  h.t2 = h.second.duration();
-  h.ok = true;
-  return h;
-}
-
-void cruise_segments(const Cruise& h, double cruise, Segments& out) noexcept {
-  out.n = 0;
-  for (int i = 0; i < h.first.n; ++i) out.add(h.first.s[i].duration, h.first.s[i].jerk);
-  out.add(cruise, 0.0);
-  for (int i = 0; i < h.second.n; ++i) out.add(h.second.s[i].duration, h.second.s[i].jerk);
-}
-
-// The smallest boundary candidate step 1 has found and its profile. Exact: it reaches dp
-// within p_tolerance, the precision step 2 gives a profile of that duration; only such a
-// profile is handed on to step 2 (CalculationScratch::minimum_profile).
-struct Smallest {
-  double t{HUGE_VAL};
-  Segments s;
-  bool exact{false};
-
-  // negate: the profile was found for the mirrored case.
-  void offer(double T, const Segments& profile, bool is_exact, bool negate) noexcept {
-    if (!(T < t || (T == t && is_exact && !exact))) return;
-    t = T;
-    exact = is_exact;
-    s = profile;
-    if (negate) {
-      for (int i = 0; i < s.n; ++i) s.s[i].jerk = -s.s[i].jerk;
-    }
-  }
-};
 
 // Durations at which the upper extremal ends exactly at dp, from t_from on (none is
 // shorter than the fastest velocity change: see position_feasible): the cruise family's
@@ -462,8 +276,9 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
   constexpr bool none = F == Family::None;
   // Widened a little: a root on the edge of a family's range (two families meeting,
   // common with round-number inputs) must not fall between both by rounding.
-  const double lo = none ? f_lo : f_lo - 1e-9 * std::max(1.0, std::abs(f_lo));
-  const double hi = std::isfinite(f_hi) ? f_hi + 1e-9 * std::max(1.0, std::abs(f_hi)) : 1e300;
+  const double lo = none ? f_lo : f_lo - kRangeWidening * std::max(1.0, std::abs(f_lo));
+  const double hi =
+      std::isfinite(f_hi) ? f_hi + kRangeWidening * std::max(1.0, std::abs(f_hi)) : kUnbounded;
   // The parts of [lo, hi] where the family's plateau lasts (plateau_pieces), and of them
   // those whose durations reach into [t_from, t_to]: each family's duration is monotone in
   // its parameter (family_duration; margin 1e-6 relative).
@@ -476,8 +291,8 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
   bool searched[2] = {false, false};
   for (int i = 0; i < n_pieces; ++i) {
     const double d_lo = family_duration<F>(c, pieces[i][0]);
-    const double d_hi = pieces[i][1] < 1e300 ? family_duration<F>(c, pieces[i][1]) : HUGE_VAL;
-    const double margin = 1e-6 * std::max({1.0, std::abs(d_lo), std::abs(d_hi)});
+    const double d_hi = pieces[i][1] < kUnbounded ? family_duration<F>(c, pieces[i][1]) : HUGE_VAL;
+    const double margin = kSearchMargin * std::max({1.0, std::abs(d_lo), std::abs(d_hi)});
     searched[i] = !(std::max(d_lo, d_hi) < t_from - margin || std::min(d_lo, d_hi) > t_to + margin);
   }
   if (!searched[0] && !searched[1]) return;
@@ -495,7 +310,7 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
     // A root whose profile has a duration far below zero is none: polishing moves it by
     // orders of magnitude less than this.
     family_segments<F>(c, x, s);
-    const double t_neg = -1e-6 * std::max(1.0, s.duration());
+    const double t_neg = -kSearchMargin * std::max(1.0, s.duration());
     if (std::any_of(s.s.begin(), s.s.begin() + s.n,
                     [t_neg](const Segment& g) { return !(g.duration >= t_neg); })) {
       continue;
@@ -503,7 +318,7 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
     // Polish on the exact integration: eq(x) = scale(x) (p(x) - dp). Near a double root
     // (eq' ~ 0) a Newton step can go astray: keep the best iterate.
     // Far below the acceptance tolerance: a polished root stops there.
-    const double good_enough = 1e-3 * p_tolerance(c, 0.0);
+    const double good_enough = kPolishTarget * p_tolerance(c, 0.0);
     // Most roots need no polish: s (of x) is checked as it is first. A profile that breaks
     // a limit is dropped as it is: polishing moves x by the position's error, far less
     // than such a profile is off (it rescued none of 19,000 on the oracle files).
@@ -553,92 +368,6 @@ int family_roots(const PositionCase& c, double t_from, bool minimum_only, double
   return count;
 }
 
-// The upper extremal of duration T: the candidate of largest final position.
-bool upper_extremal(const PositionCase& c, const Cruise& h, double T, Segments& out,
-                    double& p_end) noexcept {
-  const double J = kJ, a0 = c.a0, af = c.af, ah = c.a_hi, al = c.a_lo;
-  const double dv = c.vf - c.v0;
-  const Tolerances tol = tolerances(c, T);
-  bool found = false;
-  p_end = -HUGE_VAL;
-  auto consider = [&](Segments& s) {
-    for (int i = 0; i < s.n; ++i) {
-      if (!(s.s[i].duration >= -tol.t)) return;  // before integrating: evaluate's first test
-    }
-    double p;
-    if (evaluate(c, s, tol, p) && p > p_end) {
-      p_end = p;
-      out = s;
-      found = true;
-    }
-  };
-  Segments s;
-  if (h.ok && T >= h.t1 + h.t2 - tol.t) {
-    cruise_segments(h, std::max(T - h.t1 - h.t2, 0.0), s);
-    consider(s);
-    if (found) return true;  // the cruise at v_hi dominates every slower profile
-  }
-  {  // none
-    const double m = 0.5 * (J * T + a0 - af);
-    if (m > 0.0) {
-      const double k = none_k(c);
-      const double a1 = 0.5 * (m + k / m), a5 = 0.5 * (k / m - m);
-      s.n = 0;
-      s.add((a1 - a0) / J, J);
-      s.add(m / J, -J);
-      s.add((af - a5) / J, J);
-      consider(s);
-    }
-  }
-  {  // acc0
-    const double t1 = (ah - a0) / J;
-    const double cc = 2.0 * J * dv + a0 * a0 - af * af + 2.0 * ah * af - 2.0 * J * ah * (T - t1);
-    const double disc = ah * ah - 0.5 * cc;
-    if (disc >= 0.0) {
-      const double r = std::sqrt(disc);
-      for (double a5 : {ah - r, ah + r}) {
-        s.n = 0;
-        s.add(t1, J);
-        s.add(T - t1 - (ah - a5) / J - (af - a5) / J, 0.0);
-        s.add((ah - a5) / J, -J);
-        s.add((af - a5) / J, J);
-        consider(s);
-      }
-    }
-  }
-  {  // acc1
-    const double t4 = (af - al) / J;
-    const double cc = 2.0 * J * al * (T - t4) + 2.0 * al * a0 - 2.0 * J * dv - a0 * a0 + af * af;
-    const double disc = al * al - 0.5 * cc;
-    if (disc >= 0.0) {
-      const double r = std::sqrt(disc);
-      for (double a1 : {al - r, al + r}) {
-        s.n = 0;
-        s.add((a1 - a0) / J, J);
-        s.add((a1 - al) / J, -J);
-        s.add(T - (a1 - a0) / J - (a1 - al) / J - t4, 0.0);
-        s.add(t4, J);
-        consider(s);
-      }
-    }
-  }
-  {  // acc0 + acc1
-    const double t1 = (ah - a0) / J, t3 = (ah - al) / J, t5 = (af - al) / J;
-    const double R =
-        dv - ((ah * ah - a0 * a0) + (ah * ah - al * al) + (af * af - al * al)) / (2.0 * J);
-    const double S = T - t1 - t3 - t5;
-    const double t2 = (R - al * S) / (ah - al);
-    s.n = 0;
-    s.add(t1, J);
-    s.add(t2, 0.0);
-    s.add(t3, -J);
-    s.add(S - t2, 0.0);
-    s.add(t5, J);
-    consider(s);
-  }
-  return found;
-}
-
 // A velocity change (v0, a0) -> (vf, af) at a boundary of its feasible durations (the
 // fastest change, or the end of an interval before a blocked one) that ends at dp. At such
 // a duration the change is unique, so the reachable positions shrink to one point: the
@@ -658,8 +387,9 @@ bool change_reaches(const PositionCase& c, double T_hint, Segments& s, Segments&
     // arrives that much early and goes on with the target's acceleration (zero jerk), which keeps a
     // exact and moves p and v by vf and af times the difference (checked below). A duration asked a
     // rounding shorter shortens the last arc.
-    const double one_second = 1e6 * c.t_floor, d = T_hint - tau;
-    if (d > 2e-7 * std::max(tau, one_second) || -d > 1e-8 * std::max(tau, c.t_floor)) {
+    const double one_second = kMicrosecondsPerSecond * c.t_floor, d = T_hint - tau;
+    if (d > kSynchronizationWindow * std::max(tau, one_second) ||
+        -d > kDurationTolerance * std::max(tau, c.t_floor)) {
       return false;
     }
     if (d > 0.0) {
@@ -673,9 +403,10 @@ bool change_reaches(const PositionCase& c, double T_hint, Segments& s, Segments&
   double scale = 0.0;
   if (!integrate_checked(s, State{0.0, c.v0, c.a0}, box_for(c, tol), end, &scale)) return false;
   const double v_scale = std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)});
-  if (std::abs(end.v - c.vf) <= 5e-9 * v_scale && std::abs(end.a - c.af) <= 1e2 * tol.a &&
+  if (std::abs(end.v - c.vf) <= kUniqueChangeTolerance * v_scale &&
+      std::abs(end.a - c.af) <= kFinalAccelerationFactor * tol.a &&
       reaches_dp(c, s, end.p, scale, [&c](double sc) {
-        return 5e-9 * std::max({c.p_floor, std::abs(c.dp), sc});
+        return kUniqueChangeTolerance * std::max({c.p_floor, std::abs(c.dp), sc});
       })) {
     out = s;
     return true;
@@ -683,18 +414,10 @@ bool change_reaches(const PositionCase& c, double T_hint, Segments& s, Segments&
   return false;
 }
 
-// What step 1 learns from the velocity changes alone.
-struct Changes {
-  double t[16];  // durations of the unique changes that reach dp
-  int n{0};
-  double fastest{0.0};          // the fastest change's duration
-  double p_fastest{HUGE_VAL};   // and the position it reaches (HUGE_VAL: none found)
-  bool one_interval{false};     // no blocked velocity interval: every T >= fastest changes v
-  Smallest* smallest{nullptr};  // offered the durations in t
-};
+}  // namespace
 
 bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
-                            Changes* changes = nullptr) noexcept {
+                            Changes* changes) noexcept {
   // Asked for a duration: the change closest to it.
   bool found = false;
   double closest = HUGE_VAL;
@@ -706,8 +429,9 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
     double p_max;
     const State x = integrate_plain(c, s, p_max);
     p_end = x.p;
-    return !(std::abs(x.v - c.vf) <= 1e-8 * v_scale) ||
-           !(std::abs(x.p - c.dp) <= 1e-8 * std::max({c.p_floor, std::abs(c.dp), p_max}));
+    return !(std::abs(x.v - c.vf) <= kUniqueChangeScreen * v_scale) ||
+           !(std::abs(x.p - c.dp) <=
+             kUniqueChangeScreen * std::max({c.p_floor, std::abs(c.dp), p_max}));
   };
   // p_end: where s ends (the plain integration's result), for the caller.
   auto consider = [&](Segments& s, double& p_end) {
@@ -728,7 +452,7 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   // which misses' test (1e-8 of the velocities) is tested first, with room for the rounding
   // of both.
   const double arc_dv = 0.5 * (c.af * c.af - c.a0 * c.a0) / kJ;
-  const double arc_room = 1e-6 * std::max({v_scale, c.a0 * c.a0 / kJ, c.af * c.af / kJ});
+  const double arc_room = kSearchMargin * std::max({v_scale, c.a0 * c.a0 / kJ, c.af * c.af / kJ});
   for (const double j : {kJ, -kJ}) {
     if (!((c.af - c.a0) * j > 0.0)) continue;
     if (T_hint < 0.0 && !(std::abs(c.v0 + (j > 0.0 ? arc_dv : -arc_dv) - c.vf) <= arc_room)) {
@@ -742,7 +466,9 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   const VelocityCase vc{c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor};
   // A boundary T of the velocity change's feasible set: far from a duration asked for?
   auto off_hint = [&](double T) {
-    return T_hint >= 0.0 && std::abs(T - T_hint) > 2e-7 * std::max(T, 1e6 * c.t_floor);
+    return T_hint >= 0.0 &&
+           std::abs(T - T_hint) >
+               kSynchronizationWindow * std::max(T, kMicrosecondsPerSecond * c.t_floor);
   };
   // Without a blocked interval the set's only finite boundary is the fastest change, whose
   // profile is an extremal: no set to build, no profile to solve for.
@@ -792,81 +518,6 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   return found;
 }
 
-// A lower bound of the cruise family's duration from the halves' shapes without the
-// acceleration bound. For a start inside the limits, v0 + a0 |a0| / 2j <= v_hi, the first
-// half rises to a peak ap and falls to zero: v_hi - v0 = (2 ap^2 - a0^2) / 2j, lasting
-// (2 ap - a0) / j; for a target in them, vf + af |af| / 2j <= v_hi, the second falls to a
-// valley -aq and rises to af: v_hi - vf = (2 aq^2 - af^2) / 2j, lasting (2 aq + af) / j. An
-// acceleration bound below the peak only lengthens them. The radicands are lowered by their
-// rounding, so the bound never exceeds the exact one.
-double peak_bound(const PositionCase& c) noexcept {
-  auto ramp = [&c](double dv, double a) {
-    const double exact = kJ * dv + 0.5 * a * a;
-    const double rounding = 1e-15 * (kJ * (std::abs(c.v_hi) + std::abs(dv)) + a * a);
-    return std::sqrt(std::max(exact - rounding, 0.0));
-  };
-  const double ap = ramp(c.v_hi - c.v0, c.a0), aq = ramp(c.v_hi - c.vf, c.af);
-  return (std::max(2.0 * ap - c.a0, 0.0) + std::max(2.0 * aq + c.af, 0.0)) / kJ;
-}
-
-// Both directions of one case, with the cruise halves computed once.
-struct Prepared {
-  PositionCase up, down;
-  explicit Prepared(const PositionCase& c) noexcept : up(c), down(mirrored(c)) {}
-
-  bool extremal(double T, bool upper, Segments& out, double& p_end) const noexcept {
-    if (upper) return upper_extremal(up, halves(true, T), T, out, p_end);
-    if (!upper_extremal(down, halves(false, T), T, out, p_end)) return false;
-    for (int i = 0; i < out.n; ++i) out.s[i].jerk = -out.s[i].jerk;
-    p_end = -p_end;
-    return true;
-  }
-
-  // The cruise halves of a direction, worked out the first time a duration that may hold
-  // them is asked for (none: an empty Cruise).
-  const Cruise& halves(bool upper, double T) const noexcept {
-    const int i = upper ? 0 : 1;
-    if (!built_[i]) {
-      const PositionCase& c = upper ? up : down;
-      // A bound first: each half brings the acceleration to zero (at most j per time unit)
-      // and changes the velocity at most at the larger acceleration bound.
-      const double A = std::max(c.a_hi, -c.a_lo);
-      const double bound = std::max(std::abs(c.a0) / kJ, std::abs(c.v_hi - c.v0) / A) +
-                           std::max(std::abs(c.af) / kJ, std::abs(c.vf - c.v_hi) / A);
-      if (T < (1.0 - 1e-9) * bound) return kNoCruise;
-      if (T < (1.0 - 1e-9) * peak_bound(c)) return kNoCruise;
-      if (!known_[i]) durations_[i] = half_durations(c), known_[i] = true;
-      if (T < (1.0 - 1e-9) * durations_[i].total()) return kNoCruise;
-      new (&cruise_[i].value) Cruise(cruise_halves(c, durations_[i]));
-      built_[i] = true;
-    }
-    return cruise_[i].value;
-  }
-
- private:
-  static const Cruise kNoCruise;
-  // Storage left unwritten until built (a std::optional's flags, spread between the values,
-  // had the constructor clear the whole object).
-  union Unbuilt {
-    Unbuilt() noexcept {}
-    Cruise value;
-  };
-  static_assert(std::is_trivially_destructible_v<Cruise>);
-  mutable bool built_[2]{false, false};
-  mutable bool known_[2]{false, false};
-  mutable Unbuilt cruise_[2];
-  mutable HalfDurations durations_[2];
-};
-
-const Cruise Prepared::kNoCruise{};
-
-}  // namespace
-
-bool position_extremal(const PositionCase& c, double T, bool upper, Segments& out,
-                       double& p_end) noexcept {
-  return Prepared(c).extremal(T, upper, out, p_end);
-}
-
 namespace {
 
 // Membership of a duration between two boundaries: the target between the extremals.
@@ -882,12 +533,12 @@ bool feasible_at(const Prepared& q, const PositionCase& c, double T) noexcept {
 // test: a slow last resort (about 150 pairs of extremals) for when no family gives a root.
 double first_feasible(const Prepared& q, const PositionCase& c, double t_from) noexcept {
   double lo = std::max(t_from, 0.0);
-  double step = 1e-9 * std::max(lo, c.t_floor);
+  double step = kBisectionStart * std::max(lo, c.t_floor);
   double hi = lo + step;
   for (int it = 0; !feasible_at(q, c, hi); ++it, step *= 4.0, hi = lo + step) {
     if (it == 40) return -1.0;
   }
-  for (int it = 0; it < 200 && hi - lo > 4e-16 * hi; ++it) {
+  for (int it = 0; it < 200 && hi - lo > kBisectionEnd * hi; ++it) {
     const double mid = lo + 0.5 * (hi - lo);
     if (feasible_at(q, c, mid)) {
       hi = mid;
@@ -897,10 +548,6 @@ double first_feasible(const Prepared& q, const PositionCase& c, double t_from) n
   }
   return hi;
 }
-
-}  // namespace
-
-namespace {
 
 // Rest-to-rest time-optimal duration over a distance D >= 0 with |v| <= v, |a| <= 1 and
 // |j| <= 1: the acceleration and the velocity limit each reached or not.
@@ -931,7 +578,7 @@ double position_estimate(const PositionCase& c) noexcept {
   // The fastest change, and a rest-to-rest motion over the distance it leaves. (The cruise
   // family's root where it exists, exact when the minimum cruises, orders random DOFs no
   // better and costs twice as much.)
-  const double v = std::max(std::min(c.v_hi, -c.v_lo), 1e-300);
+  const double v = std::max(std::min(c.v_hi, -c.v_lo), kTiny);
   return fastest.duration() + rest_to_rest(std::abs(c.dp - x.p), v);
 }
 
@@ -959,7 +606,7 @@ bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode m
     bool up = true, down = true;
     if (changes.one_interval && std::isfinite(changes.p_fastest)) {
       const double margin =
-          1e-6 * std::max({c.p_floor, std::abs(c.dp), std::abs(changes.p_fastest)});
+          kSearchMargin * std::max({c.p_floor, std::abs(c.dp), std::abs(changes.p_fastest)});
       down = !(c.dp > changes.p_fastest + margin);
       up = !(c.dp < changes.p_fastest - margin);
     }
@@ -1019,140 +666,6 @@ bool position_resolve(const PositionCase& c, CalculationScratch& out, double t_f
   out.pending.n = 0;
   return resolve_feasible_set(
       cand, m, [&q, &c](double T) { return feasible_at(q, c, T); }, out, t_from);
-}
-
-namespace {
-
-// The fastest change to (vc, 0), a cruise at vc, the fastest change to (vf, af), lasting T;
-// f = final position - dp. False when the changes alone last longer than T.
-bool cruise_at(const PositionCase& c, double T, double vc, Segments& out, double& f) noexcept {
-  Segments first, second;
-  if (!velocity_fastest({c.v0, c.a0, vc, 0.0, c.a_hi, c.a_lo, c.v_floor, c.a_floor}, first) ||
-      !velocity_fastest({vc, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor}, second)) {
-    return false;
-  }
-  const double cruise = T - first.duration() - second.duration();
-  if (cruise < 0.0) return false;
-  out.n = 0;
-  for (int i = 0; i < first.n; ++i) out.add(first.s[i].duration, first.s[i].jerk);
-  out.add(cruise, 0.0);
-  for (int i = 0; i < second.n; ++i) out.add(second.s[i].duration, second.s[i].jerk);
-  State x{0.0, c.v0, c.a0};
-  for (int i = 0; i < out.n; ++i) x = advance(x, out.s[i]);
-  f = x.p - c.dp;
-  return true;
-}
-
-// Step 2 for durations long enough that both extremals cruise: the cruise velocity vc that
-// reaches dp (regula falsi, Illinois variant, on the bracket [v_lo, v_hi]). The extremals'
-// final positions then differ by about (v_hi - v_lo) T, and a blend of them would lose that
-// times 1e-16 of the target's precision; this profile keeps it.
-bool cruise_profile(const PositionCase& c, double T, Segments& out) noexcept {
-  double a = c.v_lo, b = c.v_hi, fa, fb;
-  Segments sa, sb;
-  if (!cruise_at(c, T, a, sa, fa) || !cruise_at(c, T, b, sb, fb) || fa > 0.0 || fb < 0.0) {
-    // Bracket around the mean velocity instead, widening while the cruise exists.
-    const double g = std::clamp(c.dp / T, c.v_lo, c.v_hi);
-    double h = std::max(std::abs(g), c.v_floor * 1e-6);
-    a = b = g;
-    if (!cruise_at(c, T, g, sa, fa)) return false;
-    sb = sa;
-    fb = fa;
-    for (int it = 0; it < 60 && (fa > 0.0 || fb < 0.0); ++it, h *= 2.0) {
-      if (fa > 0.0) {
-        a = std::max(g - h, c.v_lo);
-        if (!cruise_at(c, T, a, sa, fa)) return false;
-      }
-      if (fb < 0.0) {
-        b = std::min(g + h, c.v_hi);
-        if (!cruise_at(c, T, b, sb, fb)) return false;
-      }
-    }
-    if (fa > 0.0 || fb < 0.0) return false;
-  }
-  // Well inside the final check's tolerance: the cruise carries most of the distance.
-  const double tol = 1e-3 * p_tolerance(c, 0.0);
-  int side = 0;
-  for (int it = 0; it < 100; ++it) {
-    if (-fa <= tol) return out = sa, evaluate_ok(c, out, T);
-    if (fb <= tol) return out = sb, evaluate_ok(c, out, T);
-    double x = (a * fb - b * fa) / (fb - fa);
-    if (!(x > a && x < b)) x = 0.5 * (a + b);
-    Segments sx;
-    double fx;
-    if (!cruise_at(c, T, x, sx, fx)) return false;
-    if (fx < 0.0) {
-      a = x, fa = fx, sa = sx;
-      if (side == -1) fb *= 0.5;
-      side = -1;
-    } else {
-      b = x, fb = fx, sb = sx;
-      if (side == 1) fa *= 0.5;
-      side = 1;
-    }
-    if (b - a <= 1e-15 * std::max(std::abs(a), std::abs(b))) break;
-  }
-  out = std::abs(fa) < std::abs(fb) ? sa : sb;
-  return evaluate_ok(c, out, T);
-}
-
-}  // namespace
-
-int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
-  // No motion: only for a DOF already at its target (step 1's own test; a synchronized
-  // duration of 0 asks every DOF for it, and one that is at its target only to the looser
-  // precision of the final check has a longer minimum).
-  if (T <= 0.0) return at_target(c) ? 0 : -1;
-  const double T_asked = T;
-  // T is one of the isolated durations of a unique velocity change, found with an offset.
-  auto unique_change = [&c, T_asked, out] {
-    Segments arc;
-    if (!unique_velocity_change(c, T_asked, arc)) return -1;
-    for (int i = 0; i < arc.n; ++i) out[i] = arc.s[i];
-    return arc.n;
-  };
-  const Prepared q(c);
-  Segments u, l;
-  double pu, pl;
-  bool has_u = q.extremal(T, true, u, pu), has_l = q.extremal(T, false, l, pl);
-  // An isolated feasible duration (found to double-root precision) may sit a rounding
-  // above T: look a few ulps later before giving up.
-  for (int it = 0; it < 4 && !has_u && !has_l; ++it) {
-    T *= 1.0 + 4e-16 * (1 << (3 * it));
-    has_u = q.extremal(T, true, u, pu);
-    has_l = q.extremal(T, false, l, pl);
-  }
-  if (!has_u || !has_l) {
-    // At the end of a feasible interval the reachable set is one point and one family can
-    // degenerate (a zero-length arc); the other extremal alone is the profile then.
-    const Segments& one = has_u ? u : l;
-    const double p_one = has_u ? pu : pl;
-    if ((!has_u && !has_l) || std::abs(p_one - c.dp) > root_p_tolerance(c, std::abs(p_one))) {
-      return unique_change();
-    }
-    for (int i = 0; i < one.n; ++i) out[i] = one.s[i];
-    return one.n;
-  }
-  // A blend keeps about 1e-16 (pu - pl) of precision: fine unless the extremals are far
-  // apart, as on long durations, where a profile cruising at the right velocity is found.
-  const double spread = pu - pl;
-  if (spread > 1e4 * std::max({c.p_floor, std::abs(c.dp)})) {
-    Segments s;
-    if (cruise_profile(c, T, s)) {
-      for (int i = 0; i < s.n; ++i) out[i] = s.s[i];
-      return s.n;
-    }
-  }
-  double tol = root_p_tolerance(c, std::max(std::abs(pu), std::abs(pl)));
-  if (c.dp < pl - tol || c.dp > pu + tol) {
-    // Judged against the positions the extremals pass through, as step 1 judged the root
-    // (evaluate's scale): a motion far out and back (a reversal at thousands of m/s ending
-    // where it started) ends only to the rounding of those positions.
-    tol = root_p_tolerance(c, std::max(passed_through(c, u), passed_through(c, l)));
-    if (c.dp < pl - tol || c.dp > pu + tol)
-      return unique_change();  // outside by more than rounding
-  }
-  return blend(u, l, blend_weight(pl, pu, c.dp), out);
 }
 
 }  // namespace steady::otg::detail

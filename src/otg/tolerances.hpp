@@ -1,0 +1,227 @@
+#pragma once
+// Internal: every tolerance of the generator, named for its role, once. Each is relative to the
+// magnitudes it is compared with, floored at one SI unit unless its comment says otherwise (in
+// the solvers' normalized units that floor is PositionCase::p_floor and its siblings). A value
+// written twice under two names has two roles that happen to agree today; changing one must
+// not change the other.
+//
+// The membership tolerance of the synchronization, kSynchronizationTolerance (1e-7), is
+// declared in steady/otg/synchronization.hpp, which synchronized_duration needs it in.
+
+#include "steady/otg/synchronization.hpp"
+
+namespace steady::otg::detail {
+
+// ---- What the generator promises, and the checks of it ------------------------------------
+
+/// The final position and velocity reach the target to this (relative, floored at 1 SI unit):
+/// the precision the README promises; reaches_target checks every profile against it.
+inline constexpr double kPromisedPrecision = 1e-8;
+/// The final acceleration reaches the target's to this: tighter than position and velocity,
+/// since an error in a is integrated into both after the plan ends.
+inline constexpr double kPromisedAccelerationPrecision = 1e-9;
+/// The last line of defence (misses_target): far outside the solvers' own precision, so only a
+/// solver defect trips it, and it then fails loudly instead of returning a wrong motion.
+inline constexpr double kLastCheck = 1e-6;
+/// How far an early arrival (a DOF that ends its interval before the synchronized duration and
+/// holds the target's acceleration) may drift the final state: a tenth of the promise.
+inline constexpr double kEarlyArrivalPrecision = 1e-9;
+
+// ---- Synchronization ------------------------------------------------------------------------
+
+/// How far past the end of a DOF's feasible interval the DOF may be asked to arrive (relative,
+/// floored at 1 s): synchronized_duration raises a duration by up to twice its membership
+/// tolerance (to the latest interval start within it), so a DOF must accept that much.
+inline constexpr double kSynchronizationWindow = 2.0 * kSynchronizationTolerance;
+static_assert(kSynchronizationWindow == 2e-7);
+/// Discrete durations: a multiple of the cycle time counts from this below an interval's start
+/// (relative, floored at 1 s): the multiple's own rounding, far below the solvers' precision.
+inline constexpr double kMultipleStartTolerance = 1e-11;
+/// A quotient t / cycle within this above an integer counts as that integer: t carries the
+/// solvers' rounding (far below it), and a cycle longer for it would be no better.
+inline constexpr double kCycleQuotientRounding = 1e-12;
+/// Whether a duration lies in a DOF's feasible set, asked from outside the calculation
+/// (profile_of_duration): the intervals' boundaries are roots found to about this.
+inline constexpr double kSetMembership = 1e-9;
+/// A feasible set's gaps before the longest minimum less this (relative, floored at 1 s) need
+/// no test: no synchronized duration is shorter (it is far above the membership tolerance).
+inline constexpr double kResolveMargin = 1e-6;
+
+// ---- Input validation (problem.cpp) ---------------------------------------------------------
+
+/// The supported magnitudes of a non-zero limit [SI]: the range users of the reference ask for.
+inline constexpr double kSmallestLimit = 1e-12;
+inline constexpr double kLargestLimit = 1e12;
+/// The supported magnitude of a state's components [SI].
+inline constexpr double kLargestState = 1e15;
+/// A target is reachable with a velocity this far beyond the band (relative to vf): the
+/// rounding of vf +- af^2 / 2j, which a target sampled off a plan carries.
+inline constexpr double kTargetArrivalRounding = 1e-12;
+/// A position fed back from a trajectory that touches a position limit may be this far beyond
+/// it (relative, floored at 1 m): that trajectory's own rounding.
+inline constexpr double kPositionLimitRounding = 1e-9;
+
+// ---- The brake and the solvers' box (brake.cpp, calculator.cpp) ---------------------------
+
+/// The brake hands on a state inside the limits up to this of their scales (normalized units,
+/// where the acceleration bounds are of order 1); the solvers' box is widened by as much.
+inline constexpr double kBrakeInside = 1e-12;
+/// The solvers' box is widened by this of vf for the velocity a target is arrived at from:
+/// ten times the validation's kTargetArrivalRounding, which that velocity's rounding adds to.
+inline constexpr double kTargetArrivalWidening = 1e-11;
+/// The brake's root of "inside the limits" is looked at these few roundings later, in turn,
+/// when it is not inside at the root itself (the root carries its terms' rounding).
+inline constexpr double kBrakeRootNudges[3] = {1e-15, 1e-14, 1e-13};
+/// Margins of the brake-skipping test (calculator.cpp, near_enough and brake_may_be_skipped):
+/// far above the limits' tolerance and the rounding of v + a |a| / 2j.
+inline constexpr double kBrakeSkipMargin = 1e-6;
+
+// ---- Judging a profile of the position interface (extremal_profiles.hpp) ------------------
+
+/// A velocity bound is kept to this of itself (and an acceleration bound, in normalized units,
+/// absolutely); a start outside the band adds this of how far outside.
+inline constexpr double kLimitTolerance = 1e-11;
+/// The rounding of the terms a velocity is summed from (bounds, a t, j t^2 / 2): a few ulps.
+inline constexpr double kSumRounding = 1e-14;
+/// A profile's durations are accepted this far below zero (relative to the duration, floored
+/// at 1 us): a double root is found to about the square root of the rounding.
+inline constexpr double kDurationTolerance = 1e-8;
+/// The final velocity of an extremal profile matches vf to this (of the velocities passed).
+inline constexpr double kFinalVelocityTolerance = 1e-9;
+/// The final acceleration of an extremal profile matches af to this multiple of the
+/// acceleration tolerance: the end of a constant-jerk arc carries its duration's rounding.
+inline constexpr double kFinalAccelerationFactor = 1e2;
+/// The precision step 2 reaches dp to (of the positions passed): a candidate within it is exact.
+inline constexpr double kStepPrecision = 1e-10;
+/// A family's root is accepted within this multiple of kStepPrecision: a target on a single
+/// arc of the motion is a double root, found only to about the square root of the rounding.
+inline constexpr double kRootFactor = 10.0;
+/// The cruise family's root is accepted up to this of the scales when the cruise multiplies
+/// its velocity's rounding beyond kStepPrecision: ten times inside the promised precision.
+inline constexpr double kCruiseRootCap = 1e-9;
+/// The rounding of a velocity the ramps end at, in ulps of the largest velocity they pass.
+inline constexpr double kCruiseRoundingUlps = 64.0;
+/// One ulp of 1 (DBL_EPSILON).
+inline constexpr double kUlp = 2.220446049250313e-16;
+/// A unique velocity change reaches p and v within this: inside the promised precision, so a
+/// start a rounding off its arc is kept as it is, not amplified.
+inline constexpr double kUniqueChangeTolerance = 5e-9;
+/// A unique velocity change, integrated plainly, is looked at further only if it ends within
+/// this: twice what kUniqueChangeTolerance accepts, room for the rounding of both.
+inline constexpr double kUniqueChangeScreen = 1e-8;
+
+// ---- Step 1's root search (position_step1.cpp) ---------------------------------------------
+
+/// A family's parameter range and the velocity bound it is cut at are widened by this (and a
+/// cruise is ruled out only this far below its bound), so that a root on an edge, where two
+/// families meet (common with round-number inputs), falls in both rather than in neither.
+inline constexpr double kRangeWidening = 1e-9;
+/// The margins by which step 1 narrows its search (velocity and plateau cuts, durations outside
+/// [t_from, t_to], a profile's durations below zero, which direction holds the minimum): far
+/// more than any rounding, the rest is left to the exact evaluation.
+inline constexpr double kSearchMargin = 1e-6;
+/// A root is polished until the position is this fraction of kStepPrecision off: far below
+/// the acceptance, so that a polished root stops there.
+inline constexpr double kPolishTarget = 1e-3;
+/// The last-resort bisection starts this far (relative, floored at 1 us) above t_from and stops
+/// at a bracket of a few ulps.
+inline constexpr double kBisectionStart = 1e-9;
+inline constexpr double kBisectionEnd = 4e-16;
+/// A lower bound of the cruise family's duration lowers its radicands by this (relative): it
+/// must never exceed the exact bound.
+inline constexpr double kPeakBoundRounding = 1e-15;
+/// Candidate boundary durations closer than this (relative, floored at 1) are one.
+inline constexpr double kSameCandidate = 1e-13;
+
+// ---- Step 2 (position_step2.cpp) -------------------------------------------------------------
+
+/// The cruise velocity's bracket is widened from at least this of one SI unit of velocity.
+inline constexpr double kCruiseBracketFloor = 1e-6;
+/// The cruise velocity's regula falsi stops at a bracket this narrow (relative): a few ulps.
+inline constexpr double kCruiseVelocityResolution = 1e-15;
+/// An isolated feasible duration may sit a rounding above T: looked for this far (relative)
+/// later, times 8 per try.
+inline constexpr double kIsolatedDurationNudge = 4e-16;
+/// Extremals further apart than this (of |dp|, floored at 1 m) are not blended: a blend keeps
+/// only about 1e-16 of their spread; a cruise at the right velocity is solved for instead.
+inline constexpr double kBlendSpread = 1e4;
+
+// ---- The lower-order and zero-limit plans (second_order.cpp, first_order.cpp, zero_limits.cpp)
+
+/// Second order: a distance equal to dp, to a few ulps of the largest area term.
+inline constexpr double kAreaRounding = 1e-13;
+/// Second order: two duration sets that meet to this (relative, floored at 1) overlap.
+inline constexpr double kDurationsMeet = 1e-12;
+/// Lower orders: a duration this much (relative) short of the minimum is still planned, the
+/// velocity clamped (the synchronization's membership tolerance is far larger); and a
+/// velocity reached to this.
+inline constexpr double kLowerOrderShort = 1e-9;
+/// Zero limits: two velocities (or accelerations) that are the same.
+inline constexpr double kZeroLimitsSame = 1e-12;
+/// Zero limits: the position the held motion passes against the target's (far inside the
+/// promised precision).
+inline constexpr double kZeroLimitsPosition = 1e-10;
+
+// ---- Polynomial roots (polynomial.cpp) -----------------------------------------------------
+
+/// A bracketed root's iteration stops when its error estimate is below this of |x|: below one
+/// ulp, so only the step or bracket tests below end it in practice.
+inline constexpr double kRootResidual = 1e-17;
+/// ... or when its step, or its bracket, is below this of |x|: a few ulps.
+inline constexpr double kRootStep = 1e-15;
+/// Roots this close (relative, floored at 1) are one.
+inline constexpr double kSameRoot = 1e-14;
+/// Descartes' rule is trusted only where each shifted coefficient exceeds this of its terms.
+inline constexpr double kDescartesMargin = 1e-13;
+/// The curvature's sign is trusted only beyond this of its terms.
+inline constexpr double kCurvatureMargin = 1e-10;
+/// A value within this of the polynomial's magnitude counts as touching zero: a double root
+/// (also a quadratic's discriminant pushed below zero by rounding).
+inline constexpr double kTouchesZero = 1e-12;
+
+// ---- Queries (queries.cpp) --------------------------------------------------------------------
+
+/// A position is reached when within this of it (relative, floored at 1 m): its rounding.
+inline constexpr double kPositionReached = 1e-12;
+
+// ---- Segments (segments.hpp) -------------------------------------------------------------------
+
+/// A zero-jerk segment entered with |a| below this (normalized units) holds a = 0 exactly.
+inline constexpr double kZeroAcceleration = 1e-13;
+
+// ---- The exactness corrections of a finished profile (calculator.cpp) ------------------------
+
+/// A zero-jerk segment entered with |a| below this of the acceleration scale is a cruise whose
+/// residue is removed (make_cruises_exact).
+inline constexpr double kCruiseResidue = 1e-13;
+/// The head segment that removes a cruise's residue moves the end by at most this [m].
+inline constexpr double kCruiseHeadShift = 2e-12;
+/// A correction is a rounding-level one: its size below this of its scale
+/// (make_position_exact, make_hold_exact; also their threshold for a miss worth correcting).
+inline constexpr double kCorrectionSize = 1e-12;
+/// A correcting jerk stays below this of the jerk bound.
+inline constexpr double kCorrectionJerk = 1e-9;
+
+// ---- Phase synchronization (calculator.cpp) -------------------------------------------------
+
+/// The rounding of one double operation, as the collinearity test counts it.
+inline constexpr double kCollinearUlp = 2.2e-16;
+/// A component known to this of itself (an exact input) counts as known best.
+inline constexpr double kExactInput = 1e-16;
+/// Two DOFs' components are collinear to this of their largest.
+inline constexpr double kCollinear = 1e-12;
+/// A scaled profile keeps the acceleration and velocity bounds to this of themselves, the jerk
+/// bound to kCollinear, plus the rounding kSumRounding of the velocity's terms.
+inline constexpr double kScaledLimits = 1e-10;
+
+/// Units: one microsecond in seconds (the floor of durations), one second in microseconds.
+inline constexpr double kOneMicrosecond = 1e-6;
+inline constexpr double kMicrosecondsPerSecond = 1e6;
+
+/// The end of an unbounded parameter range, finite so that a root search can bracket it.
+inline constexpr double kUnbounded = 1e300;
+
+/// Guards a division (or a scale) against zero: far below every magnitude in use.
+inline constexpr double kTiny = 1e-300;
+
+}  // namespace steady::otg::detail
