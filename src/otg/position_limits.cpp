@@ -273,7 +273,80 @@ class Search {
         found = true;
       }
     }
+    if (!found && to.v == 0.0) found = cruise_arc(from, to, out, t);
     return found;
+  }
+
+  // A motion from -> to (a turn state, v = 0) that approaches it with one sign of velocity
+  // through a cruise: the time-optimal motion to (to.p - d, v_c, 0), a cruise at v_c, the
+  // time-optimal change of velocity from (v_c, 0) to (0, to.a) (whose velocity stays
+  // between v_c and 0, of displacement d). Cruise speeds v_c from the bound down: the time-
+  // optimal motion straight to a turn state often overshoots it where a slower approach
+  // does not (e.g. after a brake).
+  bool cruise_arc(const State& from, const State& to, Profile& out, double& t) const noexcept {
+    const double dir = to.p >= from.p ? 1.0 : -1.0;
+    // Approaching a maximum (dir > 0) ends with a <= 0, a minimum with a >= 0.
+    if (dir * to.a > 0.0) return false;
+    const double bound = dir > 0 ? d_.limits.v_max : -d_.limits.v_min;
+    if (!(bound > 0.0) || !std::isfinite(bound)) return false;
+    for (double f : {1.0, 0.5, 0.25, 0.1, 0.03}) {
+      const double vc = dir * bound * f;
+      Profile last;
+      if (!velocity_change({0.0, vc, 0.0}, 0.0, to.a, last)) continue;
+      const State e = last.final_state();
+      const State m{to.p - e.p, vc, 0.0};
+      if (dir * (m.p - from.p) < 0.0) continue;
+      Profile first, tail, joined;
+      double t1;
+      if (!fastest(d_, from, m, first, t1) || !ends_at(first, m)) continue;
+      const State m1 = first.final_state();
+      if (!velocity_change(m1, 0.0, to.a, tail) || !velocity_inside(tail) ||
+          !join(first, tail, 0.0, joined)) {
+        continue;
+      }
+      if (ends_at(joined, to) && inside(joined)) {
+        out = joined;
+        t = joined.duration();
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // The velocity of profile stays within the DOF's velocity limits (to 1e-9 relative).
+  bool velocity_inside(const Profile& profile) const noexcept {
+    const double tol = 1e-9 * std::max({1.0, d_.limits.v_max, -d_.limits.v_min});
+    State x = profile.start();
+    auto ok = [&](double v) { return v <= d_.limits.v_max + tol && v >= d_.limits.v_min - tol; };
+    if (!ok(x.v)) return false;
+    for (std::size_t i = 0; i < profile.size(); ++i) {
+      x = profile.enter(i, x);
+      const double j = profile[i].jerk, t = profile[i].duration;
+      if (j != 0.0) {
+        const double s = -x.a / j;  // the velocity's extremum
+        if (s > 0.0 && s < t && !ok(x.v + x.a * s + 0.5 * j * s * s)) return false;
+      }
+      x = integrate(x, j, t);
+      if (!ok(x.v)) return false;
+    }
+    return true;
+  }
+
+  // The time-optimal change of velocity from s to (v, a) (the velocity interface).
+  bool velocity_change(const State& s, double v, double a, Profile& out) const noexcept {
+    DofProblem p = unlimited(d_);
+    p.interface = Interface::Velocity;
+    p.enabled = true;
+    p.current = s;
+    p.target = {0.0, v, a};
+    CalculationScratch scratch;
+    double minimum = 0.0;
+    CalculationSummary summary;
+    ErrorInfo error;
+    return !is_error(
+        calculate_unlimited(std::span<const DofProblem>(&p, 1), SynchronizationOptions{},
+                            std::span<Profile>(&out, 1), std::span<double>(&minimum, 1),
+                            std::span<CalculationScratch>(&scratch, 1), summary, error));
   }
 
   // The profile ends in state to (to 1e-9 of the scales).
@@ -636,6 +709,13 @@ class Search {
     return s.v != 0.0 && s.a * s.v < 0.0 && s.a * s.a > 2.0 * j * std::abs(s.v) * (1.0 - 1e-9);
   }
 
+  // The velocity from s must pass its bound (v_max, or v_min) whatever the jerk.
+  bool must_brake(const State& s) const noexcept {
+    const double j = d_.limits.j_max;
+    const double peak = s.v + std::copysign(s.a * s.a / (2.0 * j), s.a);
+    return (s.a > 0.0 && peak > d_.limits.v_max) || (s.a < 0.0 && peak < d_.limits.v_min);
+  }
+
   // The smallest |a| of the turn states on side upper inside the intervals (NaN: none).
   static double smallest(const double (*set)[2], int n) noexcept {
     double best = kInf;
@@ -681,9 +761,7 @@ class Search {
       const double limit = other ? d_.limits.p_max : d_.limits.p_min;
       Profile pr;
       double t;
-      auto ok = [&](const State& y) {
-        return forwards ? arc(x, y, pr, t) : arc(y, x, pr, t);
-      };
+      auto ok = [&](const State& y) { return forwards ? arc(x, y, pr, t) : arc(y, x, pr, t); };
       State rest;
       bool done = false;
       if (std::isfinite(limit)) {
@@ -775,7 +853,10 @@ class Search {
       const bool upper = side == 0;
       if (!std::isfinite(upper ? l.p_max : l.p_min)) continue;
       double a_from, a_to;
-      touch_range(d_, upper, a_from, a_to);
+      // The whole acceleration range: a start or target whose velocity must pass its bound
+      // (a brake) turns with an |a| beyond sqrt(2 j v_bound), which touch_range leaves out.
+      a_from = upper ? l.a_min : 0.0;
+      a_to = upper ? 0.0 : l.a_max;
       nS[side] = inside_intervals(
           a_from, a_to,
           [&](double a) {
@@ -820,10 +901,10 @@ class Search {
       const double me = smallest(E[side], nE[side]);
       if (me < alpha_e) alpha_e = me, side_e = side;
     }
-    const bool free_start = start_rest || (dep > 0 && !std::isfinite(l.p_max)) ||
-                            (dep < 0 && !std::isfinite(l.p_min));
-    const bool free_target = target_rest || (arr > 0 && !std::isfinite(l.p_min)) ||
-                             (arr < 0 && !std::isfinite(l.p_max));
+    const bool free_start =
+        start_rest || (dep > 0 && !std::isfinite(l.p_max)) || (dep < 0 && !std::isfinite(l.p_min));
+    const bool free_target =
+        target_rest || (arr > 0 && !std::isfinite(l.p_min)) || (arr < 0 && !std::isfinite(l.p_max));
     const bool via_rest_s = free_start || rho(alpha_s, j) < W;
     const bool via_rest_e = free_target || rho(alpha_e, j) < W;
     if (via_rest_s && via_rest_e) {
@@ -883,6 +964,10 @@ class Search {
     }
     // Neither (0), (1) nor (2): infeasible, unless the proof does not cover the problem.
     if (forced_turn(d_.current) || forced_turn(d_.target)) return Decision::Undecided;
+    // Nor a start whose velocity must pass its bound (a brake): it may turn with an |a| that
+    // only a velocity beyond the bound leads to, which the arcs (planned inside the velocity
+    // limits after the brake) do not reach.
+    if (must_brake(d_.current)) return Decision::Undecided;
     // The limit named: the one a first (or last) turn passes, or the one it cannot turn at.
     if (!via_rest_s) {
       limit = side_s < 0 ? (dep >= 0 ? 1 : -1) : (side_s == 0 ? -1 : 1);
@@ -1101,9 +1186,13 @@ Result position_error(const DofProblem& d, int k, int limit, bool proven,
 }  // namespace
 
 double position_tolerance(const DofProblem& d) noexcept {
-  double scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
-  if (std::isfinite(d.limits.p_min)) scale = std::max(scale, std::abs(d.limits.p_min));
-  if (std::isfinite(d.limits.p_max)) scale = std::max(scale, std::abs(d.limits.p_max));
+  // The scale of the positions the motion runs through: its ends, and a limit only where it
+  // is of that order (a far limit, such as 1e300 for "none", does not widen the tolerance).
+  const double ends = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
+  double scale = ends;
+  for (double limit : {d.limits.p_min, d.limits.p_max}) {
+    if (std::abs(limit) <= 1e3 * ends) scale = std::max(scale, std::abs(limit));
+  }
   return 1e-9 * scale;
 }
 

@@ -310,15 +310,15 @@ void run_family(std::size_t n_dofs, std::uint64_t base_seed, Tally& t) {
     const Plan u = plan(free);
     const Plan p = plan(dofs);
     if (p.result == Result::ErrorPositionLimits) {
-      if (std::strstr(p.error.message, "must pass")) {
-        ++t.proven;
-      } else {
-        ++t.not_found;
-        if (const char* f = std::getenv("STEADY_POSLIM_DUMP")) {
-          if (FILE* out = std::fopen(f, "a")) {
-            std::fprintf(out, "%s\n", json_of(dofs, seed, i).c_str());
-            std::fclose(out);
-          }
+      const bool proven = std::strstr(p.error.message, "must pass") != nullptr;
+      ++(proven ? t.proven : t.not_found);
+      // STEADY_POSLIM_DUMP=F appends the problems without a motion to F (all of them with
+      // STEADY_POSLIM_DUMP_ALL=1, else the not found ones), for tests/otg/poslim_lp_check.py.
+      if (const char* f = std::getenv("STEADY_POSLIM_DUMP");
+          f && (!proven || std::getenv("STEADY_POSLIM_DUMP_ALL"))) {
+        if (FILE* out = std::fopen(f, "a")) {
+          std::fprintf(out, "%s\n", json_of(dofs, seed, i).c_str());
+          std::fclose(out);
         }
       }
       continue;
