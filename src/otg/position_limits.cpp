@@ -232,7 +232,8 @@ class Search {
     const double sv = std::max({1.0, std::abs(d_.current.v), std::abs(d_.target.v)});
     const double sa = std::max(1.0, std::abs(d_.target.a));
     return std::abs(e.p - d_.target.p) <= 2e-9 * sp && std::abs(e.v - d_.target.v) <= 2e-9 * sv &&
-           std::abs(e.a - d_.target.a) <= 2e-9 * sa && inside(profile);
+           std::abs(e.a - d_.target.a) <= 2e-9 * sa && inside(profile) &&
+           (d_.interface != Interface::Position || velocity_inside(profile, true));
   }
 
   void offer(const Profile& profile, Best& best) const noexcept {
@@ -314,20 +315,38 @@ class Search {
   }
 
   // The velocity of profile stays within the DOF's velocity limits (to 1e-9 relative).
-  bool velocity_inside(const Profile& profile) const noexcept {
-    const double tol = 1e-9 * std::max({1.0, d_.limits.v_max, -d_.limits.v_min});
+  // With after_brake, only from the first segment on whose start state can keep the limits
+  // for ever (acceleration inside, no unavoidable velocity overshoot), as the checkers read a
+  // brake pre-profile.
+  bool velocity_inside(const Profile& profile, bool after_brake = false) const noexcept {
+    const Limits& l = d_.limits;
+    const double tol = 1e-9 * std::max({1.0, l.v_max, -l.v_min});
+    auto ok = [&](double v) { return v <= l.v_max + tol && v >= l.v_min - tol; };
+    auto can_keep = [&](const State& x) {
+      const double ta = 1e-9 * std::max({1.0, l.a_max, -l.a_min});
+      if (x.a > l.a_max + ta || x.a < l.a_min - ta) return false;
+      const double j = l.j_max;
+      const double over = !(j > 0.0)      ? (x.a != 0.0 ? kInf : 0.0)
+                          : std::isinf(j) ? 0.0
+                                          : x.a * x.a / (2.0 * j);
+      const double peak = x.a > 0.0 ? x.v + over : x.v, low = x.a < 0.0 ? x.v - over : x.v;
+      return ok(peak) && ok(low);
+    };
     State x = profile.start();
-    auto ok = [&](double v) { return v <= d_.limits.v_max + tol && v >= d_.limits.v_min - tol; };
-    if (!ok(x.v)) return false;
+    bool checking = !after_brake;
     for (std::size_t i = 0; i < profile.size(); ++i) {
       x = profile.enter(i, x);
+      if (!checking) checking = can_keep(x);
       const double j = profile[i].jerk, t = profile[i].duration;
-      if (j != 0.0) {
-        const double s = -x.a / j;  // the velocity's extremum
-        if (s > 0.0 && s < t && !ok(x.v + x.a * s + 0.5 * j * s * s)) return false;
+      if (checking) {
+        if (!ok(x.v)) return false;
+        if (j != 0.0) {
+          const double s = -x.a / j;  // the velocity's extremum
+          if (s > 0.0 && s < t && !ok(x.v + x.a * s + 0.5 * j * s * s)) return false;
+        }
       }
       x = integrate(x, j, t);
-      if (!ok(x.v)) return false;
+      if (checking && !ok(x.v)) return false;
     }
     return true;
   }
@@ -1218,21 +1237,45 @@ DofProblem effective_problem(const DofProblem& d, double horizon, bool& changed)
   ErrorInfo error;
   if (is_error(calculate_unlimited(std::span<const DofProblem>(&u, 1), SynchronizationOptions{},
                                    std::span<Profile>(&plain, 1), std::span<double>(&minimum, 1),
-                                   std::span<CalculationScratch>(&scratch, 1), summary, error)) ||
-      stays_inside(d, plain, horizon)) {
+                                   std::span<CalculationScratch>(&scratch, 1), summary, error))) {
     return d;
   }
+  // After its end the DOF goes on with zero jerk from its final state, so it passes p_max
+  // some time when its final acceleration is positive (or zero with a positive velocity), and
+  // p_min in the mirror case: it then stops at that limit instead.
+  const State e = plain.final_state();
+  const int drift = e.a > 0.0 ? 1 : e.a < 0.0 ? -1 : (e.v > 0.0 ? 1 : e.v < 0.0 ? -1 : 0);
+  const bool leaves_after =
+      (drift > 0 && std::isfinite(d.limits.p_max)) || (drift < 0 && std::isfinite(d.limits.p_min));
+  const bool inside_until = stays_inside(d, plain, horizon);
+  if (inside_until && !leaves_after) return d;
   const Range r = profile_range(plain, horizon);
   DofProblem p = d;
   p.interface = Interface::Position;
-  const bool upper = r.hi > d.limits.p_max;
+  const bool upper = inside_until ? drift > 0 : r.hi > d.limits.p_max;
   p.target = {upper ? d.limits.p_max : d.limits.p_min, 0.0, 0.0};
-  const double speed = std::max({std::abs(d.current.v), std::abs(d.target.v),
-                                 1e-6 * std::max(d.limits.a_max, -d.limits.a_min)});
+  // The speed bound of the stop: the larger of the start and target speeds, or where the
+  // target's acceleration drives the DOF (its speed then grows without bound), the speed that
+  // acceleration gains over the distance left to the limit.
+  const double left = std::abs(p.target.p - e.p);
+  const double speed =
+      std::max({std::abs(d.current.v), std::abs(d.target.v), std::sqrt(std::abs(e.a) * left),
+                1e-6 * std::max(d.limits.a_max, -d.limits.a_min)});
   p.limits.v_max = speed;
   p.limits.v_min = -speed;
   changed = true;
   return p;
+}
+
+// The DOF's motion leaves its limits before horizon, or (a velocity DOF, which goes on with
+// zero jerk from its final state after its end) some time after it.
+bool leaves(const DofProblem& d, const Profile& profile, double horizon) noexcept {
+  if (!stays_inside(d, profile, horizon)) return true;
+  if (d.interface != Interface::Velocity) return false;
+  const State e = profile.final_state();
+  const int drift = e.a > 0.0 ? 1 : e.a < 0.0 ? -1 : (e.v > 0.0 ? 1 : e.v < 0.0 ? -1 : 0);
+  return (drift > 0 && std::isfinite(d.limits.p_max)) ||
+         (drift < 0 && std::isfinite(d.limits.p_min));
 }
 
 // The next duration after T worth a try when d has no motion inside of exactly T: the start of
@@ -1259,7 +1302,7 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
   const double T0 = summary.duration;
   bool all_inside = true;
   for (std::size_t k = 0; k < n; ++k) {
-    if (has_position_limits(problems[k]) && !stays_inside(problems[k], profiles[k], T0)) {
+    if (has_position_limits(problems[k]) && leaves(problems[k], profiles[k], T0)) {
       all_inside = false;
     }
   }
@@ -1280,7 +1323,7 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
   std::size_t limiting = summary.limiting_dof;
   for (std::size_t k = 0; k < n; ++k) {
     const DofProblem& given = problems[k];
-    if (!has_position_limits(given) || stays_inside(given, profiles[k], T0)) continue;
+    if (!has_position_limits(given) || !leaves(given, profiles[k], T0)) continue;
     bool changed;
     const DofProblem d = effective_problem(given, T0, changed);
     const int dof = static_cast<int>(k);

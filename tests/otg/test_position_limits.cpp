@@ -167,6 +167,49 @@ TEST(PositionLimits, VelocityInterfaceStopsAtTheLimit) {
   EXPECT_NEAR(p.profiles[0].duration(), p.duration(), 1e-9);
 }
 
+TEST(PositionLimits, VelocityInterfaceStopsAtTheLimitAfterItsEnd) {
+  // From rest to v 0.5 (a 1, j 1): two ramps of sqrt(0.5) s, p 0.5 sqrt(2) / 2 at the end,
+  // inside max_position 2; after its end the DOF would go on at 0.5 and pass 2. It cruises at
+  // 0.5 instead and stops at rest at 2: ramps 2 sqrt(0.5) s each way (0.35355339 each), the
+  // rest (2 - 0.70710678) / 0.5 = 2.58578644 s of cruise: 5.41421356 s.
+  DofProblem d = make_velocity_dof(0, 0, 0.5, 0, 1, 1);
+  d.limits.p_max = 2.0;
+  const Plan p = plan(std::span<const DofProblem>(&d, 1));
+  ASSERT_FALSE(is_error(p.result)) << p.error.message;
+  double lo, hi;
+  sampled_range(p.profiles[0], lo, hi);
+  EXPECT_LE(hi, 2.0 + 1e-9);
+  const State end = p.profiles[0].final_state();
+  EXPECT_NEAR(end.p, 2.0, 1e-9);
+  EXPECT_NEAR(end.v, 0.0, 1e-9);
+  EXPECT_NEAR(end.a, 0.0, 1e-9);
+  EXPECT_NEAR(p.duration(), 4.0 * std::sqrt(0.5) + (2.0 - std::sqrt(0.5)) / 0.5, 1e-9);
+  double v_hi = 0.0;
+  for (int i = 0; i <= 2000; ++i)
+    v_hi = std::max(v_hi, p.profiles[0].at(p.duration() * i / 2000).v);
+  EXPECT_LE(v_hi, 0.5 + 1e-9);
+  // A final velocity away from the only limit: the plan without it (2 sqrt(0.5) s).
+  d.limits.p_max = kInf;
+  d.limits.p_min = -1.0;
+  const Plan away = plan(std::span<const DofProblem>(&d, 1));
+  ASSERT_FALSE(is_error(away.result)) << away.error.message;
+  EXPECT_NEAR(away.duration(), 2.0 * std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(away.profiles[0].final_state().v, 0.5, 1e-12);
+  // A final acceleration towards a limit passes it too (v 0, a 0.5 at the end: the velocity
+  // grows without bound afterwards): the DOF stops at p_min -1 instead of drifting below it.
+  DofProblem down = make_velocity_dof(0, 0, 0, -0.5, 1, 1);
+  down.limits.p_min = -1.0;
+  const Plan pd = plan(std::span<const DofProblem>(&down, 1));
+  ASSERT_FALSE(is_error(pd.result)) << pd.error.message;
+  sampled_range(pd.profiles[0], lo, hi);
+  EXPECT_GE(lo, -1.0 - 1e-9);
+  EXPECT_NEAR(pd.profiles[0].final_state().p, -1.0, 1e-9);
+  EXPECT_NEAR(pd.profiles[0].final_state().v, 0.0, 1e-9);
+  // Its speed bound: what a 0.5 gains over the metre left, sqrt(0.5); a few seconds, not the
+  // crawl of a zero bound.
+  EXPECT_LT(pd.duration(), 10.0);
+}
+
 TEST(PositionLimits, AccelerationLimitedDof) {
   // Unbounded jerk, a 1: from (0, v 1) the fastest turn holds a = -1 from the start, so every
   // motion passes v^2 / 2a = 1/2. max_position 0.45 cannot be kept; with 0.5 (plus a rounding)
@@ -361,6 +404,62 @@ TEST(PositionLimitsProperty, OneDofLeavesTheLimits) {
       static_cast<unsigned long long>(t.failed));
   EXPECT_EQ(t.failed, 0u) << t.shown;
   EXPECT_GE(t.ok, g_count / 4);
+}
+
+// Velocity-interface DOFs between two finite limits: every motion found stays inside up to
+// its end and does not drift out afterwards (zero jerk from its final state): it ends at its
+// target velocity when that keeps it inside for ever (v = a = 0), else at rest at a limit.
+TEST(PositionLimitsProperty, VelocityInterfaceKeepsTheLimitsForEver) {
+  Rng rng;
+  std::uint64_t ok = 0, errors = 0, stopped = 0;
+  std::string shown;
+  int failed = 0;
+  for (std::uint64_t i = 0; i < g_count; ++i) {
+    rng.seed((7005 + g_seed) * 0x9E3779B97F4A7C15ull + i);
+    const double a_max = uniform(rng, 0.08, 16), j_max = uniform(rng, 0.08, 16);
+    const double a0 = chance(rng, 0.8) ? std::clamp(normal(rng, 0.8), -a_max, a_max) : 0.0;
+    const double vf = chance(rng, 0.7) ? normal(rng, 0.8) : 0.0;
+    const double af = chance(rng, 0.3) ? std::clamp(normal(rng, 0.8), -a_max, a_max) : 0.0;
+    DofProblem d =
+        make_velocity_dof(chance(rng, 0.9) ? normal(rng, 0.8) : 0.0, a0, vf, af, a_max, j_max);
+    d.current.p = normal(rng, 4);
+    d.limits.p_min = d.current.p - uniform(rng, 0.2, 6);
+    d.limits.p_max = d.current.p + uniform(rng, 0.2, 6);
+    const Plan p = plan(std::span<const DofProblem>(&d, 1));
+    if (p.result == Result::ErrorPositionLimits) {
+      ++errors;
+      continue;
+    }
+    auto fail = [&](const std::string& why) {
+      if (++failed <= 4) shown += "  index " + std::to_string(i) + ": " + why + "\n";
+    };
+    if (is_error(p.result)) {
+      fail(std::string(to_string(p.result)) + ": " + p.error.message);
+      continue;
+    }
+    ++ok;
+    double lo, hi;
+    sampled_range(p.profiles[0], lo, hi);
+    const double tol = 1e-8 * std::max({1.0, std::abs(lo), std::abs(hi)});
+    if (hi > d.limits.p_max + tol || lo < d.limits.p_min - tol) fail("outside the limits");
+    const State e = p.profiles[0].final_state();
+    const bool at_rest = std::abs(e.v) <= 1e-9 && std::abs(e.a) <= 1e-9;
+    if (!at_rest) {
+      fail("ends moving (v " + std::to_string(e.v) + ", a " + std::to_string(e.a) +
+           "): it drifts out of the limits after its end");
+    } else if (!(vf == 0.0 && af == 0.0)) {
+      ++stopped;
+      if (std::abs(e.p - d.limits.p_max) > tol && std::abs(e.p - d.limits.p_min) > tol)
+        fail("stopped away from a limit");
+    }
+  }
+  std::printf(
+      "[ poslim   ] velocity DOFs: %llu cases: %llu ok (%llu stopped at a limit), %llu "
+      "errors, %d failed\n",
+      static_cast<unsigned long long>(g_count), static_cast<unsigned long long>(ok),
+      static_cast<unsigned long long>(stopped), static_cast<unsigned long long>(errors), failed);
+  EXPECT_EQ(failed, 0) << shown;
+  EXPECT_GE(stopped, g_count / 4);
 }
 
 TEST(PositionLimitsProperty, ThreeDofsSynchronized) {
