@@ -274,7 +274,7 @@ class Search {
         found = true;
       }
     }
-    if (!found && to.v == 0.0) found = cruise_arc(from, to, out, t);
+    if (!found && cruise_ && to.v == 0.0) found = cruise_arc(from, to, out, t);
     return found;
   }
 
@@ -851,6 +851,11 @@ class Search {
   }
 
   Decision decide(Best& best, int& limit) const noexcept {
+    struct Cruise {
+      bool& flag;
+      explicit Cruise(bool& f) noexcept : flag(f) { flag = true; }
+      ~Cruise() { flag = false; }
+    } cruise(cruise_);
     const Limits& l = d_.limits;
     const double j = l.j_max;
     if (!(j > 0.0 && j < kInf && l.a_max > 0.0 && l.a_max < kInf && l.a_min < 0.0 &&
@@ -1066,6 +1071,9 @@ class Search {
 
  private:
   const DofProblem& d_;
+  // Arcs through a cruise as well (cruise_arc): only while deciding existence (decide); in the
+  // families' minimisation they would change the sets searched, not the shortest motion.
+  mutable bool cruise_{false};
 };
 
 // The envelope test (see the top of this file) from s with velocity direction sign (+1

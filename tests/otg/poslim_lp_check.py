@@ -1,17 +1,22 @@
 #!/usr/bin/env python3
-"""Independent optimality check of the position limits: no clearly shorter motion inside.
+"""Independent check of the position limits: no clearly shorter motion inside, no wrong error.
 
 Draws seeded 1-DOF problems as the oracle's "random" category does (p0, pf ~ N(0, 4^2), ...),
 plans each without position limits (steady-otg batch), and sets min_position/max_position
 so that they cut into that motion's range: between the extreme every motion passes (the
 fastest turn, forwards from the start and backwards from the target) and the range. The
-problems are planned again with the limits. For every trajectory steady-otg returns, a linear
-program decides whether a motion of 98% of its duration exists: jerk constant on N equal
-steps (|j| <= j_max), acceleration, velocity and position bounds at the step ends, the target
-state at the end. An LP solution is a motion inside up to the position between the step ends
-(a relaxation there of O(dt^3 j)), so a feasible LP at 0.98 T means a clearly shorter motion
-exists: the check fails. Errors are counted (an LP at long durations is reported, not
-failed: its relaxation between steps can pass a limit a long step jumps over).
+problems are planned again with the limits, and each answer is checked by a linear program
+written apart from the generator (jerk constant on N equal steps, |j| <= j_max, acceleration,
+velocity and position bounds at the step ends, the target state at the end):
+
+  * a trajectory of duration T: the LP is solved at --durations durations from the
+    unconstrained optimum T0 (no motion inside is shorter) up to (1 - --gap) T; a feasible LP
+    at any of them means a clearly shorter motion exists (its relaxation between the step ends
+    is O(dt^3 j) in position): the check fails;
+  * an error: the LP is solved at 1, 1.25, 1.6, 2, 3 and 5 times T0; where it has a solution
+    whose exact integration (the extrema of every segment) stays inside and ends at the target
+    (the position bounds shrunk by the excess between the step ends, up to three rounds), a
+    motion inside exists and the error is wrong: the check fails.
 
   poslim_lp_check.py --otg build/apps/steady-otg/steady-otg --count 20 --seed 1
 
@@ -88,11 +93,16 @@ def draw(r):
                 max_velocity=[vmax], max_acceleration=[amax], max_jerk=[jmax])
 
 
-def lp_feasible(c, T, N):
+def lp_motion(c, T, N, shrink=0.0):
+    """A jerk sequence on N equal steps of a motion of duration T from the current state to the
+    target (|j| <= j_max; acceleration, velocity and, shrunk by `shrink` on both sides,
+    position bounds at the step ends), or None when the linear program has none."""
     p0, v0, a0 = c["current_position"][0], c["current_velocity"][0], c["current_acceleration"][0]
     pf, vf, af = c["target_position"][0], c["target_velocity"][0], c["target_acceleration"][0]
     V, A, J = c["max_velocity"][0], c["max_acceleration"][0], c["max_jerk"][0]
-    lo, hi = c["min_position"][0], c["max_position"][0]
+    lo, hi = c["min_position"][0] + shrink, c["max_position"][0] - shrink
+    if lo > hi:
+        return None
     dt = T / N
     k = np.arange(1, N + 1)[:, None]  # node index
     i = np.arange(N)[None, :]         # step index
@@ -103,13 +113,52 @@ def lp_feasible(c, T, N):
     Mp = L ** 3 / 6 + L * L / 2 * rem + L * rem * rem / 2
     t = k[:, 0] * dt
     ba, bv, bp = a0 + 0 * t, v0 + a0 * t, p0 + v0 * t + a0 * t * t / 2
-    A_ub = np.vstack([Ma, -Ma, Mv, -Mv, Mp, -Mp])
-    b_ub = np.concatenate([A - ba, A + ba, V - bv, V + bv, hi - bp, -lo + bp])
+    rows, rhs = [Ma, -Ma, Mv, -Mv], [A - ba, A + ba, V - bv, V + bv]
+    big = 1e12
+    if hi < big:
+        rows.append(Mp)
+        rhs.append(hi - bp)
+    if lo > -big:
+        rows.append(-Mp)
+        rhs.append(-lo + bp)
+    A_ub, b_ub = np.vstack(rows), np.concatenate(rhs)
     A_eq = np.vstack([Ma[-1], Mv[-1], Mp[-1]])
     b_eq = np.array([af - ba[-1], vf - bv[-1], pf - bp[-1]])
     res = linprog(np.zeros(N), A_ub=A_ub, b_ub=b_ub, A_eq=A_eq, b_eq=b_eq,
                   bounds=[(-J, J)] * N, method="highs")
-    return res.status == 0
+    return [(dt, float(j)) for j in res.x] if res.status == 0 else None
+
+
+def lp_feasible(c, T, N):
+    return lp_motion(c, T, N) is not None
+
+
+def verified_motion(c, T, N):
+    """A motion of duration T that stays inside the limits exactly (the extrema of every
+    segment, within 1e-9 of the scale) and ends at the target (1e-7): the LP's, with the
+    position bounds shrunk by the excess between the step ends until it fits (three rounds);
+    None when there is none."""
+    lo_lim, hi_lim = c["min_position"][0], c["max_position"][0]
+    scale = max(1.0, abs(c["current_position"][0]), abs(c["target_position"][0]))
+    tol = 1e-9 * scale
+    shrink = 0.0
+    for _ in range(3):
+        segs = lp_motion(c, T, N, shrink)
+        if segs is None:
+            return None
+        lo, hi = position_range(c, segs)
+        p, v, a = c["current_position"][0], c["current_velocity"][0], c["current_acceleration"][0]
+        for dt, j in segs:
+            p, v, a = p + v * dt + a * dt * dt / 2 + j * dt ** 3 / 6, v + a * dt + j * dt * dt / 2, a + j * dt
+        end_ok = (abs(p - c["target_position"][0]) <= 1e-7 * scale and abs(v - c["target_velocity"][0]) <= 1e-7 * scale
+                  and abs(a - c["target_acceleration"][0]) <= 1e-7 * scale)
+        excess = max(hi - hi_lim, lo_lim - lo)
+        if excess <= tol and end_ok:
+            return segs
+        if not end_ok:
+            return None
+        shrink += 2.0 * excess
+    return None
 
 
 def main():
@@ -118,6 +167,8 @@ def main():
     ap.add_argument("--count", type=int, default=20)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--steps", type=int, default=240)
+    ap.add_argument("--durations", type=int, default=8, help="durations scanned below each answer")
+    ap.add_argument("--gap", type=float, default=0.02, help="relative gap left below each answer")
     args = ap.parse_args()
     r = random.Random(args.seed)
     cases = []
@@ -141,10 +192,19 @@ def main():
             c["id"] = f"lp-{args.seed}-{len(cases)}"
             c["unconstrained_duration"] = o["duration"]
             cases.append(c)
-    failed = ok = errors = 0
+    failed = ok = errors = lps = 0
     for c, o in zip(cases, run(args.otg, cases)):
+        T0 = c["unconstrained_duration"]
         if o["result"] != "ok":
+            # An error claims that no motion inside exists: a motion inside that the LP finds
+            # and the exact check confirms, of any of these durations, refutes it.
             errors += 1
+            for f in (1.0, 1.25, 1.6, 2.0, 3.0, 5.0):
+                lps += 1
+                if verified_motion(c, f * T0, args.steps):
+                    failed += 1
+                    print(f"WRONG ERROR: a motion inside of {f * T0} s exists ({o.get('message')}):", json.dumps(c))
+                    break
             continue
         ok += 1
         T = o["duration"]
@@ -153,10 +213,19 @@ def main():
         if hi > c["max_position"][0] + tol or lo < c["min_position"][0] - tol:
             failed += 1
             print("OUTSIDE", json.dumps(c))
-        if lp_feasible(c, 0.98 * T, args.steps):
-            failed += 1
-            print(f"SHORTER: the LP finds a motion of {0.98 * T} s, steady-otg {T} s:", json.dumps(c))
-    print(f"poslim_lp_check: {len(cases)} cases, {ok} planned, {errors} errors, {failed} failed")
+        # No shorter motion inside: a dense scan of durations from the unconstrained optimum
+        # (no motion inside is shorter) to (1 - gap) T, each decided by the LP on its own.
+        if T * (1 - args.gap) > T0:
+            n = args.durations
+            for m in range(n):
+                tau = T0 + (T * (1 - args.gap) - T0) * m / max(1, n - 1)
+                lps += 1
+                if lp_feasible(c, tau, args.steps):
+                    failed += 1
+                    print(f"SHORTER: the LP finds a motion of {tau} s, steady-otg {T} s:", json.dumps(c))
+                    break
+    print(f"poslim_lp_check: {len(cases)} cases, {ok} planned, {errors} errors, {lps} LPs "
+          f"({args.steps} steps), {failed} failed")
     return 1 if failed else 0
 
 
