@@ -17,10 +17,11 @@
    (v0 = vf = 5, dp = 24, |a| <= 1: feasible [4, 8] and [12, inf)), planned by `steady-otg
    batch` at its minimum 4 s, at 8 s and, asked for at least 10 s, at 12 s: acceleration steps,
    velocity and position.
-5. otg_position_limits.png: one DOF without and with position limits, side by side (position
-   and velocity): the time-optimal motion passes below min_position before it arrives from
-   below; inside the limits the motion turns at the limit (v = 0 there) and arrives later.
-   From `steady-otg batch`.
+5. otg_position_limits.png: one DOF without and with position limits, side by side (position,
+   a zoom at min_position, velocity): the time-optimal motion passes below min_position before
+   it arrives from below; inside the limits the motion turns at the limit (v = 0 there) and
+   arrives later. Bottom row: a velocity-interface DOF to v 0.5 without and with max_position 2
+   (it would pass 2 after its end; it stops at 2 instead). From `steady-otg batch`.
 """
 import json
 import math
@@ -327,29 +328,66 @@ def figure_position_limits(steady_otg):
     runs = batch(steady_otg, [dict(base, id="without position limits"),
                               dict(base, id="with position limits", min_position=[p_min],
                                    max_position=[p_max])])
-    fig, axes = plt.subplots(2, 2, sharex=True, sharey="row", figsize=(11, 5.5),
-                             constrained_layout=True)
+    # The velocity interface: to v 0.5 from rest (a 1, j 1), max_position 2; without the limit
+    # it goes on at 0.5 after its end (dotted) and passes 2 at 4.7 s, with it it stops at 2.
+    vel = {"interface": "velocity", "current_position": [0.0], "current_velocity": [0.0],
+           "current_acceleration": [0.0], "target_velocity": [0.5], "target_acceleration": [0.0],
+           "max_acceleration": [1.0], "max_jerk": [1.0]}
+    vruns = batch(steady_otg, [dict(vel, id="velocity interface, no limit"),
+                               dict(vel, id="velocity interface, max_position 2",
+                                    max_position=[2.0])])
+    fig, axes = plt.subplots(4, 2, figsize=(11, 10), constrained_layout=True,
+                             gridspec_kw={"height_ratios": [3, 2, 2, 3]})
     state = (base["current_position"][0], base["current_velocity"][0], base["current_acceleration"][0])
+    t_max = max(r["duration"] for r in runs)
     for col, r in enumerate(runs):
         ts, ps, vs, _, _ = sample(state, [tuple(s) for s in r["dofs"][0]["segments"]], n=4000)
-        ax, axv = axes[0][col], axes[1][col]
-        ax.plot(ts, ps, color="C0")
-        for limit in (p_min, p_max):
-            ax.axhline(limit, color="C3", linestyle="--", linewidth=1.0)
-        ax.plot([r["duration"]], [base["target_position"][0]], "ko", markersize=4)
-        ax.set_title(f"{r['id']}: {r['duration']:.4f} s, lowest position "
-                     f"{min(ps) - p_min:+.1e} m from min_position", fontsize="medium")
+        ax, axz, axv = axes[0][col], axes[1][col], axes[2][col]
+        for a_ in (ax, axz):
+            a_.plot(ts, ps, color="C0")
+            a_.axhspan(p_min - 1.0, p_min, color="C3", alpha=0.12, linewidth=0)
+            for limit in (p_min, p_max):
+                a_.axhline(limit, color="C3", linestyle="--", linewidth=1.0)
+            a_.plot([r["duration"]], [base["target_position"][0]], "ko", markersize=4)
+        ax.set_ylim(p_min - 0.05, p_max + 0.05)
+        axz.set_ylim(p_min - 0.01, p_min + 0.03)
+        low = min(ps) - p_min
+        ax.set_title(f"{r['id']}: {r['duration']:.4f} s\n"
+                     f"lowest position {low:+.1e} m from min_position", fontsize="medium")
+        axz.set_ylabel("zoom at min_position" if col == 0 else "")
         axv.plot(ts, vs, color="C1")
         axv.axhline(0.0, color="0.6", linewidth=0.8)
-        for a in (ax, axv):
-            a.axvline(r["duration"], color="0.4", linestyle=":", linewidth=0.9)
-            a.grid(True, alpha=0.25)
+        for a_ in (ax, axz, axv):
+            a_.set_xlim(0.0, t_max * 1.02)
+            a_.axvline(r["duration"], color="0.4", linestyle=":", linewidth=0.9)
+            a_.grid(True, alpha=0.25)
         axv.set_xlabel("time [s]")
-    axes[0][0].set_ylabel("position [m]  (dashed: limits)")
-    axes[1][0].set_ylabel("velocity [m/s]")
+    axes[0][0].set_ylabel("position [m]\n(dashed: limits; shaded: outside)")
+    axes[2][0].set_ylabel("velocity [m/s]")
+    t_show = 7.0
+    for col, r in enumerate(vruns):
+        ax = axes[3][col]
+        segs = [tuple(x) for x in r["dofs"][0]["segments"]]
+        ts, ps, vs, _, _ = sample((0.0, 0.0, 0.0), segs, n=400, t_end=t_show)
+        inside = [t <= r["duration"] for t in ts]
+        ax.plot([t for t, i in zip(ts, inside) if i], [p for p, i in zip(ps, inside) if i],
+                color="C0", label="position")
+        ax.plot([t for t, i in zip(ts, inside) if not i], [p for p, i in zip(ps, inside) if not i],
+                color="C0", linestyle=":", label="after its end (zero jerk)")
+        ax.plot(ts, vs, color="C1", label="velocity")
+        ax.axhline(2.0, color="C3", linestyle="--", linewidth=1.0)
+        ax.axhspan(2.0, 4.0, color="C3", alpha=0.12, linewidth=0)
+        ax.axvline(r["duration"], color="0.4", linestyle=":", linewidth=0.9)
+        ax.set_ylim(-0.1, 3.6)
+        ax.set_xlim(0.0, t_show)
+        ax.grid(True, alpha=0.25)
+        ax.set_title(f"{r['id']}: ends at {r['duration']:.3f} s", fontsize="medium")
+        ax.set_xlabel("time [s]")
+    axes[3][0].set_ylabel("position [m], velocity [m/s]\n(dashed: max_position 2)")
+    axes[3][0].legend(loc="upper left", fontsize="small")
     fig.savefig(os.path.join(OUT, "otg_position_limits.png"), dpi=100)
     plt.close(fig)
-    return [r["duration"] for r in runs]
+    return [r["duration"] for r in runs] + [r["duration"] for r in vruns]
 
 
 def main():
@@ -362,7 +400,8 @@ def main():
     figure_synchronization(steady_otg)
     figure_second_order(steady_otg)
     limited = figure_position_limits(steady_otg)
-    print(f"position limits example: {limited[0]} s without, {limited[1]} s with the limits")
+    print(f"position limits example: {limited[0]} s without, {limited[1]} s with the limits; "
+          f"velocity interface: {limited[2]} s without, {limited[3]} s with max_position 2")
     print(f"feasible-set edges of the example (0.01 s grid): {edges}; steady-otg minimum {t_min}")
     print(f"wrote {OUT}/otg_profile.png, otg_feasible_durations.png, otg_synchronization.png, "
           "otg_second_order.png, otg_position_limits.png")

@@ -112,6 +112,7 @@ int main(int argc, char** argv) {
   }
 
   std::size_t ok = 0, failed = 0, missing = 0, expected_errors = 0, slower = 0, faster = 0;
+  std::size_t undecided = 0;  // errors where "expected_result" is "ok_or_error"
   std::size_t bad = 0;
   double worst_gap = 0.0, worst_final = 0.0;
   for (std::size_t n = 0; n < case_lines.size(); ++n) {
@@ -129,6 +130,8 @@ int main(int argc, char** argv) {
       ++expected_errors;
     else if (r->result == "ok")
       ++ok;
+    else if (c.error_allowed)
+      ++undecided;
     else
       ++failed;
     const auto verdict = steady::otg::testing::check_oracle_case(c, r, duration_tol, options);
@@ -148,9 +151,9 @@ int main(int argc, char** argv) {
   std::printf(
       "cases %zu: ok %zu, failed %zu, missing %zu, expected errors %zu, slower than "
       "reference %zu, faster than reference %zu, worst relative duration gap %.3g, "
-      "worst final error %.3g\n",
+      "worst final error %.3g, errors where feasibility is undecided %zu\n",
       case_lines.size(), ok, failed, missing, expected_errors, slower, faster, worst_gap,
-      worst_final);
+      worst_final, undecided);
   std::printf("%zu passed, %zu failed\n", case_lines.size() - bad, bad);
   return bad == 0 ? 0 : 1;
 }

@@ -176,6 +176,11 @@ Report check_motion_t(std::span<const DofProblem> problems, Synchronization sync
     return report;
   }
   std::vector<double> end_time(problems.size(), 0.0);
+  struct End {
+    RealState<Real> hold{};             // the state the DOF holds after its end (free steps taken)
+    Real p_lo{0}, p_hi{0}, scale_p{1};  // its position range over the segments
+  };
+  std::vector<End> ends(problems.size());
   bool any_enabled = false;
   for (std::size_t k = 0; k < problems.size(); ++k) {
     const int dof = static_cast<int>(k);
@@ -201,12 +206,46 @@ Report check_motion_t(std::span<const DofProblem> problems, Synchronization sync
     Real p_lo = s.p, p_hi = s.p;  // position range, for the position limits
     Real t_total = 0;
     int reported_limit_violations = 0;
+    const bool j_free = std::isinf(l.j_max);
+    const std::vector<double>& set_a = motions[k].set_acceleration;
+    const std::vector<double>& set_v = motions[k].set_velocity;
+    const bool stepped = set_a.size() == segments.size() && set_v.size() == segments.size();
+    if (!stepped && !(set_a.empty() && set_v.empty())) {
+      report.add(dof, "the values set at segments' starts do not match the segments");
+    }
     for (std::size_t i = 0; i < segments.size(); ++i) {
       const double dt = segments[i].duration;
       const double j = segments[i].jerk;
       if (!std::isfinite(dt) || !std::isfinite(j) || dt < 0.0) {
         report.add(dof, fmt("segment %zu: bad segment (%.17g s, jerk %.17g)", i, dt, j));
         break;
+      }
+      if (stepped && !(std::isnan(set_a[i]) && std::isnan(set_v[i]))) {
+        // A step at the segment's start: the acceleration only where the jerk is unbounded,
+        // the velocity only where the acceleration is unbounded in the step's direction.
+        const double sa = set_a[i], sv = set_v[i];
+        if (!std::isfinite(sa) || (!std::isnan(sv) && !std::isfinite(sv))) {
+          report.add(dof, fmt("segment %zu: bad step (a %.17g, v %.17g)", i, sa, sv));
+          break;
+        }
+        if (!j_free && std::abs(Real(sa) - s.a) > o.limit_tol * std::max(Real(1), std::abs(s.a))) {
+          report.add(dof, fmt("segment %zu: acceleration step %.17g -> %.17g with bounded jerk", i,
+                              static_cast<double>(s.a), sa));
+        }
+        s.a = sa;
+        if (!std::isnan(sv)) {
+          const bool free = j_free && (Real(sv) > s.v ? std::isinf(l.a_max) && l.a_max > 0
+                                                      : std::isinf(l.a_min) && l.a_min < 0);
+          if (!free && std::abs(Real(sv) - s.v) > o.limit_tol * std::max(Real(1), std::abs(s.v))) {
+            report.add(dof,
+                       fmt("segment %zu: velocity step %.17g -> %.17g with bounded acceleration", i,
+                           static_cast<double>(s.v), sv));
+          }
+          s.v = sv;
+          scale_v = std::max(scale_v, std::abs(s.v));
+        }
+        if (!inside)
+          inside = inside_limits(d, static_cast<double>(s.v), static_cast<double>(s.a), o);
       }
       if (std::abs(j) > l.j_max * (1.0 + o.jerk_tol)) {
         report.add(dof, fmt("segment %zu: |jerk| %.17g > j_max %.17g", i, std::abs(j), l.j_max));
@@ -242,20 +281,19 @@ Report check_motion_t(std::span<const DofProblem> problems, Synchronization sync
       if (!inside) inside = inside_limits(d, static_cast<double>(s.v), static_cast<double>(s.a), o);
     }
     end_time[k] = static_cast<double>(t_total);
-    // Position limits (as verify_otg.py: within the final-state tolerance of the largest
-    // position met), over the segments.
-    const Real p_tol_hi = o.final_pv_tol * std::max(scale_p, Real(std::abs(l.p_max)));
-    const Real p_tol_lo = o.final_pv_tol * std::max(scale_p, Real(std::abs(l.p_min)));
-    if ((std::isfinite(l.p_max) && p_hi > l.p_max + p_tol_hi) ||
-        (std::isfinite(l.p_min) && p_lo < l.p_min - p_tol_lo)) {
-      report.add(dof,
-                 fmt("position range [%.17g, %.17g] outside the position limits [%.17g, %.17g]",
-                     static_cast<double>(p_lo), static_cast<double>(p_hi), l.p_min, l.p_max));
-    }
+    // Free steps at the end (as verify_otg.py): to the target acceleration where the jerk is
+    // unbounded, and to the target velocity where the acceleration is unbounded that way.
+    const bool v_free = j_free && (Real(d.target.v) > s.v ? std::isinf(l.a_max) && l.a_max > 0
+                                                          : std::isinf(l.a_min) && l.a_min < 0);
+    ends[k] = {s, p_lo, p_hi, scale_p};
+    if (j_free) ends[k].hold.a = d.target.a;
+    if (v_free) ends[k].hold.v = d.target.v;
     const double ep =
         position ? static_cast<double>(std::abs(s.p - Real(d.target.p)) / scale_p) : 0.0;
-    const double ev = static_cast<double>(std::abs(s.v - Real(d.target.v)) / scale_v);
-    const double ea = static_cast<double>(std::abs(s.a - Real(d.target.a)) / scale_a);
+    const double ev =
+        v_free ? 0.0 : static_cast<double>(std::abs(s.v - Real(d.target.v)) / scale_v);
+    const double ea =
+        j_free ? 0.0 : static_cast<double>(std::abs(s.a - Real(d.target.a)) / scale_a);
     report.worst_final_error = std::max({report.worst_final_error, ep, ev, ea});
     if (ep > o.final_pv_tol || ev > o.final_pv_tol || ea > o.final_a_tol) {
       report.add(dof,
@@ -271,6 +309,28 @@ Report check_motion_t(std::span<const DofProblem> problems, Synchronization sync
     if (problems[k].enabled) longest = std::max(longest, end_time[k]);
   }
   report.segments_duration = longest;
+  // Position limits (as verify_otg.py: within the final-state tolerance of the largest
+  // position met), over the segments and the hold (zero jerk from the final state, after the
+  // free steps) of a DOF that ends before the trajectory's duration.
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    const Limits& l = problems[k].limits;
+    if (!problems[k].enabled || (!std::isfinite(l.p_max) && !std::isfinite(l.p_min))) continue;
+    End& e = ends[k];
+    if (longest > end_time[k]) {
+      const PositionRange<Real> pr = position_range(e.hold, 0, Real(longest) - Real(end_time[k]));
+      e.p_lo = std::min(e.p_lo, pr.lo);
+      e.p_hi = std::max(e.p_hi, pr.hi);
+      e.scale_p = std::max({e.scale_p, std::abs(pr.lo), std::abs(pr.hi)});
+    }
+    const Real p_tol_hi = o.final_pv_tol * std::max(e.scale_p, Real(std::abs(l.p_max)));
+    const Real p_tol_lo = o.final_pv_tol * std::max(e.scale_p, Real(std::abs(l.p_min)));
+    if ((std::isfinite(l.p_max) && e.p_hi > l.p_max + p_tol_hi) ||
+        (std::isfinite(l.p_min) && e.p_lo < l.p_min - p_tol_lo)) {
+      report.add(static_cast<int>(k),
+                 fmt("position range [%.17g, %.17g] outside the position limits [%.17g, %.17g]",
+                     static_cast<double>(e.p_lo), static_cast<double>(e.p_hi), l.p_min, l.p_max));
+    }
+  }
   if (!std::isfinite(reported_duration) ||
       std::abs(reported_duration - longest) > o.sync_tol * std::max(1.0, longest)) {
     report.add(
@@ -438,6 +498,14 @@ bool number_array(const json& j, const char* name, std::size_t n, std::vector<do
   for (std::size_t k = 0; k < n; ++k) {
     const json& x = (*it)[k];
     if (x.is_null()) continue;
+    if (x.is_string()) {  // an unbounded limit: "inf", "+inf" or "-inf"
+      const std::string v = x.get<std::string>();
+      if (v == "inf" || v == "+inf" || v == "-inf") {
+        out[k] = v == "-inf" ? -std::numeric_limits<double>::infinity()
+                             : std::numeric_limits<double>::infinity();
+        continue;
+      }
+    }
     if (!x.is_number()) {
       error = fmt("\"%s\"[%zu] is not a number", name, k);
       return false;
@@ -489,7 +557,7 @@ bool parse_case(const std::string& line, OracleCase& out, std::string& error) {
     return false;
   }
   const std::size_t n = cp->size();
-  std::vector<double> p0, v0, a0, pf, vf, af, v_max, a_max, j_max, v_min, a_min;
+  std::vector<double> p0, v0, a0, pf, vf, af, v_max, a_max, j_max, v_min, a_min, p_min, p_max;
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (!number_array(j, "current_position", n, p0, 0.0, error) ||
@@ -502,7 +570,9 @@ bool parse_case(const std::string& line, OracleCase& out, std::string& error) {
       !number_array(j, "max_acceleration", n, a_max, nan, error) ||
       !number_array(j, "max_jerk", n, j_max, nan, error) ||
       !number_array(j, "min_velocity", n, v_min, nan, error) ||
-      !number_array(j, "min_acceleration", n, a_min, nan, error)) {
+      !number_array(j, "min_acceleration", n, a_min, nan, error) ||
+      !number_array(j, "min_position", n, p_min, -inf, error) ||
+      !number_array(j, "max_position", n, p_max, inf, error)) {
     return false;
   }
   Interface interface = Interface::Position;
@@ -571,7 +641,12 @@ bool parse_case(const std::string& line, OracleCase& out, std::string& error) {
       enabled[k] = (*it)[k].is_boolean() ? (*it)[k].get<bool>() : true;
   }
   if (const auto it = j.find("expected_result"); it != j.end() && it->is_string()) {
-    out.expect_error = it->get<std::string>() != "ok";
+    const std::string e = it->get<std::string>();
+    out.error_allowed = e == "ok_or_error";
+    out.expect_error = e != "ok" && !out.error_allowed;
+  }
+  if (const auto it = j.find("lower_bound_duration"); it != j.end() && it->is_number()) {
+    out.lower_bound_duration = it->get<double>();
   }
   if (const auto it = j.find("expected_duration"); it != j.end() && it->is_number()) {
     out.expected_duration = it->get<double>();
@@ -587,6 +662,8 @@ bool parse_case(const std::string& line, OracleCase& out, std::string& error) {
     d.limits.a_max = a_max[k];
     d.limits.a_min = std::isnan(a_min[k]) ? -a_max[k] : a_min[k];
     d.limits.j_max = j_max[k];
+    d.limits.p_min = p_min[k];
+    d.limits.p_max = p_max[k];
     d.enabled = enabled[k];
     d.interface = interfaces[k];
   }
@@ -615,13 +692,23 @@ bool parse_result(const std::string& line, OracleResult& out, std::string& error
       Motion m;
       const auto segs = dof.is_object() ? dof.find("segments") : dof.end();
       if (dof.is_object() && segs != dof.end() && segs->is_array()) {
+        bool stepped = false;
         for (const json& seg : *segs) {
-          if (!seg.is_array() || seg.size() != 2 || !seg[0].is_number() || !seg[1].is_number()) {
-            error = "a segment is not a [duration, jerk] pair of numbers";
+          bool numbers = seg.is_array() && seg.size() >= 2 && seg.size() <= 4;
+          for (std::size_t i = 0; numbers && i < seg.size(); ++i) numbers = seg[i].is_number();
+          if (!numbers) {
+            error =
+                "a segment is not [duration, jerk], [duration, jerk, acceleration] or "
+                "[duration, jerk, acceleration, velocity] (numbers)";
             return false;
           }
           m.segments.push_back({seg[0].get<double>(), seg[1].get<double>()});
+          const double nan = std::numeric_limits<double>::quiet_NaN();
+          m.set_acceleration.push_back(seg.size() >= 3 ? seg[2].get<double>() : nan);
+          m.set_velocity.push_back(seg.size() == 4 ? seg[3].get<double>() : nan);
+          stepped = stepped || seg.size() > 2;
         }
+        if (!stepped) m.set_acceleration.clear(), m.set_velocity.clear();
       }
       out.dofs.push_back(std::move(m));
     }
@@ -709,6 +796,7 @@ OracleVerdict check_oracle_case(const OracleCase& c, const OracleResult* result,
     return verdict;
   }
   if (result->result != "ok") {
+    if (c.error_allowed) return verdict;  // "ok_or_error": feasibility not known
     verdict.report.add(-1, "result \"" + result->result + "\": " + result->message);
     return verdict;
   }
@@ -752,6 +840,15 @@ OracleVerdict check_oracle_case(const OracleCase& c, const OracleResult* result,
     if (std::abs(cycles - std::round(cycles)) > 1e-9 * std::max(1.0, cycles)) {
       verdict.report.add(-1, fmt("duration %.17g is not a multiple of the cycle time %.17g",
                                  longest, c.cycle_time));
+    }
+  }
+  if (c.lower_bound_duration) {
+    const double bound = *c.lower_bound_duration;
+    const double gap = (verdict.report.segments_duration - bound) / std::max(1.0, bound);
+    if (gap < -duration_tol) {
+      verdict.report.add(-1, fmt("duration %.17g is shorter than the lower bound %.17g "
+                                 "(relative %.3g)",
+                                 verdict.report.segments_duration, bound, gap));
     }
   }
   if (c.expected_duration) {

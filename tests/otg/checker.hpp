@@ -29,6 +29,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "steady/otg/limits.hpp"
@@ -60,8 +61,15 @@ struct CheckOptions {
 /// One DOF's exported motion: its segments from the current state, and (when known) the
 /// DOF's own minimum duration.
 struct Motion {
+  Motion() = default;
+  Motion(std::vector<Segment> s, std::optional<double> minimum = std::nullopt)
+      : segments(std::move(s)), minimum_duration(minimum) {}
   std::vector<Segment> segments;
   std::optional<double> minimum_duration;
+  /// The values a segment sets at its start (design.md, "Optional fields": a DOF of unbounded
+  /// jerk has acceleration steps, of unbounded acceleration velocity steps): empty, or one
+  /// entry per segment (NaN: not set, the value goes on from where the last segment ended).
+  std::vector<double> set_acceleration, set_velocity;
 };
 
 /// What the checker found; empty when everything holds.
@@ -119,7 +127,9 @@ struct OracleCase {
   double minimum_duration = 0.0;  ///< "minimum_duration" (0: none)
   bool discrete = false;          ///< "duration_discretization": "discrete"
   double cycle_time = 0.001;      ///< "cycle_time"
-  bool expect_error = false;      ///< "expected_result" other than "ok"
+  bool expect_error = false;      ///< "expected_result" other than "ok" and "ok_or_error"
+  bool error_allowed = false;     ///< "expected_result": "ok_or_error" (a trajectory is checked)
+  std::optional<double> lower_bound_duration;  ///< "lower_bound_duration"
   std::optional<double> expected_duration;
   bool reference_failed = false;
 };

@@ -69,11 +69,6 @@ for file in "${files[@]}"; do
   if [[ $have_verify == 1 ]]; then
     label="verify_otg.py"
     cmd=(python3 "$verify" "$tmp/$name.cases" "$tmp/$name.results")
-  elif [[ $name == *-order-* ]]; then
-    # Unbounded limits give segments with steps ([duration, jerk, a(, v)]), which only
-    # verify_otg.py reads.
-    echo "$name: $cases cases solved, NOT CHECKED (steady_otg_check does not read stepped segments)"
-    continue
   elif [[ -n $checker && -x $checker ]]; then
     label="steady_otg_check"
     cmd=("$checker" "$tmp/$name.cases" "$tmp/$name.results")

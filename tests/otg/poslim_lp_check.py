@@ -10,9 +10,11 @@ written apart from the generator (jerk constant on N equal steps, |j| <= j_max, 
 velocity and position bounds at the step ends, the target state at the end):
 
   * a trajectory of duration T: the LP is solved at --durations durations from the
-    unconstrained optimum T0 (no motion inside is shorter) up to (1 - --gap) T; a feasible LP
-    at any of them means a clearly shorter motion exists (its relaxation between the step ends
-    is O(dt^3 j) in position): the check fails;
+    unconstrained optimum T0 (no motion inside is shorter) up to (1 - --gap) T; where it has a
+    solution that also holds under exact integration (below), a clearly shorter motion inside
+    exists: the check fails. A solution that passes a limit between the step ends (by O(dt^2 a))
+    and fits no more once the bounds are shrunk by that excess is reported as SUSPECT, counted,
+    and does not fail;
   * an error: the LP is solved at 1, 1.25, 1.6, 2, 3 and 5 times T0; where it has a solution
     whose exact integration (the extrema of every segment) stays inside and ends at the target
     (the position bounds shrunk by the excess between the step ends, up to three rounds), a
@@ -192,7 +194,7 @@ def main():
             c["id"] = f"lp-{args.seed}-{len(cases)}"
             c["unconstrained_duration"] = o["duration"]
             cases.append(c)
-    failed = ok = errors = lps = 0
+    failed = ok = errors = lps = suspect = 0
     for c, o in zip(cases, run(args.otg, cases)):
         T0 = c["unconstrained_duration"]
         if o["result"] != "ok":
@@ -221,11 +223,19 @@ def main():
                 tau = T0 + (T * (1 - args.gap) - T0) * m / max(1, n - 1)
                 lps += 1
                 if lp_feasible(c, tau, args.steps):
-                    failed += 1
-                    print(f"SHORTER: the LP finds a motion of {tau} s, steady-otg {T} s:", json.dumps(c))
+                    if verified_motion(c, tau, args.steps):
+                        failed += 1
+                        print(f"SHORTER: a motion inside of {tau} s exists (the LP's, exactly "
+                              f"integrated), steady-otg {T} s:", json.dumps(c))
+                    else:
+                        # Only with the LP's relaxation between the step ends (the position
+                        # passes a limit there): not a motion inside.
+                        suspect += 1
+                        print(f"SUSPECT: the LP finds {tau} s only by passing a limit between "
+                              f"its steps, steady-otg {T} s:", json.dumps(c))
                     break
     print(f"poslim_lp_check: {len(cases)} cases, {ok} planned, {errors} errors, {lps} LPs "
-          f"({args.steps} steps), {failed} failed")
+          f"({args.steps} steps), {suspect} shorter only in the LP's relaxation, {failed} failed")
     return 1 if failed else 0
 
 

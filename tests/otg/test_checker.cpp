@@ -233,5 +233,113 @@ TEST(Checker, OracleDefaultsAndVerdicts) {
   EXPECT_FALSE(parse_case("{not json", c, error));
 }
 
+// The contract's optional fields as steady_otg_check reads them (design.md, "Optional
+// fields"): "inf" limits, stepped segments, position limits (the hold of a DOF that ends
+// early included), "ok_or_error" and lower_bound_duration.
+OracleVerdict verdict_of(const std::string& case_line, const std::string& result_line) {
+  OracleCase c;
+  OracleResult r;
+  std::string error;
+  EXPECT_TRUE(parse_case(case_line, c, error)) << error;
+  EXPECT_TRUE(parse_result(result_line, r, error)) << error;
+  return check_oracle_case(c, &r, 1e-8);
+}
+
+TEST(Checker, ReadsSteppedSegments) {
+  // Acceleration-limited (jerk "inf"), a_max 1: rest at 0 to rest at 1 by a = +1 for 1 s
+  // (v 1, p 1/2) and a = -1 for 1 s; the final a = -1 steps to the target's 0 for free.
+  const std::string order2 =
+      R"({"id": "s", "current_position": [0], "target_position": [1], "max_velocity": [10],)"
+      R"( "max_acceleration": [1], "max_jerk": ["inf"]})";
+  const std::string stepped =
+      R"({"id": "s", "result": "ok", "duration": 2, "dofs": [{"duration": 2, "segments":)"
+      R"( [[1, 0, 1], [1, 0, -1]]}]})";
+  OracleVerdict v = verdict_of(order2, stepped);
+  EXPECT_TRUE(v.report.ok()) << v.report.str();
+  EXPECT_NEAR(v.report.segments_duration, 2.0, 1e-15);
+  // The same steps with a bounded jerk are not allowed.
+  std::string bounded = order2;
+  bounded.replace(bounded.find("[\"inf\"]"), 7, "[5]");
+  v = verdict_of(bounded, stepped);
+  EXPECT_TRUE(mentions(v.report, "acceleration step 0 -> 1 with bounded jerk")) << v.report.str();
+  // An acceleration one step sets wrong (1.1 for 1 s, then -1): the target is missed.
+  v = verdict_of(order2, R"({"id": "s", "result": "ok", "duration": 2, "dofs": [{"duration": 2,)"
+                         R"( "segments": [[1, 0, 1.1], [1, 0, -1]]}]})");
+  EXPECT_TRUE(mentions(v.report, "final state")) << v.report.str();
+  // A two-element segment goes on from where the last one ended: a = 1 for 1 s, then on.
+  v = verdict_of(order2, R"({"id": "s", "result": "ok", "duration": 2, "dofs": [{"duration": 2,)"
+                         R"( "segments": [[1, 0, 1], [1, 0]]}]})");
+  EXPECT_TRUE(mentions(v.report, "final state")) << v.report.str();
+  // Velocity-limited (jerk and acceleration "inf"), v_max 1: v steps to 1, 1 s, steps to 0.
+  const std::string order1 =
+      R"({"id": "f", "current_position": [0], "target_position": [1], "max_velocity": [1],)"
+      R"( "max_acceleration": ["inf"], "min_acceleration": ["-inf"], "max_jerk": ["inf"]})";
+  const std::string vstep =
+      R"({"id": "f", "result": "ok", "duration": 1, "dofs": [{"duration": 1, "segments":)"
+      R"( [[1, 0, 0, 1]]}]})";
+  v = verdict_of(order1, vstep);
+  EXPECT_TRUE(v.report.ok()) << v.report.str();
+  std::string finite_a = order1;
+  finite_a.replace(finite_a.find("[\"inf\"], \"min"), 7, "[3]");
+  v = verdict_of(finite_a, vstep);
+  EXPECT_TRUE(mentions(v.report, "velocity step 0 -> 1 with bounded acceleration"))
+      << v.report.str();
+  // Above v_max once inside the limits (v 1.5 from the start, which can keep them).
+  v = verdict_of(order1, R"({"id": "f", "result": "ok", "duration": 1, "dofs": [{"duration": 1,)"
+                         R"( "segments": [[0.5, 0, 0, 1.5], [0.25, 0, 0, 1]]}]})");
+  EXPECT_TRUE(mentions(v.report, "velocity range")) << v.report.str();
+  // A segment of five numbers is malformed.
+  OracleResult r;
+  std::string error;
+  EXPECT_FALSE(parse_result(
+      R"({"id": "f", "result": "ok", "dofs": [{"segments": [[1, 0, 0, 1, 2]]}]})", r, error));
+}
+
+TEST(Checker, ReadsPositionLimitsAndTheirVerdicts) {
+  // DOF 0: the 8 s rest-to-rest motion over 10 (optimal_motion). DOF 1 (velocity interface,
+  // no synchronization): from rest to v 1 in 2 s (jerk 1, then -1: p 1), then it holds v 1
+  // until 8 s: p 7, above max_position 5 after its end.
+  const std::string case_line =
+      R"({"id": "p", "interface": ["position", "velocity"], "synchronization": ["time", "none"],)"
+      R"( "current_position": [0, 0], "target_position": [10, 0], "target_velocity": [0, 1],)"
+      R"( "max_velocity": [2, 2], "max_acceleration": [1, 1], "max_jerk": [1, 1],)"
+      R"( "min_position": [-1, "-inf"], "max_position": [10, 5]})";
+  const std::string result_line =
+      R"({"id": "p", "result": "ok", "duration": 8, "dofs": [{"duration": 8, "segments":)"
+      R"( [[1, 1], [1, 0], [1, -1], [2, 0], [1, -1], [1, 0], [1, 1]]},)"
+      R"( {"duration": 2, "segments": [[1, 1], [1, -1]]}]})";
+  OracleCase c;
+  std::string error;
+  ASSERT_TRUE(parse_case(case_line, c, error)) << error;
+  EXPECT_EQ(c.problems[0].limits.p_min, -1.0);
+  EXPECT_EQ(c.problems[1].limits.p_min, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(c.problems[1].limits.p_max, 5.0);
+  OracleVerdict v = verdict_of(case_line, result_line);
+  EXPECT_TRUE(mentions(v.report, "dof 1: position range [0, 7")) << v.report.str();
+  EXPECT_FALSE(mentions(v.report, "dof 0:")) << v.report.str();
+  // With max_position 7 for DOF 1 the hold keeps it.
+  std::string wide = case_line;
+  wide.replace(wide.find("[10, 5]"), 7, "[10, 7]");
+  v = verdict_of(wide, result_line);
+  EXPECT_TRUE(v.report.ok()) << v.report.str();
+  // DOF 0 above max_position 9.5 within its segments.
+  std::string low = wide;
+  low.replace(low.find("[10, 7]"), 7, "[9.5, 7]");
+  v = verdict_of(low, result_line);
+  EXPECT_TRUE(mentions(v.report, "dof 0: position range [0, 10")) << v.report.str();
+  // "ok_or_error": an error passes, a trajectory is checked; lower_bound_duration.
+  std::string undecided = wide;
+  undecided.insert(undecided.size() - 1, R"(, "expected_result": "ok_or_error", )"
+                                         R"("lower_bound_duration": 8.5)");
+  v = verdict_of(undecided, R"({"id": "p", "result": "error_position_limits", "message": "m"})");
+  EXPECT_TRUE(v.report.ok()) << v.report.str();
+  v = verdict_of(undecided, result_line);
+  EXPECT_TRUE(mentions(v.report, "shorter than the lower bound 8.5")) << v.report.str();
+  std::string error_expected = wide;
+  error_expected.insert(error_expected.size() - 1, R"(, "expected_result": "error")");
+  v = verdict_of(error_expected, R"({"id": "p", "result": "error_position_limits"})");
+  EXPECT_TRUE(v.report.ok()) << v.report.str();
+}
+
 }  // namespace
 }  // namespace steady::otg::testing
