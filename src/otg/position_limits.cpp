@@ -1001,6 +1001,86 @@ class Search {
     return Decision::Infeasible;
   }
 
+  // The states where profile turns (v = 0) at a limit, in order (at most cap).
+  int turns_at_limits(const Profile& profile, State* xs, int cap) const noexcept {
+    const double tol = 1e3 * position_tolerance(d_);
+    int n = 0;
+    auto record = [&](const State& y) {
+      for (double limit : {d_.limits.p_min, d_.limits.p_max}) {
+        if (!std::isfinite(limit) || std::abs(y.p - limit) > tol) continue;
+        const State x{limit, 0.0, y.a};
+        if (n > 0 && xs[n - 1].p == x.p && std::abs(xs[n - 1].a - x.a) <= 1e-9) return;
+        if (n < cap) xs[n++] = x;
+      }
+    };
+    State x = profile.start();
+    for (std::size_t i = 0; i < profile.size(); ++i) {
+      x = profile.enter(i, x);
+      const double j = profile[i].jerk, t = profile[i].duration;
+      // Roots of v + a s + j s^2 / 2 in (0, t].
+      double roots[2];
+      int m = 0;
+      if (j == 0.0) {
+        if (x.a != 0.0) roots[m++] = -x.v / x.a;
+      } else {
+        const double disc = x.a * x.a - 2.0 * j * x.v;
+        if (disc >= 0.0) {
+          const double r = std::sqrt(disc);
+          const double q = -(x.a + std::copysign(r, x.a));
+          if (q != 0.0) {
+            roots[m++] = q / j;
+            roots[m++] = 2.0 * x.v / q;
+          }
+        }
+      }
+      if (m == 2 && roots[0] > roots[1]) std::swap(roots[0], roots[1]);
+      for (int r = 0; r < m; ++r) {
+        if (roots[r] > 0.0 && roots[r] <= t) record(integrate(x, j, roots[r]));
+      }
+      x = integrate(x, j, t);
+    }
+    return n;
+  }
+
+  // A motion of exactly T through the turns at the limits of shortest (of duration < T): the
+  // pieces between them time-optimal, one of them of the duration left (step 2).
+  bool chain_of_duration(const Profile& shortest, double T, Profile& out) const noexcept {
+    constexpr int kCap = 4;
+    State xs[kCap + 2];
+    const int k = turns_at_limits(shortest, xs + 1, kCap);
+    if (k == 0) return false;
+    xs[0] = d_.current;
+    xs[k + 1] = d_.target;
+    Profile pieces[kCap + 1];
+    double t[kCap + 1];
+    double total = 0.0;
+    for (int i = 0; i <= k; ++i) {
+      if (!arc(xs[i], xs[i + 1], pieces[i], t[i])) return false;
+      total += t[i];
+    }
+    for (int i = 0; i <= k; ++i) {
+      const double rest = T - (total - t[i]);
+      if (!(rest > t[i])) continue;
+      Profile slow;
+      if (!of_duration(d_, i == 0 ? d_.current : pieces[i - 1].final_state(), xs[i + 1], rest,
+                       slow) ||
+          !inside(slow)) {
+        continue;
+      }
+      Profile all = i == 0 ? slow : pieces[0], joined;
+      bool ok = true;
+      for (int m = 1; m <= k && ok; ++m) {
+        ok = join(all, m == i ? slow : pieces[m], 0.0, joined);
+        all = joined;
+      }
+      if (ok && std::abs(all.duration() - T) <= 1e-9 * std::max(1.0, T) && accept(all)) {
+        out = all;
+        return true;
+      }
+    }
+    return false;
+  }
+
   // A motion of exactly duration T inside, given the DOF's shortest (min, of duration
   // min.T <= T) when known.
   bool at_duration(double T, const Best* min, Profile& out) const noexcept {
@@ -1054,6 +1134,9 @@ class Search {
         }
       }
     }
+    // The shortest motion's own turns at the limits: its pieces between them (and the start
+    // and target) time-optimal except one, which takes the remaining duration (step 2).
+    if (min && min->found() && min->T < T && chain_of_duration(min->profile, T, out)) return true;
     // Stop, hold at rest, reversed stop.
     const State rest_start = stop_point(d_.current, false);
     const State rest_target = stop_point(d_.target, true);

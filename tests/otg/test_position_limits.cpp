@@ -462,6 +462,68 @@ TEST(PositionLimitsProperty, VelocityInterfaceKeepsTheLimitsForEver) {
   EXPECT_GE(stopped, g_count / 4);
 }
 
+// A minimum duration above the limited plan's: every DOF is planned at that longer duration,
+// which must keep the limits too (a profile of more time may swing further out).
+TEST(PositionLimitsProperty, MinimumDurationKeepsTheLimits) {
+  Rng rng;
+  std::uint64_t ok = 0, longer = 0, not_found = 0;
+  std::string shown;
+  int failed = 0;
+  for (std::uint64_t i = 0; i < g_count; ++i) {
+    rng.seed((7007 + g_seed) * 0x9E3779B97F4A7C15ull + i);
+    std::vector<DofProblem> dofs(3);
+    for (DofProblem& d : dofs) {
+      while (!draw_dof(rng, d)) {
+      }
+    }
+    const Plan first = plan(dofs);
+    if (is_error(first.result)) continue;
+    SynchronizationOptions options;
+    options.minimum_duration = first.duration() * uniform(rng, 1.0, 2.5);
+    Plan p;
+    p.profiles.resize(3);
+    p.minimum.assign(3, 0.0);
+    p.feasible.resize(3);
+    p.result = calculate(dofs, options, p.profiles, p.minimum, p.feasible, p.summary, p.error);
+    if (p.result == Result::ErrorPositionLimits) {
+      ++not_found;  // no motion inside of a duration at or above the minimum found
+      if (std::getenv("STEADY_POSLIM_SHOW")) {
+        std::printf("  not found %llu: %s (min %.17g)\n  %s\n", static_cast<unsigned long long>(i),
+                    p.error.message, options.minimum_duration, json_of(dofs, 7007, i).c_str());
+      }
+      continue;
+    }
+    auto fail = [&](const std::string& why) {
+      if (++failed <= 4)
+        shown +=
+            "  index " + std::to_string(i) + ": " + why + "\n  " + json_of(dofs, 7007, i) + "\n";
+    };
+    if (is_error(p.result)) {
+      fail(std::string(to_string(p.result)) + ": " + p.error.message);
+      continue;
+    }
+    ++ok;
+    if (p.duration() < options.minimum_duration * (1 - 1e-9)) fail("shorter than the minimum");
+    if (p.duration() > options.minimum_duration * (1 + 1e-9)) ++longer;
+    for (std::size_t k = 0; k < 3; ++k) p.minimum[k] = std::nan("");
+    const Report r = check_plan(dofs, Synchronization::Time, p);
+    if (!r.ok()) fail(r.str());
+    for (std::size_t k = 0; k < 3; ++k) {
+      double lo, hi;
+      sampled_range(p.profiles[k], lo, hi);
+      const double tol = 1e-8 * std::max({1.0, std::abs(lo), std::abs(hi)});
+      if (hi > dofs[k].limits.p_max + tol || lo < dofs[k].limits.p_min - tol)
+        fail("sampled position outside the limits");
+    }
+  }
+  std::printf(
+      "[ poslim   ] minimum duration, 3 DOFs: %llu ok (%llu beyond the minimum), %llu "
+      "not found, %d failed\n",
+      static_cast<unsigned long long>(ok), static_cast<unsigned long long>(longer),
+      static_cast<unsigned long long>(not_found), failed);
+  EXPECT_EQ(failed, 0) << shown;
+}
+
 TEST(PositionLimitsProperty, ThreeDofsSynchronized) {
   Tally t;
   run_family(3, 7003, t);
