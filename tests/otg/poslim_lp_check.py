@@ -13,8 +13,9 @@ velocity and position bounds at the step ends, the target state at the end):
     unconstrained optimum T0 (no motion inside is shorter) up to (1 - --gap) T; where it has a
     solution that also holds under exact integration (below), a clearly shorter motion inside
     exists: the check fails. A solution that passes a limit between the step ends (by O(dt^2 a))
-    and fits no more once the bounds are shrunk by that excess is reported as SUSPECT, counted,
-    and does not fail;
+    and fits no more once the bounds are shrunk by that excess is solved again with 4x the
+    steps: no solution then, it is counted as gone; else reported as SUSPECT, counted, and it
+    does not fail;
   * an error: the LP is solved at 1, 1.25, 1.6, 2, 3 and 5 times T0; where it has a solution
     whose exact integration (the extrema of every segment) stays inside and ends at the target
     (the position bounds shrunk by the excess between the step ends, up to three rounds), a
@@ -170,7 +171,7 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--steps", type=int, default=240)
     ap.add_argument("--durations", type=int, default=8, help="durations scanned below each answer")
-    ap.add_argument("--gap", type=float, default=0.02, help="relative gap left below each answer")
+    ap.add_argument("--gap", type=float, default=0.005, help="relative gap left below each answer")
     args = ap.parse_args()
     r = random.Random(args.seed)
     cases = []
@@ -194,7 +195,7 @@ def main():
             c["id"] = f"lp-{args.seed}-{len(cases)}"
             c["unconstrained_duration"] = o["duration"]
             cases.append(c)
-    failed = ok = errors = lps = suspect = 0
+    failed = ok = errors = lps = suspect = resolved = 0
     for c, o in zip(cases, run(args.otg, cases)):
         T0 = c["unconstrained_duration"]
         if o["result"] != "ok":
@@ -223,7 +224,12 @@ def main():
                 tau = T0 + (T * (1 - args.gap) - T0) * m / max(1, n - 1)
                 lps += 1
                 if lp_feasible(c, tau, args.steps):
-                    if verified_motion(c, tau, args.steps):
+                    fine = 4 * args.steps
+                    coarse_ok = verified_motion(c, tau, args.steps) is not None
+                    if not coarse_ok and not lp_feasible(c, tau, fine):
+                        resolved += 1  # with 4x the steps the LP has no solution there
+                        continue
+                    if coarse_ok or verified_motion(c, tau, fine):
                         failed += 1
                         print(f"SHORTER: a motion inside of {tau} s exists (the LP's, exactly "
                               f"integrated), steady-otg {T} s:", json.dumps(c))
@@ -235,7 +241,8 @@ def main():
                               f"its steps, steady-otg {T} s:", json.dumps(c))
                     break
     print(f"poslim_lp_check: {len(cases)} cases, {ok} planned, {errors} errors, {lps} LPs "
-          f"({args.steps} steps), {suspect} shorter only in the LP's relaxation, {failed} failed")
+          f"({args.steps} steps), {resolved} shorter ones gone with {4 * args.steps} steps, "
+          f"{suspect} shorter only in the LP's relaxation, {failed} failed")
     return 1 if failed else 0
 
 
