@@ -18,8 +18,14 @@
 // p_lo(t) <= p(t) <= p_hi(t); once p_lo passes p_max (or p_hi passes p_min), at time g, every
 // motion is outside, so one that reaches the target must do so before g, where the target
 // must lie inside the same envelopes. The same runs backwards from the target. This proves a
-// problem infeasible (the error says so, naming the limit); a problem it does not decide and
-// for which no candidate stays inside gets the same error, saying that no motion was found.
+// problem infeasible (the error says so, naming the limit). A problem it does not decide and
+// for which no candidate stays inside goes to the decision (Search::decide: turns at the
+// limits, and the distance 2|a|^3 / (3 j^2) a turn with acceleration a passes before the next
+// one); what that does not decide either gets the same error, saying that no motion was found.
+//
+// A velocity-interface DOF goes on with zero jerk from its final state after its end: one
+// whose motion leaves the limits before the trajectory's duration, or whose final state heads
+// to a finite limit, stops at rest at that limit instead (effective_problem).
 
 #include "position_limits.hpp"
 
