@@ -270,6 +270,7 @@ class Search {
   // time-optimal one of either velocity sign that does.
   bool arc(const State& from, const State& to, Profile& out, double& t) const noexcept {
     if (fastest(d_, from, to, out, t) && inside(out)) return true;
+    if (!cruise_) return false;
     Profile other;
     double t_other;
     bool found = false;
