@@ -1426,7 +1426,10 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
     const DofProblem d = effective_problem(given, T0, changed);
     const int dof = static_cast<int>(k);
     int limit = 0;
-    if (!changed && proven_infeasible(d, limit)) return position_error(d, dof, limit, true, error);
+    // (For a velocity DOF turned into a stop at the limit, the envelope test decides whether
+    // every motion passes the limit before it can be at rest: its velocity bounds, set for the
+    // stop, are not used there.)
+    if (proven_infeasible(d, limit)) return position_error(d, dof, limit, true, error);
     Best best;
     const Search search(d);
     if (changed) search.offer(profiles[k], best);  // its plan to rest when that is inside

@@ -411,7 +411,7 @@ TEST(PositionLimitsProperty, OneDofLeavesTheLimits) {
 // target velocity when that keeps it inside for ever (v = a = 0), else at rest at a limit.
 TEST(PositionLimitsProperty, VelocityInterfaceKeepsTheLimitsForEver) {
   Rng rng;
-  std::uint64_t ok = 0, errors = 0, stopped = 0;
+  std::uint64_t ok = 0, errors = 0, proven_errors = 0, stopped = 0;
   std::string shown;
   int failed = 0;
   for (std::uint64_t i = 0; i < g_count; ++i) {
@@ -428,6 +428,7 @@ TEST(PositionLimitsProperty, VelocityInterfaceKeepsTheLimitsForEver) {
     const Plan p = plan(std::span<const DofProblem>(&d, 1));
     if (p.result == Result::ErrorPositionLimits) {
       ++errors;
+      if (std::strstr(p.error.message, "must pass")) ++proven_errors;
       continue;
     }
     auto fail = [&](const std::string& why) {
@@ -455,9 +456,10 @@ TEST(PositionLimitsProperty, VelocityInterfaceKeepsTheLimitsForEver) {
   }
   std::printf(
       "[ poslim   ] velocity DOFs: %llu cases: %llu ok (%llu stopped at a limit), %llu "
-      "errors, %d failed\n",
+      "errors (%llu proven), %d failed\n",
       static_cast<unsigned long long>(g_count), static_cast<unsigned long long>(ok),
-      static_cast<unsigned long long>(stopped), static_cast<unsigned long long>(errors), failed);
+      static_cast<unsigned long long>(stopped), static_cast<unsigned long long>(errors),
+      static_cast<unsigned long long>(proven_errors), failed);
   EXPECT_EQ(failed, 0) << shown;
   EXPECT_GE(stopped, g_count / 4);
 }
