@@ -23,6 +23,10 @@ velocity and position bounds at the step ends, the target state at the end):
 
   poslim_lp_check.py --otg build/apps/steady-otg/steady-otg --count 20 --seed 1
 
+A start outside the limits (its velocity must pass its bound: a brake) is not inside the LP's
+bounds: the LP then starts where the fastest brake into the limits ends (jerk against the
+excess, the acceleration bound held), so it finds only motions that begin with that brake.
+
 Needs numpy and scipy (Debian: python3-scipy). Exit status 0 when no check fails.
 """
 import argparse
@@ -96,7 +100,74 @@ def draw(r):
                 max_velocity=[vmax], max_acceleration=[amax], max_jerk=[jmax])
 
 
+def brake_prefix(c):
+    """The fastest way into the state from which the limits can be kept (as the checkers read a
+    brake pre-profile: acceleration inside, no unavoidable velocity overshoot): jerk against the
+    acceleration's excess. Returns (segments, state); no segments when the start is inside."""
+    p, v, a = c["current_position"][0], c["current_velocity"][0], c["current_acceleration"][0]
+    V, A, J = c["max_velocity"][0], c["max_acceleration"][0], c["max_jerk"][0]
+
+    def inside(v, a):
+        return abs(a) <= A * (1 + 1e-12) and abs(v + a * abs(a) / (2 * J)) <= V * (1 + 1e-12) and abs(v) <= V * (1 + 1e-12)
+
+    if inside(v, a):
+        return [], (p, v, a)
+    # Direction: against the velocity's unavoidable excess (or the acceleration's); the jerk
+    # until the acceleration reaches its bound that way, then that bound held.
+    peak = v + a * abs(a) / (2 * J)
+    sgn = -1.0 if (peak > V or v > V or a > A) else 1.0
+    jerk = sgn * J
+    t1 = max(0.0, (sgn * A - a) / jerk)  # until a = sgn * A
+
+    def path(t):
+        if t <= t1:
+            return [(t, jerk)]
+        return [(t1, jerk), (t - t1, 0.0)]
+
+    def state(t):
+        q = (p, v, a)
+        for dt, j in path(t):
+            q = integrate(*q, j, dt)
+        return q
+
+    lo, hi = 0.0, 1.0
+    while not inside(*state(hi)[1:]):
+        hi *= 2
+        if hi > 1e6:
+            return None, None
+    for _ in range(100):
+        mid = (lo + hi) / 2
+        if inside(*state(mid)[1:]):
+            hi = mid
+        else:
+            lo = mid
+    return [seg for seg in path(hi) if seg[0] > 0], state(hi)
+
+
+def integrate(p, v, a, j, t):
+    return p + v * t + a * t * t / 2 + j * t ** 3 / 6, v + a * t + j * t * t / 2, a + j * t
+
+
 def lp_motion(c, T, N, shrink=0.0):
+    """With a start outside the limits (a brake): brake_prefix, then the LP below from its end
+    for the rest of T (the prefix's segments first)."""
+    prefix, state = brake_prefix(c)
+    if prefix is None:
+        return None
+    if prefix:
+        t_b = sum(dt for dt, _ in prefix)
+        if t_b >= T:
+            return None
+        rest = dict(c, current_position=[state[0]], current_velocity=[state[1]],
+                    current_acceleration=[state[2]])
+        if min(state[0], c["min_position"][0]) < c["min_position"][0] or state[0] > c["max_position"][0]:
+            return None
+        tail = lp_motion_inside(rest, T - t_b, N, shrink)
+        return None if tail is None else prefix + tail
+    return lp_motion_inside(c, T, N, shrink)
+
+
+def lp_motion_inside(c, T, N, shrink=0.0):
     """A jerk sequence on N equal steps of a motion of duration T from the current state to the
     target (|j| <= j_max; acceleration, velocity and, shrunk by `shrink` on both sides,
     position bounds at the step ends), or None when the linear program has none."""
