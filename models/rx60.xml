@@ -26,7 +26,11 @@
 -->
 <mujoco model="rx60">
   <compiler angle="degree" autolimits="true" inertiafromgeom="false"/>
-  <option timestep="0.0001" integrator="Euler" gravity="0 0 -9.81">
+  <!-- collision="dynamic": contacts come from contype/conaffinity only; the predefined pair
+       below is not used by a plain mj_step. steady::sim's contact screen (contact_screen.hpp)
+       collides it alone, with the dynamic contact's parameters, while it is the only pair
+       within reach (the probe on the table), which skips MuJoCo's broad phase. -->
+  <option timestep="0.0001" integrator="Euler" gravity="0 0 -9.81" collision="dynamic">
     <flag warmstart="enable"/>
   </option>
 
@@ -126,6 +130,10 @@
       </body>
     </body>
   </worldbody>
+
+  <contact>
+    <pair geom1="tip" geom2="table"/>
+  </contact>
 
   <!-- Torque limits are estimates (N m): J2 must hold the stretched arm with its payload
        (about 80 N m) with a margin. -->

@@ -79,6 +79,7 @@ MujocoArm::MujocoArm(const MujocoArmModel& model)
     mj_deleteModel(stepped_);
     throw std::runtime_error("MuJoCo could not allocate mjData");
   }
+  screen_.prepare(stepped_);
 }
 
 MujocoArm::~MujocoArm() {
@@ -117,6 +118,9 @@ void MujocoArm::step(const JointVector& tau, bool sense) {
   }
   stepped_->opt.disableflags =
       disable_flags_ | (sense ? 0 : mjDSBL_SENSOR) | (kept_ == 0 ? mjDSBL_CONTACT : 0);
+  // At most one pair in reach, a predefined one: collide it alone, without the broad phase
+  // (its principal axes were most of the collision stage's cost while the tip touches).
+  stepped_->opt.collision = screen_.pair_mode() ? mjCOL_PAIR : model_->get()->opt.collision;
   // (qpos, qvel, ctrl) => (qpos, qvel of the next step; sensordata, site poses of this one)
   mj_step(stepped_, data_);
 }

@@ -38,9 +38,23 @@ class ContactScreen {
 
   /// Writes, for the next step, each geom's contype/conaffinity into `target` (a copy of the
   /// reference model): the reference values for a geom that may be in reach, 0 for one that
-  /// cannot be. Returns the number of geoms kept (0: no contact is possible in the step).
+  /// cannot be, and each body's geomnum: the reference's for a body with a kept geom, 0 for
+  /// the others (MuJoCo's broad phase then leaves them out). Returns the number of geoms
+  /// kept (0: no contact is possible in the step).
   /// No allocation.
   std::size_t screen(const mjData_* data, mjModel_* target) noexcept;
+
+  /// Gives each of `target`'s predefined pairs (MJCF <contact><pair>) the contact parameters
+  /// MuJoCo's dynamic collision would give that geom pair (margin and gap the larger, condim,
+  /// friction, solref and solimp by priority or mixed by solmix), so that colliding the pair
+  /// as a predefined one makes the same contacts. Only for a model whose own collision mode
+  /// is "dynamic" (predefined pairs otherwise unused): else pair_mode() stays false.
+  void prepare(mjModel_* target) const noexcept;
+
+  /// After screen(): true when at most one geom pair is within reach and every pair within
+  /// reach is a predefined one. Colliding only the predefined pairs (mjCOL_PAIR, no broad
+  /// phase) then finds exactly the contacts of the full detection, in the same order.
+  bool pair_mode() const noexcept { return pair_mode_; }
 
   /// L: a bound on the distance of any point of a collidable geom from any joint's axis (the
   /// sum of the bodies' and joints' offsets along the tree plus the largest geom offset and
@@ -60,8 +74,13 @@ class ContactScreen {
   const mjModel_* model_;
   double travel_reach_{0.0};
   std::vector<Pair> pairs_;          ///< every pair that can collide; sized once
+  std::vector<int> predefined_;      ///< by pair: its index among the model's pairs, or -1
+  bool pair_mode_possible_{false};   ///< dynamic mode and every predefined pair in pairs_
+  bool pair_mode_{false};
   std::vector<int> geoms_;           ///< every geom in a pair
   std::vector<unsigned char> keep_;  ///< scratch of screen(), one per geom; sized once
+  std::vector<int> bodies_;          ///< every body with a geom in a pair
+  std::vector<unsigned char> body_kept_;  ///< scratch of screen(), one per body; sized once
 };
 
 }  // namespace steady::sim
