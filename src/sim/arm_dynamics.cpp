@@ -122,6 +122,10 @@ Matrix6 ArmDynamics::jacobian_kdl(const JointVector& q) {
 }
 
 Vector6 ArmDynamics::jacobian_dot_qdot(const JointVector& q, const JointVector& qd) {
+  return kinematics_.jacobian_dot_qdot(q, qd);
+}
+
+Vector6 ArmDynamics::jacobian_dot_qdot_kdl(const JointVector& q, const JointVector& qd) {
   Solvers& s = *solvers_;
   s.load(q, s.q_vel.q);
   s.load(qd, s.q_vel.qdot);

@@ -53,4 +53,34 @@ Matrix6 ChainKinematics::jacobian(const JointVector& q) const noexcept {
   return J;
 }
 
+Vector6 ChainKinematics::jacobian_dot_qdot(const JointVector& q,
+                                           const JointVector& qd) const noexcept {
+  std::array<Eigen::Vector3d, kJoints> z_W, o_W, zd_W, od_W;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d o = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w = Eigen::Vector3d::Zero();   // angular velocity of the current link
+  Eigen::Vector3d od = Eigen::Vector3d::Zero();  // velocity of its origin
+  for (std::size_t i = 0; i < kJoints; ++i) {
+    const Eigen::Vector3d step = R * p_[i];
+    od += w.cross(step);
+    o += step;
+    R = R * axis_rotation(z_[i], q[static_cast<Eigen::Index>(i)]);
+    o_W[i] = o;
+    od_W[i] = od;
+    z_W[i] = R * z_[i];
+    zd_W[i] = w.cross(z_W[i]);
+    w += z_W[i] * qd[static_cast<Eigen::Index>(i)];
+  }
+  const Eigen::Vector3d r_6T = R * p_6T_;
+  const Eigen::Vector3d p_WT = o + r_6T;
+  const Eigen::Vector3d pd_WT = od + w.cross(r_6T);
+  Vector6 out = Vector6::Zero();
+  for (std::size_t i = 0; i < kJoints; ++i) {
+    const double rate = qd[static_cast<Eigen::Index>(i)];
+    out.head<3>() += rate * (zd_W[i].cross(p_WT - o_W[i]) + z_W[i].cross(pd_WT - od_W[i]));
+    out.tail<3>() += rate * zd_W[i];
+  }
+  return out;
+}
+
 }  // namespace steady::sim

@@ -130,6 +130,19 @@ TEST_F(ArmDynamicsTest, ChainKinematicsMatchesKdl) {
   }
 }
 
+// The written-out J̇q̇ against KDL's JntToJacDot (joint rates of up to a few rad/s: J̇q̇ of
+// up to some tens of m/s²; 1e-12 is a few hundred ulps of that).
+TEST_F(ArmDynamicsTest, JacobianDotMatchesKdl) {
+  std::mt19937_64 rng(17);
+  for (int trial = 0; trial < 1000; ++trial) {
+    JointVector q, qd, qdd;
+    random_state(rng, q, qd, qdd);
+    const Vector6 ours = dyn_.jacobian_dot_qdot(q, qd);
+    const Vector6 kdl = dyn_.jacobian_dot_qdot_kdl(q, qd);
+    EXPECT_LT((ours - kdl).norm(), 1e-12 * (1.0 + kdl.norm())) << "trial " << trial;
+  }
+}
+
 TEST_F(ArmDynamicsTest, GravityIsInverseDynamicsAtRestWithoutFriction) {
   std::mt19937_64 rng(3);
   JointVector q, qd, qdd;

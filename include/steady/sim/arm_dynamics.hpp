@@ -40,8 +40,10 @@ class ArmDynamics {
   /// The same two by KDL's general solvers: the references of the tests.
   Pose tcp_pose_kdl(const JointVector& q);
   Matrix6 jacobian_kdl(const JointVector& q);
-  /// (q, q̇) => J̇ q̇ in the same representation.
+  /// (q, q̇) => J̇ q̇ in the same representation (ChainKinematics).
   Vector6 jacobian_dot_qdot(const JointVector& q, const JointVector& qd);
+  /// The same by KDL's general solver: the reference of the tests.
+  Vector6 jacobian_dot_qdot_kdl(const JointVector& q, const JointVector& qd);
   /// (q, q̇, q̈) => τ = M(q) q̈ + c(q, q̇) + g(q) + friction(q̇), armature included.
   /// By NewtonEuler (no allocation).
   JointVector inverse_dynamics(const JointVector& q, const JointVector& qd, const JointVector& qdd);

@@ -23,6 +23,11 @@ class ChainKinematics {
   void tcp_pose(const JointVector& q, Eigen::Vector3d& p_WT, Eigen::Matrix3d& R_WT) const noexcept;
   /// (q) => J. No allocation.
   Matrix6 jacobian(const JointVector& q) const noexcept;
+  /// (q, q̇) => J̇ q̇, the TCP's twist rate at q̈ = 0 in J's representation. With ω_i the
+  /// angular velocity of the link that carries axis i (Σ_{j<i} z_j q̇_j), ż_i = ω_i × z_i,
+  /// ȯ_i the velocity of o_i and ṗ that of the TCP:
+  ///   J̇ q̇ = Σ_i q̇_i [ż_i × (p_WT − o_i) + z_i × (ṗ − ȯ_i); ż_i].   No allocation.
+  Vector6 jacobian_dot_qdot(const JointVector& q, const JointVector& qd) const noexcept;
 
  private:
   std::array<Eigen::Vector3d, kJoints> p_;  ///< joint positions in the parent link
