@@ -42,7 +42,11 @@ target_link_libraries(steady_sim
 # The view of the arm (steady-sim run --video, its tests): MuJoCo's renderer in an off-screen
 # OSMesa context (libosmesa6-dev), frames piped into ffmpeg. Not part of the installed
 # library, so that steady::sim users need no OpenGL.
-find_library(STEADY_OSMESA_LIBRARY OSMesa REQUIRED)
+# libOSMesa is opened at run time (dlopen, video.cpp) by the first renderer: linked, it
+# loads LLVM into every steady-sim process, rendering or not (about 40 ms of CPU each).
+find_path(STEADY_OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_library(STEADY_OSMESA_LIBRARY OSMesa REQUIRED)  # checked at configure, not linked
 add_library(steady_sim_video STATIC video.cpp)
-target_link_libraries(steady_sim_video PUBLIC steady_sim ${STEADY_OSMESA_LIBRARY}
+target_include_directories(steady_sim_video SYSTEM PRIVATE ${STEADY_OSMESA_INCLUDE_DIR})
+target_link_libraries(steady_sim_video PUBLIC steady_sim ${CMAKE_DL_LIBS}
                       PRIVATE $<BUILD_INTERFACE:steady_warnings>)

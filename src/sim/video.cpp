@@ -1,6 +1,7 @@
 #include "steady/sim/video.hpp"
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
@@ -9,6 +10,50 @@
 #include <stdexcept>
 
 namespace steady::sim {
+namespace {
+
+// OSMesa is opened when the first renderer is made, not linked: linked, libOSMesa brings
+// LLVM into every steady-sim process (some 4e5 relocations, about 40 ms of start-up CPU)
+// whether it renders or not. RTLD_GLOBAL, so that MuJoCo's GL loader finds its functions.
+struct OsMesaApi {
+  decltype(&OSMesaCreateContextExt) create_context_ext{nullptr};
+  decltype(&OSMesaMakeCurrent) make_current{nullptr};
+  decltype(&OSMesaDestroyContext) destroy_context{nullptr};
+};
+
+template <class F>
+F symbol(void* library, const char* name) {
+  void* f = dlsym(library, name);
+  if (f == nullptr) throw std::runtime_error(std::string("libOSMesa has no ") + name);
+  return reinterpret_cast<F>(f);
+}
+
+OsMesaApi load_osmesa() {
+  void* library = nullptr;
+  for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
+    library = dlopen(name, RTLD_NOW | RTLD_GLOBAL);
+    if (library != nullptr) break;
+  }
+  if (library == nullptr) {
+    const char* why = dlerror();
+    throw std::runtime_error(std::string("OSMesa could not be loaded (libosmesa6): ") +
+                             (why != nullptr ? why : "not found"));
+  }
+  OsMesaApi api;
+  api.create_context_ext =
+      symbol<decltype(api.create_context_ext)>(library, "OSMesaCreateContextExt");
+  api.make_current = symbol<decltype(api.make_current)>(library, "OSMesaMakeCurrent");
+  api.destroy_context = symbol<decltype(api.destroy_context)>(library, "OSMesaDestroyContext");
+  return api;
+}
+
+// Loaded once (never closed: MuJoCo keeps pointers into it); a failed load is retried.
+const OsMesaApi& osmesa() {
+  static const OsMesaApi api = load_osmesa();
+  return api;
+}
+
+}  // namespace
 
 struct OffscreenRenderer::Impl {
   const mjModel* model{nullptr};
@@ -29,11 +74,12 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const CameraView& vie
   const int w = model->vis.global.offwidth, h = model->vis.global.offheight;
   // An RGBA context with a 24-bit depth buffer and 8 stencil bits; its own colour buffer is
   // only there to make it current, MuJoCo draws into its off-screen framebuffer.
-  r.gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  const OsMesaApi& gl = osmesa();
+  r.gl = gl.create_context_ext(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (r.gl == nullptr) throw std::runtime_error("OSMesa could not create a GL context");
   r.gl_buffer.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0);
-  if (!OSMesaMakeCurrent(r.gl, r.gl_buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
-    OSMesaDestroyContext(r.gl);
+  if (!gl.make_current(r.gl, r.gl_buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
+    osmesa().destroy_context(r.gl);
     throw std::runtime_error("OSMesa could not make its GL context current");
   }
   mjv_defaultScene(&r.scene);
@@ -46,7 +92,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const CameraView& vie
   if (r.context.currentBuffer != mjFB_OFFSCREEN) {
     mjr_freeContext(&r.context);
     mjv_freeScene(&r.scene);
-    OSMesaDestroyContext(r.gl);
+    osmesa().destroy_context(r.gl);
     throw std::runtime_error("MuJoCo has no off-screen framebuffer in the OSMesa context");
   }
   r.viewport = mjr_maxViewport(&r.context);
@@ -63,7 +109,7 @@ OffscreenRenderer::~OffscreenRenderer() {
   Impl& r = *impl_;
   mjr_freeContext(&r.context);
   mjv_freeScene(&r.scene);
-  OSMesaDestroyContext(r.gl);
+  osmesa().destroy_context(r.gl);
 }
 
 int OffscreenRenderer::width() const noexcept { return impl_->viewport.width; }
