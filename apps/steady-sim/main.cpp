@@ -9,6 +9,8 @@
 // default) and keyframes.png (a strip of six of its frames); rendering happens between
 // cycles and is not part of the summary's timing.
 
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -226,6 +228,11 @@ int run(const std::string& scenario_path, const std::string& out_dir, bool super
 }  // namespace
 
 int main(int argc, char** argv) {
+  // MuJoCo's model compiler allocates and frees two 3.2 MB mjData blocks before the run makes
+  // its own. Served from the heap and kept there (not fresh mmaps), the run's block reuses
+  // their pages: some 780 page faults, a quarter of a run's start-up CPU (25 -> 18 ms).
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   CLI::App app{"steady-sim: the simulated six-joint arm and the paper's experiments"};
   app.require_subcommand(1);
   CLI::App* run_cmd = app.add_subcommand("run", "run a scenario file and write its logs");

@@ -98,6 +98,10 @@ Pose ArmDynamics::tcp_pose(const JointVector& q) {
 
 Matrix6 ArmDynamics::jacobian(const JointVector& q) { return kinematics_.jacobian(q); }
 
+Matrix6 ArmDynamics::jacobian(const JointVector& q, Pose& X_WT) {
+  return kinematics_.jacobian(q, X_WT.p_WT, X_WT.R_WT);
+}
+
 Pose ArmDynamics::tcp_pose_kdl(const JointVector& q) {
   Solvers& s = *solvers_;
   s.load(q, s.q);

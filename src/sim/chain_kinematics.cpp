@@ -34,6 +34,13 @@ void ChainKinematics::tcp_pose(const JointVector& q, Eigen::Vector3d& p_WT,
 }
 
 Matrix6 ChainKinematics::jacobian(const JointVector& q) const noexcept {
+  Eigen::Vector3d p_WT;
+  Eigen::Matrix3d R_WT;
+  return jacobian(q, p_WT, R_WT);
+}
+
+Matrix6 ChainKinematics::jacobian(const JointVector& q, Eigen::Vector3d& p_WT,
+                                  Eigen::Matrix3d& R_WT) const noexcept {
   std::array<Eigen::Vector3d, kJoints> z_W, o_W;
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d o = Eigen::Vector3d::Zero();
@@ -43,7 +50,8 @@ Matrix6 ChainKinematics::jacobian(const JointVector& q) const noexcept {
     o_W[i] = o;
     z_W[i] = R * z_[i];
   }
-  const Eigen::Vector3d p_WT = o + R * p_6T_;
+  p_WT = o + R * p_6T_;
+  R_WT = R;
   Matrix6 J;
   for (std::size_t i = 0; i < kJoints; ++i) {
     const auto c = static_cast<Eigen::Index>(i);

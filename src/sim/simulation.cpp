@@ -542,8 +542,10 @@ bool Simulation::Impl::step() {
   // (q, q̇) => controller-side FK and Jacobian => measured x, ẋ
   q_meas = arm.q();
   qd_meas = arm.qd();
-  const Vector6 x = dofs_from_pose(dynamics.tcp_pose(q_meas), R_WR);
-  const Vector6 xd = dof_rates_from_twist(x, dynamics.jacobian(q_meas) * qd_meas);
+  Pose X_meas;
+  const Matrix6 J_meas = dynamics.jacobian(q_meas, X_meas);
+  const Vector6 x = dofs_from_pose(X_meas, R_WR);
+  const Vector6 xd = dof_rates_from_twist(x, J_meas * qd_meas);
 
   // (signals) => supervisor => command
   fill_signals(readings, x, xd);

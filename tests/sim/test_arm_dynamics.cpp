@@ -130,6 +130,22 @@ TEST_F(ArmDynamicsTest, ChainKinematicsMatchesKdl) {
   }
 }
 
+// J with X_WT from the same pass: exactly (bit for bit) tcp_pose and the plain jacobian, so
+// that the IK can take both from one call without changing a digit of the logs.
+TEST_F(ArmDynamicsTest, JacobianWithPoseIsBitIdentical) {
+  std::mt19937_64 rng(19);
+  for (int trial = 0; trial < 1000; ++trial) {
+    JointVector q, qd, qdd;
+    random_state(rng, q, qd, qdd);
+    Pose X;
+    const Matrix6 J = dyn_.jacobian(q, X);
+    const Pose X_ref = dyn_.tcp_pose(q);
+    EXPECT_TRUE(J == dyn_.jacobian(q)) << "trial " << trial;
+    EXPECT_TRUE(X.p_WT == X_ref.p_WT) << "trial " << trial;
+    EXPECT_TRUE(X.R_WT == X_ref.R_WT) << "trial " << trial;
+  }
+}
+
 // The written-out J̇q̇ against KDL's JntToJacDot (joint rates of up to a few rad/s: J̇q̇ of
 // up to some tens of m/s²; 1e-12 is a few hundred ulps of that).
 TEST_F(ArmDynamicsTest, JacobianDotMatchesKdl) {

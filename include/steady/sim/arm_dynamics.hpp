@@ -37,6 +37,8 @@ class ArmDynamics {
   Pose flange_pose(const JointVector& q);
   /// (q) => J with [v_WT; ω_W] = J q̇ (linear rows first, world frame, reference point T).
   Matrix6 jacobian(const JointVector& q);
+  /// (q) => J and X_WT together (one pass down the chain; X_WT bit for bit tcp_pose's).
+  Matrix6 jacobian(const JointVector& q, Pose& X_WT);
   /// The same two by KDL's general solvers: the references of the tests.
   Pose tcp_pose_kdl(const JointVector& q);
   Matrix6 jacobian_kdl(const JointVector& q);

@@ -65,11 +65,19 @@ class CartesianToJoint {
   const Eigen::Matrix3d& reference_orientation() const noexcept { return R_WR_; }
 
  private:
-  // (J) => J⁺_λ applied to a twist, with the damping of this J.
+  /// J⁻¹ and σ_min of J, or a lower bound of σ_min when that bound already rules out
+  /// damping.
+  struct Inverse {
+    Matrix6 J_inv;
+    double sigma_min{0.0};
+  };
+  // (J) => J⁻¹ (one LU), σ_min
+  Inverse invert(const Matrix6& J) const;
+  // (J, λ, twist) => J⁺_λ twist: J⁻¹ twist undamped, else by the damped normal equations.
+  Vector6 apply_pseudo_inverse(const Matrix6& J, const Inverse& inverse, double lambda,
+                               const Vector6& twist) const;
   Vector6 solve_damped(const Matrix6& J, const Vector6& twist, double lambda) const;
   double damping_for(double sigma_min) const;
-  // (J) => σ_min, or a lower bound of it when that bound already rules out damping.
-  double smallest_singular_value(const Matrix6& J) const;
 
   ArmDynamics* arm_;
   Eigen::Matrix3d R_WR_;

@@ -23,6 +23,10 @@ class ChainKinematics {
   void tcp_pose(const JointVector& q, Eigen::Vector3d& p_WT, Eigen::Matrix3d& R_WT) const noexcept;
   /// (q) => J. No allocation.
   Matrix6 jacobian(const JointVector& q) const noexcept;
+  /// (q) => J and X_WT, which J passes through: the same bits as tcp_pose, without its
+  /// second pass down the chain (the IK wants both at each of its iterates).
+  Matrix6 jacobian(const JointVector& q, Eigen::Vector3d& p_WT,
+                   Eigen::Matrix3d& R_WT) const noexcept;
   /// (q, q̇) => J̇ q̇, the TCP's twist rate at q̈ = 0 in J's representation. With ω_i the
   /// angular velocity of the link that carries axis i (Σ_{j<i} z_j q̇_j), ż_i = ω_i × z_i,
   /// ȯ_i the velocity of o_i and ṗ that of the TCP:
