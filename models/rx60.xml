@@ -55,14 +55,16 @@
     <geom name="table" class="env" type="box" pos="0.50 0 0.10" size="0.25 0.40 0.10"
           solref="0.002 1" solimp="0.95 0.99 0.001"/>
     <geom name="wall" class="env" type="box" pos="0.95 0 0.50" size="0.02 0.60 0.50"/>
-    <body name="target" pos="0.36 0.055 0.2001">
-      <geom name="target_plate" class="visual" type="box" size="0.03 0.03 0.0001"
-            rgba="0.9 0.1 0.1 1"/>
-      <site name="target_m1" pos=" 0.02  0.02 0" size="0.004"/>
-      <site name="target_m2" pos="-0.02  0.02 0" size="0.004"/>
-      <site name="target_m3" pos="-0.02 -0.02 0" size="0.004"/>
-      <site name="target_m4" pos=" 0.02 -0.02 0" size="0.004"/>
-    </body>
+    <!-- The target lies in the world body itself, centred at (0.36, 0.055, 0.2001): a body of
+         its own (a frame, no joint) cost MuJoCo some 2.5 % of every 10 kHz step. The marker
+         positions are the doubles 0.36 +- 0.02, 0.055 +- 0.02 as that body's frame computed
+         them, so that the camera sees the same bits. -->
+    <geom name="target_plate" class="visual" type="box" pos="0.36 0.055 0.2001"
+          size="0.03 0.03 0.0001" rgba="0.9 0.1 0.1 1"/>
+    <site name="target_m1" pos="0.38 0.075 0.2001" size="0.004"/>
+    <site name="target_m2" pos="0.33999999999999997 0.075 0.2001" size="0.004"/>
+    <site name="target_m3" pos="0.33999999999999997 0.035 0.2001" size="0.004"/>
+    <site name="target_m4" pos="0.38 0.035 0.2001" size="0.004"/>
 
     <!-- Base: fixed to the floor; 12.0 kg (estimate, it does not move). -->
     <body name="base" pos="0 0 0">

@@ -116,6 +116,28 @@ TEST_F(ArmDynamicsTest, NewtonEulerMatchesKdl) {
   }
 }
 
+// The same on a chain whose axes are not all coordinate axes (NewtonEuler turns vectors
+// about coordinate axes by plane rotations, any other axis by the Rodrigues matrix): joint 2
+// tilted, joint 4 reversed, joint 6 along x; the RX60's own axes are all +z or +y.
+TEST_F(ArmDynamicsTest, NewtonEulerMatchesKdlOnGeneralAxes) {
+  ArmDescription d = describe_mujoco_arm(model_.get());
+  d.joint_axis[1] = Eigen::Vector3d(0.0, 0.6, 0.8);
+  d.joint_axis[3] = Eigen::Vector3d(0.0, 0.0, -1.0);
+  d.joint_axis[5] = Eigen::Vector3d(1.0, 0.0, 0.0);
+  ArmDynamics general(d);
+  std::mt19937_64 rng(23);
+  for (int trial = 0; trial < 1000; ++trial) {
+    JointVector q, qd, qdd;
+    random_state(rng, q, qd, qdd);
+    const JointVector ne = general.inverse_dynamics(q, qd, qdd);
+    const JointVector kdl = general.inverse_dynamics_kdl(q, qd, qdd);
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_NEAR(ne[j], kdl[j], 1e-11 * (1.0 + std::abs(kdl[j])))
+          << "trial " << trial << " joint " << j;
+    }
+  }
+}
+
 // The written-out kinematics against KDL's solvers on the same chain (lengths below 1.2 m:
 // 1e-13 is a few hundred ulps).
 TEST_F(ArmDynamicsTest, ChainKinematicsMatchesKdl) {
