@@ -30,6 +30,11 @@
        below is not used by a plain mj_step. steady::sim's contact screen (contact_screen.hpp)
        collides it alone, with the dynamic contact's parameters, while it is the only pair
        within reach (the probe on the table), which skips MuJoCo's broad phase. -->
+  <!-- Room for 200 constraint rows and 50 contacts (MuJoCo's defaults: 500 and 100). The
+       paper runs use at most 4 rows (the tip's pyramidal contact) and 1 contact; the
+       default's 3.2 MB mjData, zeroed and paged in three times while the model loads and the
+       run starts, was a third of a run's start-up CPU (18.9 -> 13.2 ms). -->
+  <size njmax="200" nconmax="50"/>
   <option timestep="0.0001" integrator="Euler" gravity="0 0 -9.81" collision="dynamic">
     <flag warmstart="enable"/>
   </option>

@@ -65,5 +65,24 @@ TEST(MujocoArm, GravityTorquesHoldThePose) {
   EXPECT_NEAR(arm.time(), 0.1, 1e-12);
 }
 
+// rx60.xml sizes MuJoCo's constraint buffers (njmax, nconmax) far below the defaults. A limp
+// arm collapsing onto the table and the floor (links, tool and tip in contact at once, joints
+// at their limits) must stay well inside them: no "constraint/contact buffer full" warning,
+// and at most half of each buffer used.
+TEST(MujocoArm, ConstraintBuffersHoldALimpArmOnTheTable) {
+  const MujocoArmModel model(test::model_path());
+  MujocoArm arm(model);
+  arm.reset(working_pose());
+  for (int i = 0; i < 20000; ++i) arm.step(JointVector::Zero());  // 2 s
+  const mjModel* m = model.get();
+  const mjData* d = arm.data();
+  EXPECT_EQ(d->warning[mjWARN_CNSTRFULL].number, 0);
+  EXPECT_EQ(d->warning[mjWARN_CONTACTFULL].number, 0);
+  EXPECT_EQ(d->warning[mjWARN_BADQACC].number, 0);
+  EXPECT_GT(d->maxuse_con, 0) << "the arm should have hit something";
+  EXPECT_LE(2 * d->maxuse_efc, m->njmax) << "rows used " << d->maxuse_efc;
+  EXPECT_LE(2 * d->maxuse_con, m->nconmax) << "contacts used " << d->maxuse_con;
+}
+
 }  // namespace
 }  // namespace steady::sim
