@@ -17,7 +17,7 @@ description: >
   Visual servoing with too high a gain for the camera delay oscillates with growing
   amplitude; an acceleration-amplitude detector fires and the position OTG takes all six DOFs
   to a safe pose, arriving together.
-duration: 2.0
+duration: 3.2
 seed: 1
 cycle_time: 0.001
 
@@ -26,8 +26,11 @@ robot:
   start_joints_deg: [0, 30, 90, 0, 60, 0]
   joint_bandwidth_hz: 20
 
+# The tool turns at most 0.15 rad/s (8.6 °/s): the camera has to keep the target in view,
+# and the orientation is held during the servoing anyway. The retreat's 0.3 rad turn about z
+# then sets its duration, about 2 s, as long as the paper's (662 -> 2816 ms).
 limits:
-  max_velocity:     [0.5, 0.5, 0.5, 1.0, 1.0, 1.0]
+  max_velocity:     [0.5, 0.5, 0.5, 0.15, 0.15, 0.15]
   max_acceleration: [15, 15, 15, 10, 10, 10]
   max_jerk:         [200, 200, 200, 400, 400, 400]
 

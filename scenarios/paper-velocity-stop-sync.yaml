@@ -1,5 +1,5 @@
 # paper-velocity-stop.yaml with the time-synchronized velocity stop instead of the paper's
-# per-DOF one: the only difference is backup.synchronization.
+# per-DOF one: backup.synchronization, and the rotational acceleration limit (see limits).
 # The paper's first experiment (Kröger & Wahl, Figs. 5 and 6): a sensor-guided motion becomes
 # unstable; the velocity signals trigger a detector; all six DOFs switch to the velocity-based
 # OTG in the same cycle and come to rest (zero velocity), continuous in p, v and a.
@@ -34,7 +34,11 @@ robot:
 
 # Limits of the six Cartesian DOFs (x, y, z [m]; rx, ry, rz [rad]), for the closed-loop
 # controllers and the backups alike. The a_max of the backup is reduced at the takeover to
-# what the torque limits allow (eqn (11)).
+# what the torque limits allow (eqn (11)). Unlike paper-velocity-stop.yaml, the tool's
+# angular acceleration may reach 10 rad/s², so that the stop stays short (about 0.1 s): a
+# synchronized stop stretches z's to the slowest DOF's, and z is moving into the table when
+# the bounce is detected. With paper-velocity-stop's 2.5 rad/s² the stop takes 0.33 s and z,
+# stretched to it, presses the probe 3 mm further in (400 N, joint 5 at 105 % of its torque).
 limits:
   max_velocity:     [0.5, 0.5, 0.5, 1.0, 1.0, 1.0]
   max_acceleration: [15, 15, 15, 10, 10, 10]

@@ -32,10 +32,13 @@ robot:
 
 # Limits of the six Cartesian DOFs (x, y, z [m]; rx, ry, rz [rad]), for the closed-loop
 # controllers and the backups alike. The a_max of the backup is reduced at the takeover to
-# what the torque limits allow (eqn (11)).
+# what the torque limits allow (eqn (11)). The tool's angular acceleration is held to
+# 2.5 rad/s² (143 °/s², a gentle limit for a 2.5 kg tool on a 44 kg arm; the force
+# controllers of rx, ry use up to 1.5 rad/s² of it): the rz stop from 0.3 rad/s then takes
+# about a third of a second, as the paper's stop does (3293 -> 3641 ms).
 limits:
   max_velocity:     [0.5, 0.5, 0.5, 1.0, 1.0, 1.0]
-  max_acceleration: [15, 15, 15, 10, 10, 10]
+  max_acceleration: [15, 15, 15, 2.5, 2.5, 2.5]
   max_jerk:         [200, 200, 200, 400, 400, 400]
 
 sensors:

@@ -191,17 +191,33 @@ TEST(PaperVelocityStop, ComesToRest) {
   }
 }
 
+// paper-velocity-stop-sync.yaml with the paper's unsynchronized stop (the twin that differs
+// in backup.synchronization only; the file's limits differ from paper-velocity-stop.yaml's).
+const SimRun& unsynchronized_twin() {
+  static const SimRun twin = [] {
+    Scenario s = load_scenario(test::source_path(kVelocityStopSync));
+    s.backup.synchronization = otg::Synchronization::None;
+    SimRun r;
+    r.sim = std::make_unique<Simulation>(s, RunOptions{});
+    r.sim->run();
+    r.summary = r.sim->summary();
+    return r;
+  }();
+  return twin;
+}
+
 TEST(PaperVelocityStopSync, AllDofsComeToRestTogether) {
   const SimRun& r = run_of(kVelocityStopSync, true);
-  const SimRun& paper = run_of(kVelocityStop, true);
+  const SimRun& paper = unsynchronized_twin();
   ASSERT_TRUE(r.summary.rest_time);
   ASSERT_TRUE(r.summary.takeover_time);
+  ASSERT_TRUE(paper.summary.rest_time);
   // The same run up to the takeover (only the backup's synchronization differs).
   EXPECT_EQ(*r.summary.takeover_time, *paper.summary.takeover_time);
   expect_continuous(*r.sim);
   expect_limits_held(*r.sim, r.summary);
   // Time-synchronized: every DOF that was moving reaches |v| < 1e-6 within one cycle of the
-  // others (the slowest stop, z, sets the duration; the others are stretched to it), and the
+  // others (the slowest stop, rz's, sets the duration; the others are stretched to it), and the
   // stop takes as long as the unsynchronized one's slowest DOF.
   ASSERT_EQ(r.sim->scenario().backup.synchronization, otg::Synchronization::Time);
   const long spread = arrival_spread(
