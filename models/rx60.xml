@@ -26,7 +26,16 @@
 -->
 <mujoco model="rx60">
   <compiler angle="degree" autolimits="true" inertiafromgeom="false"/>
-  <option timestep="0.0001" integrator="Euler" gravity="0 0 -9.81">
+  <!-- collision="dynamic": contacts come from contype/conaffinity only; the predefined pair
+       below is not used by a plain mj_step. steady::sim's contact screen (contact_screen.hpp)
+       collides it alone, with the dynamic contact's parameters, while it is the only pair
+       within reach (the probe on the table), which skips MuJoCo's broad phase. -->
+  <!-- Room for 200 constraint rows and 50 contacts (MuJoCo's defaults: 500 and 100). The
+       paper runs use at most 4 rows (the tip's pyramidal contact) and 1 contact; the
+       default's 3.2 MB mjData, zeroed and paged in three times while the model loads and the
+       run starts, was a third of a run's start-up CPU (18.9 -> 13.2 ms). -->
+  <size njmax="200" nconmax="50"/>
+  <option timestep="0.0001" integrator="Euler" gravity="0 0 -9.81" collision="dynamic">
     <flag warmstart="enable"/>
   </option>
 
@@ -51,14 +60,16 @@
     <geom name="table" class="env" type="box" pos="0.50 0 0.10" size="0.25 0.40 0.10"
           solref="0.002 1" solimp="0.95 0.99 0.001"/>
     <geom name="wall" class="env" type="box" pos="0.95 0 0.50" size="0.02 0.60 0.50"/>
-    <body name="target" pos="0.36 0.055 0.2001">
-      <geom name="target_plate" class="visual" type="box" size="0.03 0.03 0.0001"
-            rgba="0.9 0.1 0.1 1"/>
-      <site name="target_m1" pos=" 0.02  0.02 0" size="0.004"/>
-      <site name="target_m2" pos="-0.02  0.02 0" size="0.004"/>
-      <site name="target_m3" pos="-0.02 -0.02 0" size="0.004"/>
-      <site name="target_m4" pos=" 0.02 -0.02 0" size="0.004"/>
-    </body>
+    <!-- The target lies in the world body itself, centred at (0.36, 0.055, 0.2001): a body of
+         its own (a frame, no joint) cost MuJoCo some 2.5 % of every 10 kHz step. The marker
+         positions are the doubles 0.36 +- 0.02, 0.055 +- 0.02 as that body's frame computed
+         them, so that the camera sees the same bits. -->
+    <geom name="target_plate" class="visual" type="box" pos="0.36 0.055 0.2001"
+          size="0.03 0.03 0.0001" rgba="0.9 0.1 0.1 1"/>
+    <site name="target_m1" pos="0.38 0.075 0.2001" size="0.004"/>
+    <site name="target_m2" pos="0.33999999999999997 0.075 0.2001" size="0.004"/>
+    <site name="target_m3" pos="0.33999999999999997 0.035 0.2001" size="0.004"/>
+    <site name="target_m4" pos="0.38 0.035 0.2001" size="0.004"/>
 
     <!-- Base: fixed to the floor; 12.0 kg (estimate, it does not move). -->
     <body name="base" pos="0 0 0">
@@ -126,6 +137,10 @@
       </body>
     </body>
   </worldbody>
+
+  <contact>
+    <pair geom1="tip" geom2="table"/>
+  </contact>
 
   <!-- Torque limits are estimates (N m): J2 must hold the stretched arm with its payload
        (about 80 N m) with a margin. -->

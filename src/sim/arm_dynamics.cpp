@@ -98,6 +98,10 @@ Pose ArmDynamics::tcp_pose(const JointVector& q) {
 
 Matrix6 ArmDynamics::jacobian(const JointVector& q) { return kinematics_.jacobian(q); }
 
+Matrix6 ArmDynamics::jacobian(const JointVector& q, Pose& X_WT) {
+  return kinematics_.jacobian(q, X_WT.p_WT, X_WT.R_WT);
+}
+
 Pose ArmDynamics::tcp_pose_kdl(const JointVector& q) {
   Solvers& s = *solvers_;
   s.load(q, s.q);
@@ -122,6 +126,10 @@ Matrix6 ArmDynamics::jacobian_kdl(const JointVector& q) {
 }
 
 Vector6 ArmDynamics::jacobian_dot_qdot(const JointVector& q, const JointVector& qd) {
+  return kinematics_.jacobian_dot_qdot(q, qd);
+}
+
+Vector6 ArmDynamics::jacobian_dot_qdot_kdl(const JointVector& q, const JointVector& qd) {
   Solvers& s = *solvers_;
   s.load(q, s.q_vel.q);
   s.load(qd, s.q_vel.qdot);
