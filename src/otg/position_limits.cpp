@@ -1369,14 +1369,16 @@ bool leaves(const DofProblem& d, const Profile& profile, double horizon) noexcep
 
 // The next duration after T worth a try when d has no motion inside of exactly T: the start of
 // its next feasible interval, else a little longer.
-double next_duration(const DofProblem& d, double T) noexcept {
+// The step grows with the round (0.1% of T more each time: 40 rounds reach about 1.8 T), so
+// that a duration at which a longer motion fits inside is reached.
+double next_duration(const DofProblem& d, double T, int round) noexcept {
   CalculationScratch set;
   Profile probe;
   (void)profile_of_duration(unlimited(d), 0, -1.0, probe, set);
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (set[i].lo > T * (1.0 + 1e-12)) return set[i].lo;
   }
-  return T + 1e-3 * std::max(T, 1e-3);
+  return T + 1e-3 * (1.0 + round) * std::max(T, 1e-3);
 }
 
 }  // namespace
@@ -1493,7 +1495,7 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
                   static_cast<int>(failed), d.limits.p_min, d.limits.p_max, T, r.lo, r.hi);
         return Result::ErrorPositionLimits;
       }
-      T = admissible(next_duration(problems[failed], T));
+      T = admissible(next_duration(problems[failed], T, round));
     }
     std::size_t unused = n;
     plan_all(true, unused);
