@@ -1,6 +1,7 @@
 add_library(steady_otg
   brake.cpp
   calculator.cpp
+  exactness.cpp
   extremal_profiles.cpp
   feasible_durations.cpp
   first_order.cpp
@@ -14,6 +15,7 @@ add_library(steady_otg
   queries.cpp
   result.cpp
   second_order.cpp
+  steps.cpp
   synchronization.cpp
   velocity_solver.cpp
   zero_limits.cpp)

@@ -4,11 +4,6 @@
 // the solvers' normalized units that floor is PositionCase::p_floor and its siblings). A value
 // written twice under two names has two roles that happen to agree today; changing one must
 // not change the other.
-//
-// The membership tolerance of the synchronization, kSynchronizationTolerance (1e-7), is
-// declared in steady/otg/synchronization.hpp, which synchronized_duration needs it in.
-
-#include "steady/otg/synchronization.hpp"
 
 namespace steady::otg::detail {
 
@@ -29,6 +24,11 @@ inline constexpr double kEarlyArrivalPrecision = 1e-9;
 
 // ---- Synchronization ------------------------------------------------------------------------
 
+/// Whether a duration lies in a DOF's feasible set, as the synchronization judges it (relative,
+/// floored at 1 s): a set can shrink to a single duration (a target exactly on the current
+/// constant-jerk arc, as at the end of every plan re-planned), found only to the precision of a
+/// double root, and DOFs that arrive together must still be recognised as such.
+inline constexpr double kSynchronizationTolerance = 1e-7;
 /// How far past the end of a DOF's feasible interval the DOF may be asked to arrive (relative,
 /// floored at 1 s): synchronized_duration raises a duration by up to twice its membership
 /// tolerance (to the latest interval start within it), so a DOF must accept that much.

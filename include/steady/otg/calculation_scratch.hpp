@@ -16,16 +16,22 @@ namespace steady::otg {
 
 namespace detail {
 
+/// How much of a DOF's feasible set the calculation has worked out. Step 1 is run only as far
+/// as the synchronization needs (calculator.cpp): a DOF's set is a guess until then, and a
+/// synchronized DOF is tried at the common duration with step 2 directly.
+enum class SetKnowledge : std::uint8_t {
+  Estimated,    // step 1 not run: the set is taken as [0, inf), the estimate orders the DOFs
+  MinimumOnly,  // step 1 found the minimum alone: the set is taken as [minimum, inf)
+  Deferred,     // the minimum and the boundaries (PendingBoundaries), the gaps not yet tested
+  Complete,     // the minimum and every blocked interval
+};
+
 /// Step 1's boundary durations (sorted, in the DOF's solver units) whose gaps are tested
 /// only when time synchronization needs them.
 struct PendingBoundaries {
   static constexpr std::size_t kCapacity = 32;
   std::array<double, kCapacity> t;  // t[0 .. n) are set
   std::uint8_t n{0};
-  bool minimum_only{false};  // step 1 found the minimum alone: [minimum, inf) is a guess
-  bool unknown{false};       // step 1 not run: [0, inf) is a guess, estimate orders the DOFs
-  double estimate{0.0};
-  bool reached{false};  // this plan's profile was checked to reach the target (step 2 trial)
 };
 
 /// The profile step 1 found for the minimum (in the DOF's solver units), kept when it
@@ -64,12 +70,17 @@ struct BrakeNote {
 /// with its notes. Its arrays' entries past their counts are left unset (a scratch is
 /// declared on every calculation's hot path).
 struct CalculationScratch : FeasibleDurations {
+  detail::SetKnowledge knowledge{detail::SetKnowledge::Complete};
+  double estimate{0.0};  // SetKnowledge::Estimated: the estimate of the minimum [s]
   detail::PendingBoundaries pending;
   detail::MinimumProfile minimum_profile;
   detail::BrakeNote brake_note;
   // How far past the end of one of its intervals the DOF may be asked to arrive [s]: it
   // arrives at the end and holds the target's acceleration, within the precision promised.
   double early{HUGE_VAL};
+  // This calculation's profile of the DOF was checked to reach the target to the precision
+  // promised (the last check can skip it).
+  bool checked{false};
 };
 
 }  // namespace steady::otg

@@ -1,0 +1,145 @@
+#include "exactness.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "tolerances.hpp"
+
+namespace steady::otg::detail {
+
+namespace {
+
+// The longest zero-jerk segment (profile.size(): none); at_rest: only one entered at a = 0
+// exactly (a cruise, not an acceleration plateau).
+std::size_t longest_hold(const Profile& profile, bool at_rest) noexcept {
+  std::size_t hold = profile.size();
+  State x = profile.start();
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    if (profile[i].jerk == 0.0 && (!at_rest || x.a == 0.0) &&
+        (hold == profile.size() || profile[i].duration > profile[hold].duration)) {
+      hold = i;
+    }
+    if (at_rest) x = integrate(x, profile[i].jerk, profile[i].duration);
+  }
+  return hold;
+}
+
+// A zero-jerk segment meant to hold a = 0 (a cruise) must hold exactly a = 0 when the
+// segments are integrated one after the other in floating point, as every consumer does:
+// a residue r of 1e-16 m/s^2 over a cruise of hours moves the end by micrometres. The
+// cruise's first 2^k seconds get the jerk -r / 2^k: dividing and multiplying by a power of
+// two is exact, so that sub-segment ends at a = r - r = 0 exactly.
+// Returns the final state, integrated as Profile::final_state does.
+State make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcept {
+  State x = profile.start();
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const Segment s = profile[i];
+    if (s.jerk == 0.0 && x.a != 0.0 && std::abs(x.a) <= detail::kCruiseResidue * a_scale) {
+      // The head changes the velocity by r head / 2, which the rest of the cruise (T) turns
+      // into r head T / 2 of position: the head is kept short enough for 1e-12 m of that
+      // (the precision is relative to magnitudes floored at 1 m) and to a millionth of the
+      // cruise, but long enough for a jerk below 1e-9 j_max (a power of two either way).
+      const double r = std::abs(x.a);
+      const double bound =
+          std::min(std::ldexp(s.duration, -20), detail::kCruiseHeadShift / (r * s.duration));
+      const double shortest = r / (detail::kCorrectionJerk * j_max);
+      const double head = std::ldexp(1.0, std::max(std::ilogb(bound), std::ilogb(shortest) + 1));
+      const Segment fix{head, -x.a / head};
+      if (head < s.duration && profile.split(i, fix, {s.duration - head, 0.0})) {
+        x = integrate(x, fix.jerk, fix.duration);
+        continue;  // the zero-jerk remainder is next
+      }
+    }
+    x = integrate(x, s.jerk, s.duration);
+  }
+  return x;
+}
+
+// The velocity interface's long acceleration hold: its level comes out of the ramp before
+// it with the rounding of that ramp's larger accelerations (a - a0 = j t in SI), and a hold
+// of hours turns 1e-13 m/s^2 into 1e-8 m/s of final velocity. The level is corrected by the
+// final velocity's error over the hold's duration, with a short head segment of the
+// correcting jerk (a power of two long: a millionth of the hold), when that is a rounding-
+// level correction and makes the end closer. Returns the final state.
+State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max) noexcept {
+  const std::size_t hold = longest_hold(profile, false);
+  const State end = profile.final_state();
+  if (hold == profile.size()) return end;
+  const double T_h = profile[hold].duration;
+  const double error = end.v - vf;
+  const double da = -error / T_h;
+  if (error == 0.0 || !(std::abs(da) <= detail::kCorrectionSize * a_scale) || T_h < 1.0) return end;
+  const double head = std::ldexp(1.0, std::ilogb(T_h) - 20);
+  const Segment fix{head, da / head};
+  if (!(std::abs(fix.jerk) <= detail::kCorrectionJerk * j_max)) return end;
+  Profile corrected = profile;
+  if (!corrected.split(hold, fix, {T_h - head, 0.0})) return end;
+  const State corrected_end = corrected.final_state();
+  if (!(std::abs(corrected_end.v - vf) < std::abs(error))) return end;
+  profile = corrected;
+  return corrected_end;
+}
+
+// The position interface's long cruise: the segments in SI carry the rounding of the
+// velocities their ramps pass through (1e-16 of them), and a cruise multiplies the error of
+// its velocity into the final position: 1e-14 m/s over 1e6 s is 1e-8 m. When the profile,
+// integrated as every consumer does, misses p_target, the velocity of the longest cruise is
+// corrected by the miss over the time from there to the end, with a pulse at the cruise's
+// start: jerk +jc then -jc, each for a power of two tau (a millionth of the cruise), so that
+// the second segment undoes the first's acceleration exactly. A cruise is a zero-jerk
+// segment entered at a = 0 exactly (make_cruises_exact), not an acceleration plateau. Only a
+// rounding-level correction is made (below 1e-12 of v_scale, the acceleration it passes
+// through below 1e-12 of a_scale, |jc| below 1e-9 j_max), and only when it brings the end
+// closer. Takes and returns the final state.
+State make_position_exact(Profile& profile, const State& end, double p_target, double v_scale,
+                          double a_scale, double j_max) noexcept {
+  const double error = end.p - p_target;
+  // Far inside the precision promised (1e-8): nothing to correct.
+  if (!(std::abs(error) >
+        detail::kCorrectionSize * std::max({1.0, std::abs(p_target), std::abs(end.p)}))) {
+    return end;
+  }
+  const std::size_t hold = longest_hold(profile, true);
+  if (hold == profile.size() || profile[hold].duration < 1.0) return end;
+  const double T_h = profile[hold].duration;
+  const double tau = std::ldexp(1.0, std::ilogb(T_h) - 20);
+  double rest = 0.0;  // from the pulse's middle to the end
+  for (std::size_t i = hold; i < profile.size(); ++i) rest += profile[i].duration;
+  rest -= tau;
+  const double dv = -error / rest;
+  const double jc = dv / (tau * tau);
+  if (!(std::abs(dv) <= detail::kCorrectionSize * v_scale) ||
+      !(std::abs(jc * tau) <= detail::kCorrectionSize * a_scale) ||
+      !(std::abs(jc) <= detail::kCorrectionJerk * j_max)) {
+    return end;
+  }
+  Profile corrected = profile;
+  if (!corrected.split(hold, {tau, jc}, {T_h - tau, 0.0}) ||
+      !corrected.split(hold + 1, {tau, -jc}, {T_h - 2.0 * tau, 0.0})) {
+    return end;
+  }
+  const State corrected_end = corrected.final_state();
+  if (!(std::abs(corrected_end.p - p_target) < std::abs(error))) return end;
+  profile = corrected;
+  return corrected_end;
+}
+
+}  // namespace
+
+// The cruises or the hold made exact (above), as the interface asks. Returns the final
+// state, integrated as Profile::final_state does.
+State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max) noexcept {
+  // The velocity interface's hold level is intended, however small; only the position
+  // interface cruises at a = 0.
+  if (d.interface == Interface::Position) {
+    const Limits& l = d.limits;
+    const double v_scale =
+        std::max({1.0, std::abs(d.current.v), std::abs(d.target.v), l.v_max, -l.v_min});
+    return make_position_exact(profile, make_cruises_exact(profile, a_scale, j_max), d.target.p,
+                               v_scale, a_scale, j_max);
+  }
+  return make_hold_exact(profile, d.target.v, a_scale, j_max);
+}
+
+}  // namespace steady::otg::detail

@@ -1,0 +1,27 @@
+#pragma once
+// Internal: the exactness corrections of a finished profile. A profile is planned in the
+// solvers' normalized units and handed on in SI units, where every consumer integrates its
+// segments one after the other in floating point; over a long cruise or hold the rounding of
+// that integration (1e-16 of the velocities and accelerations passed) grows into more than the
+// precision promised. These corrections change a profile by a rounding-level amount so that,
+// integrated that way, it ends where it should. Each is tested in tests/otg/test_exactness.cpp.
+
+#include "steady/otg/problem.hpp"
+#include "steady/otg/profile.hpp"
+#include "steady/otg/state.hpp"
+
+namespace steady::otg::detail {
+
+/// The corrections d's interface asks for, applied to a profile planned for d (a_scale: the
+/// larger acceleration bound):
+///   * every cruise (a zero-jerk segment entered with a rounding-level acceleration) made to
+///     hold a = 0 exactly (make_cruises_exact), then for the position interface the velocity
+///     of the longest cruise corrected so that the final position is closer to the target
+///     (make_position_exact);
+///   * the velocity interface: the level of the longest acceleration hold corrected so that
+///     the final velocity is closer to the target's (make_hold_exact).
+/// Each only when it is a rounding-level correction that brings the end closer (exactness.cpp).
+/// Returns the final state, integrated as Profile::final_state does.
+State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max) noexcept;
+
+}  // namespace steady::otg::detail

@@ -1,0 +1,502 @@
+#include "steps.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "brake.hpp"
+#include "exactness.hpp"
+#include "lower_order.hpp"
+#include "position_solver.hpp"
+#include "steady/otg/calculator.hpp"
+#include "tolerances.hpp"
+#include "velocity_solver.hpp"
+
+namespace steady::otg::detail {
+
+namespace {
+
+// One DOF in normalized units: jerk 1 and the larger acceleration bound 1, positions
+// relative to the start. Keeps every solver's numbers of order one whatever the SI
+// magnitudes (limits from 1e-4 to 1e6).
+struct Normalized {
+  double t_unit{1.0}, a_unit{1.0}, v_unit{1.0}, p_unit{1.0}, j_unit{1.0};
+  State start;  // normalized, p = 0
+  detail::BrakeBounds bounds{};
+  double vf{0.0}, af{0.0}, dp{0.0};
+  bool position{true};
+  // Not for the jerk-limited solvers (lower_order.hpp, jerk_limited): an unbounded jerk or a
+  // zero limit. Nothing else of Normalized is set then.
+  bool trivial{false};
+};
+
+// The units of acceleration, jerk and time (the larger acceleration bound, j_max, and
+// their ratio): what normalize() starts from, and all step 2 needs to scale a profile that
+// step 1 found.
+struct Units {
+  double a, j, t;
+};
+
+Units units(const Limits& l) noexcept {
+  const double A = std::max(l.a_max, -l.a_min);
+  return {A, l.j_max, A / l.j_max};
+}
+
+Normalized normalize(const DofProblem& d) noexcept {
+  Normalized n;
+  const Limits& l = d.limits;
+  n.position = d.interface == Interface::Position;
+  const Units u = units(l);
+  const double A = u.a;
+  if (!(A > 0.0) || !(u.j > 0.0) || !(l.a_max > 0.0) || !(l.a_min < 0.0) || !(u.j < HUGE_VAL) ||
+      (n.position && l.v_max == 0.0 && l.v_min == 0.0)) {
+    n.trivial = true;  // as !detail::jerk_limited(d), without testing the common case twice
+    return n;
+  }
+  n.j_unit = u.j;
+  n.a_unit = A;
+  n.t_unit = u.t;
+  n.v_unit = A * n.t_unit;
+  n.p_unit = n.v_unit * n.t_unit;
+  n.start = {0.0, d.current.v / n.v_unit, d.current.a / n.a_unit};
+  n.bounds = {l.v_max / n.v_unit, l.v_min / n.v_unit, l.a_max / A, l.a_min / A, 1.0,
+              n.position,         1.0 / n.v_unit};
+  n.vf = d.target.v / n.v_unit;
+  n.af = d.target.a / A;
+  n.dp = (d.target.p - d.current.p) / n.p_unit;
+  return n;
+}
+
+// The bounds the solvers get: the DOF's own, widened to contain exactly what lies inside
+// them only up to a rounding. The brake hands on a state inside the limits up to 1e-12 of
+// their scales (brake.cpp, inside_limits), and validation accepts a target whose arrival
+// needs a velocity up to 1e-12 of vf beyond the band (problem.cpp). The solvers' own
+// tolerances are of other kinds (durations, roots of 1e-12 in the acceleration), and such a
+// start or target a rounding outside their box left a family, or a whole feasible interval,
+// without a profile. Widened by at most those roundings, far inside the checks' 1e-9.
+struct SolverBounds {
+  double v_hi, v_lo, a_hi, a_lo;
+};
+
+inline SolverBounds solver_bounds(const Normalized& n, const State& s) noexcept {
+  const detail::BrakeBounds& b = n.bounds;
+  SolverBounds w{b.v_hi, b.v_lo, b.a_hi, b.a_lo};
+  if (s.a > w.a_hi && s.a <= w.a_hi + detail::kBrakeInside) w.a_hi = s.a;
+  if (s.a < w.a_lo && s.a >= w.a_lo - detail::kBrakeInside) w.a_lo = s.a;
+  if (!n.position) return w;
+  // The velocity reached when a is brought to zero at full jerk (kJ = 1 here), and the
+  // velocity the target is arrived at from (vf + af |af| / 2), as validate() accepts it.
+  const double up = s.a > 0.0 ? s.v + 0.5 * s.a * s.a : s.v;
+  const double down = s.a < 0.0 ? s.v - 0.5 * s.a * s.a : s.v;
+  const double need = n.vf + 0.5 * n.af * std::abs(n.af);
+  if (!(up > w.v_hi || down < w.v_lo || need > w.v_hi || need < w.v_lo)) return w;
+  const double scale = std::max({b.v_floor, std::abs(b.v_hi), std::abs(b.v_lo)});
+  const double tol_v = detail::kBrakeInside * std::max(scale, std::abs(s.v));
+  if (up > w.v_hi && up <= w.v_hi + tol_v) w.v_hi = up;
+  if (down < w.v_lo && down >= w.v_lo - tol_v) w.v_lo = down;
+  const double tol_f = detail::kTargetArrivalWidening * std::max(scale, std::abs(n.vf));
+  if (n.af < 0.0 && need > w.v_hi && need <= w.v_hi + tol_f) w.v_hi = need;
+  if (n.af > 0.0 && need < w.v_lo && need >= w.v_lo - tol_f) w.v_lo = need;
+  return w;
+}
+
+detail::PositionCase position_case(const Normalized& n, const Brake& b) noexcept {
+  const State& s = b.end;
+  const SolverBounds w = solver_bounds(n, s);
+  return {s.v,
+          s.a,
+          (n.dp - s.p) - b.end_p_low,
+          n.vf,
+          n.af,
+          w.v_hi,
+          w.v_lo,
+          w.a_hi,
+          w.a_lo,
+          1.0 / n.p_unit,
+          1.0 / n.v_unit,
+          detail::kOneMicrosecond / n.t_unit,
+          1.0 / n.a_unit};
+}
+
+detail::VelocityCase velocity_case(const Normalized& n, const State& s) noexcept {
+  const SolverBounds w = solver_bounds(n, s);
+  return {s.v, s.a, n.vf, n.af, w.a_hi, w.a_lo, 1.0 / n.v_unit, 1.0 / n.a_unit};
+}
+
+// The brake's criterion for the velocity (v + a|a|/2j beyond the band) assumes the motion
+// goes on until a = 0. A position target with a non-zero acceleration can be reached before
+// that overshoot, from a start inside the box: the last arc of a plan that arrives with a
+// large acceleration near a velocity bound is such a state, and re-planning from it must
+// find that arc again. So for such a start the motion without brake is tried as well: its
+// durations join the feasible set, and step 2 prefers it.
+//
+// Only when the target can be on such an arc at all: while a > 0, P = v + a^2 / 2j (the
+// velocity reached if a fell at full jerk from now on) never decreases, its rate being
+// a (1 + jerk / j) >= 0. So from a start with P beyond v_hi, a stays positive to the end
+// (v = P > v_hi where it reached zero), and the target's own P is no smaller than the
+// start's; mirrored for a < 0 below v_lo. On the plan's last arc (jerk -j) P is constant:
+// compared with a margin far above its rounding.
+//
+// And only when the target is near enough to be reached before the overshoot. No jerk holds
+// the velocity's rise back more than -j does: every motion has v(t) >= v0 + a0 t - j t^2 / 2,
+// which passes v_hi (plus a margin far above the limits' tolerance) at t1. So a motion
+// without brake ends by t1, having moved at most max(v_hi, -v_lo) t1. Mirrored for a < 0.
+bool near_enough(const Normalized& n, double v_bound, double sign) noexcept {
+  const detail::BrakeBounds& b = n.bounds;
+  const double v0 = sign * n.start.v, a0 = sign * n.start.a, v_hi = sign * v_bound;
+  const double w = detail::kBrakeSkipMargin *
+                   std::max({b.v_floor, std::abs(b.v_hi), std::abs(b.v_lo), std::abs(v0)});
+  const double room = v_hi - v0 + w;  // j = 1: v0 + a0 t - t^2 / 2 = v_hi + w
+  const double d = a0 * a0 - 2.0 * room;
+  if (!(room > 0.0 && d > 0.0)) return true;
+  const double t1 = 2.0 * room / (a0 + std::sqrt(d));
+  return std::abs(n.dp) <= (1.0 + detail::kBrakeSkipMargin) * std::max(b.v_hi, -b.v_lo) * t1;
+}
+
+bool brake_may_be_skipped(const Normalized& n, const Brake& brake) noexcept {
+  const detail::BrakeBounds& b = n.bounds;
+  const State& s = n.start;
+  if (!(n.position && brake.n > 0 && s.v <= b.v_hi && s.v >= b.v_lo && s.a <= b.a_hi &&
+        s.a >= b.a_lo)) {
+    return false;
+  }
+  const double p0 = s.v + 0.5 * s.a * std::abs(s.a), pf = n.vf + 0.5 * n.af * std::abs(n.af);
+  const double margin = detail::kBrakeSkipMargin * std::max({1.0, std::abs(p0), std::abs(pf)});
+  if (s.a > 0.0 && p0 > b.v_hi) return pf >= p0 - margin && near_enough(n, b.v_hi, 1.0);
+  if (s.a < 0.0 && p0 < b.v_lo) return pf <= p0 + margin && near_enough(n, b.v_lo, -1.0);
+  return true;
+}
+
+// The DOF's brake (nullptr: the limits cannot be entered), from the set's note when this
+// calculation has worked it out before.
+const Brake* brake_of(const Normalized& n, CalculationScratch& set) noexcept {
+  BrakeNote& note = set.brake_note;
+  if (!note.known) {
+    note.ok = compute_brake(n.start, n.bounds, note.brake);
+    note.known = true;
+  }
+  return note.ok ? &note.brake : nullptr;
+}
+
+Brake no_brake(const Normalized& n) noexcept {
+  Brake none;
+  none.end = n.start;
+  return none;
+}
+
+// Union of two feasible sets (false when it does not fit: a keeps its own then).
+bool unite(FeasibleDurations& a, const FeasibleDurations& b) noexcept {
+  DurationInterval all[2 * FeasibleDurations::kCapacity];
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) all[m++] = a[i];
+  for (std::size_t i = 0; i < b.size(); ++i) all[m++] = b[i];
+  std::sort(all, all + m,
+            [](const DurationInterval& x, const DurationInterval& y) { return x.lo < y.lo; });
+  FeasibleDurations u;
+  for (std::size_t i = 0; i < m; ++i) {
+    if (!u.add(all[i].lo, all[i].hi)) return false;
+  }
+  a = u;
+  return true;
+}
+
+// Puts the brake's segments before the profile step 1 found for the minimum (capacity
+// permitting: it is dropped otherwise).
+void with_brake(detail::MinimumProfile& m, const Brake& brake) noexcept {
+  m.brake_n = 0;
+  if (!m.valid || brake.n == 0) return;
+  if (static_cast<std::size_t>(m.n + brake.n) > detail::MinimumProfile::kCapacity) {
+    m.valid = false;
+    return;
+  }
+  for (int i = m.n - 1; i >= 0; --i) {
+    m.duration[i + brake.n] = m.duration[i];
+    m.jerk[i + brake.n] = m.jerk[i];
+  }
+  for (int i = 0; i < brake.n; ++i) {
+    m.duration[i] = brake.segments[i].duration;
+    m.jerk[i] = brake.segments[i].jerk;
+  }
+  m.n = static_cast<std::uint8_t>(m.n + brake.n);
+  m.brake_n = static_cast<std::uint8_t>(brake.n);
+}
+
+// A lower bound of the DOF's duration [s], for any motion that starts with its brake and
+// then keeps the limits: a in [a_min, a_max] throughout, and v in [v_min, v_max] from the
+// moment it enters that band (the brake may end outside it, heading in).
+//   position: ending above v_max at v_b, the velocity falls at most at -a_min, so it takes at
+//     least t_over = (v_b - v_max) / -a_min to enter, moving forward at least
+//     d_over = (v_b^2 - v_max^2) / (2 (-a_min)) meanwhile; what is left beyond the target then
+//     takes at least its length over max(v_max, -v_min). Mirrored below v_min. Ending inside
+//     the band: the whole distance left at that speed.
+//   velocity: the change left at the larger acceleration bound.
+double duration_lower_bound(const DofProblem& d, const Normalized& n, const Brake& brake) noexcept {
+  const Limits& l = d.limits;
+  const double t_brake = brake.duration() * n.t_unit;
+  const double v = brake.end.v * n.v_unit;
+  if (!n.position) return t_brake + std::abs(d.target.v - v) / std::max(l.a_max, -l.a_min);
+  const double left = ((n.dp - brake.end.p) - brake.end_p_low) * n.p_unit;  // signed
+  const double speed = std::max(l.v_max, -l.v_min);
+  if (v > l.v_max) {
+    const double t_over = (v - l.v_max) / -l.a_min;
+    const double d_over = (v - l.v_max) * (v + l.v_max) / (2.0 * -l.a_min);
+    return t_brake + t_over + std::max(0.0, d_over - left) / speed;
+  }
+  if (v < l.v_min) {
+    const double t_over = (l.v_min - v) / l.a_max;
+    const double d_over = (l.v_min - v) * -(v + l.v_min) / (2.0 * l.a_max);
+    return t_brake + t_over + std::max(0.0, d_over + left) / speed;
+  }
+  return t_brake + std::abs(left) / speed;
+}
+
+// Step 1's failure to find a profile: an explicit ErrorDurationTooLong when the DOF's motion
+// cannot fit the supported duration anyway (motions of astronomical length, such as a brake
+// of a thousand hours that leaves the DOF 1e16 m from its target at millimetres per second,
+// lose the solver's precision long before), else ErrorNumerical, a solver defect.
+Result no_profile(const DofProblem& d, int k, const Normalized& n, const Brake& brake,
+                  ErrorInfo& error) noexcept {
+  const double bound = duration_lower_bound(d, n, brake);
+  if (bound > kMaxDuration) {
+    set_error(error, Result::ErrorDurationTooLong, k, bound,
+              "DOF %d: the motion would last at least %.17g s, more than the supported %.17g s", k,
+              bound, kMaxDuration);
+    return Result::ErrorDurationTooLong;
+  }
+  set_error(error, Result::ErrorNumerical, k, d.target.p,
+            "DOF %d: no profile found (a solver defect; please report the input)", k);
+  return Result::ErrorNumerical;
+}
+
+// The brake cannot be computed: ErrorDurationTooLong when any motion into the limits takes
+// longer than kMaxDuration anyway (a start far outside narrow limits: the brake would pass
+// through velocities that leave a band of 1e-19 in its units below double precision), else
+// ErrorNumerical.
+Result no_brake_found(const DofProblem& d, int k, const Normalized& n, ErrorInfo& error) noexcept {
+  const double bound = detail::entry_lower_bound(n.start, n.bounds) * n.t_unit;
+  if (bound > kMaxDuration) {
+    set_error(error, Result::ErrorDurationTooLong, k, bound,
+              "DOF %d: entering the limits from (v %.17g, a %.17g) takes at least %.17g s, more "
+              "than the supported %.17g s",
+              k, d.current.v, d.current.a, bound, kMaxDuration);
+    return Result::ErrorDurationTooLong;
+  }
+  set_error(error, Result::ErrorNumerical, k, d.current.v,
+            "DOF %d: cannot bring (v %.17g, a %.17g) inside the limits", k, d.current.v,
+            d.current.a);
+  return Result::ErrorNumerical;
+}
+
+// Step 1 of one DOF: brake and feasible durations, in seconds from now, as much of them as
+// mode asks (one_dof.hpp).
+Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::SetMode mode,
+                  ErrorInfo& error, bool& trivial) noexcept {
+  out.pending.n = 0;
+  out.minimum_profile.valid = false;
+  const Normalized n = normalize(d);
+  trivial = n.trivial;
+  if (n.trivial) return detail::lower_order_feasible(d, k, out, error);  // the whole set
+  const Brake* found_brake = brake_of(n, out);
+  if (!found_brake) return no_brake_found(d, k, n, error);
+  const Brake& brake = *found_brake;  // out.brake_note, kept when out is overwritten below
+  const bool alternative = brake_may_be_skipped(n, brake);
+  if (alternative && mode == detail::SetMode::Deferred) mode = detail::SetMode::Full;
+  const bool ok = n.position ? detail::position_feasible(position_case(n, brake), out, mode)
+                             : detail::velocity_feasible(velocity_case(n, brake.end), out, mode);
+  with_brake(out.minimum_profile, brake);
+  if (ok && !out.empty()) {
+    out.scale(n.t_unit);
+    out.shift(brake.duration() * n.t_unit);
+  }
+  if (alternative) {
+    // Without the brake the set is bounded (long motions overshoot): the solver reports
+    // that its last interval ends, which is no defect here. Often there is no such motion
+    // at all (the start's acceleration carries it past the velocity bound before any
+    // target can be met), and then no family has a root: the plan with the brake stands,
+    // without the solver's last-resort search of the extremals (it costs ten times a
+    // calculation, and found nothing in any such case of the property runs).
+    CalculationScratch direct;
+    detail::position_feasible(position_case(n, no_brake(n)), direct, mode,
+                              detail::LastResort::None);
+    if (!direct.empty()) {
+      direct.scale(n.t_unit);
+      if (!ok || out.empty() ||
+          (mode == detail::SetMode::MinimumOnly && direct.minimum() <= out.minimum())) {
+        // The set and its notes are the plan's; the brake and the early-arrival allowance
+        // (set by calculate()) stay the DOF's.
+        const detail::BrakeNote note = out.brake_note;
+        const double early = out.early;
+        out = direct;
+        out.brake_note = note;
+        out.early = early;
+      } else if (mode != detail::SetMode::MinimumOnly) {
+        if (direct.minimum() <= out.minimum()) out.minimum_profile = direct.minimum_profile;
+        // Its last interval is reported unbounded after one membership test beyond the
+        // last boundary; without the brake long motions overshoot, so only its start is kept.
+        FeasibleDurations bounded;
+        for (std::size_t i = 0; i < direct.size(); ++i) {
+          bounded.add(direct[i].lo, std::isinf(direct[i].hi) ? direct[i].lo : direct[i].hi);
+        }
+        unite(out, bounded);
+      }
+      return Result::Working;
+    }
+  }
+  if (!ok || out.empty()) return no_profile(d, k, n, brake, error);
+  return Result::Working;
+}
+
+// Appends normalized segments in SI units; false when the profile is full.
+bool push_scaled(Profile& profile, const Segment* segments, int count,
+                 const Normalized& n) noexcept {
+  for (int i = 0; i < count; ++i) {
+    if (!profile.push(segments[i].duration * n.t_unit, segments[i].jerk * n.j_unit)) return false;
+  }
+  return true;
+}
+
+State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcept {
+  return detail::finish(profile, d, n.a_unit, n.j_unit);
+}
+
+}  // namespace
+
+Result step1(const DofProblem& d, int k, CalculationScratch& out, detail::SetMode mode,
+             ErrorInfo& error) noexcept {
+  bool trivial = false;
+  const Result r = step1_sets(d, k, out, mode, error, trivial);
+  // A trivial DOF (lower_order.hpp) has its whole set either way.
+  if (mode == SetMode::MinimumOnly && !trivial) {
+    out.knowledge = SetKnowledge::MinimumOnly;
+  } else {
+    out.knowledge = mode == SetMode::Deferred ? SetKnowledge::Deferred : SetKnowledge::Complete;
+  }
+  return r;
+}
+
+double estimated_minimum(const DofProblem& d, CalculationScratch& set) noexcept {
+  const Normalized n = normalize(d);
+  if (n.trivial) return 0.0;
+  const Brake* brake = brake_of(n, set);
+  if (!brake) return HUGE_VAL;
+  return (brake->duration() + position_estimate(position_case(n, *brake))) * n.t_unit;
+}
+
+Result resolve_step1(const DofProblem& d, int k, CalculationScratch& out, double t_from,
+                     ErrorInfo& error) noexcept {
+  out.knowledge = SetKnowledge::Complete;
+  if (out.pending.n == 0) return Result::Working;
+  const Normalized n = normalize(d);
+  const Brake* found_brake = brake_of(n, out);
+  if (!found_brake) return Result::ErrorNumerical;  // step 1 explained it
+  const Brake& brake = *found_brake;
+  const double t_brake = brake.duration() * n.t_unit;
+  if (out.pending.t[out.pending.n - 1] * n.t_unit + t_brake <= t_from) {
+    out.pending.n = 0;  // every boundary lies before t_from: [minimum, inf) is the answer
+    return Result::Working;
+  }
+  if (!detail::position_resolve(position_case(n, brake), out, (t_from - t_brake) / n.t_unit) ||
+      out.empty()) {
+    return no_profile(d, k, n, brake, error);
+  }
+  out.scale(n.t_unit);
+  out.shift(t_brake);
+  return Result::Working;
+}
+
+// The profile ends at the target within the precision promised (the solver may accept a
+// unique velocity change a little off: position_step1.cpp).
+Step2Result step2(const DofProblem& d, int k, const Step2Request& request, CalculationScratch& set,
+                  Profile& profile) noexcept {
+  const double T = request.duration;
+  const MinimumProfile* found = request.minimum_profile;
+  ErrorInfo* error = request.explain;
+  Step2Result out{Result::Working, State{}};
+  profile.reset(d.current);
+  if (found && found->valid) {  // only the jerk-limited solvers keep one
+    // The units alone (a valid profile means the DOF was not trivial).
+    const Units u = units(d.limits);
+    bool fits = true;
+    for (int i = 0; i < found->n && fits; ++i) {
+      fits = profile.push(found->duration[i] * u.t, found->jerk[i] * u.j);
+      if (i + 1 == found->brake_n) profile.mark_brake();
+    }
+    if (fits) {
+      out.end = finish(profile, d, u.a, u.j);
+      return out;
+    }
+    profile.reset(d.current);
+  }
+  const Normalized n = normalize(d);
+  if (n.trivial) {
+    out.result = lower_order_profile(d, k, T, profile, error, out.end);
+    return out;
+  }
+  const Brake* found_brake = brake_of(n, set);
+  if (!found_brake) {
+    out.result = error ? no_brake_found(d, k, n, *error) : Result::ErrorNumerical;
+    return out;
+  }
+  const Brake& brake = *found_brake;
+  if (brake_may_be_skipped(n, brake)) {
+    // Without the brake when a motion of duration T reaches the target directly.
+    Segment main[2 * Profile::kCapacity];
+    const int count = detail::position_profile(position_case(n, no_brake(n)), T / n.t_unit, main);
+    const bool fits = count >= 0 && push_scaled(profile, main, count, n);
+    if (fits && reaches_target(d, profile.final_state())) {
+      out.end = finish(profile, d, n);
+      return out;
+    }
+    profile.reset(d.current);
+  }
+  push_scaled(profile, brake.segments, brake.n, n);
+  profile.mark_brake();
+  const double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
+  Segment main[2 * Profile::kCapacity];
+  const int count = n.position
+                        ? detail::position_profile(position_case(n, brake), t_main, main)
+                        : detail::velocity_profile(velocity_case(n, brake.end), t_main, main);
+  if (count < 0) {
+    if (error) {
+      set_error(*error, Result::ErrorNumerical, k, T,
+                "DOF %d: no profile of duration %.17g s (a solver defect; please report)", k, T);
+    }
+    out.result = Result::ErrorNumerical;
+    return out;
+  }
+  if (!push_scaled(profile, main, count, n)) {
+    if (error) {
+      set_error(*error, Result::ErrorNumerical, k, T, "DOF %d: profile capacity exceeded", k);
+    }
+    out.result = Result::ErrorNumerical;
+    return out;
+  }
+  out.end = finish(profile, d, n);
+  return out;
+}
+
+Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {
+  double scale_p = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
+  double scale_v = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
+  State e = pr.start();  // integrated as Profile::final_state does
+  for (std::size_t i = 0; i < pr.size(); ++i) {
+    if (pr.has_steps()) e = pr.enter(i, e);
+    e = integrate(e, pr[i].jerk, pr[i].duration);
+    scale_p = std::max(scale_p, std::abs(e.p));
+    scale_v = std::max(scale_v, std::abs(e.v));
+  }
+  if (pr.has_steps()) e = pr.enter(pr.size(), e);
+  const bool off =
+      (d.interface == Interface::Position &&
+       !(std::abs(e.p - d.target.p) <= detail::kLastCheck * scale_p)) ||
+      !(std::abs(e.v - d.target.v) <= detail::kLastCheck * scale_v) ||
+      !(std::abs(e.a - d.target.a) <= detail::kLastCheck * std::max(1.0, std::abs(d.target.a)));
+  if (!off) return Result::Working;
+  set_error(error, Result::ErrorNumerical, k, e.p,
+            "DOF %d: the planned motion ends at (%.17g, %.17g, %.17g), not at the target "
+            "(a solver defect; please report the input)",
+            k, e.p, e.v, e.a);
+  return Result::ErrorNumerical;
+}
+
+}  // namespace steady::otg::detail

@@ -1,0 +1,75 @@
+#pragma once
+// Internal: step 1 and step 2 of one DOF, in SI units, for every interface and kind of limits.
+// Each calls normalizes the DOF (jerk 1, the larger acceleration bound 1), brings it inside its
+// limits with the brake pre-profile (brake.hpp) and hands it to the solver of its kind: the
+// position interface (position_solver.hpp), the velocity interface (velocity_solver.hpp), or
+// lower_order.hpp for a DOF without jerk-limited profiles. Only the calculator
+// (calculator.cpp) and the synchronization (synchronization.hpp) see all DOFs.
+
+#include <algorithm>
+#include <cmath>
+
+#include "one_dof.hpp"
+#include "steady/otg/calculation_scratch.hpp"
+#include "steady/otg/problem.hpp"
+#include "steady/otg/profile.hpp"
+#include "steady/otg/result.hpp"
+#include "steady/otg/state.hpp"
+#include "tolerances.hpp"
+
+namespace steady::otg::detail {
+
+/// Step 1: DOF k's feasible durations [s from now] into set, as much of them as mode asks
+/// (one_dof.hpp), and step 1's profile of the minimum (set.minimum_profile); set.knowledge
+/// says how much it is. The brake is worked out once per calculation: set.brake_note (cleared
+/// by the caller when a calculation starts) keeps it. On failure explains it in error.
+Result step1(const DofProblem& d, int k, CalculationScratch& set, SetMode mode,
+             ErrorInfo& error) noexcept;
+
+/// Completes a set that step 1 left SetKnowledge::Deferred, from t_from [s] on: the gaps
+/// before t_from are not tested, as no synchronized duration lies there.
+Result resolve_step1(const DofProblem& d, int k, CalculationScratch& set, double t_from,
+                     ErrorInfo& error) noexcept;
+
+/// An estimate of a position DOF's minimum duration [s] without step 1 (the brake and
+/// position_estimate): only its order among the DOFs counts. Works out set.brake_note.
+double estimated_minimum(const DofProblem& d, CalculationScratch& set) noexcept;
+
+/// What step 2 is asked besides the DOF's problem.
+struct Step2Request {
+  double duration{0.0};  // T [s], in the DOF's feasible set
+  /// Step 1's profile of the minimum when T is exactly that minimum (taken instead of solving
+  /// again), or none.
+  const MinimumProfile* minimum_profile{nullptr};
+  /// Where a failure is explained, or none for a trial: its failure needs no message, and
+  /// formatting one costs more than the trial.
+  ErrorInfo* explain{nullptr};
+};
+
+/// What step 2 gives besides the profile.
+struct Step2Result {
+  Result result{Result::Working};
+  State end{};  // the profile's final state, integrated as Profile::final_state does
+};
+
+/// Step 2: DOF k's profile of exactly request.duration, made exact (exactness.hpp). set is the
+/// DOF's step 1 storage: its brake note is used (and worked out if not yet).
+Step2Result step2(const DofProblem& d, int k, const Step2Request& request, CalculationScratch& set,
+                  Profile& profile) noexcept;
+
+/// The final state e reaches d's target within the precision promised (kPromisedPrecision:
+/// the solver may accept a unique velocity change a little off, position_step1.cpp).
+inline bool reaches_target(const DofProblem& d, const State& e) noexcept {
+  const double scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
+  return (d.interface == Interface::Velocity ||
+          std::abs(e.p - d.target.p) <= kPromisedPrecision * scale) &&
+         std::abs(e.v - d.target.v) <= kPromisedPrecision * std::max(1.0, std::abs(d.target.v)) &&
+         std::abs(e.a - d.target.a) <=
+             kPromisedAccelerationPrecision * std::max(1.0, std::abs(d.target.a));
+}
+
+/// The last line of defence for one DOF's profile (kLastCheck, far outside the solvers' own
+/// precision): ErrorNumerical, explained in error, when it misses the target.
+Result misses_target(const DofProblem& d, int k, const Profile& profile, ErrorInfo& error) noexcept;
+
+}  // namespace steady::otg::detail

@@ -1,0 +1,119 @@
+#pragma once
+// Internal: the synchronization, the part of the calculation that sees every DOF's feasible
+// durations at once (calculator.cpp runs it between step 1 and step 2):
+//   * synchronized_duration: the smallest duration every synchronized DOF can reach;
+//   * arrive_early: a DOF asked for a duration just past the end of one of its intervals
+//     arrives at that end and holds the target's acceleration;
+//   * apply_phase_synchronization: collinear DOFs moved along one straight line.
+// The options (which DOFs, a minimum, discrete durations) are steady/otg/synchronization.hpp.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <span>
+
+#include "steady/otg/calculation_scratch.hpp"
+#include "steady/otg/problem.hpp"
+#include "steady/otg/profile.hpp"
+#include "steady/otg/result.hpp"
+#include "steady/otg/synchronization.hpp"
+#include "tolerances.hpp"
+
+namespace steady::otg::detail {
+
+/// The smallest multiple of cycle at or above t, counting a quotient within
+/// kCycleQuotientRounding above an integer as that integer (synchronization.cpp).
+double multiple_at_or_above(double t, double cycle) noexcept;
+
+/// Whether t lies in one of set's intervals: from kMultipleStartTolerance (relative) below an
+/// interval's start to kSynchronizationTolerance past its end, but no further than set.early
+/// (discrete durations, synchronization.cpp).
+bool contains_from_start(const CalculationScratch& set, double t) noexcept;
+
+/// Whether t lies in one of set's intervals within kSynchronizationTolerance, past an
+/// interval's end no further than set.early (continuous durations, synchronization.cpp).
+bool contains_continuous(const CalculationScratch& set, double t) noexcept;
+
+/// The smallest duration at or above lower that every synchronized DOF's feasible set contains
+/// (synchronized(k): DOF k takes part; sets[k] is what is known of its set so far,
+/// SetKnowledge), or with DurationDiscretization::Discrete the smallest such multiple of the
+/// cycle time; HUGE_VAL if there is none. Why the candidates suffice and how membership is
+/// judged: synchronization.cpp.
+template <class Synchronized>
+double synchronized_duration(std::span<const CalculationScratch> sets, Synchronized synchronized,
+                             double lower, const SynchronizationOptions& options) noexcept {
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    if (synchronized(k)) lower = std::max(lower, sets[k].minimum());
+  }
+  const bool discrete = options.discretization == DurationDiscretization::Discrete;
+  auto feasible_everywhere = [&](double t) {
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      if (!synchronized(k)) continue;
+      if (discrete ? !contains_from_start(sets[k], t) : !contains_continuous(sets[k], t)) {
+        return false;
+      }
+    }
+    return true;
+  };
+  auto rounded = [&](double t) {
+    return discrete ? multiple_at_or_above(t, options.cycle_time) : t;
+  };
+  double best = rounded(lower);
+  if (!feasible_everywhere(best)) {
+    // Candidates: every interval start above the lower bound (rounded up to a multiple).
+    best = HUGE_VAL;
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      if (!synchronized(k)) continue;
+      for (std::size_t i = 0; i < sets[k].size(); ++i) {
+        if (!(sets[k][i].lo > lower)) continue;
+        const double t = rounded(sets[k][i].lo);
+        if (t < best && feasible_everywhere(t)) best = t;
+      }
+    }
+  }
+  if (!(best < HUGE_VAL) || discrete) return best;
+  // Continuous: raised to the latest start within the tolerance.
+  const double t_max = best * (1.0 + kSynchronizationWindow);
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    if (!synchronized(k)) continue;
+    for (std::size_t i = 0; i < sets[k].size(); ++i) {
+      const double t = sets[k][i].lo;
+      if (t > best && t <= t_max) best = t;
+    }
+  }
+  return best;
+}
+
+/// How far past the end of one of its intervals a synchronized DOF may be asked to arrive [s]
+/// (CalculationScratch::early): as far as keeps its final state within
+/// kEarlyArrivalPrecision while it holds the target's acceleration (synchronization.cpp).
+inline double early_allowance(const DofProblem& d) noexcept {
+  const double af = std::abs(d.target.a), vf = std::abs(d.target.v);
+  const double prec_v = kEarlyArrivalPrecision * std::max(1.0, vf);
+  double dt = af > 0.0 ? prec_v / af : HUGE_VAL;
+  if (d.interface == Interface::Position) {
+    const double prec_p =
+        kEarlyArrivalPrecision * std::max({1.0, std::abs(d.target.p), std::abs(d.current.p)});
+    if (vf > 0.0) dt = std::min(dt, prec_p / vf);
+    if (af > 0.0) dt = std::min(dt, std::sqrt(2.0 * prec_p / af));
+  }
+  return dt;
+}
+
+/// A synchronized DOF's profile of T when T lies just past the end of one of set's intervals
+/// (within kSynchronizationWindow and set.early): the profile of that end, then the target's
+/// acceleration held for the rest. ErrorNumerical (not explained) when there is none.
+Result arrive_early(const DofProblem& d, int k, double T, CalculationScratch& set,
+                    Profile& profile) noexcept;
+
+/// Phase synchronization of the time-synchronized profiles (one per problem, ref the limiting
+/// DOF): when every enabled DOF's start and target are collinear with ref's, the profiles are
+/// replaced by one profile scaled to every DOF, so that all move along a straight line; kept
+/// otherwise (states not collinear, a scaled profile that breaks a DOF's limits). duration
+/// may shorten (the line's own minimum), unless keep_duration (a minimum or discrete duration
+/// was asked).
+void apply_phase_synchronization(std::span<const DofProblem> problems, std::span<Profile> profiles,
+                                 std::size_t ref, double& duration,
+                                 bool keep_duration = false) noexcept;
+
+}  // namespace steady::otg::detail
