@@ -7,7 +7,6 @@
 //   v in [v_lo, v_hi].
 // At most two segments. The velocity interface only brings the acceleration back.
 
-#include "steady/otg/calculation_scratch.hpp"
 #include "steady/otg/state.hpp"
 
 namespace steady::otg::detail {
@@ -18,7 +17,16 @@ struct BrakeBounds {
   double v_floor{1e-12};  // one SI unit of velocity in these units (tolerance floor)
 };
 
-// Brake (the result) is declared with the calculator's per-DOF notes, which keep one.
+/// A brake pre-profile (below), in the DOF's solver units: at most two segments.
+struct Brake {
+  Segment segments[2]{};
+  int n{0};
+  State end{};
+  double end_p_low{0.0};  // end.p + end_p_low is the end position to twice the precision
+  double duration() const noexcept {
+    return n == 0 ? 0.0 : segments[0].duration + (n > 1 ? segments[1].duration : 0.0);
+  }
+};
 
 /// True when (v, a) lies inside the limits in the sense above (with tolerance).
 bool inside_limits(const State& s, const BrakeBounds& b) noexcept;

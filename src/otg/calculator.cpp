@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "dof_work.hpp"
 #include "lower_order.hpp"
 #include "position_limits.hpp"
 #include "steps.hpp"
@@ -31,6 +32,7 @@ namespace steady::otg {
 
 namespace {
 
+using detail::DofWork;
 using detail::SetKnowledge;
 using detail::SetMode;
 
@@ -83,12 +85,19 @@ Participation participation(std::span<const DofProblem> problems,
   return p;
 }
 
+// The DOFs' working states, held in the caller's CalculationScratch storage.
+struct Sets {
+  std::span<CalculationScratch> scratch;
+  std::size_t size() const noexcept { return scratch.size(); }
+  DofWork& operator[](std::size_t k) const noexcept { return detail::work(scratch[k]); }
+};
+
 // What the stages read and write: the caller's per-DOF storage, and the longest minimum known
 // so far with its DOF.
 struct Workspace {
   std::span<Profile> profiles;
   std::span<double> minimum_durations;  // NaN while a DOF's minimum is not known
-  std::span<CalculationScratch> sets;   // each DOF's set, as far as known (SetKnowledge)
+  Sets sets;                            // each DOF's set, as far as known (SetKnowledge)
   ErrorInfo& error;
   double longest{0.0};
   std::size_t limiting_dof{0};
@@ -109,7 +118,7 @@ struct Workspace {
 
 // A lazy DOF before step 1: its set taken as [0, inf), its minimum estimated.
 void estimate(const DofProblem& d, std::size_t k, Workspace& w) noexcept {
-  CalculationScratch& set = w.sets[k];
+  DofWork& set = w.sets[k];
   set.clear();
   set.add(0.0, HUGE_VAL);
   set.pending.n = 0;
@@ -203,8 +212,7 @@ Result synchronize(const Participation& p, double lower, const Workspace& w, dou
     T = w.longest;
   } else {
     T = detail::synchronized_duration(
-        std::span<const CalculationScratch>(w.sets),
-        [&p](std::size_t k) { return p.synchronized(k); }, lower, p.options);
+        w.sets, [&p](std::size_t k) { return p.synchronized(k); }, lower, p.options);
   }
   if (!(T < HUGE_VAL)) {
     for (std::size_t k = 0; k < p.size(); ++k) {
@@ -235,7 +243,7 @@ struct PlanRequest {
 // solver's tolerances, and re-planned every cycle their errors would add up; the early arrival
 // keeps the DOF on its motion. Sets set.checked when the profile was checked against the
 // target as tightly as a trial's (the last check can skip it).
-Result plan_known(const DofProblem& d, int k, const PlanRequest& request, CalculationScratch& set,
+Result plan_known(const DofProblem& d, int k, const PlanRequest& request, DofWork& set,
                   Profile& profile, ErrorInfo& error) noexcept {
   const double T = request.duration;
   const bool synchronized = request.synchronized;
@@ -279,7 +287,7 @@ Planned plan_dof(const Participation& p, std::size_t k, double T, Workspace& w,
                  Result& r) noexcept {
   const DofProblem& d = p.problems[k];
   Profile& profile = w.profiles[k];
-  CalculationScratch& set = w.sets[k];
+  DofWork& set = w.sets[k];
   if (!d.enabled) {
     profile.reset(d.current);
     profile.push(T, 0.0);
@@ -375,7 +383,7 @@ void phase(const Participation& p, Workspace& w, double& T) noexcept {
 // its bookkeeping for several DOFs. Its minimum is the duration, so step 2 plans that, with
 // step 1's profile of it.
 Result calculate_one(const DofProblem& d, Synchronization synchronization, Profile& profile,
-                     double& minimum_duration, CalculationScratch& set, CalculationSummary& summary,
+                     double& minimum_duration, DofWork& set, CalculationSummary& summary,
                      ErrorInfo& error) noexcept {
   summary = {};
   minimum_duration = 0.0;
@@ -407,11 +415,13 @@ Result calculate_one(const DofProblem& d, Synchronization synchronization, Profi
 
 }  // namespace
 
+CalculationScratch::CalculationScratch() noexcept { ::new (static_cast<void*>(bytes_)) DofWork(); }
+
 double minimum_duration(const DofProblem& problem) noexcept {
   ErrorInfo error;
   if (!problem.enabled) return 0.0;
   if (is_error(validate(problem, 0, error))) return std::numeric_limits<double>::quiet_NaN();
-  CalculationScratch set;
+  DofWork set;
   if (is_error(detail::step1(problem, 0, set, SetMode::MinimumOnly, error))) {
     return std::numeric_limits<double>::quiet_NaN();
   }
@@ -423,7 +433,7 @@ Result feasible_durations(const DofProblem& problem, FeasibleDurations& out,
   out.clear();
   const Result r = validate(problem, 0, error);
   if (is_error(r)) return r;
-  CalculationScratch set;
+  DofWork set;
   const Result s = detail::step1(problem, 0, set, SetMode::Full, error);
   if (!is_error(s)) out = set;  // the set alone
   return s;
@@ -463,12 +473,12 @@ Result detail::calculate_unlimited(std::span<const DofProblem> problems,
   }
   const bool constrained = !defaults && options.constrained();
   if (n == 1 && problems[0].enabled && !constrained) {
-    return calculate_one(problems[0], options.of(0), profiles[0], minimum_durations[0], scratch[0],
-                         summary, error);
+    return calculate_one(problems[0], options.of(0), profiles[0], minimum_durations[0],
+                         detail::work(scratch[0]), summary, error);
   }
   summary = {};
   Participation p = participation(problems, options, constrained);
-  Workspace w{profiles, minimum_durations, scratch.first(n), error};
+  Workspace w{profiles, minimum_durations, Sets{scratch.first(n)}, error};
   Result r = step1_all(p, w);
   if (is_error(r)) return r;
   const double lower = lower_bound(p, w);
@@ -509,7 +519,7 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
 }
 
 Result detail::profile_of_duration(const DofProblem& d, int k, double T, Profile& profile,
-                                   CalculationScratch& scratch) noexcept {
+                                   DofWork& scratch) noexcept {
   ErrorInfo error;
   scratch.brake_note.known = false;
   if (is_error(step1(d, k, scratch, SetMode::Full, error))) return Result::ErrorNumerical;

@@ -156,8 +156,7 @@ Result lower_order_profile(const DofProblem& d, int dof, double T, Profile& out,
   return Result::Working;
 }
 
-bool bounded_set(const DofProblem& problem, const CalculationScratch& set, int k,
-                 ErrorInfo& error) noexcept {
+bool bounded_set(const DofProblem& problem, const DofWork& set, int k, ErrorInfo& error) noexcept {
   if (set.empty() || !has_zero_limit(problem)) return false;
   const double last = set[set.size() - 1].hi;
   if (!(last < HUGE_VAL)) return false;

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <span>
 
-#include "steady/otg/calculation_scratch.hpp"
+#include "dof_work.hpp"
 #include "steady/otg/feasible_durations.hpp"
 #include "steady/otg/problem.hpp"
 #include "steady/otg/profile.hpp"
@@ -41,7 +41,6 @@ Result lower_order_profile(const DofProblem& d, int dof, double T, Profile& out,
 
 /// No duration is common to every synchronized DOF: when DOF k's feasible durations (set) end
 /// because a zero limit leaves one duration, names it in error (ErrorZeroLimit) and returns true.
-bool bounded_set(const DofProblem& problem, const CalculationScratch& set, int k,
-                 ErrorInfo& error) noexcept;
+bool bounded_set(const DofProblem& problem, const DofWork& set, int k, ErrorInfo& error) noexcept;
 
 }  // namespace steady::otg::detail

@@ -15,14 +15,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dof_work.hpp"
 #include "segments.hpp"
-#include "steady/otg/calculation_scratch.hpp"
 #include "tolerances.hpp"
 
 namespace steady::otg::detail {
 
 /// The jerk bound in the solvers' units: the calculator normalizes every DOF to jerk 1 and
-/// the larger acceleration bound 1 (calculator.cpp, normalize). A constant rather than a
+/// the larger acceleration bound 1 (steps.cpp, normalize). A constant rather than a
 /// field, so the formulas keep their j at no cost (a division by it is none).
 inline constexpr double kJ = 1.0;
 
@@ -50,9 +50,8 @@ inline int sorted_candidates(double* cand, int n) noexcept {
 /// caller looks only at durations from t_from on). unbounded: durations after the last
 /// candidate are known to be feasible (not tested).
 template <class Feasible>
-bool resolve_feasible_set(const double* cand, int m, Feasible&& feasible_at,
-                          CalculationScratch& out, double t_from = -HUGE_VAL,
-                          bool unbounded = false) noexcept {
+bool resolve_feasible_set(const double* cand, int m, Feasible&& feasible_at, DofWork& out,
+                          double t_from = -HUGE_VAL, bool unbounded = false) noexcept {
   out.clear();
   if (m == 0) return false;
   double open_lo = 0.0;
@@ -81,7 +80,7 @@ bool resolve_feasible_set(const double* cand, int m, Feasible&& feasible_at,
 /// candidate is itself feasible (a profile of that duration was checked), so the smallest
 /// is the minimum. unbounded: as for resolve_feasible_set.
 template <class Feasible>
-bool build_feasible_set(double* cand, int n, Feasible&& feasible_at, CalculationScratch& out,
+bool build_feasible_set(double* cand, int n, Feasible&& feasible_at, DofWork& out,
                         SetMode mode = SetMode::Full, bool unbounded = false) noexcept {
   out.clear();
   out.pending.n = 0;

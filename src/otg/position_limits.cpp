@@ -128,7 +128,7 @@ bool of_duration(const DofProblem& d, const State& from, const State& to, double
   p.target = to;
   p.interface = Interface::Position;
   p.enabled = true;
-  CalculationScratch scratch;
+  DofWork scratch;
   return !is_error(profile_of_duration(p, 0, T, out, scratch));
 }
 
@@ -444,7 +444,7 @@ class Search {
 
   // Step 2's profiles at the start of each feasible interval after the minimum.
   void interval_starts(Best& best) const noexcept {
-    CalculationScratch scratch;
+    DofWork scratch;
     Profile probe;
     DofProblem p = unlimited(d_);
     // Only the set is wanted: profile_of_duration fills it before it refuses a negative T.
@@ -452,7 +452,7 @@ class Search {
     FeasibleDurations set = scratch;
     for (std::size_t i = 1; i < set.size(); ++i) {
       Profile pr;
-      CalculationScratch s2;
+      DofWork s2;
       if (!is_error(profile_of_duration(p, 0, set[i].lo, pr, s2))) offer(pr, best);
     }
   }
@@ -731,7 +731,7 @@ DofProblem effective_problem(const DofProblem& d, double horizon, bool& changed)
 // The next duration after T worth a try when d has no motion inside of exactly T: the start of
 // its next feasible interval, else a little longer.
 double next_duration(const DofProblem& d, double T) noexcept {
-  CalculationScratch set;
+  DofWork set;
   Profile probe;
   (void)profile_of_duration(unlimited(d), 0, -1.0, probe, set);
   for (std::size_t i = 0; i < set.size(); ++i) {

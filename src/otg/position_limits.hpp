@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <span>
 
+#include "dof_work.hpp"
 #include "steady/otg/calculation_scratch.hpp"
 #include "steady/otg/calculator.hpp"
 #include "steady/otg/problem.hpp"
@@ -23,15 +24,15 @@ inline bool has_position_limits(const DofProblem& d) noexcept {
 
 /// calculate() without position limits (the limits are not looked at): calculator.cpp.
 Result calculate_unlimited(std::span<const DofProblem> problems,
-                           const SynchronizationOptions& options,
-                           std::span<Profile> profiles, std::span<double> minimum_durations,
+                           const SynchronizationOptions& options, std::span<Profile> profiles,
+                           std::span<double> minimum_durations,
                            std::span<CalculationScratch> scratch, CalculationSummary& summary,
                            ErrorInfo& error) noexcept;
 
 /// One DOF's profile of exactly duration T (position limits not looked at), or an error when T
 /// is not among its feasible durations; scratch receives its feasible set. calculator.cpp.
 Result profile_of_duration(const DofProblem& d, int k, double T, Profile& profile,
-                           CalculationScratch& scratch) noexcept;
+                           DofWork& scratch) noexcept;
 
 /// The position tolerance of a DOF: what a position may lie beyond a limit (rounding).
 double position_tolerance(const DofProblem& d) noexcept;

@@ -24,9 +24,9 @@
 // and with a cruise the two halves are the time-optimal velocity changes to and from
 // (v_hi, 0), the cruise length following linearly from the distance.
 
+#include "dof_work.hpp"
 #include "one_dof.hpp"
 #include "segments.hpp"
-#include "steady/otg/calculation_scratch.hpp"
 
 namespace steady::otg::detail {
 
@@ -53,12 +53,12 @@ enum class LastResort : unsigned char { Search, None };
 
 /// Feasible durations: the minimum and the blocked intervals, as much of them as mode asks
 /// (one_dof.hpp).
-bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode mode = SetMode::Full,
+bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode = SetMode::Full,
                        LastResort last_resort = LastResort::Search) noexcept;
 
 /// Resolves a set that position_feasible deferred (out.pending), testing only the gaps that
 /// end after t_from.
-bool position_resolve(const PositionCase& c, CalculationScratch& out, double t_from) noexcept;
+bool position_resolve(const PositionCase& c, DofWork& out, double t_from) noexcept;
 
 /// A profile of exactly duration T (T feasible). out has room for 16 segments.
 int position_profile(const PositionCase& c, double T, Segment* out) noexcept;

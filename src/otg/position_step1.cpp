@@ -16,7 +16,7 @@ namespace steady::otg::detail {
 
 // The smallest boundary candidate step 1 has found and its profile. Exact: it reaches dp
 // within p_tolerance, the precision step 2 gives a profile of that duration; only such a
-// profile is handed on to step 2 (CalculationScratch::minimum_profile).
+// profile is handed on to step 2 (DofWork::minimum_profile).
 struct Smallest {
   double t{HUGE_VAL};
   Segments s;
@@ -492,7 +492,7 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
       return found;
     }
   }
-  CalculationScratch set;
+  DofWork set;
   if (!velocity_feasible(vc, set)) return found;
   if (changes) {
     changes->fastest = set.minimum();
@@ -582,7 +582,7 @@ double position_estimate(const PositionCase& c) noexcept {
   return fastest.duration() + rest_to_rest(std::abs(c.dp - x.p), v);
 }
 
-bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode mode,
+bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
                        LastResort last_resort) noexcept {
   out.minimum_profile.valid = false;
   // No profile is faster than the fastest velocity change: family roots below it are its
@@ -658,7 +658,7 @@ bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode m
   return ok;
 }
 
-bool position_resolve(const PositionCase& c, CalculationScratch& out, double t_from) noexcept {
+bool position_resolve(const PositionCase& c, DofWork& out, double t_from) noexcept {
   const Prepared q(c);
   double cand[PendingBoundaries::kCapacity];
   const int m = out.pending.n;

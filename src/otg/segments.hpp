@@ -38,7 +38,7 @@ struct Segments {
 
 /// Integrates one segment. A zero-jerk segment entered with |a| at rounding level is a
 /// cruise: it is integrated with a = 0 exactly, as the calculator makes it exact in the
-/// output (calculator.cpp, make_cruises_exact). Normalized units: |a| bounds are 1.
+/// output (exactness.cpp, make_cruises_exact). Normalized units: |a| bounds are 1.
 inline State advance(State x, const Segment& sg) noexcept {
   if (sg.jerk == 0.0 && std::abs(x.a) <= kZeroAcceleration) x.a = 0.0;
   return integrate(x, sg.jerk, sg.duration);

@@ -169,7 +169,7 @@ bool brake_may_be_skipped(const Normalized& n, const Brake& brake) noexcept {
 
 // The DOF's brake (nullptr: the limits cannot be entered), from the set's note when this
 // calculation has worked it out before.
-const Brake* brake_of(const Normalized& n, CalculationScratch& set) noexcept {
+const Brake* brake_of(const Normalized& n, DofWork& set) noexcept {
   BrakeNote& note = set.brake_note;
   if (!note.known) {
     note.ok = compute_brake(n.start, n.bounds, note.brake);
@@ -289,8 +289,8 @@ Result no_brake_found(const DofProblem& d, int k, const Normalized& n, ErrorInfo
 
 // Step 1 of one DOF: brake and feasible durations, in seconds from now, as much of them as
 // mode asks (one_dof.hpp).
-Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::SetMode mode,
-                  ErrorInfo& error, bool& trivial) noexcept {
+Result step1_sets(const DofProblem& d, int k, DofWork& out, detail::SetMode mode, ErrorInfo& error,
+                  bool& trivial) noexcept {
   out.pending.n = 0;
   out.minimum_profile.valid = false;
   const Normalized n = normalize(d);
@@ -315,7 +315,7 @@ Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::S
     // target can be met), and then no family has a root: the plan with the brake stands,
     // without the solver's last-resort search of the extremals (it costs ten times a
     // calculation, and found nothing in any such case of the property runs).
-    CalculationScratch direct;
+    DofWork direct;
     detail::position_feasible(position_case(n, no_brake(n)), direct, mode,
                               detail::LastResort::None);
     if (!direct.empty()) {
@@ -361,7 +361,7 @@ State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcep
 
 }  // namespace
 
-Result step1(const DofProblem& d, int k, CalculationScratch& out, detail::SetMode mode,
+Result step1(const DofProblem& d, int k, DofWork& out, detail::SetMode mode,
              ErrorInfo& error) noexcept {
   bool trivial = false;
   const Result r = step1_sets(d, k, out, mode, error, trivial);
@@ -374,7 +374,7 @@ Result step1(const DofProblem& d, int k, CalculationScratch& out, detail::SetMod
   return r;
 }
 
-double estimated_minimum(const DofProblem& d, CalculationScratch& set) noexcept {
+double estimated_minimum(const DofProblem& d, DofWork& set) noexcept {
   const Normalized n = normalize(d);
   if (n.trivial) return 0.0;
   const Brake* brake = brake_of(n, set);
@@ -382,7 +382,7 @@ double estimated_minimum(const DofProblem& d, CalculationScratch& set) noexcept 
   return (brake->duration() + position_estimate(position_case(n, *brake))) * n.t_unit;
 }
 
-Result resolve_step1(const DofProblem& d, int k, CalculationScratch& out, double t_from,
+Result resolve_step1(const DofProblem& d, int k, DofWork& out, double t_from,
                      ErrorInfo& error) noexcept {
   out.knowledge = SetKnowledge::Complete;
   if (out.pending.n == 0) return Result::Working;
@@ -406,7 +406,7 @@ Result resolve_step1(const DofProblem& d, int k, CalculationScratch& out, double
 
 // The profile ends at the target within the precision promised (the solver may accept a
 // unique velocity change a little off: position_step1.cpp).
-Step2Result step2(const DofProblem& d, int k, const Step2Request& request, CalculationScratch& set,
+Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWork& set,
                   Profile& profile) noexcept {
   const double T = request.duration;
   const MinimumProfile* found = request.minimum_profile;

@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dof_work.hpp"
 #include "one_dof.hpp"
-#include "steady/otg/calculation_scratch.hpp"
 #include "steady/otg/problem.hpp"
 #include "steady/otg/profile.hpp"
 #include "steady/otg/result.hpp"
@@ -23,17 +23,16 @@ namespace steady::otg::detail {
 /// (one_dof.hpp), and step 1's profile of the minimum (set.minimum_profile); set.knowledge
 /// says how much it is. The brake is worked out once per calculation: set.brake_note (cleared
 /// by the caller when a calculation starts) keeps it. On failure explains it in error.
-Result step1(const DofProblem& d, int k, CalculationScratch& set, SetMode mode,
-             ErrorInfo& error) noexcept;
+Result step1(const DofProblem& d, int k, DofWork& set, SetMode mode, ErrorInfo& error) noexcept;
 
 /// Completes a set that step 1 left SetKnowledge::Deferred, from t_from [s] on: the gaps
 /// before t_from are not tested, as no synchronized duration lies there.
-Result resolve_step1(const DofProblem& d, int k, CalculationScratch& set, double t_from,
+Result resolve_step1(const DofProblem& d, int k, DofWork& set, double t_from,
                      ErrorInfo& error) noexcept;
 
 /// An estimate of a position DOF's minimum duration [s] without step 1 (the brake and
 /// position_estimate): only its order among the DOFs counts. Works out set.brake_note.
-double estimated_minimum(const DofProblem& d, CalculationScratch& set) noexcept;
+double estimated_minimum(const DofProblem& d, DofWork& set) noexcept;
 
 /// What step 2 is asked besides the DOF's problem.
 struct Step2Request {
@@ -54,7 +53,7 @@ struct Step2Result {
 
 /// Step 2: DOF k's profile of exactly request.duration, made exact (exactness.hpp). set is the
 /// DOF's step 1 storage: its brake note is used (and worked out if not yet).
-Step2Result step2(const DofProblem& d, int k, const Step2Request& request, CalculationScratch& set,
+Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWork& set,
                   Profile& profile) noexcept;
 
 /// The final state e reaches d's target within the precision promised (kPromisedPrecision:

@@ -62,7 +62,7 @@ namespace detail {
 // start within the tolerance. Instead a multiple counts for a DOF only from the start of one of
 // its intervals on (less the multiple's own rounding tolerance, 1e-11 relative); past an
 // interval's end the continuous tolerance holds (step 2 arrives at the end, that little early),
-// as far as the DOF's allowance goes (CalculationScratch::early: a target with a large
+// as far as the DOF's allowance goes (DofWork::early: a target with a large
 // acceleration drifts off at once).
 // The smallest feasible multiple m is the multiple at or above one of the candidates (the lower
 // bound, or an interval start above it): the DOFs' intervals that contain m start at or before
@@ -77,7 +77,7 @@ double multiple_at_or_above(double t, double cycle) noexcept {
   return std::ceil(q - kCycleQuotientRounding * std::max(1.0, q)) * cycle;
 }
 
-bool contains_from_start(const CalculationScratch& set, double t) noexcept {
+bool contains_from_start(const DofWork& set, double t) noexcept {
   const double tol_lo = kMultipleStartTolerance * std::max(1.0, t);
   const double tol_hi = std::min(kSynchronizationTolerance * std::max(1.0, t), set.early);
   for (std::size_t i = 0; i < set.size(); ++i) {
@@ -86,7 +86,7 @@ bool contains_from_start(const CalculationScratch& set, double t) noexcept {
   return false;
 }
 
-bool contains_continuous(const CalculationScratch& set, double t) noexcept {
+bool contains_continuous(const DofWork& set, double t) noexcept {
   const double tol = kSynchronizationTolerance * std::max(1.0, t);
   const double late = std::min(tol, set.early);
   for (std::size_t i = 0; i < set.size(); ++i) {
@@ -107,8 +107,7 @@ bool contains_continuous(const CalculationScratch& set, double t) noexcept {
 // (early_allowance): a target with a large acceleration drifts away from the DOF at once
 // (af = -2016 m/s^2 held for 1e-11 s moved the final velocity by 2e-8 m/s), while a target
 // at rest may be arrived at as early as the tolerance allows (the hold keeps it exactly).
-Result arrive_early(const DofProblem& d, int k, double T, CalculationScratch& set,
-                    Profile& profile) noexcept {
+Result arrive_early(const DofProblem& d, int k, double T, DofWork& set, Profile& profile) noexcept {
   const double tol = detail::kSynchronizationWindow * std::max(1.0, T);
   for (std::size_t i = set.size(); i-- > 0;) {
     const double end = set[i].hi;
@@ -262,7 +261,7 @@ void apply_phase_synchronization(std::span<const DofProblem> problems, std::span
   if (scale_to_all(problems, profiles, ref, profiles[ref]) || keep_duration) return;
   ErrorInfo ignored;
   if (is_error(validate(line, static_cast<int>(ref), ignored))) return;
-  CalculationScratch set;
+  DofWork set;
   Profile path;
   const int ref_k = static_cast<int>(ref);
   if (is_error(step1(line, ref_k, set, SetMode::MinimumOnly, ignored)) ||

@@ -12,7 +12,7 @@
 #include <cstddef>
 #include <span>
 
-#include "steady/otg/calculation_scratch.hpp"
+#include "dof_work.hpp"
 #include "steady/otg/problem.hpp"
 #include "steady/otg/profile.hpp"
 #include "steady/otg/result.hpp"
@@ -28,20 +28,20 @@ double multiple_at_or_above(double t, double cycle) noexcept;
 /// Whether t lies in one of set's intervals: from kMultipleStartTolerance (relative) below an
 /// interval's start to kSynchronizationTolerance past its end, but no further than set.early
 /// (discrete durations, synchronization.cpp).
-bool contains_from_start(const CalculationScratch& set, double t) noexcept;
+bool contains_from_start(const DofWork& set, double t) noexcept;
 
 /// Whether t lies in one of set's intervals within kSynchronizationTolerance, past an
 /// interval's end no further than set.early (continuous durations, synchronization.cpp).
-bool contains_continuous(const CalculationScratch& set, double t) noexcept;
+bool contains_continuous(const DofWork& set, double t) noexcept;
 
 /// The smallest duration at or above lower that every synchronized DOF's feasible set contains
-/// (synchronized(k): DOF k takes part; sets[k] is what is known of its set so far,
-/// SetKnowledge), or with DurationDiscretization::Discrete the smallest such multiple of the
-/// cycle time; HUGE_VAL if there is none. Why the candidates suffice and how membership is
-/// judged: synchronization.cpp.
-template <class Synchronized>
-double synchronized_duration(std::span<const CalculationScratch> sets, Synchronized synchronized,
-                             double lower, const SynchronizationOptions& options) noexcept {
+/// (synchronized(k): DOF k takes part; sets[k], a const DofWork&, is what is known of its set
+/// so far: SetKnowledge), or with DurationDiscretization::Discrete the smallest such multiple
+/// of the cycle time; HUGE_VAL if there is none. Why the candidates suffice and how membership
+/// is judged: synchronization.cpp.
+template <class Sets, class Synchronized>
+double synchronized_duration(const Sets& sets, Synchronized synchronized, double lower,
+                             const SynchronizationOptions& options) noexcept {
   for (std::size_t k = 0; k < sets.size(); ++k) {
     if (synchronized(k)) lower = std::max(lower, sets[k].minimum());
   }
@@ -85,7 +85,7 @@ double synchronized_duration(std::span<const CalculationScratch> sets, Synchroni
 }
 
 /// How far past the end of one of its intervals a synchronized DOF may be asked to arrive [s]
-/// (CalculationScratch::early): as far as keeps its final state within
+/// (DofWork::early): as far as keeps its final state within
 /// kEarlyArrivalPrecision while it holds the target's acceleration (synchronization.cpp).
 inline double early_allowance(const DofProblem& d) noexcept {
   const double af = std::abs(d.target.a), vf = std::abs(d.target.v);
@@ -103,8 +103,7 @@ inline double early_allowance(const DofProblem& d) noexcept {
 /// A synchronized DOF's profile of T when T lies just past the end of one of set's intervals
 /// (within kSynchronizationWindow and set.early): the profile of that end, then the target's
 /// acceleration held for the rest. ErrorNumerical (not explained) when there is none.
-Result arrive_early(const DofProblem& d, int k, double T, CalculationScratch& set,
-                    Profile& profile) noexcept;
+Result arrive_early(const DofProblem& d, int k, double T, DofWork& set, Profile& profile) noexcept;
 
 /// Phase synchronization of the time-synchronized profiles (one per problem, ref the limiting
 /// DOF): when every enabled DOF's start and target are collinear with ref's, the profiles are

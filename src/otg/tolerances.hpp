@@ -61,7 +61,7 @@ inline constexpr double kTargetArrivalRounding = 1e-12;
 /// it (relative, floored at 1 m): that trajectory's own rounding.
 inline constexpr double kPositionLimitRounding = 1e-9;
 
-// ---- The brake and the solvers' box (brake.cpp, calculator.cpp) ---------------------------
+// ---- The brake and the solvers' box (brake.cpp, steps.cpp) --------------------------------
 
 /// The brake hands on a state inside the limits up to this of their scales (normalized units,
 /// where the acceleration bounds are of order 1); the solvers' box is widened by as much.
@@ -72,7 +72,7 @@ inline constexpr double kTargetArrivalWidening = 1e-11;
 /// The brake's root of "inside the limits" is looked at these few roundings later, in turn,
 /// when it is not inside at the root itself (the root carries its terms' rounding).
 inline constexpr double kBrakeRootNudges[3] = {1e-15, 1e-14, 1e-13};
-/// Margins of the brake-skipping test (calculator.cpp, near_enough and brake_may_be_skipped):
+/// Margins of the brake-skipping test (steps.cpp, near_enough and brake_may_be_skipped):
 /// far above the limits' tolerance and the rounding of v + a |a| / 2j.
 inline constexpr double kBrakeSkipMargin = 1e-6;
 
@@ -189,7 +189,7 @@ inline constexpr double kPositionReached = 1e-12;
 /// A zero-jerk segment entered with |a| below this (normalized units) holds a = 0 exactly.
 inline constexpr double kZeroAcceleration = 1e-13;
 
-// ---- The exactness corrections of a finished profile (calculator.cpp) ------------------------
+// ---- The exactness corrections of a finished profile (exactness.cpp) -------------------------
 
 /// A zero-jerk segment entered with |a| below this of the acceleration scale is a cruise whose
 /// residue is removed (make_cruises_exact).
@@ -202,7 +202,7 @@ inline constexpr double kCorrectionSize = 1e-12;
 /// A correcting jerk stays below this of the jerk bound.
 inline constexpr double kCorrectionJerk = 1e-9;
 
-// ---- Phase synchronization (calculator.cpp) -------------------------------------------------
+// ---- Phase synchronization (synchronization.cpp) --------------------------------------------
 
 /// The rounding of one double operation, as the collinearity test counts it.
 inline constexpr double kCollinearUlp = 2.2e-16;

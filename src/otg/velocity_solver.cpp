@@ -131,7 +131,7 @@ bool may_block(const VelocityCase& c) noexcept {
 
 }  // namespace
 
-bool velocity_feasible(const VelocityCase& c, CalculationScratch& out, SetMode mode) noexcept {
+bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode) noexcept {
   double cand[24];  // at most 8 used; room keeps GCC's bounds analysis of std::sort quiet
   const int n = boundary_candidates(c, cand, nullptr);
   auto feasible_at = [&c](double T) {

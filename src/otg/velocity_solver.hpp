@@ -7,9 +7,9 @@
 //   lower: -j, plateau, +j   (NegTri / NegTrap): the smallest.
 // An acceleration outside the bounds is first ramped back (PosLin / NegLin, brake.hpp).
 
+#include "dof_work.hpp"
 #include "one_dof.hpp"
 #include "segments.hpp"
-#include "steady/otg/calculation_scratch.hpp"
 
 namespace steady::otg::detail {
 
@@ -26,8 +26,7 @@ bool velocity_extremal(const VelocityCase& c, double T, bool upper, Segments& ou
 /// Feasible durations: the minimum and the blocked intervals, as much of them as mode asks
 /// (one_dof.hpp; Deferred is Full here: the membership tests are cheap). Unless a0 and af are
 /// both non-zero on the same side, the set is [minimum, inf) whatever mode asks.
-bool velocity_feasible(const VelocityCase& c, CalculationScratch& out,
-                       SetMode mode = SetMode::Full) noexcept;
+bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode = SetMode::Full) noexcept;
 
 /// A profile of exactly duration T (T feasible). out has room for 16 segments.
 int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept;

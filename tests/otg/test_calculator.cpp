@@ -174,7 +174,7 @@ TEST(Calculator, SlowCruiseAfterFastRampsEndsExactlyAtItsTarget) {
   // creeps for days at micrometres per second to a target about a metre away. The ramps'
   // segments in SI carry about 1e-16 of 40 m/s of rounding into the creep's velocity, which
   // its 1e6 s turn into 1e-9 m and more: the cruise's velocity is corrected at its start
-  // (calculator.cpp, make_position_exact), so the profile integrated as a consumer does ends
+  // (exactness.cpp, make_position_exact), so the profile integrated as a consumer does ends
   // within the promised 1e-8.
   std::mt19937_64 rng(20261218);
   std::uniform_real_distribution<double> u(0.0, 1.0);

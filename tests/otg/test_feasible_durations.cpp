@@ -54,7 +54,11 @@ TEST(FeasibleDurations, ProbeDofHasTheRequestedMinimum) {
     const Plan p = plan(dof_with_minimum(T));
     ASSERT_EQ(p.result, Result::Working) << p.error.message;
     EXPECT_TRUE(near_rel(p.duration(), T, 1e-12)) << T;
-    ASSERT_EQ(p.feasible[0].size(), 1u) << "rest to rest has no blocked interval";
+    FeasibleDurations set;
+    ErrorInfo error;
+    ASSERT_EQ(feasible_durations(dof_with_minimum(T), set, error), Result::Working);
+    ASSERT_EQ(set.size(), 1u) << "rest to rest has no blocked interval";
+    EXPECT_TRUE(near_rel(set.minimum(), T, 1e-12)) << T;
   }
 }
 

@@ -1,86 +1,35 @@
 #pragma once
-// Working storage of calculate(), one per DOF: what step 1 found of the DOF's feasible
-// durations, and the calculator's notes on them. A caller of calculate() provides the storage
-// (Generator<N> holds its own); the contents are the calculator's and may change between
-// versions. The public result of step 1 is FeasibleDurations (feasible_durations()).
+// Working storage of calculate(), one per DOF. A caller of calculate() provides it (Generator<N>
+// holds its own, so that a calculation allocates nothing); what it holds is the calculator's
+// own working state (src/otg/dof_work.hpp) and may change between versions. The public result
+// of step 1 is FeasibleDurations (feasible_durations()).
 
-#include <array>
-#include <cmath>
 #include <cstddef>
-#include <cstdint>
-
-#include "steady/otg/feasible_durations.hpp"
-#include "steady/otg/state.hpp"
 
 namespace steady::otg {
 
+class CalculationScratch;
+
 namespace detail {
-
-/// How much of a DOF's feasible set the calculation has worked out. Step 1 is run only as far
-/// as the synchronization needs (calculator.cpp): a DOF's set is a guess until then, and a
-/// synchronized DOF is tried at the common duration with step 2 directly.
-enum class SetKnowledge : std::uint8_t {
-  Estimated,    // step 1 not run: the set is taken as [0, inf), the estimate orders the DOFs
-  MinimumOnly,  // step 1 found the minimum alone: the set is taken as [minimum, inf)
-  Deferred,     // the minimum and the boundaries (PendingBoundaries), the gaps not yet tested
-  Complete,     // the minimum and every blocked interval
-};
-
-/// Step 1's boundary durations (sorted, in the DOF's solver units) whose gaps are tested
-/// only when time synchronization needs them.
-struct PendingBoundaries {
-  static constexpr std::size_t kCapacity = 32;
-  std::array<double, kCapacity> t;  // t[0 .. n) are set
-  std::uint8_t n{0};
-};
-
-/// The profile step 1 found for the minimum (in the DOF's solver units), kept when it
-/// reaches the target to step 2's precision. Step 2 asked for exactly the minimum takes it
-/// instead of solving again.
-struct MinimumProfile {
-  static constexpr std::size_t kCapacity = 10;   // 2 brake segments and 8 more
-  std::array<double, kCapacity> duration, jerk;  // [0 .. n) are set
-  std::uint8_t n{0};
-  std::uint8_t brake_n{0};  // the first brake_n segments are the brake pre-profile
-  bool valid{false};
-};
-
-/// A brake pre-profile (src/otg/brake.hpp), in the DOF's solver units: at most two segments.
-struct Brake {
-  Segment segments[2]{};
-  int n{0};
-  State end{};
-  double end_p_low{0.0};  // end.p + end_p_low is the end position to twice the precision
-  double duration() const noexcept {
-    return n == 0 ? 0.0 : segments[0].duration + (n > 1 ? segments[1].duration : 0.0);
-  }
-};
-
-/// The DOF's brake, worked out once per calculation: step 1, its estimate and step 2 each
-/// need it, and for a start outside the limits it costs as much as a solver call.
-struct BrakeNote {
-  Brake brake;
-  bool known{false};  // brake and ok are set (calculate() clears this first)
-  bool ok{false};     // the limits can be entered
-};
-
+struct DofWork;
+DofWork& work(CalculationScratch& scratch) noexcept;
+const DofWork& work(const CalculationScratch& scratch) noexcept;
 }  // namespace detail
 
-/// One DOF's working storage of calculate(): the feasible set as far as step 1 worked it out,
-/// with its notes. Its arrays' entries past their counts are left unset (a scratch is
-/// declared on every calculation's hot path).
-struct CalculationScratch : FeasibleDurations {
-  detail::SetKnowledge knowledge{detail::SetKnowledge::Complete};
-  double estimate{0.0};  // SetKnowledge::Estimated: the estimate of the minimum [s]
-  detail::PendingBoundaries pending;
-  detail::MinimumProfile minimum_profile;
-  detail::BrakeNote brake_note;
-  // How far past the end of one of its intervals the DOF may be asked to arrive [s]: it
-  // arrives at the end and holds the target's acceleration, within the precision promised.
-  double early{HUGE_VAL};
-  // This calculation's profile of the DOF was checked to reach the target to the precision
-  // promised (the last check can skip it).
-  bool checked{false};
+/// One DOF's working storage of calculate(): opaque, fixed size, copyable.
+class CalculationScratch {
+ public:
+  /// Room for the calculator's working state (checked where that is defined).
+  static constexpr std::size_t kBytes = 720;
+  static constexpr std::size_t kAlignment = 8;
+
+  /// Constructs the calculator's working state (a few stores; no allocation).
+  CalculationScratch() noexcept;
+
+ private:
+  friend detail::DofWork& detail::work(CalculationScratch& scratch) noexcept;
+  friend const detail::DofWork& detail::work(const CalculationScratch& scratch) noexcept;
+  alignas(kAlignment) unsigned char bytes_[kBytes];
 };
 
 }  // namespace steady::otg
