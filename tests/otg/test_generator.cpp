@@ -504,7 +504,7 @@ TEST(Generator, TrajectoryGivesEveryMinimum) {
       const Plan alone = plan(dofs[k]);
       ASSERT_EQ(alone.result, Result::Working) << alone.error.message;
       EXPECT_TRUE(near_rel(t.minimum_duration(k), alone.duration(), 1e-12)) << "seed " << seed;
-      EXPECT_EQ(t.minimum_duration(k), t.minimum_duration(k));  // kept once worked out
+      EXPECT_EQ(t.minimum_duration(k), t.minimum_duration(k));  // the same at every call
       longest = std::max(longest, t.minimum_duration(k));
     }
     EXPECT_GE(t.duration(), longest * (1.0 - 1e-12));

@@ -29,12 +29,13 @@ class Trajectory {
   /// The shortest duration this DOF alone could reach (before synchronization). A
   /// synchronized DOF other than the limiting one has a profile of the trajectory's duration,
   /// which shows its minimum is no longer, and the calculation leaves the minimum itself
-  /// unknown: the first call works it out (one DOF's step 1: microseconds, no allocation) and
-  /// keeps it. So that call writes to the trajectory: not from two threads at once.
+  /// unknown (working every one out would cost half as much again as the calculation: +50% on
+  /// the 6-DOF position benchmark): then each call works it out from the stored problem (one
+  /// DOF's step 1: microseconds, no allocation). A pure function of the trajectory, which it
+  /// never writes: safe from several threads.
   double minimum_duration(std::size_t dof) const noexcept {
-    double& m = minimum_durations_[dof];
-    if (m != m) m = otg::minimum_duration(problems_[dof]);  // NaN: not known yet
-    return m;
+    const double m = minimum_durations_[dof];
+    return m == m ? m : otg::minimum_duration(problems_[dof]);  // NaN: not known
   }
 
   /// State of one DOF at time t since the start.
@@ -81,7 +82,7 @@ class Trajectory {
  private:
   DofArray<Profile, N> profiles_{};
   DofArray<DofProblem, N> problems_{};
-  mutable DofArray<double, N> minimum_durations_{};
+  DofArray<double, N> minimum_durations_{};  // NaN where the calculation did not need one
   double duration_{0.0};
 };
 
