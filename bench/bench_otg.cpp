@@ -171,7 +171,7 @@ std::vector<InputParameters<N>> takeover_problems(std::size_t count, unsigned se
 
 template <std::size_t N>
 void time_calculations(benchmark::State& state, const std::vector<InputParameters<N>>& problems) {
-  Generator<N> otg;
+  Generator<N> otg{0.001};
   Trajectory<N> trajectory;
   const double clock_ns = clock_overhead_ns();
   Samples samples(state.max_iterations);
@@ -207,7 +207,7 @@ void takeover(benchmark::State& state) {
 void sample(benchmark::State& state) {
   InputParameters<6> input = random_problems<6>(1, 7).front();
   for (std::size_t k = 0; k < 6; ++k) input.target_position[k] = 1e6 * (k % 2 == 0 ? 1 : -1);
-  Generator<6> otg;
+  Generator<6> otg{0.001};
   OutputParameters<6> output;
   if (steady::otg::is_error(otg.update(input, output))) {
     state.SkipWithError(otg.error().message);
@@ -240,7 +240,7 @@ void sample(benchmark::State& state) {
 template <std::size_t N>
 void update_changed(benchmark::State& state) {
   const std::vector<InputParameters<N>> problems = random_problems<N>(kProblems, 1000 + N);
-  Generator<N> otg;
+  Generator<N> otg{0.001};
   OutputParameters<N> output;
   Samples samples(state.max_iterations);
   std::size_t i = 0;

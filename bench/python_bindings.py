@@ -43,13 +43,13 @@ def cpu_ns(stmt, number):
 
 def main(repeats=21, n=5000):
     inp = six_dof_input()
-    gen = otg.Generator(6)
+    gen = otg.Generator(6, 0.001)
     traj = gen.calculate(inp)
     best = {"cpp": [], "reuse": [], "new": [], "noop": []}
     for _ in range(repeats):  # interleaved: each repeat sees the same conditions
         best["cpp"].append(otg._cpp_calculate_ns(inp, n))
         best["reuse"].append(cpu_ns(lambda: gen.calculate(inp, out=traj), n))
-        best["new"].append(cpu_ns(lambda: otg.calculate(inp), n))
+        best["new"].append(cpu_ns(lambda: otg.calculate(inp, 0.001), n))
         best["noop"].append(cpu_ns(lambda: otg._noop_calculate(gen, inp, traj), n * 10))
     cpp, reuse, new, noop = (min(best[k]) for k in ("cpp", "reuse", "new", "noop"))
     print("6-DOF calculate, CPU time, fastest of %d interleaved repeats of %d calls:" %

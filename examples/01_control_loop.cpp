@@ -4,7 +4,7 @@
 
 int main() {
   using namespace steady::otg;
-  Generator<2> otg;  // fixed capacity: no allocation in update()
+  Generator<2> otg{0.001};  // the cycle time [s]; fixed capacity: no allocation in update()
   InputParameters<2> input;
   input.current_position = {0.0, 1.0};
   input.current_velocity = {0.5, -0.2};
@@ -13,7 +13,6 @@ int main() {
   input.max_velocity = {1.0, 2.0};
   input.max_acceleration = {2.0, 2.0};
   input.max_jerk = {10.0, 8.0};
-  input.cycle_time = 0.001;  // [s]
   OutputParameters<2> output;
   Result result;
   while ((result = otg.update(input, output)) == Result::Working) {

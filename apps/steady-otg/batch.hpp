@@ -17,7 +17,8 @@ namespace steady::otg_cli {
 class GeneratorPool {
  public:
   struct Workspace {
-    explicit Workspace(std::size_t dofs) : generator(dofs), trajectory(dofs) {}
+    // The cycle time is each problem's (set before its calculation).
+    explicit Workspace(std::size_t dofs) : generator(dofs, 0.001), trajectory(dofs) {}
     otg::Generator<otg::kDynamicDofs> generator;
     DynamicTrajectory trajectory;
   };

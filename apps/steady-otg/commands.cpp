@@ -143,6 +143,7 @@ int run_bench(const std::string& input_path, int repeat, std::ostream& out) {
   struct Job {
     GeneratorPool::Workspace* workspace;
     DynamicInput input;
+    double cycle_time;
   };
   GeneratorPool pool;
   std::vector<Job> jobs;
@@ -155,7 +156,7 @@ int run_bench(const std::string& input_path, int repeat, std::ostream& out) {
       continue;
     }
     GeneratorPool::Workspace* workspace = &pool.get(problem.input->dofs());
-    jobs.push_back({workspace, std::move(*problem.input)});
+    jobs.push_back({workspace, std::move(*problem.input), problem.cycle_time});
   }
   if (jobs.empty()) {
     std::cerr << "steady-otg bench: no problems in " << input_path << '\n';
@@ -175,6 +176,7 @@ int run_bench(const std::string& input_path, int repeat, std::ostream& out) {
     otg::Result result = otg::Result::Working;
     double block_ns[5];
     double total = 0.0;
+    job.workspace->generator.set_cycle_time(job.cycle_time);
     for (int b = 0; b < blocks; ++b) {
       const int count = repeat / blocks + (b < repeat % blocks ? 1 : 0);
       const auto start = std::chrono::steady_clock::now();
@@ -223,6 +225,7 @@ int run_plan(const PlanOptions& options, std::ostream& out) {
   }
   GeneratorPool pool;
   GeneratorPool::Workspace& w = pool.get(problem.input->dofs());
+  w.generator.set_cycle_time(problem.cycle_time);
   const otg::Result result = w.generator.calculate(*problem.input, w.trajectory);
   if (otg::is_error(result)) {
     out << result_name(result) << ": " << w.generator.error().message << '\n';

@@ -118,7 +118,6 @@ void read_durations(const json& object, DynamicInput& in) {
   if (find(object, "minimum_duration") != nullptr) {
     in.minimum_duration = number_field(object, "minimum_duration", 0.0);
   }
-  in.cycle_time = number_field(object, "cycle_time", in.cycle_time);
   const std::string_view discretization =
       string_field(object, "duration_discretization", "continuous");
   if (discretization == "discrete") {
@@ -246,6 +245,7 @@ ParsedProblem read_problem(const json& value) {
   if (const json* id = find(value, "id")) out.id = *id;
   try {
     out.input = read_input(value);
+    out.cycle_time = number_field(value, "cycle_time", out.cycle_time);
   } catch (const std::invalid_argument& e) {
     out.error = e.what();
   }

@@ -25,6 +25,7 @@ inline constexpr std::string_view kInvalidInput = "invalid_input";
 struct ParsedProblem {
   nlohmann::json id;                  ///< echoed into the result; null when absent or unreadable
   std::optional<DynamicInput> input;  ///< empty when the problem is malformed
+  double cycle_time{0.001};           ///< "cycle_time" [s]: the generator's (discrete durations)
   std::string error;                  ///< why input is empty
 };
 

@@ -18,7 +18,7 @@ with open(os.path.join(here, "..", "stop_6dof.json")) as f:
     problem = json.load(f)
 problem.pop("id")
 inp = otg.InputParameters(**problem, max_velocity=[np.inf] * 6)  # unused by the velocity interface
-traj = otg.calculate(inp)
+traj = otg.calculate(inp, cycle_time=0.001)
 t = np.linspace(0.0, traj.duration, 2001)
 p, v, a = traj.at_time(t)  # one call: arrays of shape (2001, 6)
 print(f"6-DOF stop: {traj.duration:.6f} s; final velocity {np.abs(v[-1]).max():.1e}")

@@ -249,9 +249,7 @@ enabled also take one value for every DOF; enum fields also take their names as 
       .add("minimum_duration", &Input::minimum_duration,
            "The duration is the smallest feasible one at or above this [s], or None.")
       .add("duration_discretization", &Input::duration_discretization,
-           "Continuous, or Discrete: the duration a multiple of cycle_time.")
-      .add("cycle_time", &Input::cycle_time,
-           "Control cycle [s] (and the discrete durations' unit).");
+           "Continuous, or Discrete: the duration a multiple of the generator's cycle_time.");
   input
       .def(py::init([fields](std::optional<std::size_t> dofs, const py::kwargs& kwargs) {
              if (!dofs) {
@@ -438,10 +436,13 @@ The on-line trajectory generator for a given number of DOFs.
 update(input, output) is one control cycle: an unchanged input only samples the stored
 trajectory, a changed one recomputes it. It returns a Result and never raises for bad input
 (error holds the details), as in C++. calculate(input) is one calculation: it returns the
-Trajectory or raises InputError (a ValueError) naming the DOF and the value.
+Trajectory or raises InputError (a ValueError) naming the DOF and the value. cycle_time [s]
+is required: the time each update advances by, and the unit of discrete durations.
 )doc")
-      .def(py::init<std::size_t>(), py::arg("dofs"))
+      .def(py::init<std::size_t, double>(), py::arg("dofs"), py::arg("cycle_time"))
       .def_property_readonly("dofs", &Generator::dofs, "Number of DOFs.")
+      .def_property("cycle_time", &Generator::cycle_time, &Generator::set_cycle_time,
+                    "The cycle time [s]: what each update advances by (settable).")
       .def("update", &Generator::update, py::arg("input"), py::arg("output"),
            "One control cycle; returns Working, Finished or an error code.")
       .def(
@@ -474,15 +475,16 @@ Trajectory or raises InputError (a ValueError) naming the DOF and the value.
 
   m.def(
       "calculate",
-      [](const Input& in) {
-        Generator g(in.dofs());
+      [](const Input& in, double cycle_time) {
+        Generator g(in.dofs(), cycle_time);
         Trajectory out(in.dofs());
         const otg::Result r = g.calculate(in, out);
         if (otg::is_error(r)) raise_input_error(g.error(), r);
         return out;
       },
-      py::arg("input"),
-      "Plans the motion of input (a generator of its size); raises InputError on bad input.");
+      py::arg("input"), py::arg("cycle_time"),
+      "Plans the motion of input (a generator of its size and cycle_time [s], the unit of\n"
+      "discrete durations); raises InputError on bad input.");
 
   // Timing helpers for bench/python_bindings.py: n calculations of input in C++ [ns of this
   // thread's CPU time each, so that other processes on the machine count less], and a call
@@ -490,7 +492,7 @@ Trajectory or raises InputError (a ValueError) naming the DOF and the value.
   m.def(
       "_cpp_calculate_ns",
       [](const Input& in, std::size_t n) {
-        Generator g(in.dofs());
+        Generator g(in.dofs(), 0.001);
         Trajectory out(in.dofs());
         py::gil_scoped_release release;
         timespec t0{}, t1{};

@@ -115,7 +115,7 @@ TEST(ParseProblem, ReadsTheOptionalDurationFields) {
   ASSERT_TRUE(in.minimum_duration);
   EXPECT_EQ(*in.minimum_duration, 2.5);
   EXPECT_EQ(in.duration_discretization, otg::DurationDiscretization::Discrete);
-  EXPECT_EQ(in.cycle_time, 0.004);
+  EXPECT_EQ(parsed.cycle_time, 0.004);
 }
 
 TEST(ParseProblem, OneSynchronizationForAllAndTheDurationDefaults) {
@@ -128,7 +128,7 @@ TEST(ParseProblem, OneSynchronizationForAllAndTheDurationDefaults) {
   EXPECT_FALSE(in.per_dof_synchronization);
   EXPECT_FALSE(in.minimum_duration);
   EXPECT_EQ(in.duration_discretization, otg::DurationDiscretization::Continuous);
-  EXPECT_EQ(in.cycle_time, 0.001);
+  EXPECT_EQ(parsed.cycle_time, 0.001);
 }
 
 TEST(ParseProblem, VelocityInterfacePerDofNeedsNoVelocityLimit) {

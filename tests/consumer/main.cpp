@@ -3,7 +3,7 @@
 #include <steady/otg/generator.hpp>
 
 int main() {
-  steady::otg::Generator<3> otg;
+  steady::otg::Generator<3> otg{0.001};  // cycle time [s]
   steady::otg::InputParameters<3> input;
   input.current_position = {0.0, 0.5, -1.0};
   input.target_position = {1.0, -0.5, 0.0};

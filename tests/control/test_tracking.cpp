@@ -104,7 +104,7 @@ TEST(StoppingDistance, HandDerivedCases) {
 TEST(StoppingDistance, MatchesVelocityOtg) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  otg::Generator<1> generator;
+  otg::Generator<1> generator{0.001};
   otg::InputParameters<1> in;
   otg::Trajectory<1> trajectory;
   in.interface[0] = otg::Interface::Velocity;

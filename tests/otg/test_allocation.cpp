@@ -30,10 +30,10 @@ struct Loop {
   OutputParameters<N> output;
 
   explicit Loop(std::size_t n) requires(N == kDynamicDofs)
-      : dofs(n), generator(n), input(n), output(n) {
+      : dofs(n), generator(n, 0.001), input(n), output(n) {
     fill();
   }
-  Loop() requires(N != kDynamicDofs) : dofs(N) { fill(); }
+  Loop() requires(N != kDynamicDofs) : dofs(N), generator(0.001) { fill(); }
 
   void fill() {
     std::mt19937_64 rng(42);
@@ -153,7 +153,7 @@ TEST(Allocation, SynchronizationOptionsCompileTime) {
   Loop<6> loop;
   loop.input.minimum_duration = 4.0;
   loop.input.duration_discretization = DurationDiscretization::Discrete;
-  loop.input.cycle_time = 0.004;
+  loop.generator.set_cycle_time(0.004);
   loop.input.per_dof_synchronization =
       std::array{Synchronization::Time,  Synchronization::None, Synchronization::TimeIfNecessary,
                  Synchronization::Phase, Synchronization::Time, Synchronization::TimeIfNecessary};
@@ -307,7 +307,7 @@ TEST(Allocation, PositionLimits) {
 }
 
 TEST(Allocation, CalculateOnly) {
-  Generator<0> g(6);
+  Generator<0> g(6, 0.001);
   Loop<0> loop(6);
   Trajectory<0> t(6);
   AllocationCounter c;

@@ -282,7 +282,7 @@ TEST(Brake, ANearEdgeMissedByRoundingIsNotCrossedToTheFarEdge) {
 
 TEST(Brake, TheStartOfThatCaseIsPlanned) {
   // The whole problem of the test above, through the generator: it has a trajectory.
-  Generator<1> g;
+  Generator<1> g{0.001};
   InputParameters<1> in;
   in.current_position = {-0.07933000345325666};
   in.current_velocity = {-2.584751849161129};

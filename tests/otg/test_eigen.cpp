@@ -61,14 +61,14 @@ void control_loop(Generator<N>& g, InputParameters<N>& in, OutputParameters<N>& 
 }
 
 TEST(Eigen, ControlLoopFixedSize) {
-  Generator<3> g;
+  Generator<3> g{0.001};
   InputParameters<3> in;
   OutputParameters<3> out;
   control_loop(g, in, out);
 }
 
 TEST(Eigen, ControlLoopDynamic) {
-  Generator<0> g(4);
+  Generator<0> g(4, 0.001);
   InputParameters<0> in(4);
   OutputParameters<0> out(4);
   control_loop(g, in, out);

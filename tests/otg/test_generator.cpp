@@ -68,7 +68,7 @@ std::vector<DofProblem> six_dofs(std::uint64_t seed) {
 }
 
 TEST(Generator, UnchangedInputOnlySamples) {
-  Generator<1> g;
+  Generator<1> g{0.001};
   auto in = make_input<1>(rest_to_rest_1());
   OutputParameters<1> out;
   ASSERT_EQ(g.update(in, out), Result::Working) << g.error().message;
@@ -90,7 +90,7 @@ TEST(Generator, UnchangedInputOnlySamples) {
 }
 
 TEST(Generator, ChangedInputRecomputes) {
-  Generator<1> g;
+  Generator<1> g{0.001};
   auto in = make_input<1>(rest_to_rest_1());
   OutputParameters<1> out;
   for (int i = 0; i < 500; ++i) {
@@ -101,11 +101,12 @@ TEST(Generator, ChangedInputRecomputes) {
   in.target_position[0] = -5.0;
   ASSERT_EQ(g.update(in, out), Result::Working);
   EXPECT_TRUE(out.new_calculation);
-  EXPECT_DOUBLE_EQ(out.time, in.cycle_time);
+  const double dt = g.cycle_time();
+  EXPECT_DOUBLE_EQ(out.time, dt);
   // The new trajectory starts at the state given: one cycle on, |da| <= j dt.
-  EXPECT_LE(std::abs(out.new_acceleration[0] - a), 1.0 * in.cycle_time * (1 + 1e-9));
-  EXPECT_NEAR(out.new_velocity[0], v + a * in.cycle_time, in.cycle_time * in.cycle_time);
-  EXPECT_NEAR(out.new_position[0], p + v * in.cycle_time, in.cycle_time * in.cycle_time);
+  EXPECT_LE(std::abs(out.new_acceleration[0] - a), 1.0 * dt * (1 + 1e-9));
+  EXPECT_NEAR(out.new_velocity[0], v + a * dt, dt * dt);
+  EXPECT_NEAR(out.new_position[0], p + v * dt, dt * dt);
   // A change of the synchronization recomputes too.
   out.pass_to_input(in);
   in.synchronization = Synchronization::None;
@@ -154,9 +155,9 @@ void every_field_counts() {
   for (const auto& [name, change] : changes) {
     Generator<N> g = [&] {
       if constexpr (N == kDynamicDofs)
-        return Generator<N>(dofs.size());
+        return Generator<N>(dofs.size(), 0.001);
       else
-        return Generator<N>();
+        return Generator<N>(0.001);
     }();
     InputParameters<N> in = make_input<N>(dofs);
     in.min_velocity.reset();  // absent: the negated maxima
@@ -196,12 +197,11 @@ template <std::size_t N>
 void run_to_finish(const std::vector<DofProblem>& dofs, double cycle) {
   Generator<N> g = [&] {
     if constexpr (N == kDynamicDofs)
-      return Generator<N>(dofs.size());
+      return Generator<N>(dofs.size(), cycle);
     else
-      return Generator<N>();
+      return Generator<N>(cycle);
   }();
   auto in = make_input<N>(dofs);
-  in.cycle_time = cycle;
   auto out = [&] {
     if constexpr (N == kDynamicDofs)
       return OutputParameters<N>(dofs.size());
@@ -259,8 +259,8 @@ TEST(Generator, FinishedAtTheEnd) {
 
 TEST(Generator, CompileTimeAndRunTimeDofCountsAgree) {
   const auto dofs = six_dofs(3);
-  Generator<6> gs;
-  Generator<0> gd(6);
+  Generator<6> gs{0.001};
+  Generator<0> gd(6, 0.001);
   auto is = make_input<6>(dofs);
   auto id = make_input<0>(dofs);
   OutputParameters<6> os;
@@ -289,9 +289,9 @@ template <std::size_t N>
 void replan_every_cycle(const std::vector<DofProblem>& dofs, double cycle, bool fresh) {
   auto make_gen = [&] {
     if constexpr (N == kDynamicDofs)
-      return Generator<N>(dofs.size());
+      return Generator<N>(dofs.size(), cycle);
     else
-      return Generator<N>();
+      return Generator<N>(cycle);
   };
   auto make_out = [&] {
     if constexpr (N == kDynamicDofs)
@@ -300,7 +300,6 @@ void replan_every_cycle(const std::vector<DofProblem>& dofs, double cycle, bool 
       return OutputParameters<N>();
   };
   auto in = make_input<N>(dofs);
-  in.cycle_time = cycle;
   Generator<N> first = make_gen();
   auto out = make_out();
   ASSERT_FALSE(is_error(first.update(in, out))) << first.error().message;
@@ -403,14 +402,14 @@ TEST(Generator, ReplanEveryCycleRandomProblems) {
 // the same to the bit. The problems mix, slot by slot, starts inside the limits and starts
 // that need a brake, and both interfaces.
 TEST(Generator, ACalculationDoesNotDependOnTheOnesBefore) {
-  Generator<kDynamicDofs> used(7);
+  Generator<kDynamicDofs> used(7, 0.001);
   int compared = 0;
   for (std::uint64_t seed = 0; seed < 400; ++seed) {
     const auto dofs = random_dofs(seed);
     if (dofs.size() != 7) continue;
     const auto in = make_input<kDynamicDofs>(dofs);
     Trajectory<kDynamicDofs> after(7), alone(7);
-    Generator<kDynamicDofs> fresh(7);
+    Generator<kDynamicDofs> fresh(7, 0.001);
     const Result r = used.calculate(in, after);
     ASSERT_EQ(r, fresh.calculate(in, alone)) << seed;
     if (is_error(r)) continue;
@@ -436,7 +435,7 @@ TEST(Generator, ReplanEveryCycleVelocityInterface) {
 }
 
 TEST(Generator, CapacityAndSizeMismatch) {
-  Generator<0> g(3);
+  Generator<0> g(3, 0.001);
   OutputParameters<0> out(3);
   std::vector<DofProblem> four(4, make_dof({0, 0, 0}, {1, 0, 0}, 1, 1, 1));
   auto in4 = make_input<0>(four);
@@ -464,19 +463,37 @@ TEST(Generator, CapacityAndSizeMismatch) {
 }
 
 TEST(Generator, InvalidCycleTime) {
-  Generator<1> g;
+  Generator<1> g{0.001};
   auto in = make_input<1>(rest_to_rest_1());
   OutputParameters<1> out;
   for (double dt : {0.0, -1e-3, std::numeric_limits<double>::quiet_NaN(),
                     std::numeric_limits<double>::infinity()}) {
-    in.cycle_time = dt;
+    g.set_cycle_time(dt);
     EXPECT_EQ(g.update(in, out), Result::ErrorInvalidCycleTime) << dt;
   }
 }
 
+// The cycle time is the generator's, given at construction: each update() advances the
+// trajectory by it (0.004 s here, not a default 0.001 s), and a new value takes effect at the
+// next call without a recalculation (continuous durations).
+TEST(Generator, AdvancesByItsCycleTime) {
+  Generator<1> g{0.004};
+  EXPECT_EQ(g.cycle_time(), 0.004);
+  auto in = make_input<1>(rest_to_rest_1());
+  OutputParameters<1> out;
+  ASSERT_EQ(g.update(in, out), Result::Working) << g.error().message;
+  EXPECT_EQ(out.time, 0.004);
+  EXPECT_EQ(out.new_position[0], out.trajectory.at_time(0, 0.004).p);
+  out.pass_to_input(in);
+  g.set_cycle_time(0.002);
+  ASSERT_EQ(g.update(in, out), Result::Working);
+  EXPECT_FALSE(out.new_calculation);
+  EXPECT_EQ(out.time, 0.004 + 0.002);
+}
+
 TEST(Generator, CalculateGivesTheTrajectoryUpdateFollows) {
   const auto dofs = six_dofs(7);
-  Generator<6> g;
+  Generator<6> g{0.001};
   auto in = make_input<6>(dofs);
   Trajectory<6> t;
   ASSERT_EQ(g.calculate(in, t), Result::Working) << g.error().message;
@@ -486,7 +503,7 @@ TEST(Generator, CalculateGivesTheTrajectoryUpdateFollows) {
   ASSERT_EQ(g.update(in, out), Result::Working);
   EXPECT_EQ(out.duration(), t.duration());
   for (std::size_t k = 0; k < 6; ++k) {
-    EXPECT_EQ(out.new_position[k], t.at_time(k, in.cycle_time).p);
+    EXPECT_EQ(out.new_position[k], t.at_time(k, g.cycle_time()).p);
   }
 }
 
@@ -495,7 +512,7 @@ TEST(Generator, CalculateGivesTheTrajectoryUpdateFollows) {
 TEST(Generator, TrajectoryGivesEveryMinimum) {
   for (std::uint64_t seed = 30; seed < 40; ++seed) {
     const auto dofs = six_dofs(seed);
-    Generator<6> g;
+    Generator<6> g{0.001};
     const auto in = make_input<6>(dofs);
     Trajectory<6> t;
     ASSERT_EQ(g.calculate(in, t), Result::Working) << g.error().message;

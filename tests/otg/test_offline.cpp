@@ -24,7 +24,7 @@ InputParameters<N> two_dofs(InputParameters<N> in) {
 }
 
 TEST(Generator, ResetRecalculatesAnUnchangedInput) {
-  Generator<2> g;
+  Generator<2> g{0.001};
   InputParameters<2> in = two_dofs(InputParameters<2>());
   OutputParameters<2> out;
   ASSERT_EQ(g.update(in, out), Result::Working);
@@ -45,9 +45,9 @@ TEST(Generator, ResetRecalculatesAnUnchangedInput) {
 }
 
 TEST(Offline, PlanReturnsTheTrajectory) {
-  const Trajectory<2> t = plan(two_dofs(InputParameters<2>()));
+  const Trajectory<2> t = plan(two_dofs(InputParameters<2>()), 0.001);
   EXPECT_TRUE(near_rel(t.duration(), 3.0, 1e-12));
-  const Trajectory<0> d = plan(two_dofs(InputParameters<0>(2)));
+  const Trajectory<0> d = plan(two_dofs(InputParameters<0>(2)), 0.001);
   EXPECT_TRUE(near_rel(d.duration(), 3.0, 1e-12));
   EXPECT_TRUE(near_rel(d.at_time(0, 3.0).p, dof_with_minimum(2.0).target.p, 1e-12));
 }
@@ -56,7 +56,7 @@ TEST(Offline, PlanThrowsWithTheErrorMessage) {
   InputParameters<2> in = two_dofs(InputParameters<2>());
   in.max_jerk[1] = -2.0;
   try {
-    (void)plan(in);
+    (void)plan(in, 0.001);
     FAIL() << "no exception";
   } catch (const PlanningError& e) {
     EXPECT_EQ(e.code(), Result::ErrorNegativeLimit);
@@ -66,11 +66,11 @@ TEST(Offline, PlanThrowsWithTheErrorMessage) {
     EXPECT_NE(what.find("DOF 1"), std::string::npos) << what;
   }
   // An invalid_argument for callers that do not know PlanningError.
-  EXPECT_THROW((void)plan(in), std::invalid_argument);
+  EXPECT_THROW((void)plan(in, 0.001), std::invalid_argument);
 }
 
 TEST(Offline, CalculateOrThrowKeepsTheGenerator) {
-  Generator<0> g(2);
+  Generator<0> g(2, 0.001);
   Trajectory<0> t(2);
   InputParameters<0> in = two_dofs(InputParameters<0>(2));
   calculate_or_throw(g, in, t);

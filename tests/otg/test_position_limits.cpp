@@ -188,7 +188,7 @@ TEST(PositionLimits, AccelerationLimitedDof) {
 }
 
 TEST(PositionLimits, GeneratorAndInput) {
-  Generator<2> g;
+  Generator<2> g{0.001};
   InputParameters<2> in;
   in.current_position = {0, 0};
   in.current_velocity = {1, 0};

@@ -341,7 +341,7 @@ TEST(Problem, VerdictFollowsTheRulesOnRandomEdgeValues) {
 }
 
 TEST(Problem, GeneratorKeepsItsLastValidOutputAfterAnError) {
-  Generator<3> g;
+  Generator<3> g{0.001};
   InputParameters<3> in;
   for (std::size_t k = 0; k < 3; ++k) {
     in.target_position[k] = 10.0;
@@ -371,15 +371,15 @@ TEST(Problem, GeneratorKeepsItsLastValidOutputAfterAnError) {
   bad.target_velocity[2] = 5.0;  // outside v_max
   EXPECT_EQ(g.update(bad, out), Result::ErrorTargetOutsideLimits);
   EXPECT_EQ(out.new_position, before.new_position);
-  bad = in;
-  bad.cycle_time = 0.0;
-  EXPECT_EQ(g.update(bad, out), Result::ErrorInvalidCycleTime);
+  g.set_cycle_time(0.0);
+  EXPECT_EQ(g.update(in, out), Result::ErrorInvalidCycleTime);
   EXPECT_EQ(out.new_position, before.new_position);
+  g.set_cycle_time(0.001);
 
   // The valid input again: the stored trajectory goes on one cycle later, no recalculation.
   EXPECT_EQ(g.update(in, out), Result::Working);
   EXPECT_FALSE(out.new_calculation);
-  EXPECT_NEAR(out.time, t_before + in.cycle_time, 1e-12);
+  EXPECT_NEAR(out.time, t_before + g.cycle_time(), 1e-12);
 }
 
 }  // namespace

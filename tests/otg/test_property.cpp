@@ -492,12 +492,12 @@ struct Planner {
   InputParameters<N> input;
   Trajectory<N> trajectory;
 
-  Planner() requires(N != kDynamicDofs) {
+  Planner() requires(N != kDynamicDofs) : generator(0.001) {
     input.min_velocity = input.max_velocity;
     input.min_acceleration = input.max_acceleration;
   }
   explicit Planner(std::size_t n) requires(N == kDynamicDofs)
-      : generator(n), input(n), trajectory(n) {
+      : generator(n, 0.001), input(n), trajectory(n) {
     input.min_velocity = input.max_velocity;
     input.min_acceleration = input.max_acceleration;
   }

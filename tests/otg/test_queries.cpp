@@ -74,7 +74,7 @@ TEST(Queries, FirstTimeThroughABrake) {
   // v0 = 2 above v_max = 1: the brake goes on forward while the velocity falls, then the DOF
   // returns to its target at -1. -0.5 is reached only on the way back; 0.1 on the way out.
   const DofProblem d = make_dof({0, 2, 0}, {-1, 0, 0}, 1, 1, 1);
-  Generator<1> g;
+  Generator<1> g{0.001};
   InputParameters<1> in;
   in.min_velocity = in.max_velocity;
   in.min_acceleration = in.max_acceleration;
@@ -102,14 +102,14 @@ TEST(Sampler, StepsAsUpdateDoes) {
   // sampler: the same states bit for bit, Finished on the same cycle.
   const std::vector<DofProblem> dofs{make_dof({0, 0.5, 0}, {1, 0, 0}, 1, 2, 10),
                                      make_dof({1, -0.2, 0}, {-1, 0.3, 0}, 2, 2, 8)};
-  Generator<0> g(2), offline(2);
+  Generator<0> g(2, 0.001), offline(2, 0.001);
   InputParameters<0> in(2);
   in.min_velocity = in.max_velocity;
   in.min_acceleration = in.max_acceleration;
   for (std::size_t k = 0; k < 2; ++k) set_dof(in, k, dofs[k]);
   Trajectory<0> t(2);
   ASSERT_EQ(offline.calculate(in, t), Result::Working);
-  TrajectorySampler<0> sampler(t, in.cycle_time);
+  TrajectorySampler<0> sampler(t, g.cycle_time());
   OutputParameters<0> out(2);
   std::vector<double> p(2), v(2), a(2);
   Result r = Result::Working, s = Result::Working;
@@ -129,7 +129,7 @@ TEST(Sampler, StepsAsUpdateDoes) {
   EXPECT_EQ(sampler.time(), out.time);
   sampler.restart();
   EXPECT_EQ(sampler.step(p, v, a), Result::Working);
-  EXPECT_EQ(sampler.time(), in.cycle_time);
+  EXPECT_EQ(sampler.time(), g.cycle_time());
 }
 
 // Property: random 3-DOF plans (positions N(0, 4^2), velocities and accelerations inside

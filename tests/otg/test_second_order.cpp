@@ -277,7 +277,7 @@ TEST(SecondOrder, OnLineReplanningEveryCycle) {
   std::mt19937_64 rng(0x0E11 + env_u64("STEADY_PROPERTY_SEED", 0));
   auto u = [&](double lo, double hi) { return std::uniform_real_distribution<>(lo, hi)(rng); };
   for (int c = 0; c < 20; ++c) {
-    Generator<3> g;
+    Generator<3> g{0.001};
     InputParameters<3> in;
     in.min_velocity = in.max_velocity;
     in.min_acceleration = in.max_acceleration;
@@ -301,12 +301,12 @@ TEST(SecondOrder, OnLineReplanningEveryCycle) {
       r = g.update(in, out);
       ASSERT_FALSE(is_error(r)) << "case " << c << " cycle " << cycles << ": " << g.error().message;
       const double dv = out.new_velocity[0] - v_prev;
-      EXPECT_LE(dv, in.max_acceleration[0] * in.cycle_time * (1 + 1e-9) + 1e-12) << c;
-      EXPECT_GE(dv, (*in.min_acceleration)[0] * in.cycle_time * (1 + 1e-9) - 1e-12) << c;
+      EXPECT_LE(dv, in.max_acceleration[0] * g.cycle_time() * (1 + 1e-9) + 1e-12) << c;
+      EXPECT_GE(dv, (*in.min_acceleration)[0] * g.cycle_time() * (1 + 1e-9) - 1e-12) << c;
       v_prev = out.new_velocity[0];
     }
     EXPECT_EQ(r, Result::Finished);
-    EXPECT_NEAR(cycles * in.cycle_time, T, 2 * in.cycle_time) << "case " << c;
+    EXPECT_NEAR(cycles * g.cycle_time(), T, 2 * g.cycle_time()) << "case " << c;
     EXPECT_NEAR(out.new_position[0], in.target_position[0], 1e-8);
     EXPECT_NEAR(out.new_velocity[0], in.target_velocity[0], 1e-8);
     EXPECT_NEAR(out.new_velocity[1], in.target_velocity[1], 1e-8);

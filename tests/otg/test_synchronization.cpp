@@ -294,7 +294,7 @@ TEST(Synchronization, InvalidOptions) {
 }
 
 TEST(Synchronization, GeneratorRecalculatesWhenAnOptionChanges) {
-  Generator<2> g;
+  Generator<2> g{0.001};
   InputParameters<2> in;
   in.min_velocity = in.max_velocity;
   in.min_acceleration = in.max_acceleration;
@@ -309,7 +309,7 @@ TEST(Synchronization, GeneratorRecalculatesWhenAnOptionChanges) {
   EXPECT_FALSE(out.new_calculation);
   out.pass_to_input(in);
   // The cycle time alone changes nothing while durations are continuous.
-  in.cycle_time = 0.002;
+  g.set_cycle_time(0.002);
   ASSERT_FALSE(is_error(g.update(in, out)));
   EXPECT_FALSE(out.new_calculation);
   out.pass_to_input(in);
@@ -319,7 +319,7 @@ TEST(Synchronization, GeneratorRecalculatesWhenAnOptionChanges) {
   EXPECT_TRUE(near_rel(out.trajectory.duration(), 6.0, 1e-12));
   out.pass_to_input(in);
   in.duration_discretization = DurationDiscretization::Discrete;
-  in.cycle_time = 0.7;  // at least 6 s from now: 8.57 cycles of 0.7 s, so 9 = 6.3 s
+  g.set_cycle_time(0.7);  // at least 6 s from now: 8.57 cycles of 0.7 s, so 9 = 6.3 s
   ASSERT_FALSE(is_error(g.update(in, out)));
   EXPECT_TRUE(out.new_calculation);
   EXPECT_TRUE(near_rel(out.trajectory.duration(), 6.3, 1e-12));

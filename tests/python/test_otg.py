@@ -21,10 +21,11 @@ NOT_FIELDS = {"id", "expected_duration", "expected_result", "reference_failed", 
 def input_from_problem(problem):
     """A batch-contract problem as InputParameters: every key is a field of the same name
     (strings "inf"/"-inf" in limit arrays read as floats; interface and synchronization as
-    names). max_velocity is optional for the velocity interface, as in the CLI."""
+    names), except "cycle_time", the generator's. max_velocity is optional for the velocity
+    interface, as in the CLI."""
     fields = {}
     for key, value in problem.items():
-        if key in NOT_FIELDS or key.startswith("expected"):
+        if key in NOT_FIELDS or key == "cycle_time" or key.startswith("expected"):
             continue
         if isinstance(value, list) and value and isinstance(value[0], (int, float, str)) \
                 and key not in ("interface", "synchronization", "enabled"):
@@ -57,7 +58,8 @@ def compare_with_cli(steady_otg, lines, path, strict):
             continue  # a field this build's CLI does not read yet
         inp = input_from_problem(problem)
         if gen is None or gen.dofs != inp.dofs:
-            gen = otg.Generator(inp.dofs)
+            gen = otg.Generator(inp.dofs, 0.001)
+        gen.cycle_time = problem.get("cycle_time", 0.001)  # the contract's default
         traj = None
         try:
             traj = gen.calculate(inp)
@@ -116,7 +118,7 @@ def six_dof_input(seed=3):
 
 
 def test_vectorized_sampling_equals_scalar_sampling():
-    traj = otg.calculate(six_dof_input())
+    traj = otg.calculate(six_dof_input(), 0.001)
     rng = np.random.default_rng(5)
     # Sorted times (the cursor path), shuffled times (restarts), beyond the end, and t = 0.
     times = np.concatenate([np.linspace(0.0, traj.duration * 1.2, 997),
@@ -144,7 +146,7 @@ def test_vectorized_sampling_equals_scalar_sampling():
 
 def test_trajectory_reaches_the_target_and_reports_extrema_and_durations():
     inp = six_dof_input()
-    traj = otg.calculate(inp)
+    traj = otg.calculate(inp, 0.001)
     p, v, a = traj.at_time(traj.duration)
     assert np.allclose(p, inp.target_position, atol=1e-9)
     assert np.allclose(v, inp.target_velocity, atol=1e-9)
@@ -170,8 +172,8 @@ def test_control_loop_finishes_at_the_target():
     inp = otg.InputParameters(current_position=[0.0, 1.0], current_velocity=[0.5, -0.2],
                               target_position=[1.0, -1.0], target_velocity=[0.0, 0.3],
                               max_velocity=[1.0, 2.0], max_acceleration=[2.0, 2.0],
-                              max_jerk=[10.0, 8.0], cycle_time=0.001)
-    gen, out = otg.Generator(2), otg.OutputParameters(2)
+                              max_jerk=[10.0, 8.0])
+    gen, out = otg.Generator(2, cycle_time=0.001), otg.OutputParameters(2)
     cycles = 0
     while (result := gen.update(inp, out)) == otg.Result.Working:
         assert cycles > 0 or out.new_calculation
@@ -206,7 +208,7 @@ def test_input_fields_are_keywords_and_properties():
     assert inp.synchronization == otg.Synchronization.None_
     copy = inp.copy()
     assert copy == inp
-    copy.cycle_time = 0.002
+    copy.minimum_duration = 2.0
     assert copy != inp
     with pytest.raises(TypeError, match="unknown field 'max_jerks'"):
         otg.InputParameters(2, max_jerks=[1.0, 1.0])
@@ -249,7 +251,7 @@ ERROR_CASES = [
 def test_every_error_raises_in_calculate_and_is_returned_by_update(change, code, dof, value):
     inp = valid_one_dof(**change)
     with pytest.raises(otg.InputError) as info:
-        otg.calculate(inp)
+        otg.calculate(inp, 0.001)
     e = info.value
     assert isinstance(e, ValueError)
     assert e.result == code and e.result.is_error
@@ -257,7 +259,7 @@ def test_every_error_raises_in_calculate_and_is_returned_by_update(change, code,
         assert e.dof == dof and ("DOF %d" % dof) in str(e)
     if value is not None:
         assert e.value == value
-    gen = otg.Generator(1)
+    gen = otg.Generator(1, 0.001)
     with pytest.raises(otg.InputError):
         gen.calculate(inp)
     # The per-cycle call returns the code as C++ does, and keeps its output.
@@ -265,12 +267,12 @@ def test_every_error_raises_in_calculate_and_is_returned_by_update(change, code,
     assert gen.update(inp, out) == code
     assert gen.error.code == code and gen.error.message == str(e)
     assert out.new_position.tolist() == [0.0]
-    traj = otg.calculate(valid_one_dof())
+    traj = otg.calculate(valid_one_dof(), 0.001)
     assert gen.calculate_result(inp, traj) == code
 
 
 def test_capacity_and_cycle_time_errors_are_returned():
-    gen, out = otg.Generator(1), otg.OutputParameters(1)
+    gen, out = otg.Generator(1, 0.001), otg.OutputParameters(1)
     two = otg.InputParameters(current_position=[0.0, 0.0], target_position=[1.0, 1.0],
                               max_velocity=[1.0] * 2, max_acceleration=[1.0] * 2,
                               max_jerk=[1.0] * 2)
@@ -278,11 +280,12 @@ def test_capacity_and_cycle_time_errors_are_returned():
     with pytest.raises(otg.InputError) as info:
         gen.calculate(two)
     assert info.value.result == otg.Result.ErrorCapacity
-    inp = valid_one_dof(cycle_time=0.0)
-    assert gen.update(inp, out) == otg.Result.ErrorInvalidCycleTime
+    gen.cycle_time = 0.0
+    assert gen.update(valid_one_dof(), out) == otg.Result.ErrorInvalidCycleTime
     assert gen.error.value == 0.0
+    gen.cycle_time = 0.001
     with pytest.raises(ValueError, match="DOFs"):
-        otg.Generator(2).calculate(two, out=otg.calculate(valid_one_dof()))
+        otg.Generator(2, 0.001).calculate(two, out=otg.calculate(valid_one_dof(), 0.001))
 
 
 def test_result_names_match_the_cli():
@@ -294,9 +297,9 @@ def test_result_names_match_the_cli():
 
 def test_calculate_into_a_given_trajectory():
     inp = six_dof_input()
-    gen = otg.Generator(6)
+    gen = otg.Generator(6, 0.001)
     traj = gen.calculate(inp)
-    again = otg.calculate(six_dof_input(seed=4))
+    again = otg.calculate(six_dof_input(seed=4), 0.001)
     assert gen.calculate(inp, out=again) is None
     assert again.duration == traj.duration
 
@@ -318,18 +321,18 @@ def needs(field):
 def test_minimum_duration_lengthens_the_trajectory():
     inp = valid_one_dof()
     assert inp.minimum_duration is None
-    free = otg.calculate(inp).duration
+    free = otg.calculate(inp, 0.001).duration
     inp.minimum_duration = free + 1.5
-    assert otg.calculate(inp).duration == pytest.approx(free + 1.5, rel=1e-12)
+    assert otg.calculate(inp, 0.001).duration == pytest.approx(free + 1.5, rel=1e-12)
     inp.minimum_duration = None
-    assert otg.calculate(inp).duration == free
+    assert otg.calculate(inp, 0.001).duration == free
 
 
 @needs("duration_discretization")
 def test_discrete_durations_are_whole_cycles():
-    inp = valid_one_dof(cycle_time=0.01, duration_discretization="discrete")
+    inp = valid_one_dof(duration_discretization="discrete")
     assert inp.duration_discretization == otg.DurationDiscretization.Discrete
-    cycles = otg.calculate(inp).duration / 0.01
+    cycles = otg.calculate(inp, 0.01).duration / 0.01
     assert cycles == pytest.approx(round(cycles), abs=1e-9)
 
 
@@ -338,7 +341,7 @@ def test_per_dof_synchronization_takes_a_list_of_names():
     inp = six_dof_input()
     inp.per_dof_synchronization = ["time"] * 3 + ["none"] * 3
     assert inp.per_dof_synchronization[3] == otg.Synchronization.None_
-    traj = otg.calculate(inp)
+    traj = otg.calculate(inp, 0.001)
     assert traj.duration > 0
     inp.per_dof_synchronization = None
     assert inp.per_dof_synchronization is None
@@ -347,18 +350,18 @@ def test_per_dof_synchronization_takes_a_list_of_names():
 @needs("max_position")
 def test_position_limits_are_per_dof_and_optional():
     inp = valid_one_dof(min_position=[-0.5], max_position=[2.0])
-    traj = otg.calculate(inp)
+    traj = otg.calculate(inp, 0.001)
     e = traj.position_extrema(0)
     assert e.p_min >= -0.5 and e.p_max <= 2.0
     inp.max_position = [0.5]  # the target is outside: an error naming DOF 0
     with pytest.raises(otg.InputError) as info:
-        otg.calculate(inp)
+        otg.calculate(inp, 0.001)
     assert info.value.dof == 0
 
 
 def test_trajectory_queries():
     inp = six_dof_input()
-    traj = otg.calculate(inp)
+    traj = otg.calculate(inp, 0.001)
     for k in range(6):
         prof = traj.profile(k)
         # Halfway into the first segment: its index and its jerk.
@@ -375,7 +378,7 @@ def test_trajectory_queries():
 
 def test_unbounded_jerk_is_a_second_order_profile_with_steps():
     inp = valid_one_dof(max_jerk=[math.inf])
-    traj = otg.calculate(inp)
+    traj = otg.calculate(inp, 0.001)
     # Rest to rest over 1 with v_max = a_max = 1, jerk unbounded: accelerate 1 s to v = 1
     # (0.5 travelled), decelerate 1 s (0.5): 2 s.
     assert traj.duration == pytest.approx(2.0, rel=1e-12)

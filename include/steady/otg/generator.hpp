@@ -26,10 +26,12 @@ namespace steady::otg {
 template <std::size_t N>
 class Generator {
  public:
-  /// Compile-time DOF count.
-  Generator() requires(N != kDynamicDofs) = default;
+  /// Compile-time DOF count. cycle_time [s]: the period of update() (the time each call advances
+  /// the trajectory by) and the unit of discrete durations; required, so that a loop of another
+  /// period cannot silently run on a default one (checked by update(): ErrorInvalidCycleTime).
+  explicit Generator(double cycle_time) requires(N != kDynamicDofs) : cycle_time_(cycle_time) {}
   /// Run-time DOF count: every buffer is sized here, once.
-  explicit Generator(std::size_t dofs) requires(N == kDynamicDofs)
+  Generator(std::size_t dofs, double cycle_time) requires(N == kDynamicDofs)
       : problems_(dofs),
         active_(dofs),
         scratch_(dofs),
@@ -37,9 +39,17 @@ class Generator {
         trajectory_(dofs),
         candidate_(dofs),
         per_dof_(dofs),
-        active_per_dof_(dofs) {}
+        active_per_dof_(dofs),
+        cycle_time_(cycle_time) {}
 
   std::size_t dofs() const noexcept { return problems_.size(); }
+
+  /// The period of update() [s].
+  double cycle_time() const noexcept { return cycle_time_; }
+  /// A period that changes while the generator runs (a loop that measures its own). The next
+  /// update() advances by it; with discrete durations a new value recalculates. Allocates
+  /// nothing.
+  void set_cycle_time(double cycle_time) noexcept { cycle_time_ = cycle_time; }
 
   /// One control cycle. On error the output keeps its last valid values.
   Result update(const InputParameters<N>& input, OutputParameters<N>& output) noexcept {
@@ -47,9 +57,9 @@ class Generator {
     output.calculation_duration_us = 0.0;
     Result r = check_sizes(input);
     if (is_error(r)) return r;
-    if (!(input.cycle_time > 0.0) || !(input.cycle_time < 1e300)) {
-      set_error(error_, Result::ErrorInvalidCycleTime, -1, input.cycle_time,
-                "cycle time %.17g s must be positive and finite", input.cycle_time);
+    if (!(cycle_time_ > 0.0) || !(cycle_time_ < 1e300)) {
+      set_error(error_, Result::ErrorInvalidCycleTime, -1, cycle_time_,
+                "cycle time %.17g s must be positive and finite", cycle_time_);
       return Result::ErrorInvalidCycleTime;
     }
     // The input is compared where it is; it is copied only when it changed.
@@ -72,7 +82,7 @@ class Generator {
       output.trajectory = trajectory_;
       output.new_calculation = true;
     }
-    time_ += input.cycle_time;
+    time_ += cycle_time_;
     for (std::size_t k = 0; k < dofs(); ++k) {
       const State s = trajectory_.at_time(k, time_, cursors_[k]);
       output.new_position[k] = s.p;
@@ -164,7 +174,7 @@ class Generator {
     options_.synchronization = in.synchronization;
     options_.minimum_duration = in.minimum_duration ? *in.minimum_duration : 0.0;
     options_.discretization = in.duration_discretization;
-    options_.cycle_time = in.cycle_time;
+    options_.cycle_time = cycle_time_;
     options_.per_dof = {};
     if (const auto* per_dof = in.per_dof_synchronization ? &*in.per_dof_synchronization : nullptr) {
       for (std::size_t k = 0; k < dofs(); ++k) per_dof_[k] = (*per_dof)[k];
@@ -178,7 +188,7 @@ class Generator {
     const SynchronizationOptions& o = active_options_;
     if (in.synchronization != o.synchronization || in.duration_discretization != o.discretization ||
         (in.duration_discretization == DurationDiscretization::Discrete &&
-         in.cycle_time != o.cycle_time) ||
+         cycle_time_ != o.cycle_time) ||
         (in.minimum_duration ? *in.minimum_duration : 0.0) != o.minimum_duration ||
         in.per_dof_synchronization.has_value() == o.per_dof.empty()) {
       return false;
@@ -250,6 +260,7 @@ class Generator {
   SynchronizationOptions options_{};               // this cycle's (per_dof: into per_dof_)
   SynchronizationOptions active_options_{};        // the stored trajectory's (per_dof: a flag)
   ErrorInfo error_{};
+  double cycle_time_;
   double time_{0.0};
   bool has_trajectory_{false};
 };

@@ -1,7 +1,7 @@
 #pragma once
 // What the generator is asked: per DOF the current and target state, the limits, whether
 // the DOF is enabled and which interface drives it; for all DOFs the synchronization and
-// the cycle time.
+// how the duration is chosen. The cycle time is the generator's (Generator's constructor).
 
 #include <cstddef>
 #include <optional>
@@ -31,9 +31,8 @@ struct InputParameters {
   std::optional<DofArray<Synchronization, N>> per_dof_synchronization;
   /// The synchronized duration is the smallest feasible one at or above this [s].
   std::optional<double> minimum_duration;
-  /// Discrete: the duration is a multiple of cycle_time.
+  /// Discrete: the duration is a multiple of the generator's cycle time.
   DurationDiscretization duration_discretization{DurationDiscretization::Continuous};
-  double cycle_time{0.001};
 
   /// Compile-time DOF count.
   InputParameters() requires(N != kDynamicDofs) : InputParameters(N, 0) {}

@@ -4,7 +4,7 @@
 // a result code. Not for the control loop: it throws, and plan() constructs (for a run-time
 // DOF count: allocates) its own generator and trajectory.
 //
-//   Trajectory<3> t = plan(input);                  // throws PlanningError on any error
+//   Trajectory<3> t = plan(input, 0.001);           // throws PlanningError on any error
 //   calculate_or_throw(generator, input, t);        // the same with a generator kept around
 
 #include <cstddef>
@@ -43,16 +43,17 @@ void calculate_or_throw(Generator<N>& generator, const InputParameters<N>& input
   if (is_error(generator.calculate(input, trajectory))) throw PlanningError(generator.error());
 }
 
-/// The trajectory for an input, or PlanningError.
+/// The trajectory for an input, or PlanningError. cycle_time [s]: the generator's (the unit of
+/// discrete durations).
 template <std::size_t N>
-Trajectory<N> plan(const InputParameters<N>& input) {
+Trajectory<N> plan(const InputParameters<N>& input, double cycle_time) {
   if constexpr (N == kDynamicDofs) {
-    Generator<N> generator(input.dofs());
+    Generator<N> generator(input.dofs(), cycle_time);
     Trajectory<N> trajectory(input.dofs());
     calculate_or_throw(generator, input, trajectory);
     return trajectory;
   } else {
-    Generator<N> generator;
+    Generator<N> generator(cycle_time);
     Trajectory<N> trajectory;
     calculate_or_throw(generator, input, trajectory);
     return trajectory;

@@ -6,12 +6,11 @@ namespace steady::control {
 
 void OtgSubmodule::on_configure(const SubmoduleSetup& setup) {
   const std::size_t n = setup.dofs;
-  generator_.emplace(n);
+  generator_.emplace(n, setup.cycle_time);
   input_.emplace(n);
   output_.emplace(n);
   input_->set_interface(interface_);
   input_->synchronization = synchronization_;
-  input_->cycle_time = setup.cycle_time;
   for (std::size_t k = 0; k < n; ++k) {
     const otg::Limits l = setup.limits[k].to_otg();
     input_->max_velocity[k] = l.v_max;
@@ -53,7 +52,7 @@ void OtgSubmodule::load_input(DofSet owned, std::span<const otg::State> command,
     in.max_acceleration[k] = l.a_max;
     in.max_jerk[k] = l.j_max;
   }
-  in.cycle_time = dt;
+  generator_->set_cycle_time(dt);
 }
 
 // (last command, set-points, limits) => Generator::update => (command, finished)
