@@ -4,7 +4,15 @@
 // segments one after the other in floating point; over a long cruise or hold the rounding of
 // that integration (1e-16 of the velocities and accelerations passed) grows into more than the
 // precision promised. These corrections change a profile by a rounding-level amount so that,
-// integrated that way, it ends where it should. Each is tested in tests/otg/test_exactness.cpp.
+// integrated that way, it ends where it should. Each is tested in tests/otg/test_exactness.cpp
+// by a case that fails without it.
+//
+// The generator's other exactness measures, for the range it supports (durations to 1e7 s,
+// limits 1e-12..1e12), live where their maths is: the brake's end state integrated in
+// double-double (brake.cpp, precise_end; removing it changes 5 of the 12 oracle files by
+// roundings, and verify_otg still passes them: no test yet needs it), and step 2's cruise at
+// the right velocity instead of a blend of extremals too far apart (position_step2.cpp,
+// kBlendSpread).
 
 #include "steady/otg/problem.hpp"
 #include "steady/otg/profile.hpp"

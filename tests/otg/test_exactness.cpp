@@ -1,0 +1,90 @@
+// The exactness corrections of a finished profile (src/otg/exactness.hpp, finish()): each test
+// builds a profile whose plain segment-by-segment integration misses by a rounding-level amount
+// that a long cruise or hold multiplies, and fails if the correction it names is taken out.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "exactness.hpp"
+#include "steady/otg/problem.hpp"
+#include "steady/otg/profile.hpp"
+#include "test_util.hpp"
+
+namespace steady::otg::testing {
+namespace {
+
+// make_cruises_exact: a cruise entered with a residue r = 1e-14 m/s^2 (what the ramps before it
+// leave in SI) drifts r T^2 / 2 = 5e-5 m over T = 1e5 s. After finish() its head segment ends
+// at a = 0 exactly, so the rest of the cruise holds a = 0 and the end is v0 T away, to the
+// rounding of that product. (Without the correction the final acceleration is 1e-14 and the
+// position 5e-5 m off; make_position_exact alone would not fix the acceleration.)
+TEST(Exactness, CruiseEnteredWithAResidueHoldsZeroAcceleration) {
+  const double r = 1e-14, T = 1e5, v0 = 0.25;
+  DofProblem d = make_dof({0.0, v0, r}, {v0 * T, v0, 0.0}, 1.0, 1.0, 1.0);
+  Profile profile(d.current);
+  ASSERT_TRUE(profile.push(T, 0.0));
+  const State end = detail::finish(profile, d, 1.0, 1.0);
+  EXPECT_EQ(end.a, 0.0);
+  EXPECT_EQ(profile.final_state().a, 0.0);
+  ASSERT_EQ(profile.size(), 2u) << "a head segment before the cruise";
+  EXPECT_EQ(integrate(d.current, profile[0].jerk, profile[0].duration).a, 0.0);
+  EXPECT_LE(std::abs(end.p - v0 * T), 1e-9);
+  EXPECT_LE(std::abs(end.v - v0), 1e-15);
+}
+
+// make_position_exact: a cruise of 1e6 s whose velocity carries an error of 3e-13 m/s (a
+// rounding of the ramps before it) ends 3e-7 m from the target at 1e5 m: 3e-12 of it, above
+// the correction's threshold (kCorrectionSize, 1e-12 relative), and a miss that grows with the
+// cruise (at 1e7 s and 3e-12 m/s it is 3e-5 m). The correction moves the cruise's velocity by
+// the miss over the time left (a pulse of two power-of-two segments at its start: 0.5 s of
+// jerk 1.2e-12 and its mirror) and the end comes within a few roundings of 1e5 (1.5e-11 each).
+TEST(Exactness, LongCruiseIsCorrectedToItsTarget) {
+  const double T = 1e6, v = 0.1, miss = 3e-7;
+  Profile plain(State{0.0, v, 0.0});
+  ASSERT_TRUE(plain.push(T, 0.0));
+  const double p_target = plain.final_state().p + miss;
+  DofProblem d = make_dof({0.0, v, 0.0}, {p_target, v, 0.0}, 1.0, 1.0, 1.0);
+  Profile profile = plain;
+  const State end = detail::finish(profile, d, 1.0, 1.0);
+  EXPECT_EQ(profile.final_state().p, end.p);
+  EXPECT_LE(std::abs(end.p - p_target), 1e-9) << "missed by " << end.p - p_target;
+  // The velocity moved by the miss over the cruise: 3e-13 m/s, a rounding-level change.
+  EXPECT_NEAR(end.v - v, miss / T, 1e-15);
+  EXPECT_EQ(end.a, 0.0);
+  EXPECT_GT(profile.size(), plain.size()) << "the pulse segments";
+}
+
+// make_hold_exact: the velocity interface holding a = 1e-3 m/s^2 for 1e4 s ends 1e-9 m/s from
+// a target velocity that the hold's level misses by 1e-13 m/s^2 (the ramp's rounding). The
+// level is corrected by a head segment of the correcting jerk, and the final velocity comes
+// within a rounding of the target.
+TEST(Exactness, LongAccelerationHoldIsCorrectedToItsTargetVelocity) {
+  const double a = 1e-3, T = 1e4, miss = 1e-9;
+  Profile plain(State{0.0, 0.0, a});
+  ASSERT_TRUE(plain.push(T, 0.0));
+  const double vf = plain.final_state().v + miss;
+  DofProblem d = make_dof({0.0, 0.0, a}, {0.0, vf, a}, 100.0, 1.0, 1.0);
+  d.interface = Interface::Velocity;
+  Profile profile = plain;
+  const State end = detail::finish(profile, d, 1.0, 1.0);
+  EXPECT_LE(std::abs(end.v - vf), 1e-14) << "missed by " << end.v - vf;
+  EXPECT_LE(std::abs(end.a - a), 1e-12);
+  EXPECT_EQ(profile.size(), 2u) << "a head segment before the hold";
+}
+
+// A miss far beyond a rounding is not "corrected": finish() leaves a profile that is simply
+// wrong alone (the last check then reports it) rather than bend it by more than a rounding.
+TEST(Exactness, ALargeMissIsLeftAlone) {
+  const double T = 1e3, v = 0.5;
+  Profile plain(State{0.0, v, 0.0});
+  ASSERT_TRUE(plain.push(T, 0.0));
+  DofProblem d = make_dof({0.0, v, 0.0}, {plain.final_state().p + 1.0, v, 0.0}, 1.0, 1.0, 1.0);
+  Profile profile = plain;
+  const State end = detail::finish(profile, d, 1.0, 1.0);
+  EXPECT_EQ(profile.size(), plain.size());
+  EXPECT_EQ(end.p, plain.final_state().p);
+}
+
+}  // namespace
+}  // namespace steady::otg::testing
