@@ -173,6 +173,14 @@ class PySubmodule : public ctl::Submodule {
       store_pending_error(e);
     }
   }
+  void on_deactivate(ctl::DofSet dofs) noexcept override {
+    py::gil_scoped_acquire gil;
+    try {
+      if (py::function f = py::get_override(this, "on_deactivate")) f(dofs);
+    } catch (py::error_already_set& e) {
+      store_pending_error(e);
+    }
+  }
   ctl::SubmoduleStatus on_update(const ctl::SubmoduleContext& context, ctl::DofSet owned,
                                  std::span<State> command) noexcept override {
     py::gil_scoped_acquire gil;
@@ -762,8 +770,9 @@ Python to prototype one (not real-time):
                 command[k] = (self.setpoint(k).value, 0.0, 0.0)
             return SubmoduleStatus.Working   # or None
 
-on_configure(setup) and on_activate(dofs, commanded, signals) may be defined too. command is
-valid during the call only. set_finished(dof) and mark_failed(dof) report per DOF.
+on_configure(setup), on_activate(dofs, commanded, signals) and on_deactivate(dofs) (the DOFs
+that leave it, in the cycle they leave) may be defined too. command is valid during the call
+only. set_finished(dof) and mark_failed(dof) report per DOF.
 )doc")
       .def(py::init<std::string_view>(), py::arg("name"))
       .def_property_readonly("name", [](const ctl::Submodule& s) { return std::string(s.name()); })

@@ -287,7 +287,9 @@ class Hysteresis(Detector):
                  name: str = "hysteresis") -> None: ...
 
 class Submodule:
-    """Subclass and define on_update(context, owned, command) -> SubmoduleStatus | None."""
+    """Subclass and define on_update(context, owned, command) -> SubmoduleStatus | None;
+    optionally on_configure(setup), on_activate(dofs, commanded, signals) and
+    on_deactivate(dofs) (the DOFs that leave it)."""
     def __init__(self, name: str) -> None: ...
     @property
     def name(self) -> str: ...

@@ -25,6 +25,15 @@ void Submodule::configure(const SubmoduleSetup& setup) {
     if (!(l.v_max > 0.0) || !std::isfinite(l.v_max)) throw_invalid(name(), "v_max", k, l.v_max);
     if (!(l.a_max > 0.0) || !std::isfinite(l.a_max)) throw_invalid(name(), "a_max", k, l.a_max);
     if (!(l.j_max > 0.0) || !std::isfinite(l.j_max)) throw_invalid(name(), "j_max", k, l.j_max);
+    if (!(l.v_lower() < 0.0) || !std::isfinite(l.v_lower())) {
+      throw_invalid(name(), "v_min (negative)", k, l.v_lower());
+    }
+    if (!(l.a_lower() < 0.0) || !std::isfinite(l.a_lower())) {
+      throw_invalid(name(), "a_min (negative)", k, l.a_lower());
+    }
+    if (std::isnan(l.p_min) || l.p_min == HUGE_VAL) throw_invalid(name(), "p_min", k, l.p_min);
+    if (std::isnan(l.p_max) || l.p_max == -HUGE_VAL) throw_invalid(name(), "p_max", k, l.p_max);
+    if (!(l.p_min <= l.p_max)) throw_invalid(name(), "p_max (below p_min)", k, l.p_max);
   }
   on_configure(setup);
   dofs_ = setup.dofs;

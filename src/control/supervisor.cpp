@@ -94,18 +94,29 @@ void Supervisor::configure(const SupervisorConfig& config) {
       throw_invalid("supervisor", "a_max (supported range [1e-12, 1e12])", k, l.a_max);
     if (!MotionLimits::in_range(l.j_max))
       throw_invalid("supervisor", "j_max (supported range [1e-12, 1e12])", k, l.j_max);
-    if (!(std::abs(config.stop_velocity[k]) <= l.v_max)) {
-      throw_invalid("supervisor", "stop_velocity (beyond v_max)", k, config.stop_velocity[k]);
+    if (!MotionLimits::in_range(-l.v_lower()))
+      throw_invalid("supervisor", "v_min (supported range [-1e12, -1e-12])", k, l.v_lower());
+    if (!MotionLimits::in_range(-l.a_lower()))
+      throw_invalid("supervisor", "a_min (supported range [-1e12, -1e-12])", k, l.a_lower());
+    if (std::isnan(l.p_min) || l.p_min == HUGE_VAL) throw_invalid("supervisor", "p_min", k, l.p_min);
+    if (std::isnan(l.p_max) || l.p_max == -HUGE_VAL) throw_invalid("supervisor", "p_max", k, l.p_max);
+    if (!(l.p_min <= l.p_max)) throw_invalid("supervisor", "p_max (below p_min)", k, l.p_max);
+    const double v = config.stop_velocity[k];
+    if (!(v >= l.v_lower() && v <= l.v_max)) {
+      throw_invalid("supervisor", "stop_velocity (outside [v_min, v_max])", k, v);
     }
-    if (!std::isfinite(config.safe_position[k])) {
-      throw_invalid("supervisor", "safe_position", k, config.safe_position[k]);
+    const double p = config.safe_position[k];
+    if (!std::isfinite(p)) throw_invalid("supervisor", "safe_position", k, p);
+    if (!(p >= l.p_min && p <= l.p_max)) {
+      throw_invalid("supervisor", "safe_position (outside [p_min, p_max])", k, p);
     }
-    if (!(std::abs(config.safe_velocity[k]) <= l.v_max)) {
-      throw_invalid("supervisor", "safe_velocity (beyond v_max)", k, config.safe_velocity[k]);
+    if (!(config.safe_velocity[k] >= l.v_lower() && config.safe_velocity[k] <= l.v_max)) {
+      throw_invalid("supervisor", "safe_velocity (outside [v_min, v_max])", k,
+                    config.safe_velocity[k]);
     }
-    if (!(std::abs(config.safe_acceleration[k]) <= l.a_max)) {
-      throw_invalid("supervisor", "safe_acceleration (beyond a_max)", k,
-                    config.safe_acceleration[k]);
+    const double a = config.safe_acceleration[k];
+    if (!(a >= l.a_lower() && a <= l.a_max)) {
+      throw_invalid("supervisor", "safe_acceleration (outside [a_min, a_max])", k, a);
     }
   }
   check_detector_tree();
@@ -150,6 +161,13 @@ void Supervisor::check_detector_tree() const {
 bool Supervisor::activate(std::span<const otg::State> state, const Signals& signals) noexcept {
   const std::size_t n = config_.dofs;
   if (!configured_ || state.size() != n) return false;
+  if (active_) {
+    // A re-activation: the DOFs leave the submodules that drive them for the velocity OTG.
+    for (std::size_t id = kPositionOtg; id < submodule_count_; ++id) {
+      const DofSet owned = owned_by(static_cast<SubmoduleId>(id));
+      if (!owned.empty()) submodules_[id]->deactivate(owned);
+    }
+  }
   for (std::size_t k = 0; k < n; ++k) {
     command_[k] = state[k];
     last_command_[k] = state[k];
@@ -197,7 +215,7 @@ void Supervisor::clear_primitives() noexcept {
 
 void Supervisor::reset() noexcept {
   if (taken_over_.empty()) return;
-  emit(EventKind::Reset, taken_over_, "reset", "", 0.0, 0.0, kNoSubmodule, kNoSubmodule);
+  emit({.kind = EventKind::Reset, .dofs = taken_over_, .detector = FixedName("reset")});
   taken_over_.clear();
 }
 
@@ -238,8 +256,10 @@ Status Supervisor::update(const Signals& signals, double dt) noexcept {
   update_task_submodules(view);
   // (command, last command, failed) => guard => (command; takeover of the bad DOFs)
   guard_commands(view);
-  // (σ', last command) => backups => (command)
+  // (σ', last command) => backups => (command of the backup DOFs)
   update_backups(view);
+  // (command, last command) => guard => (command; a jerk-limited stop for a backup's jump)
+  guard_backup_commands(view);
 
   ++cycle_;
   ++primitive_cycles_;
@@ -259,9 +279,12 @@ Supervisor::Requests Supervisor::evaluate_detectors(const CycleView& view) noexc
     was_fired_[i] = fired;
     if (!rising.empty()) {
       const std::size_t k = rising.front();
-      emit(EventKind::Detection, rising, detectors_[i]->c_name(),
-           detectors_[i]->reason_name(out.reason[k]), out.value[k], out.threshold[k], kNoSubmodule,
-           kNoSubmodule);
+      emit({.kind = EventKind::Detection,
+            .dofs = rising,
+            .detector = FixedName(detectors_[i]->name()),
+            .reason = detectors_[i]->reason_name(out.reason[k]),
+            .value = out.value[k],
+            .threshold = out.threshold[k]});
     }
     if (fired.empty() || !detector_options_[i].takes_over) continue;
     fired_now_ |= fired;
@@ -307,8 +330,10 @@ void Supervisor::update_task_submodules(const CycleView& view) noexcept {
     if (owned.empty()) continue;
     task_dofs_ |= owned;
     if (submodules_[id]->update(context, owned, command) == SubmoduleStatus::Error) {
-      emit(EventKind::SubmoduleError, owned, submodules_[id]->c_name(), "", 0.0, 0.0,
-           static_cast<SubmoduleId>(id), kNoSubmodule);
+      emit({.kind = EventKind::SubmoduleError,
+            .dofs = owned,
+            .detector = FixedName(submodules_[id]->name()),
+            .from = name_of(static_cast<SubmoduleId>(id))});
     }
     failed_ |= submodules_[id]->failed() & owned;
   }
@@ -326,8 +351,13 @@ void Supervisor::guard_commands(const CycleView& view) noexcept {
     command_[k] = last_command_[k];
     cause_[k] = kNoDetector;
     // One event per DOF: the variable that jumped, by how much, and the bound.
-    emit_switch(EventKind::Guard, DofSet{k}, kVelocityOtg, "guard", verdict.reason, verdict.value,
-                verdict.threshold);
+    emit_switch({.kind = EventKind::Guard,
+                 .dofs = DofSet{k},
+                 .detector = FixedName("guard"),
+                 .reason = verdict.reason,
+                 .value = verdict.value,
+                 .threshold = verdict.threshold},
+                kVelocityOtg);
   }
   if (bad.empty()) return;
   taken_over_ |= bad;
@@ -338,24 +368,34 @@ void Supervisor::update_backups(const CycleView& view) noexcept {
   const SubmoduleContext context{view.signals, time_, view.dt, cycle_};
   const std::span<otg::State> command(command_.data(), config_.dofs);
   // (σ', last command) => backup OTGs => (command)
-  DofSet backups{};
   for (SubmoduleId id : {kVelocityOtg, kPositionOtg}) {
     const DofSet owned = owned_by(id);
     if (owned.empty()) continue;
-    backups |= owned;
     if (submodules_[id]->update(context, owned, command) == SubmoduleStatus::Error) {
-      emit(EventKind::SubmoduleError, owned, submodules_[id]->c_name(), "", 0.0, 0.0, id,
-           kNoSubmodule);
+      emit({.kind = EventKind::SubmoduleError,
+            .dofs = owned,
+            .detector = FixedName(submodules_[id]->name()),
+            .from = name_of(id)});
     }
   }
-  // A backup whose command one cycle cannot reach: a jerk-limited stop from the last
-  // command instead.
-  for (std::size_t k : backups) {
+}
+
+// (command, last command) => guard => a backup's command that one cycle cannot reach is
+// replaced by a jerk-limited stop step from the last command (no switch: the backup is the
+// last resort).
+void Supervisor::guard_backup_commands(const CycleView& view) noexcept {
+  for (std::size_t k : owned_by(kVelocityOtg) | owned_by(kPositionOtg)) {
     const GuardVerdict verdict = check_command(k, view.dt);
     if (verdict.reason == nullptr) continue;
     command_[k] = step_toward_velocity(last_command_[k], 0.0, config_.limits[k], view.dt);
-    emit(EventKind::Guard, DofSet{k}, "guard", verdict.reason, verdict.value, verdict.threshold,
-         sigma_[k], sigma_[k]);
+    emit({.kind = EventKind::Guard,
+          .dofs = DofSet{k},
+          .detector = FixedName("guard"),
+          .reason = verdict.reason,
+          .value = verdict.value,
+          .threshold = verdict.threshold,
+          .from = name_of(sigma_[k]),
+          .to = name_of(sigma_[k])});
   }
 }
 
@@ -408,8 +448,11 @@ void Supervisor::escalate(const CycleView& view) noexcept {
 
 void Supervisor::run_task_layer(const CycleView& view) noexcept {
   if (running_ && stop_condition_holds(view)) {
-    emit(EventKind::PrimitiveDone, current_.dofs, current_.name.c_str(), "",
-         time_ - primitive_started_, current_.stop.max_duration, kNoSubmodule, kNoSubmodule);
+    emit({.kind = EventKind::PrimitiveDone,
+          .dofs = current_.dofs,
+          .detector = current_.name,
+          .value = time_ - primitive_started_,
+          .threshold = current_.stop.max_duration});
     running_ = false;
   }
   // A rejected primitive is skipped and the next one tried, still in this cycle.
@@ -425,9 +468,12 @@ void Supervisor::start_primitive(const CycleView& view) noexcept {
   for (std::size_t k : current_.dofs) {
     const SubmoduleId id = current_.tasks[k].submodule;
     if (k >= config_.dofs || id >= submodule_count_) {
-      emit(EventKind::PrimitiveRejected, current_.dofs, current_.name.c_str(),
-           k >= config_.dofs ? "unknown dof" : "unknown submodule", static_cast<double>(k), 0.0,
-           kNoSubmodule, id);
+      emit({.kind = EventKind::PrimitiveRejected,
+            .dofs = current_.dofs,
+            .detector = current_.name,
+            .reason = k >= config_.dofs ? "unknown dof" : "unknown submodule",
+            .value = static_cast<double>(k),
+            .to = name_of(id)});
       return;
     }
   }
@@ -440,8 +486,7 @@ void Supervisor::start_primitive(const CycleView& view) noexcept {
     task_setpoint_[k] = current_.tasks[k].setpoint;
   }
   for (std::size_t k : free) submodules_[task_sigma_[k]]->set_setpoint(k, task_setpoint_[k]);
-  emit(EventKind::PrimitiveStarted, free, current_.name.c_str(), "", 0.0, 0.0, kNoSubmodule,
-       kNoSubmodule);
+  emit({.kind = EventKind::PrimitiveStarted, .dofs = free, .detector = current_.name});
   // One switch per target submodule.
   DofSet left{};
   for (std::size_t k : free) left.set(k, sigma_[k] != task_sigma_[k]);
@@ -449,7 +494,7 @@ void Supervisor::start_primitive(const CycleView& view) noexcept {
     const SubmoduleId to = task_sigma_[left.front()];
     DofSet group{};
     for (std::size_t k : left) group.set(k, task_sigma_[k] == to);
-    emit_switch(EventKind::Switch, group, to, current_.name.c_str(), "", 0.0, 0.0);
+    emit_switch({.kind = EventKind::Switch, .dofs = group, .detector = current_.name}, to);
     switch_dofs(group, to, view.signals);
     left -= group;
   }
@@ -483,7 +528,7 @@ void Supervisor::release(const CycleView& view) noexcept {
     DofSet group{};
     for (std::size_t k : left) group.set(k, task_sigma_[k] == to);
     for (std::size_t k : group) submodules_[to]->set_setpoint(k, task_setpoint_[k]);
-    emit_switch(EventKind::Release, group, to, "release", "", 0.0, 0.0);
+    emit_switch({.kind = EventKind::Release, .dofs = group, .detector = FixedName("release")}, to);
     switch_dofs(group, to, view.signals);
     left -= group;
   }
@@ -500,7 +545,7 @@ void Supervisor::take_over(const CycleView& view, DofSet dofs, SubmoduleId backu
     DofSet group{};
     for (std::size_t k : left) group.set(k, cause_[k] == cause);
     if (cause == kNoDetector) {
-      emit_switch(kind, group, backup, "guard", "", 0.0, 0.0);
+      emit_switch({.kind = kind, .dofs = group, .detector = FixedName("guard")}, backup);
     } else {
       // The value that crossed: of a DOF of the group if the detector fired for one, else
       // of the DOF that brought the whole group along (scope All).
@@ -508,9 +553,13 @@ void Supervisor::take_over(const CycleView& view, DofSet dofs, SubmoduleId backu
       const DofSet fired_in_group = group & out.fired;
       const std::size_t k = !fired_in_group.empty() ? fired_in_group.front() : out.fired.front();
       const bool fired = out.fired.contains(k);
-      emit_switch(kind, group, backup, detectors_[cause]->c_name(),
-                  fired ? detectors_[cause]->reason_name(out.reason[k]) : "",
-                  fired ? out.value[k] : 0.0, fired ? out.threshold[k] : 0.0);
+      emit_switch({.kind = kind,
+                   .dofs = group,
+                   .detector = FixedName(detectors_[cause]->name()),
+                   .reason = fired ? detectors_[cause]->reason_name(out.reason[k]) : "",
+                   .value = fired ? out.value[k] : 0.0,
+                   .threshold = fired ? out.threshold[k] : 0.0},
+                  backup);
     }
     left -= group;
   }
@@ -543,8 +592,12 @@ void Supervisor::apply_takeover_limits(const CycleView& view, DofSet dofs,
   }
   if (!rejected.empty()) {
     const std::size_t k = rejected.front();
-    emit(EventKind::LimitsRejected, rejected, "takeover_limits", "", limits[k].a_max,
-         config_.limits[k].a_max, kNoSubmodule, backup);
+    emit({.kind = EventKind::LimitsRejected,
+          .dofs = rejected,
+          .detector = FixedName("takeover_limits"),
+          .value = limits[k].a_max,
+          .threshold = config_.limits[k].a_max,
+          .to = name_of(backup)});
   }
 }
 
@@ -559,45 +612,51 @@ void Supervisor::set_backup_setpoints(DofSet dofs, SubmoduleId backup) noexcept 
   }
 }
 
+// The DOFs leave their submodules (deactivate, one call per submodule with exactly the DOFs
+// it loses), then `to` activates them from the last command. A DOF already on `to` is not
+// deactivated: it is re-activated (a backup retargeted by a takeover).
 void Supervisor::switch_dofs(DofSet dofs, SubmoduleId to, const Signals& signals) noexcept {
+  std::array<DofSet, kMaxSubmodules> leaving{};
   for (std::size_t k : dofs) {
     const SubmoduleId from = sigma_[k];
     if (from == to) continue;
     if (is_backup(from)) submodules_[from]->restore_limits(DofSet{k});
+    leaving[from].insert(k);
     sigma_[k] = to;
     switched_.insert(k);
+  }
+  for (std::size_t id = 0; id < submodule_count_; ++id) {
+    if (!leaving[id].empty()) submodules_[id]->deactivate(leaving[id]);
   }
   submodules_[to]->activate(dofs, {last_command_.data(), config_.dofs}, signals);
 }
 
 // ---- helpers -------------------------------------------------------------------------------
 
-void Supervisor::emit_switch(EventKind kind, DofSet dofs, SubmoduleId to, const char* source,
-                             const char* reason, double value, double threshold) noexcept {
-  DofSet left = dofs;
+// One event per submodule the DOFs leave (`event.dofs` split by their σ).
+void Supervisor::emit_switch(Event event, SubmoduleId to) noexcept {
+  DofSet left = event.dofs;
+  event.to = name_of(to);
   while (!left.empty()) {
     const SubmoduleId from = sigma_[left.front()];
     DofSet group{};
     for (std::size_t k : left) group.set(k, sigma_[k] == from);
-    emit(kind, group, source, reason, value, threshold, from, to);
+    event.dofs = group;
+    event.from = name_of(from);
+    emit(event);
     left -= group;
   }
 }
 
-void Supervisor::emit(EventKind kind, DofSet dofs, const char* source, const char* reason,
-                      double value, double threshold, SubmoduleId from, SubmoduleId to) noexcept {
-  Event e;
-  e.kind = kind;
-  e.cycle = cycle_;
-  e.time = time_;
-  e.dofs = dofs;
-  e.detector.assign(source);
-  e.reason = reason != nullptr ? reason : "";
-  e.value = value;
-  e.threshold = threshold;
-  if (from < submodule_count_) e.from.assign(submodules_[from]->name());
-  if (to < submodule_count_) e.to.assign(submodules_[to]->name());
-  events_.push(e);
+void Supervisor::emit(Event event) noexcept {
+  event.cycle = cycle_;
+  event.time = time_;
+  if (event.reason == nullptr) event.reason = "";
+  events_.push(event);
+}
+
+FixedName Supervisor::name_of(SubmoduleId id) const noexcept {
+  return id < submodule_count_ ? FixedName(submodules_[id]->name()) : FixedName();
 }
 
 DofSet Supervisor::owned_by(SubmoduleId id) const noexcept {

@@ -62,34 +62,51 @@ double first_velocity_zero(double v, double a, double j, double t_end) noexcept 
   return best;
 }
 
+// The acceleration target within [lo, hi] (the velocity envelope and the acceleration
+// bounds), or, when both bounds are violated at once, halfway between them; never further
+// outside [a_min, a_max] than the current acceleration already is, so that the command
+// keeps to the acceleration bounds the guard checks (reachable.hpp).
+double acceleration_target(const otg::State& s, double a_des, double lo, double hi,
+                           const MotionLimits& limits) noexcept {
+  if (lo > hi) lo = hi = (lo + hi) / 2.0;
+  const double target = std::clamp(a_des, lo, hi);
+  return std::clamp(target, std::min(limits.a_lower(), s.a), std::max(limits.a_max, s.a));
+}
+
 }  // namespace
 
 otg::State step_toward_acceleration(const otg::State& s, double a_des, const MotionLimits& limits,
                                     double dt) noexcept {
   const double j = limits.j_max;
-  double hi = std::min(limits.a_max, envelope_upper(s.v, s.a, limits.v_max, j, dt));
-  double lo = std::max(-limits.a_max, envelope_lower(s.v, s.a, -limits.v_max, j, dt));
-  if (lo > hi) lo = hi = (lo + hi) / 2.0;  // both bounds violated at once: split the difference
+  const double hi = std::min(limits.a_max, envelope_upper(s.v, s.a, limits.v_max, j, dt));
+  const double lo = std::max(limits.a_lower(), envelope_lower(s.v, s.a, limits.v_lower(), j, dt));
   if (!std::isfinite(a_des)) a_des = 0.0;
-  return step_with_target(s, std::clamp(a_des, lo, hi), j, dt);
+  return step_with_target(s, acceleration_target(s, a_des, lo, hi, limits), j, dt);
 }
 
 otg::State step_toward_velocity(const otg::State& s, double v_des, const MotionLimits& limits,
                                 double dt) noexcept {
   const double j = limits.j_max;
   if (!std::isfinite(v_des)) v_des = 0.0;
-  v_des = std::clamp(v_des, -limits.v_max, limits.v_max);
+  v_des = std::clamp(v_des, limits.v_lower(), limits.v_max);
   // Linear near the target so that it settles; the envelope below makes the approach as
   // fast as the jerk allows far from it.
   const double tau = 10.0 * dt;
-  const double a_des = std::clamp((v_des - s.v) / tau, -limits.a_max, limits.a_max);
+  const double a_des = std::clamp((v_des - s.v) / tau, limits.a_lower(), limits.a_max);
   const bool rising = v_des >= s.v;
   const double v_hi = rising ? v_des : limits.v_max;
-  const double v_lo = rising ? -limits.v_max : v_des;
-  double hi = std::min(limits.a_max, envelope_upper(s.v, s.a, v_hi, j, dt));
-  double lo = std::max(-limits.a_max, envelope_lower(s.v, s.a, v_lo, j, dt));
-  if (lo > hi) lo = hi = (lo + hi) / 2.0;
-  return step_with_target(s, std::clamp(a_des, lo, hi), j, dt);
+  const double v_lo = rising ? limits.v_lower() : v_des;
+  const double hi = std::min(limits.a_max, envelope_upper(s.v, s.a, v_hi, j, dt));
+  const double lo = std::max(limits.a_lower(), envelope_lower(s.v, s.a, v_lo, j, dt));
+  return step_with_target(s, acceleration_target(s, a_des, lo, hi, limits), j, dt);
+}
+
+double stopping_distance(double v, double a, const MotionLimits& limits) noexcept {
+  // Moving forward (v > 0, or at rest with a > 0) the stop decelerates with a_min; moving
+  // back (v < 0, or at rest with a < 0) with a_max.
+  const bool back = v < 0.0 || (v == 0.0 && a < 0.0);
+  return back ? -stopping_distance(-v, -a, limits.a_max, limits.j_max)
+              : stopping_distance(v, a, -limits.a_lower(), limits.j_max);
 }
 
 double stopping_distance(double v, double a, double a_max, double j_max) noexcept {

@@ -10,8 +10,9 @@
 #include <numbers>
 #include <sstream>
 #include <string_view>
+#include <type_traits>
+#include <variant>
 
-#include "steady/control/detectors/frequency.hpp"
 #include "steady/control/limits.hpp"
 #include "steady/sim/cartesian.hpp"
 
@@ -535,6 +536,150 @@ void parse_tasks(const Reader& r, const YAML::Node& n, Scenario& s) {
   }
 }
 
+// The scenario's defaults where they differ from the control layer's (docs/sim.md).
+control::FrequencyDetector::Config frequency_defaults() {
+  control::FrequencyDetector::Config c;
+  c.window = 160;
+  c.cutoff = 20.0;
+  return c;
+}
+
+// Writes the six Cartesian values into a control-layer array (its other entries unchanged).
+void into(const DofValues& values, std::array<double, control::kMaxDofs>& out) {
+  std::copy(values.begin(), values.end(), out.begin());
+}
+
+control::DofSet to_set(const DofFlags& flags) {
+  control::DofSet set{};
+  for (std::size_t k = 0; k < kCartesianDofs; ++k) set.set(k, flags[k]);
+  return set;
+}
+
+// Parses the fields of one detector type into its Config. Types and shapes are checked here
+// (a number, a list of six, a known signal); the values only by the detector's configure.
+DetectorConfig parse_detector_config(const Reader& r, const YAML::Node& m, const std::string& f,
+                                     const std::string& t) {
+  const std::initializer_list<const char*> common = {"name",       "type",   "dofs",
+                                                     "persistent", "backup", "takes_over"};
+  auto keys = [&](std::initializer_list<const char*> extra) {
+    std::vector<const char*> all(common);
+    all.insert(all.end(), extra.begin(), extra.end());
+    for (const auto& kv : m) {
+      const std::string key = kv.first.as<std::string>("");
+      if (std::none_of(all.begin(), all.end(), [&key](const char* a) { return key == a; })) {
+        std::string expected;
+        for (const char* a : all) expected += (expected.empty() ? "" : ", ") + std::string(a);
+        r.fail(kv.first, Reader::sub(f, key),
+               "unknown field for a " + t + " detector (expected one of: " + expected + ")");
+      }
+    }
+  };
+  auto source = [&](control::Source& out) {
+    if (m["source"]) out = parse_source(r, m["source"], Reader::sub(f, "source"));
+  };
+  auto values = [&](const char* key, std::array<double, control::kMaxDofs>& out) {
+    into(r.dof_values(r.required(m, f, key), Reader::sub(f, key), 0.0), out);
+  };
+  auto channel = [&] {
+    return parse_channel(r, r.required(m, f, "channel"), Reader::sub(f, "channel"));
+  };
+  if (t == "amplitude") {
+    keys({"source", "max"});
+    control::AmplitudeDetector::Config c;
+    source(c.source);
+    values("max", c.max);
+    return c;
+  }
+  if (t == "frequency") {
+    keys({"source", "window", "cutoff", "threshold"});
+    control::FrequencyDetector::Config c = frequency_defaults();
+    source(c.source);
+    if (m["window"]) c.window = r.count(m["window"], Reader::sub(f, "window"));
+    c.cutoff = r.number_or(m, f, "cutoff", c.cutoff);
+    values("threshold", c.threshold);
+    return c;
+  }
+  if (t == "switching_rate") {
+    keys({"source", "window", "max_rate", "dead_band"});
+    control::SwitchingRateDetector::Config c;
+    if (m["source"]) c.source = parse_source(r, m["source"], Reader::sub(f, "source"));
+    c.window = r.number_or(m, f, "window", c.window);
+    values("max_rate", c.max_rate);
+    into(r.dof_values_or(m, f, "dead_band", 0.0), c.dead_band);
+    return c;
+  }
+  if (t == "sensor_range") {
+    keys({"channel", "min", "max"});
+    control::SensorRangeDetector::Config c;
+    c.channel = channel();
+    values("min", c.lo);
+    values("max", c.hi);
+    return c;
+  }
+  if (t == "workspace") {
+    keys({"source", "min", "max", "margin", "predictive"});
+    control::WorkspaceDetector::Config c;
+    source(c.source);
+    values("min", c.lo);
+    values("max", c.hi);
+    c.margin = r.number_or(m, f, "margin", c.margin);
+    c.predictive = r.boolean_or(m, f, "predictive", c.predictive);
+    return c;
+  }
+  if (t == "saturation") {
+    keys({"fraction", "cycles"});
+    // Channel::Effort carries the joint torques: "DOF" j is joint j, its bound the arm's.
+    control::SaturationDetector::Config c;
+    const ArmDescription arm = rx60_controller_description();
+    for (std::size_t j = 0; j < kJoints; ++j) {
+      c.effort_max[j] = arm.limits.tau_max[static_cast<Eigen::Index>(j)];
+    }
+    c.fraction = r.number_or(m, f, "fraction", c.fraction);
+    if (m["cycles"]) c.cycles = r.count(m["cycles"], Reader::sub(f, "cycles"));
+    return c;
+  }
+  if (t == "malfunction") {
+    keys({"channel", "stale_after", "stuck_after", "max_jump"});
+    control::MalfunctionDetector::Config c;
+    c.channel = channel();
+    c.stale_after = r.number_or(m, f, "stale_after", c.stale_after);
+    c.stuck_after = r.number_or(m, f, "stuck_after", c.stuck_after);
+    into(r.dof_values_or(m, f, "max_jump", std::numeric_limits<double>::infinity()), c.max_jump);
+    return c;
+  }
+  r.fail(m["type"], Reader::sub(f, "type"),
+         "unknown detector type '" + t +
+             "' (expected amplitude, frequency, switching_rate, sensor_range, workspace, "
+             "saturation, malfunction)");
+}
+
+// The detector's own configure is the validator: its std::invalid_argument ("<name>: <what>
+// of DOF k is <value>") becomes the scenario error, at the field it names when the file has
+// that field (the Config's lo and hi are the file's min and max).
+void validate_detector(const Reader& r, const YAML::Node& m, const std::string& f,
+                       const DetectorSpec& d, const Scenario& s) {
+  std::array<control::MotionLimits, kCartesianDofs> limits{};
+  for (std::size_t k = 0; k < kCartesianDofs; ++k) {
+    limits[k] = {s.max_velocity[k], s.max_acceleration[k], s.max_jerk[k]};
+  }
+  const std::unique_ptr<control::Detector> detector = make_detector(d);
+  try {
+    detector->configure({kCartesianDofs, s.cycle_time, limits});
+  } catch (const std::invalid_argument& e) {
+    // Setup-time translation into the scenario's error (file, line, field); nothing is lost.
+    const std::string what = e.what();
+    const std::string prefix = d.name + ": ";
+    std::string key = what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
+    key = key.substr(0, key.find(' '));
+    if (key == "lo") key = "min";
+    if (key == "hi") key = "max";
+    const bool named = !key.empty() && m[key];
+    r.fail(named ? m[key] : m, named ? Reader::sub(f, key) : f,
+           what + (what.find("of DOF ") != std::string::npos ? " (DOFs 0-5: x, y, z, rx, ry, rz)"
+                                                             : ""));
+  }
+}
+
 void parse_detectors(const Reader& r, const YAML::Node& n, Scenario& s) {
   if (!n.IsSequence()) r.fail(n, "detectors", "expected a list of detectors");
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -552,104 +697,11 @@ void parse_detectors(const Reader& r, const YAML::Node& n, Scenario& s) {
     }
     d.dofs.fill(true);
     if (m["dofs"]) d.dofs = r.dof_list(m["dofs"], Reader::sub(f, "dofs"));
-    const std::initializer_list<const char*> common = {"name",       "type",   "dofs",
-                                                       "persistent", "backup", "takes_over"};
-    auto keys = [&](std::initializer_list<const char*> extra) {
-      std::vector<const char*> all(common);
-      all.insert(all.end(), extra.begin(), extra.end());
-      for (const auto& kv : m) {
-        const std::string key = kv.first.as<std::string>("");
-        if (std::none_of(all.begin(), all.end(), [&key](const char* a) { return key == a; })) {
-          std::string expected;
-          for (const char* a : all) expected += (expected.empty() ? "" : ", ") + std::string(a);
-          r.fail(kv.first, Reader::sub(f, key),
-                 "unknown field for a " + t + " detector (expected one of: " + expected + ")");
-        }
-      }
-    };
-    auto source = [&]() {
-      if (m["source"]) {
-        d.source = parse_source(r, m["source"], Reader::sub(f, "source"));
-        d.has_source = true;
-      }
-    };
-    auto positive_dofs = [&](const char* key, DofValues& out) {
-      const YAML::Node v = r.required(m, f, key);
-      out = r.dof_values(v, Reader::sub(f, key), 0.0);
-      for (std::size_t k = 0; k < kCartesianDofs; ++k) {
-        if (d.dofs[k] && !(out[k] > 0.0)) {
-          r.fail(v, Reader::sub(f, key),
-                 "DOF " + std::string(kCartesianDofNames[k]) + " must be positive");
-        }
-      }
-    };
-    if (t == "amplitude") {
-      d.type = DetectorType::Amplitude;
-      keys({"source", "max"});
-      source();
-      positive_dofs("max", d.max);
-    } else if (t == "frequency") {
-      d.type = DetectorType::Frequency;
-      keys({"source", "window", "cutoff", "threshold"});
-      source();
-      if (m["window"]) d.window_samples = r.count(m["window"], Reader::sub(f, "window"));
-      if (d.window_samples < 4 || d.window_samples > control::kMaxFrequencyWindow) {
-        r.fail(m["window"], Reader::sub(f, "window"),
-               "must be 4 to " + std::to_string(control::kMaxFrequencyWindow) + " samples");
-      }
-      d.cutoff = r.positive_or(m, f, "cutoff", d.cutoff);
-      const double lowest = control::FrequencyDetector::min_cutoff(d.window_samples, s.cycle_time);
-      if (d.cutoff >= 0.5 / s.cycle_time || d.cutoff < lowest) {
-        r.fail(m["cutoff"] ? m["cutoff"] : m, Reader::sub(f, "cutoff"),
-               "must be at least 3 bins (" + std::to_string(lowest) +
-                   " Hz for this window) and below the Nyquist frequency (" +
-                   std::to_string(0.5 / s.cycle_time) + " Hz)");
-      }
-      positive_dofs("threshold", d.threshold);
-    } else if (t == "switching_rate") {
-      d.type = DetectorType::SwitchingRate;
-      keys({"source", "window", "max_rate", "dead_band"});
-      source();
-      d.window = r.positive_or(m, f, "window", d.window);
-      positive_dofs("max_rate", d.max_rate);
-      d.dead_band = r.dof_values_or(m, f, "dead_band", 0.0);
-    } else if (t == "sensor_range") {
-      d.type = DetectorType::SensorRange;
-      keys({"channel", "min", "max"});
-      d.channel = parse_channel(r, r.required(m, f, "channel"), Reader::sub(f, "channel"));
-      d.lo = r.dof_values(r.required(m, f, "min"), Reader::sub(f, "min"), 0.0);
-      d.hi = r.dof_values(r.required(m, f, "max"), Reader::sub(f, "max"), 0.0);
-    } else if (t == "workspace") {
-      d.type = DetectorType::Workspace;
-      keys({"source", "min", "max", "margin", "predictive"});
-      d.source = control::Source::CommandedPosition;
-      source();
-      d.lo = r.dof_values(r.required(m, f, "min"), Reader::sub(f, "min"), 0.0);
-      d.hi = r.dof_values(r.required(m, f, "max"), Reader::sub(f, "max"), 0.0);
-      d.margin = r.non_negative_or(m, f, "margin", 0.0);
-      d.predictive = r.boolean_or(m, f, "predictive", true);
-    } else if (t == "saturation") {
-      d.type = DetectorType::Saturation;
-      keys({"fraction", "cycles"});
-      d.fraction = r.positive_or(m, f, "fraction", d.fraction);
-      if (d.fraction > 1.0) r.fail(m["fraction"], Reader::sub(f, "fraction"), "must be <= 1");
-      if (m["cycles"]) d.cycles = r.count(m["cycles"], Reader::sub(f, "cycles"));
-    } else if (t == "malfunction") {
-      d.type = DetectorType::Malfunction;
-      keys({"channel", "stale_after", "stuck_after", "max_jump"});
-      d.channel = parse_channel(r, r.required(m, f, "channel"), Reader::sub(f, "channel"));
-      d.stale_after = r.positive_or(m, f, "stale_after", d.stale_after);
-      d.stuck_after = r.positive_or(m, f, "stuck_after", d.stuck_after);
-      d.max_jump = r.dof_values_or(m, f, "max_jump", std::numeric_limits<double>::infinity());
-    } else {
-      r.fail(type, Reader::sub(f, "type"),
-             "unknown detector type '" + t +
-                 "' (expected amplitude, frequency, switching_rate, sensor_range, workspace, "
-                 "saturation, malfunction)");
-    }
+    d.config = parse_detector_config(r, m, f, t);
     if (m["persistent"]) d.persistent = r.count(m["persistent"], Reader::sub(f, "persistent"));
     if (m["backup"]) d.backup = parse_backup(r, m["backup"], Reader::sub(f, "backup"));
     d.takes_over = r.boolean_or(m, f, "takes_over", true);
+    validate_detector(r, m, f, d, s);
     s.detectors.push_back(d);
   }
 }
@@ -780,6 +832,32 @@ void parse_faults(const Reader& r, const YAML::Node& n, Scenario& s) {
 }
 
 }  // namespace
+
+std::unique_ptr<control::Detector> make_detector(const DetectorSpec& spec) {
+  std::unique_ptr<control::Detector> detector = std::visit(
+      [&spec](const auto& config) -> std::unique_ptr<control::Detector> {
+        using C = std::decay_t<decltype(config)>;
+        if constexpr (std::is_same_v<C, control::AmplitudeDetector::Config>) {
+          return std::make_unique<control::AmplitudeDetector>(config, spec.name);
+        } else if constexpr (std::is_same_v<C, control::FrequencyDetector::Config>) {
+          return std::make_unique<control::FrequencyDetector>(config, spec.name);
+        } else if constexpr (std::is_same_v<C, control::SwitchingRateDetector::Config>) {
+          return std::make_unique<control::SwitchingRateDetector>(config, spec.name);
+        } else if constexpr (std::is_same_v<C, control::SensorRangeDetector::Config>) {
+          return std::make_unique<control::SensorRangeDetector>(config, spec.name);
+        } else if constexpr (std::is_same_v<C, control::WorkspaceDetector::Config>) {
+          return std::make_unique<control::WorkspaceDetector>(config, spec.name);
+        } else if constexpr (std::is_same_v<C, control::SaturationDetector::Config>) {
+          return std::make_unique<control::SaturationDetector>(config, spec.name);
+        } else {
+          static_assert(std::is_same_v<C, control::MalfunctionDetector::Config>);
+          return std::make_unique<control::MalfunctionDetector>(config, spec.name);
+        }
+      },
+      spec.config);
+  detector->watch(to_set(spec.dofs));
+  return detector;
+}
 
 ScenarioError::ScenarioError(const std::string& file, int line, const std::string& field,
                              const std::string& what)

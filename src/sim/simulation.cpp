@@ -30,12 +30,6 @@ std::vector<std::string> dof_names(control::DofSet dofs) {
   return out;
 }
 
-control::DofSet to_set(const DofFlags& flags) {
-  control::DofSet s;
-  for (std::size_t k = 0; k < kCartesianDofs; ++k) s.set(k, flags[k]);
-  return s;
-}
-
 template <class T>
 std::array<double, control::kMaxDofs> to_control(const std::array<T, kCartesianDofs>& v) {
   std::array<double, control::kMaxDofs> out{};
@@ -284,78 +278,9 @@ void Simulation::Impl::build_submodules() {
 }
 
 void Simulation::Impl::build_detectors() {
-  const JointVector& tau_max = dynamics.description().limits.tau_max;
   for (const DetectorSpec& d : scenario.detectors) {
-    std::unique_ptr<control::Detector> det;
-    switch (d.type) {
-      case DetectorType::Amplitude: {
-        control::AmplitudeDetector::Config c;
-        if (d.has_source) c.source = d.source;
-        c.max = to_control(d.max);
-        det = std::make_unique<control::AmplitudeDetector>(c, d.name);
-        break;
-      }
-      case DetectorType::Frequency: {
-        control::FrequencyDetector::Config c;
-        if (d.has_source) c.source = d.source;
-        c.window = d.window_samples;
-        c.cutoff = d.cutoff;
-        c.threshold = to_control(d.threshold);
-        det = std::make_unique<control::FrequencyDetector>(c, d.name);
-        break;
-      }
-      case DetectorType::SwitchingRate: {
-        control::SwitchingRateDetector::Config c;
-        if (d.has_source) c.source = d.source;
-        c.window = d.window;
-        c.max_rate = to_control(d.max_rate);
-        c.dead_band = to_control(d.dead_band);
-        det = std::make_unique<control::SwitchingRateDetector>(c, d.name);
-        break;
-      }
-      case DetectorType::SensorRange: {
-        control::SensorRangeDetector::Config c;
-        c.channel = d.channel;
-        c.lo = to_control(d.lo);
-        c.hi = to_control(d.hi);
-        det = std::make_unique<control::SensorRangeDetector>(c, d.name);
-        break;
-      }
-      case DetectorType::Workspace: {
-        control::WorkspaceDetector::Config c;
-        c.source = d.source;
-        c.lo = to_control(d.lo);
-        c.hi = to_control(d.hi);
-        c.margin = d.margin;
-        c.predictive = d.predictive;
-        det = std::make_unique<control::WorkspaceDetector>(c, d.name);
-        break;
-      }
-      case DetectorType::Saturation: {
-        // Channel::Effort carries the joint torques: "DOF" j is joint j here.
-        control::SaturationDetector::Config c;
-        for (std::size_t j = 0; j < kJoints; ++j) {
-          c.effort_max[j] = tau_max[static_cast<Eigen::Index>(j)];
-        }
-        c.fraction = d.fraction;
-        c.cycles = d.cycles;
-        det = std::make_unique<control::SaturationDetector>(c, d.name);
-        break;
-      }
-      case DetectorType::Malfunction: {
-        control::MalfunctionDetector::Config c;
-        c.channel = d.channel;
-        c.stale_after = d.stale_after;
-        c.stuck_after = d.stuck_after;
-        c.max_jump = to_control(d.max_jump);
-        for (std::size_t k = kCartesianDofs; k < control::kMaxDofs; ++k) {
-          c.max_jump[k] = std::numeric_limits<double>::infinity();
-        }
-        det = std::make_unique<control::MalfunctionDetector>(c, d.name);
-        break;
-      }
-    }
-    det->watch(to_set(d.dofs));
+    // The control layer's Config as parsed (validated at load by the detector's configure).
+    std::unique_ptr<control::Detector> det = make_detector(d);
     control::Detector* top = det.get();
     detectors.push_back(std::move(det));
     if (d.persistent > 0) {

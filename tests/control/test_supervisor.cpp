@@ -2,11 +2,14 @@
 // (scope, latch, escalation, takeover limits), the guard, events.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "harness.hpp"
 #include "steady/control/controllers/force_control.hpp"
@@ -66,6 +69,44 @@ class Manual final : public Detector {
  private:
   void on_evaluate(const CycleView&, DetectorOutput& out) noexcept override {
     for (std::size_t k : on& dofs()) out.fire(k, 2.0, 1.0);
+  }
+};
+
+// A submodule that records its lifecycle calls (cycle, kind, DOFs) and checks, from its own
+// bookkeeping, that it is only deactivated for DOFs it owns and only updated for those.
+class Recorder final : public Submodule {
+ public:
+  explicit Recorder(std::string_view name) : Submodule(name) {}
+  struct Call {
+    char kind;  // 'a' activate, 'd' deactivate
+    std::uint64_t cycle;
+    DofSet dofs;
+  };
+  std::vector<Call> calls;
+  std::vector<std::string> errors;
+  DofSet owned{};
+  std::uint64_t cycle{0};  // set by the test before each update
+  bool jump{false};
+
+ private:
+  void on_activate(DofSet dofs, std::span<const otg::State>, const Signals&) noexcept override {
+    calls.push_back({'a', cycle, dofs});
+    owned |= dofs;
+  }
+  void on_deactivate(DofSet dofs) noexcept override {
+    calls.push_back({'d', cycle, dofs});
+    if ((dofs & owned) != dofs) errors.push_back("deactivated for DOFs it does not own");
+    if (dofs.empty()) errors.push_back("deactivated for no DOF");
+    owned -= dofs;
+  }
+  SubmoduleStatus on_update(const SubmoduleContext& c, DofSet dofs,
+                            std::span<otg::State> command) noexcept override {
+    if (dofs != owned) errors.push_back("updated for DOFs other than those it owns");
+    for (std::size_t k : dofs) {
+      command[k] = step_toward_velocity(command[k], setpoint(k).velocity, limits(k), c.dt);
+      if (jump) command[k].p += 0.01;
+    }
+    return SubmoduleStatus::Working;
   }
 };
 
@@ -469,6 +510,99 @@ TEST(Supervisor, GuardCatchesNonFiniteAndJumpingCommands) {
     EXPECT_TRUE(sys.loop->at_rest(DofSet{0}));
     EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
   }
+}
+
+// ros2_control's lifecycle: a submodule hears of the DOFs that leave it. deactivate comes
+// with exactly the DOFs that leave, in the cycle they leave, before the new owner's
+// activate: on a primitive's switch, on a detector's takeover, on a guard takeover and on a
+// re-activation of the supervisor; never for DOFs it does not own.
+TEST(Supervisor, DeactivateTellsASubmoduleWhichDofsLeaveIt) {
+  auto supervisor = std::make_unique<Supervisor>();
+  Recorder a("a");
+  Recorder b("b");
+  Manual manual;
+  const SubmoduleId a_id = supervisor->add_submodule(a);
+  const SubmoduleId b_id = supervisor->add_submodule(b);
+  supervisor->add_detector(manual);
+  supervisor->configure(base_config(4));
+  PlantConfig pc;
+  pc.dofs = 4;
+  Plant plant(pc);
+  Loop loop(*supervisor, plant);
+  std::array<otg::State, kMaxDofs> start{};
+  ASSERT_TRUE(loop.start({start.data(), 4}));
+  const auto cycle = [&] {
+    a.cycle = b.cycle = supervisor->cycle();
+    return loop.cycle();
+  };
+  const auto last = [](const Recorder& r) { return r.calls.back(); };
+
+  // A primitive gives DOFs 0, 1, 3 to a and 2 to b: activations, no deactivation.
+  Primitive p1;
+  for (std::size_t k : {0u, 1u, 3u}) p1.assign(k, a_id, {0.0, 0.2, 0.0});
+  p1.assign(2, b_id, {0.0, 0.2, 0.0});
+  p1.stop.max_duration = 0.05;
+  ASSERT_TRUE(supervisor->push_primitive(p1));
+  cycle();
+  ASSERT_EQ(a.calls.size(), 1u);
+  EXPECT_EQ(a.calls[0].kind, 'a');
+  EXPECT_EQ(a.calls[0].dofs, (DofSet{0, 1, 3}));
+  ASSERT_EQ(b.calls.size(), 1u);
+  EXPECT_EQ(b.calls[0].dofs, (DofSet{2}));
+  for (int i = 0; i < 20; ++i) cycle();
+
+  // The next primitive moves DOF 1 from a to b: a loses {1} before b gains it.
+  Primitive p2 = p1;
+  p2.assign(1, b_id, {0.0, 0.2, 0.0});
+  p2.stop.max_duration = std::numeric_limits<double>::infinity();
+  ASSERT_TRUE(supervisor->push_primitive(p2));
+  for (int i = 0; i < 100 && supervisor->sigma(1) != b_id; ++i) cycle();
+  ASSERT_EQ(supervisor->sigma(1), b_id);
+  const std::uint64_t switched = supervisor->cycle() - 1;
+  ASSERT_EQ(a.calls.size(), 2u);
+  EXPECT_EQ(last(a).kind, 'd');
+  EXPECT_EQ(last(a).dofs, (DofSet{1}));
+  EXPECT_EQ(last(a).cycle, switched);
+  EXPECT_EQ(last(b).kind, 'a');
+  EXPECT_EQ(last(b).dofs, (DofSet{1}));
+  EXPECT_EQ(last(b).cycle, switched);
+  for (int i = 0; i < 20; ++i) cycle();
+
+  // A detection on DOFs 0 (a) and 2 (b): each loses its own DOF in the takeover cycle.
+  manual.on = DofSet{0, 2};
+  EXPECT_EQ(cycle(), Status::TookOver);
+  const std::uint64_t took = supervisor->cycle() - 1;
+  EXPECT_EQ(last(a).kind, 'd');
+  EXPECT_EQ(last(a).dofs, (DofSet{0}));
+  EXPECT_EQ(last(a).cycle, took);
+  EXPECT_EQ(last(b).kind, 'd');
+  EXPECT_EQ(last(b).dofs, (DofSet{2}));
+  EXPECT_EQ(last(b).cycle, took);
+  manual.on = {};
+  cycle();
+
+  // b's command jumps 1 cm in p: the guard takes DOF 1, b hears of it in that cycle.
+  b.jump = true;
+  EXPECT_EQ(cycle(), Status::TookOver);
+  EXPECT_EQ(supervisor->sigma(1), kVelocityOtg);
+  EXPECT_EQ(last(b).kind, 'd');
+  EXPECT_EQ(last(b).dofs, (DofSet{1}));
+  EXPECT_EQ(last(b).cycle, supervisor->cycle() - 1);
+  EXPECT_TRUE(b.owned.empty());
+  const std::size_t b_calls = b.calls.size();
+
+  // Re-activation: DOF 3, still on a, returns to the velocity OTG; b owns nothing.
+  a.cycle = b.cycle = supervisor->cycle();
+  ASSERT_TRUE(loop.start({start.data(), 4}));
+  EXPECT_EQ(last(a).kind, 'd');
+  EXPECT_EQ(last(a).dofs, (DofSet{3}));
+  EXPECT_TRUE(a.owned.empty());
+  EXPECT_EQ(b.calls.size(), b_calls);
+  for (int i = 0; i < 10; ++i) cycle();
+  EXPECT_EQ(a.calls.size(), 4u);  // activate, 3 deactivations (switch, takeover, activate)
+
+  EXPECT_TRUE(a.errors.empty()) << a.errors.front();
+  EXPECT_TRUE(b.errors.empty()) << b.errors.front();
 }
 
 TEST(Supervisor, DetectionEventsOnRisingEdgeOnly) {

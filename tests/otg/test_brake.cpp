@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -281,23 +282,29 @@ TEST(Brake, ANearEdgeMissedByRoundingIsNotCrossedToTheFarEdge) {
 }
 
 TEST(Brake, TheStartOfThatCaseIsPlanned) {
-  // The whole problem of the test above, through the generator: it has a trajectory.
+  // The whole problem of the test above, through the generator: it has a trajectory, and the
+  // checker integrates it itself: the jerk bound, the limits from the first segment end
+  // inside them on (the brake enters them), the target state reached, the duration the
+  // DOF's own minimum (synchronization none), and Trajectory::at_time continuous at every
+  // segment boundary.
+  DofProblem d;
+  d.current = {-0.07933000345325666, -2.584751849161129, 312952.6211440671};
+  d.target = {0.7901536175593612, -0.08974874180929814, 418.77307165851187};
+  d.limits = {0.1118559032761447, -0.3044317662021934, 12198.277162796561, -1114.5795752682868,
+              844234.2496121406};
   Generator<1> g;
   InputParameters<1> in;
-  in.current_position = {-0.07933000345325666};
-  in.current_velocity = {-2.584751849161129};
-  in.current_acceleration = {312952.6211440671};
-  in.target_position = {0.7901536175593612};
-  in.target_velocity = {-0.08974874180929814};
-  in.target_acceleration = {418.77307165851187};
-  in.max_velocity = {0.1118559032761447};
-  in.min_velocity = std::array<double, 1>{-0.3044317662021934};
-  in.max_acceleration = {12198.277162796561};
-  in.min_acceleration = std::array<double, 1>{-1114.5795752682868};
-  in.max_jerk = {844234.2496121406};
+  in.min_velocity = std::array<double, 1>{};
+  in.min_acceleration = std::array<double, 1>{};
+  set_dof(in, 0, d);
   in.synchronization = Synchronization::None;
   Trajectory<1> t;
-  EXPECT_FALSE(is_error(g.calculate(in, t))) << g.error().message;
+  ASSERT_FALSE(is_error(g.calculate(in, t))) << g.error().message;
+  const Report report =
+      check_trajectory(std::span<const DofProblem>(&d, 1), Synchronization::None, t);
+  EXPECT_TRUE(report.ok()) << report.str();
+  // The acceleration starts 2.6e4 times above its bound: the brake is not empty.
+  EXPECT_GT(t.profile(0).brake_size(), 0u);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iomanip>
 #include <span>
 #include <vector>
 
@@ -129,8 +130,10 @@ inline ::testing::AssertionResult near_rel(double got, double want, double tol) 
   if (std::abs(got - want) <= tol * std::max(1.0, std::abs(want))) {
     return ::testing::AssertionSuccess();
   }
+  // 17 significant digits: a failure by rounding must show where the two values differ.
   return ::testing::AssertionFailure()
-         << "got " << got << ", want " << want << " (difference " << got - want << ")";
+         << std::setprecision(17) << "got " << got << ", want " << want << " (difference "
+         << got - want << ", tolerance " << tol * std::max(1.0, std::abs(want)) << ")";
 }
 
 /// The state of DOF k of a plan at time t against (p, v, a).
@@ -140,8 +143,9 @@ inline ::testing::AssertionResult state_is(const Plan& plan, std::size_t k, doub
   if (near_rel(s.p, p, tol) && near_rel(s.v, v, tol) && near_rel(s.a, a, tol)) {
     return ::testing::AssertionSuccess();
   }
-  return ::testing::AssertionFailure() << "at t = " << t << ": (" << s.p << ", " << s.v << ", "
-                                       << s.a << "), want (" << p << ", " << v << ", " << a << ")";
+  return ::testing::AssertionFailure()
+         << std::setprecision(17) << "at t = " << t << ": (" << s.p << ", " << s.v << ", " << s.a
+         << "), want (" << p << ", " << v << ", " << a << ")";
 }
 
 }  // namespace steady::otg::testing

@@ -91,6 +91,35 @@ def test_python_submodule_drives_and_a_detector_takes_over_in_the_same_cycle():
     run_until(sup, signals, lambda s: abs(sup.command[0, 1]) < 1e-12 and sup.command[0, 2] == 0)
 
 
+class Lifecycle(Ramp):
+    """A Ramp that records which DOFs it gains and loses."""
+
+    def __init__(self):
+        super().__init__()
+        self.calls = []
+
+    def on_activate(self, dofs, commanded, signals):
+        self.calls.append(("activate", dofs.tolist()))
+
+    def on_deactivate(self, dofs):
+        self.calls.append(("deactivate", dofs.tolist()))
+
+
+def test_on_deactivate_hears_of_the_dofs_a_takeover_takes():
+    sup, cfg = make_supervisor(dofs=2)
+    sub = Lifecycle()
+    rid = sup.add_submodule(sub)
+    sup.add_detector(FireAt(30))  # fires for DOF 1
+    sup.configure(cfg)
+    signals = Signals(dofs=2)
+    sup.activate(np.zeros((2, 3)), signals)
+    sup.push_primitive(Primitive().assign(0, rid).assign(1, rid))
+    run_until(sup, signals, lambda s: s == Status.TookOver)
+    assert sub.calls == [("activate", [0, 1]), ("deactivate", [1])]
+    sup.activate(np.zeros((2, 3)), signals)  # DOF 0 returns to the velocity OTG
+    assert sub.calls[-1] == ("deactivate", [0])
+
+
 class FireAt(Detector):
     """A Python detector that fires for DOF 1 from a given cycle on."""
 

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <stdexcept>
 #include <string>
 #include <utility>
+#include <variant>
 
 #include "sim_paths.hpp"
 #include "steady/control/detectors/frequency.hpp"
@@ -122,7 +125,10 @@ TEST(Scenario, BadFilesNameLineAndField) {
       {"frequency cutoff below three bins",
        replace(base(), "{name: amp, type: amplitude, max: 3}",
                "{name: f, type: frequency, window: 64, cutoff: 40, threshold: 1}"),
-       20, "detectors[0].cutoff", "at least 3 bins"},
+       20, "detectors[0].cutoff", "f: cutoff [Hz] (from 3 bins"},
+      {"amplitude bound not positive on a watched DOF",
+       replace(base(), "max: 3}", "max: {x: 3, y: 3, z: 3, rx: 3, ry: 3, rz: 0}}"), 20,
+       "detectors[0].max", "amp: max of DOF 5 is 0"},
       {"position backup without a safe pose",
        replace(base(), "strategy: velocity", "strategy: position"), 22, "backup",
        "needs a safe_pose"},
@@ -173,14 +179,49 @@ TEST(Scenario, LimitsOutsideTheGeneratorRange) {
 }
 
 // A frequency detector with the default window and cutoff is accepted (the cutoff is at
-// least 3 bins of the window, FrequencyDetector::min_cutoff).
+// least 3 bins of the window, FrequencyDetector::min_cutoff); the parsed Config is the
+// control layer's own, with the scenario's defaults (160 samples, 20 Hz).
 TEST(Scenario, FrequencyDefaultsAreAccepted) {
   const Scenario s = parse_scenario(replace(base(), "{name: amp, type: amplitude, max: 3}",
                                             "{name: f, type: frequency, threshold: 1}"),
                                     "t.yaml", ".");
   ASSERT_EQ(s.detectors.size(), 1u);
-  EXPECT_GE(s.detectors[0].cutoff,
-            control::FrequencyDetector::min_cutoff(s.detectors[0].window_samples, s.cycle_time));
+  const auto* c = std::get_if<control::FrequencyDetector::Config>(&s.detectors[0].config);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->window, 160u);
+  EXPECT_EQ(c->cutoff, 20.0);
+  EXPECT_GE(c->cutoff, control::FrequencyDetector::min_cutoff(c->window, s.cycle_time));
+  EXPECT_EQ(c->threshold[0], 1.0);
+}
+
+// The detector's configure is the only validator: a scenario gets the very error the
+// control layer gives for the same Config. A cutoff of one bin (160 samples at 1 kHz: a bin
+// is 6.25 Hz) is below the 3 bins FrequencyDetector needs; 3 bins (18.75 Hz) is accepted.
+TEST(Scenario, DetectorErrorsAreTheDetectorsOwn) {
+  control::FrequencyDetector::Config c;
+  c.window = 160;
+  c.cutoff = 6.25;
+  c.threshold.fill(1.0);
+  control::FrequencyDetector detector(c, "f");
+  std::array<control::MotionLimits, 6> limits{};
+  limits.fill({0.5, 5.0, 100.0});
+  std::string expected;
+  try {
+    detector.configure({6, 0.001, limits});
+  } catch (const std::invalid_argument& e) {
+    expected = e.what();
+  }
+  ASSERT_FALSE(expected.empty());
+  const ScenarioError e =
+      parse_error(replace(base(), "{name: amp, type: amplitude, max: 3}",
+                          "{name: f, type: frequency, window: 160, cutoff: 6.25, threshold: 1}"));
+  const std::string msg = e.what();
+  EXPECT_EQ(e.field(), "detectors[0].cutoff") << msg;
+  EXPECT_NE(msg.find(": " + expected), std::string::npos) << msg << "\nwant " << expected;
+  EXPECT_NO_THROW(parse_scenario(
+      replace(base(), "{name: amp, type: amplitude, max: 3}",
+              "{name: f, type: frequency, window: 160, cutoff: 18.75, threshold: 1}"),
+      "t.yaml", "."));
 }
 
 TEST(Scenario, BackupSynchronization) {

@@ -5,6 +5,16 @@
 //   configure(setup)               allocate, validate; may throw std::invalid_argument
 //   activate(dofs, commanded, ..)  seed the DOFs that switch to it from the last command
 //   update(context, owned, cmd)    real-time: no allocation, exception or I/O
+//   deactivate(dofs)               the DOFs leave it (switched to another submodule)
+//
+// The supervisor calls deactivate(dofs) with exactly the DOFs that leave the submodule,
+// in the cycle they leave and before the new owner's activate, from update() (a takeover,
+// a guard takeover, a primitive's switch, a release, an escalation) and from
+// Supervisor::activate (every DOF returns to the velocity OTG). It is never called for a
+// DOF the submodule does not own, nor when a DOF is re-activated on the submodule that
+// already drives it (a backup retargeted by a takeover), nor from configure. Like
+// on_activate and on_update, on_deactivate runs on the real-time thread: it must not
+// allocate, throw, block or print; a DOF it was told about is no longer updated by it.
 //
 // The supervisor calls update with `command` holding the last command of every DOF; the
 // submodule overwrites the entries of the DOFs it owns and leaves the others alone.
@@ -75,6 +85,8 @@ class Submodule {
   /// Seeds `dofs` from their last commanded states (one entry per DOF of the system).
   void activate(DofSet dofs, std::span<const otg::State> commanded,
                 const Signals& signals) noexcept;
+  /// Tells the submodule that `dofs` (which it owned) leave it.
+  void deactivate(DofSet dofs) noexcept { on_deactivate(dofs); }
   /// Computes the next command of the DOFs in `owned` into `command`.
   SubmoduleStatus update(const SubmoduleContext& context, DofSet owned,
                          std::span<otg::State> command) noexcept;
@@ -102,6 +114,8 @@ class Submodule {
   virtual void on_configure(const SubmoduleSetup& /*setup*/) {}
   virtual void on_activate(DofSet /*dofs*/, std::span<const otg::State> /*commanded*/,
                            const Signals& /*signals*/) noexcept {}
+  /// The DOFs leave this submodule (real-time: no allocation, exception or I/O).
+  virtual void on_deactivate(DofSet /*dofs*/) noexcept {}
   /// Writes command[k] for every k in owned; marks finished DOFs with set_finished and DOFs
   /// it cannot compute with mark_failed.
   virtual SubmoduleStatus on_update(const SubmoduleContext& context, DofSet owned,

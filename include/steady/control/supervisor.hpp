@@ -16,7 +16,12 @@
 //   (command, last command, failed)   => guard_commands         => (command; bad DOFs to
 //                                                                  the velocity OTG, events)
 //   (σ', last command)                => update_backups         => (command of backup DOFs)
+//   (command, last command)           => guard_backup_commands  => (command; a stop step for
+//                                                                  a backup's jump, events)
 //   (command)                         => output                 => (last command, cycle, time)
+// The guard is two stages because a task DOF it refuses is handed to the velocity OTG,
+// which must compute that DOF's command in the same cycle: task commands are checked
+// before the backups run, the backups' own commands after.
 // A detection for DOF k switches σ_k to the configured backup in the same cycle; the backup
 // starts from the last commanded state and produces this cycle's command.
 //
@@ -228,6 +233,7 @@ class Supervisor {
   void update_task_submodules(const CycleView& view) noexcept;
   void guard_commands(const CycleView& view) noexcept;
   void update_backups(const CycleView& view) noexcept;
+  void guard_backup_commands(const CycleView& view) noexcept;
 
   // Parts of decide_switches.
   void apply_takeovers(const CycleView& view, const Requests& requests) noexcept;
@@ -242,10 +248,13 @@ class Supervisor {
   void apply_takeover_limits(const CycleView& view, DofSet dofs, SubmoduleId backup) noexcept;
   void set_backup_setpoints(DofSet dofs, SubmoduleId backup) noexcept;
   void switch_dofs(DofSet dofs, SubmoduleId to, const Signals& signals) noexcept;
-  void emit_switch(EventKind kind, DofSet dofs, SubmoduleId to, const char* source,
-                   const char* reason, double value, double threshold) noexcept;
-  void emit(EventKind kind, DofSet dofs, const char* source, const char* reason, double value,
-            double threshold, SubmoduleId from, SubmoduleId to) noexcept;
+  /// Pushes `event` (built with designated initializers) stamped with this cycle and time.
+  void emit(Event event) noexcept;
+  /// The same for a switch to `to`: one event per submodule the DOFs of event.dofs leave,
+  /// with its from and to names.
+  void emit_switch(Event event, SubmoduleId to) noexcept;
+  /// A submodule's name for an event ("" for kNoSubmodule).
+  FixedName name_of(SubmoduleId id) const noexcept;
   DofSet owned_by(SubmoduleId id) const noexcept;
   /// Why the guard refuses a command: the variable ("p", "v", "a", "p not finite", ...,
   /// "failed"), the jump from the middle path and its bound; reason nullptr when it passes.

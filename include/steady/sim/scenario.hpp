@@ -11,12 +11,21 @@
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "steady/control/cycle_view.hpp"
+#include "steady/control/detectors/amplitude.hpp"
+#include "steady/control/detectors/frequency.hpp"
+#include "steady/control/detectors/malfunction.hpp"
+#include "steady/control/detectors/saturation.hpp"
+#include "steady/control/detectors/sensor_range.hpp"
+#include "steady/control/detectors/switching_rate.hpp"
+#include "steady/control/detectors/workspace.hpp"
 #include "steady/control/supervisor.hpp"
 #include "steady/otg/limits.hpp"
 #include "steady/sim/arm_description.hpp"
@@ -82,43 +91,27 @@ struct TaskSpec {
   int line{0};
 };
 
-enum class DetectorType {
-  Amplitude,
-  Frequency,
-  SwitchingRate,
-  SensorRange,
-  Workspace,
-  Saturation,
-  Malfunction
-};
+/// A detector's configuration: the control layer's own Config of its type, as the file
+/// gives it (fields not given keep the scenario defaults, docs/sim.md). The detector's
+/// configure is its only validator: load_scenario configures each one and reports its error.
+using DetectorConfig =
+    std::variant<control::AmplitudeDetector::Config, control::FrequencyDetector::Config,
+                 control::SwitchingRateDetector::Config, control::SensorRangeDetector::Config,
+                 control::WorkspaceDetector::Config, control::SaturationDetector::Config,
+                 control::MalfunctionDetector::Config>;
 
 struct DetectorSpec {
   std::string name;
-  DetectorType type{DetectorType::Amplitude};
-  DofFlags dofs{};  ///< watched DOFs (all when none listed)
-  control::Source source{control::Source::CommandedVelocity};
-  bool has_source{false};
-  control::Channel channel{control::Channel::Force};
-  DofValues max{};                                              ///< amplitude
-  DofValues threshold{};                                        ///< frequency
-  std::size_t window_samples{160};                              ///< frequency (>= 3 bins)
-  double cutoff{20.0};                                          ///< frequency [Hz]
-  double window{0.1};                                           ///< switching rate [s]
-  DofValues max_rate{};                                         ///< switching rate [Hz]
-  DofValues dead_band{};                                        ///< switching rate
-  DofValues lo{}, hi{};                                         ///< sensor range, workspace
-  double margin{0.0};                                           ///< workspace
-  bool predictive{true};                                        ///< workspace
-  double fraction{0.99};                                        ///< saturation
-  std::size_t cycles{5};                                        ///< saturation
-  double stale_after{std::numeric_limits<double>::infinity()};  ///< malfunction [s]
-  double stuck_after{std::numeric_limits<double>::infinity()};  ///< malfunction [s]
-  DofValues max_jump{};                                         ///< malfunction
-  std::size_t persistent{0};                                    ///< wrap in Persistent(N) when > 0
+  DetectorConfig config{control::AmplitudeDetector::Config{}};
+  DofFlags dofs{};            ///< watched DOFs (all when none listed)
+  std::size_t persistent{0};  ///< wrap in Persistent(N) when > 0
   std::optional<control::Backup> backup;
   bool takes_over{true};
   int line{0};
 };
+
+/// The detector a spec describes, watching its DOFs, not yet configured (non-real-time).
+std::unique_ptr<control::Detector> make_detector(const DetectorSpec& spec);
 
 struct BackupSpec {
   control::Backup strategy{control::Backup::Velocity};

@@ -12,11 +12,14 @@ void OtgSubmodule::on_configure(const SubmoduleSetup& setup) {
   input_->set_interface(interface_);
   input_->synchronization = synchronization_;
   input_->cycle_time = setup.cycle_time;
+  // The lower and position bounds are always given (sized here, once): an unset lower
+  // bound is the mirrored upper one, an unset position bound infinite (none).
+  input_->min_velocity = input_->max_velocity;
+  input_->min_acceleration = input_->max_acceleration;
+  input_->min_position = input_->max_velocity;
+  input_->max_position = input_->max_velocity;
   for (std::size_t k = 0; k < n; ++k) {
-    const otg::Limits l = setup.limits[k].to_otg();
-    input_->max_velocity[k] = l.v_max;
-    input_->max_acceleration[k] = l.a_max;
-    input_->max_jerk[k] = l.j_max;
+    write_limits(k, setup.limits[k]);
     input_->enabled[k] = false;
   }
   last_result_ = otg::Result::Working;
@@ -48,12 +51,23 @@ void OtgSubmodule::load_input(DofSet owned, std::span<const otg::State> command,
     in.target_position[k] = velocity ? 0.0 : target.value;
     in.target_velocity[k] = target.velocity;
     in.target_acceleration[k] = velocity ? 0.0 : target.acceleration;
-    const MotionLimits& l = limits(k);
-    in.max_velocity[k] = l.v_max;
-    in.max_acceleration[k] = l.a_max;
-    in.max_jerk[k] = l.j_max;
+    write_limits(k, limits(k));
   }
   in.cycle_time = dt;
+}
+
+// The OTG's bounds of DOF k: upper, lower (mirrored when unset) and position (the
+// workspace: the velocity interface stops before it, the position interface stays inside).
+void OtgSubmodule::write_limits(std::size_t k, const MotionLimits& limits) noexcept {
+  Input& in = *input_;
+  const otg::Limits l = limits.to_otg();
+  in.max_velocity[k] = l.v_max;
+  (*in.min_velocity)[k] = l.v_min;
+  in.max_acceleration[k] = l.a_max;
+  (*in.min_acceleration)[k] = l.a_min;
+  in.max_jerk[k] = l.j_max;
+  (*in.min_position)[k] = l.p_min;
+  (*in.max_position)[k] = l.p_max;
 }
 
 // (last command, set-points, limits) => Generator::update => (command, finished)

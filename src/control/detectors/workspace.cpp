@@ -38,7 +38,7 @@ void WorkspaceDetector::on_configure(const DetectorSetup& setup) {
 double WorkspaceDetector::predict(const otg::State& s, double sign, std::size_t k,
                                   double dt) const noexcept {
   const otg::State s1 = otg::integrate(s, sign * limits_[k].j_max, dt);
-  return s1.p + stopping_distance(s1.v, s1.a, limits_[k].a_max, limits_[k].j_max);
+  return s1.p + stopping_distance(s1.v, s1.a, limits_[k]);
 }
 
 // (position, velocity, acceleration) => predicted stop outside the bounds => (fired)

@@ -15,6 +15,13 @@
 // samples it). When the generator returns an error the DOF gets a jerk-limited stop
 // instead (step_toward_velocity to zero) and the status is Error.
 //
+// The limits are the OTG's whole record (MotionLimits::to_otg): upper and lower velocity and
+// acceleration bounds, and the position bounds (the workspace). With position bounds a stop
+// of the velocity OTG ends before the bound and the position OTG moves inside them. Where no
+// motion inside exists (a DOF at the bound too fast to turn before it: ErrorPositionLimits)
+// the DOFs get the jerk-limited stop above, the fastest stop there is, which crosses the bound
+// by the least that the limits allow; the supervisor reports a submodule_error event.
+//
 //   (last command, set-points, limits) => Generator::update => (command, finished)
 
 #include <cstddef>
@@ -59,6 +66,7 @@ class OtgSubmodule : public Submodule {
   using Output = otg::OutputParameters<otg::kDynamicDofs>;
 
   void load_input(DofSet owned, std::span<const otg::State> command, double dt) noexcept;
+  void write_limits(std::size_t dof, const MotionLimits& limits) noexcept;
 
   otg::Interface interface_;
   otg::Synchronization synchronization_;
