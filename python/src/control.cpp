@@ -5,7 +5,10 @@
 
 #include "steady/control/control.hpp"
 
+#include <cmath>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -404,22 +407,49 @@ void bind_control(py::module_& m) {
   py::implicitly_convertible<py::tuple, ctl::DofSet>();
   py::implicitly_convertible<py::set, ctl::DofSet>();
 
-  py::class_<ctl::MotionLimits>(m, "MotionLimits", "Symmetric limits of one controlled DOF.")
-      .def(py::init([](double v, double a, double j) {
-             return ctl::MotionLimits{v, a, j};
+  py::class_<ctl::MotionLimits>(
+      m, "MotionLimits",
+      R"doc(Limits of one controlled DOF: the OTG's bounds, upper and lower.
+
+v_min and a_min (negative) default to None: the mirrored -v_max and -a_max. p_min and p_max
+are the DOF's workspace (default -inf, +inf: none); with them both backups stop inside.)doc")
+      .def(py::init([](double v, double a, double j, std::optional<double> v_min,
+                       std::optional<double> a_min, double p_min, double p_max) {
+             return ctl::MotionLimits{v, a, j, v_min, a_min, p_min, p_max};
            }),
-           py::arg("v_max") = 0.0, py::arg("a_max") = 0.0, py::arg("j_max") = 0.0)
+           py::arg("v_max") = 0.0, py::arg("a_max") = 0.0, py::arg("j_max") = 0.0,
+           py::arg("v_min") = py::none(), py::arg("a_min") = py::none(),
+           py::arg("p_min") = -std::numeric_limits<double>::infinity(),
+           py::arg("p_max") = std::numeric_limits<double>::infinity())
       .def(py::init([](py::tuple t) {
         if (t.size() != 3) throw py::value_error("limits are (v_max, a_max, j_max)");
         return ctl::MotionLimits{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>()};
       }))
-      .def_readwrite("v_max", &ctl::MotionLimits::v_max, "velocity limit")
-      .def_readwrite("a_max", &ctl::MotionLimits::a_max, "acceleration limit")
+      .def_readwrite("v_max", &ctl::MotionLimits::v_max, "upper velocity limit")
+      .def_readwrite("a_max", &ctl::MotionLimits::a_max, "upper acceleration limit")
       .def_readwrite("j_max", &ctl::MotionLimits::j_max, "jerk limit")
-      .def("valid", &ctl::MotionLimits::valid, "True when every limit is finite and positive.")
+      .def_readwrite("v_min", &ctl::MotionLimits::v_min,
+                     "lower velocity limit (negative), None: -v_max")
+      .def_readwrite("a_min", &ctl::MotionLimits::a_min,
+                     "lower acceleration limit (negative), None: -a_max")
+      .def_readwrite("p_min", &ctl::MotionLimits::p_min, "lower position bound (-inf: none)")
+      .def_readwrite("p_max", &ctl::MotionLimits::p_max, "upper position bound (+inf: none)")
+      .def("v_lower", &ctl::MotionLimits::v_lower, "The lower velocity bound in effect.")
+      .def("a_lower", &ctl::MotionLimits::a_lower, "The lower acceleration bound in effect.")
+      .def("valid", &ctl::MotionLimits::valid,
+           "True when every limit is in the generator's range (lower bounds by magnitude) and "
+           "p_min <= p_max.")
       .def("__repr__", [](const ctl::MotionLimits& l) {
-        return "MotionLimits(v_max=" + std::to_string(l.v_max) +
-               ", a_max=" + std::to_string(l.a_max) + ", j_max=" + std::to_string(l.j_max) + ")";
+        std::string r = "MotionLimits(v_max=" + py::repr(py::float_(l.v_max)).cast<std::string>() +
+                        ", a_max=" + py::repr(py::float_(l.a_max)).cast<std::string>() +
+                        ", j_max=" + py::repr(py::float_(l.j_max)).cast<std::string>();
+        if (l.v_min) r += ", v_min=" + py::repr(py::float_(*l.v_min)).cast<std::string>();
+        if (l.a_min) r += ", a_min=" + py::repr(py::float_(*l.a_min)).cast<std::string>();
+        if (std::isfinite(l.p_min))
+          r += ", p_min=" + py::repr(py::float_(l.p_min)).cast<std::string>();
+        if (std::isfinite(l.p_max))
+          r += ", p_max=" + py::repr(py::float_(l.p_max)).cast<std::string>();
+        return r + ")";
       });
   py::implicitly_convertible<py::tuple, ctl::MotionLimits>();
 
@@ -1149,8 +1179,15 @@ The supervisor of the switched system.
         "One jerk-limited cycle towards the desired acceleration.");
   m.def("step_toward_velocity", &ctl::step_toward_velocity, py::arg("state"), py::arg("v_des"),
         py::arg("limits"), py::arg("dt"), "One jerk-limited cycle towards the desired velocity.");
-  m.def("stopping_distance", &ctl::stopping_distance, py::arg("v"), py::arg("a"), py::arg("a_max"),
-        py::arg("j_max"), "Signed distance of the time-optimal jerk-limited stop from (v, a).");
+  m.def("stopping_distance",
+        py::overload_cast<double, double, double, double>(&ctl::stopping_distance), py::arg("v"),
+        py::arg("a"), py::arg("a_max"), py::arg("j_max"),
+        "Signed distance of the time-optimal jerk-limited stop from (v, a).");
+  m.def("stopping_distance",
+        py::overload_cast<double, double, const ctl::MotionLimits&>(&ctl::stopping_distance),
+        py::arg("v"), py::arg("a"), py::arg("limits"),
+        "The same with asymmetric limits: forward the stop decelerates with a_min, back with "
+        "a_max.");
 }
 
 }  // namespace steady::python

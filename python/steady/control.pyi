@@ -2,7 +2,7 @@
 
 import enum
 from typing import (Any, Callable, Dict, Iterable, Iterator, List, Optional, Sequence, Tuple,
-                    Union)
+                    Union, overload)
 
 import numpy as np
 import numpy.typing as npt
@@ -97,10 +97,19 @@ class DofSet:
     def tolist(self) -> List[int]: ...
 
 class MotionLimits:
+    """Limits of one DOF; v_min, a_min None: mirrored; p_min, p_max: the workspace."""
     v_max: float
     a_max: float
     j_max: float
-    def __init__(self, v_max: float = 0.0, a_max: float = 0.0, j_max: float = 0.0) -> None: ...
+    v_min: Optional[float]
+    a_min: Optional[float]
+    p_min: float
+    p_max: float
+    def __init__(self, v_max: float = 0.0, a_max: float = 0.0, j_max: float = 0.0,
+                 v_min: Optional[float] = None, a_min: Optional[float] = None,
+                 p_min: float = ..., p_max: float = ...) -> None: ...
+    def v_lower(self) -> float: ...
+    def a_lower(self) -> float: ...
     def valid(self) -> bool: ...
 
 class Setpoint:
@@ -452,4 +461,7 @@ def step_toward_acceleration(state: State, a_des: float, limits: MotionLimits,
                              dt: float) -> State: ...
 def step_toward_velocity(state: State, v_des: float, limits: MotionLimits,
                          dt: float) -> State: ...
+@overload
 def stopping_distance(v: float, a: float, a_max: float, j_max: float) -> float: ...
+@overload
+def stopping_distance(v: float, a: float, limits: MotionLimits) -> float: ...

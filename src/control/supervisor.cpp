@@ -98,8 +98,10 @@ void Supervisor::configure(const SupervisorConfig& config) {
       throw_invalid("supervisor", "v_min (supported range [-1e12, -1e-12])", k, l.v_lower());
     if (!MotionLimits::in_range(-l.a_lower()))
       throw_invalid("supervisor", "a_min (supported range [-1e12, -1e-12])", k, l.a_lower());
-    if (std::isnan(l.p_min) || l.p_min == HUGE_VAL) throw_invalid("supervisor", "p_min", k, l.p_min);
-    if (std::isnan(l.p_max) || l.p_max == -HUGE_VAL) throw_invalid("supervisor", "p_max", k, l.p_max);
+    if (std::isnan(l.p_min) || l.p_min == HUGE_VAL)
+      throw_invalid("supervisor", "p_min", k, l.p_min);
+    if (std::isnan(l.p_max) || l.p_max == -HUGE_VAL)
+      throw_invalid("supervisor", "p_max", k, l.p_max);
     if (!(l.p_min <= l.p_max)) throw_invalid("supervisor", "p_max (below p_min)", k, l.p_max);
     const double v = config.stop_velocity[k];
     if (!(v >= l.v_lower() && v <= l.v_max)) {

@@ -699,7 +699,11 @@ namespace {
 
 // The problem a DOF is planned as under its position limits: itself, or for a velocity DOF
 // whose motion leaves them, a stop at rest at the limit it leaves (with the larger of its
-// start and target speeds as velocity bound).
+// start and target speeds as velocity bound). A velocity DOF to rest (target v = a = 0) whose
+// own motion stays inside but whose synchronized one does not (stretched to the others'
+// duration, it drifts further) is planned as a position DOF to its own stop point: the
+// velocity interface leaves the position free, so the search (which holds a target position)
+// must not meet the ignored target_position there.
 DofProblem effective_problem(const DofProblem& d, double horizon, bool& changed) noexcept {
   changed = false;
   if (d.interface != Interface::Velocity || !has_position_limits(d)) return d;
@@ -711,9 +715,16 @@ DofProblem effective_problem(const DofProblem& d, double horizon, bool& changed)
   ErrorInfo error;
   if (is_error(calculate_unlimited(std::span<const DofProblem>(&u, 1), SynchronizationOptions{},
                                    std::span<Profile>(&plain, 1), std::span<double>(&minimum, 1),
-                                   std::span<CalculationScratch>(&scratch, 1), summary, error)) ||
-      stays_inside(d, plain, horizon)) {
+                                   std::span<CalculationScratch>(&scratch, 1), summary, error))) {
     return d;
+  }
+  if (stays_inside(d, plain, horizon)) {
+    if (d.target.v != 0.0 || d.target.a != 0.0) return d;
+    DofProblem p = d;
+    p.interface = Interface::Position;
+    p.target = {plain.final_state().p, 0.0, 0.0};
+    changed = true;
+    return p;
   }
   const Range r = profile_range(plain, horizon);
   DofProblem p = d;

@@ -167,6 +167,34 @@ TEST(PositionLimits, VelocityInterfaceStopsAtTheLimit) {
   EXPECT_NEAR(p.profiles[0].duration(), p.duration(), 1e-9);
 }
 
+TEST(PositionLimits, SynchronizedVelocityStopRestsAtItsOwnStopPoint) {
+  // Two velocity DOFs to rest, time-synchronized: DOF 1 (v 1, a 0.5) needs 2.0025 s, DOF 0
+  // (v 0.5, a 5, j 200) stops in 0.125 s after v^2/2a + v a/2j = 0.03125. Stretched to 2 s
+  // without limits it drifts 0.5 far; with max_position 0.05 it stops at 0.03125 and rests
+  // there until the end. The velocity interface ignores target_position (set to 0.02 here,
+  // which the DOF must not go to; it did before).
+  DofProblem d = make_velocity_dof(0.5, 0, 0, 0, 5, 200);
+  d.target.p = 0.02;
+  const DofProblem free_pair[] = {d, make_velocity_dof(1, 0, 0, 0, 0.5, 200)};
+  const Plan unlimited = plan(free_pair);
+  ASSERT_FALSE(is_error(unlimited.result)) << unlimited.error.message;
+  EXPECT_GT(unlimited.profiles[0].final_state().p, 0.05);  // the stretched stop leaves
+  d.limits.p_min = -1.0;
+  d.limits.p_max = 0.05;
+  const DofProblem pair[] = {d, free_pair[1]};
+  const Plan p = plan(pair);
+  ASSERT_FALSE(is_error(p.result)) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), unlimited.duration(), 1e-12));
+  EXPECT_TRUE(near_rel(p.profiles[0].duration(), p.duration(), 1e-12));
+  const PositionExtrema e = p.profiles[0].position_extrema();
+  EXPECT_LE(e.p_max, 0.05);
+  EXPECT_GE(e.p_min, 0.0);
+  const State end = p.profiles[0].at(p.duration());
+  EXPECT_TRUE(near_rel(end.p, 0.03125, 1e-9)) << end.p;
+  EXPECT_NEAR(end.v, 0.0, 1e-12);
+  EXPECT_NEAR(end.a, 0.0, 1e-12);
+}
+
 TEST(PositionLimits, AccelerationLimitedDof) {
   // Unbounded jerk, a 1: from (0, v 1) the fastest turn holds a = -1 from the start, so every
   // motion passes v^2 / 2a = 1/2. max_position 0.45 cannot be kept; with 0.5 (plus a rounding)
