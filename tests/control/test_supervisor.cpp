@@ -2,11 +2,13 @@
 // (scope, latch, escalation, takeover limits), the guard, events.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -603,6 +605,98 @@ TEST(Supervisor, DeactivateTellsASubmoduleWhichDofsLeaveIt) {
 
   EXPECT_TRUE(a.errors.empty()) << a.errors.front();
   EXPECT_TRUE(b.errors.empty()) << b.errors.front();
+}
+
+// Issue 18 part 4: both backups get the workspace (MotionLimits p_min, p_max) and stop
+// inside it. Seeded random systems: DOF 0 cruises fast towards p_max, the others slowly with
+// small a_max, so that the synchronized backup (Time) stretches DOF 0's stop to theirs and,
+// without the bound, carries it far beyond its own stopping distance. p_max is placed
+// between that own stopping distance (which every stop needs) and where the stretched stop
+// goes: the run without it crosses p_max, the run with it stays inside, at rest (velocity
+// backup) or at the safe pose 0 (position backup), with no submodule error.
+struct WorkspaceRun {
+  double at_takeover{0.0};  ///< DOF 0's commanded p in the cycle before the takeover
+  double own_stop{0.0};     ///< its own stopping distance from there
+  double highest{-HUGE_VAL};
+  std::vector<otg::State> end;
+  std::size_t errors{0};
+  std::vector<std::string> failures;
+};
+
+WorkspaceRun run_workspace_stop(const SupervisorConfig& config, const std::vector<double>& v,
+                                int takeover_cycle, int cycles) {
+  System sys(config);
+  Primitive p;
+  p.name.assign("cruise");
+  for (std::size_t k = 0; k < config.dofs; ++k) p.assign(k, sys.cruise_id, {0.0, v[k], 0.0});
+  EXPECT_TRUE(sys.s().push_primitive(p));
+  WorkspaceRun run;
+  for (int i = 0; i < cycles; ++i) {
+    if (i == takeover_cycle) {
+      const otg::State s = sys.s().command()[0];
+      run.at_takeover = s.p;
+      run.own_stop = stopping_distance(s.v, s.a, config.limits[0]);
+      sys.manual.on = DofSet{0};
+    }
+    sys.loop->cycle();
+    run.highest = std::max(run.highest, sys.s().command()[0].p);
+  }
+  for (std::size_t k = 0; k < config.dofs; ++k) run.end.push_back(sys.s().command()[k]);
+  run.errors = sys.loop->count(EventKind::SubmoduleError);
+  run.failures = sys.loop->failures();
+  return run;
+}
+
+TEST(Supervisor, BothBackupsStopInsideTheWorkspace) {
+  std::mt19937_64 rng(18004);
+  auto uniform = [&rng](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  int checked[2] = {0, 0};
+  for (int trial = 0; trial < 24; ++trial) {
+    const bool position = trial % 2 == 1;
+    const std::size_t n = 2 + static_cast<std::size_t>(rng() % 3);
+    SupervisorConfig c = base_config(n);
+    c.scope = TakeoverScope::All;
+    c.backup = position ? Backup::Position : Backup::Velocity;
+    c.velocity_synchronization = otg::Synchronization::Time;
+    c.position_synchronization = otg::Synchronization::Time;
+    std::vector<double> v(n);
+    c.limits[0] = {1.0, uniform(5.0, 20.0), uniform(100.0, 400.0)};
+    v[0] = uniform(0.3, 0.9);
+    for (std::size_t k = 1; k < n; ++k) {
+      c.limits[k] = {1.0, uniform(0.4, 1.0), uniform(100.0, 400.0)};
+      v[k] = uniform(0.2, 0.5) * (rng() % 2 == 0 ? 1.0 : -1.0);
+    }
+    const int takeover = 1500;
+    const int cycles = 6000;
+    const WorkspaceRun free_run = run_workspace_stop(c, v, takeover, cycles);
+    ASSERT_TRUE(free_run.failures.empty()) << testing::joined(free_run.failures);
+    const double own = free_run.at_takeover + free_run.own_stop;
+    const double room = free_run.highest - own;
+    if (room < 1e-3) continue;  // the stretched stop hardly goes further: nothing to show
+    SupervisorConfig bounded = c;
+    bounded.limits[0].p_max = own + uniform(0.25, 0.75) * room;
+    const WorkspaceRun run = run_workspace_stop(bounded, v, takeover, cycles);
+    SCOPED_TRACE(::testing::Message() << "trial " << trial << (position ? " position" : " velocity")
+                                      << " backup, p_max " << bounded.limits[0].p_max);
+    EXPECT_TRUE(run.failures.empty()) << testing::joined(run.failures);
+    EXPECT_DOUBLE_EQ(run.at_takeover, free_run.at_takeover);
+    EXPECT_GT(free_run.highest, bounded.limits[0].p_max);  // without it: across
+    EXPECT_LE(run.highest, bounded.limits[0].p_max);       // with it: inside
+    EXPECT_EQ(run.errors, 0u);
+    for (std::size_t k = 0; k < n; ++k) {
+      EXPECT_NEAR(run.end[k].v, 0.0, 1e-9) << "DOF " << k;
+      EXPECT_NEAR(run.end[k].a, 0.0, 1e-9) << "DOF " << k;
+      if (position) {
+        EXPECT_NEAR(run.end[k].p, 0.0, 1e-9) << "DOF " << k;
+      }
+    }
+    ++checked[position ? 1 : 0];
+  }
+  // Most draws leave room (the stretched stops go tens of centimetres further).
+  EXPECT_GE(checked[0], 8);
+  EXPECT_GE(checked[1], 8);
 }
 
 TEST(Supervisor, DetectionEventsOnRisingEdgeOnly) {

@@ -276,6 +276,45 @@ def test_builtin_submodules_and_primitives():
     assert -0.2 < sup.command[0, 0] < 0.0
 
 
+def test_motion_limits_asymmetric_and_workspace():
+    lim = control.MotionLimits(1.0, 2.0, 10.0)
+    assert lim.v_min is None and lim.a_min is None
+    assert lim.v_lower() == -1.0 and lim.a_lower() == -2.0
+    assert lim.p_min == -math.inf and lim.p_max == math.inf and lim.valid()
+    lim = control.MotionLimits(1.0, 2.0, 10.0, v_min=-0.5, a_min=-1.0, p_min=-0.2, p_max=0.3)
+    assert (lim.v_lower(), lim.a_lower(), lim.p_min, lim.p_max) == (-0.5, -1.0, -0.2, 0.3)
+    assert "v_min=-0.5" in repr(lim) and "p_max=0.3" in repr(lim)
+    lim.p_max = -0.3
+    assert not lim.valid()
+    # Forward the stop decelerates with a_min: v 1, |a_min| 1, j 10: 1/2 + 1/20; back with a_max.
+    lim = control.MotionLimits(1.0, 2.0, 10.0, a_min=-1.0)
+    assert control.stopping_distance(1.0, 0.0, lim) == pytest.approx(0.55, rel=1e-12)
+    assert control.stopping_distance(-1.0, 0.0, lim) == pytest.approx(-0.35, rel=1e-12)
+
+
+def test_the_velocity_backup_stops_inside_the_workspace():
+    # DOF 0 (v 0.5, a 5, j 200) stops after v^2/2a + v a/2j = 0.03125; time-synchronized with
+    # DOF 1 (v 1, a 0.5: 2 s) it is stretched and, without a bound, drifts 0.5 far.
+    highest = {}
+    for p_max in (math.inf, 0.05):
+        limits = [control.MotionLimits(0.5, 5.0, 200.0, p_max=p_max),
+                  control.MotionLimits(1.0, 0.5, 200.0)]
+        sup, cfg = Supervisor(), SupervisorConfig(dofs=2, limits=limits,
+                                                  velocity_synchronization="time")
+        sup.configure(cfg)
+        signals = Signals(dofs=2)
+        sup.activate(np.array([[0.0, 0.5, 0.0], [0.0, 1.0, 0.0]]), signals)
+        top = -math.inf
+        for _ in range(2500):
+            sup.update(signals, DT)
+            top = max(top, sup.command[0, 0])
+        assert abs(sup.command[0, 1]) < 1e-12 and abs(sup.command[1, 1]) < 1e-12
+        assert not [e for e in sup.drain_events() if e["kind"] == "submodule_error"]
+        highest[p_max] = top
+    assert highest[math.inf] > 0.4
+    assert highest[0.05] == pytest.approx(0.03125, abs=1e-6) and highest[0.05] <= 0.05
+
+
 def test_tracking_primitives_and_dofset():
     lim = control.MotionLimits(1.0, 2.0, 10.0)
     s = control.step_toward_acceleration(control.State(), 2.0, lim, 0.01)
