@@ -475,20 +475,26 @@ class Search {
   }
 
   // A motion of exactly duration T inside, given the DOF's shortest (min, of duration
-  // min.T <= T) when known.
-  bool at_duration(double T, const Best* min, Profile& out) const noexcept {
+  // min.T <= T) when known. hold_first: arriving early and holding at rest is tried before
+  // step 2 (a velocity DOF's stop: step 2 to its own stop point, longer, must pass it and
+  // come back).
+  bool at_duration(double T, const Best* min, Profile& out,
+                   bool hold_first = false) const noexcept {
     const double tol = 1e-12 * std::max(1.0, T);
+    const bool at_rest = d_.target.v == 0.0 && d_.target.a == 0.0;
+    auto hold = [&] {
+      // Arrive early and hold at rest.
+      if (!(min && min->found() && at_rest && min->T <= T)) return false;
+      out = min->profile;
+      return T - min->T > 0.0 && out.push(T - min->T, 0.0) && accept(out);
+    };
+    if (hold_first && hold()) return true;
     if (of_duration(d_, d_.current, d_.target, T, out) && inside(out)) return true;  // step 2
     if (min && min->found() && std::abs(min->T - T) <= tol) {
       out = min->profile;
       return true;
     }
-    const bool at_rest = d_.target.v == 0.0 && d_.target.a == 0.0;
-    if (min && min->found() && at_rest && min->T <= T) {
-      // Arrive early and hold at rest.
-      out = min->profile;
-      if (T - min->T > 0.0 && out.push(T - min->T, 0.0) && accept(out)) return true;
-    }
+    if (!hold_first && hold()) return true;
     // Touch at a limit: one piece time-optimal, the other of the remaining duration, or a
     // hold at rest at the limit between two time-optimal pieces.
     for (int side = 0; side < 2; ++side) {
@@ -701,11 +707,14 @@ namespace {
 // whose motion leaves them, a stop at rest at the limit it leaves (with the larger of its
 // start and target speeds as velocity bound). A velocity DOF to rest (target v = a = 0) whose
 // own motion stays inside but whose synchronized one does not (stretched to the others'
-// duration, it drifts further) is planned as a position DOF to its own stop point: the
-// velocity interface leaves the position free, so the search (which holds a target position)
-// must not meet the ignored target_position there.
-DofProblem effective_problem(const DofProblem& d, double horizon, bool& changed) noexcept {
+// duration, it drifts further) is planned as a position DOF to its own stop point, which it
+// reaches in its own time and holds at rest until the others finish (own_stop: the hold is
+// tried first). The velocity interface leaves the position free; the search, which holds a
+// target position, must not meet the ignored target_position there.
+DofProblem effective_problem(const DofProblem& d, double horizon, bool& changed,
+                             bool* own_stop = nullptr) noexcept {
   changed = false;
+  if (own_stop) *own_stop = false;
   if (d.interface != Interface::Velocity || !has_position_limits(d)) return d;
   DofProblem u = unlimited(d);
   Profile plain;
@@ -724,6 +733,7 @@ DofProblem effective_problem(const DofProblem& d, double horizon, bool& changed)
     p.interface = Interface::Position;
     p.target = {plain.final_state().p, 0.0, 0.0};
     changed = true;
+    if (own_stop) *own_stop = true;
     return p;
   }
   const Range r = profile_range(plain, horizon);
@@ -829,13 +839,13 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
             (!has_position_limits(given) || stays_inside(given, profiles[k], T))) {
           continue;  // already of duration T and inside
         }
-        bool changed;
-        const DofProblem d = effective_problem(given, T0, changed);
+        bool changed, own_stop;
+        const DofProblem d = effective_problem(given, T0, changed, &own_stop);
         Best min;
         min.profile = profiles[k];
         min.T = tk <= T && stays_inside(d, profiles[k], tk) ? tk : kInf;
         Profile out;
-        if (!Search(d).at_duration(T, &min, out)) {
+        if (!Search(d).at_duration(T, &min, out, own_stop)) {
           failed = k;
           return false;
         }

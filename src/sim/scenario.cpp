@@ -284,7 +284,8 @@ void parse_robot(const Reader& r, const YAML::Node& n, const std::string& folder
 
 void parse_limits(const Reader& r, const YAML::Node& n, Scenario& s) {
   const std::string f = "limits";
-  r.check_keys(n, f, {"max_velocity", "max_acceleration", "max_jerk"});
+  r.check_keys(n, f,
+               {"max_velocity", "max_acceleration", "max_jerk", "min_position", "max_position"});
   const char* keys[] = {"max_velocity", "max_acceleration", "max_jerk"};
   DofValues* out[] = {&s.max_velocity, &s.max_acceleration, &s.max_jerk};
   for (int i = 0; i < 3; ++i) {
@@ -303,6 +304,23 @@ void parse_limits(const Reader& r, const YAML::Node& n, Scenario& s) {
           << control::kMinLimit << ", " << control::kMaxLimit << "]";
         r.fail(v, Reader::sub(f, keys[i]), m.str());
       }
+    }
+  }
+  // The workspace (optional; a mapping may name some DOFs only, the others unbounded): the
+  // commanded Cartesian positions both backups stop inside (issue 18 part 4).
+  const double inf = std::numeric_limits<double>::infinity();
+  if (n["min_position"]) {
+    s.min_position = r.dof_values(n["min_position"], Reader::sub(f, "min_position"), -inf);
+  }
+  if (n["max_position"]) {
+    s.max_position = r.dof_values(n["max_position"], Reader::sub(f, "max_position"), inf);
+  }
+  for (std::size_t k = 0; k < kCartesianDofs; ++k) {
+    if (!(s.min_position[k] < s.max_position[k])) {
+      std::ostringstream m;
+      m << "DOF " << kCartesianDofNames[k] << " is " << s.max_position[k]
+        << ", not above min_position " << s.min_position[k];
+      r.fail(n["max_position"], Reader::sub(f, "max_position"), m.str());
     }
   }
 }

@@ -301,6 +301,8 @@ void Simulation::Impl::configure_supervisor() {
   c.cycle_time = scenario.cycle_time;
   for (std::size_t k = 0; k < kCartesianDofs; ++k) {
     c.limits[k] = {scenario.max_velocity[k], scenario.max_acceleration[k], scenario.max_jerk[k]};
+    c.limits[k].p_min = scenario.min_position[k];
+    c.limits[k].p_max = scenario.max_position[k];
     c.stop_velocity[k] = scenario.backup.stop_velocity[k];
     c.safe_position[k] = safe[k];
   }

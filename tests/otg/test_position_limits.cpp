@@ -186,9 +186,13 @@ TEST(PositionLimits, SynchronizedVelocityStopRestsAtItsOwnStopPoint) {
   ASSERT_FALSE(is_error(p.result)) << p.error.message;
   EXPECT_TRUE(near_rel(p.duration(), unlimited.duration(), 1e-12));
   EXPECT_TRUE(near_rel(p.profiles[0].duration(), p.duration(), 1e-12));
+  // Its own stop, then at rest: never further than the stop point, never back.
   const PositionExtrema e = p.profiles[0].position_extrema();
-  EXPECT_LE(e.p_max, 0.05);
+  EXPECT_TRUE(near_rel(e.p_max, 0.03125, 1e-9)) << e.p_max;
   EXPECT_GE(e.p_min, 0.0);
+  const State stopped = p.profiles[0].at(0.125);
+  EXPECT_TRUE(near_rel(stopped.p, 0.03125, 1e-9)) << stopped.p;
+  EXPECT_NEAR(stopped.v, 0.0, 1e-12);
   const State end = p.profiles[0].at(p.duration());
   EXPECT_TRUE(near_rel(end.p, 0.03125, 1e-9)) << end.p;
   EXPECT_NEAR(end.v, 0.0, 1e-12);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -75,10 +76,36 @@ TEST(Scenario, BaseIsValid) {
   EXPECT_EQ(s.max_jerk[3], 200.0);
 }
 
+// The workspace: min_position / max_position per DOF, none by default; a mapping names some
+// DOFs only (the others unbounded); max must lie above min, with file, line and field.
+TEST(Scenario, WorkspaceBounds) {
+  const Scenario none = parse_scenario(base(), "t.yaml", ".");
+  for (std::size_t k = 0; k < kCartesianDofs; ++k) {
+    EXPECT_EQ(none.min_position[k], -std::numeric_limits<double>::infinity());
+    EXPECT_EQ(none.max_position[k], std::numeric_limits<double>::infinity());
+  }
+  const std::string limits = "  max_acceleration: 5\n";
+  const Scenario s = parse_scenario(
+      replace(base(), limits,
+              limits + "  min_position: {x: 0.1, z: 0.05}\n  max_position: [1, 1, 1, 4, 4, 4]\n"),
+      "t.yaml", ".");
+  EXPECT_EQ(s.min_position[0], 0.1);
+  EXPECT_EQ(s.min_position[2], 0.05);
+  EXPECT_EQ(s.min_position[1], -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(s.max_position[3], 4.0);
+  const ScenarioError e = parse_error(
+      replace(base(), limits, limits + "  min_position: {x: 0.1}\n  max_position: {x: 0.1}\n"));
+  EXPECT_EQ(e.field(), "limits.max_position");
+  EXPECT_EQ(e.line(), 10);
+  EXPECT_NE(std::string(e.what()).find("DOF x is 0.1, not above min_position 0.1"),
+            std::string::npos)
+      << e.what();
+}
+
 TEST(Scenario, PaperScenariosLoad) {
-  for (const char* f :
-       {"scenarios/paper-velocity-stop.yaml", "scenarios/paper-pose-stop.yaml",
-        "scenarios/paper-velocity-stop-sync.yaml", "scenarios/ft-freeze-stop.yaml"}) {
+  for (const char* f : {"scenarios/paper-velocity-stop.yaml", "scenarios/paper-pose-stop.yaml",
+                        "scenarios/paper-velocity-stop-sync.yaml", "scenarios/ft-freeze-stop.yaml",
+                        "scenarios/workspace-stop.yaml"}) {
     const Scenario s = load_scenario(test::source_path(f));
     EXPECT_FALSE(s.tasks.empty()) << f;
     EXPECT_FALSE(s.detectors.empty()) << f;

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -327,6 +328,49 @@ TEST(Guard, NoFalseAlarmOnTheBuiltInSubmodules) {
       }
     }
   }
+}
+
+// Issue 18 part 4: scenarios/workspace-stop.yaml. A time-synchronized velocity stop from a
+// sweep towards limits.max_position x: without the workspace the stretched stop of x crosses
+// it (by 10 cm), with it x stops inside and rests there; the runs are the same bit for bit
+// until the takeover, and so are the other DOFs' commands throughout.
+TEST(Workspace, TheVelocityStopStaysInsideTheWorkspaceItIsGiven) {
+  const Scenario bounded = load_scenario(test::source_path("scenarios/workspace-stop.yaml"));
+  const double edge = bounded.max_position[0];
+  ASSERT_TRUE(std::isfinite(edge));
+  Scenario free = bounded;
+  free.max_position.fill(std::numeric_limits<double>::infinity());
+  Simulation with(bounded, RunOptions{});
+  Simulation without(free, RunOptions{});
+  with.run();
+  without.run();
+  const RunSummary summary = with.summary();
+  ASSERT_TRUE(summary.takeover_time.has_value());
+  EXPECT_EQ(summary.backup, "velocity_otg");
+  const auto& a = with.records();
+  const auto& b = without.records();
+  ASSERT_EQ(a.size(), b.size());
+  double highest_with = -HUGE_VAL, highest_without = -HUGE_VAL;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    highest_with = std::max(highest_with, a[i].cmd_p[0]);
+    highest_without = std::max(highest_without, b[i].cmd_p[0]);
+    if (a[i].time < *summary.takeover_time) {
+      ASSERT_EQ(a[i].cmd_p[0], b[i].cmd_p[0]) << "t = " << a[i].time;
+    }
+    for (std::size_t k = 1; k < kCartesianDofs; ++k) {
+      ASSERT_EQ(a[i].cmd_p[k], b[i].cmd_p[k]) << "DOF " << k << " t = " << a[i].time;
+    }
+  }
+  EXPECT_GT(highest_without, edge + 0.05);  // the synchronized stop crosses the edge
+  EXPECT_LE(highest_with, edge);            // ... and stays inside when given it
+  EXPECT_LT(highest_with, edge - 0.02);     // x stops in its own time, 3 cm inside
+  // Both end at rest, with no submodule error (the OTG found the motion inside).
+  for (const Simulation* sim : {&with, &without}) {
+    const CycleRecord& last = sim->records().back();
+    for (std::size_t k = 0; k < kCartesianDofs; ++k) EXPECT_NEAR(last.cmd_v[k], 0.0, 1e-9);
+    for (const SimEvent& e : sim->events()) EXPECT_NE(e.kind, "submodule_error") << e.time;
+  }
+  expect_continuous(with);
 }
 
 std::string csv_of(const Scenario& s, std::uint64_t seed) {

@@ -50,6 +50,9 @@ class ScenarioError : public std::runtime_error {
 };
 
 using DofValues = std::array<double, kCartesianDofs>;
+
+/// Six equal values.
+constexpr DofValues filled(double x) noexcept { return {x, x, x, x, x, x}; }
 using DofFlags = std::array<bool, kCartesianDofs>;
 
 enum class SubmoduleType { Force, Distance, VisualServo, Trajectory, Velocity };
@@ -141,6 +144,10 @@ struct Scenario {
   double joint_bandwidth_hz{20.0};
 
   DofValues max_velocity{}, max_acceleration{}, max_jerk{};
+  /// The workspace of the commanded Cartesian positions (infinite: none): both backups, and
+  /// the OTG-based task submodules, plan inside it (control::MotionLimits p_min, p_max).
+  DofValues min_position{filled(-std::numeric_limits<double>::infinity())};
+  DofValues max_position{filled(std::numeric_limits<double>::infinity())};
 
   SensorSuiteConfig sensors{};
   std::vector<SubmoduleSpec> submodules;
