@@ -1,6 +1,8 @@
 // The OTG submodules: velocity backup, position backup, trajectory follower.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "continuity.hpp"
@@ -52,6 +54,39 @@ TEST(VelocityOtg, StopsFromTheCommandedState) {
   const double p = cmd[0].p;
   run_until_finished(v, f, DofSet{0, 2}, cmd, 10);
   EXPECT_NEAR(cmd[0].p, p, 1e-9);
+}
+
+// The backups plan with the OTG's whole limit record (MotionLimits::to_otg): a forward stop
+// decelerates with a_min (here -1, a_max 10), a backward one with a_max. From v 0.8 at rest
+// in a, with j 100: forward 0.8/1 + 1/100 = 0.81 s, never below a = -1; backward 0.8/10 +
+// 10/100 = 0.18 s.
+TEST(VelocityOtg, StopsWithTheAsymmetricBounds) {
+  testing::ViewFixture f(2);
+  f.limits[0].a_min = -1.0;
+  f.limits[1].a_min = -1.0;
+  VelocityOtg v;
+  v.configure(f.submodule_setup());
+  std::array<otg::State, kMaxDofs> cmd{};
+  cmd[0] = {0.0, 0.8, 0.0};
+  cmd[1] = {0.0, -0.8, 0.0};
+  v.activate(DofSet{0}, {cmd.data(), 2}, f.signals);
+  double lowest = 0.0;
+  int cycles = 0;
+  for (; cycles < 2000; ++cycles) {
+    const SubmoduleStatus s = v.update(f.context(), DofSet{0}, {cmd.data(), 2});
+    ASSERT_NE(s, SubmoduleStatus::Error) << v.last_error().message;
+    lowest = std::min(lowest, cmd[0].a);
+    f.advance();
+    if (s == SubmoduleStatus::Finished) break;
+  }
+  EXPECT_NEAR(lowest, -1.0, 1e-12);
+  EXPECT_NEAR(cycles + 1, 810, 1);
+  VelocityOtg back;
+  back.configure(f.submodule_setup());
+  back.activate(DofSet{1}, {cmd.data(), 2}, f.signals);
+  const int back_cycles = run_until_finished(back, f, DofSet{1}, cmd, 2000);
+  EXPECT_NEAR(back_cycles, 180, 1);
+  EXPECT_NEAR(cmd[1].v, 0.0, 1e-9);
 }
 
 TEST(VelocityOtg, TargetVelocityFromSetpoint) {

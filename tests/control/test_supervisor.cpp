@@ -172,6 +172,35 @@ TEST(Supervisor, ConfigureNamesTheBadDofAndValue) {
   c = base_config(3);
   c.stop_velocity[2] = 5.0;
   EXPECT_THROW(s.configure(c), std::invalid_argument);
+  // The lower and position bounds too (issue 14 item 8), by name, DOF and value.
+  const auto message = [&s](const SupervisorConfig& config) {
+    try {
+      s.configure(config);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  c = base_config(3);
+  c.limits[2].v_min = 0.5;
+  EXPECT_EQ(message(c), "supervisor: v_min (supported range [-1e12, -1e-12]) of DOF 2 is 0.5");
+  c = base_config(3);
+  c.limits[1].a_min = -2e12;
+  EXPECT_EQ(message(c),
+            "supervisor: a_min (supported range [-1e12, -1e-12]) of DOF 1 is -2000000000000");
+  c = base_config(3);
+  c.limits[0].p_min = 0.25;
+  c.limits[0].p_max = 0.125;
+  EXPECT_EQ(message(c), "supervisor: p_max (below p_min) of DOF 0 is 0.125");
+  c = base_config(3);
+  c.limits[1].p_min = 0.125;  // the safe pose 0 outside
+  EXPECT_EQ(message(c), "supervisor: safe_position (outside [p_min, p_max]) of DOF 1 is 0");
+  c = base_config(3);
+  c.limits[1].v_min = -0.25;
+  c.stop_velocity[1] = -0.5;
+  EXPECT_EQ(message(c), "supervisor: stop_velocity (outside [v_min, v_max]) of DOF 1 is -0.5");
+  c.stop_velocity[1] = -0.25;
+  EXPECT_EQ(message(c), "no error");
   c = base_config(3);
   c.backup = Backup::Default;
   EXPECT_THROW(s.configure(c), std::invalid_argument);

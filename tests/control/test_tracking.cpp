@@ -1,6 +1,8 @@
 // Jerk-limited one-cycle steps and the stopping distance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -129,6 +131,71 @@ TEST(StoppingDistance, MatchesVelocityOtg) {
     ++checked;
   }
   if (checked == 0) GTEST_SKIP() << "the OTG solved no case (not implemented yet?)";
+}
+
+// Asymmetric bounds (issue 14 item 8): the same cross-check with min_acceleration given.
+// Moving forward the stop decelerates with a_min, moving back with a_max.
+TEST(StoppingDistance, AsymmetricMatchesVelocityOtg) {
+  std::mt19937_64 rng(14008);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  otg::Generator<1> generator;
+  otg::InputParameters<1> in;
+  otg::Trajectory<1> trajectory;
+  in.interface[0] = otg::Interface::Velocity;
+  in.min_acceleration = std::array<double, 1>{};
+  int checked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    MotionLimits l{10.0, 1.0 + 20.0 * std::abs(u(rng)), 10.0 + 1000.0 * std::abs(u(rng))};
+    l.a_min = -(1.0 + 20.0 * std::abs(u(rng)));
+    const double v = 2.0 * u(rng);
+    const double a = u(rng) > 0.0 ? l.a_max * std::abs(u(rng)) : *l.a_min * std::abs(u(rng));
+    in.current_velocity[0] = v;
+    in.current_acceleration[0] = a;
+    in.max_velocity[0] = l.v_max;
+    in.max_acceleration[0] = l.a_max;
+    (*in.min_acceleration)[0] = *l.a_min;
+    in.max_jerk[0] = l.j_max;
+    ASSERT_FALSE(otg::is_error(generator.calculate(in, trajectory))) << generator.error().message;
+    const otg::PositionExtrema e = trajectory.profile(0).position_extrema();
+    const double expected = (v > 0.0 || (v == 0.0 && a > 0.0)) ? e.p_max : e.p_min;
+    const double scale = std::max(1.0, std::abs(expected));
+    EXPECT_NEAR(stopping_distance(v, a, l), expected, 1e-9 * scale)
+        << "v=" << v << " a=" << a << " a_max=" << l.a_max << " a_min=" << *l.a_min
+        << " j_max=" << l.j_max;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 300);
+}
+
+// The one-cycle steps keep to asymmetric bounds: from random states inside them, towards
+// random desired values beyond them, v stays in [v_min, v_max] and a in [a_min, a_max], every
+// step is jerk-limited, and the velocity settles at the clipped desire.
+TEST(StepTowardVelocity, KeepsToAsymmetricBounds) {
+  std::mt19937_64 rng(14009);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 100; ++trial) {
+    MotionLimits l{0.2 + u(rng), 2.0 + 10.0 * u(rng), 100.0 + 400.0 * u(rng)};
+    l.v_min = -(0.2 + u(rng));
+    l.a_min = -(2.0 + 10.0 * u(rng));
+    otg::State s{0.0, *l.v_min + (l.v_max - *l.v_min) * u(rng), 0.0};
+    const double v_des = 4.0 * (u(rng) - 0.5);
+    const bool by_acceleration = trial % 2 == 1;
+    for (int i = 0; i < 4000; ++i) {
+      const otg::State next = by_acceleration
+                                  ? step_toward_acceleration(s, v_des > s.v ? 1e6 : -1e6, l, kDt)
+                                  : step_toward_velocity(s, v_des, l, kDt);
+      ASSERT_EQ(testing::check_step(s, next, l.j_max, kDt), "") << "trial " << trial;
+      ASSERT_LE(next.v, l.v_max * (1.0 + 1e-9)) << "trial " << trial << " cycle " << i;
+      ASSERT_GE(next.v, *l.v_min * (1.0 + 1e-9)) << "trial " << trial << " cycle " << i;
+      ASSERT_LE(next.a, l.a_max * (1.0 + 1e-9)) << "trial " << trial << " cycle " << i;
+      ASSERT_GE(next.a, *l.a_min * (1.0 + 1e-9)) << "trial " << trial << " cycle " << i;
+      s = next;
+    }
+    if (!by_acceleration) {
+      EXPECT_NEAR(s.v, std::clamp(v_des, *l.v_min, l.v_max), 1e-6) << "trial " << trial;
+      EXPECT_NEAR(s.a, 0.0, 1e-6) << "trial " << trial;
+    }
+  }
 }
 
 }  // namespace
