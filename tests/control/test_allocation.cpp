@@ -5,6 +5,8 @@
 // guard, the takeover-limits callback and a full event ring; the count must stay zero.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <memory>
 
 #include "allocation_counter.hpp"
@@ -85,6 +87,50 @@ TEST(Allocation, NoneInTheCycle) {
   EXPECT_GE(took_over, 3);
   EXPECT_EQ(s.events().size(), EventQueue::capacity());
   EXPECT_GT(s.events().dropped(), 0u);
+}
+
+// The backups with the workspace (issue 18 part 4): a time-synchronized stop whose stretched
+// motion would leave p_max runs the generator's position-limits search inside update (DOF 0:
+// v 0.5, a 5; DOF 1: v 1, a 0.5), for the velocity backup (from activate) and the position
+// backup (a takeover in the first cycle, the safe pose 0 behind DOF 0); no allocation.
+TEST(Allocation, NoneWithTheWorkspace) {
+  for (const Backup backup : {Backup::Velocity, Backup::Position}) {
+    auto s = std::make_unique<Supervisor>();
+    PredicateDetector now([](const CycleView&, std::size_t k) {
+      return PredicateResult{.fired = k == 0, .value = 1.0, .threshold = 0.0};
+    });
+    if (backup == Backup::Position) s->add_detector(now);
+    SupervisorConfig c;
+    c.dofs = 2;
+    c.backup = backup;
+    c.scope = TakeoverScope::All;
+    c.velocity_synchronization = otg::Synchronization::Time;
+    c.position_synchronization = otg::Synchronization::Time;
+    c.limits[0] = {0.5, 5.0, 200.0};
+    c.limits[0].p_max = 0.05;
+    c.limits[1] = {1.0, 0.5, 200.0};
+    s->configure(c);
+    Signals signals;
+    signals.dofs = 2;
+    const std::array<otg::State, 2> start{otg::State{0.0, 0.5, 0.0}, otg::State{0.0, 1.0, 0.0}};
+    ASSERT_TRUE(s->activate(start, signals));
+    long allocations = 0;
+    double highest = 0.0;
+    for (int i = 0; i < 3000; ++i) {
+      {
+        AllocationCounter counting;
+        ASSERT_NE(s->update(signals, c.cycle_time), Status::ErrorNotActive);
+        allocations += counting.count();
+      }
+      highest = std::max(highest, s->command()[0].p);
+      Event e;
+      while (s->events().pop(e)) EXPECT_NE(e.kind, EventKind::SubmoduleError);
+    }
+    EXPECT_EQ(allocations, 0) << (backup == Backup::Position ? "position" : "velocity");
+    EXPECT_LE(highest, 0.05);
+    EXPECT_NEAR(highest, 0.03125, 1e-6);  // DOF 0's own stop, not the stretched one
+    EXPECT_NEAR(s->command()[0].v, 0.0, 1e-12);
+  }
 }
 
 }  // namespace
