@@ -7,7 +7,10 @@
 # 10 cm across the edge limits.max_position x = 0.57 m, although x alone stops within 1 cm.
 # With the workspace given to the backups (limits.min_position / max_position), x stops in
 # its own time, at 0.538 m, 3 cm inside, and rests there while the others finish; the other
-# DOFs' stops are the same as without it, bit for bit.
+# DOFs' stops are the same as without it, bit for bit. With `strategy: position` (back to the
+# start pose, `safe_pose_offset: {x: 0}`) the stretched turn of x passes its own stop point by
+# 1.1 cm (x 0.550 m); with max_position x 0.545 the position OTG turns at the stop point instead
+# (tests/sim/test_simulation.cpp, Workspace.*, runs both backups with and without the bound).
 #
 # Run:  steady-sim run scenarios/workspace-stop.yaml --out out/workspace-stop
 #       (delete the max_position line to see the synchronized stop cross the edge;

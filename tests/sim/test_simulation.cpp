@@ -18,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include "sim_paths.hpp"
 #include "steady/otg/limits.hpp"
@@ -330,14 +331,14 @@ TEST(Guard, NoFalseAlarmOnTheBuiltInSubmodules) {
   }
 }
 
-// Issue 18 part 4: scenarios/workspace-stop.yaml. A time-synchronized velocity stop from a
-// sweep towards limits.max_position x: without the workspace the stretched stop of x crosses
-// it (by 10 cm), with it x stops inside and rests there; the runs are the same bit for bit
-// until the takeover, and so are the other DOFs' commands throughout.
-TEST(Workspace, TheVelocityStopStaysInsideTheWorkspaceItIsGiven) {
-  const Scenario bounded = load_scenario(test::source_path("scenarios/workspace-stop.yaml"));
+// Issue 18 part 4: scenarios/workspace-stop.yaml, a time-synchronized stop from a sweep
+// towards limits.max_position x. Runs `bounded` and the same without the workspace: without
+// it the stretched stop of x crosses the edge, with it x stops inside (in its own time); the
+// runs are the same bit for bit until the takeover, and so are the other DOFs' commands
+// throughout. Returns the highest x of both runs.
+std::pair<double, double> expect_inside_only_with_the_workspace(const Scenario& bounded) {
   const double edge = bounded.max_position[0];
-  ASSERT_TRUE(std::isfinite(edge));
+  EXPECT_TRUE(std::isfinite(edge));
   Scenario free = bounded;
   free.max_position.fill(std::numeric_limits<double>::infinity());
   Simulation with(bounded, RunOptions{});
@@ -345,25 +346,24 @@ TEST(Workspace, TheVelocityStopStaysInsideTheWorkspaceItIsGiven) {
   with.run();
   without.run();
   const RunSummary summary = with.summary();
-  ASSERT_TRUE(summary.takeover_time.has_value());
-  EXPECT_EQ(summary.backup, "velocity_otg");
+  EXPECT_TRUE(summary.takeover_time.has_value());
+  const double takeover = summary.takeover_time.value_or(0.0);
   const auto& a = with.records();
   const auto& b = without.records();
-  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.size(), b.size());
   double highest_with = -HUGE_VAL, highest_without = -HUGE_VAL;
-  for (std::size_t i = 0; i < a.size(); ++i) {
+  int differences = 0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
     highest_with = std::max(highest_with, a[i].cmd_p[0]);
     highest_without = std::max(highest_without, b[i].cmd_p[0]);
-    if (a[i].time < *summary.takeover_time) {
-      ASSERT_EQ(a[i].cmd_p[0], b[i].cmd_p[0]) << "t = " << a[i].time;
-    }
+    if (a[i].time < takeover && a[i].cmd_p[0] != b[i].cmd_p[0]) ++differences;
     for (std::size_t k = 1; k < kCartesianDofs; ++k) {
-      ASSERT_EQ(a[i].cmd_p[k], b[i].cmd_p[k]) << "DOF " << k << " t = " << a[i].time;
+      if (a[i].cmd_p[k] != b[i].cmd_p[k]) ++differences;
     }
   }
-  EXPECT_GT(highest_without, edge + 0.05);  // the synchronized stop crosses the edge
-  EXPECT_LE(highest_with, edge);            // ... and stays inside when given it
-  EXPECT_LT(highest_with, edge - 0.02);     // x stops in its own time, 3 cm inside
+  EXPECT_EQ(differences, 0);
+  EXPECT_GT(highest_without, edge);  // the synchronized stop crosses the edge
+  EXPECT_LE(highest_with, edge);     // ... and stays inside when given it
   // Both end at rest, with no submodule error (the OTG found the motion inside).
   for (const Simulation* sim : {&with, &without}) {
     const CycleRecord& last = sim->records().back();
@@ -371,6 +371,33 @@ TEST(Workspace, TheVelocityStopStaysInsideTheWorkspaceItIsGiven) {
     for (const SimEvent& e : sim->events()) EXPECT_NE(e.kind, "submodule_error") << e.time;
   }
   expect_continuous(with);
+  return {highest_with, highest_without};
+}
+
+TEST(Workspace, TheVelocityStopStaysInsideTheWorkspaceItIsGiven) {
+  const Scenario s = load_scenario(test::source_path("scenarios/workspace-stop.yaml"));
+  ASSERT_EQ(s.backup.strategy, control::Backup::Velocity);
+  const auto [with, without] = expect_inside_only_with_the_workspace(s);
+  EXPECT_GT(without, s.max_position[0] + 0.05);  // 10 cm across
+  EXPECT_LT(with, s.max_position[0] - 0.02);     // x stops in its own time, 3 cm inside
+}
+
+// The position backup (to the start pose, time-synchronized) on the same sweep: stretched to
+// rz's return, x's turn passes its own stop point by 1.1 cm; with the edge 6.5 mm beyond that
+// point it would cross, with the workspace it turns at the stop point and both runs reach the
+// safe pose.
+TEST(Workspace, ThePositionBackupStaysInsideTheWorkspaceItIsGiven) {
+  Scenario s = load_scenario(test::source_path("scenarios/workspace-stop.yaml"));
+  s.backup.strategy = control::Backup::Position;
+  s.backup.safe_pose_relative = true;
+  s.backup.safe_pose_given.fill(false);
+  s.backup.safe_pose_given[0] = true;  // x back to the start; the others stay at the start
+  s.backup.safe_pose[0] = 0.0;
+  s.max_position[0] = 0.545;
+  s.duration = 4.0;
+  const auto [with, without] = expect_inside_only_with_the_workspace(s);
+  EXPECT_GT(without, 0.549);
+  EXPECT_LT(with, 0.539);
 }
 
 std::string csv_of(const Scenario& s, std::uint64_t seed) {
