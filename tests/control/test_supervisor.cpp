@@ -19,6 +19,7 @@
 #include "steady/control/detectors/combinators.hpp"
 #include "steady/control/supervisor.hpp"
 #include "steady/control/tracking.hpp"
+#include "steady/otg/generator.hpp"
 #include "view.hpp"
 
 namespace steady::control {
@@ -726,6 +727,87 @@ TEST(Supervisor, BothBackupsStopInsideTheWorkspace) {
   // Most draws leave room (the stretched stops go tens of centimetres further).
   EXPECT_GE(checked[0], 8);
   EXPECT_GE(checked[1], 8);
+}
+
+// Both backups from random states (seeded): 1-4 DOFs with random limits, velocities and
+// accelerations cruise for one cycle and are taken over in the next, time-synchronized. Each
+// DOF's workspace lies around its own stop from the takeover state (the position extrema of
+// its time-optimal stop, from the OTG's velocity interface) and the safe pose 0, with a random
+// margin from 1e-6 to 0.2. No command ever leaves its workspace, the OTG never fails (a
+// motion inside exists: the own stop, then a rest-to-rest move inside), and the stops end at
+// rest, the position backup's at the safe pose.
+TEST(Supervisor, FromRandomStatesNeitherBackupLeavesTheWorkspace) {
+  std::mt19937_64 rng(18040);
+  auto uniform = [&rng](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  otg::Generator<1> stop_generator;
+  otg::InputParameters<1> stop;
+  stop.interface[0] = otg::Interface::Velocity;
+  otg::Trajectory<1> own;
+  constexpr double dt = 0.001;
+  for (int trial = 0; trial < 120; ++trial) {
+    const bool position = trial % 2 == 1;
+    const std::size_t n = 1 + static_cast<std::size_t>(rng() % 4);
+    SupervisorConfig c = base_config(n);
+    c.scope = TakeoverScope::All;
+    c.backup = position ? Backup::Position : Backup::Velocity;
+    c.velocity_synchronization = otg::Synchronization::Time;
+    c.position_synchronization = otg::Synchronization::Time;
+    std::array<otg::State, kMaxDofs> start{};
+    Primitive cruise;
+    for (std::size_t k = 0; k < n; ++k) {
+      MotionLimits& l = c.limits[k];
+      l = {uniform(0.2, 1.5), uniform(0.5, 20.0), uniform(20.0, 500.0)};
+      start[k] = {0.0, uniform(-l.v_max, l.v_max), 0.5 * uniform(-l.a_max, l.a_max)};
+      // The cruise's one cycle (Cruise::on_update): the state the backup starts from.
+      const otg::State at = step_toward_velocity(start[k], start[k].v, l, dt);
+      stop.current_position[0] = at.p;
+      stop.current_velocity[0] = at.v;
+      stop.current_acceleration[0] = at.a;
+      stop.max_velocity[0] = l.v_max;
+      stop.max_acceleration[0] = l.a_max;
+      stop.max_jerk[0] = l.j_max;
+      ASSERT_FALSE(otg::is_error(stop_generator.calculate(stop, own)));
+      const otg::PositionExtrema e = own.profile(0).position_extrema();
+      const double margin = std::pow(10.0, uniform(-6.0, std::log10(0.2)));
+      l.p_min = std::min(e.p_min, 0.0) - margin;
+      l.p_max = std::max(e.p_max, 0.0) + margin;
+    }
+    System sys(c);
+    ASSERT_TRUE(sys.loop->start({start.data(), n}));
+    for (std::size_t k = 0; k < n; ++k) cruise.assign(k, sys.cruise_id, {0.0, start[k].v, 0.0});
+    ASSERT_TRUE(sys.s().push_primitive(cruise));
+    sys.loop->cycle();
+    ASSERT_EQ(sys.s().active_submodule_name(0), "cruise");
+    sys.manual.on = DofSet{0};
+    SCOPED_TRACE(::testing::Message() << "trial " << trial << (position ? " position" : " velocity")
+                                      << " backup, " << n << " DOFs");
+    int outside = 0;
+    for (int i = 0; i < 30000; ++i) {
+      sys.loop->cycle();
+      for (std::size_t k = 0; k < n; ++k) {
+        const double p = sys.s().command()[k].p;
+        const MotionLimits& l = c.limits[k];
+        const double tol = 1e-9 * std::max(1.0, std::abs(p));
+        if (p > l.p_max + tol || p < l.p_min - tol) ++outside;
+      }
+      if (i > 10 && sys.s().submodule(sys.s().sigma(0)).finished().contains(0) &&
+          sys.loop->at_rest(DofSet::first(n), 1e-12)) {
+        break;
+      }
+    }
+    ASSERT_EQ(sys.s().active_submodule_name(0), position ? "position_otg" : "velocity_otg");
+    EXPECT_EQ(outside, 0);
+    EXPECT_EQ(sys.loop->count(EventKind::SubmoduleError), 0u);
+    EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+    for (std::size_t k = 0; k < n; ++k) {
+      EXPECT_NEAR(sys.s().command()[k].v, 0.0, 1e-9) << "DOF " << k;
+      if (position) {  // the generator's promised precision (kPromisedPrecision)
+        EXPECT_NEAR(sys.s().command()[k].p, 0.0, 1e-8) << "DOF " << k;
+      }
+    }
+  }
 }
 
 TEST(Supervisor, DetectionEventsOnRisingEdgeOnly) {
