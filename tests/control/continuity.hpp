@@ -50,12 +50,20 @@ inline std::string check_step(const otg::State& s0, const otg::State& s1, double
 /// |v| <= v_max and |a| <= a_max (relative tolerance 1e-9). Empty when fine.
 inline std::string check_limits(const otg::State& s, const MotionLimits& l) {
   char buf[160];
-  if (std::abs(s.v) > l.v_max * (1.0 + 1e-9) + 1e-12) {
-    std::snprintf(buf, sizeof buf, "|v| = %.12g > v_max = %.12g", std::abs(s.v), l.v_max);
+  if (s.v > l.v_max * (1.0 + 1e-9) + 1e-12) {
+    std::snprintf(buf, sizeof buf, "v = %.12g > v_max = %.12g", s.v, l.v_max);
     return buf;
   }
-  if (std::abs(s.a) > l.a_max * (1.0 + 1e-9) + 1e-12) {
-    std::snprintf(buf, sizeof buf, "|a| = %.12g > a_max = %.12g", std::abs(s.a), l.a_max);
+  if (s.v < l.v_lower() * (1.0 + 1e-9) - 1e-12) {
+    std::snprintf(buf, sizeof buf, "v = %.12g < v_min = %.12g", s.v, l.v_lower());
+    return buf;
+  }
+  if (s.a > l.a_max * (1.0 + 1e-9) + 1e-12) {
+    std::snprintf(buf, sizeof buf, "a = %.12g > a_max = %.12g", s.a, l.a_max);
+    return buf;
+  }
+  if (s.a < l.a_lower() * (1.0 + 1e-9) - 1e-12) {
+    std::snprintf(buf, sizeof buf, "a = %.12g < a_min = %.12g", s.a, l.a_lower());
     return buf;
   }
   return {};

@@ -65,14 +65,17 @@ class Loop {
         at_takeover_[k] = prev[k];
       }
       if (takeover_cycle_[k] >= 0 && is_backup(supervisor_.sigma(k))) {
-        // Within the backup's limits, or, from a takeover state outside them, no further out
-        // than unavoidable: |a| no larger, and v no further than v + a·|a|/(2·j_max), where
-        // the velocity ends when a is brought to zero at full jerk.
+        // Within the backup's limits (upper and lower), or, from a takeover state outside
+        // them, no further out than unavoidable: a no further, and v no further than
+        // v + a·|a|/(2·j_max), where the velocity ends when a is brought to zero at full jerk.
         const MotionLimits& l = active.limits(k);
         const otg::State& t = at_takeover_[k];
-        const double v_unavoidable = std::abs(t.v + t.a * std::abs(t.a) / (2.0 * l.j_max));
-        const MotionLimits allowed{std::max({l.v_max, std::abs(t.v), v_unavoidable}),
-                                   std::max(l.a_max, std::abs(t.a)), l.j_max};
+        const double v_unavoidable = t.v + t.a * std::abs(t.a) / (2.0 * l.j_max);
+        MotionLimits allowed = l;
+        allowed.v_max = std::max({l.v_max, t.v, v_unavoidable});
+        allowed.v_min = std::min({l.v_lower(), t.v, v_unavoidable});
+        allowed.a_max = std::max(l.a_max, t.a);
+        allowed.a_min = std::min(l.a_lower(), t.a);
         const std::string lim = check_limits(s, allowed);
         if (!lim.empty()) fail(c, k, "limits after takeover: " + lim);
       }

@@ -729,13 +729,13 @@ TEST(Supervisor, BothBackupsStopInsideTheWorkspace) {
   EXPECT_GE(checked[1], 8);
 }
 
-// Both backups from random states (seeded): 1-4 DOFs with random limits, velocities and
-// accelerations cruise for one cycle and are taken over in the next, time-synchronized. Each
-// DOF's workspace lies around its own stop from the takeover state (the position extrema of
-// its time-optimal stop, from the OTG's velocity interface) and the safe pose 0, with a random
-// margin from 1e-6 to 0.2. No command ever leaves its workspace, the OTG never fails (a
-// motion inside exists: the own stop, then a rest-to-rest move inside), and the stops end at
-// rest, the position backup's at the safe pose.
+// Both backups from random states (seeded): 1-4 DOFs with random limits (half of them with
+// asymmetric lower bounds), velocities and accelerations cruise for one cycle and are taken over in
+// the next, time-synchronized. Each DOF's workspace lies around its own stop from the takeover
+// state (the position extrema of its time-optimal stop, from the OTG's velocity interface) and the
+// safe pose 0, with a random margin from 1e-6 to 0.2. No command ever leaves its workspace, the OTG
+// never fails (a motion inside exists: the own stop, then a rest-to-rest move inside), and the
+// stops end at rest, the position backup's at the safe pose.
 TEST(Supervisor, FromRandomStatesNeitherBackupLeavesTheWorkspace) {
   std::mt19937_64 rng(18040);
   auto uniform = [&rng](double lo, double hi) {
@@ -759,14 +759,20 @@ TEST(Supervisor, FromRandomStatesNeitherBackupLeavesTheWorkspace) {
     for (std::size_t k = 0; k < n; ++k) {
       MotionLimits& l = c.limits[k];
       l = {uniform(0.2, 1.5), uniform(0.5, 20.0), uniform(20.0, 500.0)};
-      start[k] = {0.0, uniform(-l.v_max, l.v_max), 0.5 * uniform(-l.a_max, l.a_max)};
+      if (rng() % 2 == 0) {  // asymmetric lower bounds
+        l.v_min = -uniform(0.2, 1.5);
+        l.a_min = -uniform(0.5, 20.0);
+      }
+      start[k] = {0.0, uniform(l.v_lower(), l.v_max), 0.5 * uniform(l.a_lower(), l.a_max)};
       // The cruise's one cycle (Cruise::on_update): the state the backup starts from.
       const otg::State at = step_toward_velocity(start[k], start[k].v, l, dt);
       stop.current_position[0] = at.p;
       stop.current_velocity[0] = at.v;
       stop.current_acceleration[0] = at.a;
       stop.max_velocity[0] = l.v_max;
+      stop.min_velocity = std::array<double, 1>{l.v_lower()};
       stop.max_acceleration[0] = l.a_max;
+      stop.min_acceleration = std::array<double, 1>{l.a_lower()};
       stop.max_jerk[0] = l.j_max;
       ASSERT_FALSE(otg::is_error(stop_generator.calculate(stop, own)));
       const otg::PositionExtrema e = own.profile(0).position_extrema();
