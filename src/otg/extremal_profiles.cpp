@@ -5,6 +5,12 @@
 
 namespace steady::otg::detail {
 
+namespace {
+// How far a profile's segments, after clamping, may last beyond the duration asked for
+// (relative): the rounding of its closed-form durations.
+constexpr double kExtremalDurationRounding = 1e-14;
+}  // namespace
+
 HalfDurations half_durations(const PositionCase& c) noexcept {
   HalfDurations d;
   d.t[0] = velocity_fastest_duration(first_half(c), &d.upper[0]);
@@ -48,7 +54,11 @@ bool upper_extremal(const PositionCase& c, const Cruise& h, double T, Segments& 
       if (!(s.s[i].duration >= -tol.t)) return;  // before integrating: evaluate's first test
     }
     double p;
-    if (evaluate(c, s, tol, p) && p > p_end) {
+    // A profile of duration T: evaluate clamps durations a little below zero, which
+    // lengthens it; more than a rounding of T, and it is a profile of another duration (a
+    // cruise of -0.9 s clamped on a reversal of 3e10 s had the extremal miss dp by 6e9).
+    if (evaluate(c, s, tol, p) && p > p_end &&
+        s.duration() <= T + kExtremalDurationRounding * std::max(T, c.t_floor)) {
       p_end = p;
       out = s;
       found = true;

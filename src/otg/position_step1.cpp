@@ -21,6 +21,34 @@ struct Smallest {
   double t{HUGE_VAL};
   Segments s;
   bool exact{false};
+  // The blocked intervals of the velocity change (open: no motion of a duration strictly
+  // inside one changes (v0, a0) into (vf, af)). A family root there is the rounding of a
+  // double root at its edge, and no candidate; the edges are the unique changes.
+  DurationInterval gaps[FeasibleDurations::kCapacity];
+  int n_gaps{0};
+  // Roots accepted only against the positions their profile passes through (a reversal far
+  // out and back), not within p_tolerance of their segment ends: polished on the extremal
+  // itself afterwards (polish_root). upper: a root of the upper extremal (else the lower).
+  struct Loose {
+    double t;
+    bool upper;
+  };
+  Loose loose[8];
+  int n_loose{0};
+
+  bool blocked(double T) const noexcept {
+    for (int g = 0; g < n_gaps; ++g) {
+      if (T > gaps[g].lo && T < gaps[g].hi) return true;
+    }
+    return false;
+  }
+
+  // A root of duration T found to precision exact (negate: of the mirrored case, so of the
+  // lower extremal).
+  void found(double T, const Segments& profile, bool is_exact, bool negate) noexcept {
+    offer(T, profile, is_exact, negate);
+    if (!is_exact && n_loose < 8) loose[n_loose++] = {T, !negate};
+  }
 
   // negate: the profile was found for the mirrored case.
   void offer(double T, const Segments& profile, bool is_exact, bool negate) noexcept {
@@ -257,10 +285,11 @@ int cruise_root(const PositionCase& c, const Cruise& h, double t_from, double* r
   const Tolerances tol = tolerances(c, s.duration());
   double p, scale;
   if (cruise >= -tol.t && evaluate(c, s, tol, p, &scale) && s.duration() >= t_from &&
-      reaches_dp(c, s, p, scale,
-                 [&c, cruise](double sc) { return cruise_p_tolerance(c, sc, cruise); })) {
+      !smallest.blocked(s.duration()) && reaches_dp(c, s, p, scale, [&c, cruise](double sc) {
+        return cruise_p_tolerance(c, sc, cruise);
+      })) {
     roots[0] = s.duration();
-    smallest.offer(s.duration(), s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
+    smallest.found(s.duration(), s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
     return 1;
   }
   return 0;
@@ -348,9 +377,9 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
     }
     if (ok && reaches_dp(c, s, p, scale, [&c](double sc) { return root_p_tolerance(c, sc); })) {
       const double T = s.duration();  // durations a rounding below zero clamped
-      if (T < t_from) continue;
+      if (T < t_from || smallest.blocked(T)) continue;
       roots[count++] = T;
-      smallest.offer(T, s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
+      smallest.found(T, s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
     }
   }
 }
@@ -498,6 +527,11 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
     changes->fastest = set.minimum();
     changes->one_interval = set.size() == 1;
     if (set.minimum() == 0.0) changes->p_fastest = 0.0;
+    if (Smallest* sm = changes->smallest) {
+      for (std::size_t i = 0; i + 1 < set.size(); ++i) {
+        sm->gaps[sm->n_gaps++] = {set[i].hi, set[i + 1].lo};
+      }
+    }
   }
   for (std::size_t i = 0; i < set.size(); ++i) {
     for (const double T : {set[i].lo, set[i].hi}) {
@@ -547,6 +581,43 @@ double first_feasible(const Prepared& q, const PositionCase& c, double t_from) n
     }
   }
   return hi;
+}
+
+// A boundary T of the feasible set where one extremal ends at dp, refined by the secant
+// method on that extremal's final position: the integrated profile, the one step 2 builds
+// at T. A root accepted only to the rounding of the positions its motion passes through
+// (a reversal at hundreds of m/s ending millimetres from its start turns 1e6 m out, and its
+// family equation carries that rounding) ends 1e-10 of those positions off dp, far more
+// than the final checks allow relative to its segment ends; the integration itself keeps
+// about an ulp of them. Returns the best duration found and its profile, exact when it ends
+// within 1e-9 of its segment ends' scale (as the cruise root: ten times inside the promised
+// precision).
+constexpr double kSecantStep = 1e-12;  // the secant's first step, relative to T
+
+bool polish_root(const Prepared& q, const PositionCase& c, bool upper, double& T, Segments& out,
+                 bool& exact) noexcept {
+  Segments s;
+  double p;
+  if (!q.extremal(T, upper, s, p)) return false;
+  double t0 = T, f0 = p - c.dp;
+  double best_t = t0, best_f = std::abs(f0);
+  out = s;
+  double t1 = T + kSecantStep * std::max(T, c.t_floor);
+  for (int it = 0; it < 40 && best_f > 0.0; ++it) {
+    if (!(t1 > 0.0) || !q.extremal(t1, upper, s, p)) break;
+    const double f1 = p - c.dp;
+    if (std::abs(f1) < best_f) best_t = t1, best_f = std::abs(f1), out = s;
+    if (f1 == f0) break;
+    const double t2 = t1 - f1 * (t1 - t0) / (f1 - f0);
+    t0 = t1, f0 = f1;
+    if (t2 == t1 || !std::isfinite(t2)) break;
+    t1 = t2;
+  }
+  T = best_t;
+  double ends;
+  integrate_plain(c, out, ends);
+  exact = best_f <= kCruiseRootCap * std::max({c.p_floor, std::abs(c.dp), ends});
+  return true;
 }
 
 // Rest-to-rest time-optimal duration over a distance D >= 0 with |v| <= v, |a| <= 1 and
@@ -626,6 +697,23 @@ bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode m
       n += family_roots(s, changes.fastest, false, cand + n, smallest, !upper);
     }
   }
+  // Loose roots polished on their extremal: the candidate and, when it is the smallest, the
+  // profile handed on.
+  for (int i = 0; i < smallest.n_loose; ++i) {
+    double t = smallest.loose[i].t;
+    Segments s;
+    bool exact = false;
+    const bool has_extremal = polish_root(q, c, smallest.loose[i].upper, t, s, exact);
+    const double was = smallest.loose[i].t;
+    if (!has_extremal) {
+      // No extremal of that duration: no boundary there (a double root near T = 0, found to
+      // about the square root of the rounding, of a target a rounding off the start).
+      n = static_cast<int>(std::remove(cand, cand + n, was) - cand);
+      continue;
+    }
+    std::replace(cand, cand + n, was, t);
+    if (smallest.t == was && exact) smallest.t = t, smallest.s = s, smallest.exact = true;
+  }
   for (int e = 0; e < changes.n; ++e) cand[n++] = changes.t[e];
   // No motion is decided by at_target alone, the test step 2 makes for it: a family's root
   // at T = 0 (a double root there, accepted to ten times that tolerance) is dropped.
@@ -641,8 +729,20 @@ bool position_feasible(const PositionCase& c, CalculationScratch& out, SetMode m
     // of m/s, ending millimetres from its start): the equations' coefficients carry the
     // rounding of those magnitudes. The extremals themselves are integrated to that
     // precision, so the first feasible duration is searched on them directly.
-    const double t = first_feasible(q, c, changes.fastest);
-    if (t >= 0.0) cand[n++] = t;
+    double t = first_feasible(q, c, changes.fastest);
+    if (t >= 0.0) {
+      // The bisection ends where the target enters the band to within its tolerance: the
+      // nearer extremal, polished, is the minimum's profile.
+      Segments u, l, s;
+      double pu, pl;
+      const bool has_u = q.extremal(t, true, u, pu), has_l = q.extremal(t, false, l, pl);
+      const bool upper = has_u && (!has_l || std::abs(pu - c.dp) < std::abs(pl - c.dp));
+      bool exact = false;
+      if ((has_u || has_l) && polish_root(q, c, upper, t, s, exact)) {
+        smallest.offer(t, s, exact, false);
+      }
+      cand[n++] = t;
+    }
   }
   const bool ok = build_feasible_set(
       cand, n, [&q, &c](double T) { return feasible_at(q, c, T); }, out, mode);

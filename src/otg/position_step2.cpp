@@ -91,8 +91,7 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   // No motion: only for a DOF already at its target (step 1's own test; a synchronized
   // duration of 0 asks every DOF for it, and one that is at its target only to the looser
   // precision of the final check has a longer minimum).
-  if (T <= 0.0) return at_target(c) ? 0 : -1;
-  const double T_asked = T;
+  const double T_asked = std::max(T, 0.0);
   // T is one of the isolated durations of a unique velocity change, found with an offset.
   auto unique_change = [&c, T_asked, out] {
     Segments arc;
@@ -100,6 +99,9 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
     for (int i = 0; i < arc.n; ++i) out[i] = arc.s[i];
     return arc.n;
   };
+  // A duration of 0: at the target, or a unique change that short (an arc of a denormal's
+  // length, which step 1 accepted as reaching the target: the same test here).
+  if (T <= 0.0) return at_target(c) ? 0 : unique_change();
   const Prepared q(c);
   Segments u, l;
   double pu, pl;
