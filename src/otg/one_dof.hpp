@@ -34,12 +34,18 @@ enum class SetMode {
                 // resolve_feasible_set once the synchronized duration's lower bound is known
 };
 
-/// Sorts the candidates and drops near-duplicates; returns the new count.
+/// Sorts the candidates and drops near-duplicates; returns the new count. The duration 0 (no
+/// motion, for a DOF at its target within rounding) stays apart from the positive ones: a
+/// target whose acceleration is 4e-14 off the start's is reached at 0 and after the arc of
+/// 4e-14 between them, and merged the blocked interval between was lost.
 inline int sorted_candidates(double* cand, int n) noexcept {
   std::sort(cand, cand + n);
   int m = 0;
   for (int i = 0; i < n; ++i) {
-    if (m > 0 && cand[i] - cand[m - 1] <= kSameCandidate * std::max(1.0, cand[i])) continue;
+    if (m > 0 && cand[m - 1] > 0.0 &&
+        cand[i] - cand[m - 1] <= kSameCandidate * std::max(1.0, cand[i])) {
+      continue;
+    }
     cand[m++] = cand[i];
   }
   return m;
