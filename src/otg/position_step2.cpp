@@ -85,6 +85,20 @@ bool cruise_profile(const PositionCase& c, double T, Segments& out) noexcept {
   return evaluate_ok(c, out, T);
 }
 
+// A DOF at its target within rounding (step 1's at_target, for which 0 is feasible) holds
+// its start's acceleration for T when that keeps it at the target within the same
+// precision: the durations between 0 and the first exact one (a velocity 6e-15 m/s off
+// the start's takes 1e-7 s to reach exactly) are feasible to that precision too, and a
+// synchronized duration among them had no profile. -1: not at the target.
+int hold(const PositionCase& c, double T, Segment* out) noexcept {
+  if (!at_target(c)) return -1;
+  Segments s;
+  s.add(T, 0.0);
+  if (!evaluate_ok(c, s, T)) return -1;
+  out[0] = s.s[0];
+  return 1;
+}
+
 }  // namespace
 
 int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
@@ -119,7 +133,8 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
     const Segments& one = has_u ? u : l;
     const double p_one = has_u ? pu : pl;
     if ((!has_u && !has_l) || std::abs(p_one - c.dp) > root_p_tolerance(c, std::abs(p_one))) {
-      return unique_change();
+      const int n = unique_change();
+      return n >= 0 ? n : hold(c, T_asked, out);
     }
     for (int i = 0; i < one.n; ++i) out[i] = one.s[i];
     return one.n;

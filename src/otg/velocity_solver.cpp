@@ -50,6 +50,15 @@ double final_velocity(const VelocityCase& c, const Segments& s) noexcept {
   return x.v;
 }
 
+// The plain ramp from a0 to af ends at vf, to the precision of the start's own arc
+// (boundary_candidates).
+bool ramp_reaches(const VelocityCase& c) noexcept {
+  const double j = c.af >= c.a0 ? kJ : -kJ;
+  const double tau = (c.af - c.a0) / j;
+  const double v_end = c.v0 + c.a0 * tau + 0.5 * j * tau * tau;
+  return std::abs(v_end - c.vf) <= 1e-11 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)});
+}
+
 // Durations where the upper extremal ends at vf.
 int upper_roots(const VelocityCase& c, double* roots) noexcept {
   int n = 0;
@@ -64,7 +73,13 @@ int upper_roots(const VelocityCase& c, double* roots) noexcept {
     for (double ap : {r, -r}) {
       if (ap >= std::max(c.a0, c.af) - tol_a && ap <= c.a_hi + tol_a) {
         // Never shorter than the plain ramp from a0 to af (rounding in ap can make it so).
-        roots[n++] = std::max(std::abs(c.af - c.a0) / kJ, (2.0 * ap - c.a0 - c.af) / kJ);
+        const double T = std::max(std::abs(c.af - c.a0) / kJ, (2.0 * ap - c.a0 - c.af) / kJ);
+        // A peak below max(a0, af) leaves the plain ramp, which ends at vf only when ap
+        // was a rounding of it (the start's own arc: boundary_candidates tests that one
+        // exactly). a0 = 1 - 4e-16 to af = -1 + 1e-12 peaked at 1 - 5e-13: its ramp ends
+        // 1e-12 above vf, 1.5e-6 m/s at a velocity unit of 1.5e6 m/s.
+        if (ap < std::max(c.a0, c.af) && !ramp_reaches(c)) continue;
+        roots[n++] = T;
       }
     }
   }
@@ -192,7 +207,14 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
   // Levels with a non-negative hold: |c - a0| + |c - af| <= T, inside the bounds.
   const double mid_lo = std::min(c.a0, c.af), mid_hi = std::max(c.a0, c.af);
   const double spare = T - (mid_hi - mid_lo);
-  if (spare < -1e-12 * std::max(1.0, T)) return -1;
+  if (spare < -1e-12 * std::max(1.0, T)) {
+    // Shorter than the ramp from a0 to af: only a DOF at its target within rounding (for
+    // which 0 is feasible) has a profile, holding its start's acceleration while that keeps
+    // it there (a target 3e-11 off in a asked for 5e-12 by the synchronization had none).
+    if (!at_target(c) || !(std::abs(c.v0 + c.a0 * T - c.vf) <= tol_for(c, 0.0))) return -1;
+    out[0] = {T, 0.0};
+    return 1;
+  }
   double lo = std::max(c.a_lo, mid_lo - 0.5 * std::max(spare, 0.0));
   double hi = std::min(c.a_hi, mid_hi + 0.5 * std::max(spare, 0.0));
   if (lo > hi) return -1;
