@@ -141,8 +141,16 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   }
   // A blend keeps about 1e-16 (pu - pl) of precision: fine unless the extremals are far
   // apart, as on long durations, where a profile cruising at the right velocity is found.
+  // So too for a DOF at its target within rounding whose acceleration is of the size the
+  // calculator's cruise correction takes for a residue (kCruiseResidue of the larger bound,
+  // make_cruises_exact): its extremals are near mirror images whose arcs differ by that
+  // acceleration, and their blend is a dozen slivers of jerk around levels of 1e-15, which
+  // the correction zeroed one by one, leaving a = 2e-15 m/s^2 over 6000 s (5e-8 m). The
+  // cruise profile ramps the acceleration to zero once.
+  auto residue = [](double a) { return a != 0.0 && std::abs(a) <= kCruiseResidue; };
+  const bool tiny_a = at_target(c) && (residue(c.a0) || residue(c.af));
   const double spread = pu - pl;
-  if (spread > kBlendSpread * std::max({c.p_floor, std::abs(c.dp)})) {
+  if (spread > kBlendSpread * std::max({c.p_floor, std::abs(c.dp)}) || tiny_a) {
     Segments s;
     if (cruise_profile(c, T, s)) {
       for (int i = 0; i < s.n; ++i) out[i] = s.s[i];

@@ -50,13 +50,19 @@ double final_velocity(const VelocityCase& c, const Segments& s) noexcept {
   return x.v;
 }
 
-// The plain ramp from a0 to af ends at vf, to the precision of the start's own arc
-// (boundary_candidates).
+// The start's own full-jerk arc, the plain ramp from a0 to af, ends at vf: within 1e-10 of
+// the velocities' scale, floored at one SI unit (enough for the offsets re-planning leaves
+// and for the rounding a0 and af carry from their normalization, an ulp each times the
+// mean acceleration: a target 6.6e-12 m/s off its arc was missed by 2e-11 m/s in those
+// units; tight enough not to cut a from-scratch problem short of its exact solution by
+// more than a hundredth of the precision promised). Its velocity change is the mean
+// acceleration times the duration, exact for a constant jerk, not a0 tau + j tau^2 / 2,
+// whose terms cancel.
 bool ramp_reaches(const VelocityCase& c) noexcept {
-  const double j = c.af >= c.a0 ? kJ : -kJ;
-  const double tau = (c.af - c.a0) / j;
-  const double v_end = c.v0 + c.a0 * tau + 0.5 * j * tau * tau;
-  return std::abs(v_end - c.vf) <= 1e-11 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)});
+  const double tau = std::abs(c.af - c.a0) / kJ;
+  const double v_end = c.v0 + 0.5 * (c.a0 + c.af) * tau;
+  return std::abs(v_end - c.vf) <=
+         kStepPrecision * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)});
 }
 
 // Durations where the upper extremal ends at vf.
@@ -121,14 +127,9 @@ int boundary_candidates(const VelocityCase& c, double* cand, Boundary* kind) noe
   // when re-planning every cycle) loses the root. The arc is tested directly, its final
   // velocity within 1e-11 of the scale: enough for the offsets re-planning leaves, and
   // tight enough not to cut a from-scratch problem short of its exact solution.
-  for (const double j : {kJ, -kJ}) {
-    const double tau = (c.af - c.a0) / j;
-    if (!(tau > 0.0)) continue;
-    const double v_end = c.v0 + c.a0 * tau + 0.5 * j * tau * tau;
-    if (std::abs(v_end - c.vf) <= 1e-11 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)})) {
-      if (kind) kind[n] = Boundary::Arc;
-      cand[n++] = tau;
-    }
+  if (c.af != c.a0 && ramp_reaches(c)) {
+    if (kind) kind[n] = Boundary::Arc;
+    cand[n++] = std::abs(c.af - c.a0) / kJ;
   }
   if (at_target(c)) {
     if (kind) kind[n] = Boundary::Zero;
