@@ -119,14 +119,7 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   const Prepared q(c);
   Segments u, l;
   double pu, pl;
-  bool has_u = q.extremal(T, true, u, pu), has_l = q.extremal(T, false, l, pl);
-  // An isolated feasible duration (found to double-root precision) may sit a rounding
-  // above T: look a few ulps later before giving up.
-  for (int it = 0; it < 4 && !has_u && !has_l; ++it) {
-    T *= 1.0 + kIsolatedDurationNudge * (1 << (3 * it));
-    has_u = q.extremal(T, true, u, pu);
-    has_l = q.extremal(T, false, l, pl);
-  }
+  const bool has_u = q.extremal(T, true, u, pu), has_l = q.extremal(T, false, l, pl);
   if (!has_u || !has_l) {
     // At the end of a feasible interval the reachable set is one point and one family can
     // degenerate (a zero-length arc); the other extremal alone is the profile then.

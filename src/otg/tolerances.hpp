@@ -139,9 +139,6 @@ inline constexpr double kSameCandidate = 1e-13;
 inline constexpr double kCruiseBracketFloor = 1e-6;
 /// The cruise velocity's regula falsi stops at a bracket this narrow (relative): a few ulps.
 inline constexpr double kCruiseVelocityResolution = 1e-15;
-/// An isolated feasible duration may sit a rounding above T: looked for this far (relative)
-/// later, times 8 per try.
-inline constexpr double kIsolatedDurationNudge = 4e-16;
 /// Extremals further apart than this (of |dp|, floored at 1 m) are not blended: a blend keeps
 /// only about 1e-16 of their spread; a cruise at the right velocity is solved for instead.
 inline constexpr double kBlendSpread = 1e4;
