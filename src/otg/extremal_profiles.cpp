@@ -58,7 +58,7 @@ bool upper_extremal(const PositionCase& c, const Cruise& h, double T, Segments& 
     // lengthens it; more than a rounding of T, and it is a profile of another duration (a
     // cruise of -0.9 s clamped on a reversal of 3e10 s had the extremal miss dp by 6e9).
     if (evaluate(c, s, tol, p) && p > p_end &&
-        s.duration() <= T + kExtremalDurationRounding * std::max(T, 1.0)) {
+        s.duration() <= T + kExtremalDurationRounding * std::max(T, c.t_floor)) {
       p_end = p;
       out = s;
       found = true;
