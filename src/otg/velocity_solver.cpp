@@ -50,6 +50,21 @@ double final_velocity(const VelocityCase& c, const Segments& s) noexcept {
   return x.v;
 }
 
+// The start's own full-jerk arc, the plain ramp from a0 to af, ends at vf: within 1e-10 of
+// the velocities' scale, floored at one SI unit (enough for the offsets re-planning leaves
+// and for the rounding a0 and af carry from their normalization, an ulp each times the
+// mean acceleration: a target 6.6e-12 m/s off its arc was missed by 2e-11 m/s in those
+// units; tight enough not to cut a from-scratch problem short of its exact solution by
+// more than a hundredth of the precision promised). Its velocity change is the mean
+// acceleration times the duration, exact for a constant jerk, not a0 tau + j tau^2 / 2,
+// whose terms cancel.
+bool ramp_reaches(const VelocityCase& c) noexcept {
+  const double tau = std::abs(c.af - c.a0) / kJ;
+  const double v_end = c.v0 + 0.5 * (c.a0 + c.af) * tau;
+  return std::abs(v_end - c.vf) <=
+         kStepPrecision * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)});
+}
+
 // Durations where the upper extremal ends at vf.
 int upper_roots(const VelocityCase& c, double* roots) noexcept {
   int n = 0;
@@ -64,7 +79,13 @@ int upper_roots(const VelocityCase& c, double* roots) noexcept {
     for (double ap : {r, -r}) {
       if (ap >= std::max(c.a0, c.af) - tol_a && ap <= c.a_hi + tol_a) {
         // Never shorter than the plain ramp from a0 to af (rounding in ap can make it so).
-        roots[n++] = std::max(std::abs(c.af - c.a0) / kJ, (2.0 * ap - c.a0 - c.af) / kJ);
+        const double T = std::max(std::abs(c.af - c.a0) / kJ, (2.0 * ap - c.a0 - c.af) / kJ);
+        // A peak below max(a0, af) leaves the plain ramp, which ends at vf only when ap
+        // was a rounding of it (the start's own arc: boundary_candidates tests that one
+        // exactly). a0 = 1 - 4e-16 to af = -1 + 1e-12 peaked at 1 - 5e-13: its ramp ends
+        // 1e-12 above vf, 1.5e-6 m/s at a velocity unit of 1.5e6 m/s.
+        if (ap < std::max(c.a0, c.af) && !ramp_reaches(c)) continue;
+        roots[n++] = T;
       }
     }
   }
@@ -106,14 +127,9 @@ int boundary_candidates(const VelocityCase& c, double* cand, Boundary* kind) noe
   // when re-planning every cycle) loses the root. The arc is tested directly, its final
   // velocity within 1e-11 of the scale: enough for the offsets re-planning leaves, and
   // tight enough not to cut a from-scratch problem short of its exact solution.
-  for (const double j : {kJ, -kJ}) {
-    const double tau = (c.af - c.a0) / j;
-    if (!(tau > 0.0)) continue;
-    const double v_end = c.v0 + c.a0 * tau + 0.5 * j * tau * tau;
-    if (std::abs(v_end - c.vf) <= 1e-11 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)})) {
-      if (kind) kind[n] = Boundary::Arc;
-      cand[n++] = tau;
-    }
+  if (c.af != c.a0 && ramp_reaches(c)) {
+    if (kind) kind[n] = Boundary::Arc;
+    cand[n++] = std::abs(c.af - c.a0) / kJ;
   }
   if (at_target(c)) {
     if (kind) kind[n] = Boundary::Zero;
@@ -192,7 +208,14 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
   // Levels with a non-negative hold: |c - a0| + |c - af| <= T, inside the bounds.
   const double mid_lo = std::min(c.a0, c.af), mid_hi = std::max(c.a0, c.af);
   const double spare = T - (mid_hi - mid_lo);
-  if (spare < -1e-12 * std::max(1.0, T)) return -1;
+  if (spare < -1e-12 * std::max(1.0, T)) {
+    // Shorter than the ramp from a0 to af: only a DOF at its target within rounding (for
+    // which 0 is feasible) has a profile, holding its start's acceleration while that keeps
+    // it there (a target 3e-11 off in a asked for 5e-12 by the synchronization had none).
+    if (!at_target(c) || !(std::abs(c.v0 + c.a0 * T - c.vf) <= tol_for(c, 0.0))) return -1;
+    out[0] = {T, 0.0};
+    return 1;
+  }
   double lo = std::max(c.a_lo, mid_lo - 0.5 * std::max(spare, 0.0));
   double hi = std::min(c.a_hi, mid_hi + 0.5 * std::max(spare, 0.0));
   if (lo > hi) return -1;
