@@ -85,14 +85,27 @@ bool cruise_profile(const PositionCase& c, double T, Segments& out) noexcept {
   return evaluate_ok(c, out, T);
 }
 
+// A DOF at its target within rounding (step 1's at_target, for which 0 is feasible) holds
+// its start's acceleration for T when that keeps it at the target within the same
+// precision: the durations between 0 and the first exact one (a velocity 6e-15 m/s off
+// the start's takes 1e-7 s to reach exactly) are feasible to that precision too, and a
+// synchronized duration among them had no profile. -1: not at the target.
+int hold(const PositionCase& c, double T, Segment* out) noexcept {
+  if (!at_target(c)) return -1;
+  Segments s;
+  s.add(T, 0.0);
+  if (!evaluate_ok(c, s, T)) return -1;
+  out[0] = s.s[0];
+  return 1;
+}
+
 }  // namespace
 
 int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   // No motion: only for a DOF already at its target (step 1's own test; a synchronized
   // duration of 0 asks every DOF for it, and one that is at its target only to the looser
   // precision of the final check has a longer minimum).
-  if (T <= 0.0) return at_target(c) ? 0 : -1;
-  const double T_asked = T;
+  const double T_asked = std::max(T, 0.0);
   // T is one of the isolated durations of a unique velocity change, found with an offset.
   auto unique_change = [&c, T_asked, out] {
     Segments arc;
@@ -100,32 +113,37 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
     for (int i = 0; i < arc.n; ++i) out[i] = arc.s[i];
     return arc.n;
   };
+  // A duration of 0: at the target, or a unique change that short (an arc of a denormal's
+  // length, which step 1 accepted as reaching the target: the same test here).
+  if (T <= 0.0) return at_target(c) ? 0 : unique_change();
   const Prepared q(c);
   Segments u, l;
   double pu, pl;
-  bool has_u = q.extremal(T, true, u, pu), has_l = q.extremal(T, false, l, pl);
-  // An isolated feasible duration (found to double-root precision) may sit a rounding
-  // above T: look a few ulps later before giving up.
-  for (int it = 0; it < 4 && !has_u && !has_l; ++it) {
-    T *= 1.0 + kIsolatedDurationNudge * (1 << (3 * it));
-    has_u = q.extremal(T, true, u, pu);
-    has_l = q.extremal(T, false, l, pl);
-  }
+  const bool has_u = q.extremal(T, true, u, pu), has_l = q.extremal(T, false, l, pl);
   if (!has_u || !has_l) {
     // At the end of a feasible interval the reachable set is one point and one family can
     // degenerate (a zero-length arc); the other extremal alone is the profile then.
     const Segments& one = has_u ? u : l;
     const double p_one = has_u ? pu : pl;
     if ((!has_u && !has_l) || std::abs(p_one - c.dp) > root_p_tolerance(c, std::abs(p_one))) {
-      return unique_change();
+      const int n = unique_change();
+      return n >= 0 ? n : hold(c, T_asked, out);
     }
     for (int i = 0; i < one.n; ++i) out[i] = one.s[i];
     return one.n;
   }
   // A blend keeps about 1e-16 (pu - pl) of precision: fine unless the extremals are far
   // apart, as on long durations, where a profile cruising at the right velocity is found.
+  // So too for a DOF at its target within rounding whose acceleration is of the size the
+  // calculator's cruise correction takes for a residue (kCruiseResidue of the larger bound,
+  // make_cruises_exact): its extremals are near mirror images whose arcs differ by that
+  // acceleration, and their blend is a dozen slivers of jerk around levels of 1e-15, which
+  // the correction zeroed one by one, leaving a = 2e-15 m/s^2 over 6000 s (5e-8 m). The
+  // cruise profile ramps the acceleration to zero once.
+  auto residue = [](double a) { return a != 0.0 && std::abs(a) <= kCruiseResidue; };
+  const bool tiny_a = at_target(c) && (residue(c.a0) || residue(c.af));
   const double spread = pu - pl;
-  if (spread > kBlendSpread * std::max({c.p_floor, std::abs(c.dp)})) {
+  if (spread > kBlendSpread * std::max({c.p_floor, std::abs(c.dp)}) || tiny_a) {
     Segments s;
     if (cruise_profile(c, T, s)) {
       for (int i = 0; i < s.n; ++i) out[i] = s.s[i];

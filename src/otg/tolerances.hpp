@@ -4,11 +4,6 @@
 // the solvers' normalized units that floor is PositionCase::p_floor and its siblings). A value
 // written twice under two names has two roles that happen to agree today; changing one must
 // not change the other.
-//
-// The membership tolerance of the synchronization, kSynchronizationTolerance (1e-7), is
-// declared in steady/otg/synchronization.hpp, which synchronized_duration needs it in.
-
-#include "steady/otg/synchronization.hpp"
 
 namespace steady::otg::detail {
 
@@ -29,6 +24,11 @@ inline constexpr double kEarlyArrivalPrecision = 1e-9;
 
 // ---- Synchronization ------------------------------------------------------------------------
 
+/// Whether a duration lies in a DOF's feasible set, as the synchronization judges it (relative,
+/// floored at 1 s): a set can shrink to a single duration (a target exactly on the current
+/// constant-jerk arc, as at the end of every plan re-planned), found only to the precision of a
+/// double root, and DOFs that arrive together must still be recognised as such.
+inline constexpr double kSynchronizationTolerance = 1e-7;
 /// How far past the end of a DOF's feasible interval the DOF may be asked to arrive (relative,
 /// floored at 1 s): synchronized_duration raises a duration by up to twice its membership
 /// tolerance (to the latest interval start within it), so a DOF must accept that much.
@@ -61,7 +61,7 @@ inline constexpr double kTargetArrivalRounding = 1e-12;
 /// it (relative, floored at 1 m): that trajectory's own rounding.
 inline constexpr double kPositionLimitRounding = 1e-9;
 
-// ---- The brake and the solvers' box (brake.cpp, calculator.cpp) ---------------------------
+// ---- The brake and the solvers' box (brake.cpp, steps.cpp) --------------------------------
 
 /// The brake hands on a state inside the limits up to this of their scales (normalized units,
 /// where the acceleration bounds are of order 1); the solvers' box is widened by as much.
@@ -72,7 +72,7 @@ inline constexpr double kTargetArrivalWidening = 1e-11;
 /// The brake's root of "inside the limits" is looked at these few roundings later, in turn,
 /// when it is not inside at the root itself (the root carries its terms' rounding).
 inline constexpr double kBrakeRootNudges[3] = {1e-15, 1e-14, 1e-13};
-/// Margins of the brake-skipping test (calculator.cpp, near_enough and brake_may_be_skipped):
+/// Margins of the brake-skipping test (steps.cpp, near_enough and brake_may_be_skipped):
 /// far above the limits' tolerance and the rounding of v + a |a| / 2j.
 inline constexpr double kBrakeSkipMargin = 1e-6;
 
@@ -139,9 +139,6 @@ inline constexpr double kSameCandidate = 1e-13;
 inline constexpr double kCruiseBracketFloor = 1e-6;
 /// The cruise velocity's regula falsi stops at a bracket this narrow (relative): a few ulps.
 inline constexpr double kCruiseVelocityResolution = 1e-15;
-/// An isolated feasible duration may sit a rounding above T: looked for this far (relative)
-/// later, times 8 per try.
-inline constexpr double kIsolatedDurationNudge = 4e-16;
 /// Extremals further apart than this (of |dp|, floored at 1 m) are not blended: a blend keeps
 /// only about 1e-16 of their spread; a cruise at the right velocity is solved for instead.
 inline constexpr double kBlendSpread = 1e4;
@@ -189,7 +186,7 @@ inline constexpr double kPositionReached = 1e-12;
 /// A zero-jerk segment entered with |a| below this (normalized units) holds a = 0 exactly.
 inline constexpr double kZeroAcceleration = 1e-13;
 
-// ---- The exactness corrections of a finished profile (calculator.cpp) ------------------------
+// ---- The exactness corrections of a finished profile (exactness.cpp) -------------------------
 
 /// A zero-jerk segment entered with |a| below this of the acceleration scale is a cruise whose
 /// residue is removed (make_cruises_exact).
@@ -202,7 +199,7 @@ inline constexpr double kCorrectionSize = 1e-12;
 /// A correcting jerk stays below this of the jerk bound.
 inline constexpr double kCorrectionJerk = 1e-9;
 
-// ---- Phase synchronization (calculator.cpp) -------------------------------------------------
+// ---- Phase synchronization (synchronization.cpp) --------------------------------------------
 
 /// The rounding of one double operation, as the collinearity test counts it.
 inline constexpr double kCollinearUlp = 2.2e-16;
