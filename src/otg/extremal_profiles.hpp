@@ -19,8 +19,8 @@
 namespace steady::otg::detail {
 
 inline PositionCase mirrored(const PositionCase& c) noexcept {
-  return {-c.v0,   -c.a0,   -c.dp,     -c.vf,     -c.af,     -c.v_lo,  -c.v_hi,
-          -c.a_lo, -c.a_hi, c.p_floor, c.v_floor, c.t_floor, c.a_floor};
+  return {-c.v0,   -c.a0,   -c.dp,     -c.vf,     -c.af,     -c.v_lo,   -c.v_hi,
+          -c.a_lo, -c.a_hi, c.p_floor, c.v_floor, c.t_floor, c.a_floor, c.p_scale};
 }
 
 // Tolerances relative to the magnitudes the motion of duration T passes through, floored
@@ -143,8 +143,12 @@ inline bool evaluate(const PositionCase& c, Segments& s, const Tolerances& tol, 
 // rounding is taken relative to its own magnitude, floored at one SI unit (not at the larger
 // bound: 1e-11 of 1e4 m/s^2 accepted a start at a = 0 for a target at 5.7e-9 m/s^2); a start
 // further off is the start's own arc of |af - a0| / j (a unique change), which ends at af.
+//
+// dp = pf - p0 carries the rounding of the positions themselves: a target an ulp from a
+// start at 8e5 m (dp = 1.2e-10 m, a few ulps of p_scale) is at it. Planned as a motion, it
+// was 0.0045 s long, and a synchronization that gave the DOF 2e-13 s left it short.
 inline bool at_target(const PositionCase& c) noexcept {
-  return std::abs(c.dp) <= p_tolerance(c, 0.0) &&
+  return std::abs(c.dp) <= p_tolerance(c, 0.0) + 4.0 * kUlp * c.p_scale &&
          std::abs(c.v0 - c.vf) <= tolerances(c, 0.0).v_final &&
          std::abs(c.a0 - c.af) <=
              kLimitTolerance * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});

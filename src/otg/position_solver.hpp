@@ -36,6 +36,9 @@ struct PositionCase {
   // One SI unit (m, m/s, m/s^2) and one microsecond in these units: floors of the tolerances.
   double p_floor{1e-12}, v_floor{1e-12}, t_floor{1e-12};
   double a_floor{1e-12};  // one SI unit of acceleration
+  // The scale the final checks judge the position by, max(1 m, |p0|, |pf|) in these units
+  // (0: p_floor alone): dp = pf - p0 is known only to its rounding.
+  double p_scale{0.0};
 };
 
 /// Extremal profile of duration T; false when no profile of duration T reaches (vf, af).

@@ -24,6 +24,7 @@ struct Normalized {
   State start;  // normalized, p = 0
   detail::BrakeBounds bounds{};
   double vf{0.0}, af{0.0}, dp{0.0};
+  double p_scale{1.0};  // max(1 m, |p0|, |pf|), normalized: the final checks' position scale
   bool position{true};
   // Not for the jerk-limited solvers (lower_order.hpp, jerk_limited): an unbounded jerk or a
   // zero limit. Nothing else of Normalized is set then.
@@ -64,6 +65,7 @@ Normalized normalize(const DofProblem& d) noexcept {
   n.vf = d.target.v / n.v_unit;
   n.af = d.target.a / A;
   n.dp = (d.target.p - d.current.p) / n.p_unit;
+  n.p_scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)}) / n.p_unit;
   return n;
 }
 
@@ -115,7 +117,8 @@ detail::PositionCase position_case(const Normalized& n, const Brake& b) noexcept
           1.0 / n.p_unit,
           1.0 / n.v_unit,
           detail::kOneMicrosecond / n.t_unit,
-          1.0 / n.a_unit};
+          1.0 / n.a_unit,
+          n.p_scale};
 }
 
 detail::VelocityCase velocity_case(const Normalized& n, const State& s) noexcept {
