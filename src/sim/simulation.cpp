@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "steady/control/control.hpp"
 #include "steady/sim/arm_dynamics.hpp"
@@ -296,6 +298,21 @@ void Simulation::Impl::build_detectors() {
 }
 
 void Simulation::Impl::configure_supervisor() {
+  // The start pose (where the backups hold the arm before any task) and the safe pose must lie
+  // in the workspace: said in the scenario's terms before the supervisor refuses them.
+  for (std::size_t k = 0; k < kCartesianDofs; ++k) {
+    const double lo = scenario.min_position[k];
+    const double hi = scenario.max_position[k];
+    for (const auto& [what, p] :
+         {std::pair{"the start pose", start[k]}, {"the safe pose", safe[k]}}) {
+      if (p >= lo && p <= hi) continue;
+      std::ostringstream m;
+      m << "DOF " << kCartesianDofNames[k] << ": " << what << " " << p
+        << " lies outside the workspace [" << lo << ", " << hi << "]";
+      throw ScenarioError(scenario.file, 0, p > hi ? "limits.max_position" : "limits.min_position",
+                          m.str());
+    }
+  }
   control::SupervisorConfig c;
   c.dofs = kCartesianDofs;
   c.cycle_time = scenario.cycle_time;

@@ -416,6 +416,35 @@ TEST(Workspace, ThePositionBackupStaysInsideTheWorkspaceItIsGiven) {
   EXPECT_LT(with, 0.539);
 }
 
+// A workspace that excludes the start pose (or the safe pose) is a scenario error naming the
+// bound, before the supervisor would refuse its safe position.
+TEST(Workspace, TheStartPoseMustLieInside) {
+  Scenario s = load_scenario(test::source_path("scenarios/workspace-stop.yaml"));
+  s.max_position[0] = 0.40;  // the start x is 0.413
+  try {
+    Simulation sim(s, RunOptions{});
+    ADD_FAILURE() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.field(), "limits.max_position");
+    EXPECT_NE(std::string(e.what()).find("DOF x: the start pose 0.41"), std::string::npos)
+        << e.what();
+  }
+  s = load_scenario(test::source_path("scenarios/workspace-stop.yaml"));
+  s.backup.strategy = control::Backup::Position;
+  s.backup.safe_pose_relative = true;
+  s.backup.safe_pose_given[1] = true;
+  s.backup.safe_pose[1] = -0.2;  // y 0.049 - 0.2
+  s.min_position[1] = -0.1;
+  try {
+    Simulation sim(s, RunOptions{});
+    ADD_FAILURE() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.field(), "limits.min_position");
+    EXPECT_NE(std::string(e.what()).find("DOF y: the safe pose -0.15"), std::string::npos)
+        << e.what();
+  }
+}
+
 std::string csv_of(const Scenario& s, std::uint64_t seed) {
   RunOptions o;
   o.seed = seed;
