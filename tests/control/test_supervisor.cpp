@@ -741,7 +741,7 @@ TEST(Supervisor, FromRandomStatesNeitherBackupLeavesTheWorkspace) {
   auto uniform = [&rng](double lo, double hi) {
     return std::uniform_real_distribution<double>(lo, hi)(rng);
   };
-  otg::Generator<1> stop_generator;
+  otg::Generator<1> stop_generator{0.001};
   otg::InputParameters<1> stop;
   stop.interface[0] = otg::Interface::Velocity;
   otg::Trajectory<1> own;

@@ -292,7 +292,7 @@ TEST(Brake, TheStartOfThatCaseIsPlanned) {
   d.target = {0.7901536175593612, -0.08974874180929814, 418.77307165851187};
   d.limits = {0.1118559032761447, -0.3044317662021934, 12198.277162796561, -1114.5795752682868,
               844234.2496121406};
-  Generator<1> g;
+  Generator<1> g{0.001};
   InputParameters<1> in;
   in.min_velocity = std::array<double, 1>{};
   in.min_acceleration = std::array<double, 1>{};

@@ -6,12 +6,11 @@ namespace steady::control {
 
 void OtgSubmodule::on_configure(const SubmoduleSetup& setup) {
   const std::size_t n = setup.dofs;
-  generator_.emplace(n);
+  generator_.emplace(n, setup.cycle_time);
   input_.emplace(n);
   output_.emplace(n);
   input_->set_interface(interface_);
   input_->synchronization = synchronization_;
-  input_->cycle_time = setup.cycle_time;
   // The lower and position bounds are always given (sized here, once): an unset lower
   // bound is the mirrored upper one, an unset position bound infinite (none).
   input_->min_velocity = input_->max_velocity;
@@ -53,7 +52,7 @@ void OtgSubmodule::load_input(DofSet owned, std::span<const otg::State> command,
     in.target_acceleration[k] = velocity ? 0.0 : target.acceleration;
     write_limits(k, limits(k));
   }
-  in.cycle_time = dt;
+  generator_->set_cycle_time(dt);
 }
 
 // The OTG's bounds of DOF k: upper, lower (mirrored when unset) and position (the
