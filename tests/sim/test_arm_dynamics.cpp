@@ -116,6 +116,28 @@ TEST_F(ArmDynamicsTest, NewtonEulerMatchesKdl) {
   }
 }
 
+// The same on a chain whose axes are not all coordinate axes (NewtonEuler turns vectors
+// about coordinate axes by plane rotations, any other axis by the Rodrigues matrix): joint 2
+// tilted, joint 4 reversed, joint 6 along x; the RX60's own axes are all +z or +y.
+TEST_F(ArmDynamicsTest, NewtonEulerMatchesKdlOnGeneralAxes) {
+  ArmDescription d = describe_mujoco_arm(model_.get());
+  d.joint_axis[1] = Eigen::Vector3d(0.0, 0.6, 0.8);
+  d.joint_axis[3] = Eigen::Vector3d(0.0, 0.0, -1.0);
+  d.joint_axis[5] = Eigen::Vector3d(1.0, 0.0, 0.0);
+  ArmDynamics general(d);
+  std::mt19937_64 rng(23);
+  for (int trial = 0; trial < 1000; ++trial) {
+    JointVector q, qd, qdd;
+    random_state(rng, q, qd, qdd);
+    const JointVector ne = general.inverse_dynamics(q, qd, qdd);
+    const JointVector kdl = general.inverse_dynamics_kdl(q, qd, qdd);
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_NEAR(ne[j], kdl[j], 1e-11 * (1.0 + std::abs(kdl[j])))
+          << "trial " << trial << " joint " << j;
+    }
+  }
+}
+
 // The written-out kinematics against KDL's solvers on the same chain (lengths below 1.2 m:
 // 1e-13 is a few hundred ulps).
 TEST_F(ArmDynamicsTest, ChainKinematicsMatchesKdl) {
@@ -127,6 +149,35 @@ TEST_F(ArmDynamicsTest, ChainKinematicsMatchesKdl) {
     EXPECT_LT((X.p_WT - Xk.p_WT).norm(), 1e-13) << "trial " << trial;
     EXPECT_LT((X.R_WT - Xk.R_WT).norm(), 1e-13) << "trial " << trial;
     EXPECT_LT((dyn_.jacobian(q) - dyn_.jacobian_kdl(q)).norm(), 1e-13) << "trial " << trial;
+  }
+}
+
+// J with X_WT from the same pass: exactly (bit for bit) tcp_pose and the plain jacobian, so
+// that the IK can take both from one call without changing a digit of the logs.
+TEST_F(ArmDynamicsTest, JacobianWithPoseIsBitIdentical) {
+  std::mt19937_64 rng(19);
+  for (int trial = 0; trial < 1000; ++trial) {
+    JointVector q, qd, qdd;
+    random_state(rng, q, qd, qdd);
+    Pose X;
+    const Matrix6 J = dyn_.jacobian(q, X);
+    const Pose X_ref = dyn_.tcp_pose(q);
+    EXPECT_TRUE(J == dyn_.jacobian(q)) << "trial " << trial;
+    EXPECT_TRUE(X.p_WT == X_ref.p_WT) << "trial " << trial;
+    EXPECT_TRUE(X.R_WT == X_ref.R_WT) << "trial " << trial;
+  }
+}
+
+// The written-out J̇q̇ against KDL's JntToJacDot (joint rates of up to a few rad/s: J̇q̇ of
+// up to some tens of m/s²; 1e-12 is a few hundred ulps of that).
+TEST_F(ArmDynamicsTest, JacobianDotMatchesKdl) {
+  std::mt19937_64 rng(17);
+  for (int trial = 0; trial < 1000; ++trial) {
+    JointVector q, qd, qdd;
+    random_state(rng, q, qd, qdd);
+    const Vector6 ours = dyn_.jacobian_dot_qdot(q, qd);
+    const Vector6 kdl = dyn_.jacobian_dot_qdot_kdl(q, qd);
+    EXPECT_LT((ours - kdl).norm(), 1e-12 * (1.0 + kdl.norm())) << "trial " << trial;
   }
 }
 
