@@ -164,6 +164,10 @@ Result learn_more(const Participation& p, std::size_t k, double T, double lower,
 // (not synchronized, or minima only) or its whole set (a synchronized velocity DOF).
 Result step1_all(Participation& p, Workspace& w) noexcept {
   const std::size_t n = p.size();
+  // The early-arrival allowance of each synchronized DOF (synchronization.hpp). The stretched
+  // DOF is not known yet here, so it keeps HUGE_VAL (only the synchronization's own window then
+  // bounds its early arrival): as the calculation always did; whether it should get its
+  // allowance too is open (a DOF with Synchronization::None may have a target acceleration).
   for (std::size_t k = 0; k < n; ++k) {
     w.sets[k].early = p.synchronized(k) ? detail::early_allowance(p.problems[k]) : HUGE_VAL;
   }
