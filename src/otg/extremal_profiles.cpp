@@ -5,12 +5,6 @@
 
 namespace steady::otg::detail {
 
-namespace {
-// How far a profile's segments, after clamping, may last beyond the duration asked for
-// (relative): the rounding of its closed-form durations.
-constexpr double kExtremalDurationRounding = 1e-14;
-}  // namespace
-
 HalfDurations half_durations(const PositionCase& c) noexcept {
   HalfDurations d;
   d.t[0] = velocity_fastest_duration(first_half(c), &d.upper[0]);

@@ -592,8 +592,6 @@ double first_feasible(const Prepared& q, const PositionCase& c, double t_from) n
 // about an ulp of them. Returns the best duration found and its profile, exact when it ends
 // within 1e-9 of its segment ends' scale (as the cruise root: ten times inside the promised
 // precision).
-constexpr double kSecantStep = 1e-12;  // the secant's first step, relative to T
-
 bool polish_root(const Prepared& q, const PositionCase& c, bool upper, double& T, Segments& out,
                  bool& exact) noexcept {
   Segments s;

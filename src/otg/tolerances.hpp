@@ -83,6 +83,9 @@ inline constexpr double kBrakeSkipMargin = 1e-6;
 inline constexpr double kLimitTolerance = 1e-11;
 /// The rounding of the terms a velocity is summed from (bounds, a t, j t^2 / 2): a few ulps.
 inline constexpr double kSumRounding = 1e-14;
+/// How far an extremal profile's segments, after clamping, may last beyond the duration asked
+/// for (relative, floored at 1 us): the rounding of its closed-form durations.
+inline constexpr double kExtremalDurationRounding = 1e-14;
 /// A profile's durations are accepted this far below zero (relative to the duration, floored
 /// at 1 us): a double root is found to about the square root of the rounding.
 inline constexpr double kDurationTolerance = 1e-8;
@@ -123,6 +126,10 @@ inline constexpr double kSearchMargin = 1e-6;
 /// A root is polished until the position is this fraction of kStepPrecision off: far below
 /// the acceptance, so that a polished root stops there.
 inline constexpr double kPolishTarget = 1e-3;
+/// The root polish's secant (position_step1.cpp, polish_root) takes its first step this far
+/// from T (relative, floored at 1 us): well above T's rounding (1e-16), so that the first
+/// difference quotient is not rounding noise.
+inline constexpr double kSecantStep = 1e-12;
 /// The last-resort bisection starts this far (relative, floored at 1 us) above t_from and stops
 /// at a bracket of a few ulps.
 inline constexpr double kBisectionStart = 1e-9;
