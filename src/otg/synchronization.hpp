@@ -72,16 +72,51 @@ double synchronized_duration(const Sets& sets, Synchronized synchronized, double
     }
   }
   if (!(best < HUGE_VAL) || discrete) return best;
-  // Continuous: raised to the latest start within the tolerance.
-  const double t_max = best * (1.0 + kSynchronizationWindow);
+  // Continuous: raised to the latest interval start within the window (floored at one
+  // second, as membership is) at which every DOF's interval has begun (and has not ended
+  // longer ago than the DOF may arrive early), so that no DOF is asked to arrive before its
+  // own set begins. Relative alone, a DOF's start 3.8e-8 s above a best of 0.11 s, accepted
+  // by membership, was not raised to, and that DOF had no profile of best. Raised to any
+  // start within the window, DOFs at their targets (0 feasible) with unique changes of 1e-12
+  // s were asked for another DOF's change, shorter than their own, and one with a target
+  // acceleration of 1.4e4 m/s^2 for a longer one than it may arrive early at.
+  const double t_max = best + kSynchronizationWindow * std::max(1.0, best);
+  auto begun_everywhere = [&](double t) {
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      if (!synchronized(k)) continue;
+      const DofWork& set = sets[k];
+      const double late = std::min(kSynchronizationTolerance * std::max(1.0, t), set.early);
+      bool begun = false;
+      for (std::size_t i = 0; i < set.size() && !begun; ++i) {
+        begun = t >= set[i].lo && t <= set[i].hi + late;
+      }
+      if (!begun) return false;
+    }
+    return true;
+  };
+  // A positive isolated duration (a unique change, a root found to rounding) is left for a
+  // start of a proper interval within the window: a DOF had no profile of its unique change
+  // at 3305.2530823220959 s, and has one from 3305.2530823237485 s on. Duration 0 (at the
+  // target) is exact: kept.
+  bool isolated = false;
+  for (std::size_t k = 0; k < sets.size() && best > 0.0; ++k) {
+    if (!synchronized(k)) continue;
+    for (std::size_t i = 0; i < sets[k].size(); ++i) {
+      isolated = isolated || (sets[k][i].lo == best && sets[k][i].hi == best);
+    }
+  }
+  double raised = begun_everywhere(best) ? best : HUGE_VAL;
+  if (raised < HUGE_VAL && !isolated) return best;
   for (std::size_t k = 0; k < sets.size(); ++k) {
     if (!synchronized(k)) continue;
     for (std::size_t i = 0; i < sets[k].size(); ++i) {
       const double t = sets[k][i].lo;
-      if (t > best && t <= t_max) best = t;
+      if (t > best && t <= t_max && (!(raised < HUGE_VAL) || t > raised) && begun_everywhere(t)) {
+        raised = t;
+      }
     }
   }
-  return best;
+  return raised < HUGE_VAL ? raised : best;
 }
 
 /// How far past the end of one of its intervals a synchronized DOF may be asked to arrive [s]

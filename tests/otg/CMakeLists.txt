@@ -61,6 +61,7 @@ steady_otg_test(test_first_order LABELS property)
 steady_otg_test(test_zero_limits)
 steady_otg_test(test_generator)
 steady_otg_test(test_synchronization TIMEOUT 300 LABELS property)
+target_include_directories(steady_otg_test_synchronization PRIVATE ${PROJECT_SOURCE_DIR}/src/otg)
 steady_otg_test(test_offline)
 steady_otg_test(test_queries)
 # The optional Eigen header (include/steady/otg/eigen.hpp), where Eigen is installed.

@@ -30,6 +30,7 @@
 
 #include "steady/otg/generator.hpp"
 #include "steady/otg/synchronization.hpp"
+#include "synchronization.hpp"  // internal: synchronized_duration
 #include "test_util.hpp"
 
 namespace steady::otg::testing {
@@ -691,6 +692,51 @@ TEST(SynchronizationProperty, PerDof) {
   std::printf("[ per-DOF ] %llu cases, %llu unsynchronized DOFs end early, %llu blocked\n",
               static_cast<unsigned long long>(n), static_cast<unsigned long long>(early),
               static_cast<unsigned long long>(blocked));
+}
+
+}  // namespace
+}  // namespace steady::otg::testing
+
+namespace steady::otg::testing {
+namespace {
+
+// synchronized_duration on sets given directly (the sets of prop-1700017-945370 and -79377,
+// property_regressions.jsonl).
+template <std::size_t N>
+double common_duration(std::array<detail::DofWork, N>& sets) {
+  return detail::synchronized_duration(
+      sets, [](std::size_t) { return true; }, 0.0, SynchronizationOptions{});
+}
+
+// A DOF's isolated duration (a unique change) with another DOF's interval starting 3.8e-8 s
+// later: within the membership tolerance (1e-7 s, floored at one second) but not within 2e-7
+// of 0.112 s relative. The duration is raised to that start, which both sets hold exactly.
+TEST(Synchronization, IsolatedDurationIsRaisedToAStartWithinTheWindow) {
+  std::array<detail::DofWork, 3> sets;
+  sets[0].add(1.9153962575982528e-08, 1.9153965834394643e-08);
+  sets[0].add(0.1124874628608476, 0.1124874628608476);
+  sets[0].add(0.11248750116883226, HUGE_VAL);
+  sets[1].add(1.9153962575982528e-08, 1.9153965834394643e-08);
+  sets[1].add(0.11248750116883226, HUGE_VAL);
+  sets[2].add(7.6038492506091739e-06, HUGE_VAL);
+  EXPECT_EQ(common_duration(sets), 0.11248750116883226);
+}
+
+// Every DOF at its target (0 feasible), with unique changes of 1e-12 s: 0 is kept, not raised
+// to one DOF's change (shorter than the others', longer than a DOF with a large target
+// acceleration may arrive early at).
+TEST(Synchronization, ZeroHeldByEveryDofIsKept) {
+  std::array<detail::DofWork, 3> sets;
+  for (int k = 0; k < 2; ++k) {
+    sets[k].add(0.0, 0.0);
+    sets[k].add(2.3105154850035075e-12, 2.3105154850035075e-12);
+    sets[k].add(41622.546709182228, HUGE_VAL);
+  }
+  sets[2].add(0.0, 0.0);
+  sets[2].add(1.008597084882778e-12, 1.008597084882778e-12);
+  sets[2].add(18169.269822580191, HUGE_VAL);
+  sets[2].early = 7e-14;
+  EXPECT_EQ(common_duration(sets), 0.0);
 }
 
 }  // namespace
