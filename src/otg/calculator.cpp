@@ -380,7 +380,7 @@ void phase(const Participation& p, Workspace& w, double& T) noexcept {
     if (p.problems[k].enabled && p.options.of(k) != Synchronization::Phase) return;
   }
   detail::apply_phase_synchronization(p.problems, w.profiles.first(p.size()), w.limiting_dof, T,
-                                      p.constrained);
+                                      p.constrained, w.longest);
 }
 
 // calculate() for a single enabled DOF (validated) without a constraint: the pipeline without

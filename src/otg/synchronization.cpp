@@ -229,7 +229,8 @@ bool scale_to_all(std::span<const DofProblem> problems, std::span<Profile> profi
 // keep_duration: the duration may not change (a minimum or a discrete duration was asked), so
 // only the time-synchronized profile of the reference DOF is tried scaled.
 void apply_phase_synchronization(std::span<const DofProblem> problems, std::span<Profile> profiles,
-                                 std::size_t ref, double& duration, bool keep_duration) noexcept {
+                                 std::size_t ref, double& duration, bool keep_duration,
+                                 double shortest) noexcept {
   for (const DofProblem& d : problems) {
     if (d.enabled && !detail::jerk_limited(d)) return;  // profiles with steps: time sync
   }
@@ -272,6 +273,10 @@ void apply_phase_synchronization(std::span<const DofProblem> problems, std::span
       path.brake_size() > 0) {
     return;
   }
+  // A line of 4e-12 s for DOFs of which one needs 34 s alone: that DOF's differences were
+  // collinear with the others' only within tolerance (a target within 1e-8 of its start, not
+  // at it by the solver's test), and the scaled profile ended within the checks' tolerance.
+  if (set.minimum() < shortest - kSetMembership * std::max(1.0, shortest)) return;
   if (!scale_to_all(problems, profiles, ref, path)) return;
   for (std::size_t k = 0; k < problems.size(); ++k) {
     if (problems[k].enabled) continue;

@@ -145,9 +145,11 @@ Result arrive_early(const DofProblem& d, int k, double T, DofWork& set, Profile&
 /// replaced by one profile scaled to every DOF, so that all move along a straight line; kept
 /// otherwise (states not collinear, a scaled profile that breaks a DOF's limits). duration
 /// may shorten (the line's own minimum), unless keep_duration (a minimum or discrete duration
-/// was asked).
+/// was asked), but not below shortest (the longest minimum of a DOF alone, less
+/// kSetMembership): a line shorter than a DOF's own minimum holds that DOF only within the
+/// collinearity's tolerance, and the time-synchronized profiles are kept.
 void apply_phase_synchronization(std::span<const DofProblem> problems, std::span<Profile> profiles,
-                                 std::size_t ref, double& duration,
-                                 bool keep_duration = false) noexcept;
+                                 std::size_t ref, double& duration, bool keep_duration = false,
+                                 double shortest = 0.0) noexcept;
 
 }  // namespace steady::otg::detail
