@@ -142,12 +142,12 @@ Result find_minimum(const Participation& p, std::size_t k, Workspace& w) noexcep
 // then the synchronization runs again first. Otherwise T is blocked for it (or reached only
 // within tolerance): its whole set (=> Deferred => Complete). The set needs no gap before the
 // longest minimum (less the synchronization's tolerance): no synchronized duration is shorter.
-Result learn_more(const Participation& p, std::size_t k, double T, double lower,
-                  Workspace& w) noexcept {
+Result learn_more(const Participation& p, std::size_t k, double lower, Workspace& w) noexcept {
   if (w.sets[k].knowledge == SetKnowledge::Estimated) {
+    // Its minimum alone: a longer one than T runs the synchronization again; a shorter one
+    // gets the trial at T (plan_dof may have refused T on the estimate alone).
     const Result r = find_minimum(p, k, w);
-    if (is_error(r)) return r;
-    if (w.minimum_durations[k] > T) return Result::Working;
+    return r;
   }
   const double from = std::max(w.longest, lower);
   const double t_from = from - detail::kResolveMargin * std::max(1.0, from);
@@ -303,6 +303,10 @@ Planned plan_dof(const Participation& p, std::size_t k, double T, Workspace& w,
   const bool guess =
       set.knowledge == SetKnowledge::Estimated || set.knowledge == SetKnowledge::MinimumOnly;
   if (!p.minima_only && synced && guess) {
+    // A duration far below the DOF's estimate is not taken on a trial's word: a DOF within
+    // 1e-8 of its target but not at it by the solvers' test (its minimum 34 s) passed the trial
+    // at 4e-12 s. Its minimum is found first (learn_more), as for a blocked duration.
+    if (set.knowledge == SetKnowledge::Estimated && T < 0.5 * set.estimate) return Planned::Blocked;
     const detail::Step2Result s = detail::step2(
         d, static_cast<int>(k), {.duration = t_k, .minimum_profile = found}, set, profile);
     if (is_error(s.result) || !detail::reaches_target(d, s.end)) return Planned::Blocked;
@@ -495,7 +499,7 @@ Result detail::calculate_unlimited(std::span<const DofProblem> problems,
     const Step2All planned = step2_all(p, T, w);
     if (!is_error(planned.result)) break;
     if (planned.blocked == n) return planned.result;
-    r = learn_more(p, planned.blocked, T, lower, w);
+    r = learn_more(p, planned.blocked, lower, w);
     if (is_error(r)) return r;
   }
   r = last_check(p, w);
