@@ -33,6 +33,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "tolerances.hpp"
+
 namespace steady::otg::detail {
 
 namespace {
@@ -230,15 +232,15 @@ class Search {
     return stays_inside(d_, profile, horizon);
   }
 
-  // The profile ends at the target (to 1e-9 of the scales: the pieces' own precision, well
-  // within what the checker allows) and stays inside.
+  // The profile ends at the target (to kLimitedArrival of the scales) and stays inside.
   bool accept(const Profile& profile) const noexcept {
     const State e = profile.final_state();
     const double sp = std::max({1.0, std::abs(d_.current.p), std::abs(d_.target.p)});
     const double sv = std::max({1.0, std::abs(d_.current.v), std::abs(d_.target.v)});
     const double sa = std::max(1.0, std::abs(d_.target.a));
-    return std::abs(e.p - d_.target.p) <= 2e-9 * sp && std::abs(e.v - d_.target.v) <= 2e-9 * sv &&
-           std::abs(e.a - d_.target.a) <= 2e-9 * sa && inside(profile) &&
+    return std::abs(e.p - d_.target.p) <= kLimitedArrival * sp &&
+           std::abs(e.v - d_.target.v) <= kLimitedArrival * sv &&
+           std::abs(e.a - d_.target.a) <= kLimitedArrival * sa && inside(profile) &&
            (d_.interface != Interface::Position || velocity_inside(profile, true));
   }
 
@@ -312,16 +314,17 @@ class Search {
     return false;
   }
 
-  // The velocity of profile stays within the DOF's velocity limits (to 1e-9 relative).
+  // The velocity of profile stays within the DOF's velocity limits (to
+  // kLimitedVelocityTolerance relative).
   // With after_brake, only from the first segment on whose start state can keep the limits
   // for ever (acceleration inside, no unavoidable velocity overshoot), as the checkers read a
   // brake pre-profile.
   bool velocity_inside(const Profile& profile, bool after_brake = false) const noexcept {
     const Limits& l = d_.limits;
-    const double tol = 1e-9 * std::max({1.0, l.v_max, -l.v_min});
+    const double tol = kLimitedVelocityTolerance * std::max({1.0, l.v_max, -l.v_min});
     auto ok = [&](double v) { return v <= l.v_max + tol && v >= l.v_min - tol; };
     auto can_keep = [&](const State& x) {
-      const double ta = 1e-9 * std::max({1.0, l.a_max, -l.a_min});
+      const double ta = kLimitedVelocityTolerance * std::max({1.0, l.a_max, -l.a_min});
       if (x.a > l.a_max + ta || x.a < l.a_min - ta) return false;
       const double j = l.j_max;
       const double over = !(j > 0.0)      ? (x.a != 0.0 ? kInf : 0.0)
@@ -366,14 +369,15 @@ class Search {
                             std::span<CalculationScratch>(&scratch, 1), summary, error));
   }
 
-  // The profile ends in state to (to 1e-9 of the scales).
+  // The profile ends in state to (to kLimitedArrival of the scales).
   bool ends_at(const Profile& profile, const State& to) const noexcept {
     const State e = profile.final_state();
     const double sp = std::max({1.0, std::abs(d_.current.p), std::abs(d_.target.p)});
     const double sv = std::max({1.0, std::abs(d_.current.v), std::abs(d_.target.v)});
     const double sa = std::max({1.0, std::abs(d_.target.a), std::abs(to.a)});
-    return std::abs(e.p - to.p) <= 2e-9 * sp && std::abs(e.v - to.v) <= 2e-9 * sv &&
-           std::abs(e.a - to.a) <= 2e-9 * sa;
+    return std::abs(e.p - to.p) <= kLimitedArrival * sp &&
+           std::abs(e.v - to.v) <= kLimitedArrival * sv &&
+           std::abs(e.a - to.a) <= kLimitedArrival * sa;
   }
 
   // A chain through turn states xs[0 .. k): an arc between consecutive ones (start and
@@ -425,7 +429,7 @@ class Search {
     constexpr double kG = 0.6180339887498949;
     double x1 = hi - kG * (hi - lo), x2 = lo + kG * (hi - lo);
     double f1 = f(x1), f2 = f(x2);
-    for (int it = 0; it < 36 && hi - lo > 1e-12 * std::max(1.0, std::abs(hi)); ++it) {
+    for (int it = 0; it < 36 && hi - lo > kGoldenResolution * std::max(1.0, std::abs(hi)); ++it) {
       if (f1 <= f2) {
         hi = x2;
         x2 = x1;
@@ -723,7 +727,8 @@ class Search {
 
   bool forced_turn(const State& s) const noexcept {
     const double j = d_.limits.j_max;
-    return s.v != 0.0 && s.a * s.v < 0.0 && s.a * s.a > 2.0 * j * std::abs(s.v) * (1.0 - 1e-9);
+    return s.v != 0.0 && s.a * s.v < 0.0 &&
+           s.a * s.a > 2.0 * j * std::abs(s.v) * (1.0 - kForcedTurnMargin);
   }
 
   // The velocity from s must pass its bound (v_max, or v_min) whatever the jerk.
@@ -1001,13 +1006,14 @@ class Search {
 
   // The states where profile turns (v = 0) at a limit, in order (at most cap).
   int turns_at_limits(const Profile& profile, State* xs, int cap) const noexcept {
-    const double tol = 1e3 * position_tolerance(d_);
+    const double tol = kTurnAtLimitFactor * position_tolerance(d_);
     int n = 0;
     auto record = [&](const State& y) {
       for (double limit : {d_.limits.p_min, d_.limits.p_max}) {
         if (!std::isfinite(limit) || std::abs(y.p - limit) > tol) continue;
         const State x{limit, 0.0, y.a};
-        if (n > 0 && xs[n - 1].p == x.p && std::abs(xs[n - 1].a - x.a) <= 1e-9) return;
+        if (n > 0 && xs[n - 1].p == x.p && std::abs(xs[n - 1].a - x.a) <= kSameTurnAcceleration)
+          return;
         if (n < cap) xs[n++] = x;
       }
     };
@@ -1071,7 +1077,7 @@ class Search {
         ok = join(all, m == i ? slow : pieces[m], 0.0, joined);
         all = joined;
       }
-      if (ok && std::abs(all.duration() - T) <= 1e-9 * std::max(1.0, T) && accept(all)) {
+      if (ok && std::abs(all.duration() - T) <= kChainDuration * std::max(1.0, T) && accept(all)) {
         out = all;
         return true;
       }
@@ -1085,7 +1091,7 @@ class Search {
   // come back).
   bool at_duration(double T, const Best* min, Profile& out,
                    bool hold_first = false) const noexcept {
-    const double tol = 1e-12 * std::max(1.0, T);
+    const double tol = kSameLimitedDuration * std::max(1.0, T);
     const bool at_rest = d_.target.v == 0.0 && d_.target.a == 0.0;
     auto hold = [&] {
       // Arrive early and hold at rest.
@@ -1208,7 +1214,7 @@ bool envelope_excludes(const State& s, const State& goal, const Limits& l,
       if (disc >= 0.0) {
         const double r = std::sqrt(disc);
         for (double c : {(-B - r) / (2.0 * A), (-B + r) / (2.0 * A)}) {
-          if (c >= 0.0 && c <= t1 * (1.0 + 1e-12) && c > te) te = c;
+          if (c >= 0.0 && c <= t1 * (1.0 + kEnvelopeRampRounding) && c > te) te = c;
         }
       }
     } else {
@@ -1222,7 +1228,7 @@ bool envelope_excludes(const State& s, const State& goal, const Limits& l,
       g = 0.0;
       return true;
     }
-    for (int i = 0; i < 200 && hi - lo > 1e-15 * std::max(1.0, hi); ++i) {
+    for (int i = 0; i < 200 && hi - lo > kCrossingResolution * std::max(1.0, hi); ++i) {
       const double m = 0.5 * (lo + hi);
       (beyond(m) ? hi : lo) = m;
     }
@@ -1255,9 +1261,10 @@ bool envelope_excludes(const State& s, const State& goal, const Limits& l,
         {v_bound, std::abs(envelope(t, 1.0, a_hi_cap).v), std::abs(envelope(t, -1.0, a_lo_cap).v)});
   }
   v_bound += a_bound * dt;
-  const double m_p = (v_bound * dt) / 2.0 + 1e-9 * std::max({1.0, std::abs(goal.p), std::abs(s.p)});
-  const double m_v = (a_bound * dt) / 2.0 + 1e-9 * std::max(1.0, std::abs(goal.v));
-  const double m_a = (j * dt) / 2.0 + 1e-9 * std::max(1.0, std::abs(goal.a));
+  const double m_p =
+      (v_bound * dt) / 2.0 + kEnvelopeMargin * std::max({1.0, std::abs(goal.p), std::abs(s.p)});
+  const double m_v = (a_bound * dt) / 2.0 + kEnvelopeMargin * std::max(1.0, std::abs(goal.v));
+  const double m_a = (j * dt) / 2.0 + kEnvelopeMargin * std::max(1.0, std::abs(goal.a));
   for (int i = 0; i <= kSamples; ++i) {
     const double t = dt * i;
     const State hi = envelope(t, 1.0, a_hi_cap), lo = envelope(t, -1.0, a_lo_cap);
@@ -1305,9 +1312,9 @@ double position_tolerance(const DofProblem& d) noexcept {
   const double ends = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
   double scale = ends;
   for (double limit : {d.limits.p_min, d.limits.p_max}) {
-    if (std::abs(limit) <= 1e3 * ends) scale = std::max(scale, std::abs(limit));
+    if (std::abs(limit) <= kFarLimitFactor * ends) scale = std::max(scale, std::abs(limit));
   }
-  return 1e-9 * scale;
+  return kPositionLimitTolerance * scale;
 }
 
 bool stays_inside(const DofProblem& d, const Profile& profile, double horizon) noexcept {
@@ -1379,7 +1386,7 @@ DofProblem effective_problem(const DofProblem& d, double horizon, bool& changed,
   const double left = std::abs(p.target.p - e.p);
   const double speed =
       std::max({std::abs(d.current.v), std::abs(d.target.v), std::sqrt(std::abs(e.a) * left),
-                1e-6 * std::max(d.limits.a_max, -d.limits.a_min)});
+                kStopSpeedFloor * std::max(d.limits.a_max, -d.limits.a_min)});
   p.limits.v_max = speed;
   p.limits.v_min = -speed;
   changed = true;
@@ -1405,9 +1412,9 @@ double next_duration(const DofProblem& d, double T, int round) noexcept {
   Profile probe;
   (void)profile_of_duration(unlimited(d), 0, -1.0, probe, set);
   for (std::size_t i = 0; i < set.size(); ++i) {
-    if (set[i].lo > T * (1.0 + 1e-12)) return set[i].lo;
+    if (set[i].lo > T * (1.0 + kSameLimitedDuration)) return set[i].lo;
   }
-  return T + 1e-3 * (1.0 + round) * std::max(T, 1e-3);
+  return T + kRetryStep * (1.0 + round) * std::max(T, kRetryStepFloor);
 }
 
 }  // namespace
@@ -1482,7 +1489,7 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
   auto admissible = [&](double t) {
     if (options.discretization != DurationDiscretization::Discrete) return t;
     const double c = options.cycle_time;
-    return std::ceil(t / c * (1.0 - 1e-12)) * c;
+    return std::ceil(t / c * (1.0 - kCycleQuotientRounding)) * c;
   };
   if (any_synchronized) {
     T = admissible(T);
@@ -1494,7 +1501,7 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
         if (!synchronized_dof(k)) continue;
         const DofProblem& given = problems[k];
         const double tk = profiles[k].duration();
-        if (std::abs(tk - T) <= 1e-12 * std::max(1.0, T) &&
+        if (std::abs(tk - T) <= kSameLimitedDuration * std::max(1.0, T) &&
             (!has_position_limits(given) || stays_inside(given, profiles[k], T))) {
           continue;  // already of duration T and inside
         }

@@ -166,6 +166,60 @@ inline constexpr double kZeroLimitsSame = 1e-12;
 /// promised precision).
 inline constexpr double kZeroLimitsPosition = 1e-10;
 
+// ---- Position limits (position_limits.cpp) ----------------------------------------------------
+
+/// The exact range check (stays_inside, position_tolerance) lets a profile pass a position
+/// limit by this of the positions it runs through: ten times inside what the checker allows
+/// (final_pv_tol, 1e-8 of the largest magnitude), as the LP check (poslim_lp_check.py) reads it.
+inline constexpr double kPositionLimitTolerance = 1e-9;
+/// A limit more than this many times the ends' magnitude does not widen that tolerance: a far
+/// limit (1e300 for "none") once made every motion inside.
+inline constexpr double kFarLimitFactor = 1e3;
+/// A candidate of the search, and each piece of a chain (planned from where the one before
+/// really ends), is accepted only when it ends at its goal to this of the scales: the pieces'
+/// own precision; it took the oracle's worst final error from 1.2e-8 to 1.5e-9.
+inline constexpr double kLimitedArrival = 2e-9;
+/// A candidate keeps the velocity (and a brake's start the acceleration) bounds to this of
+/// themselves, floored at 1 SI unit: the checker's limit tolerance (limit_tol).
+inline constexpr double kLimitedVelocityTolerance = 1e-9;
+/// A chain rebuilt to a duration T must last T to this (relative, floored at 1 s): the
+/// checker's tolerance of the DOFs' end times (sync_tol).
+inline constexpr double kChainDuration = 1e-9;
+/// Durations within this of each other (relative, floored at 1 s) are one: a DOF already of
+/// the common duration is left as it is, and only an interval start beyond it is a next
+/// duration; the rounding of a sum of segment durations is far below.
+inline constexpr double kSameLimitedDuration = 1e-12;
+/// The golden-section search over a turn's acceleration stops at a bracket this narrow
+/// (relative, floored at 1 SI unit), when its 36 steps have not ended it first.
+inline constexpr double kGoldenResolution = 1e-12;
+/// A start whose first turn is forced (a^2 > 2 j |v|, v and a of opposite signs) is counted
+/// so already this (relative) short of it: the decision's proof does not cover such starts,
+/// so a doubt goes against claiming a proof.
+inline constexpr double kForcedTurnMargin = 1e-9;
+/// A turn of the shortest motion this many position tolerances from a limit is a turn at it:
+/// the motion of another duration is rebuilt through the limit itself (chain_of_duration).
+inline constexpr double kTurnAtLimitFactor = 1e3;
+/// Two consecutive turns at the same limit whose accelerations differ by less than this
+/// (absolute, SI) are recorded once: a chain through both is a chain through one.
+inline constexpr double kSameTurnAcceleration = 1e-9;
+/// A velocity DOF turned into a stop at a limit gets at least this of its acceleration bound
+/// (per second) as velocity bound: with a bound of zero the solver refuses the stop.
+inline constexpr double kStopSpeedFloor = 1e-6;
+/// A duration with no motion inside is followed by one this much longer per round (relative,
+/// of T floored at kRetryStepFloor s): 0.1% of T more each time, 40 rounds reach about 1.8 T.
+inline constexpr double kRetryStep = 1e-3;
+inline constexpr double kRetryStepFloor = 1e-3;
+/// The envelope's extremum may lie this far (relative) beyond the end of its ramp: the root's
+/// rounding.
+inline constexpr double kEnvelopeRampRounding = 1e-12;
+/// The envelope's first crossing of a limit is bisected to a bracket this narrow (relative,
+/// floored at 1 s): a few ulps.
+inline constexpr double kCrossingResolution = 1e-15;
+/// The infeasibility proof counts the goal outside the envelopes only this far (of the
+/// magnitudes, floored at 1 SI unit) beyond their sampling margin: the envelopes' rounding; the
+/// proof errs towards "not proven", which leaves the decision to the search.
+inline constexpr double kEnvelopeMargin = 1e-9;
+
 // ---- Polynomial roots (polynomial.cpp) -----------------------------------------------------
 
 /// A bracketed root's iteration stops when its error estimate is below this of |x|: below one
