@@ -83,46 +83,11 @@ double first_inside(const State& s, double j, double t_max, const BrakeBounds& b
   return -1.0;
 }
 
-// Double-double arithmetic for the brake's end state: a brake of hours ends at positions
-// of 1e8 and more, and the distance left to the target is their small difference.
-struct DD {
-  double hi, lo;
-};
-
-DD two_sum(double a, double b) noexcept {
-  const double s = a + b, bb = s - a;
-  return {s, (a - (s - bb)) + (b - bb)};
-}
-
-DD normalize(double hi, double lo) noexcept {
-  const double s = hi + lo;
-  return {s, lo - (s - hi)};
-}
-
-DD add(DD x, DD y) noexcept {
-  const DD s = two_sum(x.hi, y.hi);
-  return normalize(s.hi, s.lo + x.lo + y.lo);
-}
-
-DD mul(DD x, double b) noexcept {
-  const double p = x.hi * b;
-  return normalize(p, std::fma(x.hi, b, -p) + x.lo * b);
-}
-
-// End state of the brake's segments from s, position and velocity in double-double.
-void precise_end(const State& s, Brake& out) noexcept {
-  DD p{s.p, 0.0}, v{s.v, 0.0};
-  double a = s.a;
-  for (int i = 0; i < out.n; ++i) {
-    const double t = out.segments[i].duration, j = out.segments[i].jerk;
-    const DD t2 = mul({t, 0.0}, t);
-    // p += v t + a t^2/2 + j t^3/6;  v += a t + j t^2/2;  a += j t
-    p = add(add(p, mul(v, t)), add(mul(t2, 0.5 * a), mul(mul(t2, t), j / 6.0)));
-    v = add(v, add(mul({a, 0.0}, t), mul(t2, 0.5 * j)));
-    a += j * t;
-  }
-  out.end = {p.hi, v.hi + v.lo, a};
-  out.end_p_low = p.lo;
+// The brake's end state: its segments from s, integrated as the consumers integrate them.
+void brake_end(const State& s, Brake& out) noexcept {
+  State x = s;
+  for (int i = 0; i < out.n; ++i) x = integrate(x, out.segments[i].jerk, out.segments[i].duration);
+  out.end = x;
 }
 
 }  // namespace
@@ -144,7 +109,6 @@ bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {
   // All of it set: out may hold another DOF's brake (the calculator's notes).
   out.n = 0;
   out.end = s;
-  out.end_p_low = 0.0;
   if (inside_limits(s, b)) return true;
   const double J = b.j;
   double jerk = 0.0, level = 0.0;
@@ -169,7 +133,7 @@ bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {
   double t = first_inside(s, jerk, t_ramp, b);
   if (t >= 0.0) {
     out.segments[out.n++] = {t, jerk};
-    precise_end(s, out);
+    brake_end(s, out);
     return true;
   }
   if (t_ramp > 0.0) out.segments[out.n++] = {t_ramp, jerk};
@@ -184,7 +148,7 @@ bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {
   t = first_inside(x, 0.0, t_hold_max, b);
   if (t < 0.0) return false;
   out.segments[out.n++] = {t, 0.0};
-  precise_end(s, out);
+  brake_end(s, out);
   return true;
 }
 

@@ -22,7 +22,6 @@ struct Brake {
   Segment segments[2]{};
   int n{0};
   State end{};
-  double end_p_low{0.0};  // end.p + end_p_low is the end position to twice the precision
   double duration() const noexcept {
     return n == 0 ? 0.0 : segments[0].duration + (n > 1 ? segments[1].duration : 0.0);
   }

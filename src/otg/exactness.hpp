@@ -7,12 +7,11 @@
 // integrated that way, it ends where it should. Each is tested in tests/otg/test_exactness.cpp
 // by a case that fails without it.
 //
-// The generator's other exactness measures, for the range it supports (durations to 1e7 s,
-// limits 1e-12..1e12), live where their maths is: the brake's end state integrated in
-// double-double (brake.cpp, precise_end; removing it changes 5 of the 12 oracle files by
-// roundings, and verify_otg still passes them: no test yet needs it), and step 2's cruise at
-// the right velocity instead of a blend of extremals too far apart (position_step2.cpp,
-// kBlendSpread).
+// The generator's other exactness measure, for the range it supports (durations to 1e7 s,
+// limits 1e-12..1e12), lives where its maths is: step 2's cruise at the right velocity instead
+// of a blend of extremals too far apart (position_step2.cpp, kBlendSpread). (The brake's end
+// state was once integrated in double-double; no case needed it: the consumers integrate the
+// brake plainly anyway, and without it the oracle files change by roundings only.)
 
 #include "steady/otg/problem.hpp"
 #include "steady/otg/profile.hpp"

@@ -107,7 +107,7 @@ detail::PositionCase position_case(const Normalized& n, const Brake& b) noexcept
   const SolverBounds w = solver_bounds(n, s);
   return {s.v,
           s.a,
-          (n.dp - s.p) - b.end_p_low,
+          n.dp - s.p,
           n.vf,
           n.af,
           w.v_hi,
@@ -238,7 +238,7 @@ double duration_lower_bound(const DofProblem& d, const Normalized& n, const Brak
   const double t_brake = brake.duration() * n.t_unit;
   const double v = brake.end.v * n.v_unit;
   if (!n.position) return t_brake + std::abs(d.target.v - v) / std::max(l.a_max, -l.a_min);
-  const double left = ((n.dp - brake.end.p) - brake.end_p_low) * n.p_unit;  // signed
+  const double left = (n.dp - brake.end.p) * n.p_unit;  // signed
   const double speed = std::max(l.v_max, -l.v_min);
   if (v > l.v_max) {
     const double t_over = (v - l.v_max) / -l.a_min;

@@ -254,7 +254,7 @@ TEST(Brake, EntersABandEdgeFoundToRounding) {
   EXPECT_EQ(brake.segments[0].jerk, -1.0);
   EXPECT_EQ(brake.segments[1].jerk, 0.0);
   EXPECT_NEAR(brake.segments[1].duration, 516.0, 2.0);
-  // The end state the solvers start from (integrated in double-double): v + a|a| / 2 on the
+  // The end state the solvers start from (integrated as the consumers do): v + a|a| / 2 on the
   // upper edge of the band, to 1e-13 of the velocities the hold started from.
   const State& e = brake.end;
   EXPECT_LT(e.a, 0.0);
