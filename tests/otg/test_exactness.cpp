@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "exactness.hpp"
 #include "steady/otg/problem.hpp"
@@ -84,6 +85,31 @@ TEST(Exactness, ALargeMissIsLeftAlone) {
   const State end = detail::finish(profile, d, 1.0, 1.0);
   EXPECT_EQ(profile.size(), plain.size());
   EXPECT_EQ(end.p, plain.final_state().p);
+}
+
+// Step 2's cruise at the right velocity (position_step2.cpp, kBlendSpread), the other exactness
+// measure: property case prop-3004245-159591 (seed 4242, ThreeDofs). DOF 2 moves 0.034 m in the
+// 40,000 s DOF 0 needs, with bounds of 4.8e5 m/s and 15 m/s^2: its extremals at that duration
+// are of order a_max T^2 / 4 = 6e9 m apart, and a blend keeps only 1e-16 of that. Blended, DOF 2
+// ends 3.7e-7 m (relative) from its target and the checker fails it (and 4 of the 200,000
+// ThreeDofs cases, 46 more of the seed's property cases in all); with the cruise it is within 1e-8.
+TEST(Exactness, LongSynchronizedMotionCruisesInsteadOfBlendingFarExtremals) {
+  std::vector<DofProblem> dofs = {
+      make_dof({64048.735895094789, 0.0053481507596355726, 436.70406520407596},
+               {171071.64138459077, 0.0, 0.0}, 2.6754130863608308, 627686.81072487764,
+               35712.697100159705),
+      make_dof({8.3255055287349631, -0.00040095955472763367, 0.0},
+               {37.257172367533826, 0.00054545795172261994, 0.051917520958796474},
+               0.00061167021034259667, 17137.345512646098, 4.4154969326387619),
+      make_dof({-0.0026371881245525219, 0.0, 0.0}, {0.031591908911688928, 0.0, 0.0},
+               478796.60934483755, 15.430401321877707, 899.62622625536278)};
+  const Plan p = plan(dofs, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_GT(p.duration(), 1e4);
+  const Report report = check_plan(dofs, Synchronization::Time, p);
+  EXPECT_TRUE(report.ok()) << report.str();
+  const double miss = p.profiles[2].final_state().p - dofs[2].target.p;
+  EXPECT_LE(std::abs(miss), 1e-8) << "DOF 2 missed by " << miss;
 }
 
 }  // namespace
