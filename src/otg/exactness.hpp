@@ -10,9 +10,11 @@
 // The generator's other exactness measure, for the range it supports (durations to 1e7 s,
 // limits 1e-12..1e12), lives where its maths is: step 2's cruise at the right velocity instead
 // of a blend of extremals too far apart (position_step2.cpp, kBlendSpread; tested by
-// Exactness.LongSynchronizedMotionCruisesInsteadOfBlendingFarExtremals). (The brake's end
-// state was once integrated in double-double; no case needed it: the consumers integrate the
-// brake plainly anyway, and without it the oracle files change by roundings only.)
+// Exactness.LongSynchronizedMotionCruisesInsteadOfBlendingFarExtremals; its case of a DOF at its
+// target with a residue acceleration by the property regressions prop-1700017-16542, -48675
+// and -166742). (The brake's end state was once integrated in double-double; no case needed
+// it: the consumers integrate the brake plainly anyway, and without it the oracle files change
+// by roundings only.)
 
 #include "steady/otg/problem.hpp"
 #include "steady/otg/profile.hpp"

@@ -110,14 +110,9 @@ DofProblem unlimited(const DofProblem& d) noexcept {
   return u;
 }
 
-// The time-optimal motion between two states of d (position limits not looked at).
-bool fastest(const DofProblem& d, const State& from, const State& to, Profile& out,
-             double& T) noexcept {
-  DofProblem p = unlimited(d);
-  p.current = from;
-  p.target = to;
-  p.interface = Interface::Position;
-  p.enabled = true;
+// One DOF planned on its own, position limits not looked at: false on an error (out then
+// unspecified), else its profile in out and its duration in *T when asked for.
+bool plan_alone(const DofProblem& p, Profile& out, double* T = nullptr) noexcept {
   CalculationScratch scratch;
   double minimum = 0.0;
   CalculationSummary summary;
@@ -127,8 +122,19 @@ bool fastest(const DofProblem& d, const State& from, const State& to, Profile& o
                                    std::span<CalculationScratch>(&scratch, 1), summary, error))) {
     return false;
   }
-  T = summary.duration;
+  if (T) *T = summary.duration;
   return true;
+}
+
+// The time-optimal motion between two states of d (position limits not looked at).
+bool fastest(const DofProblem& d, const State& from, const State& to, Profile& out,
+             double& T) noexcept {
+  DofProblem p = unlimited(d);
+  p.current = from;
+  p.target = to;
+  p.interface = Interface::Position;
+  p.enabled = true;
+  return plan_alone(p, out, &T);
 }
 
 // A motion between two states of d of exactly duration T.
@@ -359,14 +365,7 @@ class Search {
     p.enabled = true;
     p.current = s;
     p.target = {0.0, v, a};
-    CalculationScratch scratch;
-    double minimum = 0.0;
-    CalculationSummary summary;
-    ErrorInfo error;
-    return !is_error(
-        calculate_unlimited(std::span<const DofProblem>(&p, 1), SynchronizationOptions{},
-                            std::span<Profile>(&out, 1), std::span<double>(&minimum, 1),
-                            std::span<CalculationScratch>(&scratch, 1), summary, error));
+    return plan_alone(p, out);
   }
 
   // The profile ends in state to (to kLimitedArrival of the scales).
@@ -652,16 +651,8 @@ class Search {
       p.limits.v_min = -d_.limits.v_max;
     }
     Profile out;
-    CalculationScratch scratch;
-    double minimum = 0.0;
-    CalculationSummary summary;
-    ErrorInfo error;
     (void)j;
-    if (is_error(calculate_unlimited(std::span<const DofProblem>(&p, 1), SynchronizationOptions{},
-                                     std::span<Profile>(&out, 1), std::span<double>(&minimum, 1),
-                                     std::span<CalculationScratch>(&scratch, 1), summary, error))) {
-      return {s.p, 0.0, 0.0};
-    }
+    if (!plan_alone(p, out)) return {s.p, 0.0, 0.0};
     const State e = out.final_state();
     double p_end = backwards ? s.p - (e.p - s.p) : e.p;
     p_end = std::clamp(p_end, d_.limits.p_min, d_.limits.p_max);
@@ -841,15 +832,7 @@ class Search {
     p.current = s;
     p.target = {0.0, 0.0, 0.0};
     Profile out;
-    CalculationScratch scratch;
-    double minimum = 0.0;
-    CalculationSummary summary;
-    ErrorInfo error;
-    if (is_error(calculate_unlimited(std::span<const DofProblem>(&p, 1), SynchronizationOptions{},
-                                     std::span<Profile>(&out, 1), std::span<double>(&minimum, 1),
-                                     std::span<CalculationScratch>(&scratch, 1), summary, error))) {
-      return {s.p, 0.0, 0.0};
-    }
+    if (!plan_alone(p, out)) return {s.p, 0.0, 0.0};
     return {out.final_state().p, 0.0, 0.0};
   }
 
@@ -1349,15 +1332,7 @@ DofProblem effective_problem(const DofProblem& d, double horizon, bool& changed,
   if (d.interface != Interface::Velocity || !has_position_limits(d)) return d;
   DofProblem u = unlimited(d);
   Profile plain;
-  CalculationScratch scratch;
-  double minimum = 0.0;
-  CalculationSummary summary;
-  ErrorInfo error;
-  if (is_error(calculate_unlimited(std::span<const DofProblem>(&u, 1), SynchronizationOptions{},
-                                   std::span<Profile>(&plain, 1), std::span<double>(&minimum, 1),
-                                   std::span<CalculationScratch>(&scratch, 1), summary, error))) {
-    return d;
-  }
+  if (!plan_alone(u, plain)) return d;
   // After its end the DOF goes on with zero jerk from its final state, so it passes p_max
   // some time when its final acceleration is positive (or zero with a positive velocity), and
   // p_min in the mirror case: it then stops at that limit instead.
