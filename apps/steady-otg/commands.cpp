@@ -203,10 +203,11 @@ int run_bench(const std::string& input_path, int repeat, std::ostream& out) {
   out << "problems " << jobs.size() << " (malformed " << malformed << ", errors " << errors
       << "), repeat " << repeat << '\n';
   out << "median " << percentile(ns_per_calculation, 0.5) << " ns, p99 "
-      << percentile(ns_per_calculation, 0.99) << " ns per calculation\n";
+      << percentile(ns_per_calculation, 0.99) << " ns, worst " << ns_per_calculation.back()
+      << " ns per calculation\n";
   out << "median of " << blocks << " blocks per problem: median "
       << percentile(ns_block_median, 0.5) << " ns, p99 " << percentile(ns_block_median, 0.99)
-      << " ns per calculation\n";
+      << " ns, worst " << ns_block_median.back() << " ns per calculation\n";
   return 0;
 }
 

@@ -306,6 +306,7 @@ Result step1_sets(const DofProblem& d, int k, CalculationScratch& out, detail::S
                   ErrorInfo& error, bool& trivial) noexcept {
   out.pending.n = 0;
   out.minimum_profile.valid = false;
+  out.minimum_profile.main_duration = -1.0;
   const Normalized n = normalize(d);
   trivial = n.trivial;
   if (n.trivial) return detail::lower_order_feasible(d, k, out, error);  // the whole set
@@ -558,7 +559,12 @@ Result step2(const DofProblem& d, int k, double T, Profile& profile, ErrorInfo* 
   if (found && found->valid) {  // only the jerk-limited solvers keep one
     // The units alone (a valid profile means the DOF was not trivial).
     const Units u = units(d.limits);
-    bool fits = true;
+    // A profile made for one duration after the brake: only when T gives exactly that one.
+    const double t_brake =
+        found->brake_n == 0 ? 0.0
+                            : found->duration[0] + (found->brake_n > 1 ? found->duration[1] : 0.0);
+    bool fits =
+        found->main_duration < 0.0 || std::max(T / u.t - t_brake, 0.0) == found->main_duration;
     for (int i = 0; i < found->n && fits; ++i) {
       fits = profile.push(found->duration[i] * u.t, found->jerk[i] * u.j);
       if (i + 1 == found->brake_n) profile.mark_brake();

@@ -134,19 +134,42 @@ bool may_block(const VelocityCase& c) noexcept {
 bool velocity_feasible(const VelocityCase& c, CalculationScratch& out, SetMode mode) noexcept {
   double cand[24];  // at most 8 used; room keeps GCC's bounds analysis of std::sort quiet
   const int n = boundary_candidates(c, cand, nullptr);
+  // A set asked for its minimum alone keeps the profile of that minimum (below). With a full
+  // set (time synchronization of several DOFs) the minimum is rarely the duration planned.
+  const bool keep = mode == SetMode::MinimumOnly;
   auto feasible_at = [&c](double T) {
     const double tol = tol_for(c, T);
     Segments u, l;
     if (!velocity_extremal(c, T, true, u) || !velocity_extremal(c, T, false, l)) return false;
-    const double vu = final_velocity(c, u), vl = final_velocity(c, l);
-    return vl - tol <= c.vf && c.vf <= vu + tol;
+    return final_velocity(c, u) >= c.vf - tol && final_velocity(c, l) <= c.vf + tol;
   };
-  // Every duration after the last boundary is feasible: with T the upper extremal's final
+  // For T beyond the last candidate the set is open: the upper extremal's final
   // velocity grows without bound (a_hi per time unit), the lower one's falls (a_lo). Without
   // a possible block (may_block), so is every duration after the minimum.
   if (!may_block(c)) mode = SetMode::MinimumOnly;
-  return build_feasible_set(cand, n, feasible_at, out,
-                            mode == SetMode::Deferred ? SetMode::Full : mode, true);
+  const bool ok = build_feasible_set(cand, n, feasible_at, out,
+                                     mode == SetMode::Deferred ? SetMode::Full : mode, true);
+  // The minimum's profile, as step 2 makes it (velocity_profile of that duration): step 2
+  // takes it when asked for exactly this duration after the brake (main_duration), and the
+  // result is the same bit for bit.
+  MinimumProfile& m = out.minimum_profile;
+  m.valid = false;
+  if (keep && ok && !out.empty()) {
+    const double t = out.minimum();
+    Segment s[16];
+    const int count = velocity_profile(c, t, s);
+    if (count >= 0 && count <= static_cast<int>(MinimumProfile::kCapacity) - 2) {
+      for (int i = 0; i < count; ++i) {
+        m.duration[i] = s[i].duration;
+        m.jerk[i] = s[i].jerk;
+      }
+      m.n = static_cast<std::uint8_t>(count);
+      m.brake_n = 0;
+      m.main_duration = t;
+      m.valid = true;
+    }
+  }
+  return ok;
 }
 
 bool velocity_fastest_unblocked(const VelocityCase& c, double& T, Segments& out) noexcept {

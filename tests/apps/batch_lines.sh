@@ -33,13 +33,13 @@ print("batch: %d lines in, %d lines out" % (len(inputs), len(outputs)))
 EOF
 
 "$otg" bench --input "$tmp/in.jsonl" --repeat 3 | tee "$tmp/bench.txt"
-grep -Eq '^median [0-9.e+]+ ns, p99 [0-9.e+]+ ns per calculation$' "$tmp/bench.txt"
-grep -Eq '^median of 1 blocks per problem: median [0-9.e+]+ ns, p99 [0-9.e+]+ ns per calculation$' \
+grep -Eq '^median [0-9.e+]+ ns, p99 [0-9.e+]+ ns, worst [0-9.e+]+ ns per calculation$' "$tmp/bench.txt"
+grep -Eq '^median of 1 blocks per problem: median [0-9.e+]+ ns, p99 [0-9.e+]+ ns, worst [0-9.e+]+ ns per calculation$' \
   "$tmp/bench.txt"
 # 25 calculations per problem: two blocks (of 13 and 12).
 "$otg" bench --input "$tmp/in.jsonl" --repeat 25 | tee "$tmp/bench25.txt"
 grep -Eq '^problems 3 \(malformed 3, errors 1\), repeat 25$' "$tmp/bench25.txt"
-grep -Eq '^median of 2 blocks per problem: median [0-9.e+]+ ns, p99 [0-9.e+]+ ns per calculation$' \
+grep -Eq '^median of 2 blocks per problem: median [0-9.e+]+ ns, p99 [0-9.e+]+ ns, worst [0-9.e+]+ ns per calculation$' \
   "$tmp/bench25.txt"
 
 if ! "$otg" batch --input "$tmp/missing.jsonl" 2>/dev/null; then echo "batch: missing input refused"; else exit 1; fi

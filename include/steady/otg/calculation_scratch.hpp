@@ -37,6 +37,11 @@ struct MinimumProfile {
   std::uint8_t n{0};
   std::uint8_t brake_n{0};  // the first brake_n segments are the brake pre-profile
   bool valid{false};
+  // Negative: the profile is the minimum's, whatever duration step 2 computes for it. Else
+  // the duration after the brake (solver units) it was made for: step 2 takes it only when
+  // the duration it would solve for is exactly this one (the velocity solver keeps what step
+  // 2 would compute, which the round trip through seconds may change by a rounding).
+  double main_duration{-1.0};
 };
 
 /// A brake pre-profile (src/otg/brake.hpp), in the DOF's solver units: at most two segments.
