@@ -2,6 +2,11 @@ find_package(benchmark REQUIRED)
 
 add_executable(bench_otg bench_otg.cpp)
 target_link_libraries(bench_otg PRIVATE steady::otg benchmark::benchmark steady_warnings)
+# The problems of a batch file (STEADY_BENCH_FILE), read with the CLI's parser.
+if(TARGET steady_otg_json)
+  target_link_libraries(bench_otg PRIVATE steady_otg_json)
+  target_compile_definitions(bench_otg PRIVATE STEADY_BENCH_WITH_JSON)
+endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_control.cpp AND TARGET steady_control)
   add_executable(bench_control bench_control.cpp)

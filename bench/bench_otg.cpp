@@ -1,12 +1,19 @@
-// Speed of steady::otg (issue 2, "Speed"): median and p99 wall-clock time of
+// Speed of steady::otg (issues 2 and 15, "Speed" in docs/otg.md): median and p99 wall-clock
+// time of
 //   * one calculation from scratch for 1, 3, 6 and 7 DOFs, on seeded random full target states
 //     (non-zero v and a, current and target inside the limits), a different problem each call;
+//     the same for the velocity interface (1 and 6 DOFs: to a target velocity and acceleration);
 //   * one per-cycle call that only samples (6 DOFs, output fed back as the next input);
 //   * the backup generator's calculation at a takeover (takeover_problems): from states in
-//     and beyond the limits, to rest at a pose or to zero velocity.
+//     and beyond the limits, to rest at a pose or to zero velocity;
+//   * the problems of a batch file (JSON Lines, the format of `steady-otg batch`), when
+//     STEADY_BENCH_FILE names one, e.g. an oracle file unpacked:
+//       zcat ../shared/oracle/velocity-1dof.jsonl.gz > /tmp/v1.jsonl
+//       STEADY_BENCH_FILE=/tmp/v1.jsonl build/bench/bench_otg --benchmark_filter=file
 //
-//   (seed) => problems => time single calls => counters median_ns, p99_ns (over all calls)
-//                                                and p99_problem_ns (over the problems' medians)
+//   (seed) => problems => time single calls => counters median_ns, p99_ns (over all calls),
+//                                                p99_problem_ns and worst_problem_ns (over the
+//                                                problems' medians: the slowest problem)
 //
 // The clock (steady_clock, ~30 ns per reading on a VM) costs as much as a sampling call: a
 // calculation is timed alone, less the median cost of reading the clock (counter clock_ns); the
@@ -19,10 +26,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
+#include <deque>
+#include <fstream>
+#include <iostream>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "steady/otg/otg.hpp"
+#ifdef STEADY_BENCH_WITH_JSON
+#include "json_io.hpp"
+#endif
 
 namespace {
 
@@ -69,8 +84,9 @@ class Samples {
     if (ns_.size() < kMaxSamples) ns_.push_back(ns);
   }
   // median_ns, p99_ns: over all calls. With problems > 0 (sample i timed problem
-  // i % problems), also p99_problem_ns: the 99th percentile over the problems of each one's
-  // median time, the tail that the input makes, without the machine's interruptions.
+  // i % problems), also p99_problem_ns and worst_problem_ns: the 99th percentile and the
+  // maximum over the problems of each one's median time, the tail that the input makes,
+  // without the machine's interruptions.
   void report(benchmark::State& state, std::size_t problems = 0) {
     if (ns_.empty()) return;
     if (problems > 0 && ns_.size() >= 8 * problems) {
@@ -84,6 +100,7 @@ class Samples {
       }
       std::sort(medians.begin(), medians.end());
       state.counters["p99_problem_ns"] = percentile(medians, 0.99);
+      state.counters["worst_problem_ns"] = medians.back();
     }
     std::sort(ns_.begin(), ns_.end());
     state.counters["median_ns"] = percentile(ns_, 0.5);
@@ -169,6 +186,16 @@ std::vector<InputParameters<N>> takeover_problems(std::size_t count, unsigned se
   return out;
 }
 
+// The same draws for the velocity interface: to the target's velocity and acceleration.
+template <std::size_t N>
+std::vector<InputParameters<N>> random_velocity_problems(std::size_t count, unsigned seed) {
+  std::vector<InputParameters<N>> out = random_problems<N>(count, seed);
+  for (InputParameters<N>& in : out) {
+    for (std::size_t k = 0; k < N; ++k) in.interface[k] = steady::otg::Interface::Velocity;
+  }
+  return out;
+}
+
 template <std::size_t N>
 void time_calculations(benchmark::State& state, const std::vector<InputParameters<N>>& problems) {
   Generator<N> otg;
@@ -196,6 +223,11 @@ void time_calculations(benchmark::State& state, const std::vector<InputParameter
 template <std::size_t N>
 void calculate(benchmark::State& state) {
   time_calculations<N>(state, random_problems<N>(kProblems, 1000 + N));
+}
+
+template <std::size_t N>
+void calculate_velocity(benchmark::State& state) {
+  time_calculations<N>(state, random_velocity_problems<N>(kProblems, 2000 + N));
 }
 
 template <std::size_t N, steady::otg::Interface I>
@@ -267,11 +299,16 @@ BENCHMARK(calculate<1>)->Name("calculate/1dof")->UseManualTime();
 BENCHMARK(calculate<3>)->Name("calculate/3dof")->UseManualTime();
 BENCHMARK(calculate<6>)->Name("calculate/6dof")->UseManualTime();
 BENCHMARK(calculate<7>)->Name("calculate/7dof")->UseManualTime();
+BENCHMARK(calculate_velocity<1>)->Name("calculate velocity/1dof")->UseManualTime();
+BENCHMARK(calculate_velocity<6>)->Name("calculate velocity/6dof")->UseManualTime();
 BENCHMARK(takeover<1, steady::otg::Interface::Position>)
     ->Name("takeover/1dof to rest at a pose")
     ->UseManualTime();
 BENCHMARK(takeover<6, steady::otg::Interface::Position>)
     ->Name("takeover/6dof to rest at a pose")
+    ->UseManualTime();
+BENCHMARK(takeover<1, steady::otg::Interface::Velocity>)
+    ->Name("takeover/1dof to zero velocity")
     ->UseManualTime();
 BENCHMARK(takeover<6, steady::otg::Interface::Velocity>)
     ->Name("takeover/6dof to zero velocity")
@@ -284,6 +321,90 @@ BENCHMARK(update_changed<6>)
     ->Name("update/6dof new input (per call, blocks of 16)")
     ->UseManualTime();
 
+#ifdef STEADY_BENCH_WITH_JSON
+// The problems of a batch file (one a line; malformed lines are skipped), each with a generator
+// of its size. Every call times the next problem, so a problem's median is over its
+// iterations / problems calls.
+struct FileProblems {
+  std::vector<steady::otg_cli::DynamicInput> inputs;
+  std::size_t malformed{0};
+};
+
+FileProblems read_batch_file(const std::string& path) {
+  FileProblems out;
+  std::ifstream file(path);
+  std::string line;
+  while (std::getline(file, line)) {
+    steady::otg_cli::ParsedProblem problem = steady::otg_cli::parse_problem(line);
+    if (problem.input) {
+      out.inputs.push_back(std::move(*problem.input));
+    } else {
+      ++out.malformed;
+    }
+  }
+  return out;
+}
+
+void time_file(benchmark::State& state, const FileProblems& file) {
+  // One generator per DOF count, built before timing.
+  std::deque<Generator<0>> generators;
+  std::deque<Trajectory<0>> trajectories;
+  std::vector<std::size_t> which(file.inputs.size());
+  std::vector<std::size_t> sizes;
+  for (std::size_t i = 0; i < file.inputs.size(); ++i) {
+    const std::size_t n = file.inputs[i].current_position.size();
+    const auto found = std::find(sizes.begin(), sizes.end(), n);
+    which[i] = static_cast<std::size_t>(found - sizes.begin());
+    if (found == sizes.end()) {
+      sizes.push_back(n);
+      generators.emplace_back(n);
+      trajectories.emplace_back(n);
+    }
+  }
+  const double clock_ns = clock_overhead_ns();
+  Samples samples(state.max_iterations);
+  std::size_t i = 0, errors = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % file.inputs.size();
+    const auto t0 = Clock::now();
+    const Result result = generators[which[k]].calculate(file.inputs[k], trajectories[which[k]]);
+    const auto t1 = Clock::now();
+    benchmark::DoNotOptimize(result);
+    const double ns = std::max(0.0, nanoseconds(t1 - t0) - clock_ns);
+    state.SetIterationTime(ns * 1e-9);
+    samples.add(ns);
+    if (steady::otg::is_error(result)) ++errors;
+  }
+  samples.report(state, file.inputs.size());
+  state.counters["clock_ns"] = clock_ns;
+  state.counters["errors"] = static_cast<double>(errors);
+  state.counters["malformed"] = static_cast<double>(file.malformed);
+}
+#endif
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+#ifdef STEADY_BENCH_WITH_JSON
+  static FileProblems file;  // outlives the run
+  if (const char* path = std::getenv("STEADY_BENCH_FILE")) {
+    file = read_batch_file(path);
+    if (file.inputs.empty()) {
+      std::cerr << "bench_otg: no problems in STEADY_BENCH_FILE=" << path << '\n';
+      return 2;
+    }
+    // Every problem timed often enough for its median (and so the worst problem's).
+    const auto iterations = static_cast<benchmark::IterationCount>(
+        std::min<std::size_t>(kMaxSamples, 21 * file.inputs.size()));
+    benchmark::RegisterBenchmark((std::string("file/") + path).c_str(),
+                                 [](benchmark::State& state) { time_file(state, file); })
+        ->Iterations(iterations)
+        ->UseManualTime();
+  }
+#endif
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
