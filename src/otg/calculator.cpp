@@ -459,11 +459,28 @@ State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max)
   const double head = std::ldexp(1.0, std::ilogb(T_h) - 20);
   const Segment fix{head, da / head};
   if (!(std::abs(fix.jerk) <= detail::kCorrectionJerk * j_max)) return end;
-  Profile corrected = profile;
-  if (!corrected.split(hold, fix, {T_h - head, 0.0})) return end;
-  const State corrected_end = corrected.final_state();
+  if (profile.size() >= Profile::kCapacity) return end;  // no room to split
+  const Segment rest{T_h - head, 0.0};
+  // The corrected profile's end, integrated as its final_state() would (a profile without
+  // steps: segment after segment), without a copy of the profile: the split is made only
+  // when it brings the end closer.
+  State corrected_end = profile.start();
+  if (profile.has_steps()) {
+    Profile corrected = profile;
+    corrected.split(hold, fix, rest);
+    corrected_end = corrected.final_state();
+  } else {
+    for (std::size_t i = 0; i < profile.size(); ++i) {
+      if (i == hold) {
+        corrected_end = integrate(corrected_end, fix.jerk, fix.duration);
+        corrected_end = integrate(corrected_end, rest.jerk, rest.duration);
+      } else {
+        corrected_end = integrate(corrected_end, profile[i].jerk, profile[i].duration);
+      }
+    }
+  }
   if (!(std::abs(corrected_end.v - vf) < std::abs(error))) return end;
-  profile = corrected;
+  profile.split(hold, fix, rest);
   return corrected_end;
 }
 
