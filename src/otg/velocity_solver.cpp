@@ -210,7 +210,8 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
   const double dv = c.vf - c.v0;
   auto v_of = [&](double x) {
     const double d1 = x - c.a0, d3 = x - c.af;
-    return x * T - 0.5 * std::copysign(d1 * d1, d1) - 0.5 * std::copysign(d3 * d3, d3);
+    // d |d| is copysign(d d, d) bit for bit, in fewer instructions.
+    return x * T - 0.5 * (d1 * std::abs(d1)) - 0.5 * (d3 * std::abs(d3));
   };
   // Levels with a non-negative hold: |c - a0| + |c - af| <= T, inside the bounds.
   const double mid_lo = std::min(c.a0, c.af), mid_hi = std::max(c.a0, c.af);
@@ -220,11 +221,10 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
   double hi = std::min(c.a_hi, mid_hi + 0.5 * std::max(spare, 0.0));
   if (lo > hi) return -1;
   // Monotone: bisection on the sign, then one exact solve in the final piece.
-  double flo = v_of(lo) - dv, fhi = v_of(hi) - dv;
   double x;
-  if (flo >= 0.0) {
+  if (v_of(lo) - dv >= 0.0) {
     x = lo;
-  } else if (fhi <= 0.0) {
+  } else if (v_of(hi) - dv <= 0.0) {
     x = hi;
   } else {
     // Split at the kinks a0 and af so that v is one quadratic on [lo, hi].
