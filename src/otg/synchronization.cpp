@@ -7,19 +7,6 @@
 
 namespace steady::otg {
 
-bool is_synchronized(Synchronization s, const DofProblem& problem) noexcept {
-  switch (s) {
-    case Synchronization::Time:
-    case Synchronization::Phase:
-      return true;
-    case Synchronization::TimeIfNecessary:
-      return !(problem.target.v == 0.0 && problem.target.a == 0.0);
-    case Synchronization::None:
-      return false;
-  }
-  return true;
-}
-
 Result validate(const SynchronizationOptions& options, std::size_t dofs,
                 ErrorInfo& error) noexcept {
   if (!options.per_dof.empty() && options.per_dof.size() != dofs) {

@@ -39,7 +39,19 @@ struct SynchronizationOptions {
 /// True when a DOF with synchronization s and this problem arrives at the common duration:
 /// Time and Phase always, TimeIfNecessary unless its target velocity and acceleration are
 /// both zero (it then rests at its target from its own minimum on), None never.
-bool is_synchronized(Synchronization s, const DofProblem& problem) noexcept;
+inline bool is_synchronized(Synchronization s, const DofProblem& problem) noexcept {
+  // Inline: the calculator asks it for every DOF several times per calculation.
+  switch (s) {
+    case Synchronization::Time:
+    case Synchronization::Phase:
+      return true;
+    case Synchronization::TimeIfNecessary:
+      return !(problem.target.v == 0.0 && problem.target.a == 0.0);
+    case Synchronization::None:
+      return false;
+  }
+  return true;
+}
 
 /// Checks the options for dofs DOFs: a finite minimum duration, not negative; with discrete
 /// durations a cycle time positive and finite; one per-DOF value a DOF. On failure fills error.
