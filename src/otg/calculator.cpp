@@ -1,7 +1,9 @@
 #include "steady/otg/calculator.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "brake.hpp"
@@ -427,6 +429,13 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcep
   return x;
 }
 
+// std::ldexp(1.0, std::ilogb(t) - 20) for t >= 1 (a normal double), bit for bit: the exponent
+// bits of t alone are 2^ilogb(t), and the product with 2^-20 is exact. Without the two libm
+// calls (about 70 instructions), on every hold or cruise that a correction is tried for.
+double millionth_power_of_two(double t) noexcept {
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(t) & 0x7ff0000000000000ULL) * 0x1p-20;
+}
+
 // The longest zero-jerk segment (profile.size(): none); at_rest: only one entered at a = 0
 // exactly (a cruise, not an acceleration plateau).
 std::size_t longest_hold(const Profile& profile, bool at_rest) noexcept {
@@ -456,7 +465,7 @@ State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max)
   const double error = end.v - vf;
   const double da = -error / T_h;
   if (error == 0.0 || !(std::abs(da) <= detail::kCorrectionSize * a_scale) || T_h < 1.0) return end;
-  const double head = std::ldexp(1.0, std::ilogb(T_h) - 20);
+  const double head = millionth_power_of_two(T_h);
   const Segment fix{head, da / head};
   if (!(std::abs(fix.jerk) <= detail::kCorrectionJerk * j_max)) return end;
   if (profile.size() >= Profile::kCapacity) return end;  // no room to split
@@ -506,7 +515,7 @@ State make_position_exact(Profile& profile, const State& end, double p_target, d
   const std::size_t hold = longest_hold(profile, true);
   if (hold == profile.size() || profile[hold].duration < 1.0) return end;
   const double T_h = profile[hold].duration;
-  const double tau = std::ldexp(1.0, std::ilogb(T_h) - 20);
+  const double tau = millionth_power_of_two(T_h);
   double rest = 0.0;  // from the pulse's middle to the end
   for (std::size_t i = hold; i < profile.size(); ++i) rest += profile[i].duration;
   rest -= tau;
