@@ -50,31 +50,44 @@ double final_velocity(const VelocityCase& c, const Segments& s) noexcept {
   return x.v;
 }
 
-// Durations where the upper extremal ends at vf.
-int upper_roots(const VelocityCase& c, double* roots) noexcept {
+// Durations where the upper extremal ends at vf, for the case (v0, a0, vf, af) with the upper
+// acceleration bound a_top; dv = vf - v0, x = a0^2/2 + af^2/2 + j dv and its tolerance x_tol
+// given (the mirror image shares a0^2 + af^2 and x_tol: both_roots).
+int upper_roots(double a0, double af, double a_top, double dv, double x, double x_tol,
+                double* roots) noexcept {
   int n = 0;
   const double tol_a = 1e-12;
-  // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0).
-  const double x = 0.5 * (c.a0 * c.a0 + c.af * c.af) + kJ * (c.vf - c.v0);
-  // A touching start (the velocity reaches vf exactly as the acceleration reaches zero)
-  // gives x = 0 up to the rounding of its terms.
-  const double x_tol = 1e-13 * (c.a0 * c.a0 + c.af * c.af + kJ * (std::abs(c.vf) + std::abs(c.v0)));
+  // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0). A touching start (the velocity
+  // reaches vf exactly as the acceleration reaches zero) gives x = 0 up to the rounding of
+  // its terms.
   if (x >= -x_tol) {
     const double r = std::sqrt(std::max(x, 0.0));
     for (double ap : {r, -r}) {
-      if (ap >= std::max(c.a0, c.af) - tol_a && ap <= c.a_hi + tol_a) {
+      if (ap >= std::max(a0, af) - tol_a && ap <= a_top + tol_a) {
         // Never shorter than the plain ramp from a0 to af (rounding in ap can make it so).
-        roots[n++] = std::max(std::abs(c.af - c.a0) / kJ, (2.0 * ap - c.a0 - c.af) / kJ);
+        roots[n++] = std::max(std::abs(af - a0) / kJ, (2.0 * ap - a0 - af) / kJ);
       }
     }
   }
-  // With a plateau at a_hi.
-  if (c.a_hi > 0.0) {
-    const double dv_ramps = (2.0 * c.a_hi * c.a_hi - c.a0 * c.a0 - c.af * c.af) / (2.0 * kJ);
-    const double plateau = (c.vf - c.v0 - dv_ramps) / c.a_hi;
-    if (plateau >= 0.0) roots[n++] = (2.0 * c.a_hi - c.a0 - c.af) / kJ + plateau;
+  // With a plateau at a_top.
+  if (a_top > 0.0) {
+    const double dv_ramps = (2.0 * a_top * a_top - a0 * a0 - af * af) / (2.0 * kJ);
+    const double plateau = (dv - dv_ramps) / a_top;
+    if (plateau >= 0.0) roots[n++] = (2.0 * a_top - a0 - af) / kJ + plateau;
   }
   return n;
+}
+
+// The upper extremal's roots, then the lower one's (the upper extremal's of the mirror image:
+// the same arithmetic on negated values, so the same bits as a second call on mirrored(c)).
+// Returns the count; n_upper: how many are the upper one's.
+int both_roots(const VelocityCase& c, double* roots, int& n_upper) noexcept {
+  const double squares = c.a0 * c.a0 + c.af * c.af;
+  const double x_tol = 1e-13 * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
+  const double dv = c.vf - c.v0, dv_mirror = -c.vf - -c.v0;
+  n_upper = upper_roots(c.a0, c.af, c.a_hi, dv, 0.5 * squares + kJ * dv, x_tol, roots);
+  return n_upper + upper_roots(-c.a0, -c.af, -c.a_lo, dv_mirror, 0.5 * squares + kJ * dv_mirror,
+                               x_tol, roots + n_upper);
 }
 
 }  // namespace
@@ -95,8 +108,8 @@ enum class Boundary : unsigned char { Upper, Lower, Arc, Zero };
 // The boundary candidates of the feasible set (unsorted, at most 8), and what each is.
 // kind may be null: the candidates alone.
 int boundary_candidates(const VelocityCase& c, double* cand, Boundary* kind) noexcept {
-  int n = upper_roots(c, cand);
-  const int m = n + upper_roots(mirrored(c), cand + n);
+  int n = 0;
+  const int m = both_roots(c, cand, n);
   if (kind) {
     for (int i = 0; i < m; ++i) kind[i] = i < n ? Boundary::Upper : Boundary::Lower;
   }
@@ -275,14 +288,14 @@ namespace steady::otg::detail {
 double velocity_fastest_duration(const VelocityCase& c, bool* upper) noexcept {
   if (upper) *upper = true;
   if (c.v0 == c.vf && c.a0 == c.af) return 0.0;
-  double up[4], down[4];
-  const int nu = upper_roots(c, up);
-  const int nd = upper_roots(mirrored(c), down);
+  double roots[8];
+  int nu = 0;
+  const int n = both_roots(c, roots, nu);
   double best = HUGE_VAL;
-  for (int i = 0; i < nu; ++i) best = std::min(best, up[i]);
-  for (int i = 0; i < nd; ++i) {
-    if (down[i] < best) {
-      best = down[i];
+  for (int i = 0; i < nu; ++i) best = std::min(best, roots[i]);
+  for (int i = nu; i < n; ++i) {
+    if (roots[i] < best) {
+      best = roots[i];
       if (upper) *upper = false;
     }
   }
