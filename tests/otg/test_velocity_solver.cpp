@@ -3,9 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <random>
 #include <vector>
 
+#include "position_limits.hpp"  // detail::profile_of_duration (internal)
 #include "test_util.hpp"
 
 namespace steady::otg::testing {
@@ -129,6 +133,42 @@ TEST(VelocitySolver, TimeSynchronizedDofsEndTogether) {
   ASSERT_EQ(q.result, Result::Working) << q.error.message;
   EXPECT_TRUE(near_rel(q.profiles[1].duration(), std::sqrt(2.0), kTol));
   EXPECT_TRUE(check_plan(dofs, Synchronization::None, q).ok());
+}
+
+// One velocity DOF: step 1 keeps the minimum's profile and step 2 takes it instead of solving
+// again, only when that gives the very profile step 2 would solve for (the duration after the
+// brake, through seconds and back, the same double). So the plan equals, bit for bit, the
+// profile of the same duration solved without it (profile_of_duration: the full set, step 2
+// from scratch), starts outside the acceleration limits (the brake) included.
+TEST(VelocitySolver, KeptMinimumProfileIsStepTwosOwn) {
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), limit(0.08, 16.0);
+  int braked = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double a_max = limit(rng), j_max = limit(rng);
+    const double a0 = (i % 4 == 0 ? 2.5 : 0.9) * a_max * u(rng);  // a quarter may start outside
+    const DofProblem d =
+        make_velocity_dof(3.0 * u(rng), a0, 3.0 * u(rng), 0.9 * a_max * u(rng), a_max, j_max);
+    const Plan p = plan(d);
+    ASSERT_EQ(p.result, Result::Working) << i << ": " << p.error.message;
+    Profile solved;
+    CalculationScratch scratch;
+    ASSERT_EQ(detail::profile_of_duration(d, 0, p.duration(), solved, scratch), Result::Working)
+        << i;
+    const Profile& kept = p.profiles[0];
+    braked += kept.brake_size() > 0 ? 1 : 0;
+    ASSERT_EQ(kept.size(), solved.size()) << i;
+    ASSERT_EQ(kept.brake_size(), solved.brake_size()) << i;
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(kept[k].duration),
+                std::bit_cast<std::uint64_t>(solved[k].duration))
+          << i << " segment " << k << ": " << kept[k].duration << " vs " << solved[k].duration;
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(kept[k].jerk),
+                std::bit_cast<std::uint64_t>(solved[k].jerk))
+          << i << " segment " << k;
+    }
+  }
+  EXPECT_GT(braked, 200);  // the brake's path was exercised
 }
 
 }  // namespace
