@@ -109,20 +109,27 @@ DD mul(DD x, double b) noexcept {
   return normalize(p, std::fma(x.hi, b, -p) + x.lo * b);
 }
 
-// End state of the brake's segments from s, position and velocity in double-double.
-void precise_end(const State& s, Brake& out) noexcept {
+// End state of the brake's segments from s, position and velocity in double-double. Without
+// with_position (the velocity interface, whose solvers never read the brake's end position)
+// the position is integrated in plain double precision and end_p_low is 0; the velocity and
+// acceleration are the same bits either way.
+void precise_end(const State& s, Brake& out, bool with_position) noexcept {
   DD p{s.p, 0.0}, v{s.v, 0.0};
-  double a = s.a;
+  double a = s.a, p_plain = s.p;
   for (int i = 0; i < out.n; ++i) {
     const double t = out.segments[i].duration, j = out.segments[i].jerk;
     const DD t2 = mul({t, 0.0}, t);
     // p += v t + a t^2/2 + j t^3/6;  v += a t + j t^2/2;  a += j t
-    p = add(add(p, mul(v, t)), add(mul(t2, 0.5 * a), mul(mul(t2, t), j / 6.0)));
+    if (with_position) {
+      p = add(add(p, mul(v, t)), add(mul(t2, 0.5 * a), mul(mul(t2, t), j / 6.0)));
+    } else {
+      p_plain = integrate({p_plain, v.hi + v.lo, a}, j, t).p;
+    }
     v = add(v, add(mul({a, 0.0}, t), mul(t2, 0.5 * j)));
     a += j * t;
   }
-  out.end = {p.hi, v.hi + v.lo, a};
-  out.end_p_low = p.lo;
+  out.end = {with_position ? p.hi : p_plain, v.hi + v.lo, a};
+  out.end_p_low = with_position ? p.lo : 0.0;
 }
 
 }  // namespace
@@ -169,7 +176,7 @@ bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {
   double t = first_inside(s, jerk, t_ramp, b);
   if (t >= 0.0) {
     out.segments[out.n++] = {t, jerk};
-    precise_end(s, out);
+    precise_end(s, out, b.check_velocity);
     return true;
   }
   if (t_ramp > 0.0) out.segments[out.n++] = {t_ramp, jerk};
@@ -184,7 +191,7 @@ bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {
   t = first_inside(x, 0.0, t_hold_max, b);
   if (t < 0.0) return false;
   out.segments[out.n++] = {t, 0.0};
-  precise_end(s, out);
+  precise_end(s, out, b.check_velocity);
   return true;
 }
 
