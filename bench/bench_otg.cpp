@@ -198,7 +198,7 @@ std::vector<InputParameters<N>> random_velocity_problems(std::size_t count, unsi
 
 template <std::size_t N>
 void time_calculations(benchmark::State& state, const std::vector<InputParameters<N>>& problems) {
-  Generator<N> otg;
+  Generator<N> otg{0.001};
   Trajectory<N> trajectory;
   const double clock_ns = clock_overhead_ns();
   Samples samples(state.max_iterations);
@@ -239,7 +239,7 @@ void takeover(benchmark::State& state) {
 void sample(benchmark::State& state) {
   InputParameters<6> input = random_problems<6>(1, 7).front();
   for (std::size_t k = 0; k < 6; ++k) input.target_position[k] = 1e6 * (k % 2 == 0 ? 1 : -1);
-  Generator<6> otg;
+  Generator<6> otg{0.001};
   OutputParameters<6> output;
   if (steady::otg::is_error(otg.update(input, output))) {
     state.SkipWithError(otg.error().message);
@@ -272,7 +272,7 @@ void sample(benchmark::State& state) {
 template <std::size_t N>
 void update_changed(benchmark::State& state) {
   const std::vector<InputParameters<N>> problems = random_problems<N>(kProblems, 1000 + N);
-  Generator<N> otg;
+  Generator<N> otg{0.001};
   OutputParameters<N> output;
   Samples samples(state.max_iterations);
   std::size_t i = 0;
@@ -327,6 +327,7 @@ BENCHMARK(update_changed<6>)
 // iterations / problems calls.
 struct FileProblems {
   std::vector<steady::otg_cli::DynamicInput> inputs;
+  std::vector<double> cycle_times;  // the generator's, per problem ("cycle_time")
   std::size_t malformed{0};
 };
 
@@ -338,6 +339,7 @@ FileProblems read_batch_file(const std::string& path) {
     steady::otg_cli::ParsedProblem problem = steady::otg_cli::parse_problem(line);
     if (problem.input) {
       out.inputs.push_back(std::move(*problem.input));
+      out.cycle_times.push_back(problem.cycle_time);
     } else {
       ++out.malformed;
     }
@@ -357,7 +359,7 @@ void time_file(benchmark::State& state, const FileProblems& file) {
     which[i] = static_cast<std::size_t>(found - sizes.begin());
     if (found == sizes.end()) {
       sizes.push_back(n);
-      generators.emplace_back(n);
+      generators.emplace_back(n, 0.001);
       trajectories.emplace_back(n);
     }
   }
@@ -366,6 +368,7 @@ void time_file(benchmark::State& state, const FileProblems& file) {
   std::size_t i = 0, errors = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % file.inputs.size();
+    generators[which[k]].set_cycle_time(file.cycle_times[k]);  // untimed
     const auto t0 = Clock::now();
     const Result result = generators[which[k]].calculate(file.inputs[k], trajectories[which[k]]);
     const auto t1 = Clock::now();

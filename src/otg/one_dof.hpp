@@ -15,14 +15,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dof_work.hpp"
 #include "segments.hpp"
-#include "steady/otg/calculation_scratch.hpp"
 #include "tolerances.hpp"
 
 namespace steady::otg::detail {
 
 /// The jerk bound in the solvers' units: the calculator normalizes every DOF to jerk 1 and
-/// the larger acceleration bound 1 (calculator.cpp, normalize). A constant rather than a
+/// the larger acceleration bound 1 (steps.cpp, normalize). A constant rather than a
 /// field, so the formulas keep their j at no cost (a division by it is none).
 inline constexpr double kJ = 1.0;
 
@@ -34,12 +34,18 @@ enum class SetMode {
                 // resolve_feasible_set once the synchronized duration's lower bound is known
 };
 
-/// Sorts the candidates and drops near-duplicates; returns the new count.
+/// Sorts the candidates and drops near-duplicates; returns the new count. The duration 0 (no
+/// motion, for a DOF at its target within rounding) stays apart from the positive ones: a
+/// target whose acceleration is 4e-14 off the start's is reached at 0 and after the arc of
+/// 4e-14 between them, and merged the blocked interval between was lost.
 inline int sorted_candidates(double* cand, int n) noexcept {
   std::sort(cand, cand + n);
   int m = 0;
   for (int i = 0; i < n; ++i) {
-    if (m > 0 && cand[i] - cand[m - 1] <= kSameCandidate * std::max(1.0, cand[i])) continue;
+    if (m > 0 && cand[m - 1] > 0.0 &&
+        cand[i] - cand[m - 1] <= kSameCandidate * std::max(1.0, cand[i])) {
+      continue;
+    }
     cand[m++] = cand[i];
   }
   return m;
@@ -50,9 +56,8 @@ inline int sorted_candidates(double* cand, int n) noexcept {
 /// caller looks only at durations from t_from on). unbounded: durations after the last
 /// candidate are known to be feasible (not tested).
 template <class Feasible>
-bool resolve_feasible_set(const double* cand, int m, Feasible&& feasible_at,
-                          CalculationScratch& out, double t_from = -HUGE_VAL,
-                          bool unbounded = false) noexcept {
+bool resolve_feasible_set(const double* cand, int m, Feasible&& feasible_at, DofWork& out,
+                          double t_from = -HUGE_VAL, bool unbounded = false) noexcept {
   out.clear();
   if (m == 0) return false;
   double open_lo = 0.0;
@@ -81,7 +86,7 @@ bool resolve_feasible_set(const double* cand, int m, Feasible&& feasible_at,
 /// candidate is itself feasible (a profile of that duration was checked), so the smallest
 /// is the minimum. unbounded: as for resolve_feasible_set.
 template <class Feasible>
-bool build_feasible_set(double* cand, int n, Feasible&& feasible_at, CalculationScratch& out,
+bool build_feasible_set(double* cand, int n, Feasible&& feasible_at, DofWork& out,
                         SetMode mode = SetMode::Full, bool unbounded = false) noexcept {
   out.clear();
   out.pending.n = 0;

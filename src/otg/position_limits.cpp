@@ -128,7 +128,7 @@ bool of_duration(const DofProblem& d, const State& from, const State& to, double
   p.target = to;
   p.interface = Interface::Position;
   p.enabled = true;
-  CalculationScratch scratch;
+  DofWork scratch;
   return !is_error(profile_of_duration(p, 0, T, out, scratch));
 }
 
@@ -444,7 +444,7 @@ class Search {
 
   // Step 2's profiles at the start of each feasible interval after the minimum.
   void interval_starts(Best& best) const noexcept {
-    CalculationScratch scratch;
+    DofWork scratch;
     Profile probe;
     DofProblem p = unlimited(d_);
     // Only the set is wanted: profile_of_duration fills it before it refuses a negative T.
@@ -452,7 +452,7 @@ class Search {
     FeasibleDurations set = scratch;
     for (std::size_t i = 1; i < set.size(); ++i) {
       Profile pr;
-      CalculationScratch s2;
+      DofWork s2;
       if (!is_error(profile_of_duration(p, 0, set[i].lo, pr, s2))) offer(pr, best);
     }
   }
@@ -475,20 +475,26 @@ class Search {
   }
 
   // A motion of exactly duration T inside, given the DOF's shortest (min, of duration
-  // min.T <= T) when known.
-  bool at_duration(double T, const Best* min, Profile& out) const noexcept {
+  // min.T <= T) when known. hold_first: arriving early and holding at rest is tried before
+  // step 2 (a velocity DOF's stop: step 2 to its own stop point, longer, must pass it and
+  // come back).
+  bool at_duration(double T, const Best* min, Profile& out,
+                   bool hold_first = false) const noexcept {
     const double tol = 1e-12 * std::max(1.0, T);
+    const bool at_rest = d_.target.v == 0.0 && d_.target.a == 0.0;
+    auto hold = [&] {
+      // Arrive early and hold at rest.
+      if (!(min && min->found() && at_rest && min->T <= T)) return false;
+      out = min->profile;
+      return T - min->T > 0.0 && out.push(T - min->T, 0.0) && accept(out);
+    };
+    if (hold_first && hold()) return true;
     if (of_duration(d_, d_.current, d_.target, T, out) && inside(out)) return true;  // step 2
     if (min && min->found() && std::abs(min->T - T) <= tol) {
       out = min->profile;
       return true;
     }
-    const bool at_rest = d_.target.v == 0.0 && d_.target.a == 0.0;
-    if (min && min->found() && at_rest && min->T <= T) {
-      // Arrive early and hold at rest.
-      out = min->profile;
-      if (T - min->T > 0.0 && out.push(T - min->T, 0.0) && accept(out)) return true;
-    }
+    if (!hold_first && hold()) return true;
     // Touch at a limit: one piece time-optimal, the other of the remaining duration, or a
     // hold at rest at the limit between two time-optimal pieces.
     for (int side = 0; side < 2; ++side) {
@@ -699,9 +705,16 @@ namespace {
 
 // The problem a DOF is planned as under its position limits: itself, or for a velocity DOF
 // whose motion leaves them, a stop at rest at the limit it leaves (with the larger of its
-// start and target speeds as velocity bound).
-DofProblem effective_problem(const DofProblem& d, double horizon, bool& changed) noexcept {
+// start and target speeds as velocity bound). A velocity DOF to rest (target v = a = 0) whose
+// own motion stays inside but whose synchronized one does not (stretched to the others'
+// duration, it drifts further) is planned as a position DOF to its own stop point, which it
+// reaches in its own time and holds at rest until the others finish (own_stop: the hold is
+// tried first). The velocity interface leaves the position free; the search, which holds a
+// target position, must not meet the ignored target_position there.
+DofProblem effective_problem(const DofProblem& d, double horizon, bool& changed,
+                             bool* own_stop = nullptr) noexcept {
   changed = false;
+  if (own_stop) *own_stop = false;
   if (d.interface != Interface::Velocity || !has_position_limits(d)) return d;
   DofProblem u = unlimited(d);
   Profile plain;
@@ -711,9 +724,17 @@ DofProblem effective_problem(const DofProblem& d, double horizon, bool& changed)
   ErrorInfo error;
   if (is_error(calculate_unlimited(std::span<const DofProblem>(&u, 1), SynchronizationOptions{},
                                    std::span<Profile>(&plain, 1), std::span<double>(&minimum, 1),
-                                   std::span<CalculationScratch>(&scratch, 1), summary, error)) ||
-      stays_inside(d, plain, horizon)) {
+                                   std::span<CalculationScratch>(&scratch, 1), summary, error))) {
     return d;
+  }
+  if (stays_inside(d, plain, horizon)) {
+    if (d.target.v != 0.0 || d.target.a != 0.0) return d;
+    DofProblem p = d;
+    p.interface = Interface::Position;
+    p.target = {plain.final_state().p, 0.0, 0.0};
+    changed = true;
+    if (own_stop) *own_stop = true;
+    return p;
   }
   const Range r = profile_range(plain, horizon);
   DofProblem p = d;
@@ -731,7 +752,7 @@ DofProblem effective_problem(const DofProblem& d, double horizon, bool& changed)
 // The next duration after T worth a try when d has no motion inside of exactly T: the start of
 // its next feasible interval, else a little longer.
 double next_duration(const DofProblem& d, double T) noexcept {
-  CalculationScratch set;
+  DofWork set;
   Profile probe;
   (void)profile_of_duration(unlimited(d), 0, -1.0, probe, set);
   for (std::size_t i = 0; i < set.size(); ++i) {
@@ -818,13 +839,13 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
             (!has_position_limits(given) || stays_inside(given, profiles[k], T))) {
           continue;  // already of duration T and inside
         }
-        bool changed;
-        const DofProblem d = effective_problem(given, T0, changed);
+        bool changed, own_stop;
+        const DofProblem d = effective_problem(given, T0, changed, &own_stop);
         Best min;
         min.profile = profiles[k];
         min.T = tk <= T && stays_inside(d, profiles[k], tk) ? tk : kInf;
         Profile out;
-        if (!Search(d).at_duration(T, &min, out)) {
+        if (!Search(d).at_duration(T, &min, out, own_stop)) {
           failed = k;
           return false;
         }

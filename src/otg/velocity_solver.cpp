@@ -50,11 +50,27 @@ double final_velocity(const VelocityCase& c, const Segments& s) noexcept {
   return x.v;
 }
 
+// The start's own full-jerk arc, the plain ramp from a0 to af, ends at vf: within 1e-10 of
+// the velocities' scale, floored at one SI unit (enough for the offsets re-planning leaves
+// and for the rounding a0 and af carry from their normalization, an ulp each times the
+// mean acceleration: a target 6.6e-12 m/s off its arc was missed by 2e-11 m/s in those
+// units; tight enough not to cut a from-scratch problem short of its exact solution by
+// more than a hundredth of the precision promised). Its velocity change is the mean
+// acceleration times the duration, exact for a constant jerk, not a0 tau + j tau^2 / 2,
+// whose terms cancel. The mirror image gives the same answer (every term negated exactly).
+bool ramp_reaches(const VelocityCase& c) noexcept {
+  const double tau = std::abs(c.af - c.a0) / kJ;
+  const double v_end = c.v0 + 0.5 * (c.a0 + c.af) * tau;
+  return std::abs(v_end - c.vf) <=
+         kStepPrecision * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)});
+}
+
 // Durations where the upper extremal ends at vf, for the case (v0, a0, vf, af) with the upper
 // acceleration bound a_top; dv = vf - v0, x = a0^2/2 + af^2/2 + j dv and its tolerance x_tol
-// given (the mirror image shares a0^2 + af^2 and x_tol: both_roots).
+// given (the mirror image shares a0^2 + af^2 and x_tol: both_roots); c: the case itself, for
+// ramp_reaches (the same for its mirror image).
 int upper_roots(double a0, double af, double a_top, double dv, double x, double x_tol,
-                double* roots) noexcept {
+                const VelocityCase& c, double* roots) noexcept {
   int n = 0;
   const double tol_a = 1e-12;
   // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0). A touching start (the velocity
@@ -65,7 +81,13 @@ int upper_roots(double a0, double af, double a_top, double dv, double x, double 
     for (double ap : {r, -r}) {
       if (ap >= std::max(a0, af) - tol_a && ap <= a_top + tol_a) {
         // Never shorter than the plain ramp from a0 to af (rounding in ap can make it so).
-        roots[n++] = std::max(std::abs(af - a0) / kJ, (2.0 * ap - a0 - af) / kJ);
+        const double T = std::max(std::abs(af - a0) / kJ, (2.0 * ap - a0 - af) / kJ);
+        // A peak below max(a0, af) leaves the plain ramp, which ends at vf only when ap
+        // was a rounding of it (the start's own arc: boundary_candidates tests that one
+        // exactly). a0 = 1 - 4e-16 to af = -1 + 1e-12 peaked at 1 - 5e-13: its ramp ends
+        // 1e-12 above vf, 1.5e-6 m/s at a velocity unit of 1.5e6 m/s.
+        if (ap < std::max(a0, af) && !ramp_reaches(c)) continue;
+        roots[n++] = T;
       }
     }
   }
@@ -85,9 +107,9 @@ int both_roots(const VelocityCase& c, double* roots, int& n_upper) noexcept {
   const double squares = c.a0 * c.a0 + c.af * c.af;
   const double x_tol = 1e-13 * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
   const double dv = c.vf - c.v0, dv_mirror = -c.vf - -c.v0;
-  n_upper = upper_roots(c.a0, c.af, c.a_hi, dv, 0.5 * squares + kJ * dv, x_tol, roots);
+  n_upper = upper_roots(c.a0, c.af, c.a_hi, dv, 0.5 * squares + kJ * dv, x_tol, c, roots);
   return n_upper + upper_roots(-c.a0, -c.af, -c.a_lo, dv_mirror, 0.5 * squares + kJ * dv_mirror,
-                               x_tol, roots + n_upper);
+                               x_tol, c, roots + n_upper);
 }
 
 }  // namespace
@@ -119,14 +141,9 @@ int boundary_candidates(const VelocityCase& c, double* cand, Boundary* kind) noe
   // when re-planning every cycle) loses the root. The arc is tested directly, its final
   // velocity within 1e-11 of the scale: enough for the offsets re-planning leaves, and
   // tight enough not to cut a from-scratch problem short of its exact solution.
-  for (const double j : {kJ, -kJ}) {
-    const double tau = (c.af - c.a0) / j;
-    if (!(tau > 0.0)) continue;
-    const double v_end = c.v0 + c.a0 * tau + 0.5 * j * tau * tau;
-    if (std::abs(v_end - c.vf) <= 1e-11 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)})) {
-      if (kind) kind[n] = Boundary::Arc;
-      cand[n++] = tau;
-    }
+  if (c.af != c.a0 && ramp_reaches(c)) {
+    if (kind) kind[n] = Boundary::Arc;
+    cand[n++] = std::abs(c.af - c.a0) / kJ;
   }
   if (at_target(c)) {
     if (kind) kind[n] = Boundary::Zero;
@@ -144,7 +161,7 @@ bool may_block(const VelocityCase& c) noexcept {
 
 }  // namespace
 
-bool velocity_feasible(const VelocityCase& c, CalculationScratch& out, SetMode mode) noexcept {
+bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode) noexcept {
   double cand[24];  // at most 8 used; room keeps GCC's bounds analysis of std::sort quiet
   const int n = boundary_candidates(c, cand, nullptr);
   // A set asked for its minimum alone keeps the profile of that minimum (below). With a full
@@ -154,9 +171,10 @@ bool velocity_feasible(const VelocityCase& c, CalculationScratch& out, SetMode m
     const double tol = tol_for(c, T);
     Segments u, l;
     if (!velocity_extremal(c, T, true, u) || !velocity_extremal(c, T, false, l)) return false;
-    return final_velocity(c, u) >= c.vf - tol && final_velocity(c, l) <= c.vf + tol;
+    const double vu = final_velocity(c, u), vl = final_velocity(c, l);
+    return vl - tol <= c.vf && c.vf <= vu + tol;
   };
-  // For T beyond the last candidate the set is open: the upper extremal's final
+  // Every duration after the last boundary is feasible: with T the upper extremal's final
   // velocity grows without bound (a_hi per time unit), the lower one's falls (a_lo). Without
   // a possible block (may_block), so is every duration after the minimum.
   if (!may_block(c)) mode = SetMode::MinimumOnly;
@@ -229,7 +247,14 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
   // Levels with a non-negative hold: |c - a0| + |c - af| <= T, inside the bounds.
   const double mid_lo = std::min(c.a0, c.af), mid_hi = std::max(c.a0, c.af);
   const double spare = T - (mid_hi - mid_lo);
-  if (spare < -1e-12 * std::max(1.0, T)) return -1;
+  if (spare < -1e-12 * std::max(1.0, T)) {
+    // Shorter than the ramp from a0 to af: only a DOF at its target within rounding (for
+    // which 0 is feasible) has a profile, holding its start's acceleration while that keeps
+    // it there (a target 3e-11 off in a asked for 5e-12 by the synchronization had none).
+    if (!at_target(c) || !(std::abs(c.v0 + c.a0 * T - c.vf) <= tol_for(c, 0.0))) return -1;
+    out[0] = {T, 0.0};
+    return 1;
+  }
   double lo = std::max(c.a_lo, mid_lo - 0.5 * std::max(spare, 0.0));
   double hi = std::min(c.a_hi, mid_hi + 0.5 * std::max(spare, 0.0));
   if (lo > hi) return -1;

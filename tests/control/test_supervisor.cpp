@@ -2,11 +2,16 @@
 // (scope, latch, escalation, takeover limits), the guard, events.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "harness.hpp"
 #include "steady/control/controllers/force_control.hpp"
@@ -14,6 +19,7 @@
 #include "steady/control/detectors/combinators.hpp"
 #include "steady/control/supervisor.hpp"
 #include "steady/control/tracking.hpp"
+#include "steady/otg/generator.hpp"
 #include "view.hpp"
 
 namespace steady::control {
@@ -66,6 +72,44 @@ class Manual final : public Detector {
  private:
   void on_evaluate(const CycleView&, DetectorOutput& out) noexcept override {
     for (std::size_t k : on& dofs()) out.fire(k, 2.0, 1.0);
+  }
+};
+
+// A submodule that records its lifecycle calls (cycle, kind, DOFs) and checks, from its own
+// bookkeeping, that it is only deactivated for DOFs it owns and only updated for those.
+class Recorder final : public Submodule {
+ public:
+  explicit Recorder(std::string_view name) : Submodule(name) {}
+  struct Call {
+    char kind;  // 'a' activate, 'd' deactivate
+    std::uint64_t cycle;
+    DofSet dofs;
+  };
+  std::vector<Call> calls;
+  std::vector<std::string> errors;
+  DofSet owned{};
+  std::uint64_t cycle{0};  // set by the test before each update
+  bool jump{false};
+
+ private:
+  void on_activate(DofSet dofs, std::span<const otg::State>, const Signals&) noexcept override {
+    calls.push_back({'a', cycle, dofs});
+    owned |= dofs;
+  }
+  void on_deactivate(DofSet dofs) noexcept override {
+    calls.push_back({'d', cycle, dofs});
+    if ((dofs & owned) != dofs) errors.push_back("deactivated for DOFs it does not own");
+    if (dofs.empty()) errors.push_back("deactivated for no DOF");
+    owned -= dofs;
+  }
+  SubmoduleStatus on_update(const SubmoduleContext& c, DofSet dofs,
+                            std::span<otg::State> command) noexcept override {
+    if (dofs != owned) errors.push_back("updated for DOFs other than those it owns");
+    for (std::size_t k : dofs) {
+      command[k] = step_toward_velocity(command[k], setpoint(k).velocity, limits(k), c.dt);
+      if (jump) command[k].p += 0.01;
+    }
+    return SubmoduleStatus::Working;
   }
 };
 
@@ -129,6 +173,35 @@ TEST(Supervisor, ConfigureNamesTheBadDofAndValue) {
   c = base_config(3);
   c.stop_velocity[2] = 5.0;
   EXPECT_THROW(s.configure(c), std::invalid_argument);
+  // The lower and position bounds too (issue 14 item 8), by name, DOF and value.
+  const auto message = [&s](const SupervisorConfig& config) {
+    try {
+      s.configure(config);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  c = base_config(3);
+  c.limits[2].v_min = 0.5;
+  EXPECT_EQ(message(c), "supervisor: v_min (supported range [-1e12, -1e-12]) of DOF 2 is 0.5");
+  c = base_config(3);
+  c.limits[1].a_min = -2e12;
+  EXPECT_EQ(message(c),
+            "supervisor: a_min (supported range [-1e12, -1e-12]) of DOF 1 is -2000000000000");
+  c = base_config(3);
+  c.limits[0].p_min = 0.25;
+  c.limits[0].p_max = 0.125;
+  EXPECT_EQ(message(c), "supervisor: p_max (below p_min) of DOF 0 is 0.125");
+  c = base_config(3);
+  c.limits[1].p_min = 0.125;  // the safe pose 0 outside
+  EXPECT_EQ(message(c), "supervisor: safe_position (outside [p_min, p_max]) of DOF 1 is 0");
+  c = base_config(3);
+  c.limits[1].v_min = -0.25;
+  c.stop_velocity[1] = -0.5;
+  EXPECT_EQ(message(c), "supervisor: stop_velocity (outside [v_min, v_max]) of DOF 1 is -0.5");
+  c.stop_velocity[1] = -0.25;
+  EXPECT_EQ(message(c), "no error");
   c = base_config(3);
   c.backup = Backup::Default;
   EXPECT_THROW(s.configure(c), std::invalid_argument);
@@ -468,6 +541,278 @@ TEST(Supervisor, GuardCatchesNonFiniteAndJumpingCommands) {
     sys.loop->run(1000);
     EXPECT_TRUE(sys.loop->at_rest(DofSet{0}));
     EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+  }
+}
+
+// ros2_control's lifecycle: a submodule hears of the DOFs that leave it. deactivate comes
+// with exactly the DOFs that leave, in the cycle they leave, before the new owner's
+// activate: on a primitive's switch, on a detector's takeover, on a guard takeover and on a
+// re-activation of the supervisor; never for DOFs it does not own.
+TEST(Supervisor, DeactivateTellsASubmoduleWhichDofsLeaveIt) {
+  auto supervisor = std::make_unique<Supervisor>();
+  Recorder a("a");
+  Recorder b("b");
+  Manual manual;
+  const SubmoduleId a_id = supervisor->add_submodule(a);
+  const SubmoduleId b_id = supervisor->add_submodule(b);
+  supervisor->add_detector(manual);
+  supervisor->configure(base_config(4));
+  PlantConfig pc;
+  pc.dofs = 4;
+  Plant plant(pc);
+  Loop loop(*supervisor, plant);
+  std::array<otg::State, kMaxDofs> start{};
+  ASSERT_TRUE(loop.start({start.data(), 4}));
+  const auto cycle = [&] {
+    a.cycle = b.cycle = supervisor->cycle();
+    return loop.cycle();
+  };
+  const auto last = [](const Recorder& r) { return r.calls.back(); };
+
+  // A primitive gives DOFs 0, 1, 3 to a and 2 to b: activations, no deactivation.
+  Primitive p1;
+  for (std::size_t k : {0u, 1u, 3u}) p1.assign(k, a_id, {0.0, 0.2, 0.0});
+  p1.assign(2, b_id, {0.0, 0.2, 0.0});
+  p1.stop.max_duration = 0.05;
+  ASSERT_TRUE(supervisor->push_primitive(p1));
+  cycle();
+  ASSERT_EQ(a.calls.size(), 1u);
+  EXPECT_EQ(a.calls[0].kind, 'a');
+  EXPECT_EQ(a.calls[0].dofs, (DofSet{0, 1, 3}));
+  ASSERT_EQ(b.calls.size(), 1u);
+  EXPECT_EQ(b.calls[0].dofs, (DofSet{2}));
+  for (int i = 0; i < 20; ++i) cycle();
+
+  // The next primitive moves DOF 1 from a to b: a loses {1} before b gains it.
+  Primitive p2 = p1;
+  p2.assign(1, b_id, {0.0, 0.2, 0.0});
+  p2.stop.max_duration = std::numeric_limits<double>::infinity();
+  ASSERT_TRUE(supervisor->push_primitive(p2));
+  for (int i = 0; i < 100 && supervisor->sigma(1) != b_id; ++i) cycle();
+  ASSERT_EQ(supervisor->sigma(1), b_id);
+  const std::uint64_t switched = supervisor->cycle() - 1;
+  ASSERT_EQ(a.calls.size(), 2u);
+  EXPECT_EQ(last(a).kind, 'd');
+  EXPECT_EQ(last(a).dofs, (DofSet{1}));
+  EXPECT_EQ(last(a).cycle, switched);
+  EXPECT_EQ(last(b).kind, 'a');
+  EXPECT_EQ(last(b).dofs, (DofSet{1}));
+  EXPECT_EQ(last(b).cycle, switched);
+  for (int i = 0; i < 20; ++i) cycle();
+
+  // A detection on DOFs 0 (a) and 2 (b): each loses its own DOF in the takeover cycle.
+  manual.on = DofSet{0, 2};
+  EXPECT_EQ(cycle(), Status::TookOver);
+  const std::uint64_t took = supervisor->cycle() - 1;
+  EXPECT_EQ(last(a).kind, 'd');
+  EXPECT_EQ(last(a).dofs, (DofSet{0}));
+  EXPECT_EQ(last(a).cycle, took);
+  EXPECT_EQ(last(b).kind, 'd');
+  EXPECT_EQ(last(b).dofs, (DofSet{2}));
+  EXPECT_EQ(last(b).cycle, took);
+  manual.on = {};
+  cycle();
+
+  // b's command jumps 1 cm in p: the guard takes DOF 1, b hears of it in that cycle.
+  b.jump = true;
+  EXPECT_EQ(cycle(), Status::TookOver);
+  EXPECT_EQ(supervisor->sigma(1), kVelocityOtg);
+  EXPECT_EQ(last(b).kind, 'd');
+  EXPECT_EQ(last(b).dofs, (DofSet{1}));
+  EXPECT_EQ(last(b).cycle, supervisor->cycle() - 1);
+  EXPECT_TRUE(b.owned.empty());
+  const std::size_t b_calls = b.calls.size();
+
+  // Re-activation: DOF 3, still on a, returns to the velocity OTG; b owns nothing.
+  a.cycle = b.cycle = supervisor->cycle();
+  ASSERT_TRUE(loop.start({start.data(), 4}));
+  EXPECT_EQ(last(a).kind, 'd');
+  EXPECT_EQ(last(a).dofs, (DofSet{3}));
+  EXPECT_TRUE(a.owned.empty());
+  EXPECT_EQ(b.calls.size(), b_calls);
+  for (int i = 0; i < 10; ++i) cycle();
+  EXPECT_EQ(a.calls.size(), 4u);  // activate, 3 deactivations (switch, takeover, activate)
+
+  EXPECT_TRUE(a.errors.empty()) << a.errors.front();
+  EXPECT_TRUE(b.errors.empty()) << b.errors.front();
+}
+
+// Issue 18 part 4: both backups get the workspace (MotionLimits p_min, p_max) and stop
+// inside it. Seeded random systems: DOF 0 cruises fast towards p_max, the others slowly with
+// small a_max, so that the synchronized backup (Time) stretches DOF 0's stop to theirs and,
+// without the bound, carries it far beyond its own stopping distance. p_max is placed
+// between that own stopping distance (which every stop needs) and where the stretched stop
+// goes: the run without it crosses p_max, the run with it stays inside, at rest (velocity
+// backup) or at the safe pose 0 (position backup), with no submodule error.
+struct WorkspaceRun {
+  double at_takeover{0.0};  ///< DOF 0's commanded p in the cycle before the takeover
+  double own_stop{0.0};     ///< its own stopping distance from there
+  double highest{-HUGE_VAL};
+  std::vector<otg::State> end;
+  std::size_t errors{0};
+  std::vector<std::string> failures;
+};
+
+WorkspaceRun run_workspace_stop(const SupervisorConfig& config, const std::vector<double>& v,
+                                int takeover_cycle, int cycles) {
+  System sys(config);
+  Primitive p;
+  p.name.assign("cruise");
+  for (std::size_t k = 0; k < config.dofs; ++k) p.assign(k, sys.cruise_id, {0.0, v[k], 0.0});
+  EXPECT_TRUE(sys.s().push_primitive(p));
+  WorkspaceRun run;
+  for (int i = 0; i < cycles; ++i) {
+    if (i == takeover_cycle) {
+      const otg::State s = sys.s().command()[0];
+      run.at_takeover = s.p;
+      run.own_stop = stopping_distance(s.v, s.a, config.limits[0]);
+      sys.manual.on = DofSet{0};
+    }
+    sys.loop->cycle();
+    run.highest = std::max(run.highest, sys.s().command()[0].p);
+  }
+  for (std::size_t k = 0; k < config.dofs; ++k) run.end.push_back(sys.s().command()[k]);
+  run.errors = sys.loop->count(EventKind::SubmoduleError);
+  run.failures = sys.loop->failures();
+  return run;
+}
+
+TEST(Supervisor, BothBackupsStopInsideTheWorkspace) {
+  std::mt19937_64 rng(18004);
+  auto uniform = [&rng](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  int checked[2] = {0, 0};
+  for (int trial = 0; trial < 24; ++trial) {
+    const bool position = trial % 2 == 1;
+    const std::size_t n = 2 + static_cast<std::size_t>(rng() % 3);
+    SupervisorConfig c = base_config(n);
+    c.scope = TakeoverScope::All;
+    c.backup = position ? Backup::Position : Backup::Velocity;
+    c.velocity_synchronization = otg::Synchronization::Time;
+    c.position_synchronization = otg::Synchronization::Time;
+    std::vector<double> v(n);
+    c.limits[0] = {1.0, uniform(5.0, 20.0), uniform(100.0, 400.0)};
+    v[0] = uniform(0.3, 0.9);
+    for (std::size_t k = 1; k < n; ++k) {
+      c.limits[k] = {1.0, uniform(0.4, 1.0), uniform(100.0, 400.0)};
+      v[k] = uniform(0.2, 0.5) * (rng() % 2 == 0 ? 1.0 : -1.0);
+    }
+    const int takeover = 1500;
+    const int cycles = 6000;
+    const WorkspaceRun free_run = run_workspace_stop(c, v, takeover, cycles);
+    ASSERT_TRUE(free_run.failures.empty()) << testing::joined(free_run.failures);
+    const double own = free_run.at_takeover + free_run.own_stop;
+    const double room = free_run.highest - own;
+    if (room < 1e-3) continue;  // the stretched stop hardly goes further: nothing to show
+    SupervisorConfig bounded = c;
+    bounded.limits[0].p_max = own + uniform(0.25, 0.75) * room;
+    const WorkspaceRun run = run_workspace_stop(bounded, v, takeover, cycles);
+    SCOPED_TRACE(::testing::Message() << "trial " << trial << (position ? " position" : " velocity")
+                                      << " backup, p_max " << bounded.limits[0].p_max);
+    EXPECT_TRUE(run.failures.empty()) << testing::joined(run.failures);
+    EXPECT_DOUBLE_EQ(run.at_takeover, free_run.at_takeover);
+    EXPECT_GT(free_run.highest, bounded.limits[0].p_max);  // without it: across
+    EXPECT_LE(run.highest, bounded.limits[0].p_max);       // with it: inside
+    EXPECT_EQ(run.errors, 0u);
+    for (std::size_t k = 0; k < n; ++k) {
+      EXPECT_NEAR(run.end[k].v, 0.0, 1e-9) << "DOF " << k;
+      EXPECT_NEAR(run.end[k].a, 0.0, 1e-9) << "DOF " << k;
+      if (position) {
+        EXPECT_NEAR(run.end[k].p, 0.0, 1e-9) << "DOF " << k;
+      }
+    }
+    ++checked[position ? 1 : 0];
+  }
+  // Most draws leave room (the stretched stops go tens of centimetres further).
+  EXPECT_GE(checked[0], 8);
+  EXPECT_GE(checked[1], 8);
+}
+
+// Both backups from random states (seeded): 1-4 DOFs with random limits (half of them with
+// asymmetric lower bounds), velocities and accelerations cruise for one cycle and are taken over in
+// the next, time-synchronized. Each DOF's workspace lies around its own stop from the takeover
+// state (the position extrema of its time-optimal stop, from the OTG's velocity interface) and the
+// safe pose 0, with a random margin from 1e-6 to 0.2. No command ever leaves its workspace, the OTG
+// never fails (a motion inside exists: the own stop, then a rest-to-rest move inside), and the
+// stops end at rest, the position backup's at the safe pose.
+TEST(Supervisor, FromRandomStatesNeitherBackupLeavesTheWorkspace) {
+  std::mt19937_64 rng(18040);
+  auto uniform = [&rng](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  otg::Generator<1> stop_generator{0.001};
+  otg::InputParameters<1> stop;
+  stop.interface[0] = otg::Interface::Velocity;
+  otg::Trajectory<1> own;
+  constexpr double dt = 0.001;
+  for (int trial = 0; trial < 120; ++trial) {
+    const bool position = trial % 2 == 1;
+    const std::size_t n = 1 + static_cast<std::size_t>(rng() % 4);
+    SupervisorConfig c = base_config(n);
+    c.scope = TakeoverScope::All;
+    c.backup = position ? Backup::Position : Backup::Velocity;
+    c.velocity_synchronization = otg::Synchronization::Time;
+    c.position_synchronization = otg::Synchronization::Time;
+    std::array<otg::State, kMaxDofs> start{};
+    Primitive cruise;
+    for (std::size_t k = 0; k < n; ++k) {
+      MotionLimits& l = c.limits[k];
+      l = {uniform(0.2, 1.5), uniform(0.5, 20.0), uniform(20.0, 500.0)};
+      if (rng() % 2 == 0) {  // asymmetric lower bounds
+        l.v_min = -uniform(0.2, 1.5);
+        l.a_min = -uniform(0.5, 20.0);
+      }
+      start[k] = {0.0, uniform(l.v_lower(), l.v_max), 0.5 * uniform(l.a_lower(), l.a_max)};
+      // The cruise's one cycle (Cruise::on_update): the state the backup starts from.
+      const otg::State at = step_toward_velocity(start[k], start[k].v, l, dt);
+      stop.current_position[0] = at.p;
+      stop.current_velocity[0] = at.v;
+      stop.current_acceleration[0] = at.a;
+      stop.max_velocity[0] = l.v_max;
+      stop.min_velocity = std::array<double, 1>{l.v_lower()};
+      stop.max_acceleration[0] = l.a_max;
+      stop.min_acceleration = std::array<double, 1>{l.a_lower()};
+      stop.max_jerk[0] = l.j_max;
+      ASSERT_FALSE(otg::is_error(stop_generator.calculate(stop, own)));
+      const otg::PositionExtrema e = own.profile(0).position_extrema();
+      const double margin = std::pow(10.0, uniform(-6.0, std::log10(0.2)));
+      l.p_min = std::min(e.p_min, 0.0) - margin;
+      l.p_max = std::max(e.p_max, 0.0) + margin;
+    }
+    System sys(c);
+    ASSERT_TRUE(sys.loop->start({start.data(), n}));
+    for (std::size_t k = 0; k < n; ++k) cruise.assign(k, sys.cruise_id, {0.0, start[k].v, 0.0});
+    ASSERT_TRUE(sys.s().push_primitive(cruise));
+    sys.loop->cycle();
+    ASSERT_EQ(sys.s().active_submodule_name(0), "cruise");
+    sys.manual.on = DofSet{0};
+    SCOPED_TRACE(::testing::Message() << "trial " << trial << (position ? " position" : " velocity")
+                                      << " backup, " << n << " DOFs");
+    int outside = 0;
+    for (int i = 0; i < 30000; ++i) {
+      sys.loop->cycle();
+      for (std::size_t k = 0; k < n; ++k) {
+        const double p = sys.s().command()[k].p;
+        const MotionLimits& l = c.limits[k];
+        const double tol = 1e-9 * std::max(1.0, std::abs(p));
+        if (p > l.p_max + tol || p < l.p_min - tol) ++outside;
+      }
+      if (i > 10 && sys.s().submodule(sys.s().sigma(0)).finished().contains(0) &&
+          sys.loop->at_rest(DofSet::first(n), 1e-12)) {
+        break;
+      }
+    }
+    ASSERT_EQ(sys.s().active_submodule_name(0), position ? "position_otg" : "velocity_otg");
+    EXPECT_EQ(outside, 0);
+    EXPECT_EQ(sys.loop->count(EventKind::SubmoduleError), 0u);
+    EXPECT_TRUE(sys.loop->failures().empty()) << testing::joined(sys.loop->failures());
+    for (std::size_t k = 0; k < n; ++k) {
+      EXPECT_NEAR(sys.s().command()[k].v, 0.0, 1e-9) << "DOF " << k;
+      if (position) {  // the generator's promised precision (kPromisedPrecision)
+        EXPECT_NEAR(sys.s().command()[k].p, 0.0, 1e-8) << "DOF " << k;
+      }
+    }
   }
 }
 

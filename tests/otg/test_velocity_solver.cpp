@@ -152,7 +152,7 @@ TEST(VelocitySolver, KeptMinimumProfileIsStepTwosOwn) {
     const Plan p = plan(d);
     ASSERT_EQ(p.result, Result::Working) << i << ": " << p.error.message;
     Profile solved;
-    CalculationScratch scratch;
+    detail::DofWork scratch;
     ASSERT_EQ(detail::profile_of_duration(d, 0, p.duration(), solved, scratch), Result::Working)
         << i;
     const Profile& kept = p.profiles[0];
