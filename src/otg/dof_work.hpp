@@ -44,11 +44,15 @@ struct MinimumProfile {
   std::uint8_t n{0};
   std::uint8_t brake_n{0};  // the first brake_n segments are the brake pre-profile
   bool valid{false};
-  // Negative: the profile is the minimum's, whatever duration step 2 computes for it. Else
-  // the duration after the brake (solver units) it was made for: step 2 takes it only when
-  // the duration it would solve for is exactly this one (the velocity solver keeps what step
-  // 2 would compute, which the round trip through seconds may change by a rounding).
-  double main_duration{-1.0};
+  // False: the profile is the minimum's, whatever duration step 2 computes for it. True: it
+  // was made for one duration after the brake (solver units), kept in the last slot,
+  // duration[kCapacity - 1] (free: such a profile, the velocity solver's, has at most five
+  // segments with its brake), and step 2 takes it only when the duration it would solve for
+  // is exactly that one (the round trip through seconds may change it by a rounding). In the
+  // padding, not a field of its own: a larger DofWork made position 1-DOF calculations 6%
+  // slower with the same instructions.
+  bool for_duration{false};
+  static constexpr std::size_t kDurationSlot = kCapacity - 1;
 };
 
 /// The DOF's brake, worked out once per calculation: step 1, its estimate and step 2 each

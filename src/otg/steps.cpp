@@ -293,7 +293,7 @@ Result step1_sets(const DofProblem& d, int k, DofWork& out, detail::SetMode mode
                   bool& trivial) noexcept {
   out.pending.n = 0;
   out.minimum_profile.valid = false;
-  out.minimum_profile.main_duration = -1.0;
+  out.minimum_profile.for_duration = false;
   const Normalized n = normalize(d);
   trivial = n.trivial;
   if (n.trivial) return detail::lower_order_feasible(d, k, out, error);  // the whole set
@@ -421,8 +421,8 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
     const double t_brake =
         found->brake_n == 0 ? 0.0
                             : found->duration[0] + (found->brake_n > 1 ? found->duration[1] : 0.0);
-    bool fits =
-        found->main_duration < 0.0 || std::max(T / u.t - t_brake, 0.0) == found->main_duration;
+    bool fits = !found->for_duration ||
+                std::max(T / u.t - t_brake, 0.0) == found->duration[MinimumProfile::kDurationSlot];
     for (int i = 0; i < found->n && fits; ++i) {
       fits = profile.push(found->duration[i] * u.t, found->jerk[i] * u.j);
       if (i + 1 == found->brake_n) profile.mark_brake();

@@ -181,22 +181,25 @@ bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode) noexce
   const bool ok = build_feasible_set(cand, n, feasible_at, out,
                                      mode == SetMode::Deferred ? SetMode::Full : mode, true);
   // The minimum's profile, as step 2 makes it (velocity_profile of that duration): step 2
-  // takes it when asked for exactly this duration after the brake (main_duration), and the
+  // takes it when asked for exactly this duration after the brake (for_duration), and the
   // result is the same bit for bit.
   MinimumProfile& m = out.minimum_profile;
   m.valid = false;
+  m.for_duration = false;
   if (keep && ok && !out.empty()) {
     const double t = out.minimum();
     Segment s[16];
     const int count = velocity_profile(c, t, s);
-    if (count >= 0 && count <= static_cast<int>(MinimumProfile::kCapacity) - 2) {
+    // Room for the brake's two segments before it, and the duration's slot after.
+    if (count >= 0 && count + 2 < static_cast<int>(MinimumProfile::kDurationSlot)) {
       for (int i = 0; i < count; ++i) {
         m.duration[i] = s[i].duration;
         m.jerk[i] = s[i].jerk;
       }
       m.n = static_cast<std::uint8_t>(count);
       m.brake_n = 0;
-      m.main_duration = t;
+      m.duration[MinimumProfile::kDurationSlot] = t;
+      m.for_duration = true;
       m.valid = true;
     }
   }
