@@ -296,6 +296,7 @@ Result step1_sets(const DofProblem& d, int k, DofWork& out, detail::SetMode mode
                   bool& trivial) noexcept {
   out.pending.n = 0;
   out.minimum_profile.valid = false;
+  out.minimum_profile.for_duration = false;
   const Normalized n = normalize(d);
   trivial = n.trivial;
   if (n.trivial) return detail::lower_order_feasible(d, k, out, error);  // the whole set
@@ -419,7 +420,12 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   if (found && found->valid) {  // only the jerk-limited solvers keep one
     // The units alone (a valid profile means the DOF was not trivial).
     const Units u = units(d.limits);
-    bool fits = true;
+    // A profile made for one duration after the brake: only when T gives exactly that one.
+    const double t_brake =
+        found->brake_n == 0 ? 0.0
+                            : found->duration[0] + (found->brake_n > 1 ? found->duration[1] : 0.0);
+    bool fits = !found->for_duration ||
+                std::max(T / u.t - t_brake, 0.0) == found->duration[MinimumProfile::kDurationSlot];
     for (int i = 0; i < found->n && fits; ++i) {
       fits = profile.push(found->duration[i] * u.t, found->jerk[i] * u.j);
       if (i + 1 == found->brake_n) profile.mark_brake();
