@@ -166,6 +166,25 @@ inline constexpr double kZeroLimitsSame = 1e-12;
 /// promised precision).
 inline constexpr double kZeroLimitsPosition = 1e-10;
 
+// ---- The velocity interface's solver (velocity_solver.cpp, normalized units: j = 1) ------
+
+/// A velocity within this of the scale (v0, vf and T, floored at one SI unit) is the target's
+/// (at_target, a hold that keeps the start at its target: "already there, within rounding"),
+/// and vf lies between the extremals' final velocities to this (feasible_at).
+inline constexpr double kVelocityReached = 1e-12;
+/// ... and an acceleration within this of its magnitude (floored at one SI unit): a start
+/// further off takes its own arc to af.
+inline constexpr double kVelocityAccelerationReached = 1e-11;
+/// A duration this far below zero (relative, floored at 1) is rounding: an extremal's segment,
+/// T short of the plain ramp from a0 to af, a hold time (the level's slope) of zero.
+inline constexpr double kVelocityDurationRounding = 1e-12;
+/// A peak acceleration this far (absolute) outside [max(a0, af), a_top] is kept: the rounding
+/// of the square root it comes from.
+inline constexpr double kPeakRounding = 1e-12;
+/// A touching start (the velocity reaches vf as the acceleration reaches zero) gives
+/// x = a0^2 / 2 + af^2 / 2 + j dv = 0 up to this of its terms: their rounding.
+inline constexpr double kTouchRounding = 1e-13;
+
 // ---- Position limits (position_limits.cpp) ----------------------------------------------------
 
 /// The exact range check (stays_inside, position_tolerance) lets a profile pass a position

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "one_dof.hpp"
+#include "tolerances.hpp"
 
 namespace steady::otg::detail {
 
@@ -15,20 +16,20 @@ VelocityCase mirrored(const VelocityCase& c) noexcept {
 }
 
 double tol_for(const VelocityCase& c, double T) noexcept {
-  return 1e-12 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
+  return kVelocityReached * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
 }
 
-// Already there, within rounding: the acceleration's to 1e-11 of its magnitude, floored at
-// one SI unit (a start further off takes its own arc to af).
+// Already there, within rounding (kVelocityReached, kVelocityAccelerationReached).
 bool at_target(const VelocityCase& c) noexcept {
   return std::abs(c.v0 - c.vf) <= tol_for(c, 0.0) &&
-         std::abs(c.a0 - c.af) <= 1e-11 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
+         std::abs(c.a0 - c.af) <=
+             kVelocityAccelerationReached * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
 }
 
 // +j to a_p, plateau at a_p, -j to af, lasting T.
 bool upper_extremal(const VelocityCase& c, double T, Segments& out) noexcept {
   out.n = 0;
-  const double tol_t = 1e-12 * std::max(1.0, T);
+  const double tol_t = kVelocityDurationRounding * std::max(1.0, T);
   double ap = 0.5 * (kJ * T + c.a0 + c.af);
   double plateau = 0.0;
   if (ap > c.a_hi) {
@@ -72,7 +73,7 @@ bool ramp_reaches(const VelocityCase& c) noexcept {
 int upper_roots(double a0, double af, double a_top, double dv, double x, double x_tol,
                 const VelocityCase& c, double* roots) noexcept {
   int n = 0;
-  const double tol_a = 1e-12;
+  const double tol_a = kPeakRounding;
   // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0). A touching start (the velocity
   // reaches vf exactly as the acceleration reaches zero) gives x = 0 up to the rounding of
   // its terms.
@@ -105,7 +106,7 @@ int upper_roots(double a0, double af, double a_top, double dv, double x, double 
 // Returns the count; n_upper: how many are the upper one's.
 int both_roots(const VelocityCase& c, double* roots, int& n_upper) noexcept {
   const double squares = c.a0 * c.a0 + c.af * c.af;
-  const double x_tol = 1e-13 * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
+  const double x_tol = kTouchRounding * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
   const double dv = c.vf - c.v0, dv_mirror = -c.vf - -c.v0;
   n_upper = upper_roots(c.a0, c.af, c.a_hi, dv, 0.5 * squares + kJ * dv, x_tol, c, roots);
   return n_upper + upper_roots(-c.a0, -c.af, -c.a_lo, dv_mirror, 0.5 * squares + kJ * dv_mirror,
@@ -138,9 +139,8 @@ int boundary_candidates(const VelocityCase& c, double* cand, Boundary* kind) noe
   n = m;
   // A target on the start's own full-jerk arc is an isolated duration where the extremals
   // meet in a double root: a start a rounding off it (a state sampled off the previous plan
-  // when re-planning every cycle) loses the root. The arc is tested directly, its final
-  // velocity within 1e-11 of the scale: enough for the offsets re-planning leaves, and
-  // tight enough not to cut a from-scratch problem short of its exact solution.
+  // when re-planning every cycle) loses the root. The arc is tested directly (ramp_reaches:
+  // its final velocity within kStepPrecision of the scale).
   if (c.af != c.a0 && ramp_reaches(c)) {
     if (kind) kind[n] = Boundary::Arc;
     cand[n++] = std::abs(c.af - c.a0) / kJ;
@@ -250,7 +250,7 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
   // Levels with a non-negative hold: |c - a0| + |c - af| <= T, inside the bounds.
   const double mid_lo = std::min(c.a0, c.af), mid_hi = std::max(c.a0, c.af);
   const double spare = T - (mid_hi - mid_lo);
-  if (spare < -1e-12 * std::max(1.0, T)) {
+  if (spare < -kVelocityDurationRounding * std::max(1.0, T)) {
     // Shorter than the ramp from a0 to af: only a DOF at its target within rounding (for
     // which 0 is feasible) has a profile, holding its start's acceleration while that keeps
     // it there (a target 3e-11 off in a asked for 5e-12 by the synchronization had none).
@@ -286,9 +286,9 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
     if (qa == 0.0) {
       // Linear, with the hold time as its slope: with no hold left (T the plain ramp from
       // a0 to af, up to rounding) every level is as good, and the ramp's end is taken.
-      x = std::abs(qb) > 1e-12 * std::max(1.0, T)              ? -qc / qb
-          : std::abs(v_of(lo) - dv) <= std::abs(v_of(hi) - dv) ? lo
-                                                               : hi;
+      x = std::abs(qb) > kVelocityDurationRounding * std::max(1.0, T) ? -qc / qb
+          : std::abs(v_of(lo) - dv) <= std::abs(v_of(hi) - dv)        ? lo
+                                                                      : hi;
     } else {
       const double disc = std::max(qb * qb - 4.0 * qa * qc, 0.0);
       const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
