@@ -1,14 +1,23 @@
 #include "exactness.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include "tolerances.hpp"
 
 namespace steady::otg::detail {
 
 namespace {
+
+// std::ldexp(1.0, std::ilogb(t) - 20) for t >= 1 (a normal double), bit for bit: the exponent
+// bits of t alone are 2^ilogb(t), and the product with 2^-20 is exact. Without the two libm
+// calls (about 70 instructions), on every hold or cruise that a correction is tried for.
+double millionth_power_of_two(double t) noexcept {
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(t) & 0x7ff0000000000000ULL) * 0x1p-20;
+}
 
 // The longest zero-jerk segment (profile.size(): none); at_rest: only one entered at a = 0
 // exactly (a cruise, not an acceleration plateau).
@@ -70,14 +79,31 @@ State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max)
   const double error = end.v - vf;
   const double da = -error / T_h;
   if (error == 0.0 || !(std::abs(da) <= detail::kCorrectionSize * a_scale) || T_h < 1.0) return end;
-  const double head = std::ldexp(1.0, std::ilogb(T_h) - 20);
+  const double head = millionth_power_of_two(T_h);
   const Segment fix{head, da / head};
   if (!(std::abs(fix.jerk) <= detail::kCorrectionJerk * j_max)) return end;
-  Profile corrected = profile;
-  if (!corrected.split(hold, fix, {T_h - head, 0.0})) return end;
-  const State corrected_end = corrected.final_state();
+  if (profile.size() >= Profile::kCapacity) return end;  // no room to split
+  const Segment rest{T_h - head, 0.0};
+  // The corrected profile's end, integrated as its final_state() would (a profile without
+  // steps: segment after segment), without a copy of the profile: the split is made only
+  // when it brings the end closer.
+  State corrected_end = profile.start();
+  if (profile.has_steps()) {
+    Profile corrected = profile;
+    corrected.split(hold, fix, rest);
+    corrected_end = corrected.final_state();
+  } else {
+    for (std::size_t i = 0; i < profile.size(); ++i) {
+      if (i == hold) {
+        corrected_end = integrate(corrected_end, fix.jerk, fix.duration);
+        corrected_end = integrate(corrected_end, rest.jerk, rest.duration);
+      } else {
+        corrected_end = integrate(corrected_end, profile[i].jerk, profile[i].duration);
+      }
+    }
+  }
   if (!(std::abs(corrected_end.v - vf) < std::abs(error))) return end;
-  profile = corrected;
+  profile.split(hold, fix, rest);
   return corrected_end;
 }
 
@@ -103,7 +129,7 @@ State make_position_exact(Profile& profile, const State& end, double p_target, d
   const std::size_t hold = longest_hold(profile, true);
   if (hold == profile.size() || profile[hold].duration < 1.0) return end;
   const double T_h = profile[hold].duration;
-  const double tau = std::ldexp(1.0, std::ilogb(T_h) - 20);
+  const double tau = millionth_power_of_two(T_h);
   double rest = 0.0;  // from the pulse's middle to the end
   for (std::size_t i = hold; i < profile.size(); ++i) rest += profile[i].duration;
   rest -= tau;

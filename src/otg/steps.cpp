@@ -107,7 +107,7 @@ detail::PositionCase position_case(const Normalized& n, const Brake& b) noexcept
   const SolverBounds w = solver_bounds(n, s);
   return {s.v,
           s.a,
-          (n.dp - s.p) - b.end_p_low,
+          n.dp - s.p,
           n.vf,
           n.af,
           w.v_hi,
@@ -238,7 +238,7 @@ double duration_lower_bound(const DofProblem& d, const Normalized& n, const Brak
   const double t_brake = brake.duration() * n.t_unit;
   const double v = brake.end.v * n.v_unit;
   if (!n.position) return t_brake + std::abs(d.target.v - v) / std::max(l.a_max, -l.a_min);
-  const double left = ((n.dp - brake.end.p) - brake.end_p_low) * n.p_unit;  // signed
+  const double left = (n.dp - brake.end.p) * n.p_unit;  // signed
   const double speed = std::max(l.v_max, -l.v_min);
   if (v > l.v_max) {
     const double t_over = (v - l.v_max) / -l.a_min;
@@ -296,6 +296,7 @@ Result step1_sets(const DofProblem& d, int k, DofWork& out, detail::SetMode mode
                   bool& trivial) noexcept {
   out.pending.n = 0;
   out.minimum_profile.valid = false;
+  out.minimum_profile.for_duration = false;
   const Normalized n = normalize(d);
   trivial = n.trivial;
   if (n.trivial) return detail::lower_order_feasible(d, k, out, error);  // the whole set
@@ -419,7 +420,12 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   if (found && found->valid) {  // only the jerk-limited solvers keep one
     // The units alone (a valid profile means the DOF was not trivial).
     const Units u = units(d.limits);
-    bool fits = true;
+    // A profile made for one duration after the brake: only when T gives exactly that one.
+    const double t_brake =
+        found->brake_n == 0 ? 0.0
+                            : found->duration[0] + (found->brake_n > 1 ? found->duration[1] : 0.0);
+    bool fits = !found->for_duration ||
+                std::max(T / u.t - t_brake, 0.0) == found->duration[MinimumProfile::kDurationSlot];
     for (int i = 0; i < found->n && fits; ++i) {
       fits = profile.push(found->duration[i] * u.t, found->jerk[i] * u.j);
       if (i + 1 == found->brake_n) profile.mark_brake();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "one_dof.hpp"
+#include "tolerances.hpp"
 
 namespace steady::otg::detail {
 
@@ -15,20 +16,20 @@ VelocityCase mirrored(const VelocityCase& c) noexcept {
 }
 
 double tol_for(const VelocityCase& c, double T) noexcept {
-  return 1e-12 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
+  return kVelocityReached * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
 }
 
-// Already there, within rounding: the acceleration's to 1e-11 of its magnitude, floored at
-// one SI unit (a start further off takes its own arc to af).
+// Already there, within rounding (kVelocityReached, kVelocityAccelerationReached).
 bool at_target(const VelocityCase& c) noexcept {
   return std::abs(c.v0 - c.vf) <= tol_for(c, 0.0) &&
-         std::abs(c.a0 - c.af) <= 1e-11 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
+         std::abs(c.a0 - c.af) <=
+             kVelocityAccelerationReached * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
 }
 
 // +j to a_p, plateau at a_p, -j to af, lasting T.
 bool upper_extremal(const VelocityCase& c, double T, Segments& out) noexcept {
   out.n = 0;
-  const double tol_t = 1e-12 * std::max(1.0, T);
+  const double tol_t = kVelocityDurationRounding * std::max(1.0, T);
   double ap = 0.5 * (kJ * T + c.a0 + c.af);
   double plateau = 0.0;
   if (ap > c.a_hi) {
@@ -57,7 +58,7 @@ double final_velocity(const VelocityCase& c, const Segments& s) noexcept {
 // units; tight enough not to cut a from-scratch problem short of its exact solution by
 // more than a hundredth of the precision promised). Its velocity change is the mean
 // acceleration times the duration, exact for a constant jerk, not a0 tau + j tau^2 / 2,
-// whose terms cancel.
+// whose terms cancel. The mirror image gives the same answer (every term negated exactly).
 bool ramp_reaches(const VelocityCase& c) noexcept {
   const double tau = std::abs(c.af - c.a0) / kJ;
   const double v_end = c.v0 + 0.5 * (c.a0 + c.af) * tau;
@@ -65,37 +66,51 @@ bool ramp_reaches(const VelocityCase& c) noexcept {
          kStepPrecision * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)});
 }
 
-// Durations where the upper extremal ends at vf.
-int upper_roots(const VelocityCase& c, double* roots) noexcept {
+// Durations where the upper extremal ends at vf, for the case (v0, a0, vf, af) with the upper
+// acceleration bound a_top; dv = vf - v0, x = a0^2/2 + af^2/2 + j dv and its tolerance x_tol
+// given (the mirror image shares a0^2 + af^2 and x_tol: both_roots); c: the case itself, for
+// ramp_reaches (the same for its mirror image).
+int upper_roots(double a0, double af, double a_top, double dv, double x, double x_tol,
+                const VelocityCase& c, double* roots) noexcept {
   int n = 0;
-  const double tol_a = 1e-12;
-  // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0).
-  const double x = 0.5 * (c.a0 * c.a0 + c.af * c.af) + kJ * (c.vf - c.v0);
-  // A touching start (the velocity reaches vf exactly as the acceleration reaches zero)
-  // gives x = 0 up to the rounding of its terms.
-  const double x_tol = 1e-13 * (c.a0 * c.a0 + c.af * c.af + kJ * (std::abs(c.vf) + std::abs(c.v0)));
+  const double tol_a = kPeakRounding;
+  // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0). A touching start (the velocity
+  // reaches vf exactly as the acceleration reaches zero) gives x = 0 up to the rounding of
+  // its terms.
   if (x >= -x_tol) {
     const double r = std::sqrt(std::max(x, 0.0));
     for (double ap : {r, -r}) {
-      if (ap >= std::max(c.a0, c.af) - tol_a && ap <= c.a_hi + tol_a) {
+      if (ap >= std::max(a0, af) - tol_a && ap <= a_top + tol_a) {
         // Never shorter than the plain ramp from a0 to af (rounding in ap can make it so).
-        const double T = std::max(std::abs(c.af - c.a0) / kJ, (2.0 * ap - c.a0 - c.af) / kJ);
+        const double T = std::max(std::abs(af - a0) / kJ, (2.0 * ap - a0 - af) / kJ);
         // A peak below max(a0, af) leaves the plain ramp, which ends at vf only when ap
         // was a rounding of it (the start's own arc: boundary_candidates tests that one
         // exactly). a0 = 1 - 4e-16 to af = -1 + 1e-12 peaked at 1 - 5e-13: its ramp ends
         // 1e-12 above vf, 1.5e-6 m/s at a velocity unit of 1.5e6 m/s.
-        if (ap < std::max(c.a0, c.af) && !ramp_reaches(c)) continue;
+        if (ap < std::max(a0, af) && !ramp_reaches(c)) continue;
         roots[n++] = T;
       }
     }
   }
-  // With a plateau at a_hi.
-  if (c.a_hi > 0.0) {
-    const double dv_ramps = (2.0 * c.a_hi * c.a_hi - c.a0 * c.a0 - c.af * c.af) / (2.0 * kJ);
-    const double plateau = (c.vf - c.v0 - dv_ramps) / c.a_hi;
-    if (plateau >= 0.0) roots[n++] = (2.0 * c.a_hi - c.a0 - c.af) / kJ + plateau;
+  // With a plateau at a_top.
+  if (a_top > 0.0) {
+    const double dv_ramps = (2.0 * a_top * a_top - a0 * a0 - af * af) / (2.0 * kJ);
+    const double plateau = (dv - dv_ramps) / a_top;
+    if (plateau >= 0.0) roots[n++] = (2.0 * a_top - a0 - af) / kJ + plateau;
   }
   return n;
+}
+
+// The upper extremal's roots, then the lower one's (the upper extremal's of the mirror image:
+// the same arithmetic on negated values, so the same bits as a second call on mirrored(c)).
+// Returns the count; n_upper: how many are the upper one's.
+int both_roots(const VelocityCase& c, double* roots, int& n_upper) noexcept {
+  const double squares = c.a0 * c.a0 + c.af * c.af;
+  const double x_tol = kTouchRounding * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
+  const double dv = c.vf - c.v0, dv_mirror = -c.vf - -c.v0;
+  n_upper = upper_roots(c.a0, c.af, c.a_hi, dv, 0.5 * squares + kJ * dv, x_tol, c, roots);
+  return n_upper + upper_roots(-c.a0, -c.af, -c.a_lo, dv_mirror, 0.5 * squares + kJ * dv_mirror,
+                               x_tol, c, roots + n_upper);
 }
 
 }  // namespace
@@ -116,17 +131,16 @@ enum class Boundary : unsigned char { Upper, Lower, Arc, Zero };
 // The boundary candidates of the feasible set (unsorted, at most 8), and what each is.
 // kind may be null: the candidates alone.
 int boundary_candidates(const VelocityCase& c, double* cand, Boundary* kind) noexcept {
-  int n = upper_roots(c, cand);
-  const int m = n + upper_roots(mirrored(c), cand + n);
+  int n = 0;
+  const int m = both_roots(c, cand, n);
   if (kind) {
     for (int i = 0; i < m; ++i) kind[i] = i < n ? Boundary::Upper : Boundary::Lower;
   }
   n = m;
   // A target on the start's own full-jerk arc is an isolated duration where the extremals
   // meet in a double root: a start a rounding off it (a state sampled off the previous plan
-  // when re-planning every cycle) loses the root. The arc is tested directly, its final
-  // velocity within 1e-11 of the scale: enough for the offsets re-planning leaves, and
-  // tight enough not to cut a from-scratch problem short of its exact solution.
+  // when re-planning every cycle) loses the root. The arc is tested directly (ramp_reaches:
+  // its final velocity within kStepPrecision of the scale).
   if (c.af != c.a0 && ramp_reaches(c)) {
     if (kind) kind[n] = Boundary::Arc;
     cand[n++] = std::abs(c.af - c.a0) / kJ;
@@ -150,6 +164,9 @@ bool may_block(const VelocityCase& c) noexcept {
 bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode) noexcept {
   double cand[24];  // at most 8 used; room keeps GCC's bounds analysis of std::sort quiet
   const int n = boundary_candidates(c, cand, nullptr);
+  // A set asked for its minimum alone keeps the profile of that minimum (below). With a full
+  // set (time synchronization of several DOFs) the minimum is rarely the duration planned.
+  const bool keep = mode == SetMode::MinimumOnly;
   auto feasible_at = [&c](double T) {
     const double tol = tol_for(c, T);
     Segments u, l;
@@ -161,8 +178,32 @@ bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode) noexce
   // velocity grows without bound (a_hi per time unit), the lower one's falls (a_lo). Without
   // a possible block (may_block), so is every duration after the minimum.
   if (!may_block(c)) mode = SetMode::MinimumOnly;
-  return build_feasible_set(cand, n, feasible_at, out,
-                            mode == SetMode::Deferred ? SetMode::Full : mode, true);
+  const bool ok = build_feasible_set(cand, n, feasible_at, out,
+                                     mode == SetMode::Deferred ? SetMode::Full : mode, true);
+  // The minimum's profile, as step 2 makes it (velocity_profile of that duration): step 2
+  // takes it when asked for exactly this duration after the brake (for_duration), and the
+  // result is the same bit for bit.
+  MinimumProfile& m = out.minimum_profile;
+  m.valid = false;
+  m.for_duration = false;
+  if (keep && ok && !out.empty()) {
+    const double t = out.minimum();
+    Segment s[16];
+    const int count = velocity_profile(c, t, s);
+    // Room for the brake's two segments before it, and the duration's slot after.
+    if (count >= 0 && count + 2 < static_cast<int>(MinimumProfile::kDurationSlot)) {
+      for (int i = 0; i < count; ++i) {
+        m.duration[i] = s[i].duration;
+        m.jerk[i] = s[i].jerk;
+      }
+      m.n = static_cast<std::uint8_t>(count);
+      m.brake_n = 0;
+      m.duration[MinimumProfile::kDurationSlot] = t;
+      m.for_duration = true;
+      m.valid = true;
+    }
+  }
+  return ok;
 }
 
 bool velocity_fastest_unblocked(const VelocityCase& c, double& T, Segments& out) noexcept {
@@ -203,12 +244,13 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
   const double dv = c.vf - c.v0;
   auto v_of = [&](double x) {
     const double d1 = x - c.a0, d3 = x - c.af;
-    return x * T - 0.5 * std::copysign(d1 * d1, d1) - 0.5 * std::copysign(d3 * d3, d3);
+    // d |d| is copysign(d d, d) bit for bit, in fewer instructions.
+    return x * T - 0.5 * (d1 * std::abs(d1)) - 0.5 * (d3 * std::abs(d3));
   };
   // Levels with a non-negative hold: |c - a0| + |c - af| <= T, inside the bounds.
   const double mid_lo = std::min(c.a0, c.af), mid_hi = std::max(c.a0, c.af);
   const double spare = T - (mid_hi - mid_lo);
-  if (spare < -1e-12 * std::max(1.0, T)) {
+  if (spare < -kVelocityDurationRounding * std::max(1.0, T)) {
     // Shorter than the ramp from a0 to af: only a DOF at its target within rounding (for
     // which 0 is feasible) has a profile, holding its start's acceleration while that keeps
     // it there (a target 3e-11 off in a asked for 5e-12 by the synchronization had none).
@@ -220,11 +262,10 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
   double hi = std::min(c.a_hi, mid_hi + 0.5 * std::max(spare, 0.0));
   if (lo > hi) return -1;
   // Monotone: bisection on the sign, then one exact solve in the final piece.
-  double flo = v_of(lo) - dv, fhi = v_of(hi) - dv;
   double x;
-  if (flo >= 0.0) {
+  if (v_of(lo) - dv >= 0.0) {
     x = lo;
-  } else if (fhi <= 0.0) {
+  } else if (v_of(hi) - dv <= 0.0) {
     x = hi;
   } else {
     // Split at the kinks a0 and af so that v is one quadratic on [lo, hi].
@@ -245,9 +286,9 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
     if (qa == 0.0) {
       // Linear, with the hold time as its slope: with no hold left (T the plain ramp from
       // a0 to af, up to rounding) every level is as good, and the ramp's end is taken.
-      x = std::abs(qb) > 1e-12 * std::max(1.0, T)              ? -qc / qb
-          : std::abs(v_of(lo) - dv) <= std::abs(v_of(hi) - dv) ? lo
-                                                               : hi;
+      x = std::abs(qb) > kVelocityDurationRounding * std::max(1.0, T) ? -qc / qb
+          : std::abs(v_of(lo) - dv) <= std::abs(v_of(hi) - dv)        ? lo
+                                                                      : hi;
     } else {
       const double disc = std::max(qb * qb - 4.0 * qa * qc, 0.0);
       const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
@@ -275,14 +316,14 @@ namespace steady::otg::detail {
 double velocity_fastest_duration(const VelocityCase& c, bool* upper) noexcept {
   if (upper) *upper = true;
   if (c.v0 == c.vf && c.a0 == c.af) return 0.0;
-  double up[4], down[4];
-  const int nu = upper_roots(c, up);
-  const int nd = upper_roots(mirrored(c), down);
+  double roots[8];
+  int nu = 0;
+  const int n = both_roots(c, roots, nu);
   double best = HUGE_VAL;
-  for (int i = 0; i < nu; ++i) best = std::min(best, up[i]);
-  for (int i = 0; i < nd; ++i) {
-    if (down[i] < best) {
-      best = down[i];
+  for (int i = 0; i < nu; ++i) best = std::min(best, roots[i]);
+  for (int i = nu; i < n; ++i) {
+    if (roots[i] < best) {
+      best = roots[i];
       if (upper) *upper = false;
     }
   }
