@@ -73,13 +73,13 @@ class ContactScreen {
   };
   const mjModel_* model_;
   double travel_reach_{0.0};
-  std::vector<Pair> pairs_;          ///< every pair that can collide; sized once
-  std::vector<int> predefined_;      ///< by pair: its index among the model's pairs, or -1
-  bool pair_mode_possible_{false};   ///< dynamic mode and every predefined pair in pairs_
+  std::vector<Pair> pairs_;         ///< every pair that can collide; sized once
+  std::vector<int> predefined_;     ///< by pair: its index among the model's pairs, or -1
+  bool pair_mode_possible_{false};  ///< dynamic mode and every predefined pair in pairs_
   bool pair_mode_{false};
-  std::vector<int> geoms_;           ///< every geom in a pair
-  std::vector<unsigned char> keep_;  ///< scratch of screen(), one per geom; sized once
-  std::vector<int> bodies_;          ///< every body with a geom in a pair
+  std::vector<int> geoms_;                ///< every geom in a pair
+  std::vector<unsigned char> keep_;       ///< scratch of screen(), one per geom; sized once
+  std::vector<int> bodies_;               ///< every body with a geom in a pair
   std::vector<unsigned char> body_kept_;  ///< scratch of screen(), one per body; sized once
 };
 
