@@ -48,7 +48,7 @@ if [[ -n $py_pkg ]]; then
 import steady.otg as otg
 traj = otg.calculate(otg.InputParameters(current_position=[0.0], target_position=[1.0],
                                          max_velocity=[1.0], max_acceleration=[1.0],
-                                         max_jerk=[1.0]))
+                                         max_jerk=[1.0]), 0.001)
 assert otg.__file__.startswith("'"$tmp"'/prefix"), otg.__file__
 print("consumer: the installed Python package plans a motion of %.6f s" % traj.duration)')
 fi
