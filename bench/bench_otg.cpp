@@ -196,6 +196,21 @@ std::vector<InputParameters<N>> random_velocity_problems(std::size_t count, unsi
   return out;
 }
 
+// One timed calculate() (the clock's own cost taken off), recorded as the iteration's time and
+// a sample; 1 when it ended in an error.
+template <class G, class I, class T>
+std::size_t timed_calculation(benchmark::State& state, Samples& samples, double clock_ns,
+                              G& generator, const I& input, T& trajectory) {
+  const auto t0 = Clock::now();
+  const Result result = generator.calculate(input, trajectory);
+  const auto t1 = Clock::now();
+  benchmark::DoNotOptimize(result);
+  const double ns = std::max(0.0, nanoseconds(t1 - t0) - clock_ns);
+  state.SetIterationTime(ns * 1e-9);
+  samples.add(ns);
+  return steady::otg::is_error(result) ? 1 : 0;
+}
+
 template <std::size_t N>
 void time_calculations(benchmark::State& state, const std::vector<InputParameters<N>>& problems) {
   Generator<N> otg{0.001};
@@ -206,14 +221,7 @@ void time_calculations(benchmark::State& state, const std::vector<InputParameter
   std::size_t errors = 0;
   for (auto _ : state) {
     const InputParameters<N>& input = problems[i++ % problems.size()];
-    const auto t0 = Clock::now();
-    const Result result = otg.calculate(input, trajectory);
-    const auto t1 = Clock::now();
-    benchmark::DoNotOptimize(result);
-    const double ns = std::max(0.0, nanoseconds(t1 - t0) - clock_ns);
-    state.SetIterationTime(ns * 1e-9);
-    samples.add(ns);
-    if (steady::otg::is_error(result)) ++errors;
+    errors += timed_calculation(state, samples, clock_ns, otg, input, trajectory);
   }
   samples.report(state, problems.size());
   state.counters["clock_ns"] = clock_ns;
@@ -369,14 +377,8 @@ void time_file(benchmark::State& state, const FileProblems& file) {
   for (auto _ : state) {
     const std::size_t k = i++ % file.inputs.size();
     generators[which[k]].set_cycle_time(file.cycle_times[k]);  // untimed
-    const auto t0 = Clock::now();
-    const Result result = generators[which[k]].calculate(file.inputs[k], trajectories[which[k]]);
-    const auto t1 = Clock::now();
-    benchmark::DoNotOptimize(result);
-    const double ns = std::max(0.0, nanoseconds(t1 - t0) - clock_ns);
-    state.SetIterationTime(ns * 1e-9);
-    samples.add(ns);
-    if (steady::otg::is_error(result)) ++errors;
+    errors += timed_calculation(state, samples, clock_ns, generators[which[k]], file.inputs[k],
+                                trajectories[which[k]]);
   }
   samples.report(state, file.inputs.size());
   state.counters["clock_ns"] = clock_ns;

@@ -126,25 +126,26 @@ bool plan_alone(const DofProblem& p, Profile& out, double* T = nullptr) noexcept
   return true;
 }
 
-// The time-optimal motion between two states of d (position limits not looked at).
-bool fastest(const DofProblem& d, const State& from, const State& to, Profile& out,
-             double& T) noexcept {
+// d's problem of moving from one state to another (position interface, no position limits).
+DofProblem between(const DofProblem& d, const State& from, const State& to) noexcept {
   DofProblem p = unlimited(d);
   p.current = from;
   p.target = to;
   p.interface = Interface::Position;
   p.enabled = true;
-  return plan_alone(p, out, &T);
+  return p;
+}
+
+// The time-optimal motion between two states of d (position limits not looked at).
+bool fastest(const DofProblem& d, const State& from, const State& to, Profile& out,
+             double& T) noexcept {
+  return plan_alone(between(d, from, to), out, &T);
 }
 
 // A motion between two states of d of exactly duration T.
 bool of_duration(const DofProblem& d, const State& from, const State& to, double T,
                  Profile& out) noexcept {
-  DofProblem p = unlimited(d);
-  p.current = from;
-  p.target = to;
-  p.interface = Interface::Position;
-  p.enabled = true;
+  const DofProblem p = between(d, from, to);
   DofWork scratch;
   return !is_error(profile_of_duration(p, 0, T, out, scratch));
 }
