@@ -837,6 +837,144 @@ class Search {
     return {out.final_state().p, 0.0, 0.0};
   }
 
+  // The first s in (0, t] at which the velocity from x under jerk j is zero (NaN: none).
+  static double first_stop(const State& x, double j, double t) noexcept {
+    double best = std::nan("");
+    auto take = [&](double s) {
+      if (s > 0.0 && s <= t && !(s >= best)) best = s;
+    };
+    if (j == 0.0) {
+      if (x.a != 0.0) take(-x.v / x.a);
+      return best;
+    }
+    const double disc = x.a * x.a - 2.0 * j * x.v;
+    if (disc < 0.0) return best;
+    const double q = -(x.a + std::copysign(std::sqrt(disc), x.a));
+    if (q != 0.0) {
+      take(q / j);
+      take(2.0 * x.v / q);
+    }
+    return best;
+  }
+
+  // The motion from s with jerk j1 for t1, then j2 (each held at zero once the acceleration
+  // reaches its bound that way) until the velocity is zero: its segments in pre, the state
+  // there in turn (v = 0). False when the velocity does not reach zero.
+  bool run_to_turn(const State& s, double j1, double t1, double j2, Profile& pre,
+                   State& turn) const noexcept {
+    const double a_hi = std::max(d_.limits.a_max, s.a), a_lo = std::min(d_.limits.a_min, s.a);
+    pre.reset(s);
+    State x = s;
+    const double jerks[2] = {j1, j2}, times[2] = {t1, kInf};
+    for (int phase = 0; phase < 2; ++phase) {
+      double rem = times[phase];
+      for (int it = 0; it < 3 && rem > 0.0; ++it) {
+        const double j = (jerks[phase] > 0.0 && x.a < a_hi) || (jerks[phase] < 0.0 && x.a > a_lo)
+                             ? jerks[phase]
+                             : 0.0;
+        double seg = rem;
+        if (j != 0.0) seg = std::min(rem, ((j > 0.0 ? a_hi : a_lo) - x.a) / j);
+        const double stop = first_stop(x, j, seg);
+        if (!std::isnan(stop)) {
+          if (!pre.push(stop, j)) return false;
+          turn = integrate(x, j, stop);
+          turn.v = 0.0;
+          return true;
+        }
+        if (!std::isfinite(seg) || !pre.push(seg, j)) return false;
+        x = integrate(x, j, seg);
+        rem -= seg;
+      }
+    }
+    return false;
+  }
+
+  // The forced turns (v and a of opposite signs, a^2 > 2 j |v|: whatever the jerk, the
+  // velocity reaches zero) from s, sampled on the two one-switch families between the fastest
+  // turn (jerk against the velocity, the acceleration bound held) and the latest (jerk with
+  // it), each switch at kForcedPoints + 1 points of its range; those inside the position
+  // limits in pres (the motion up to the turn) and turns. Returns how many.
+  static constexpr int kForcedPoints = 16;
+  static constexpr int kForcedCapacity = 2 * (kForcedPoints + 1);
+  int forced_turns(const State& s, int points, Profile* pres, State* turns) const noexcept {
+    const double sg = s.v > 0.0 ? 1.0 : -1.0;
+    const double j = d_.limits.j_max;
+    Profile pre;
+    State turn;
+    double t_relax = 0.0, t_brake = 0.0;
+    if (run_to_turn(s, sg * j, 0.0, sg * j, pre, turn)) t_relax = pre.duration();
+    if (run_to_turn(s, -sg * j, 0.0, -sg * j, pre, turn)) t_brake = pre.duration();
+    int n = 0;
+    for (int family = 0; family < 2; ++family) {
+      for (int i = 0; i <= points; ++i) {
+        const double f = static_cast<double>(i) / points;
+        const bool ok = family == 0 ? run_to_turn(s, sg * j, f * t_relax, -sg * j, pre, turn)
+                                    : run_to_turn(s, -sg * j, f * t_brake, sg * j, pre, turn);
+        if (!ok || turn.p > d_.limits.p_max || turn.p < d_.limits.p_min) continue;
+        pres[n] = pre;
+        turns[n] = turn;
+        ++n;
+      }
+    }
+    return n;
+  }
+
+  // The forced piece at the target forwards in time: pre (computed backwards from the
+  // target's reversed state) reversed, its segments in reverse order with the jerk negated,
+  // from the turn (v = 0: the same state both ways) on.
+  static bool forwards_of(const Profile& pre, const State& turn, Profile& out) noexcept {
+    out.reset(turn);
+    for (std::size_t k = pre.size(); k-- > 0;) {
+      if (!out.push(pre[k].duration, -pre[k].jerk)) return false;
+    }
+    return true;
+  }
+
+  // A forced first turn (at_start) or last turn (at_target, seen backwards in time) cannot be
+  // moved to a limit; the motions through it that go on monotonically (to the target, from
+  // the start, or between the two forced turns when both are) are tried on the sampled forced
+  // turns. A motion found is offered; true when one is inside.
+  bool forced_direct(bool at_start, bool at_target, Best& best) const noexcept {
+    const int points = at_start && at_target ? kForcedPoints / 2 : kForcedPoints;
+    Profile pre_s[kForcedCapacity], pre_e[kForcedCapacity];
+    State turn_s[kForcedCapacity], turn_e[kForcedCapacity];
+    const State rt = reversed(d_.target);
+    const int ns = at_start ? forced_turns(d_.current, points, pre_s, turn_s) : 0;
+    const int ne = at_target ? forced_turns(rt, points, pre_e, turn_e) : 0;
+    const int dir_s = d_.current.v > 0.0 ? -1 : 1;  // after the first turn
+    const int dir_e = rt.v > 0.0 ? 1 : -1;          // before the last turn (forwards)
+    Profile arc_profile, last, joined, all;
+    double t;
+    for (int i = 0; i < ns; ++i) {
+      if (monotone(turn_s[i], d_.target, dir_s, arc_profile, t) &&
+          join(pre_s[i], arc_profile, 0.0, joined)) {
+        offer(joined, best);
+        if (best.found()) return true;
+      }
+    }
+    for (int k = 0; k < ne; ++k) {
+      if (!forwards_of(pre_e[k], turn_e[k], last)) continue;
+      if (monotone(d_.current, turn_e[k], dir_e, arc_profile, t) &&
+          join(arc_profile, last, 0.0, joined)) {
+        offer(joined, best);
+        if (best.found()) return true;
+      }
+    }
+    if (at_start && at_target && dir_s == dir_e) {
+      for (int k = 0; k < ne; ++k) {
+        if (!forwards_of(pre_e[k], turn_e[k], last)) continue;
+        for (int i = 0; i < ns; ++i) {
+          if (monotone(turn_s[i], turn_e[k], dir_s, arc_profile, t) &&
+              join(pre_s[i], arc_profile, 0.0, joined) && join(joined, last, 0.0, all)) {
+            offer(all, best);
+            if (best.found()) return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
   Decision decide(Best& best, int& limit) const noexcept {
     struct Cruise {
       bool& flag;
@@ -904,20 +1042,35 @@ class Search {
                                         : (d_.current.a > 0 ? 1 : (d_.current.a < 0 ? -1 : 0));
     const int arr = d_.target.v != 0.0 ? (d_.target.v > 0 ? 1 : -1)
                                        : (d_.target.a < 0 ? 1 : (d_.target.a > 0 ? -1 : 0));
+    // A turn with |a| = alpha at a limit: the velocity after it (a first turn) or before it (a
+    // last one) passes alpha^2 / (2 j) unless the target (the start) lies within alpha / j of
+    // it, which (1) covers, so only a turn with alpha^2 <= 2 j |v bound| on that side leads on
+    // to (comes from) another turn or rest. Those are preferred; among them the smallest |a|.
+    auto fits = [&](double alpha, int side, bool after) {
+      const double vb = (side == 0) == after ? -l.v_min : l.v_max;
+      return alpha * alpha <= 2.0 * j * vb * (1.0 + kForcedTurnMargin);
+    };
     double alpha_s = kInf, alpha_e = kInf;
     int side_s = -1, side_e = -1;
+    bool fits_s = false, fits_e = false;
     for (int side = 0; side < 2; ++side) {
-      const double m = smallest(S[side], nS[side]);
-      if (m < alpha_s) alpha_s = m, side_s = side;
-      const double me = smallest(E[side], nE[side]);
-      if (me < alpha_e) alpha_e = me, side_e = side;
+      if (nS[side] > 0) {
+        const double m = smallest(S[side], nS[side]);
+        const bool f = fits(m, side, true);
+        if ((f && !fits_s) || (f == fits_s && m < alpha_s)) alpha_s = m, side_s = side, fits_s = f;
+      }
+      if (nE[side] > 0) {
+        const double m = smallest(E[side], nE[side]);
+        const bool f = fits(m, side, false);
+        if ((f && !fits_e) || (f == fits_e && m < alpha_e)) alpha_e = m, side_e = side, fits_e = f;
+      }
     }
     const bool free_start =
         start_rest || (dep > 0 && !std::isfinite(l.p_max)) || (dep < 0 && !std::isfinite(l.p_min));
     const bool free_target =
         target_rest || (arr > 0 && !std::isfinite(l.p_min)) || (arr < 0 && !std::isfinite(l.p_max));
-    const bool via_rest_s = free_start || rho(alpha_s, j) < W;
-    const bool via_rest_e = free_target || rho(alpha_e, j) < W;
+    const bool via_rest_s = free_start || (fits_s && rho(alpha_s, j) < W);
+    const bool via_rest_e = free_target || (fits_e && rho(alpha_e, j) < W);
     if (via_rest_s && via_rest_e) {
       constexpr int kCap = 20;
       State xs[kCap];
@@ -926,7 +1079,7 @@ class Search {
       // From the start to rest.
       if (start_rest) {
         // x0 is at rest already.
-      } else if (free_start && (side_s < 0 || !(rho(alpha_s, j) < W))) {
+      } else if (free_start && (side_s < 0 || !(fits_s && rho(alpha_s, j) < W))) {
         bool done = false;
         for (int i = 0; i < 4 && !done; ++i) {
           const State r = far_rest(d_.current, dep > 0, i);
@@ -944,7 +1097,7 @@ class Search {
       State tail[kCap];
       int kt = 0;
       if (ok && !target_rest) {
-        if (free_target && (side_e < 0 || !(rho(alpha_e, j) < W))) {
+        if (free_target && (side_e < 0 || !(fits_e && rho(alpha_e, j) < W))) {
           bool done = false;
           for (int i = 0; i < 4 && !done; ++i) {
             const State r = far_rest(reversed(d_.target), arr < 0, i);
@@ -974,7 +1127,14 @@ class Search {
       return Decision::Undecided;
     }
     // Neither (0), (1) nor (2): infeasible, unless the proof does not cover the problem.
-    if (forced_turn(d_.current) || forced_turn(d_.target)) return Decision::Undecided;
+    // A forced first (or last) turn cannot be moved to a limit; every other turn can, so the
+    // argument holds once the motions through the forced turn straight on to the target (or
+    // from the start, or between both forced turns) are excluded.
+    const bool forced_start = forced_turn(d_.current);
+    const bool forced_target = forced_turn(reversed(d_.target));
+    if ((forced_start || forced_target) && forced_direct(forced_start, forced_target, best)) {
+      return Decision::Feasible;
+    }
     // Nor a start whose velocity must pass its bound (a brake): it may turn with an |a| that
     // only a velocity beyond the bound leads to, which the arcs (planned inside the velocity
     // limits after the brake) do not reach.
@@ -986,6 +1146,61 @@ class Search {
       limit = side_e < 0 ? (arr <= 0 ? 1 : -1) : (side_e == 0 ? -1 : 1);
     }
     return Decision::Infeasible;
+  }
+
+  // The decision with a brake at the start: a start whose velocity must pass its bound (or
+  // lies outside the velocity or acceleration limits) begins with the generator's brake
+  // pre-profile, which depends on the start and the kinematic limits only. A brake that leaves
+  // the position limits is an error (limit named); else the decision runs from where the brake
+  // ends (a start inside the kinematic limits), and a motion found is the brake followed by it.
+  // A far limit (more than kFarLimitFactor times the ends' scale away, such as 1e300 for
+  // "none") is decided as none: a problem without a motion inside under the wider limits has
+  // none under the given ones either, and every motion found is checked against the given
+  // limits (offer).
+  Decision decide_from_start(Best& best, int& limit) const noexcept {
+    DofProblem wide = d_;
+    const double ends = std::max({1.0, std::abs(d_.current.p), std::abs(d_.target.p)});
+    if (wide.limits.p_max > kFarLimitFactor * ends) wide.limits.p_max = kInf;
+    if (wide.limits.p_min < -kFarLimitFactor * ends) wide.limits.p_min = -kInf;
+    if (wide.limits.p_max != d_.limits.p_max || wide.limits.p_min != d_.limits.p_min) {
+      const Search w(wide);
+      Best found;
+      const Decision decision = w.decide_from_start(found, limit);
+      if (found.found()) offer(found.profile, best);
+      if (decision == Decision::Feasible && !best.found()) return Decision::Undecided;
+      return decision;
+    }
+    Profile plain;
+    double t;
+    if (!fastest(d_, d_.current, d_.target, plain, t) || plain.brake_size() == 0) {
+      return decide(best, limit);
+    }
+    Profile brake(d_.current);
+    State x = d_.current;
+    for (std::size_t i = 0; i < plain.brake_size(); ++i) {
+      x = plain.enter(i, x);
+      if (!brake.push(plain[i].duration, plain[i].jerk)) return Decision::Undecided;
+      x = integrate(x, plain[i].jerk, plain[i].duration);
+    }
+    brake.mark_brake();
+    const Range r = profile_range(brake, 0.0);
+    const double tol = position_tolerance(d_);
+    if (r.hi > d_.limits.p_max + tol || r.lo < d_.limits.p_min - tol) {
+      limit = r.hi > d_.limits.p_max + tol ? 1 : -1;
+      return Decision::Infeasible;
+    }
+    DofProblem after = d_;
+    after.current = x;
+    const Search from_brake(after);
+    Best found;
+    from_brake.minimum(found, Range{x.p, x.p});
+    const Decision decision = found.found() ? Decision::Feasible : from_brake.decide(found, limit);
+    if (found.found()) {
+      Profile joined;
+      if (join(brake, found.profile, 0.0, joined)) offer(joined, best);
+      return best.found() ? Decision::Feasible : Decision::Undecided;
+    }
+    return decision;
   }
 
   // The states where profile turns (v = 0) at a limit, in order (at most cap).
@@ -1444,7 +1659,7 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
     search.minimum(best, profile_range(profiles[k], T0));
     if (!best.found()) {
       int decided_limit = 0;
-      const Search::Decision decision = search.decide(best, decided_limit);
+      const Search::Decision decision = search.decide_from_start(best, decided_limit);
       if (decision == Search::Decision::Infeasible) {
         return position_error(d, dof, decided_limit, true, error);
       }
