@@ -113,6 +113,20 @@ DofProblem unlimited(const DofProblem& d) noexcept {
 // One DOF planned on its own, position limits not looked at: false on an error (out then
 // unspecified), else its profile in out and its duration in *T when asked for.
 bool plan_alone(const DofProblem& p, Profile& out, double* T = nullptr) noexcept {
+  // The searches ask for many problems that validation refuses (a target velocity outside a
+  // one-sided bound, a turn state no velocity inside leads to): refused here with validate()'s
+  // own tests, without the cost of its error message.
+  const Limits& l = p.limits;
+  const State& f = p.target;
+  if (f.a > l.a_max || f.a < l.a_min) return false;
+  if (p.interface == Interface::Position && l.j_max > 0.0) {
+    if (f.v > l.v_max || f.v < l.v_min) return false;
+    const double tol = kTargetArrivalRounding * std::max(1.0, std::abs(f.v));
+    const double rise = f.a * f.a / (2.0 * l.j_max);
+    if ((f.a < 0.0 && f.v + rise > l.v_max + tol) || (f.a > 0.0 && f.v - rise < l.v_min - tol)) {
+      return false;
+    }
+  }
   CalculationScratch scratch;
   double minimum = 0.0;
   CalculationSummary summary;
@@ -280,8 +294,11 @@ class Search {
   // optimal motion with the velocity bound of the other sign set to zero, tried here by the
   // earlier attempt, doubled the cost and, with a bound of zero, the solver mostly refused it;
   // in 600 property cases it decided nothing the others did not.)
+  // Where the solver has no motion from -> to at all, there is none through a cruise either
+  // (the solver is complete within the kinematic limits), so cruise_arc is not asked then.
   bool arc(const State& from, const State& to, Profile& out, double& t) const noexcept {
-    if (fastest(d_, from, to, out, t) && inside(out)) return true;
+    if (!fastest(d_, from, to, out, t)) return false;
+    if (inside(out)) return true;
     return cruise_ && to.v == 0.0 && cruise_arc(from, to, out, t);
   }
 
@@ -307,11 +324,17 @@ class Search {
       Profile first, tail, joined;
       double t1;
       if (!fastest(d_, from, m, first, t1) || !ends_at(first, m)) continue;
+      // The change of velocity from where first really ends: last itself from there (it
+      // depends on the velocity and acceleration only) where first ends at (vc, 0) exactly.
       const State m1 = first.final_state();
-      if (!velocity_change(m1, 0.0, to.a, tail) || !velocity_inside(tail) ||
-          !join(first, tail, 0.0, joined)) {
-        continue;
+      bool tail_ok = true;
+      if (m1.v == vc && m1.a == 0.0 && !last.has_steps()) {
+        tail.reset(m1);
+        for (const Segment& sg : last) tail_ok = tail_ok && tail.push(sg.duration, sg.jerk);
+      } else {
+        tail_ok = velocity_change(m1, 0.0, to.a, tail);
       }
+      if (!tail_ok || !velocity_inside(tail) || !join(first, tail, 0.0, joined)) continue;
       if (ends_at(joined, to) && inside(joined)) {
         out = joined;
         t = joined.duration();
@@ -460,15 +483,22 @@ class Search {
   // must not pass the limit before it, the motion from it must not pass the other one), so
   // the families are searched on these sets rather than on a grid alone.
   static constexpr int kMaxIntervals = 4;
+  // Halvings of a grid cell (1/128 of the range) for an edge: 2^-36 of the cell, 1e-13 of
+  // the range.
+  static constexpr int kEdgeHalvings = 36;
+  // The decision's sets (each point an arc through a cruise where the fastest one leaves):
+  // 64 cells of the acceleration range, edges to 2^-28 of a cell (about 6e-11 of the range).
+  static constexpr int kDecisionGrid = 64;
+  static constexpr int kDecisionHalvings = 28;
   template <class Inside>
   static int inside_intervals(double lo, double hi, Inside&& inside, double (*out)[2],
-                              double seed = std::nan("")) noexcept {
-    constexpr int kGrid = 128;
+                              double seed = std::nan(""), int kGrid = 128,
+                              int halvings = kEdgeHalvings) noexcept {
     int n = 0;
     auto at = [&](int i) { return lo + (hi - lo) * i / kGrid; };
     auto edge = [&](double l, double r, bool left_value) {
       // The edge between l (inside(l) == left_value) and r (the other).
-      for (int it = 0; it < 48; ++it) {
+      for (int it = 0; it < halvings; ++it) {
         const double m = 0.5 * (l + r);
         (inside(m) == left_value ? l : r) = m;
       }
@@ -526,26 +556,56 @@ class Search {
     return sg * a_turn;
   }
 
+  // The accelerations of the touch states at limit upper (touch_range) that the start reaches
+  // by a time-optimal piece inside (start_set), or from which such a piece reaches the target
+  // (target_set): computed once per search (the one- and two-touch families share them).
+  struct PieceSet {
+    bool known{false};
+    int n{0};
+    double set[kMaxIntervals][2];
+  };
+  const PieceSet& start_set(bool upper) const noexcept {
+    PieceSet& ps = start_sets_[upper ? 0 : 1];
+    if (!ps.known) {
+      double a_from, a_to;
+      touch_range(d_, upper, a_from, a_to);
+      ps.n = inside_intervals(
+          a_from, a_to,
+          [&](double a) {
+            double t;
+            return piece_inside(d_.current, touch_state(upper, a), t);
+          },
+          ps.set, envelope_turn(d_.current, upper));
+      ps.known = true;
+    }
+    return ps;
+  }
+  const PieceSet& target_set(bool upper) const noexcept {
+    PieceSet& ps = target_sets_[upper ? 0 : 1];
+    if (!ps.known) {
+      double a_from, a_to;
+      touch_range(d_, upper, a_from, a_to);
+      ps.n = inside_intervals(
+          a_from, a_to,
+          [&](double a) {
+            double t;
+            return piece_inside(touch_state(upper, a), d_.target, t);
+          },
+          ps.set, envelope_turn(reversed(d_.target), upper));
+      ps.known = true;
+    }
+    return ps;
+  }
+
   // The touch family's best: on each interval where both pieces stay inside, its ends and
   // golden sections between them.
   void touch_family(bool upper, Best& best) const noexcept {
-    double a_from, a_to;
-    touch_range(d_, upper, a_from, a_to);
-    double first[kMaxIntervals][2], second[kMaxIntervals][2];
-    const int n1 = inside_intervals(
-        a_from, a_to,
-        [&](double a) {
-          double t;
-          return piece_inside(d_.current, touch_state(upper, a), t);
-        },
-        first, envelope_turn(d_.current, upper));
-    const int n2 = inside_intervals(
-        a_from, a_to,
-        [&](double a) {
-          double t;
-          return piece_inside(touch_state(upper, a), d_.target, t);
-        },
-        second, envelope_turn(reversed(d_.target), upper));
+    const PieceSet& second_set = target_set(upper);
+    if (second_set.n == 0) return;
+    const PieceSet& first_set = start_set(upper);
+    const int n1 = first_set.n, n2 = second_set.n;
+    const auto& first = first_set.set;
+    const auto& second = second_set.set;
     auto f = [&](double x) { return touch(upper, x, best); };
     for (int i = 0; i < n1; ++i) {
       for (int k = 0; k < n2; ++k) {
@@ -564,25 +624,12 @@ class Search {
   // piece's inside sets as above, a grid on each pair of them, then alternating golden
   // sections around the best grid point.
   void two_touch_family(bool upper_first, Best& best) const noexcept {
-    double r0[2], r1[2];
-    touch_range(d_, upper_first, r0[0], r0[1]);
-    touch_range(d_, !upper_first, r1[0], r1[1]);
-    double first[kMaxIntervals][2], last[kMaxIntervals][2];
-    const int n1 = inside_intervals(
-        r0[0], r0[1],
-        [&](double a) {
-          double t;
-          return piece_inside(d_.current, touch_state(upper_first, a), t);
-        },
-        first, envelope_turn(d_.current, upper_first));
-    if (n1 == 0) return;
-    const int n3 = inside_intervals(
-        r1[0], r1[1],
-        [&](double a) {
-          double t;
-          return piece_inside(touch_state(!upper_first, a), d_.target, t);
-        },
-        last, envelope_turn(reversed(d_.target), !upper_first));
+    const PieceSet& first_set = start_set(upper_first);
+    if (first_set.n == 0) return;
+    const PieceSet& last_set = target_set(!upper_first);
+    const int n1 = first_set.n, n3 = last_set.n;
+    const auto& first = first_set.set;
+    const auto& last = last_set.set;
     auto eval = [&](double a0, double a1) {
       const State xs[2] = {touch_state(upper_first, a0), touch_state(!upper_first, a1)};
       return chain(xs, 2, best);
@@ -996,44 +1043,29 @@ class Search {
         if (best.found()) return Decision::Feasible;
       }
     }
+    // The sets on the whole acceleration range: a start or target whose velocity must pass
+    // its bound (a brake) turns with an |a| beyond sqrt(2 j v_bound), which touch_range leaves
+    // out. E first: S is needed only on a side with E (for (1)) or when E leads to rest (2).
     double S[2][kMaxIntervals][2], E[2][kMaxIntervals][2];
     int nS[2] = {0, 0}, nE[2] = {0, 0};
+    auto range_of = [&](bool upper, double& a_from, double& a_to) {
+      a_from = upper ? l.a_min : 0.0;
+      a_to = upper ? 0.0 : l.a_max;
+    };
     for (int side = 0; side < 2; ++side) {
       const bool upper = side == 0;
       if (!std::isfinite(upper ? l.p_max : l.p_min)) continue;
       double a_from, a_to;
-      // The whole acceleration range: a start or target whose velocity must pass its bound
-      // (a brake) turns with an |a| beyond sqrt(2 j v_bound), which touch_range leaves out.
-      a_from = upper ? l.a_min : 0.0;
-      a_to = upper ? 0.0 : l.a_max;
-      nS[side] = inside_intervals(
-          a_from, a_to,
-          [&](double a) {
-            double t1;
-            return piece_inside(d_.current, touch_state(upper, a), t1);
-          },
-          S[side], envelope_turn(d_.current, upper));
+      range_of(upper, a_from, a_to);
       nE[side] = inside_intervals(
           a_from, a_to,
           [&](double a) {
             double t1;
             return piece_inside(touch_state(upper, a), d_.target, t1);
           },
-          E[side], envelope_turn(reversed(d_.target), upper));
-      // (1) one turn: where both sets overlap.
-      for (int i = 0; i < nS[side]; ++i) {
-        for (int k = 0; k < nE[side]; ++k) {
-          const double lo = std::max(S[side][i][0], E[side][k][0]);
-          const double hi = std::min(S[side][i][1], E[side][k][1]);
-          if (!(lo <= hi)) continue;
-          for (double a : {0.5 * (lo + hi), lo, hi}) {
-            touch(upper, a, best);
-            if (best.found()) return Decision::Feasible;
-          }
-        }
-      }
+          E[side], envelope_turn(reversed(d_.target), upper), kDecisionGrid, kDecisionHalvings);
     }
-    // (2) through rest. The first turn with the smallest |a| (a start heading to an
+    // (2) through rest: the first turn with the smallest |a| (a start heading to an
     // unlimited side comes to rest there), and the last one likewise.
     const double W = l.p_max - l.p_min;
     const bool start_rest = d_.current.v == 0.0 && d_.current.a == 0.0;
@@ -1054,11 +1086,6 @@ class Search {
     int side_s = -1, side_e = -1;
     bool fits_s = false, fits_e = false;
     for (int side = 0; side < 2; ++side) {
-      if (nS[side] > 0) {
-        const double m = smallest(S[side], nS[side]);
-        const bool f = fits(m, side, true);
-        if ((f && !fits_s) || (f == fits_s && m < alpha_s)) alpha_s = m, side_s = side, fits_s = f;
-      }
       if (nE[side] > 0) {
         const double m = smallest(E[side], nE[side]);
         const bool f = fits(m, side, false);
@@ -1069,8 +1096,38 @@ class Search {
         start_rest || (dep > 0 && !std::isfinite(l.p_max)) || (dep < 0 && !std::isfinite(l.p_min));
     const bool free_target =
         target_rest || (arr > 0 && !std::isfinite(l.p_min)) || (arr < 0 && !std::isfinite(l.p_max));
-    const bool via_rest_s = free_start || (fits_s && rho(alpha_s, j) < W);
     const bool via_rest_e = free_target || (fits_e && rho(alpha_e, j) < W);
+    for (int side = 0; side < 2; ++side) {
+      const bool upper = side == 0;
+      if (!std::isfinite(upper ? l.p_max : l.p_min) || (nE[side] == 0 && !via_rest_e)) continue;
+      double a_from, a_to;
+      range_of(upper, a_from, a_to);
+      nS[side] = inside_intervals(
+          a_from, a_to,
+          [&](double a) {
+            double t1;
+            return piece_inside(d_.current, touch_state(upper, a), t1);
+          },
+          S[side], envelope_turn(d_.current, upper), kDecisionGrid, kDecisionHalvings);
+      // (1) one turn: where both sets overlap.
+      for (int i = 0; i < nS[side]; ++i) {
+        for (int k = 0; k < nE[side]; ++k) {
+          const double lo = std::max(S[side][i][0], E[side][k][0]);
+          const double hi = std::min(S[side][i][1], E[side][k][1]);
+          if (!(lo <= hi)) continue;
+          for (double a : {0.5 * (lo + hi), lo, hi}) {
+            touch(upper, a, best);
+            if (best.found()) return Decision::Feasible;
+          }
+        }
+      }
+      if (nS[side] > 0) {
+        const double m = smallest(S[side], nS[side]);
+        const bool f = fits(m, side, true);
+        if ((f && !fits_s) || (f == fits_s && m < alpha_s)) alpha_s = m, side_s = side, fits_s = f;
+      }
+    }
+    const bool via_rest_s = free_start || (fits_s && rho(alpha_s, j) < W);
     if (via_rest_s && via_rest_e) {
       constexpr int kCap = 20;
       State xs[kCap];
@@ -1140,10 +1197,11 @@ class Search {
     // limits after the brake) do not reach.
     if (must_brake(d_.current)) return Decision::Undecided;
     // The limit named: the one a first (or last) turn passes, or the one it cannot turn at.
-    if (!via_rest_s) {
-      limit = side_s < 0 ? (dep >= 0 ? 1 : -1) : (side_s == 0 ? -1 : 1);
-    } else {
+    // (S is not searched where E does not lead on, so E names it first then.)
+    if (!via_rest_e) {
       limit = side_e < 0 ? (arr <= 0 ? 1 : -1) : (side_e == 0 ? -1 : 1);
+    } else {
+      limit = side_s < 0 ? (dep >= 0 ? 1 : -1) : (side_s == 0 ? -1 : 1);
     }
     return Decision::Infeasible;
   }
@@ -1366,6 +1424,8 @@ class Search {
   // Arcs through a cruise as well (cruise_arc): only while deciding existence (decide); in the
   // families' minimisation they would change the sets searched, not the shortest motion.
   mutable bool cruise_{false};
+  // The families' piece sets ([0] at p_max, [1] at p_min), computed when first asked for.
+  mutable PieceSet start_sets_[2], target_sets_[2];
 };
 
 // The envelope test (see the top of this file) from s with velocity direction sign (+1
