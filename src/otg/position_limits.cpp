@@ -483,16 +483,18 @@ class Search {
   // must not pass the limit before it, the motion from it must not pass the other one), so
   // the families are searched on these sets rather than on a grid alone.
   static constexpr int kMaxIntervals = 4;
-  // Halvings of a grid cell (1/128 of the range) for an edge: 2^-36 of the cell, 1e-13 of
-  // the range.
+  // The families' sets: 64 cells of the range (128 before: on the 405 searched problems of the
+  // property families the same durations), edges to 2^-36 of a cell (about 2e-13 of the
+  // range).
+  static constexpr int kFamilyGrid = 64;
   static constexpr int kEdgeHalvings = 36;
   // The decision's sets (each point an arc through a cruise where the fastest one leaves):
-  // 64 cells of the acceleration range, edges to 2^-28 of a cell (about 6e-11 of the range).
+  // 64 cells as well, edges to 2^-28 of a cell (about 6e-11 of the range).
   static constexpr int kDecisionGrid = 64;
   static constexpr int kDecisionHalvings = 28;
   template <class Inside>
   static int inside_intervals(double lo, double hi, Inside&& inside, double (*out)[2],
-                              double seed = std::nan(""), int kGrid = 128,
+                              double seed = std::nan(""), int kGrid = kFamilyGrid,
                               int halvings = kEdgeHalvings) noexcept {
     int n = 0;
     auto at = [&](int i) { return lo + (hi - lo) * i / kGrid; };
@@ -623,45 +625,81 @@ class Search {
   // Two touches, first at one limit then at the other: the first piece's and the last
   // piece's inside sets as above, a grid on each pair of them, then alternating golden
   // sections around the best grid point.
+  // The first piece (start to the touch at a0) and the last (the touch at a1 to the target)
+  // depend on one coordinate each: planned once per grid line (and per golden-section line),
+  // only the middle piece for each pair.
   void two_touch_family(bool upper_first, Best& best) const noexcept {
     const PieceSet& first_set = start_set(upper_first);
     if (first_set.n == 0) return;
     const PieceSet& last_set = target_set(!upper_first);
+    if (last_set.n == 0) return;
     const int n1 = first_set.n, n3 = last_set.n;
     const auto& first = first_set.set;
     const auto& last = last_set.set;
-    auto eval = [&](double a0, double a1) {
-      const State xs[2] = {touch_state(upper_first, a0), touch_state(!upper_first, a1)};
-      return chain(xs, 2, best);
+    auto head_of = [&](double a0, Profile& p) {
+      double t;
+      return arc(d_.current, touch_state(upper_first, a0), p, t);
+    };
+    auto tail_of = [&](double a1, Profile& p) {
+      double t;
+      return arc(touch_state(!upper_first, a1), d_.target, p, t);
+    };
+    auto eval = [&](const Profile& head, const Profile& tail) {
+      return chain(nullptr, 0, best, &head, &tail);
+    };
+    auto eval_at = [&](double a0, double a1) {
+      Profile head, tail;
+      return head_of(a0, head) && tail_of(a1, tail) ? eval(head, tail) : kInf;
     };
     constexpr int kGrid = 6;
+    Profile heads[kGrid + 1], tails[kGrid + 1];
+    bool head_ok[kGrid + 1], tail_ok[kGrid + 1];
     for (int i = 0; i < n1; ++i) {
       for (int k = 0; k < n3; ++k) {
         const double lo[2] = {first[i][0], last[k][0]}, hi[2] = {first[i][1], last[k][1]};
         double t_best = kInf, arg[2] = {lo[0], lo[1]};
         for (int u = 0; u <= kGrid; ++u) {
+          head_ok[u] = head_of(lo[0] + (hi[0] - lo[0]) * u / kGrid, heads[u]);
+          tail_ok[u] = tail_of(lo[1] + (hi[1] - lo[1]) * u / kGrid, tails[u]);
+        }
+        for (int u = 0; u <= kGrid; ++u) {
+          if (!head_ok[u]) continue;
           for (int w = 0; w <= kGrid; ++w) {
-            const double a0 = lo[0] + (hi[0] - lo[0]) * u / kGrid;
-            const double a1 = lo[1] + (hi[1] - lo[1]) * w / kGrid;
-            const double t = eval(a0, a1);
-            if (t < t_best) t_best = t, arg[0] = a0, arg[1] = a1;
+            if (!tail_ok[w]) continue;
+            const double t = eval(heads[u], tails[w]);
+            if (t < t_best) {
+              t_best = t;
+              arg[0] = lo[0] + (hi[0] - lo[0]) * u / kGrid;
+              arg[1] = lo[1] + (hi[1] - lo[1]) * w / kGrid;
+            }
           }
         }
         if (!(t_best < kInf)) continue;
         const double cell[2] = {(hi[0] - lo[0]) / kGrid, (hi[1] - lo[1]) / kGrid};
         for (int round = 0; round < 2; ++round) {
           double a;
-          if (golden(
+          Profile fixed;
+          if (tail_of(arg[1], fixed) &&
+              golden(
                   std::max(lo[0], arg[0] - cell[0]), std::min(hi[0], arg[0] + cell[0]),
-                  [&](double x) { return eval(x, arg[1]); }, a) < t_best) {
+                  [&](double x) {
+                    Profile head;
+                    return head_of(x, head) ? eval(head, fixed) : kInf;
+                  },
+                  a) < t_best) {
             arg[0] = a;
-            t_best = eval(arg[0], arg[1]);
+            t_best = eval_at(arg[0], arg[1]);
           }
-          if (golden(
+          if (head_of(arg[0], fixed) &&
+              golden(
                   std::max(lo[1], arg[1] - cell[1]), std::min(hi[1], arg[1] + cell[1]),
-                  [&](double x) { return eval(arg[0], x); }, a) < t_best) {
+                  [&](double x) {
+                    Profile tail;
+                    return tail_of(x, tail) ? eval(fixed, tail) : kInf;
+                  },
+                  a) < t_best) {
             arg[1] = a;
-            t_best = eval(arg[0], arg[1]);
+            t_best = eval_at(arg[0], arg[1]);
           }
         }
       }
@@ -1696,6 +1734,20 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
     T = std::max(T, profiles[k].duration());
     any_synchronized = true;
   }
+  // The envelope test of every DOF that leaves its limits first (it is cheap): a DOF it proves
+  // infeasible ends the calculation before the others are searched. (For a velocity DOF
+  // turned into a stop at the limit, it decides whether every motion passes the limit before
+  // it can be at rest: its velocity bounds, set for the stop, are not used there.)
+  for (std::size_t k = 0; k < n; ++k) {
+    const DofProblem& given = problems[k];
+    if (!has_position_limits(given) || !leaves(given, profiles[k], T0)) continue;
+    bool changed;
+    const DofProblem d = effective_problem(given, T0, changed);
+    int limit = 0;
+    if (proven_infeasible(d, limit)) {
+      return position_error(d, static_cast<int>(k), limit, true, error);
+    }
+  }
   // Each DOF that leaves its limits: its shortest motion inside (in profiles[k], its duration in
   // minimum_durations[k]), or the error.
   std::size_t limiting = summary.limiting_dof;
@@ -1705,11 +1757,6 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
     bool changed;
     const DofProblem d = effective_problem(given, T0, changed);
     const int dof = static_cast<int>(k);
-    int limit = 0;
-    // (For a velocity DOF turned into a stop at the limit, the envelope test decides whether
-    // every motion passes the limit before it can be at rest: its velocity bounds, set for the
-    // stop, are not used there.)
-    if (proven_infeasible(d, limit)) return position_error(d, dof, limit, true, error);
     Best best;
     const Search search(d);
     if (changed) search.offer(profiles[k], best);  // its plan to rest when that is inside

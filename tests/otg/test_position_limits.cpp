@@ -403,6 +403,13 @@ void run_family(std::size_t n_dofs, std::uint64_t base_seed, Tally& t) {
       continue;
     }
     ++t.ok;
+    // STEADY_POSLIM_DUMP_OK=F appends the problems with a motion to F (for the bench).
+    if (const char* f = std::getenv("STEADY_POSLIM_DUMP_OK")) {
+      if (FILE* out = std::fopen(f, "a")) {
+        std::fprintf(out, "%s\n", json_of(dofs, seed, i).c_str());
+        std::fclose(out);
+      }
+    }
     const Report r = check_plan(dofs, Synchronization::Time, p);
     if (!r.ok()) t.fail(r.str(), dofs, seed, i);
     // No motion inside is shorter than the unconstrained optimum.
