@@ -1384,8 +1384,9 @@ class Search {
   // min.T <= T) when known. hold_first: arriving early and holding at rest is tried before
   // step 2 (a velocity DOF's stop: step 2 to its own stop point, longer, must pass it and
   // come back).
-  bool at_duration(double T, const Best* min, Profile& out,
-                   bool hold_first = false) const noexcept {
+  bool at_duration(double T, const Best* min, Profile& out, bool hold_first = false,
+                   double* rest_duration = nullptr) const noexcept {
+    if (rest_duration) *rest_duration = kInf;
     const double tol = kSameLimitedDuration * std::max(1.0, T);
     const bool at_rest = d_.target.v == 0.0 && d_.target.a == 0.0;
     auto hold = [&] {
@@ -1454,7 +1455,74 @@ class Search {
         return true;
       }
     }
-    return false;
+    return rest_hold(T, out, rest_duration);
+  }
+
+  // A motion of exactly T through rest: the shortest way found to rest inside (an arc to rest
+  // at q, q on a grid of the positions inside, or through one turn at a limit and that
+  // turn's fastest stop), the move at rest to where the shortest way from rest to the target
+  // starts (the mirror of the first), a hold at rest of the time left. Every T at or above
+  // the three pieces' duration has one; that duration in *shortest (kInf: no way to rest).
+  bool rest_hold(double T, Profile& out, double* shortest = nullptr) const noexcept {
+    if (shortest) *shortest = kInf;
+    struct Cruise {
+      bool& flag;
+      bool before;
+      explicit Cruise(bool& f) noexcept : flag(f), before(f) { flag = true; }
+      ~Cruise() { flag = before; }
+    } cruise(cruise_);
+    const Limits& l = d_.limits;
+    const State s0 = stop_point_free(d_.current), s1 = stop_point_free(reversed(d_.target));
+    const double s1p = d_.target.p - (s1.p - d_.target.p);
+    double lo = std::min({d_.current.p, d_.target.p, s0.p, s1p});
+    double hi = std::max({d_.current.p, d_.target.p, s0.p, s1p});
+    const double width = std::max(hi - lo, 1e-9 * std::max(1.0, std::abs(hi)));
+    lo = std::isfinite(l.p_min) ? l.p_min : lo - width;
+    hi = std::isfinite(l.p_max) ? l.p_max : hi + width;
+    if (!(lo <= hi)) return false;
+    Profile head, tail, piece, piece2, joined;
+    double t_head = kInf, t_tail = kInf, t;
+    auto keep = [](const Profile& p, Profile& best, double& t_best) {
+      if (p.duration() < t_best) best = p, t_best = p.duration();
+    };
+    constexpr int kPoints = 16;
+    for (int i = 0; i <= kPoints; ++i) {
+      const State rest{lo + (hi - lo) * i / kPoints, 0.0, 0.0};
+      if (arc(d_.current, rest, piece, t)) keep(piece, head, t_head);
+      if (arc(rest, d_.target, piece, t)) keep(piece, tail, t_tail);
+    }
+    constexpr int kTouches = 8;
+    for (int side = 0; side < 2; ++side) {
+      const bool upper = side == 0;
+      if (!std::isfinite(upper ? l.p_max : l.p_min)) continue;
+      double a_from, a_to;
+      touch_range(d_, upper, a_from, a_to);
+      for (int i = 0; i <= kTouches; ++i) {
+        const State x = touch_state(upper, a_from + (a_to - a_from) * i / kTouches);
+        // Forwards: to the turn, then its fastest stop.
+        State r = stop_point_free(x);
+        if (r.p >= l.p_min && r.p <= l.p_max && arc(d_.current, x, piece, t) &&
+            arc(piece.final_state(), r, piece2, t) && join(piece, piece2, 0.0, joined)) {
+          keep(joined, head, t_head);
+        }
+        // Backwards: from rest where the turn's fastest arrival from rest starts.
+        r = stop_point(x, true);
+        const State from_rest{r.p, 0.0, 0.0};
+        if (arc(from_rest, x, piece, t) && arc(piece.final_state(), d_.target, piece2, t) &&
+            join(piece, piece2, 0.0, joined)) {
+          keep(joined, tail, t_tail);
+        }
+      }
+    }
+    if (!(t_head < kInf && t_tail < kInf)) return false;
+    Profile middle, first;
+    double t_middle;
+    if (!fastest(d_, head.final_state(), tail.start(), middle, t_middle)) return false;
+    const double total = t_head + t_middle + t_tail;
+    if (shortest) *shortest = total;
+    if (total > T) return false;
+    return join(head, middle, T - total, first) && join(first, tail, 0.0, out) &&
+           std::abs(out.duration() - T) <= kChainDuration * std::max(1.0, T) && accept(out);
   }
 
  private:
@@ -1696,6 +1764,8 @@ bool leaves(const DofProblem& d, const Profile& profile, double horizon) noexcep
 // its next feasible interval, else a little longer.
 // The step grows with the round (0.1% of T more each time: 40 rounds reach about 1.8 T), so
 // that a duration at which a longer motion fits inside is reached.
+constexpr int kRestJumpRound = 4;
+
 double next_duration(const DofProblem& d, double T, int round) noexcept {
   DofWork set;
   Profile probe;
@@ -1794,6 +1864,9 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
     // Every synchronized DOF needs a motion inside of exactly T. A first pass finds the
     // shortest T (from the longest minimum on) at which all have one, the second plans them
     // (each DOF's shortest motion is in profiles[k] until then).
+    // The failing DOF's shortest motion through a hold at rest (at_duration): every duration
+    // from it on has one, so after kRestJumpRound small steps the duration moves there.
+    double rest_hint = kInf;
     auto plan_all = [&](bool commit, std::size_t& failed) {
       for (std::size_t k = 0; k < n; ++k) {
         if (!synchronized_dof(k)) continue;
@@ -1809,7 +1882,7 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
         min.profile = profiles[k];
         min.T = tk <= T && stays_inside(d, profiles[k], tk) ? tk : kInf;
         Profile out;
-        if (!Search(d).at_duration(T, &min, out, own_stop)) {
+        if (!Search(d).at_duration(T, &min, out, own_stop, &rest_hint)) {
           failed = k;
           return false;
         }
@@ -1829,7 +1902,11 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
                   static_cast<int>(failed), d.limits.p_min, d.limits.p_max, T, r.lo, r.hi);
         return Result::ErrorPositionLimits;
       }
-      T = admissible(next_duration(problems[failed], T, round));
+      double next = next_duration(problems[failed], T, round);
+      if (round + 1 >= kRestJumpRound && rest_hint > T && rest_hint < kInf) {
+        next = std::max(next, rest_hint);
+      }
+      T = admissible(next);
     }
     std::size_t unused = n;
     plan_all(true, unused);
