@@ -981,7 +981,13 @@ class Search {
   // limits in pres (the motion up to the turn) and turns. Returns how many.
   static constexpr int kForcedPoints = 16;
   static constexpr int kForcedCapacity = 2 * (kForcedPoints + 1);
-  int forced_turns(const State& s, int points, Profile* pres, State* turns) const noexcept {
+  // A sampled forced turn: its jerks and switch (run_to_turn replans the motion up to it, so
+  // that only these few numbers are kept per sample) and the turn state.
+  struct ForcedTurn {
+    double j1, t1, j2;
+    State turn;
+  };
+  int forced_turns(const State& s, int points, ForcedTurn* turns) const noexcept {
     const double sg = s.v > 0.0 ? 1.0 : -1.0;
     const double j = d_.limits.j_max;
     Profile pre;
@@ -993,11 +999,14 @@ class Search {
     for (int family = 0; family < 2; ++family) {
       for (int i = 0; i <= points; ++i) {
         const double f = static_cast<double>(i) / points;
-        const bool ok = family == 0 ? run_to_turn(s, sg * j, f * t_relax, -sg * j, pre, turn)
-                                    : run_to_turn(s, -sg * j, f * t_brake, sg * j, pre, turn);
-        if (!ok || turn.p > d_.limits.p_max || turn.p < d_.limits.p_min) continue;
-        pres[n] = pre;
-        turns[n] = turn;
+        const ForcedTurn ft = family == 0 ? ForcedTurn{sg * j, f * t_relax, -sg * j, {}}
+                                          : ForcedTurn{-sg * j, f * t_brake, sg * j, {}};
+        if (!run_to_turn(s, ft.j1, ft.t1, ft.j2, pre, turn) || turn.p > d_.limits.p_max ||
+            turn.p < d_.limits.p_min) {
+          continue;
+        }
+        turns[n] = ft;
+        turns[n].turn = turn;
         ++n;
       }
     }
@@ -1021,25 +1030,31 @@ class Search {
   // turns. A motion found is offered; true when one is inside.
   bool forced_direct(bool at_start, bool at_target, Best& best) const noexcept {
     const int points = at_start && at_target ? kForcedPoints / 2 : kForcedPoints;
-    Profile pre_s[kForcedCapacity], pre_e[kForcedCapacity];
-    State turn_s[kForcedCapacity], turn_e[kForcedCapacity];
+    ForcedTurn fs[kForcedCapacity], fe[kForcedCapacity];
     const State rt = reversed(d_.target);
-    const int ns = at_start ? forced_turns(d_.current, points, pre_s, turn_s) : 0;
-    const int ne = at_target ? forced_turns(rt, points, pre_e, turn_e) : 0;
+    const int ns = at_start ? forced_turns(d_.current, points, fs) : 0;
+    const int ne = at_target ? forced_turns(rt, points, fe) : 0;
     const int dir_s = d_.current.v > 0.0 ? -1 : 1;  // after the first turn
     const int dir_e = rt.v > 0.0 ? 1 : -1;          // before the last turn (forwards)
-    Profile arc_profile, last, joined, all;
+    Profile pre, arc_profile, first, last, joined, all;
+    State turn;
     double t;
+    // The motion up to a forced turn at the start, and from one at the target to it.
+    auto head = [&](const ForcedTurn& f) {
+      return run_to_turn(d_.current, f.j1, f.t1, f.j2, first, turn);
+    };
+    auto tail = [&](const ForcedTurn& f) {
+      return run_to_turn(rt, f.j1, f.t1, f.j2, pre, turn) && forwards_of(pre, f.turn, last);
+    };
     for (int i = 0; i < ns; ++i) {
-      if (monotone(turn_s[i], d_.target, dir_s, arc_profile, t) &&
-          join(pre_s[i], arc_profile, 0.0, joined)) {
+      if (monotone(fs[i].turn, d_.target, dir_s, arc_profile, t) && head(fs[i]) &&
+          join(first, arc_profile, 0.0, joined)) {
         offer(joined, best);
         if (best.found()) return true;
       }
     }
     for (int k = 0; k < ne; ++k) {
-      if (!forwards_of(pre_e[k], turn_e[k], last)) continue;
-      if (monotone(d_.current, turn_e[k], dir_e, arc_profile, t) &&
+      if (monotone(d_.current, fe[k].turn, dir_e, arc_profile, t) && tail(fe[k]) &&
           join(arc_profile, last, 0.0, joined)) {
         offer(joined, best);
         if (best.found()) return true;
@@ -1047,10 +1062,10 @@ class Search {
     }
     if (at_start && at_target && dir_s == dir_e) {
       for (int k = 0; k < ne; ++k) {
-        if (!forwards_of(pre_e[k], turn_e[k], last)) continue;
+        if (!tail(fe[k])) continue;
         for (int i = 0; i < ns; ++i) {
-          if (monotone(turn_s[i], turn_e[k], dir_s, arc_profile, t) &&
-              join(pre_s[i], arc_profile, 0.0, joined) && join(joined, last, 0.0, all)) {
+          if (monotone(fs[i].turn, fe[k].turn, dir_s, arc_profile, t) && head(fs[i]) &&
+              join(first, arc_profile, 0.0, joined) && join(joined, last, 0.0, all)) {
             offer(all, best);
             if (best.found()) return true;
           }

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -304,6 +305,68 @@ TEST(Allocation, PositionLimits) {
   run(one);
   Loop<0> six(6);
   run(six);
+}
+
+// The decision's paths and the synchronization through rest, from the property family of
+// tests/otg/test_position_limits.cpp: a brake start (seed 7001, index 6) and a forced first
+// turn (index 153), both proven infeasible; three DOFs (seed 7003, index 287) whose DOF 0 is
+// synchronized through a hold at rest.
+TEST(Allocation, PositionLimitsDecisionAndRest) {
+  struct Dof {
+    double p0, v0, a0, pf, vf, af, v_max, a_max, j_max, p_min, p_max;
+  };
+  auto set = [](auto& loop, std::size_t k, const Dof& d) {
+    loop.input.current_position[k] = d.p0;
+    loop.input.current_velocity[k] = d.v0;
+    loop.input.current_acceleration[k] = d.a0;
+    loop.input.target_position[k] = d.pf;
+    loop.input.target_velocity[k] = d.vf;
+    loop.input.target_acceleration[k] = d.af;
+    loop.input.max_velocity[k] = d.v_max;
+    loop.input.max_acceleration[k] = d.a_max;
+    loop.input.max_jerk[k] = d.j_max;
+    (*loop.input.min_position)[k] = d.p_min;
+    (*loop.input.max_position)[k] = d.p_max;
+  };
+  const Dof errors[] = {{7.013672592789658, 0, -0.8841772715125344, 0.019623694092040938, 0,
+                         0.3413785919957433, 1.7289420490895493, 8.60782238766831,
+                         0.10125553191982373, -37.940850230153856, 7.042362355750974},
+                        {0.4200486784130593, 0.361075784714312, -0.6629406661078192,
+                         0.10954194470814056, 0, 0, 14.053847551135174, 13.564592484094065,
+                         0.22375145805457058, -1.5827818898901813, 0.5136885413843769}};
+  for (const Dof& d : errors) {
+    Loop<1> loop;
+    loop.input.min_position = loop.input.current_position;
+    loop.input.max_position = loop.input.current_position;
+    set(loop, 0, d);
+    AllocationCounter c;
+    const Result r = loop.generator.update(loop.input, loop.output);
+    const long count = c.count();
+    EXPECT_EQ(r, Result::ErrorPositionLimits);
+    EXPECT_NE(std::strstr(loop.generator.error().message, "must pass"), nullptr)
+        << loop.generator.error().message;
+    EXPECT_EQ(count, 0) << "allocations on the decision's path";
+  }
+  const Dof three[] = {
+      {0.592646463575685, -1.9443625682862127, 0, -0.07224378146190588, -0.9374651028015963,
+       -0.4773133696160959, 13.917265603600496, 9.756782466809273, 3.8689886662666813,
+       -0.7079398260223952, 0.6948166825588717},
+      {-3.231365410033468, 0.014087831013171244, 1.0517318676654526, -1.3862054113224556,
+       1.3746615284992894, -0.22947403317939608, 8.837346479013757, 5.59696868415056,
+       0.7234129686930244, -3.68886275762546, -0.6278998733325798},
+      {2.249858692361093, -0.6716925984150334, 0, 0.31148633745943216, -0.8925907083224005,
+       0.671302672881469, 8.415349861441268, 4.8775548472338865, 0.7338517428918546, -1e+300,
+       2.761641817757276}};
+  Loop<3> loop;
+  loop.input.min_position = loop.input.current_position;
+  loop.input.max_position = loop.input.current_position;
+  for (std::size_t k = 0; k < 3; ++k) set(loop, k, three[k]);
+  AllocationCounter c;
+  const Result r = loop.generator.update(loop.input, loop.output);
+  const long count = c.count();
+  EXPECT_FALSE(is_error(r)) << loop.generator.error().message;
+  EXPECT_GT(loop.output.trajectory.duration(), 8.7);  // DOF 1's own 8.71 s
+  EXPECT_EQ(count, 0) << "allocations on the synchronization through rest";
 }
 
 TEST(Allocation, CalculateOnly) {

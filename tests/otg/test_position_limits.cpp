@@ -361,6 +361,9 @@ std::string json_of(const std::vector<DofProblem>& dofs, std::uint64_t seed, std
 
 struct Tally {
   std::uint64_t ok = 0, proven = 0, not_found = 0, failed = 0;
+  // Planned with the duration of the slowest DOF's own shortest motion inside: no common
+  // duration can be shorter than that DOF's (the shortest the search shows).
+  std::uint64_t at_slowest = 0;
   std::string shown;
   void fail(const std::string& what, const std::vector<DofProblem>& dofs, std::uint64_t seed,
             std::uint64_t i) {
@@ -412,6 +415,9 @@ void run_family(std::size_t n_dofs, std::uint64_t base_seed, Tally& t) {
     }
     const Report r = check_plan(dofs, Synchronization::Time, p);
     if (!r.ok()) t.fail(r.str(), dofs, seed, i);
+    double slowest = 0.0;
+    for (double m : p.minimum) slowest = std::max(slowest, m);
+    if (p.duration() <= slowest * (1 + 1e-12)) ++t.at_slowest;
     // No motion inside is shorter than the unconstrained optimum.
     if (p.duration() < u.duration() * (1 - 1e-9)) {
       t.fail("shorter than the unconstrained optimum", dofs, seed, i);
@@ -569,11 +575,11 @@ TEST(PositionLimitsProperty, ThreeDofsSynchronized) {
   Tally t;
   run_family(3, 7003, t);
   std::printf(
-      "[ poslim   ] 3 DOFs: %llu cases: %llu ok, %llu proven infeasible, %llu not found, "
-      "%llu failed\n",
+      "[ poslim   ] 3 DOFs: %llu cases: %llu ok (%llu at the slowest DOF's own shortest), %llu "
+      "proven infeasible, %llu not found, %llu failed\n",
       static_cast<unsigned long long>(g_count), static_cast<unsigned long long>(t.ok),
-      static_cast<unsigned long long>(t.proven), static_cast<unsigned long long>(t.not_found),
-      static_cast<unsigned long long>(t.failed));
+      static_cast<unsigned long long>(t.at_slowest), static_cast<unsigned long long>(t.proven),
+      static_cast<unsigned long long>(t.not_found), static_cast<unsigned long long>(t.failed));
   EXPECT_EQ(t.failed, 0u) << t.shown;
 }
 
