@@ -629,6 +629,16 @@ class Search {
   // depend on one coordinate each: planned once per grid line (and per golden-section line),
   // only the middle piece for each pair.
   void two_touch_family(bool upper_first, Best& best) const noexcept {
+    // Any motion between the two touches (v = 0 at both, one limit to the other) takes at
+    // least W / v_bound and 2 sqrt(W / a_bound) (|a| <= a_bound from rest to rest): a best
+    // found already within that bound cannot be beaten, and the family is not searched.
+    if (best.found()) {
+      const Limits& l = d_.limits;
+      const double W = l.p_max - l.p_min;
+      const double v_bound = std::max(l.v_max, -l.v_min), a_bound = std::max(l.a_max, -l.a_min);
+      const double lower = std::max(W / v_bound, 2.0 * std::sqrt(W / a_bound));
+      if (best.T <= lower) return;
+    }
     const PieceSet& first_set = start_set(upper_first);
     if (first_set.n == 0) return;
     const PieceSet& last_set = target_set(!upper_first);
