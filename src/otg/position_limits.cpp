@@ -317,7 +317,7 @@ class Search {
     for (double f : {1.0, 0.5, 0.25, 0.1, 0.03}) {
       const double vc = dir * bound * f;
       Profile last;
-      if (!velocity_change({0.0, vc, 0.0}, 0.0, to.a, last)) continue;
+      if (!cruise_stop(vc, to.a, last)) continue;
       const State e = last.final_state();
       const State m{to.p - e.p, vc, 0.0};
       if (dir * (m.p - from.p) < 0.0) continue;
@@ -342,6 +342,30 @@ class Search {
       }
     }
     return false;
+  }
+
+  // The time-optimal change of velocity from (vc, 0) to (0, a) (a of the sign that turns the
+  // motion back, or zero), from position 0: where 2 j |vc| >= a^2 (the velocity does not pass
+  // zero on the way), in closed form: jerk against vc down to the peak acceleration a_p with
+  // a_p^2 = (a^2 + 2 j |vc|) / 2 (or to the bound, held), then back to a; else the solver's.
+  bool cruise_stop(double vc, double a, Profile& out) const noexcept {
+    const Limits& l = d_.limits;
+    const double j = l.j_max;
+    const double sg = vc > 0.0 ? 1.0 : -1.0;
+    const double v = sg * vc, at = sg * a;               // mirrored: v > 0, at <= 0
+    const double bound = sg > 0.0 ? l.a_min : -l.a_max;  // the mirrored lower bound (< 0)
+    if (!(j > 0.0 && j < kInf && v > 0.0 && at <= 0.0 && at >= bound && 2.0 * j * v >= at * at &&
+          bound < 0.0 && std::isfinite(bound))) {
+      return velocity_change({0.0, vc, 0.0}, 0.0, a, out);
+    }
+    double ap = -std::sqrt(0.5 * (at * at + 2.0 * j * v)), hold = 0.0;
+    if (ap < bound) {
+      ap = bound;
+      hold = (v - (2.0 * ap * ap - at * at) / (2.0 * j)) / -ap;
+      if (hold < 0.0) hold = 0.0;
+    }
+    out.reset({0.0, vc, 0.0});
+    return out.push(-ap / j, -sg * j) && out.push(hold, 0.0) && out.push((at - ap) / j, sg * j);
   }
 
   // The velocity of profile stays within the DOF's velocity limits (to
