@@ -649,18 +649,38 @@ class Search {
   // Two touches, first at one limit then at the other: the first piece's and the last
   // piece's inside sets as above, a grid on each pair of them, then alternating golden
   // sections around the best grid point.
+  // The shortest time in which a double integrator (|a| <= a, no jerk bound, no velocity
+  // bound) moves by d from velocity v to rest: a lower bound of any jerk-limited motion's.
+  static double rest_time_bound(double d, double v, double a) noexcept {
+    if (!(a > 0.0) || !std::isfinite(a)) return 0.0;
+    if (d < 0.0) d = -d, v = -v;  // towards positive d
+    const double stop = v * v / (2.0 * a);
+    if (v >= 0.0 && stop <= d) return (-v + 2.0 * std::sqrt(0.5 * v * v + a * d)) / a;
+    if (v >= 0.0) return v / a + 2.0 * std::sqrt((stop - d) / a);  // overshoot, come back
+    return -v / a + 2.0 * std::sqrt((d + stop) / a);               // stop first, then rest to rest
+  }
+
   // The first piece (start to the touch at a0) and the last (the touch at a1 to the target)
   // depend on one coordinate each: planned once per grid line (and per golden-section line),
   // only the middle piece for each pair.
   void two_touch_family(bool upper_first, Best& best) const noexcept {
-    // Any motion between the two touches (v = 0 at both, one limit to the other) takes at
-    // least W / v_bound and 2 sqrt(W / a_bound) (|a| <= a_bound from rest to rest): a best
-    // found already within that bound cannot be beaten, and the family is not searched.
+    // A lower bound of every chain of the family (below): a best found already within it
+    // cannot be beaten, and the family is not searched.
     if (best.found()) {
       const Limits& l = d_.limits;
       const double W = l.p_max - l.p_min;
       const double v_bound = std::max(l.v_max, -l.v_min), a_bound = std::max(l.a_max, -l.a_min);
-      const double lower = std::max(W / v_bound, 2.0 * std::sqrt(W / a_bound));
+      // The first and last pieces: at least the double integrator's time (|a| <= a_bound, any
+      // jerk) from the start to rest at the first limit, and from rest at the second limit
+      // to the target (backwards: from the target's reversed velocity).
+      const double l1 = upper_first ? l.p_max : l.p_min, l2 = upper_first ? l.p_min : l.p_max;
+      // Between the touches (v = 0 at both, a free): |a| <= a_bound moves at most
+      // a_bound T^2 / 4, |j| <= j at most j T^3 / 12 (a falling linearly from j T / 2 to
+      // -j T / 2), |v| <= v_bound at most v_bound T.
+      const double middle = std::max({W / v_bound, 2.0 * std::sqrt(W / a_bound),
+                                      l.j_max > 0.0 ? std::cbrt(12.0 * W / l.j_max) : 0.0});
+      const double lower = rest_time_bound(l1 - d_.current.p, d_.current.v, a_bound) + middle +
+                           rest_time_bound(l2 - d_.target.p, -d_.target.v, a_bound);
       if (best.T <= lower) return;
     }
     const PieceSet& first_set = start_set(upper_first);
