@@ -649,6 +649,73 @@ class Search {
   // Two touches, first at one limit then at the other: the first piece's and the last
   // piece's inside sets as above, a grid on each pair of them, then alternating golden
   // sections around the best grid point.
+  // The earliest time at which the velocity from s can be zero (jerk against it, the
+  // acceleration bound held): 0 at rest in velocity, 0 where unknown.
+  double earliest_stop(const State& s) const noexcept {
+    const double j = d_.limits.j_max;
+    if (s.v == 0.0 || !(j > 0.0) || !std::isfinite(j)) return 0.0;
+    const double sg = s.v > 0.0 ? 1.0 : -1.0;
+    Profile pre;
+    State turn;
+    return run_to_turn(s, -sg * j, 0.0, -sg * j, pre, turn) ? pre.duration() : 0.0;
+  }
+
+  // The earliest time at which the position from s can be q: the motion with the most jerk
+  // towards q (the acceleration bound held, the velocity bound not looked at) bounds every
+  // motion's position; its first time at q (bisection). 0 where unknown.
+  double earliest_reach(const State& s, double q) const noexcept {
+    const Limits& l = d_.limits;
+    const double j = l.j_max;
+    if (!(j > 0.0) || !std::isfinite(j) || q == s.p) return 0.0;
+    const double sg = q > s.p ? 1.0 : -1.0;
+    const State m{sg * s.p, sg * s.v, sg * s.a};  // mirrored: q above
+    const double cap = std::max(sg > 0.0 ? l.a_max : -l.a_min, m.a);
+    if (!std::isfinite(cap)) return 0.0;
+    const double t1 = (cap - m.a) / j;
+    const State x1 = integrate(m, j, t1);
+    auto p_at = [&](double t) {
+      return t <= t1 ? integrate(m, j, t).p : integrate(x1, 0.0, t - t1).p;
+    };
+    const double goal = sg * q;
+    // Where the envelope's position rises: its velocity v + a t + j t^2 / 2 (then linear with
+    // slope cap > 0) is negative between the roots r1 < r2 (r2 past the ramp: the linear
+    // part's zero). The first time at q lies where it rises, and before it the position stays
+    // below q: with v > 0 and a dip below zero, on the first rise if the position there
+    // reaches q, else after the dip.
+    double lo = 0.0, first_rise_end = kInf;
+    const double disc = m.a * m.a - 2.0 * j * m.v;
+    if (disc >= 0.0) {
+      const double r = std::sqrt(disc);
+      const double r1 = (-m.a - r) / j, r2 = (-m.a + r) / j;
+      double t_up = r2;
+      if (r2 > t1) {
+        const State e = integrate(m, j, t1);
+        t_up = e.v < 0.0 ? t1 - e.v / cap : t1;
+      }
+      if (m.v > 0.0 && r1 > 0.0 && r1 <= t1) {
+        if (p_at(r1) >= goal) {
+          first_rise_end = r1;
+        } else {
+          lo = t_up;
+        }
+      } else if (m.v <= 0.0 && t_up > 0.0) {
+        lo = t_up;
+      }
+    }
+    double hi = first_rise_end;
+    if (!std::isfinite(hi)) {
+      hi = std::max({1e-9, t1, 2.0 * lo});
+      for (int i = 0; i < 200 && p_at(hi) < goal; ++i) hi *= 2.0;
+      if (p_at(hi) < goal) return 0.0;
+    }
+    if (!(p_at(lo) < goal)) return lo;
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (p_at(mid) < goal ? lo : hi) = mid;
+    }
+    return lo;
+  }
+
   // The shortest time in which a double integrator (|a| <= a, no jerk bound, no velocity
   // bound) moves by d from velocity v to rest: a lower bound of any jerk-limited motion's.
   static double rest_time_bound(double d, double v, double a) noexcept {
@@ -679,8 +746,14 @@ class Search {
       // -j T / 2), |v| <= v_bound at most v_bound T.
       const double middle = std::max({W / v_bound, 2.0 * std::sqrt(W / a_bound),
                                       l.j_max > 0.0 ? std::cbrt(12.0 * W / l.j_max) : 0.0});
-      const double lower = rest_time_bound(l1 - d_.current.p, d_.current.v, a_bound) + middle +
-                           rest_time_bound(l2 - d_.target.p, -d_.target.v, a_bound);
+      // And each at least until its velocity can be zero (the start's fastest turn, forwards;
+      // the target's, backwards).
+      const double head = std::max({rest_time_bound(l1 - d_.current.p, d_.current.v, a_bound),
+                                    earliest_stop(d_.current), earliest_reach(d_.current, l1)});
+      const double tail =
+          std::max({rest_time_bound(l2 - d_.target.p, -d_.target.v, a_bound),
+                    earliest_stop(reversed(d_.target)), earliest_reach(reversed(d_.target), l2)});
+      const double lower = head + middle + tail;
       if (best.T <= lower) return;
     }
     const PieceSet& first_set = start_set(upper_first);
