@@ -1442,10 +1442,17 @@ class Search {
   }
 
   // The states where profile turns (v = 0) at a limit, in order (at most cap).
-  int turns_at_limits(const Profile& profile, State* xs, int cap) const noexcept {
+  // With all_turns, every turn (v = 0 with the velocity changing sign, before the end), at
+  // a limit or not.
+  int turns_at_limits(const Profile& profile, State* xs, int cap,
+                      bool all_turns = false) const noexcept {
     const double tol = kTurnAtLimitFactor * position_tolerance(d_);
     int n = 0;
     auto record = [&](const State& y) {
+      if (all_turns) {
+        if (y.a != 0.0 && n < cap) xs[n++] = {y.p, 0.0, y.a};
+        return;
+      }
       for (double limit : {d_.limits.p_min, d_.limits.p_max}) {
         if (!std::isfinite(limit) || std::abs(y.p - limit) > tol) continue;
         const State x{limit, 0.0, y.a};
@@ -1475,8 +1482,11 @@ class Search {
         }
       }
       if (m == 2 && roots[0] > roots[1]) std::swap(roots[0], roots[1]);
+      const bool last = i + 1 == profile.size();
       for (int r = 0; r < m; ++r) {
-        if (roots[r] > 0.0 && roots[r] <= t) record(integrate(x, j, roots[r]));
+        if (!(roots[r] > 0.0 && roots[r] <= t)) continue;
+        if (all_turns && (roots[r] >= t || (last && roots[r] >= t * (1.0 - 1e-9)))) continue;
+        record(integrate(x, j, roots[r]));
       }
       x = integrate(x, j, t);
     }
@@ -1485,10 +1495,12 @@ class Search {
 
   // A motion of exactly T through the turns at the limits of shortest (of duration < T): the
   // pieces between them time-optimal, one of them of the duration left (step 2).
-  bool chain_of_duration(const Profile& shortest, double T, Profile& out) const noexcept {
+  // With all_turns, through every turn of shortest (a turn inside the limits as well).
+  bool chain_of_duration(const Profile& shortest, double T, Profile& out,
+                         bool all_turns = false) const noexcept {
     constexpr int kCap = 4;
     State xs[kCap + 2];
-    const int k = turns_at_limits(shortest, xs + 1, kCap);
+    const int k = turns_at_limits(shortest, xs + 1, kCap, all_turns);
     if (k == 0) return false;
     xs[0] = d_.current;
     xs[k + 1] = d_.target;
@@ -1584,7 +1596,11 @@ class Search {
     }
     // The shortest motion's own turns at the limits: its pieces between them (and the start
     // and target) time-optimal except one, which takes the remaining duration (step 2).
-    if (min && min->found() && min->T < T && chain_of_duration(min->profile, T, out)) return true;
+    if (min && min->found() && min->T < T &&
+        (chain_of_duration(min->profile, T, out) ||
+         chain_of_duration(min->profile, T, out, true))) {
+      return true;
+    }
     // Stop, hold at rest, reversed stop.
     const State rest_start = stop_point(d_.current, false);
     const State rest_target = stop_point(d_.target, true);
