@@ -109,6 +109,64 @@ TEST(PositionLimits, TargetReachedOnlyFromBeyondIsAnError) {
   EXPECT_LE(lo, -2.0 / 3.0 + 1e-6);
 }
 
+TEST(PositionLimits, ForcedFirstTurnIsDecided) {
+  // From (0, v 1, a -2) with j 1 (v_max, a_max 10): a^2 = 4 > 2 j v = 2, so the velocity
+  // reaches zero whatever the jerk (a forced turn). The latest turn (jerk +1) comes at
+  // t = 2 - sqrt(2) with a = -sqrt(2) and p = 0.276; every forced turn is at or below it with
+  // |a| >= sqrt(2), so the motion then passes at least rho = 2 * 2^(3/2) / 3 = 1.886 below it
+  // before its velocity can be zero again (a turn or rest). A target at rest at -1 is 1.276
+  // below: reached only after a turn below -1.61, so min_position -1.5 leaves no motion (a
+  // proven error; the envelope test proves this one too); -10 leaves room.
+  const DofProblem d = make_dof({0, 1, -2}, {-1, 0, 0}, 10, 10, 1);
+  const Plan bad = plan(with_limits(d, -1.5, 10));
+  EXPECT_EQ(bad.result, Result::ErrorPositionLimits);
+  EXPECT_EQ(bad.error.dof, 0);
+  EXPECT_NE(std::strstr(bad.error.message, "must pass"), nullptr) << bad.error.message;
+  const DofProblem ok = with_limits(d, -10, 10);
+  const Plan good = plan(ok);
+  ASSERT_FALSE(is_error(good.result)) << good.error.message;
+  EXPECT_TRUE(check_plan(ok, good).ok()) << check_plan(ok, good).str();
+  double lo, hi;
+  sampled_range(good.profiles[0], lo, hi);
+  EXPECT_LE(lo, 0.276 - 1.886 + 1e-6);  // its second turn is at least rho below the first
+}
+
+TEST(PositionLimitsRegression, BrakeStartAndForcedTurnOfTheFamily) {
+  // The property family's undecided cases on main 17cedc1 (seed 7001): index 6 starts with a
+  // brake (a -0.88 with j 0.1 drives the velocity to -3.9 against v_max 1.73), whose end
+  // lies just inside min_position, and every motion from there passes it; index 153 starts
+  // with a forced turn (v 0.36, a -0.66, j 0.22) 0.094 below max_position. Both proven now
+  // (the LP check finds no motion inside at 1 to 8 times the unconstrained duration).
+  struct Case {
+    State current, target;
+    double v_max, a_max, j_max, p_min, p_max;
+    const char* named;
+  };
+  const Case cases[] = {{{7.013672592789658, 0, -0.8841772715125344},
+                         {0.019623694092040938, 0, 0.3413785919957433},
+                         1.7289420490895493,
+                         8.60782238766831,
+                         0.10125553191982373,
+                         -37.940850230153856,
+                         7.042362355750974,
+                         "must pass min_position"},
+                        {{0.4200486784130593, 0.361075784714312, -0.6629406661078192},
+                         {0.10954194470814056, 0, 0},
+                         14.053847551135174,
+                         13.564592484094065,
+                         0.22375145805457058,
+                         -1.5827818898901813,
+                         0.5136885413843769,
+                         "must pass max_position"}};
+  for (const Case& c : cases) {
+    const DofProblem d =
+        with_limits(make_dof(c.current, c.target, c.v_max, c.a_max, c.j_max), c.p_min, c.p_max);
+    const Plan p = plan(d);
+    EXPECT_EQ(p.result, Result::ErrorPositionLimits);
+    EXPECT_NE(std::strstr(p.error.message, c.named), nullptr) << p.error.message;
+  }
+}
+
 TEST(PositionLimits, InvalidLimitsAreErrors) {
   const DofProblem d = make_dof({0, 0, 0}, {1, 0, 0}, 1, 1, 1);
   Plan p = plan(with_limits(d, 2, 1));  // min above max
@@ -449,6 +507,9 @@ TEST(PositionLimitsProperty, OneDofLeavesTheLimits) {
       static_cast<unsigned long long>(t.failed));
   EXPECT_EQ(t.failed, 0u) << t.shown;
   EXPECT_GE(t.ok, g_count / 4);
+  // Every case is decided: a motion inside or a proven error (STEADY_POSLIM_DUMP=F writes
+  // the others).
+  EXPECT_EQ(t.not_found, 0u);
 }
 
 // Velocity-interface DOFs between two finite limits: every motion found stays inside up to
