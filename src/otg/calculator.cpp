@@ -421,6 +421,38 @@ Result calculate_one(const DofProblem& d, Synchronization synchronization, Profi
   return Result::Working;
 }
 
+// The velocity interface's direct path (the velocity backup's takeover, every cycle of a
+// velocity-controlled DOF): a single enabled velocity DOF without position limits, with the
+// default options. calculate_velocity_one gives what calculate() gives for it, bit for bit.
+bool direct_velocity(const DofProblem& d, const SynchronizationOptions& options) noexcept {
+  return d.enabled && d.interface == Interface::Velocity && !detail::has_position_limits(d) &&
+         options.minimum_duration == 0.0 && options.per_dof.empty() &&
+         options.discretization == DurationDiscretization::Continuous;
+}
+
+// Validation, then step 1 and step 2 in one pass (detail::velocity_direct): normalized once, no
+// set, no second solve of the minimum's profile, none of the calculator's bookkeeping for
+// several DOFs. Whatever that pass does not handle (an error among them) is calculate_one's,
+// from the start.
+Result calculate_velocity_one(const DofProblem& d, Synchronization synchronization,
+                              Profile& profile, double& minimum_duration, DofWork& set,
+                              CalculationSummary& summary, ErrorInfo& error) noexcept {
+  const Result r = validate(d, 0, error);
+  if (is_error(r)) return r;
+  double T = 0.0;
+  if (!detail::velocity_direct(d, profile, T)) {
+    return calculate_one(d, synchronization, profile, minimum_duration, set, summary, error);
+  }
+  minimum_duration = T;
+  if (synchronization == Synchronization::Phase) {
+    detail::apply_phase_synchronization(std::span<const DofProblem>(&d, 1),
+                                        std::span<Profile>(&profile, 1), 0, T);
+  }
+  summary = {};
+  summary.duration = T;
+  return Result::Working;
+}
+
 }  // namespace
 
 CalculationScratch::CalculationScratch() noexcept { ::new (static_cast<void*>(bytes_)) DofWork(); }
@@ -514,6 +546,11 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
                  std::span<Profile> profiles, std::span<double> minimum_durations,
                  std::span<CalculationScratch> scratch, CalculationSummary& summary,
                  ErrorInfo& error) noexcept {
+  if (problems.size() == 1 && !profiles.empty() && !minimum_durations.empty() && !scratch.empty() &&
+      direct_velocity(problems[0], options)) {
+    return calculate_velocity_one(problems[0], options.synchronization, profiles[0],
+                                  minimum_durations[0], detail::work(scratch[0]), summary, error);
+  }
   const Result r = detail::calculate_unlimited(problems, options, profiles, minimum_durations,
                                                scratch, summary, error);
   if (is_error(r)) return r;

@@ -484,6 +484,34 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   return out;
 }
 
+// As step1_sets and step2 compute it for a velocity DOF asked for its minimum: the minimum
+// is the smallest boundary candidate (build_feasible_set, MinimumOnly), in seconds as the set's
+// scale() and shift() make it; step 2 plans the duration T / t_unit less the brake, the one
+// for which step 1's kept profile is taken when it is the same (MinimumProfile::for_duration),
+// and solved again otherwise. So one velocity_profile call of that duration gives step 2's
+// profile either way.
+bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept {
+  const Normalized n = normalize(d);
+  if (n.trivial) return false;
+  Brake brake;
+  if (!compute_brake(n.start, n.bounds, brake)) return false;
+  const VelocityCase c = velocity_case(n, brake.end);
+  double cand[12];  // at most 8 used
+  const int m = velocity_boundaries(c, cand);
+  if (m == 0) return false;
+  const double t_brake = brake.duration();
+  T = *std::min_element(cand, cand + m) * n.t_unit + t_brake * n.t_unit;
+  if (!(T <= kMaxDuration)) return false;
+  Segment main[2 * Profile::kCapacity];
+  const int count = velocity_profile(c, std::max(T / n.t_unit - t_brake, 0.0), main);
+  if (count < 0) return false;
+  profile.reset(d.current);
+  push_scaled(profile, brake.segments, brake.n, n);
+  profile.mark_brake();
+  if (!push_scaled(profile, main, count, n)) return false;
+  return reaches_target(d, finish(profile, d, n));
+}
+
 Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {
   double scale_p = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
   double scale_v = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});

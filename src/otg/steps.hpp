@@ -56,6 +56,14 @@ struct Step2Result {
 Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWork& set,
                   Profile& profile) noexcept;
 
+/// The velocity interface's time-optimal plan of one DOF, step 1 and step 2 in one pass: its
+/// minimum duration T [s] and the profile of it, the same bits as step 1 (SetMode::MinimumOnly)
+/// and step 2 of that minimum make them, normalized once, with no set built. false (profile
+/// unspecified) for whatever the general path must handle: a DOF without jerk-limited profiles,
+/// no brake or no set, a duration beyond kMaxDuration, no profile, or a final state that misses
+/// the target by more than the precision promised. d: an enabled velocity DOF, validated.
+bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept;
+
 /// The final state e reaches d's target within the precision promised (kPromisedPrecision:
 /// the solver may accept a unique velocity change a little off, position_step1.cpp).
 inline bool reaches_target(const DofProblem& d, const State& e) noexcept {

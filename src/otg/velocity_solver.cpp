@@ -340,3 +340,11 @@ bool velocity_fastest(const VelocityCase& c, Segments& out) noexcept {
 }
 
 }  // namespace steady::otg::detail
+
+namespace steady::otg::detail {
+
+int velocity_boundaries(const VelocityCase& c, double* cand) noexcept {
+  return boundary_candidates(c, cand, nullptr);
+}
+
+}  // namespace steady::otg::detail

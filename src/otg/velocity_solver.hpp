@@ -46,4 +46,9 @@ double velocity_fastest_duration(const VelocityCase& c, bool* upper = nullptr) n
 /// (empty for T = 0), without building the set; false otherwise.
 bool velocity_fastest_unblocked(const VelocityCase& c, double& T, Segments& out) noexcept;
 
+/// The boundary candidates of velocity_feasible's set (unsorted, at most 8 into cand; none:
+/// no set): their smallest is the minimum. For the calculator's direct path (steps.hpp,
+/// velocity_direct), which needs the minimum alone.
+int velocity_boundaries(const VelocityCase& c, double* cand) noexcept;
+
 }  // namespace steady::otg::detail

@@ -55,6 +55,8 @@ target_include_directories(steady_otg_test_velocity_solver PRIVATE ${PROJECT_SOU
 steady_otg_test(test_brake)
 target_include_directories(steady_otg_test_brake PRIVATE ${PROJECT_SOURCE_DIR}/src/otg)
 steady_otg_test(test_calculator)
+steady_otg_test(test_direct_paths)
+target_include_directories(steady_otg_test_direct_paths PRIVATE ${PROJECT_SOURCE_DIR}/src/otg)
 steady_otg_test(test_exactness)
 target_include_directories(steady_otg_test_exactness PRIVATE ${PROJECT_SOURCE_DIR}/src/otg)
 steady_otg_test(test_second_order LABELS property)
