@@ -32,7 +32,7 @@ class Generator {
   explicit Generator(double cycle_time) requires(N != kDynamicDofs) : cycle_time_(cycle_time) {}
   /// Run-time DOF count: every buffer is sized here, once.
   Generator(std::size_t dofs, double cycle_time) requires(N == kDynamicDofs)
-      : problems_(dofs),
+      : dofs_(dofs),
         active_(dofs),
         scratch_(dofs),
         cursors_(dofs),
@@ -42,7 +42,14 @@ class Generator {
         active_per_dof_(dofs),
         cycle_time_(cycle_time) {}
 
-  std::size_t dofs() const noexcept { return problems_.size(); }
+  std::size_t dofs() const noexcept {
+    // Not a vector's size: that divides by the element's size on every call.
+    if constexpr (N == kDynamicDofs) {
+      return dofs_;
+    } else {
+      return N;
+    }
+  }
 
   /// The period of update() [s].
   double cycle_time() const noexcept { return cycle_time_; }
@@ -65,15 +72,16 @@ class Generator {
     // The input is compared where it is; it is copied only when it changed.
     const bool changed = !has_trajectory_ || !same_options(input) || !same_input(input);
     if (changed) {
-      copy_input(input);
+      copy_input(input, candidate_.mutable_problems());
       const auto start = std::chrono::steady_clock::now();
       r = compute(candidate_);
       const auto stop = std::chrono::steady_clock::now();
       output.calculation_duration_us =
           std::chrono::duration<double, std::micro>(stop - start).count();
       if (is_error(r)) return r;
+      const std::span<const DofProblem> problems = candidate_.mutable_problems();
+      for (std::size_t k = 0; k < dofs(); ++k) active_[k] = problems[k];
       std::swap(trajectory_, candidate_);
-      for (std::size_t k = 0; k < dofs(); ++k) active_[k] = problems_[k];
       active_options_ = options_;
       for (std::size_t k = 0; k < dofs(); ++k) active_per_dof_[k] = per_dof_[k];
       has_trajectory_ = true;
@@ -99,7 +107,12 @@ class Generator {
   Result calculate(const InputParameters<N>& input, Trajectory<N>& trajectory) noexcept {
     const Result r = check_sizes(input);
     if (is_error(r)) return r;
-    copy_input(input);
+    if (trajectory.dofs() != dofs()) {
+      set_error(error_, Result::ErrorCapacity, -1, static_cast<double>(trajectory.dofs()),
+                "a trajectory of %zu DOFs given, the generator has %zu", trajectory.dofs(), dofs());
+      return Result::ErrorCapacity;
+    }
+    copy_input(input, trajectory.mutable_problems());
     return compute(trajectory);
   }
 
@@ -116,6 +129,20 @@ class Generator {
 
  private:
   Result check_sizes(const InputParameters<N>& in) noexcept {
+    // Every size the generator's (the common case) in one test, without a branch per array.
+    const std::size_t dofs_n = dofs();
+    auto off = [dofs_n](const auto& array) noexcept { return array.size() ^ dofs_n; };
+    auto off_if = [dofs_n](const auto& optional) noexcept {
+      return optional ? optional->size() ^ dofs_n : 0;
+    };
+    if ((off(in.current_position) | off(in.current_velocity) | off(in.current_acceleration) |
+         off(in.target_position) | off(in.target_velocity) | off(in.target_acceleration) |
+         off(in.max_velocity) | off(in.max_acceleration) | off(in.max_jerk) | off(in.enabled) |
+         off(in.interface) | off_if(in.min_velocity) | off_if(in.min_acceleration) |
+         off_if(in.per_dof_synchronization) | off_if(in.min_position) | off_if(in.max_position)) ==
+        0) {
+      return Result::Working;
+    }
     const std::size_t n = in.current_position.size();
     if (n > dofs()) {
       set_error(error_, Result::ErrorCapacity, -1, static_cast<double>(n),
@@ -149,8 +176,9 @@ class Generator {
     return Result::Working;
   }
 
-  // The input resolved into problems_ (sizes checked).
-  void copy_input(const InputParameters<N>& in) noexcept {
+  // The input resolved into problems (sizes checked; problems has dofs() entries): the
+  // trajectory's own, which the calculation reads, so that they are not copied again.
+  void copy_input(const InputParameters<N>& in, std::span<DofProblem> problems) noexcept {
     // Pointers taken once: g++ 12 warns (falsely, bug 80635) on optional access in the loop.
     const auto* min_v = in.min_velocity ? &*in.min_velocity : nullptr;
     const auto* min_a = in.min_acceleration ? &*in.min_acceleration : nullptr;
@@ -158,7 +186,7 @@ class Generator {
     const auto* max_p = in.max_position ? &*in.max_position : nullptr;
     constexpr double inf = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < dofs(); ++k) {
-      DofProblem& d = problems_[k];
+      DofProblem& d = problems[k];
       d.current = {in.current_position[k], in.current_velocity[k], in.current_acceleration[k]};
       d.target = {in.target_position[k], in.target_velocity[k], in.target_acceleration[k]};
       d.limits.v_max = in.max_velocity[k];
@@ -237,20 +265,20 @@ class Generator {
     return diff == 0;
   }
 
+  // The calculation of out's problems (copy_input).
   Result compute(Trajectory<N>& out) noexcept {
-    std::copy(problems_.begin(), problems_.end(), out.mutable_problems().begin());
     CalculationSummary summary;
-    const Result r = otg::calculate(
-        std::span<const DofProblem>(problems_.data(), problems_.size()), options_,
-        out.mutable_profiles(), out.mutable_minimum_durations(),
-        std::span<CalculationScratch>(scratch_.data(), scratch_.size()), summary, error_);
+    const Result r = otg::calculate(std::span<const DofProblem>(out.mutable_problems()), options_,
+                                    out.mutable_profiles(), out.mutable_minimum_durations(),
+                                    std::span<CalculationScratch>(scratch_.data(), scratch_.size()),
+                                    summary, error_);
     if (is_error(r)) return r;
     out.set_duration(summary.duration);
     return Result::Working;
   }
 
-  DofArray<DofProblem, N> problems_{};  // this cycle's input, resolved
-  DofArray<DofProblem, N> active_{};    // the input of the stored trajectory, advanced
+  std::size_t dofs_{N};               // the run-time DOF count (N when fixed)
+  DofArray<DofProblem, N> active_{};  // the input of the stored trajectory, advanced
   DofArray<CalculationScratch, N> scratch_{};
   DofArray<Profile::Cursor, N> cursors_{};  // where trajectory_ was last sampled
   Trajectory<N> trajectory_{};
