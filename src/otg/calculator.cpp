@@ -453,6 +453,87 @@ Result calculate_velocity_one(const DofProblem& d, Synchronization synchronizati
   return Result::Working;
 }
 
+// The direct path for several velocity DOFs: every one enabled, of the velocity interface,
+// without position limits, with the default options and time synchronization (each arrives at
+// the common duration) or none (each takes its own minimum); at most kDirectDofs of them (the
+// per-DOF notes are on the stack).
+constexpr std::size_t kDirectDofs = 16;
+
+bool direct_velocities(std::span<const DofProblem> problems,
+                       const SynchronizationOptions& options) noexcept {
+  if (problems.size() > kDirectDofs || (options.synchronization != Synchronization::Time &&
+                                        options.synchronization != Synchronization::None)) {
+    return false;
+  }
+  for (const DofProblem& d : problems) {
+    if (!direct_velocity(d, options)) return false;
+  }
+  return true;
+}
+
+// What calculate_unlimited gives for such DOFs, bit for bit, without its bookkeeping: each DOF
+// normalized once, its set (time synchronization) or its minimum and profile (none) in one
+// pass, the synchronization, then each profile. The first thing it does not handle (an error
+// among them, a DOF asked to arrive early, no profile) hands the whole calculation to
+// calculate_unlimited, from the start. Returns Result::Working, an error of validation, or
+// Result::ErrorNumerical with handed_on set.
+Result calculate_velocities(std::span<const DofProblem> problems,
+                            const SynchronizationOptions& options, std::span<Profile> profiles,
+                            std::span<double> minimum_durations,
+                            std::span<CalculationScratch> scratch, CalculationSummary& summary,
+                            ErrorInfo& error, bool& handed_on) noexcept {
+  const std::size_t n = problems.size();
+  handed_on = true;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Result r = validate(problems[k], static_cast<int>(k), error);
+    if (is_error(r)) {
+      handed_on = false;
+      return r;
+    }
+  }
+  double longest = 0.0;
+  std::size_t limiting = 0;
+  auto minimum_found = [&](std::size_t k, double t) {
+    minimum_durations[k] = t;
+    if (k == 0 || t > longest) {
+      longest = t;
+      limiting = k;
+    }
+  };
+  double T = 0.0;
+  if (options.synchronization == Synchronization::None) {
+    for (std::size_t k = 0; k < n; ++k) {
+      double t = 0.0;
+      if (!detail::velocity_direct(problems[k], profiles[k], t)) return Result::ErrorNumerical;
+      minimum_found(k, t);
+    }
+    T = longest;
+  } else {
+    detail::VelocityDirect v[kDirectDofs];
+    const Sets sets{scratch.first(n)};
+    for (std::size_t k = 0; k < n; ++k) {
+      DofWork& set = sets[k];
+      if (!detail::velocity_direct_set(problems[k], set, v[k])) return Result::ErrorNumerical;
+      set.early = detail::early_allowance(problems[k]);
+      minimum_found(k, set.minimum());
+    }
+    T = detail::synchronized_duration(
+        sets, [](std::size_t) { return true; }, 0.0, options);
+    if (!(T <= kMaxDuration)) return Result::ErrorNumerical;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!sets[k].contains(T, 0.0) ||
+          !detail::velocity_direct_profile(problems[k], v[k], T, profiles[k])) {
+        return Result::ErrorNumerical;
+      }
+    }
+  }
+  summary = {};
+  summary.duration = T;
+  summary.limiting_dof = limiting;
+  handed_on = false;
+  return Result::Working;
+}
+
 }  // namespace
 
 CalculationScratch::CalculationScratch() noexcept { ::new (static_cast<void*>(bytes_)) DofWork(); }
@@ -550,6 +631,14 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
       direct_velocity(problems[0], options)) {
     return calculate_velocity_one(problems[0], options.synchronization, profiles[0],
                                   minimum_durations[0], detail::work(scratch[0]), summary, error);
+  }
+  const std::size_t n = problems.size();
+  if (n > 1 && profiles.size() >= n && minimum_durations.size() >= n && scratch.size() >= n &&
+      direct_velocities(problems, options)) {
+    bool handed_on = false;
+    const Result r = calculate_velocities(problems, options, profiles, minimum_durations, scratch,
+                                          summary, error, handed_on);
+    if (!handed_on) return r;
   }
   const Result r = detail::calculate_unlimited(problems, options, profiles, minimum_durations,
                                                scratch, summary, error);

@@ -512,6 +512,40 @@ bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept 
   return reaches_target(d, finish(profile, d, n));
 }
 
+// As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
+// profile then, so with_brake adds nothing).
+bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v) noexcept {
+  const Normalized n = normalize(d);
+  if (n.trivial) return false;
+  if (!compute_brake(n.start, n.bounds, v.brake)) return false;
+  v.c = velocity_case(n, v.brake.end);
+  v.t_unit = n.t_unit;
+  v.a_unit = n.a_unit;
+  v.j_unit = n.j_unit;
+  set.pending.n = 0;
+  if (!velocity_feasible(v.c, set, SetMode::Full) || set.empty()) return false;
+  set.scale(n.t_unit);
+  set.shift(v.brake.duration() * n.t_unit);
+  return true;
+}
+
+// As step2 without a kept profile: the brake, then the velocity solver's profile of the rest.
+bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, double T,
+                             Profile& profile) noexcept {
+  Segment main[2 * Profile::kCapacity];
+  const int count = velocity_profile(v.c, std::max(T / v.t_unit - v.brake.duration(), 0.0), main);
+  if (count < 0) return false;
+  profile.reset(d.current);
+  for (int i = 0; i < v.brake.n; ++i) {
+    profile.push(v.brake.segments[i].duration * v.t_unit, v.brake.segments[i].jerk * v.j_unit);
+  }
+  profile.mark_brake();
+  for (int i = 0; i < count; ++i) {
+    if (!profile.push(main[i].duration * v.t_unit, main[i].jerk * v.j_unit)) return false;
+  }
+  return reaches_target(d, detail::finish(profile, d, v.a_unit, v.j_unit));
+}
+
 Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {
   double scale_p = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
   double scale_v = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});

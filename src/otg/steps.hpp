@@ -16,6 +16,7 @@
 #include "steady/otg/result.hpp"
 #include "steady/otg/state.hpp"
 #include "tolerances.hpp"
+#include "velocity_solver.hpp"
 
 namespace steady::otg::detail {
 
@@ -63,6 +64,26 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
 /// no brake or no set, a duration beyond kMaxDuration, no profile, or a final state that misses
 /// the target by more than the precision promised. d: an enabled velocity DOF, validated.
 bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept;
+
+/// What the direct path for several velocity DOFs keeps of one DOF between its set and its
+/// profile (velocity_direct_set, velocity_direct_profile): its case in solver units, its brake
+/// and its units.
+struct VelocityDirect {
+  VelocityCase c;
+  Brake brake;
+  double t_unit, a_unit, j_unit;
+};
+
+/// Step 1 of a velocity DOF (SetMode::Full) as step1 makes it, into set (its intervals alone:
+/// the minimum profile, the brake note and set.early are not set), and what its profile needs
+/// into v. false where step 1 would not give a set this way (as velocity_direct).
+bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v) noexcept;
+
+/// Step 2 of that DOF at T [s] (in its set), as step2 makes it without a kept minimum
+/// profile; false when it has none or its final state misses the target by more than the
+/// precision promised (profile unspecified).
+bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, double T,
+                             Profile& profile) noexcept;
 
 /// The final state e reaches d's target within the precision promised (kPromisedPrecision:
 /// the solver may accept a unique velocity change a little off, position_step1.cpp).

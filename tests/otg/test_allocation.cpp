@@ -147,6 +147,32 @@ TEST(Allocation, SixDofsRunTime) {
   expect_no_allocation(loop);
 }
 
+// The velocity interface (the calculator's direct paths, calculator.cpp), time-synchronized
+// and not.
+template <class L>
+void use_velocity_interface(L& loop, Synchronization synchronization) {
+  for (std::size_t k = 0; k < loop.dofs; ++k) loop.input.interface[k] = Interface::Velocity;
+  loop.input.synchronization = synchronization;
+}
+
+TEST(Allocation, VelocityInterfaceOneDofRunTime) {
+  Loop<0> loop(1);
+  use_velocity_interface(loop, Synchronization::Time);
+  expect_no_allocation(loop);
+}
+
+TEST(Allocation, VelocityInterfaceSixDofsCompileTime) {
+  Loop<6> loop;
+  use_velocity_interface(loop, Synchronization::Time);
+  expect_no_allocation(loop);
+}
+
+TEST(Allocation, VelocityInterfaceSixDofsRunTimeUnsynchronized) {
+  Loop<0> loop(6);
+  use_velocity_interface(loop, Synchronization::None);
+  expect_no_allocation(loop);
+}
+
 // The synchronization options: a minimum duration (a DOF's whole feasible set is then worked
 // out more often), discrete durations and per-DOF synchronization with time-if-necessary.
 TEST(Allocation, SynchronizationOptionsCompileTime) {

@@ -137,5 +137,73 @@ TEST(DirectPaths, OneVelocityDofIsTheGeneralPathBitForBit) {
   EXPECT_GT(direct_ok, 15000);
 }
 
+TEST(DirectPaths, SeveralVelocityDofsAreTheGeneralPathBitForBit) {
+  std::mt19937_64 rng(1715);
+  int direct_ok = 0;
+  for (int i = 0; i < 6000; ++i) {
+    const int n = std::uniform_int_distribution<int>(2, 7)(rng);
+    std::vector<DofProblem> dofs;
+    // Mostly valid DOFs (one invalid DOF makes the whole problem an error).
+    for (int k = 0; k < n; ++k) {
+      DofProblem d = random_velocity_dof(rng);
+      for (int tries = 0; tries < 3 && is_error([&] {
+                            ErrorInfo e;
+                            return validate(d, 0, e);
+                          }());
+           ++tries) {
+        d = random_velocity_dof(rng);
+      }
+      if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) < 0.02) d.enabled = false;
+      dofs.push_back(d);
+    }
+    SynchronizationOptions options;
+    options.synchronization = random_synchronization(rng);
+    const Outcome direct = run(dofs, options, false);
+    const Outcome general = run(dofs, options, true);
+    const std::string diff = difference(direct, general);
+    ASSERT_EQ(diff, "") << "problem " << i;
+    direct_ok += direct.result == Result::Working ? 1 : 0;
+  }
+  EXPECT_GT(direct_ok, 3000);
+}
+
+// A DOF asked to arrive a little after the end of one of its feasible intervals (arrive_early,
+// calculator.cpp) is the general path's: DOF 1 has a blocked interval (a0 and af on the same
+// side), DOF 0 a minimum just past the end of DOF 1's first interval, within the
+// synchronization's tolerance.
+TEST(DirectPaths, ADofArrivingEarlyIsTheGeneralPathBitForBit) {
+  std::mt19937_64 rng(1733);
+  std::uniform_real_distribution<double> u(0.05, 1.0);
+  int early = 0;
+  for (int i = 0; i < 4000 && early < 40; ++i) {
+    DofProblem blocked;
+    blocked.interface = Interface::Velocity;
+    blocked.limits = {1.0, -1.0, 1.0, -1.0, 1.0};
+    blocked.current = {0.0, u(rng) - 0.5, u(rng)};
+    blocked.target = {0.0, u(rng) - 0.5, u(rng)};
+    FeasibleDurations set;
+    ErrorInfo error;
+    if (is_error(feasible_durations(blocked, set, error)) || set.size() < 2) continue;
+    // DOF 0 from rest to dv: T = 2 sqrt(dv) with unit limits (a triangle below a_max = 2).
+    const double end = set[0].hi;
+    const double T0 = end * (1.0 + 1e-9 * u(rng));
+    DofProblem other;
+    other.interface = Interface::Velocity;
+    other.limits = {1.0, -1.0, 2.0, -2.0, 1.0};
+    other.current = {0.0, 0.0, 0.0};
+    other.target = {0.0, 0.25 * T0 * T0, 0.0};
+    const std::vector<DofProblem> dofs{other, blocked};
+    SynchronizationOptions options;
+    const Outcome direct = run(dofs, options, false);
+    const Outcome general = run(dofs, options, true);
+    ASSERT_EQ(difference(direct, general), "") << "case " << i;
+    if (!is_error(general.result) && general.summary.duration > end &&
+        !set.contains(general.summary.duration, 0.0)) {
+      ++early;
+    }
+  }
+  EXPECT_GE(early, 10);  // the case above was met
+}
+
 }  // namespace
 }  // namespace steady::otg
