@@ -72,9 +72,24 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcep
 // correcting jerk (a power of two long: a millionth of the hold), when that is a rounding-
 // level correction and makes the end closer. Returns the final state.
 State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max) noexcept {
-  const std::size_t hold = longest_hold(profile, false);
-  const State end = profile.final_state();
-  if (hold == profile.size()) return end;
+  const std::size_t n = profile.size();
+  // The longest zero-jerk segment (as longest_hold(profile, false)), the final state (as
+  // Profile::final_state()) and the state the hold starts from, in one pass: the corrected
+  // profile's end is integrated on from there (the segments before the hold are the same).
+  std::size_t hold = n;
+  State end = profile.start(), before_hold;
+  const bool steps = profile.has_steps();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (steps) end = profile.enter(i, end);
+    const Segment& s = profile[i];
+    if (s.jerk == 0.0 && (hold == n || s.duration > profile[hold].duration)) {
+      hold = i;
+      before_hold = end;
+    }
+    end = integrate(end, s.jerk, s.duration);
+  }
+  if (steps) end = profile.enter(n, end);
+  if (hold == n) return end;
   const double T_h = profile[hold].duration;
   const double error = end.v - vf;
   const double da = -error / T_h;
@@ -82,24 +97,20 @@ State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max)
   const double head = millionth_power_of_two(T_h);
   const Segment fix{head, da / head};
   if (!(std::abs(fix.jerk) <= detail::kCorrectionJerk * j_max)) return end;
-  if (profile.size() >= Profile::kCapacity) return end;  // no room to split
+  if (n >= Profile::kCapacity) return end;  // no room to split
   const Segment rest{T_h - head, 0.0};
-  // The corrected profile's end, integrated as its final_state() would (a profile without
-  // steps: segment after segment), without a copy of the profile: the split is made only
-  // when it brings the end closer.
-  State corrected_end = profile.start();
-  if (profile.has_steps()) {
+  // The corrected profile's end, integrated as its final_state() would, without a copy of the
+  // profile: the split is made only when it brings the end closer.
+  State corrected_end;
+  if (steps) {
     Profile corrected = profile;
     corrected.split(hold, fix, rest);
     corrected_end = corrected.final_state();
   } else {
-    for (std::size_t i = 0; i < profile.size(); ++i) {
-      if (i == hold) {
-        corrected_end = integrate(corrected_end, fix.jerk, fix.duration);
-        corrected_end = integrate(corrected_end, rest.jerk, rest.duration);
-      } else {
-        corrected_end = integrate(corrected_end, profile[i].jerk, profile[i].duration);
-      }
+    corrected_end =
+        integrate(integrate(before_hold, fix.jerk, fix.duration), rest.jerk, rest.duration);
+    for (std::size_t i = hold + 1; i < n; ++i) {
+      corrected_end = integrate(corrected_end, profile[i].jerk, profile[i].duration);
     }
   }
   if (!(std::abs(corrected_end.v - vf) < std::abs(error))) return end;
