@@ -421,26 +421,29 @@ Result calculate_one(const DofProblem& d, Synchronization synchronization, Profi
   return Result::Working;
 }
 
-// The velocity interface's direct path (the velocity backup's takeover, every cycle of a
-// velocity-controlled DOF): a single enabled velocity DOF without position limits, with the
-// default options. calculate_velocity_one gives what calculate() gives for it, bit for bit.
+// The direct paths: DOFs enabled, without position limits, with the default options.
+bool direct_dof(const DofProblem& d, const SynchronizationOptions& options) noexcept {
+  return d.enabled && !detail::has_position_limits(d) && options.minimum_duration == 0.0 &&
+         options.per_dof.empty() && options.discretization == DurationDiscretization::Continuous;
+}
 bool direct_velocity(const DofProblem& d, const SynchronizationOptions& options) noexcept {
-  return d.enabled && d.interface == Interface::Velocity && !detail::has_position_limits(d) &&
-         options.minimum_duration == 0.0 && options.per_dof.empty() &&
-         options.discretization == DurationDiscretization::Continuous;
+  return d.interface == Interface::Velocity && direct_dof(d, options);
 }
 
-// Validation, then step 1 and step 2 in one pass (detail::velocity_direct): normalized once, no
-// set, no second solve of the minimum's profile, none of the calculator's bookkeeping for
-// several DOFs. Whatever that pass does not handle (an error among them) is calculate_one's,
-// from the start.
-Result calculate_velocity_one(const DofProblem& d, Synchronization synchronization,
-                              Profile& profile, double& minimum_duration, DofWork& set,
-                              CalculationSummary& summary, ErrorInfo& error) noexcept {
+// A single direct DOF (direct_dof): what calculate() gives for it, bit for bit. Validation,
+// then calculate_one without the rest of the pipeline's entry (the capacity check, the
+// options, the position limits); a velocity DOF (the velocity backup's takeover, every cycle
+// of a velocity-controlled DOF) first gets step 1 and step 2 in one pass
+// (detail::velocity_direct): normalized once, no set, no second solve of the minimum's
+// profile. Whatever that pass does not handle (an error among them) is calculate_one's, from
+// the start.
+Result calculate_direct_one(const DofProblem& d, Synchronization synchronization, Profile& profile,
+                            double& minimum_duration, DofWork& set, CalculationSummary& summary,
+                            ErrorInfo& error) noexcept {
   const Result r = validate(d, 0, error);
   if (is_error(r)) return r;
   double T = 0.0;
-  if (!detail::velocity_direct(d, profile, T)) {
+  if (d.interface != Interface::Velocity || !detail::velocity_direct(d, profile, T)) {
     return calculate_one(d, synchronization, profile, minimum_duration, set, summary, error);
   }
   minimum_duration = T;
@@ -628,9 +631,9 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
                  std::span<CalculationScratch> scratch, CalculationSummary& summary,
                  ErrorInfo& error) noexcept {
   if (problems.size() == 1 && !profiles.empty() && !minimum_durations.empty() && !scratch.empty() &&
-      direct_velocity(problems[0], options)) {
-    return calculate_velocity_one(problems[0], options.synchronization, profiles[0],
-                                  minimum_durations[0], detail::work(scratch[0]), summary, error);
+      direct_dof(problems[0], options)) {
+    return calculate_direct_one(problems[0], options.synchronization, profiles[0],
+                                minimum_durations[0], detail::work(scratch[0]), summary, error);
   }
   const std::size_t n = problems.size();
   if (n > 1 && profiles.size() >= n && minimum_durations.size() >= n && scratch.size() >= n &&

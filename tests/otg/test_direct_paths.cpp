@@ -137,6 +137,26 @@ TEST(DirectPaths, OneVelocityDofIsTheGeneralPathBitForBit) {
   EXPECT_GT(direct_ok, 15000);
 }
 
+TEST(DirectPaths, OnePositionDofIsTheGeneralPathBitForBit) {
+  std::mt19937_64 rng(1509);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int direct_ok = 0;
+  for (int i = 0; i < 5000; ++i) {
+    DofProblem d = random_velocity_dof(rng);
+    d.interface = Interface::Position;
+    d.target.p = 3.0 * u(rng);
+    d.target.v = d.limits.v_max * 0.8 * std::max(u(rng), 0.0);
+    SynchronizationOptions options;
+    options.synchronization = random_synchronization(rng);
+    const std::span<const DofProblem> one(&d, 1);
+    const Outcome direct = run(one, options, false);
+    const Outcome general = run(one, options, true);
+    ASSERT_EQ(difference(direct, general), "") << "problem " << i;
+    direct_ok += direct.result == Result::Working ? 1 : 0;
+  }
+  EXPECT_GT(direct_ok, 3000);
+}
+
 TEST(DirectPaths, SeveralVelocityDofsAreTheGeneralPathBitForBit) {
   std::mt19937_64 rng(1715);
   int direct_ok = 0;
