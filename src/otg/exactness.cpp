@@ -71,7 +71,19 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcep
 // final velocity's error over the hold's duration, with a short head segment of the
 // correcting jerk (a power of two long: a millionth of the hold), when that is a rounding-
 // level correction and makes the end closer. Returns the final state.
+//
+// Position: whether the final state's position is integrated too (make_hold_exact's own
+// decisions need only the velocity; without it the position is left 0). The velocity and the
+// acceleration are integrated as integrate() does, the same bits either way.
+template <bool Position>
 State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max) noexcept {
+  auto integrate = [](const State& s, double j, double t) noexcept {
+    if constexpr (Position) {
+      return otg::integrate(s, j, t);
+    } else {
+      return State{0.0, s.v + t * (s.a + t * j / 2.0), s.a + t * j};
+    }
+  };
   const std::size_t n = profile.size();
   // The longest zero-jerk segment (as longest_hold(profile, false)), the final state (as
   // Profile::final_state()) and the state the hold starts from, in one pass: the corrected
@@ -176,7 +188,11 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
     return make_position_exact(profile, make_cruises_exact(profile, a_scale, j_max), d.target.p,
                                v_scale, a_scale, j_max);
   }
-  return make_hold_exact(profile, d.target.v, a_scale, j_max);
+  return make_hold_exact<true>(profile, d.target.v, a_scale, j_max);
+}
+
+State finish_velocity(Profile& profile, double vf, double a_scale, double j_max) noexcept {
+  return make_hold_exact<false>(profile, vf, a_scale, j_max);
 }
 
 }  // namespace steady::otg::detail

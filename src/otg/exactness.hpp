@@ -34,4 +34,9 @@ namespace steady::otg::detail {
 /// Returns the final state, integrated as Profile::final_state does.
 State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max) noexcept;
 
+/// finish() for a velocity-interface DOF whose caller needs only the final velocity and
+/// acceleration (vf: the target velocity): the same profile, bit for bit, and the same final
+/// velocity and acceleration; the returned position is 0, not integrated.
+State finish_velocity(Profile& profile, double vf, double a_scale, double j_max) noexcept;
+
 }  // namespace steady::otg::detail

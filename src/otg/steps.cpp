@@ -509,7 +509,8 @@ bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept 
   push_scaled(profile, brake.segments, brake.n, n);
   profile.mark_brake();
   if (!push_scaled(profile, main, count, n)) return false;
-  return reaches_target(d, finish(profile, d, n));
+  // The final position is not needed: reaches_target looks at a velocity DOF's v and a alone.
+  return reaches_target(d, finish_velocity(profile, d.target.v, n.a_unit, n.j_unit));
 }
 
 // As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
@@ -543,7 +544,7 @@ bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, doubl
   for (int i = 0; i < count; ++i) {
     if (!profile.push(main[i].duration * v.t_unit, main[i].jerk * v.j_unit)) return false;
   }
-  return reaches_target(d, detail::finish(profile, d, v.a_unit, v.j_unit));
+  return reaches_target(d, finish_velocity(profile, d.target.v, v.a_unit, v.j_unit));
 }
 
 Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {
