@@ -524,7 +524,19 @@ bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v) n
   v.a_unit = n.a_unit;
   v.j_unit = n.j_unit;
   set.pending.n = 0;
-  if (!velocity_feasible(v.c, set, SetMode::Full) || set.empty()) return false;
+  const VelocityCase& c = v.c;
+  if ((c.a0 > 0.0 && c.af > 0.0) || (c.a0 < 0.0 && c.af < 0.0)) {
+    if (!velocity_feasible(c, set, SetMode::Full) || set.empty()) return false;
+  } else {
+    // No duration after the minimum can be blocked (velocity_solver.cpp, may_block): the set
+    // is [minimum, inf), the minimum the smallest boundary candidate, as velocity_feasible
+    // builds it then.
+    double cand[12];  // at most 8 used
+    const int m = velocity_boundaries(c, cand);
+    if (m == 0) return false;
+    set.clear();
+    set.add(*std::min_element(cand, cand + m), HUGE_VAL);
+  }
   set.scale(n.t_unit);
   set.shift(v.brake.duration() * n.t_unit);
   return true;
