@@ -460,6 +460,11 @@ TEST(Generator, CapacityAndSizeMismatch) {
   Trajectory<0> t(3);
   EXPECT_EQ(g.calculate(in4, t), Result::ErrorCapacity);
   EXPECT_EQ(g.calculate(in3, t), Result::Working);
+  // A trajectory of another DOF count is refused (the problems are written into it).
+  Trajectory<0> small(2), large(4);
+  EXPECT_EQ(g.calculate(in3, small), Result::ErrorCapacity);
+  EXPECT_EQ(g.calculate(in3, large), Result::ErrorCapacity);
+  EXPECT_EQ(g.error().code, Result::ErrorCapacity);
 }
 
 TEST(Generator, InvalidCycleTime) {

@@ -143,6 +143,11 @@ class Generator {
         0) {
       return Result::Working;
     }
+    return size_error(in);
+  }
+
+  // Which size is wrong, explained (out of line: the common case above keeps nothing for it).
+  [[gnu::noinline, gnu::cold]] Result size_error(const InputParameters<N>& in) noexcept {
     const std::size_t n = in.current_position.size();
     if (n > dofs()) {
       set_error(error_, Result::ErrorCapacity, -1, static_cast<double>(n),
