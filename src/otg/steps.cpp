@@ -1,8 +1,10 @@
 #include "steps.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include "brake.hpp"
 #include "exactness.hpp"
@@ -359,6 +361,40 @@ bool push_scaled(Profile& profile, const Segment* segments, int count,
   return true;
 }
 
+// The solver durations t (after the brake) that the set's map to seconds, t * t_unit plus
+// the brake's seconds (step1_sets: scale, then shift), takes to T: [bottom, top], the
+// smallest with an image >= T and the largest with an image <= T (the two neighbours when
+// no duration maps onto T exactly). t0 is T's quotient, which lies within a few roundings.
+struct SolverDurations {
+  double bottom, top;
+};
+
+SolverDurations solver_durations(double T, const Normalized& n, const Brake& brake,
+                                 double t0) noexcept {
+  const double t_brake = brake.duration() * n.t_unit;
+  auto image = [&](double t) { return t * n.t_unit + t_brake; };
+  // A bracket well beyond the roundings of the quotient, of the brake's seconds and of T.
+  const double w = 16.0 * kUlp * (T / n.t_unit + brake.duration() + t0);
+  const double lo = std::max(t0 - w, 0.0), hi = t0 + w;
+  if (!(image(lo) <= T && image(hi) >= T)) return {t0, t0};
+  // On durations >= 0 the bit patterns are ordered as the values: bisect on them.
+  auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  auto value = [](std::uint64_t b) { return std::bit_cast<double>(b); };
+  auto first_with = [&](auto&& pred) {  // the smallest t in [lo, hi] with pred(t) (pred(hi))
+    std::uint64_t a = bits(lo), b = bits(hi);
+    if (pred(value(a))) return value(a);
+    while (b - a > 1) {
+      const std::uint64_t m = a + (b - a) / 2;
+      (pred(value(m)) ? b : a) = m;
+    }
+    return value(b);
+  };
+  const double bottom = first_with([&](double t) { return image(t) >= T; });
+  const double above = first_with([&](double t) { return image(t) > T; });
+  const double top = image(above) > T && above > lo ? std::nextafter(above, 0.0) : above;
+  return {bottom, top};
+}
+
 State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcept {
   return detail::finish(profile, d, n.a_unit, n.j_unit);
 }
@@ -462,9 +498,19 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   profile.mark_brake();
   const double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
   Segment main[2 * Profile::kCapacity];
-  const int count = n.position
-                        ? detail::position_profile(position_case(n, brake), t_main, main)
-                        : detail::velocity_profile(velocity_case(n, brake.end), t_main, main);
+  auto solve = [&](double t) {
+    return n.position ? detail::position_profile(position_case(n, brake), t, main)
+                      : detail::velocity_profile(velocity_case(n, brake.end), t, main);
+  };
+  int count = solve(t_main);
+  if (count < 0) {
+    // T stands for every solver duration that step 1's set maps onto it: the one step 1
+    // found (a minimum that is the fastest velocity change, after a brake of 1e9 of its
+    // units) may lie an ulp above T's quotient, where no profile is shorter.
+    const SolverDurations pre = solver_durations(T, n, brake, t_main);
+    if (pre.top != t_main) count = solve(pre.top);
+    if (count < 0 && pre.bottom != t_main && pre.bottom != pre.top) count = solve(pre.bottom);
+  }
   if (count < 0) {
     if (error) {
       set_error(*error, Result::ErrorNumerical, k, T,
