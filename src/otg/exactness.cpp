@@ -162,7 +162,11 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
     const Limits& l = d.limits;
     const double v_scale =
         std::max({1.0, std::abs(d.current.v), std::abs(d.target.v), l.v_max, -l.v_min});
-    return make_position_exact(profile, make_cruises_exact(profile, a_scale, j_max), d.target.p,
+    // A cruise's residue is the rounding of the accelerations the ramps before it pass
+    // through: the bounds', and a brake's start far beyond them (a ramp from -1420 m/s^2 to
+    // the bound 0.33 leaves 2e-13 m/s^2, over a cruise of 9e6 s 2e-6 m/s and 9 m).
+    const double a_passed = std::max(a_scale, std::abs(d.current.a));
+    return make_position_exact(profile, make_cruises_exact(profile, a_passed, j_max), d.target.p,
                                v_scale, a_scale, j_max);
   }
   return make_hold_exact(profile, d.target.v, a_scale, j_max);

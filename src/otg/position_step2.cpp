@@ -122,12 +122,16 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   const bool has_u = q.extremal(T, true, u, pu), has_l = q.extremal(T, false, l, pl);
   if (!has_u || !has_l) {
     // At the end of a feasible interval the reachable set is one point and one family can
-    // degenerate (a zero-length arc); the other extremal alone is the profile then.
+    // degenerate (a zero-length arc); the other extremal alone is the profile then, unless
+    // the unique velocity change of that end reaches the target: it is that point's own
+    // motion, where the extremal of a T a rounding short of it clamps an arc of the wrong
+    // sign to zero and ends with the acceleration that much off (9e-10 of the bound, after
+    // a brake whose end came back from seconds an ulp short).
+    if (const int n = unique_change(); n >= 0) return n;
     const Segments& one = has_u ? u : l;
     const double p_one = has_u ? pu : pl;
     if ((!has_u && !has_l) || std::abs(p_one - c.dp) > root_p_tolerance(c, std::abs(p_one))) {
-      const int n = unique_change();
-      return n >= 0 ? n : hold(c, T_asked, out);
+      return hold(c, T_asked, out);
     }
     for (int i = 0; i < one.n; ++i) out[i] = one.s[i];
     return one.n;

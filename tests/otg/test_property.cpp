@@ -674,6 +674,7 @@ constexpr TestSpec kRunTime{"RunTimeDofs", 0.10, 9000009};
 constexpr TestSpec kCollinear{"PhaseCollinear", 0.05, 5000005};
 constexpr TestSpec kFar{"FarOutside", 0.02, 8000008};
 constexpr TestSpec kEdge{"EdgeStates", 0.01, 1700017};
+constexpr TestSpec kBrake{"BrakeEdges", 0.005, 1700171};
 
 std::uint64_t share(const TestSpec& spec) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(g_config.count * spec.share));
@@ -765,12 +766,20 @@ struct DynamicCheck {
   }
 };
 
+/// Whether check_case's problems are that the calculation ended in ErrorDurationTooLong (the
+/// generator's error() keeps the last error, also after a later calculation succeeded).
+bool ended_too_long(const std::string& problems) {
+  static const std::string kTooLong =
+      std::string("  result ") + to_string(Result::ErrorDurationTooLong) + ":";
+  return problems.compare(0, kTooLong.size(), kTooLong) == 0;
+}
+
 /// check_case, with ErrorDurationTooLong counted as a pass (far_case).
 struct FarCheck : DynamicCheck {
   std::string operator()(State& s, const Case& c, std::uint64_t i, Tally& t) const {
     Planner<kDynamicDofs>& planner = s.planners[c.problems.size()];
     std::string problems = check_case<kDynamicDofs>(c, planner, i, t);
-    if (!problems.empty() && planner.generator.error().code == Result::ErrorDurationTooLong) {
+    if (ended_too_long(problems)) {
       t.too_long.fetch_add(1);
       problems.clear();
     }
@@ -1086,6 +1095,157 @@ struct EdgeCheck : DynamicCheck {
 
 const Case& as_case(const EdgeCase& e) { return e.c; }
 
+// ---------------------------------------------------------------------------------------
+// Brake edges (issue 17): starts outside the limits, from a few ulps to a thousand times
+// beyond a bound (the velocity, the acceleration, both, or the brake's own criterion
+// v + a|a|/2j on a velocity bound), limits over seven decades each, and targets at rest at
+// the point where the fastest stop leaves the DOF (exactly, or within rounding of it: the
+// one duration that reaches it is the end of a brake of up to 1e13 of the solver's units),
+// at the start, or elsewhere. Every such input is valid: it must give a trajectory the
+// checker accepts, or ErrorDurationTooLong when the motion may last longer than
+// kMaxDuration (its generous estimate says so).
+
+/// A factor beyond 1: 1e-15..1e-9 relative, or 1.5 to 1000.
+double beyond_factor(Rng& rng) {
+  if (chance(rng, 0.3)) return 1.0 + log_uniform(rng, -15, -9);
+  return std::array<double, 6>{
+             1.5, 3.0, 10.0, 30.0, 100.0, 1000.0}[std::uniform_int_distribution<int>(0, 5)(rng)] *
+         uniform(rng, 0.9, 1.1);
+}
+
+/// b != 0 moved outward (away from zero): by a few ulps, or by a factor of beyond_factor.
+double beyond(Rng& rng, double b) {
+  if (chance(rng, 0.2))
+    return ulps(b, (b > 0 ? 1 : -1) * std::uniform_int_distribution<int>(1, 4)(rng));
+  return b * beyond_factor(rng);
+}
+
+void brake_dof(Rng& rng, DofProblem& d) {
+  Limits& l = d.limits;
+  l.v_max = log_uniform(rng, -3, 4);
+  l.a_max = log_uniform(rng, -3, 4);
+  l.j_max = log_uniform(rng, -3, 4);
+  const bool asymmetric = chance(rng, 0.3);
+  l.v_min = asymmetric ? -l.v_max * log_uniform(rng, -1, 1) : -l.v_max;
+  l.a_min = asymmetric ? -l.a_max * log_uniform(rng, -1, 1) : -l.a_max;
+  const bool position = d.interface == Interface::Position;
+  const double t_unit = l.a_max / l.j_max, p_scale = l.v_max * t_unit;
+  State& s = d.current;
+  const double x = uniform(rng, 0.0, 1.0);
+  const bool up = chance(rng, 0.5);
+  if (!position || x < 0.3) {
+    // The acceleration outside (the velocity interface's only brake).
+    s.a = beyond(rng, up ? l.a_max : l.a_min);
+    s.v = position ? edge_velocity(rng, l, std::clamp(s.a, l.a_min, l.a_max), false)
+                   : (chance(rng, 0.5) ? 0.0 : normal(rng, 2.0) * l.a_max * t_unit);
+    if (position && chance(rng, 0.3)) s.v = beyond(rng, chance(rng, 0.5) ? l.v_max : l.v_min);
+  } else if (x < 0.65) {
+    // The velocity outside.
+    s.v = beyond(rng, up ? l.v_max : l.v_min);
+    s.a = edge_acceleration(rng, l.a_min, l.a_max, false);
+  } else {
+    // An unavoidable overshoot: v + a|a|/2j beyond a velocity bound, a inside its bounds.
+    s.a = edge_acceleration(rng, l.a_min, l.a_max, false);
+    if (s.a == 0.0) s.a = up ? l.a_max : l.a_min;
+    const double h = s.a * std::abs(s.a) / (2 * l.j_max);
+    const double bound = s.a > 0 ? l.v_max : l.v_min;
+    s.v = bound - h +
+          (beyond_factor(rng) - 1.0) * std::max(std::abs(bound), std::abs(h)) *
+              (s.a > 0 ? 1.0 : -1.0);
+  }
+  s.p = chance(rng, 0.2) ? 0.0 : normal(rng, 3.0) * p_scale * (chance(rng, 0.2) ? 1e3 : 1.0);
+  // Where the fastest stop leaves it: the velocity interface's motion to rest.
+  DofProblem stop = d;
+  stop.interface = Interface::Velocity;
+  stop.target = {0.0, 0.0, 0.0};
+  const Plan halt = plan(stop);
+  const double p_stop = is_error(halt.result) ? s.p : halt.profiles[0].final_state().p;
+  State& f = d.target;
+  const double y = uniform(rng, 0.0, 1.0);
+  if (y < 0.4) {
+    f = {p_stop, 0.0, 0.0};
+    if (chance(rng, 0.5)) {
+      f.p = chance(rng, 0.5) ? ulps(f.p, std::uniform_int_distribution<int>(-3, 3)(rng))
+                             : f.p + (chance(rng, 0.5) ? 1.0 : -1.0) * log_uniform(rng, -15, -9) *
+                                         std::max(std::abs(f.p), p_scale);
+    }
+  } else if (y < 0.55) {
+    f = {s.p, 0.0, 0.0};
+  } else {
+    f.a = edge_acceleration(rng, l.a_min, l.a_max, false);
+    if (position) {
+      const double reach = std::sqrt(l.j_max * (l.v_max - l.v_min) / 2.0);
+      f.a = std::clamp(f.a, -reach, reach);
+    }
+    f.v = position ? edge_velocity(rng, l, f.a, true)
+                   : (chance(rng, 0.5) ? 0.0 : normal(rng, 2.0) * l.a_max * t_unit);
+    f.p = p_stop + normal(rng, 3.0) * p_scale;
+  }
+  // Valid targets only (as edge_dof pulls them in).
+  f.a = std::clamp(f.a, l.a_min, l.a_max);
+  if (position) {
+    f.v = std::clamp(f.v, l.v_min, l.v_max);
+    if (target_validity(d) == Validity::Unreachable) {
+      const double h = f.a * f.a / (2 * l.j_max);
+      f.v = f.a < 0 ? l.v_max - h : l.v_min + h;
+    }
+  }
+  if (target_validity(d) != Validity::Valid) f = {f.p, 0.0, 0.0};
+}
+
+void brake_case(Rng& rng, std::size_t n, Case& c) {
+  c.problems.assign(n, DofProblem{});
+  c.collinear = false;
+  c.magnitude = Magnitude::Extreme;
+  const double s = uniform(rng, 0.0, 1.0);
+  c.sync = s < 0.4   ? Synchronization::Time
+           : s < 0.6 ? Synchronization::Phase
+                     : Synchronization::None;
+  const Interface interface = chance(rng, 0.75) ? Interface::Position : Interface::Velocity;
+  for (DofProblem& d : c.problems) {
+    d.interface = interface;
+    d.enabled = true;
+    for (int attempt = 0;; ++attempt) {
+      brake_dof(rng, d);
+      if (duration_estimate(d) < 1e8 || attempt > 50) break;
+    }
+  }
+  c.category = std::string("brake/") +
+               (interface == Interface::Position ? "position" : "velocity") + "/" +
+               (c.sync == Synchronization::Time    ? "time"
+                : c.sync == Synchronization::Phase ? "phase"
+                                                   : "none") +
+               (n > 1 ? "/multi" : "/one");
+}
+
+/// check_case, with ErrorDurationTooLong counted as a pass only when the motion does last
+/// longer than kMaxDuration: the same problem 128 times faster (time scaled by 2^-7, which
+/// normalizes to the very same problem, so its duration is exactly 2^-7 of the original's)
+/// must be planned with a duration beyond 2^-7 kMaxDuration, or be too long itself.
+struct TooLongVerified : DynamicCheck {
+  std::string operator()(State& s, const Case& c, std::uint64_t i, Tally& t) const {
+    Planner<kDynamicDofs>& planner = s.planners[c.problems.size()];
+    std::string problems = check_case<kDynamicDofs>(c, planner, i, t);
+    if (!ended_too_long(problems)) {
+      return problems;
+    }
+    constexpr double kFaster = 0x1p-7;
+    std::vector<DofProblem> faster = c.problems;
+    for (DofProblem& d : faster) scale_dof(d, 1.0, kFaster);
+    const Plan p = plan(faster, c.sync);
+    if (p.result == Result::ErrorDurationTooLong ||
+        (!is_error(p.result) && p.duration() > kFaster * kMaxDuration)) {
+      t.too_long.fetch_add(1);
+      return "";
+    }
+    char buffer[200];
+    std::snprintf(buffer, sizeof buffer,
+                  "  but 128 times faster it is %s, lasting %.17g s (x128: %.17g s)\n",
+                  to_string(p.result), p.duration(), p.duration() / kFaster);
+    return problems + buffer;
+  }
+};
+
 template <std::size_t N>
 void run_fixed(const TestSpec& spec) {
   run(
@@ -1129,12 +1289,22 @@ TEST(Property, EdgeStates) {
       EdgeCheck{});
 }
 
+TEST(Property, BrakeEdges) {
+  run(
+      kBrake,
+      [](Rng& rng, Case& c) {
+        brake_case(rng,
+                   chance(rng, 0.6) ? 1 : std::uniform_int_distribution<std::size_t>(2, 6)(rng), c);
+      },
+      TooLongVerified{});
+}
+
 TEST(Property, Regressions) {
   // Cases that once failed, kept as data (one batch-format line each).
   std::ifstream file(STEADY_OTG_TEST_DATA "/property_regressions.jsonl");
   if (!file) GTEST_SKIP() << "no regression file";
   Tally tally;
-  DynamicCheck check;
+  TooLongVerified check;  // the far and brake cases among them may last too long
   auto state = check.make_state();
   std::string line;
   std::uint64_t n = 0;
