@@ -415,10 +415,7 @@ bool change_reaches(const PositionCase& c, double T_hint, Segments& s, Segments&
     // (1e-7 relative, floored at one second: calculator.cpp): a DOF asked for a little longer
     // arrives that much early and goes on with the target's acceleration (zero jerk), which keeps a
     // exact and moves p and v by vf and af times the difference (checked below). A duration asked a
-    // rounding shorter comes off the longest zero-jerk segment, which keeps a exact and moves v
-    // by its acceleration times the difference (the round trip of a brake's end through seconds
-    // is such a rounding: 2e-9 of a hold of 3e6 units); without one that takes it, off the last
-    // arc (which moves the final a by j times it).
+    // rounding shorter shortens the last arc.
     const double one_second = kMicrosecondsPerSecond * c.t_floor, d = T_hint - tau;
     if (d > kSynchronizationWindow * std::max(tau, one_second) ||
         -d > kDurationTolerance * std::max(tau, c.t_floor)) {
@@ -427,18 +424,6 @@ bool change_reaches(const PositionCase& c, double T_hint, Segments& s, Segments&
     if (d > 0.0) {
       s.add(d, 0.0);
     } else {
-      int hold = -1;
-      for (int i = 0; i < s.n; ++i) {
-        if (s.s[i].jerk == 0.0 && s.s[i].duration >= -d &&
-            (hold < 0 || s.s[i].duration > s.s[hold].duration)) {
-          hold = i;
-        }
-      }
-      if (hold >= 0) {
-        Segments shortened = s;
-        shortened.s[hold].duration += d;
-        if (change_reaches(c, -1.0, shortened, out)) return true;
-      }
       s.s[s.n - 1].duration += d;
     }
   }

@@ -99,6 +99,14 @@ int hold(const PositionCase& c, double T, Segment* out) noexcept {
   return 1;
 }
 
+// Whether s, from (v0, a0), ends at af to a few roundings of the accelerations it passes
+// (the bounds are of order one here): not so when a segment of the wrong sign was clamped.
+bool ends_at_af(const PositionCase& c, const Segments& s) noexcept {
+  double a = c.a0;
+  for (int i = 0; i < s.n; ++i) a += s.s[i].jerk * s.s[i].duration;
+  return std::abs(a - c.af) <= 16.0 * kUlp * std::max({1.0, std::abs(c.a0), std::abs(c.af)});
+}
+
 }  // namespace
 
 int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
@@ -123,18 +131,30 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   if (!has_u || !has_l) {
     // At the end of a feasible interval the reachable set is one point and one family can
     // degenerate (a zero-length arc); the other extremal alone is the profile then, unless
-    // the unique velocity change of that end reaches the target: it is that point's own
-    // motion, where the extremal of a T a rounding short of it clamps an arc of the wrong
-    // sign to zero and ends with the acceleration that much off (9e-10 of the bound, after
-    // a brake whose end came back from seconds an ulp short).
-    if (const int n = unique_change(); n >= 0) return n;
+    // it ends with the acceleration off af beyond rounding: the extremal of a T a rounding
+    // short of that end clamps an arc of the wrong sign to zero (9e-10 of the bound, after a
+    // brake whose end came back from seconds an ulp short), and the unique velocity change
+    // of the end, when it reaches the target, is that point's own motion.
     const Segments& one = has_u ? u : l;
     const double p_one = has_u ? pu : pl;
     if ((!has_u && !has_l) || std::abs(p_one - c.dp) > root_p_tolerance(c, std::abs(p_one))) {
-      return hold(c, T_asked, out);
+      const int n = unique_change();
+      return n >= 0 ? n : hold(c, T_asked, out);
+    }
+    if (!ends_at_af(c, one)) {
+      if (const int n = unique_change(); n >= 0) return n;
     }
     for (int i = 0; i < one.n; ++i) out[i] = one.s[i];
     return one.n;
+  }
+  // Extremals that coincide to the precision a root is accepted to: T is within a rounding
+  // of a boundary of the velocity change's durations (a double root), where the reachable
+  // positions shrink to one point and the extremals' formulas keep only half the digits (an
+  // arc of -2e-10 clamped to zero, the final acceleration that much off); the unique change
+  // of that boundary, when it reaches the target, is the motion itself.
+  if (pu - pl <= root_p_tolerance(c, std::max(std::abs(pu), std::abs(pl))) &&
+      !(ends_at_af(c, u) && ends_at_af(c, l))) {
+    if (const int n = unique_change(); n >= 0) return n;
   }
   // A blend keeps about 1e-16 (pu - pl) of precision: fine unless the extremals are far
   // apart, as on long durations, where a profile cruising at the right velocity is found.

@@ -496,7 +496,19 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   }
   push_scaled(profile, brake.segments, brake.n, n);
   profile.mark_brake();
-  const double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
+  double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
+  if (brake.n > 0 && n.position) {
+    // T at a boundary of the set, as step 1 mapped it to seconds: the solver duration of
+    // that boundary lies among those T stands for, and the quotient may miss it by ulps of
+    // the brake's length (a brake of 1e9 units puts it 2e-7 below a minimum that is the
+    // fastest velocity change, whose last arc then came out that much short). An interval's
+    // start is taken at the largest of them, its end at the smallest. (The velocity solver
+    // keeps its minimum's profile for the quotient itself: MinimumProfile::for_duration.)
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      if (T == set[i].lo) t_main = solver_durations(T, n, brake, t_main).top;
+      if (T == set[i].hi) t_main = solver_durations(T, n, brake, t_main).bottom;
+    }
+  }
   Segment main[2 * Profile::kCapacity];
   auto solve = [&](double t) {
     return n.position ? detail::position_profile(position_case(n, brake), t, main)

@@ -1219,8 +1219,9 @@ void brake_case(Rng& rng, std::size_t n, Case& c) {
 }
 
 /// check_case, with ErrorDurationTooLong counted as a pass only when the motion does last
-/// longer than kMaxDuration: the same problem 128 times faster (time scaled by 2^-7, which
-/// normalizes to the very same problem, so its duration is exactly 2^-7 of the original's)
+/// longer than kMaxDuration: the same problem 128 times faster (time and length scaled by
+/// 2^-7, which normalizes to the very same problem, so its duration is exactly 2^-7 of the
+/// original's; the velocities, whose tolerances validation floors at 1 m/s, stay as they are)
 /// must be planned with a duration beyond 2^-7 kMaxDuration, or be too long itself.
 struct TooLongVerified : DynamicCheck {
   std::string operator()(State& s, const Case& c, std::uint64_t i, Tally& t) const {
@@ -1231,7 +1232,7 @@ struct TooLongVerified : DynamicCheck {
     }
     constexpr double kFaster = 0x1p-7;
     std::vector<DofProblem> faster = c.problems;
-    for (DofProblem& d : faster) scale_dof(d, 1.0, kFaster);
+    for (DofProblem& d : faster) scale_dof(d, kFaster, kFaster);
     const Plan p = plan(faster, c.sync);
     if (p.result == Result::ErrorDurationTooLong ||
         (!is_error(p.result) && p.duration() > kFaster * kMaxDuration)) {
