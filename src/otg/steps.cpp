@@ -1,8 +1,10 @@
 #include "steps.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include "brake.hpp"
 #include "exactness.hpp"
@@ -359,6 +361,40 @@ bool push_scaled(Profile& profile, const Segment* segments, int count,
   return true;
 }
 
+// The solver durations t (after the brake) that the set's map to seconds, t * t_unit plus
+// the brake's seconds (step1_sets: scale, then shift), takes to T: [bottom, top], the
+// smallest with an image >= T and the largest with an image <= T (the two neighbours when
+// no duration maps onto T exactly). t0 is T's quotient, which lies within a few roundings.
+struct SolverDurations {
+  double bottom, top;
+};
+
+SolverDurations solver_durations(double T, const Normalized& n, const Brake& brake,
+                                 double t0) noexcept {
+  const double t_brake = brake.duration() * n.t_unit;
+  auto image = [&](double t) { return t * n.t_unit + t_brake; };
+  // A bracket well beyond the roundings of the quotient, of the brake's seconds and of T.
+  const double w = 16.0 * kUlp * (T / n.t_unit + brake.duration() + t0);
+  const double lo = std::max(t0 - w, 0.0), hi = t0 + w;
+  if (!(image(lo) <= T && image(hi) >= T)) return {t0, t0};
+  // On durations >= 0 the bit patterns are ordered as the values: bisect on them.
+  auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  auto value = [](std::uint64_t b) { return std::bit_cast<double>(b); };
+  auto first_with = [&](auto&& pred) {  // the smallest t in [lo, hi] with pred(t) (pred(hi))
+    std::uint64_t a = bits(lo), b = bits(hi);
+    if (pred(value(a))) return value(a);
+    while (b - a > 1) {
+      const std::uint64_t m = a + (b - a) / 2;
+      (pred(value(m)) ? b : a) = m;
+    }
+    return value(b);
+  };
+  const double bottom = first_with([&](double t) { return image(t) >= T; });
+  const double above = first_with([&](double t) { return image(t) > T; });
+  const double top = image(above) > T && above > lo ? std::nextafter(above, 0.0) : above;
+  return {bottom, top};
+}
+
 State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcept {
   return detail::finish(profile, d, n.a_unit, n.j_unit);
 }
@@ -460,11 +496,33 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   }
   push_scaled(profile, brake.segments, brake.n, n);
   profile.mark_brake();
-  const double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
+  double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
+  if (brake.n > 0 && n.position) {
+    // T at a boundary of the set, as step 1 mapped it to seconds: the solver duration of
+    // that boundary lies among those T stands for, and the quotient may miss it by ulps of
+    // the brake's length (a brake of 1e9 units puts it 2e-7 below a minimum that is the
+    // fastest velocity change, whose last arc then came out that much short). An interval's
+    // start is taken at the largest of them, its end at the smallest. (The velocity solver
+    // keeps its minimum's profile for the quotient itself: MinimumProfile::for_duration.)
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      if (T == set[i].lo) t_main = solver_durations(T, n, brake, t_main).top;
+      if (T == set[i].hi) t_main = solver_durations(T, n, brake, t_main).bottom;
+    }
+  }
   Segment main[2 * Profile::kCapacity];
-  const int count = n.position
-                        ? detail::position_profile(position_case(n, brake), t_main, main)
-                        : detail::velocity_profile(velocity_case(n, brake.end), t_main, main);
+  auto solve = [&](double t) {
+    return n.position ? detail::position_profile(position_case(n, brake), t, main)
+                      : detail::velocity_profile(velocity_case(n, brake.end), t, main);
+  };
+  int count = solve(t_main);
+  if (count < 0) {
+    // T stands for every solver duration that step 1's set maps onto it: the one step 1
+    // found (a minimum that is the fastest velocity change, after a brake of 1e9 of its
+    // units) may lie an ulp above T's quotient, where no profile is shorter.
+    const SolverDurations pre = solver_durations(T, n, brake, t_main);
+    if (pre.top != t_main) count = solve(pre.top);
+    if (count < 0 && pre.bottom != t_main && pre.bottom != pre.top) count = solve(pre.bottom);
+  }
   if (count < 0) {
     if (error) {
       set_error(*error, Result::ErrorNumerical, k, T,
@@ -482,6 +540,81 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   }
   out.end = finish(profile, d, n);
   return out;
+}
+
+// As step1_sets and step2 compute it for a velocity DOF asked for its minimum: the minimum
+// is the smallest boundary candidate (build_feasible_set, MinimumOnly), in seconds as the set's
+// scale() and shift() make it; step 2 plans the duration T / t_unit less the brake, the one
+// for which step 1's kept profile is taken when it is the same (MinimumProfile::for_duration),
+// and solved again otherwise. So one velocity_profile call of that duration gives step 2's
+// profile either way.
+bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept {
+  const Normalized n = normalize(d);
+  if (n.trivial) return false;
+  Brake brake;
+  if (!compute_brake(n.start, n.bounds, brake)) return false;
+  const VelocityCase c = velocity_case(n, brake.end);
+  double cand[12];  // at most 8 used
+  const int m = velocity_boundaries(c, cand);
+  if (m == 0) return false;
+  const double t_brake = brake.duration();
+  T = *std::min_element(cand, cand + m) * n.t_unit + t_brake * n.t_unit;
+  if (!(T <= kMaxDuration)) return false;
+  Segment main[2 * Profile::kCapacity];
+  const int count = velocity_profile(c, std::max(T / n.t_unit - t_brake, 0.0), main);
+  if (count < 0) return false;
+  profile.reset(d.current);
+  push_scaled(profile, brake.segments, brake.n, n);
+  profile.mark_brake();
+  if (!push_scaled(profile, main, count, n)) return false;
+  // The final position is not needed: reaches_target looks at a velocity DOF's v and a alone.
+  return reaches_target(d, finish_velocity(profile, d.target.v, n.a_unit, n.j_unit));
+}
+
+// As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
+// profile then, so with_brake adds nothing).
+bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v) noexcept {
+  const Normalized n = normalize(d);
+  if (n.trivial) return false;
+  if (!compute_brake(n.start, n.bounds, v.brake)) return false;
+  v.c = velocity_case(n, v.brake.end);
+  v.t_unit = n.t_unit;
+  v.a_unit = n.a_unit;
+  v.j_unit = n.j_unit;
+  set.pending.n = 0;
+  const VelocityCase& c = v.c;
+  if ((c.a0 > 0.0 && c.af > 0.0) || (c.a0 < 0.0 && c.af < 0.0)) {
+    if (!velocity_feasible(c, set, SetMode::Full) || set.empty()) return false;
+  } else {
+    // No duration after the minimum can be blocked (velocity_solver.cpp, may_block): the set
+    // is [minimum, inf), the minimum the smallest boundary candidate, as velocity_feasible
+    // builds it then.
+    double cand[12];  // at most 8 used
+    const int m = velocity_boundaries(c, cand);
+    if (m == 0) return false;
+    set.clear();
+    set.add(*std::min_element(cand, cand + m), HUGE_VAL);
+  }
+  set.scale(n.t_unit);
+  set.shift(v.brake.duration() * n.t_unit);
+  return true;
+}
+
+// As step2 without a kept profile: the brake, then the velocity solver's profile of the rest.
+bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, double T,
+                             Profile& profile) noexcept {
+  Segment main[2 * Profile::kCapacity];
+  const int count = velocity_profile(v.c, std::max(T / v.t_unit - v.brake.duration(), 0.0), main);
+  if (count < 0) return false;
+  profile.reset(d.current);
+  for (int i = 0; i < v.brake.n; ++i) {
+    profile.push(v.brake.segments[i].duration * v.t_unit, v.brake.segments[i].jerk * v.j_unit);
+  }
+  profile.mark_brake();
+  for (int i = 0; i < count; ++i) {
+    if (!profile.push(main[i].duration * v.t_unit, main[i].jerk * v.j_unit)) return false;
+  }
+  return reaches_target(d, finish_velocity(profile, d.target.v, v.a_unit, v.j_unit));
 }
 
 Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {
