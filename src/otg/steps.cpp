@@ -395,7 +395,52 @@ SolverDurations solver_durations(double T, const Normalized& n, const Brake& bra
   return {bottom, top};
 }
 
+// A velocity DOF's arc through a = 0 passes a velocity v* far beyond those at its ends (a
+// ramp from -6300 to +6300 m/s^2 at 0.0077 m/s^3 turns at -2.6e9 m/s and ends at 0): its
+// final velocity carries the rounding of v*, 1e-6 m/s, which judged by the ends' velocities
+// (the last check and verify_otg.py scale by the segment ends) is a miss. Such an arc is
+// split where a = 0, the same motion, whose ends then show the velocity it passes through.
+// Only where that rounding (16 ulps of v*) could exceed the precision promised at the ends.
+void split_at_velocity_turns(Profile& profile) noexcept {
+  if (profile.has_steps()) return;
+  State x = profile.start();
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const Segment s = profile[i];
+    const double t = s.jerk != 0.0 ? -x.a / s.jerk : -1.0;
+    if (t > 0.0 && t < s.duration) {
+      const double v_turn = x.v - x.a * x.a / (2.0 * s.jerk);
+      const double ends =
+          std::max({1.0, std::abs(x.v), std::abs(integrate(x, s.jerk, s.duration).v)});
+      if (16.0 * kUlp * std::abs(v_turn) > kPromisedPrecision * ends &&
+          profile.split(i, {t, s.jerk}, {s.duration - t, s.jerk})) {
+        x = integrate(x, s.jerk, t);
+        continue;  // the rest of the arc is next
+      }
+    }
+    x = integrate(x, s.jerk, s.duration);
+  }
+}
+
+// The largest (start) or smallest (!start) solver duration that the set's map to seconds
+// takes to T, from T's quotient t0. Without a brake the map is t * t_unit, and they lie
+// within an ulp or two of t0: stepped to. After a brake, bisected (solver_durations).
+double boundary_duration(double T, const Normalized& n, const Brake& brake, double t0,
+                         bool start) noexcept {
+  if (brake.n > 0) {
+    const SolverDurations pre = solver_durations(T, n, brake, t0);
+    return start ? pre.top : pre.bottom;
+  }
+  double t = t0;
+  for (int k = 0; k < 4; ++k) {
+    const double next = std::nextafter(t, start ? HUGE_VAL : 0.0);
+    if (start ? !(next * n.t_unit <= T) : !(next * n.t_unit >= T)) break;
+    t = next;
+  }
+  return t;
+}
+
 State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcept {
+  if (!n.position) split_at_velocity_turns(profile);
   return detail::finish(profile, d, n.a_unit, n.j_unit);
 }
 
@@ -467,6 +512,7 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
       if (i + 1 == found->brake_n) profile.mark_brake();
     }
     if (fits) {
+      if (d.interface != Interface::Position) split_at_velocity_turns(profile);
       out.end = finish(profile, d, u.a, u.j);
       return out;
     }
@@ -496,29 +542,46 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   }
   push_scaled(profile, brake.segments, brake.n, n);
   profile.mark_brake();
-  double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
-  if (brake.n > 0 && n.position) {
-    // T at a boundary of the set, as step 1 mapped it to seconds: the solver duration of
-    // that boundary lies among those T stands for, and the quotient may miss it by ulps of
-    // the brake's length (a brake of 1e9 units puts it 2e-7 below a minimum that is the
-    // fastest velocity change, whose last arc then came out that much short). An interval's
-    // start is taken at the largest of them, its end at the smallest. (The velocity solver
-    // keeps its minimum's profile for the quotient itself: MinimumProfile::for_duration.)
-    for (std::size_t i = 0; i < set.size(); ++i) {
-      if (T == set[i].lo) t_main = solver_durations(T, n, brake, t_main).top;
-      if (T == set[i].hi) t_main = solver_durations(T, n, brake, t_main).bottom;
-    }
-  }
+  const double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
   Segment main[2 * Profile::kCapacity];
   auto solve = [&](double t) {
     return n.position ? detail::position_profile(position_case(n, brake), t, main)
                       : detail::velocity_profile(velocity_case(n, brake.end), t, main);
   };
+  // The main profile's final acceleration is af to a few roundings (bounds of order one).
+  auto ends_at_af = [&](int m) {
+    double a = brake.end.a;
+    for (int i = 0; i < m; ++i) a += main[i].jerk * main[i].duration;
+    return std::abs(a - n.af) <=
+           16.0 * kUlp * std::max({1.0, std::abs(brake.end.a), std::abs(n.af)});
+  };
   int count = solve(t_main);
+  if (n.position && !(count >= 0 && ends_at_af(count))) {
+    // T at a boundary of the set, as step 1 mapped it to seconds: the solver duration of
+    // that boundary lies among those T stands for, and the quotient may miss it by an ulp,
+    // or after a brake by ulps of the brake's length (a brake of 1e9 units put it 2e-7 below
+    // a minimum that is the fastest velocity change, which has no profile below it; without
+    // a brake, an ulp below left an extremal with its last arc 9e-10 short). An interval's
+    // start is taken at the largest of them, its end at the smallest.
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      const bool lo = T == set[i].lo, hi = T == set[i].hi;
+      if (!lo && !hi) continue;
+      const double t = boundary_duration(T, n, brake, t_main, lo);
+      if (t == t_main) break;
+      Segment kept[2 * Profile::kCapacity];
+      std::copy(main, main + std::max(count, 0), kept);
+      const int at_boundary = solve(t);
+      if (at_boundary >= 0 && (count < 0 || ends_at_af(at_boundary))) {
+        count = at_boundary;
+      } else {
+        std::copy(kept, kept + std::max(count, 0), main);
+      }
+      break;
+    }
+  }
   if (count < 0) {
     // T stands for every solver duration that step 1's set maps onto it: the one step 1
-    // found (a minimum that is the fastest velocity change, after a brake of 1e9 of its
-    // units) may lie an ulp above T's quotient, where no profile is shorter.
+    // found may lie an ulp above T's quotient, where no profile is shorter.
     const SolverDurations pre = solver_durations(T, n, brake, t_main);
     if (pre.top != t_main) count = solve(pre.top);
     if (count < 0 && pre.bottom != t_main && pre.bottom != pre.top) count = solve(pre.bottom);
