@@ -416,11 +416,13 @@ bool change_reaches(const PositionCase& c, double T_hint, Segments& s, Segments&
     // arrives that much early and goes on with the target's acceleration (zero jerk), which keeps a
     // exact and moves p and v by vf and af times the difference (checked below). A duration asked a
     // rounding shorter shortens the last arc.
-    const double one_second = kMicrosecondsPerSecond * c.t_floor, d = T_hint - tau;
-    if (d > kSynchronizationWindow * std::max(tau, one_second) ||
-        -d > kDurationTolerance * std::max(tau, c.t_floor)) {
-      return false;
-    }
+    // Asked for longer than the window, the DOF arrives early all the same when its tail at
+    // the target's acceleration keeps it at the target to the tolerance below (a DOF at rest
+    // a rounding off vf, reached within it by the arc of 6.5e-8 s to af, asked for 4e-6 s,
+    // before which no profile reaches vf exactly: the gap was no gap to step 1, and step 2
+    // had no profile). A target in motion moves off by vf and af times the tail, and fails.
+    const double d = T_hint - tau;
+    if (-d > kDurationTolerance * std::max(tau, c.t_floor)) return false;
     if (d > 0.0) {
       s.add(d, 0.0);
     } else {
@@ -494,10 +496,10 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   }
   const VelocityCase vc{c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor};
   // A boundary T of the velocity change's feasible set: far from a duration asked for?
+  // (One before it is looked at: change_reaches judges its tail.)
   auto off_hint = [&](double T) {
     return T_hint >= 0.0 &&
-           std::abs(T - T_hint) >
-               kSynchronizationWindow * std::max(T, kMicrosecondsPerSecond * c.t_floor);
+           T - T_hint > kSynchronizationWindow * std::max(T, kMicrosecondsPerSecond * c.t_floor);
   };
   // Without a blocked interval the set's only finite boundary is the fastest change, whose
   // profile is an extremal: no set to build, no profile to solve for.

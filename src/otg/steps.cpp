@@ -439,9 +439,59 @@ double boundary_duration(double T, const Normalized& n, const Brake& brake, doub
   return t;
 }
 
+// The same for a position DOF's turns (v = 0 inside a segment): a reversal at 3052 m/s over
+// 24,673 s turns 3.7e7 m out within a hold and comes back to 0.145 m, where its final
+// position carries the rounding of the turn, 3e-6 m, a miss judged by the ends. Split after
+// the corrections (which look for the longest hold), so the end is integrated again.
+// Returns the final state.
+State split_at_position_turns(Profile& profile, const State& end) noexcept {
+  if (profile.has_steps()) return end;
+  State x = profile.start();
+  double scale = std::max({1.0, std::abs(x.p), std::abs(end.p)});
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    x = integrate(x, profile[i].jerk, profile[i].duration);
+    scale = std::max(scale, std::abs(x.p));
+  }
+  bool split = false;
+  x = profile.start();
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const Segment s = profile[i];
+    // The first root in (0, duration) of v + a t + j t^2 / 2.
+    double t = -1.0;
+    if (s.jerk == 0.0) {
+      if (x.a != 0.0) t = -x.v / x.a;
+    } else {
+      const double disc = x.a * x.a - 2.0 * s.jerk * x.v;
+      if (disc >= 0.0) {
+        const double q = -(x.a + std::copysign(std::sqrt(disc), x.a));
+        const double r1 = q / s.jerk, r2 = q != 0.0 ? 2.0 * x.v / q : -1.0;
+        for (const double r : {std::min(r1, r2), std::max(r1, r2)}) {
+          if (r > 0.0 && r < s.duration) {
+            t = r;
+            break;
+          }
+        }
+      }
+    }
+    if (t > 0.0 && t < s.duration) {
+      const State turn = integrate(x, s.jerk, t);
+      if (16.0 * kUlp * std::abs(turn.p) > kPromisedPrecision * scale &&
+          profile.split(i, {t, s.jerk}, {s.duration - t, s.jerk})) {
+        scale = std::max(scale, std::abs(turn.p));
+        x = turn;
+        split = true;
+        continue;  // the rest of the segment is next
+      }
+    }
+    x = integrate(x, s.jerk, s.duration);
+  }
+  return split ? profile.final_state() : end;
+}
+
 State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcept {
   if (!n.position) split_at_velocity_turns(profile);
-  return detail::finish(profile, d, n.a_unit, n.j_unit);
+  const State end = detail::finish(profile, d, n.a_unit, n.j_unit);
+  return n.position ? split_at_position_turns(profile, end) : end;
 }
 
 }  // namespace
@@ -514,6 +564,7 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
     if (fits) {
       if (d.interface != Interface::Position) split_at_velocity_turns(profile);
       out.end = finish(profile, d, u.a, u.j);
+      if (d.interface == Interface::Position) out.end = split_at_position_turns(profile, out.end);
       return out;
     }
     profile.reset(d.current);
