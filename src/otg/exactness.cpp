@@ -151,6 +151,88 @@ State make_position_exact(Profile& profile, const State& end, double p_target, d
   return corrected_end;
 }
 
+// A velocity DOF's arc through a = 0 passes a velocity v* far beyond those at its ends (a
+// ramp from -6300 to +6300 m/s^2 at 0.0077 m/s^3 turns at -2.6e9 m/s and ends at 0): its
+// final velocity carries the rounding of v*, 1e-6 m/s, which judged by the ends' velocities
+// (the last check and verify_otg.py scale by the segment ends) is a miss. Such an arc is
+// split where a = 0, the same motion, whose ends then show the velocity it passes through.
+// Only where that rounding (16 ulps of v*) could exceed the precision promised at the ends.
+void split_at_velocity_turns(Profile& profile) noexcept {
+  if (profile.has_steps()) return;
+  State x = profile.start();
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const Segment s = profile[i];
+    const double t = s.jerk != 0.0 ? -x.a / s.jerk : -1.0;
+    if (t > 0.0 && t < s.duration) {
+      const double v_turn = x.v - x.a * x.a / (2.0 * s.jerk);
+      const double ends =
+          std::max({1.0, std::abs(x.v), std::abs(integrate(x, s.jerk, s.duration).v)});
+      if (16.0 * detail::kUlp * std::abs(v_turn) > detail::kPromisedPrecision * ends &&
+          profile.split(i, {t, s.jerk}, {s.duration - t, s.jerk})) {
+        x = integrate(x, s.jerk, t);
+        continue;  // the rest of the arc is next
+      }
+    }
+    x = integrate(x, s.jerk, s.duration);
+  }
+}
+
+// The same for a position DOF's turns (v = 0 inside a segment): a reversal from -8607 to
+// +8607 m/s over 36,510 s turns 7.9e7 m out within its hold and comes back to -24.6 m, where
+// the solver's precision, relative to the positions passed (6.6e-13 of them here), leaves
+// the end 5e-5 m off: a miss judged by the ends. So when the end misses p_target by more
+// than the precision promised relative to the ends, each turn beyond them is split off (the
+// same motion). After the corrections (which look for the longest hold), so the end is
+// integrated again. Returns the final state.
+State split_at_position_turns(Profile& profile, const State& end, double p_target) noexcept {
+  if (profile.has_steps()) return end;
+  State x = profile.start();
+  double scale = std::max({1.0, std::abs(x.p), std::abs(p_target)});
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    x = integrate(x, profile[i].jerk, profile[i].duration);
+    scale = std::max(scale, std::abs(x.p));
+  }
+  if (std::abs(end.p - p_target) <= detail::kPromisedPrecision * scale) return end;
+  bool split = false;
+  x = profile.start();
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const Segment s = profile[i];
+    // The first root in (0, duration) of v + a t + j t^2 / 2.
+    double t = -1.0;
+    if (s.jerk == 0.0) {
+      if (x.a != 0.0) t = -x.v / x.a;
+    } else {
+      const double disc = x.a * x.a - 2.0 * s.jerk * x.v;
+      if (disc >= 0.0) {
+        const double q = -(x.a + std::copysign(std::sqrt(disc), x.a));
+        const double r1 = q / s.jerk, r2 = q != 0.0 ? 2.0 * x.v / q : -1.0;
+        for (const double r : {std::min(r1, r2), std::max(r1, r2)}) {
+          if (r > 0.0 && r < s.duration) {
+            t = r;
+            break;
+          }
+        }
+      }
+    }
+    if (t > 0.0 && t < s.duration) {
+      const State turn = integrate(x, s.jerk, t);
+      // Only where the two pieces end at the same acceleration as the segment: the later
+      // segments were made exact for it (a cruise entered at 5e-13 m/s^2 instead of 0 drifted
+      // 0.02 m over 3e5 s).
+      const double a_split = turn.a + (s.duration - t) * s.jerk;
+      if (std::abs(turn.p) > scale && a_split == x.a + s.duration * s.jerk &&
+          profile.split(i, {t, s.jerk}, {s.duration - t, s.jerk})) {
+        scale = std::abs(turn.p);
+        x = turn;
+        split = true;
+        continue;  // the rest of the segment is next
+      }
+    }
+    x = integrate(x, s.jerk, s.duration);
+  }
+  return split ? profile.final_state() : end;
+}
+
 }  // namespace
 
 // The cruises or the hold made exact (above), as the interface asks. Returns the final
@@ -166,9 +248,13 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
     // through: the bounds', and a brake's start far beyond them (a ramp from -1420 m/s^2 to
     // the bound 0.33 leaves 2e-13 m/s^2, over a cruise of 9e6 s 2e-6 m/s and 9 m).
     const double a_passed = std::max(a_scale, std::abs(d.current.a));
-    return make_position_exact(profile, make_cruises_exact(profile, a_passed, j_max), d.target.p,
-                               v_scale, a_scale, j_max);
+    return split_at_position_turns(
+        profile,
+        make_position_exact(profile, make_cruises_exact(profile, a_passed, j_max), d.target.p,
+                            v_scale, a_scale, j_max),
+        d.target.p);
   }
+  split_at_velocity_turns(profile);
   return make_hold_exact(profile, d.target.v, a_scale, j_max);
 }
 

@@ -31,6 +31,11 @@ namespace steady::otg::detail {
 ///   * the velocity interface: the level of the longest acceleration hold corrected so that
 ///     the final velocity is closer to the target's (make_hold_exact).
 /// Each only when it is a rounding-level correction that brings the end closer (exactness.cpp).
+/// And a segment that turns far beyond its ends is split at the turn (the same motion, whose
+/// segment ends then show what it passes through, as the last check and verify_otg.py scale
+/// the final state by them): a velocity DOF's a = 0 at a velocity whose 16 ulps exceed 1e-8
+/// of the ends; a position DOF's v = 0 beyond the ends when its end misses the target by
+/// more than 1e-8 of them.
 /// Returns the final state, integrated as Profile::final_state does.
 State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max) noexcept;
 

@@ -395,32 +395,6 @@ SolverDurations solver_durations(double T, const Normalized& n, const Brake& bra
   return {bottom, top};
 }
 
-// A velocity DOF's arc through a = 0 passes a velocity v* far beyond those at its ends (a
-// ramp from -6300 to +6300 m/s^2 at 0.0077 m/s^3 turns at -2.6e9 m/s and ends at 0): its
-// final velocity carries the rounding of v*, 1e-6 m/s, which judged by the ends' velocities
-// (the last check and verify_otg.py scale by the segment ends) is a miss. Such an arc is
-// split where a = 0, the same motion, whose ends then show the velocity it passes through.
-// Only where that rounding (16 ulps of v*) could exceed the precision promised at the ends.
-void split_at_velocity_turns(Profile& profile) noexcept {
-  if (profile.has_steps()) return;
-  State x = profile.start();
-  for (std::size_t i = 0; i < profile.size(); ++i) {
-    const Segment s = profile[i];
-    const double t = s.jerk != 0.0 ? -x.a / s.jerk : -1.0;
-    if (t > 0.0 && t < s.duration) {
-      const double v_turn = x.v - x.a * x.a / (2.0 * s.jerk);
-      const double ends =
-          std::max({1.0, std::abs(x.v), std::abs(integrate(x, s.jerk, s.duration).v)});
-      if (16.0 * kUlp * std::abs(v_turn) > kPromisedPrecision * ends &&
-          profile.split(i, {t, s.jerk}, {s.duration - t, s.jerk})) {
-        x = integrate(x, s.jerk, t);
-        continue;  // the rest of the arc is next
-      }
-    }
-    x = integrate(x, s.jerk, s.duration);
-  }
-}
-
 // The largest (start) or smallest (!start) solver duration that the set's map to seconds
 // takes to T, from T's quotient t0. Without a brake the map is t * t_unit, and they lie
 // within an ulp or two of t0: stepped to. After a brake, bisected (solver_durations).
@@ -439,59 +413,8 @@ double boundary_duration(double T, const Normalized& n, const Brake& brake, doub
   return t;
 }
 
-// The same for a position DOF's turns (v = 0 inside a segment): a reversal at 3052 m/s over
-// 24,673 s turns 3.7e7 m out within a hold and comes back to 0.145 m, where its final
-// position carries the rounding of the turn, 3e-6 m, a miss judged by the ends. Split after
-// the corrections (which look for the longest hold), so the end is integrated again.
-// Returns the final state.
-State split_at_position_turns(Profile& profile, const State& end) noexcept {
-  if (profile.has_steps()) return end;
-  State x = profile.start();
-  double scale = std::max({1.0, std::abs(x.p), std::abs(end.p)});
-  for (std::size_t i = 0; i < profile.size(); ++i) {
-    x = integrate(x, profile[i].jerk, profile[i].duration);
-    scale = std::max(scale, std::abs(x.p));
-  }
-  bool split = false;
-  x = profile.start();
-  for (std::size_t i = 0; i < profile.size(); ++i) {
-    const Segment s = profile[i];
-    // The first root in (0, duration) of v + a t + j t^2 / 2.
-    double t = -1.0;
-    if (s.jerk == 0.0) {
-      if (x.a != 0.0) t = -x.v / x.a;
-    } else {
-      const double disc = x.a * x.a - 2.0 * s.jerk * x.v;
-      if (disc >= 0.0) {
-        const double q = -(x.a + std::copysign(std::sqrt(disc), x.a));
-        const double r1 = q / s.jerk, r2 = q != 0.0 ? 2.0 * x.v / q : -1.0;
-        for (const double r : {std::min(r1, r2), std::max(r1, r2)}) {
-          if (r > 0.0 && r < s.duration) {
-            t = r;
-            break;
-          }
-        }
-      }
-    }
-    if (t > 0.0 && t < s.duration) {
-      const State turn = integrate(x, s.jerk, t);
-      if (16.0 * kUlp * std::abs(turn.p) > kPromisedPrecision * scale &&
-          profile.split(i, {t, s.jerk}, {s.duration - t, s.jerk})) {
-        scale = std::max(scale, std::abs(turn.p));
-        x = turn;
-        split = true;
-        continue;  // the rest of the segment is next
-      }
-    }
-    x = integrate(x, s.jerk, s.duration);
-  }
-  return split ? profile.final_state() : end;
-}
-
 State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcept {
-  if (!n.position) split_at_velocity_turns(profile);
-  const State end = detail::finish(profile, d, n.a_unit, n.j_unit);
-  return n.position ? split_at_position_turns(profile, end) : end;
+  return detail::finish(profile, d, n.a_unit, n.j_unit);
 }
 
 }  // namespace
@@ -562,9 +485,7 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
       if (i + 1 == found->brake_n) profile.mark_brake();
     }
     if (fits) {
-      if (d.interface != Interface::Position) split_at_velocity_turns(profile);
       out.end = finish(profile, d, u.a, u.j);
-      if (d.interface == Interface::Position) out.end = split_at_position_turns(profile, out.end);
       return out;
     }
     profile.reset(d.current);
