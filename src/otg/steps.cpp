@@ -292,6 +292,47 @@ Result no_brake_found(const DofProblem& d, int k, const Normalized& n, ErrorInfo
   return Result::ErrorNumerical;
 }
 
+// A velocity DOF whose target lies on its start's own arc of full jerk, judged in SI. A target
+// sampled off that arc after t has vf = v0 + a0 t + j t^2 / 2 to the rounding of the
+// velocities, but af = a0 + j t only to the rounding of the accelerations, which over an arc
+// of 1e-6 s at 2e4 m/s^2 is 1e-7 of the arc's change of a; in the solver's units each is
+// rounded again, and its arc test (1e-12 of the velocities) lost such an arc: the minimum
+// came out 6280 s instead of 1.1e-6 s. So the arc's duration is taken from the velocity,
+// and the arc counts when it ends at af to the rounding of the accelerations (4 ulps of the
+// larger). It then starts the set (an isolated duration: a profile of it exists, and step 1
+// found the rest) and is the minimum's profile. Only for a start inside the limits (no
+// brake): the arc keeps them, a moving linearly between a0 and af.
+void with_own_arc(const DofProblem& d, const Normalized& n, DofWork& out) noexcept {
+  const double a0 = d.current.a, af = d.target.a, da = af - a0;
+  if (da == 0.0 || out.pending.n != 0) return;
+  const double j = da > 0.0 ? d.limits.j_max : -d.limits.j_max;
+  // The root of j t^2 / 2 + a0 t + (v0 - vf) = 0 nearest da / j (the smaller in magnitude,
+  // without cancellation).
+  const double c = d.current.v - d.target.v, disc = a0 * a0 - 2.0 * j * c;
+  if (!(disc >= 0.0)) return;
+  const double q = a0 + std::copysign(std::sqrt(disc), a0 != 0.0 ? a0 : j);
+  if (q == 0.0) return;
+  double t = -2.0 * c / q;
+  if (!(t > 0.0)) t = -q / j;  // the other root (a0 and j of opposite signs, a passing 0)
+  if (!(t > 0.0 && t < out.minimum())) return;
+  const State e = integrate(d.current, j, t);
+  const double v_scale = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
+  if (!(std::abs(e.v - d.target.v) <= kVelocityReached * v_scale) ||
+      !(std::abs(e.a - af) <= 4.0 * kUlp * std::max(std::abs(a0), std::abs(af)))) {
+    return;
+  }
+  FeasibleDurations arc;
+  arc.add(t, t);
+  if (!unite(out, arc)) return;
+  detail::MinimumProfile& m = out.minimum_profile;
+  m.n = 1;
+  m.brake_n = 0;
+  m.duration[0] = t / n.t_unit;
+  m.jerk[0] = da > 0.0 ? 1.0 : -1.0;
+  m.for_duration = false;
+  m.valid = true;
+}
+
 // Step 1 of one DOF: brake and feasible durations, in seconds from now, as much of them as
 // mode asks (one_dof.hpp).
 Result step1_sets(const DofProblem& d, int k, DofWork& out, detail::SetMode mode, ErrorInfo& error,
@@ -313,6 +354,7 @@ Result step1_sets(const DofProblem& d, int k, DofWork& out, detail::SetMode mode
   if (ok && !out.empty()) {
     out.scale(n.t_unit);
     out.shift(brake.duration() * n.t_unit);
+    if (!n.position && brake.n == 0) with_own_arc(d, n, out);
   }
   if (alternative) {
     // Without the brake the set is bounded (long motions overshoot): the solver reports
