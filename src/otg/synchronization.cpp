@@ -99,7 +99,12 @@ Result arrive_early(const DofProblem& d, int k, double T, DofWork& set, Profile&
   for (std::size_t i = set.size(); i-- > 0;) {
     const double end = set[i].hi;
     if (!(end < T) || T - end > tol || T - end > early_allowance(d)) continue;
-    if (is_error(step2(d, k, {.duration = end}, set, profile).result)) break;
+    // At the set's minimum with step 1's profile of it (an isolated root, a cruise of 2.4e-8 s
+    // to a target 4e-10 m ahead, whose extremals step 2 cannot rebuild at that duration).
+    const MinimumProfile* found = end == set.minimum() ? &set.minimum_profile : nullptr;
+    if (is_error(step2(d, k, {.duration = end, .minimum_profile = found}, set, profile).result)) {
+      break;
+    }
     if (T > end && !profile.push(T - end, 0.0)) break;
     return Result::Working;
   }

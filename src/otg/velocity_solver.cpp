@@ -250,14 +250,16 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
   // Levels with a non-negative hold: |c - a0| + |c - af| <= T, inside the bounds.
   const double mid_lo = std::min(c.a0, c.af), mid_hi = std::max(c.a0, c.af);
   const double spare = T - (mid_hi - mid_lo);
-  if (spare < -kVelocityDurationRounding * std::max(1.0, T)) {
-    // Shorter than the ramp from a0 to af: only a DOF at its target within rounding (for
-    // which 0 is feasible) has a profile, holding its start's acceleration while that keeps
-    // it there (a target 3e-11 off in a asked for 5e-12 by the synchronization had none).
-    if (!at_target(c) || !(std::abs(c.v0 + c.a0 * T - c.vf) <= tol_for(c, 0.0))) return -1;
+  // Shorter than the ramp from a0 to af: a DOF at its target within rounding (for which 0 is
+  // feasible) holds its start's acceleration while that keeps it there (a target 3e-11 off in
+  // a asked for 5e-12 by the synchronization had no profile). Also within the ramp's rounding
+  // below it: the ramp would last longer than T (a ramp of 1e-13 units asked for 2.6e-16, as
+  // rounding floored at 1, lasted 1.4e-9 s of a trajectory of 3.6e-12 s).
+  if (spare < 0.0 && at_target(c) && std::abs(c.v0 + c.a0 * T - c.vf) <= tol_for(c, 0.0)) {
     out[0] = {T, 0.0};
     return 1;
   }
+  if (spare < -kVelocityDurationRounding * std::max(1.0, T)) return -1;
   double lo = std::max(c.a_lo, mid_lo - 0.5 * std::max(spare, 0.0));
   double hi = std::min(c.a_hi, mid_hi + 0.5 * std::max(spare, 0.0));
   if (lo > hi) return -1;
