@@ -301,26 +301,35 @@ Result no_brake_found(const DofProblem& d, int k, const Normalized& n, ErrorInfo
 // and the arc counts when it ends at af to the rounding of the accelerations (4 ulps of the
 // larger). It then starts the set (an isolated duration: a profile of it exists, and step 1
 // found the rest) and is the minimum's profile. Only for a start inside the limits (no
-// brake): the arc keeps them, a moving linearly between a0 and af.
-void with_own_arc(const DofProblem& d, const Normalized& n, DofWork& out) noexcept {
+// brake): the arc keeps them, a moving linearly between a0 and af. own_arc gives the arc's
+// duration when there is such an arc shorter than shorter_than, else 0.
+double own_arc(const DofProblem& d, double shorter_than) noexcept {
   const double a0 = d.current.a, af = d.target.a, da = af - a0;
-  if (da == 0.0 || out.pending.n != 0) return;
+  if (da == 0.0) return 0.0;
   const double j = da > 0.0 ? d.limits.j_max : -d.limits.j_max;
   // The root of j t^2 / 2 + a0 t + (v0 - vf) = 0 nearest da / j (the smaller in magnitude,
   // without cancellation).
   const double c = d.current.v - d.target.v, disc = a0 * a0 - 2.0 * j * c;
-  if (!(disc >= 0.0)) return;
+  if (!(disc >= 0.0)) return 0.0;
   const double q = a0 + std::copysign(std::sqrt(disc), a0 != 0.0 ? a0 : j);
-  if (q == 0.0) return;
+  if (q == 0.0) return 0.0;
   double t = -2.0 * c / q;
   if (!(t > 0.0)) t = -q / j;  // the other root (a0 and j of opposite signs, a passing 0)
-  if (!(t > 0.0 && t < out.minimum())) return;
+  if (!(t > 0.0 && t < shorter_than)) return 0.0;
   const State e = integrate(d.current, j, t);
   const double v_scale = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
   if (!(std::abs(e.v - d.target.v) <= kVelocityReached * v_scale) ||
       !(std::abs(e.a - af) <= 4.0 * kUlp * std::max(std::abs(a0), std::abs(af)))) {
-    return;
+    return 0.0;
   }
+  return t;
+}
+
+void with_own_arc(const DofProblem& d, const Normalized& n, DofWork& out) noexcept {
+  if (out.pending.n != 0) return;
+  const double t = own_arc(d, out.minimum());
+  if (t == 0.0) return;
+  const double da = d.target.a - d.current.a;
   FeasibleDurations arc;
   arc.add(t, t);
   if (!unite(out, arc)) return;
@@ -637,6 +646,8 @@ bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept 
   const double t_brake = brake.duration();
   T = *std::min_element(cand, cand + m) * n.t_unit + t_brake * n.t_unit;
   if (!(T <= kMaxDuration)) return false;
+  // A target on the start's own arc is step 1's (with_own_arc): the general path's.
+  if (brake.n == 0 && own_arc(d, T) != 0.0) return false;
   Segment main[2 * Profile::kCapacity];
   const int count = velocity_profile(c, std::max(T / n.t_unit - t_brake, 0.0), main);
   if (count < 0) return false;
@@ -674,7 +685,8 @@ bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v) n
   }
   set.scale(n.t_unit);
   set.shift(v.brake.duration() * n.t_unit);
-  return true;
+  // A target on the start's own arc is step 1's (with_own_arc): the general path's.
+  return v.brake.n != 0 || own_arc(d, set.minimum()) == 0.0;
 }
 
 // As step2 without a kept profile: the brake, then the velocity solver's profile of the rest.
