@@ -292,6 +292,56 @@ Result no_brake_found(const DofProblem& d, int k, const Normalized& n, ErrorInfo
   return Result::ErrorNumerical;
 }
 
+// A velocity DOF whose target lies on its start's own arc of full jerk, judged in SI. A target
+// sampled off that arc after t has vf = v0 + a0 t + j t^2 / 2 to the rounding of the
+// velocities, but af = a0 + j t only to the rounding of the accelerations, which over an arc
+// of 1e-6 s at 2e4 m/s^2 is 1e-7 of the arc's change of a; in the solver's units each is
+// rounded again, and its arc test (1e-12 of the velocities) lost such an arc: the minimum
+// came out 6280 s instead of 1.1e-6 s. So the arc's duration is taken from the velocity,
+// and the arc counts when it ends at af to the rounding of the accelerations (4 ulps of the
+// larger). It then starts the set (an isolated duration: a profile of it exists, and step 1
+// found the rest) and is the minimum's profile. Only for a start inside the limits (no
+// brake): the arc keeps them, a moving linearly between a0 and af. own_arc gives the arc's
+// duration when there is such an arc shorter than shorter_than, else 0.
+double own_arc(const DofProblem& d, double shorter_than) noexcept {
+  const double a0 = d.current.a, af = d.target.a, da = af - a0;
+  if (da == 0.0) return 0.0;
+  const double j = da > 0.0 ? d.limits.j_max : -d.limits.j_max;
+  // The root of j t^2 / 2 + a0 t + (v0 - vf) = 0 nearest da / j (the smaller in magnitude,
+  // without cancellation).
+  const double c = d.current.v - d.target.v, disc = a0 * a0 - 2.0 * j * c;
+  if (!(disc >= 0.0)) return 0.0;
+  const double q = a0 + std::copysign(std::sqrt(disc), a0 != 0.0 ? a0 : j);
+  if (q == 0.0) return 0.0;
+  double t = -2.0 * c / q;
+  if (!(t > 0.0)) t = -q / j;  // the other root (a0 and j of opposite signs, a passing 0)
+  if (!(t > 0.0 && t < shorter_than)) return 0.0;
+  const State e = integrate(d.current, j, t);
+  const double v_scale = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
+  if (!(std::abs(e.v - d.target.v) <= kVelocityReached * v_scale) ||
+      !(std::abs(e.a - af) <= 4.0 * kUlp * std::max(std::abs(a0), std::abs(af)))) {
+    return 0.0;
+  }
+  return t;
+}
+
+void with_own_arc(const DofProblem& d, const Normalized& n, DofWork& out) noexcept {
+  if (out.pending.n != 0) return;
+  const double t = own_arc(d, out.minimum());
+  if (t == 0.0) return;
+  const double da = d.target.a - d.current.a;
+  FeasibleDurations arc;
+  arc.add(t, t);
+  if (!unite(out, arc)) return;
+  detail::MinimumProfile& m = out.minimum_profile;
+  m.n = 1;
+  m.brake_n = 0;
+  m.duration[0] = t / n.t_unit;
+  m.jerk[0] = da > 0.0 ? 1.0 : -1.0;
+  m.for_duration = false;
+  m.valid = true;
+}
+
 // Step 1 of one DOF: brake and feasible durations, in seconds from now, as much of them as
 // mode asks (one_dof.hpp).
 Result step1_sets(const DofProblem& d, int k, DofWork& out, detail::SetMode mode, ErrorInfo& error,
@@ -313,6 +363,7 @@ Result step1_sets(const DofProblem& d, int k, DofWork& out, detail::SetMode mode
   if (ok && !out.empty()) {
     out.scale(n.t_unit);
     out.shift(brake.duration() * n.t_unit);
+    if (!n.position && brake.n == 0) with_own_arc(d, n, out);
   }
   if (alternative) {
     // Without the brake the set is bounded (long motions overshoot): the solver reports
@@ -393,6 +444,24 @@ SolverDurations solver_durations(double T, const Normalized& n, const Brake& bra
   const double above = first_with([&](double t) { return image(t) > T; });
   const double top = image(above) > T && above > lo ? std::nextafter(above, 0.0) : above;
   return {bottom, top};
+}
+
+// The largest (start) or smallest (!start) solver duration that the set's map to seconds
+// takes to T, from T's quotient t0. Without a brake the map is t * t_unit, and they lie
+// within an ulp or two of t0: stepped to. After a brake, bisected (solver_durations).
+double boundary_duration(double T, const Normalized& n, const Brake& brake, double t0,
+                         bool start) noexcept {
+  if (brake.n > 0) {
+    const SolverDurations pre = solver_durations(T, n, brake, t0);
+    return start ? pre.top : pre.bottom;
+  }
+  double t = t0;
+  for (int k = 0; k < 4; ++k) {
+    const double next = std::nextafter(t, start ? HUGE_VAL : 0.0);
+    if (start ? !(next * n.t_unit <= T) : !(next * n.t_unit >= T)) break;
+    t = next;
+  }
+  return t;
 }
 
 State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcept {
@@ -496,29 +565,46 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   }
   push_scaled(profile, brake.segments, brake.n, n);
   profile.mark_brake();
-  double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
-  if (brake.n > 0 && n.position) {
-    // T at a boundary of the set, as step 1 mapped it to seconds: the solver duration of
-    // that boundary lies among those T stands for, and the quotient may miss it by ulps of
-    // the brake's length (a brake of 1e9 units puts it 2e-7 below a minimum that is the
-    // fastest velocity change, whose last arc then came out that much short). An interval's
-    // start is taken at the largest of them, its end at the smallest. (The velocity solver
-    // keeps its minimum's profile for the quotient itself: MinimumProfile::for_duration.)
-    for (std::size_t i = 0; i < set.size(); ++i) {
-      if (T == set[i].lo) t_main = solver_durations(T, n, brake, t_main).top;
-      if (T == set[i].hi) t_main = solver_durations(T, n, brake, t_main).bottom;
-    }
-  }
+  const double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
   Segment main[2 * Profile::kCapacity];
   auto solve = [&](double t) {
     return n.position ? detail::position_profile(position_case(n, brake), t, main)
                       : detail::velocity_profile(velocity_case(n, brake.end), t, main);
   };
+  // The main profile's final acceleration is af to a few roundings (bounds of order one).
+  auto ends_at_af = [&](int m) {
+    double a = brake.end.a;
+    for (int i = 0; i < m; ++i) a += main[i].jerk * main[i].duration;
+    return std::abs(a - n.af) <=
+           16.0 * kUlp * std::max({1.0, std::abs(brake.end.a), std::abs(n.af)});
+  };
   int count = solve(t_main);
+  if (n.position && !(count >= 0 && ends_at_af(count))) {
+    // T at a boundary of the set, as step 1 mapped it to seconds: the solver duration of
+    // that boundary lies among those T stands for, and the quotient may miss it by an ulp,
+    // or after a brake by ulps of the brake's length (a brake of 1e9 units put it 2e-7 below
+    // a minimum that is the fastest velocity change, which has no profile below it; without
+    // a brake, an ulp below left an extremal with its last arc 9e-10 short). An interval's
+    // start is taken at the largest of them, its end at the smallest.
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      const bool lo = T == set[i].lo, hi = T == set[i].hi;
+      if (!lo && !hi) continue;
+      const double t = boundary_duration(T, n, brake, t_main, lo);
+      if (t == t_main) break;
+      Segment kept[2 * Profile::kCapacity];
+      std::copy(main, main + std::max(count, 0), kept);
+      const int at_boundary = solve(t);
+      if (at_boundary >= 0 && (count < 0 || ends_at_af(at_boundary))) {
+        count = at_boundary;
+      } else {
+        std::copy(kept, kept + std::max(count, 0), main);
+      }
+      break;
+    }
+  }
   if (count < 0) {
     // T stands for every solver duration that step 1's set maps onto it: the one step 1
-    // found (a minimum that is the fastest velocity change, after a brake of 1e9 of its
-    // units) may lie an ulp above T's quotient, where no profile is shorter.
+    // found may lie an ulp above T's quotient, where no profile is shorter.
     const SolverDurations pre = solver_durations(T, n, brake, t_main);
     if (pre.top != t_main) count = solve(pre.top);
     if (count < 0 && pre.bottom != t_main && pre.bottom != pre.top) count = solve(pre.bottom);
@@ -560,6 +646,8 @@ bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept 
   const double t_brake = brake.duration();
   T = *std::min_element(cand, cand + m) * n.t_unit + t_brake * n.t_unit;
   if (!(T <= kMaxDuration)) return false;
+  // A target on the start's own arc is step 1's (with_own_arc): the general path's.
+  if (brake.n == 0 && own_arc(d, T) != 0.0) return false;
   Segment main[2 * Profile::kCapacity];
   const int count = velocity_profile(c, std::max(T / n.t_unit - t_brake, 0.0), main);
   if (count < 0) return false;
@@ -597,7 +685,8 @@ bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v) n
   }
   set.scale(n.t_unit);
   set.shift(v.brake.duration() * n.t_unit);
-  return true;
+  // A target on the start's own arc is step 1's (with_own_arc): the general path's.
+  return v.brake.n != 0 || own_arc(d, set.minimum()) == 0.0;
 }
 
 // As step2 without a kept profile: the brake, then the velocity solver's profile of the rest.
