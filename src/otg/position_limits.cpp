@@ -1649,6 +1649,24 @@ class Search {
       if (arc(d_.current, rest, piece, t)) keep(piece, head, t_head);
       if (arc(rest, d_.target, piece, t)) keep(piece, tail, t_tail);
     }
+    // Through one turn at a limit: to the turn, then its fastest stop (forwards); from rest
+    // where the turn's fastest arrival from rest starts, then on to the target (backwards).
+    auto via_turn = [&](const State& x, bool forwards, bool backwards) {
+      if (forwards) {
+        const State r = stop_point_free(x);
+        if (r.p >= l.p_min && r.p <= l.p_max && arc(d_.current, x, piece, t) &&
+            arc(piece.final_state(), r, piece2, t) && join(piece, piece2, 0.0, joined)) {
+          keep(joined, head, t_head);
+        }
+      }
+      if (backwards) {
+        const State from_rest{stop_point(x, true).p, 0.0, 0.0};
+        if (arc(from_rest, x, piece, t) && arc(piece.final_state(), d_.target, piece2, t) &&
+            join(piece, piece2, 0.0, joined)) {
+          keep(joined, tail, t_tail);
+        }
+      }
+    };
     constexpr int kTouches = 8;
     for (int side = 0; side < 2; ++side) {
       const bool upper = side == 0;
@@ -1656,19 +1674,22 @@ class Search {
       double a_from, a_to;
       touch_range(d_, upper, a_from, a_to);
       for (int i = 0; i <= kTouches; ++i) {
-        const State x = touch_state(upper, a_from + (a_to - a_from) * i / kTouches);
-        // Forwards: to the turn, then its fastest stop.
-        State r = stop_point_free(x);
-        if (r.p >= l.p_min && r.p <= l.p_max && arc(d_.current, x, piece, t) &&
-            arc(piece.final_state(), r, piece2, t) && join(piece, piece2, 0.0, joined)) {
-          keep(joined, head, t_head);
-        }
-        // Backwards: from rest where the turn's fastest arrival from rest starts.
-        r = stop_point(x, true);
-        const State from_rest{r.p, 0.0, 0.0};
-        if (arc(from_rest, x, piece, t) && arc(piece.final_state(), d_.target, piece2, t) &&
-            join(piece, piece2, 0.0, joined)) {
-          keep(joined, tail, t_tail);
+        via_turn(touch_state(upper, a_from + (a_to - a_from) * i / kTouches), true, true);
+      }
+    }
+    // None on the grid: the turns where the piece from the start (into the target) stays
+    // inside, often a narrow set (the families' sets: ends and middle of each interval).
+    for (int side = 0; side < 2; ++side) {
+      const bool upper = side == 0;
+      if (!std::isfinite(upper ? l.p_max : l.p_min)) continue;
+      for (int which = 0; which < 2; ++which) {
+        const bool forwards = which == 0;
+        if (forwards ? t_head < kInf : t_tail < kInf) continue;
+        const PieceSet& ps = forwards ? start_set(upper) : target_set(upper);
+        for (int i = 0; i < ps.n; ++i) {
+          for (double a : {ps.set[i][0], 0.5 * (ps.set[i][0] + ps.set[i][1]), ps.set[i][1]}) {
+            via_turn(touch_state(upper, a), forwards, !forwards);
+          }
         }
       }
     }
