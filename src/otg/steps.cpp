@@ -43,6 +43,9 @@ Units units(const Limits& l) noexcept {
   return {A, l.j_max, A / l.j_max};
 }
 
+// Position: the position fields (dp, p_scale) too; the velocity interface's direct paths read
+// none of them (and leave out their divisions).
+template <bool Position = true>
 Normalized normalize(const DofProblem& d) noexcept {
   Normalized n;
   const Limits& l = d.limits;
@@ -64,8 +67,10 @@ Normalized normalize(const DofProblem& d) noexcept {
               n.position,         1.0 / n.v_unit};
   n.vf = d.target.v / n.v_unit;
   n.af = d.target.a / A;
-  n.dp = (d.target.p - d.current.p) / n.p_unit;
-  n.p_scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)}) / n.p_unit;
+  if constexpr (Position) {
+    n.dp = (d.target.p - d.current.p) / n.p_unit;
+    n.p_scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)}) / n.p_unit;
+  }
   return n;
 }
 
@@ -491,7 +496,7 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
 // and solved again otherwise. So one velocity_profile call of that duration gives step 2's
 // profile either way.
 bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept {
-  const Normalized n = normalize(d);
+  const Normalized n = normalize<false>(d);
   if (n.trivial) return false;
   Brake brake;
   if (!compute_brake(n.start, n.bounds, brake)) return false;
@@ -516,7 +521,7 @@ bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept 
 // As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
 // profile then, so with_brake adds nothing).
 bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v) noexcept {
-  const Normalized n = normalize(d);
+  const Normalized n = normalize<false>(d);
   if (n.trivial) return false;
   if (!compute_brake(n.start, n.bounds, v.brake)) return false;
   v.c = velocity_case(n, v.brake.end);
