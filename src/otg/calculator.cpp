@@ -514,14 +514,24 @@ Result calculate_velocities(std::span<const DofProblem> problems,
   } else {
     detail::VelocityDirect v[kDirectDofs];
     const Sets sets{scratch.first(n)};
+    bool unbounded = true;  // every set is one interval [minimum, inf)
     for (std::size_t k = 0; k < n; ++k) {
       DofWork& set = sets[k];
       if (!detail::velocity_direct_set(problems[k], set, v[k])) return Result::ErrorNumerical;
       set.early = detail::early_allowance(problems[k]);
       minimum_found(k, set.minimum());
+      unbounded = unbounded && set.size() == 1 && set[0].hi == HUGE_VAL;
     }
-    T = detail::synchronized_duration(
-        sets, [](std::size_t) { return true; }, 0.0, options);
+    if (unbounded) {
+      // What synchronized_duration gives then (continuous, no lower bound): the longest
+      // minimum, taken as its first loop takes it; every set contains it, has begun there,
+      // and none is an isolated duration.
+      T = 0.0;
+      for (std::size_t k = 0; k < n; ++k) T = std::max(T, sets[k].minimum());
+    } else {
+      T = detail::synchronized_duration(
+          sets, [](std::size_t) { return true; }, 0.0, options);
+    }
     if (!(T <= kMaxDuration)) return Result::ErrorNumerical;
     for (std::size_t k = 0; k < n; ++k) {
       if (!sets[k].contains(T, 0.0) ||
