@@ -518,7 +518,6 @@ Result calculate_velocities(std::span<const DofProblem> problems,
     for (std::size_t k = 0; k < n; ++k) {
       DofWork& set = sets[k];
       if (!detail::velocity_direct_set(problems[k], set, v[k])) return Result::ErrorNumerical;
-      set.early = detail::early_allowance(problems[k]);
       minimum_found(k, set.minimum());
       unbounded = unbounded && set.size() == 1 && set[0].hi == HUGE_VAL;
     }
@@ -529,12 +528,15 @@ Result calculate_velocities(std::span<const DofProblem> problems,
       T = 0.0;
       for (std::size_t k = 0; k < n; ++k) T = std::max(T, sets[k].minimum());
     } else {
+      for (std::size_t k = 0; k < n; ++k) sets[k].early = detail::early_allowance(problems[k]);
       T = detail::synchronized_duration(
           sets, [](std::size_t) { return true; }, 0.0, options);
     }
     if (!(T <= kMaxDuration)) return Result::ErrorNumerical;
     for (std::size_t k = 0; k < n; ++k) {
-      if (!sets[k].contains(T, 0.0) ||
+      // T must lie in each set (an unbounded one holds it: T is no shorter than its minimum);
+      // a DOF it does not (its early arrival) is the general path's.
+      if ((!unbounded && !sets[k].contains(T, 0.0)) ||
           !detail::velocity_direct_profile(problems[k], v[k], T, profiles[k])) {
         return Result::ErrorNumerical;
       }
