@@ -514,21 +514,30 @@ Result calculate_velocities(std::span<const DofProblem> problems,
   } else {
     detail::VelocityDirect v[kDirectDofs];
     const Sets sets{scratch.first(n)};
-    bool unbounded = true;  // every set is one interval [minimum, inf)
+    bool unbounded = true;   // every set is one interval [minimum, inf)
+    bool open[kDirectDofs];  // DOF k's set is [minimum, inf), not written into sets[k]
     for (std::size_t k = 0; k < n; ++k) {
-      DofWork& set = sets[k];
-      if (!detail::velocity_direct_set(problems[k], set, v[k])) return Result::ErrorNumerical;
-      minimum_found(k, set.minimum());
-      unbounded = unbounded && set.size() == 1 && set[0].hi == HUGE_VAL;
+      double minimum = 0.0;
+      if (!detail::velocity_direct_set(problems[k], sets[k], v[k], minimum, open[k])) {
+        return Result::ErrorNumerical;
+      }
+      minimum_found(k, minimum);
+      unbounded = unbounded && (open[k] || (sets[k].size() == 1 && sets[k][0].hi == HUGE_VAL));
     }
     if (unbounded) {
       // What synchronized_duration gives then (continuous, no lower bound): the longest
       // minimum, taken as its first loop takes it; every set contains it, has begun there,
       // and none is an isolated duration.
       T = 0.0;
-      for (std::size_t k = 0; k < n; ++k) T = std::max(T, sets[k].minimum());
+      for (std::size_t k = 0; k < n; ++k) T = std::max(T, minimum_durations[k]);
     } else {
-      for (std::size_t k = 0; k < n; ++k) sets[k].early = detail::early_allowance(problems[k]);
+      for (std::size_t k = 0; k < n; ++k) {
+        if (open[k]) {
+          sets[k].clear();
+          sets[k].add(minimum_durations[k], HUGE_VAL);
+        }
+        sets[k].early = detail::early_allowance(problems[k]);
+      }
       T = detail::synchronized_duration(
           sets, [](std::size_t) { return true; }, 0.0, options);
     }

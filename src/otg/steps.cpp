@@ -520,7 +520,8 @@ bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept 
 
 // As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
 // profile then, so with_brake adds nothing).
-bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v) noexcept {
+bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v, double& minimum,
+                         bool& unbounded) noexcept {
   const Normalized n = normalize<false>(d);
   if (n.trivial) return false;
   if (!compute_brake(n.start, n.bounds, v.brake)) return false;
@@ -528,22 +529,24 @@ bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v) n
   v.t_unit = n.t_unit;
   v.a_unit = n.a_unit;
   v.j_unit = n.j_unit;
-  set.pending.n = 0;
   const VelocityCase& c = v.c;
-  if ((c.a0 > 0.0 && c.af > 0.0) || (c.a0 < 0.0 && c.af < 0.0)) {
-    if (!velocity_feasible(c, set, SetMode::Full) || set.empty()) return false;
-  } else {
+  const double t_brake = v.brake.duration() * n.t_unit;
+  unbounded = !((c.a0 > 0.0 && c.af > 0.0) || (c.a0 < 0.0 && c.af < 0.0));
+  if (unbounded) {
     // No duration after the minimum can be blocked (velocity_solver.cpp, may_block): the set
     // is [minimum, inf), the minimum the smallest boundary candidate, as velocity_feasible
-    // builds it then.
+    // builds it then; in seconds as scale() and shift() make it.
     double cand[12];  // at most 8 used
     const int m = velocity_boundaries(c, cand);
     if (m == 0) return false;
-    set.clear();
-    set.add(*std::min_element(cand, cand + m), HUGE_VAL);
+    minimum = *std::min_element(cand, cand + m) * n.t_unit + t_brake;
+    return true;
   }
+  set.pending.n = 0;
+  if (!velocity_feasible(c, set, SetMode::Full) || set.empty()) return false;
   set.scale(n.t_unit);
-  set.shift(v.brake.duration() * n.t_unit);
+  set.shift(t_brake);
+  minimum = set.minimum();
   return true;
 }
 

@@ -74,10 +74,12 @@ struct VelocityDirect {
   double t_unit, a_unit, j_unit;
 };
 
-/// Step 1 of a velocity DOF (SetMode::Full) as step1 makes it, into set (its intervals alone:
-/// the minimum profile, the brake note and set.early are not set), and what its profile needs
-/// into v. false where step 1 would not give a set this way (as velocity_direct).
-bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v) noexcept;
+/// Step 1 of a velocity DOF (SetMode::Full) as step1 makes it: its minimum [s], and unbounded
+/// when its set is [minimum, inf) (set is not written then), else its set into set (its
+/// intervals alone: the minimum profile, the brake note and set.early are not set); what its
+/// profile needs into v. false where step 1 would not give a set this way (as velocity_direct).
+bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v, double& minimum,
+                         bool& unbounded) noexcept;
 
 /// Step 2 of that DOF at T [s] (in its set), as step2 makes it without a kept minimum
 /// profile; false when it has none or its final state misses the target by more than the
