@@ -43,8 +43,9 @@ Units units(const Limits& l) noexcept {
   return {A, l.j_max, A / l.j_max};
 }
 
-// Position: the position fields (dp, p_scale) too; the velocity interface's direct paths read
-// none of them (and leave out their divisions).
+// Position: the position fields (dp, p_scale) and the velocity bounds too; the velocity
+// interface's direct paths read no position field, and the velocity bounds only for a brake
+// (direct_brake), and leave out their divisions.
 template <bool Position = true>
 Normalized normalize(const DofProblem& d) noexcept {
   Normalized n;
@@ -63,8 +64,12 @@ Normalized normalize(const DofProblem& d) noexcept {
   n.v_unit = A * n.t_unit;
   n.p_unit = n.v_unit * n.t_unit;
   n.start = {0.0, d.current.v / n.v_unit, d.current.a / n.a_unit};
-  n.bounds = {l.v_max / n.v_unit, l.v_min / n.v_unit, l.a_max / A, l.a_min / A, 1.0,
-              n.position,         1.0 / n.v_unit};
+  if constexpr (Position) {
+    n.bounds = {l.v_max / n.v_unit, l.v_min / n.v_unit, l.a_max / A, l.a_min / A, 1.0,
+                n.position,         1.0 / n.v_unit};
+  } else {
+    n.bounds = {HUGE_VAL, -HUGE_VAL, l.a_max / A, l.a_min / A, 1.0, n.position, 1.0 / n.v_unit};
+  }
   n.vf = d.target.v / n.v_unit;
   n.af = d.target.a / A;
   if constexpr (Position) {
@@ -489,6 +494,21 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   return out;
 }
 
+// The brake of a velocity DOF normalized by normalize<false> (into brake; false: none found),
+// as compute_brake gives it with the whole bounds: a start inside the limits (for the velocity
+// interface the acceleration alone is tested) needs none, and the velocity bounds are worked
+// out only for one outside, where compute_brake may read them.
+bool direct_brake(const DofProblem& d, Normalized& n, Brake& brake) noexcept {
+  if (inside_limits(n.start, n.bounds)) {
+    brake.n = 0;
+    brake.end = n.start;
+    return true;
+  }
+  n.bounds.v_hi = d.limits.v_max / n.v_unit;
+  n.bounds.v_lo = d.limits.v_min / n.v_unit;
+  return compute_brake(n.start, n.bounds, brake);
+}
+
 // As step1_sets and step2 compute it for a velocity DOF asked for its minimum: the minimum
 // is the smallest boundary candidate (build_feasible_set, MinimumOnly), in seconds as the set's
 // scale() and shift() make it; step 2 plans the duration T / t_unit less the brake, the one
@@ -496,10 +516,10 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
 // and solved again otherwise. So one velocity_profile call of that duration gives step 2's
 // profile either way.
 bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept {
-  const Normalized n = normalize<false>(d);
+  Normalized n = normalize<false>(d);
   if (n.trivial) return false;
   Brake brake;
-  if (!compute_brake(n.start, n.bounds, brake)) return false;
+  if (!direct_brake(d, n, brake)) return false;
   const VelocityCase c = velocity_case(n, brake.end);
   double cand[12];  // at most 8 used
   const int m = velocity_boundaries(c, cand);
@@ -522,9 +542,9 @@ bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept 
 // profile then, so with_brake adds nothing).
 bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v, double& minimum,
                          bool& unbounded) noexcept {
-  const Normalized n = normalize<false>(d);
+  Normalized n = normalize<false>(d);
   if (n.trivial) return false;
-  if (!compute_brake(n.start, n.bounds, v.brake)) return false;
+  if (!direct_brake(d, n, v.brake)) return false;
   v.c = velocity_case(n, v.brake.end);
   v.t_unit = n.t_unit;
   v.a_unit = n.a_unit;
