@@ -504,6 +504,24 @@ bool direct_brake(const DofProblem& d, Normalized& n, Brake& brake) noexcept {
     brake.end = n.start;
     return true;
   }
+  // An acceleration beyond a bound: compute_brake's ramp back at full jerk to that bound (for
+  // the velocity interface its level; the roots of a(t) at the other levels lie beyond the
+  // ramp's end, and that end is its first candidate), when the ramp's end is inside. The
+  // same duration and end, bit for bit (-(x) / j and (-x) / j are the same division).
+  const State& s = n.start;
+  const BrakeBounds& b = n.bounds;
+  const bool above = s.a > b.a_hi;
+  if (above || s.a < b.a_lo) {
+    const double jerk = above ? -b.j : b.j;
+    const double t = std::max(((above ? b.a_hi : b.a_lo) - s.a) / jerk, 0.0);
+    const State end = integrate(s, jerk, t);
+    if (t > 0.0 && inside_limits(end, b)) {
+      brake.segments[0] = {t, jerk};
+      brake.n = 1;
+      brake.end = end;
+      return true;
+    }
+  }
   n.bounds.v_hi = d.limits.v_max / n.v_unit;
   n.bounds.v_lo = d.limits.v_min / n.v_unit;
   return compute_brake(n.start, n.bounds, brake);
