@@ -113,6 +113,20 @@ DofProblem unlimited(const DofProblem& d) noexcept {
 // One DOF planned on its own, position limits not looked at: false on an error (out then
 // unspecified), else its profile in out and its duration in *T when asked for.
 bool plan_alone(const DofProblem& p, Profile& out, double* T = nullptr) noexcept {
+  // The searches ask for many problems that validation refuses (a target velocity outside a
+  // one-sided bound, a turn state no velocity inside leads to): refused here with validate()'s
+  // own tests, without the cost of its error message.
+  const Limits& l = p.limits;
+  const State& f = p.target;
+  if (f.a > l.a_max || f.a < l.a_min) return false;
+  if (p.interface == Interface::Position && l.j_max > 0.0) {
+    if (f.v > l.v_max || f.v < l.v_min) return false;
+    const double tol = kTargetArrivalRounding * std::max(1.0, std::abs(f.v));
+    const double rise = f.a * f.a / (2.0 * l.j_max);
+    if ((f.a < 0.0 && f.v + rise > l.v_max + tol) || (f.a > 0.0 && f.v - rise < l.v_min - tol)) {
+      return false;
+    }
+  }
   CalculationScratch scratch;
   double minimum = 0.0;
   CalculationSummary summary;
@@ -280,8 +294,11 @@ class Search {
   // optimal motion with the velocity bound of the other sign set to zero, tried here by the
   // earlier attempt, doubled the cost and, with a bound of zero, the solver mostly refused it;
   // in 600 property cases it decided nothing the others did not.)
+  // Where the solver has no motion from -> to at all, there is none through a cruise either
+  // (the solver is complete within the kinematic limits), so cruise_arc is not asked then.
   bool arc(const State& from, const State& to, Profile& out, double& t) const noexcept {
-    if (fastest(d_, from, to, out, t) && inside(out)) return true;
+    if (!fastest(d_, from, to, out, t)) return false;
+    if (inside(out)) return true;
     return cruise_ && to.v == 0.0 && cruise_arc(from, to, out, t);
   }
 
@@ -300,18 +317,24 @@ class Search {
     for (double f : {1.0, 0.5, 0.25, 0.1, 0.03}) {
       const double vc = dir * bound * f;
       Profile last;
-      if (!velocity_change({0.0, vc, 0.0}, 0.0, to.a, last)) continue;
+      if (!cruise_stop(vc, to.a, last)) continue;
       const State e = last.final_state();
       const State m{to.p - e.p, vc, 0.0};
       if (dir * (m.p - from.p) < 0.0) continue;
       Profile first, tail, joined;
       double t1;
       if (!fastest(d_, from, m, first, t1) || !ends_at(first, m)) continue;
+      // The change of velocity from where first really ends: last itself from there (it
+      // depends on the velocity and acceleration only) where first ends at (vc, 0) exactly.
       const State m1 = first.final_state();
-      if (!velocity_change(m1, 0.0, to.a, tail) || !velocity_inside(tail) ||
-          !join(first, tail, 0.0, joined)) {
-        continue;
+      bool tail_ok = true;
+      if (m1.v == vc && m1.a == 0.0 && !last.has_steps()) {
+        tail.reset(m1);
+        for (const Segment& sg : last) tail_ok = tail_ok && tail.push(sg.duration, sg.jerk);
+      } else {
+        tail_ok = velocity_change(m1, 0.0, to.a, tail);
       }
+      if (!tail_ok || !velocity_inside(tail) || !join(first, tail, 0.0, joined)) continue;
       if (ends_at(joined, to) && inside(joined)) {
         out = joined;
         t = joined.duration();
@@ -319,6 +342,30 @@ class Search {
       }
     }
     return false;
+  }
+
+  // The time-optimal change of velocity from (vc, 0) to (0, a) (a of the sign that turns the
+  // motion back, or zero), from position 0: where 2 j |vc| >= a^2 (the velocity does not pass
+  // zero on the way), in closed form: jerk against vc down to the peak acceleration a_p with
+  // a_p^2 = (a^2 + 2 j |vc|) / 2 (or to the bound, held), then back to a; else the solver's.
+  bool cruise_stop(double vc, double a, Profile& out) const noexcept {
+    const Limits& l = d_.limits;
+    const double j = l.j_max;
+    const double sg = vc > 0.0 ? 1.0 : -1.0;
+    const double v = sg * vc, at = sg * a;               // mirrored: v > 0, at <= 0
+    const double bound = sg > 0.0 ? l.a_min : -l.a_max;  // the mirrored lower bound (< 0)
+    if (!(j > 0.0 && j < kInf && v > 0.0 && at <= 0.0 && at >= bound && 2.0 * j * v >= at * at &&
+          bound < 0.0 && std::isfinite(bound))) {
+      return velocity_change({0.0, vc, 0.0}, 0.0, a, out);
+    }
+    double ap = -std::sqrt(0.5 * (at * at + 2.0 * j * v)), hold = 0.0;
+    if (ap < bound) {
+      ap = bound;
+      hold = (v - (2.0 * ap * ap - at * at) / (2.0 * j)) / -ap;
+      if (hold < 0.0) hold = 0.0;
+    }
+    out.reset({0.0, vc, 0.0});
+    return out.push(-ap / j, -sg * j) && out.push(hold, 0.0) && out.push((at - ap) / j, sg * j);
   }
 
   // The velocity of profile stays within the DOF's velocity limits (to
@@ -460,15 +507,24 @@ class Search {
   // must not pass the limit before it, the motion from it must not pass the other one), so
   // the families are searched on these sets rather than on a grid alone.
   static constexpr int kMaxIntervals = 4;
+  // The families' sets: 64 cells of the range (128 before: on the 405 searched problems of the
+  // property families the same durations), edges to 2^-36 of a cell (about 2e-13 of the
+  // range).
+  static constexpr int kFamilyGrid = 64;
+  static constexpr int kEdgeHalvings = 36;
+  // The decision's sets (each point an arc through a cruise where the fastest one leaves):
+  // 64 cells as well, edges to 2^-28 of a cell (about 6e-11 of the range).
+  static constexpr int kDecisionGrid = 64;
+  static constexpr int kDecisionHalvings = 28;
   template <class Inside>
   static int inside_intervals(double lo, double hi, Inside&& inside, double (*out)[2],
-                              double seed = std::nan("")) noexcept {
-    constexpr int kGrid = 128;
+                              double seed = std::nan(""), int kGrid = kFamilyGrid,
+                              int halvings = kEdgeHalvings) noexcept {
     int n = 0;
     auto at = [&](int i) { return lo + (hi - lo) * i / kGrid; };
     auto edge = [&](double l, double r, bool left_value) {
       // The edge between l (inside(l) == left_value) and r (the other).
-      for (int it = 0; it < 48; ++it) {
+      for (int it = 0; it < halvings; ++it) {
         const double m = 0.5 * (l + r);
         (inside(m) == left_value ? l : r) = m;
       }
@@ -526,26 +582,56 @@ class Search {
     return sg * a_turn;
   }
 
+  // The accelerations of the touch states at limit upper (touch_range) that the start reaches
+  // by a time-optimal piece inside (start_set), or from which such a piece reaches the target
+  // (target_set): computed once per search (the one- and two-touch families share them).
+  struct PieceSet {
+    bool known{false};
+    int n{0};
+    double set[kMaxIntervals][2];
+  };
+  const PieceSet& start_set(bool upper) const noexcept {
+    PieceSet& ps = start_sets_[upper ? 0 : 1];
+    if (!ps.known) {
+      double a_from, a_to;
+      touch_range(d_, upper, a_from, a_to);
+      ps.n = inside_intervals(
+          a_from, a_to,
+          [&](double a) {
+            double t;
+            return piece_inside(d_.current, touch_state(upper, a), t);
+          },
+          ps.set, envelope_turn(d_.current, upper));
+      ps.known = true;
+    }
+    return ps;
+  }
+  const PieceSet& target_set(bool upper) const noexcept {
+    PieceSet& ps = target_sets_[upper ? 0 : 1];
+    if (!ps.known) {
+      double a_from, a_to;
+      touch_range(d_, upper, a_from, a_to);
+      ps.n = inside_intervals(
+          a_from, a_to,
+          [&](double a) {
+            double t;
+            return piece_inside(touch_state(upper, a), d_.target, t);
+          },
+          ps.set, envelope_turn(reversed(d_.target), upper));
+      ps.known = true;
+    }
+    return ps;
+  }
+
   // The touch family's best: on each interval where both pieces stay inside, its ends and
   // golden sections between them.
   void touch_family(bool upper, Best& best) const noexcept {
-    double a_from, a_to;
-    touch_range(d_, upper, a_from, a_to);
-    double first[kMaxIntervals][2], second[kMaxIntervals][2];
-    const int n1 = inside_intervals(
-        a_from, a_to,
-        [&](double a) {
-          double t;
-          return piece_inside(d_.current, touch_state(upper, a), t);
-        },
-        first, envelope_turn(d_.current, upper));
-    const int n2 = inside_intervals(
-        a_from, a_to,
-        [&](double a) {
-          double t;
-          return piece_inside(touch_state(upper, a), d_.target, t);
-        },
-        second, envelope_turn(reversed(d_.target), upper));
+    const PieceSet& second_set = target_set(upper);
+    if (second_set.n == 0) return;
+    const PieceSet& first_set = start_set(upper);
+    const int n1 = first_set.n, n2 = second_set.n;
+    const auto& first = first_set.set;
+    const auto& second = second_set.set;
     auto f = [&](double x) { return touch(upper, x, best); };
     for (int i = 0; i < n1; ++i) {
       for (int k = 0; k < n2; ++k) {
@@ -563,58 +649,184 @@ class Search {
   // Two touches, first at one limit then at the other: the first piece's and the last
   // piece's inside sets as above, a grid on each pair of them, then alternating golden
   // sections around the best grid point.
+  // The earliest time at which the velocity from s can be zero (jerk against it, the
+  // acceleration bound held): 0 at rest in velocity, 0 where unknown.
+  double earliest_stop(const State& s) const noexcept {
+    const double j = d_.limits.j_max;
+    if (s.v == 0.0 || !(j > 0.0) || !std::isfinite(j)) return 0.0;
+    const double sg = s.v > 0.0 ? 1.0 : -1.0;
+    Profile pre;
+    State turn;
+    return run_to_turn(s, -sg * j, 0.0, -sg * j, pre, turn) ? pre.duration() : 0.0;
+  }
+
+  // The earliest time at which the position from s can be q: the motion with the most jerk
+  // towards q (the acceleration bound held, the velocity bound not looked at) bounds every
+  // motion's position; its first time at q (bisection). 0 where unknown.
+  double earliest_reach(const State& s, double q) const noexcept {
+    const Limits& l = d_.limits;
+    const double j = l.j_max;
+    if (!(j > 0.0) || !std::isfinite(j) || q == s.p) return 0.0;
+    const double sg = q > s.p ? 1.0 : -1.0;
+    const State m{sg * s.p, sg * s.v, sg * s.a};  // mirrored: q above
+    const double cap = std::max(sg > 0.0 ? l.a_max : -l.a_min, m.a);
+    if (!std::isfinite(cap)) return 0.0;
+    const double t1 = (cap - m.a) / j;
+    const State x1 = integrate(m, j, t1);
+    auto p_at = [&](double t) {
+      return t <= t1 ? integrate(m, j, t).p : integrate(x1, 0.0, t - t1).p;
+    };
+    const double goal = sg * q;
+    // Where the envelope's position rises: its velocity v + a t + j t^2 / 2 (then linear with
+    // slope cap > 0) is negative between the roots r1 < r2 (r2 past the ramp: the linear
+    // part's zero). The first time at q lies where it rises, and before it the position stays
+    // below q: with v > 0 and a dip below zero, on the first rise if the position there
+    // reaches q, else after the dip.
+    double lo = 0.0, first_rise_end = kInf;
+    const double disc = m.a * m.a - 2.0 * j * m.v;
+    if (disc >= 0.0) {
+      const double r = std::sqrt(disc);
+      const double r1 = (-m.a - r) / j, r2 = (-m.a + r) / j;
+      double t_up = r2;
+      if (r2 > t1) {
+        const State e = integrate(m, j, t1);
+        t_up = e.v < 0.0 ? t1 - e.v / cap : t1;
+      }
+      if (m.v > 0.0 && r1 > 0.0 && r1 <= t1) {
+        if (p_at(r1) >= goal) {
+          first_rise_end = r1;
+        } else {
+          lo = t_up;
+        }
+      } else if (m.v <= 0.0 && t_up > 0.0) {
+        lo = t_up;
+      }
+    }
+    double hi = first_rise_end;
+    if (!std::isfinite(hi)) {
+      hi = std::max({1e-9, t1, 2.0 * lo});
+      for (int i = 0; i < 200 && p_at(hi) < goal; ++i) hi *= 2.0;
+      if (p_at(hi) < goal) return 0.0;
+    }
+    if (!(p_at(lo) < goal)) return lo;
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (p_at(mid) < goal ? lo : hi) = mid;
+    }
+    return lo;
+  }
+
+  // The shortest time in which a double integrator (|a| <= a, no jerk bound, no velocity
+  // bound) moves by d from velocity v to rest: a lower bound of any jerk-limited motion's.
+  static double rest_time_bound(double d, double v, double a) noexcept {
+    if (!(a > 0.0) || !std::isfinite(a)) return 0.0;
+    if (d < 0.0) d = -d, v = -v;  // towards positive d
+    const double stop = v * v / (2.0 * a);
+    if (v >= 0.0 && stop <= d) return (-v + 2.0 * std::sqrt(0.5 * v * v + a * d)) / a;
+    if (v >= 0.0) return v / a + 2.0 * std::sqrt((stop - d) / a);  // overshoot, come back
+    return -v / a + 2.0 * std::sqrt((d + stop) / a);               // stop first, then rest to rest
+  }
+
+  // The first piece (start to the touch at a0) and the last (the touch at a1 to the target)
+  // depend on one coordinate each: planned once per grid line (and per golden-section line),
+  // only the middle piece for each pair.
   void two_touch_family(bool upper_first, Best& best) const noexcept {
-    double r0[2], r1[2];
-    touch_range(d_, upper_first, r0[0], r0[1]);
-    touch_range(d_, !upper_first, r1[0], r1[1]);
-    double first[kMaxIntervals][2], last[kMaxIntervals][2];
-    const int n1 = inside_intervals(
-        r0[0], r0[1],
-        [&](double a) {
-          double t;
-          return piece_inside(d_.current, touch_state(upper_first, a), t);
-        },
-        first, envelope_turn(d_.current, upper_first));
-    if (n1 == 0) return;
-    const int n3 = inside_intervals(
-        r1[0], r1[1],
-        [&](double a) {
-          double t;
-          return piece_inside(touch_state(!upper_first, a), d_.target, t);
-        },
-        last, envelope_turn(reversed(d_.target), !upper_first));
-    auto eval = [&](double a0, double a1) {
-      const State xs[2] = {touch_state(upper_first, a0), touch_state(!upper_first, a1)};
-      return chain(xs, 2, best);
+    // A lower bound of every chain of the family (below): a best found already within it
+    // cannot be beaten, and the family is not searched.
+    if (best.found()) {
+      const Limits& l = d_.limits;
+      const double W = l.p_max - l.p_min;
+      const double v_bound = std::max(l.v_max, -l.v_min), a_bound = std::max(l.a_max, -l.a_min);
+      // The first and last pieces: at least the double integrator's time (|a| <= a_bound, any
+      // jerk) from the start to rest at the first limit, and from rest at the second limit
+      // to the target (backwards: from the target's reversed velocity).
+      const double l1 = upper_first ? l.p_max : l.p_min, l2 = upper_first ? l.p_min : l.p_max;
+      // Between the touches (v = 0 at both, a free): |a| <= a_bound moves at most
+      // a_bound T^2 / 4, |j| <= j at most j T^3 / 12 (a falling linearly from j T / 2 to
+      // -j T / 2), |v| <= v_bound at most v_bound T.
+      const double middle = std::max({W / v_bound, 2.0 * std::sqrt(W / a_bound),
+                                      l.j_max > 0.0 ? std::cbrt(12.0 * W / l.j_max) : 0.0});
+      // And each at least until its velocity can be zero (the start's fastest turn, forwards;
+      // the target's, backwards).
+      const double head = std::max({rest_time_bound(l1 - d_.current.p, d_.current.v, a_bound),
+                                    earliest_stop(d_.current), earliest_reach(d_.current, l1)});
+      const double tail =
+          std::max({rest_time_bound(l2 - d_.target.p, -d_.target.v, a_bound),
+                    earliest_stop(reversed(d_.target)), earliest_reach(reversed(d_.target), l2)});
+      const double lower = head + middle + tail;
+      if (best.T <= lower) return;
+    }
+    const PieceSet& first_set = start_set(upper_first);
+    if (first_set.n == 0) return;
+    const PieceSet& last_set = target_set(!upper_first);
+    if (last_set.n == 0) return;
+    const int n1 = first_set.n, n3 = last_set.n;
+    const auto& first = first_set.set;
+    const auto& last = last_set.set;
+    auto head_of = [&](double a0, Profile& p) {
+      double t;
+      return arc(d_.current, touch_state(upper_first, a0), p, t);
+    };
+    auto tail_of = [&](double a1, Profile& p) {
+      double t;
+      return arc(touch_state(!upper_first, a1), d_.target, p, t);
+    };
+    auto eval = [&](const Profile& head, const Profile& tail) {
+      return chain(nullptr, 0, best, &head, &tail);
+    };
+    auto eval_at = [&](double a0, double a1) {
+      Profile head, tail;
+      return head_of(a0, head) && tail_of(a1, tail) ? eval(head, tail) : kInf;
     };
     constexpr int kGrid = 6;
+    Profile heads[kGrid + 1], tails[kGrid + 1];
+    bool head_ok[kGrid + 1], tail_ok[kGrid + 1];
     for (int i = 0; i < n1; ++i) {
       for (int k = 0; k < n3; ++k) {
         const double lo[2] = {first[i][0], last[k][0]}, hi[2] = {first[i][1], last[k][1]};
         double t_best = kInf, arg[2] = {lo[0], lo[1]};
         for (int u = 0; u <= kGrid; ++u) {
+          head_ok[u] = head_of(lo[0] + (hi[0] - lo[0]) * u / kGrid, heads[u]);
+          tail_ok[u] = tail_of(lo[1] + (hi[1] - lo[1]) * u / kGrid, tails[u]);
+        }
+        for (int u = 0; u <= kGrid; ++u) {
+          if (!head_ok[u]) continue;
           for (int w = 0; w <= kGrid; ++w) {
-            const double a0 = lo[0] + (hi[0] - lo[0]) * u / kGrid;
-            const double a1 = lo[1] + (hi[1] - lo[1]) * w / kGrid;
-            const double t = eval(a0, a1);
-            if (t < t_best) t_best = t, arg[0] = a0, arg[1] = a1;
+            if (!tail_ok[w]) continue;
+            const double t = eval(heads[u], tails[w]);
+            if (t < t_best) {
+              t_best = t;
+              arg[0] = lo[0] + (hi[0] - lo[0]) * u / kGrid;
+              arg[1] = lo[1] + (hi[1] - lo[1]) * w / kGrid;
+            }
           }
         }
         if (!(t_best < kInf)) continue;
         const double cell[2] = {(hi[0] - lo[0]) / kGrid, (hi[1] - lo[1]) / kGrid};
         for (int round = 0; round < 2; ++round) {
           double a;
-          if (golden(
+          Profile fixed;
+          if (tail_of(arg[1], fixed) &&
+              golden(
                   std::max(lo[0], arg[0] - cell[0]), std::min(hi[0], arg[0] + cell[0]),
-                  [&](double x) { return eval(x, arg[1]); }, a) < t_best) {
+                  [&](double x) {
+                    Profile head;
+                    return head_of(x, head) ? eval(head, fixed) : kInf;
+                  },
+                  a) < t_best) {
             arg[0] = a;
-            t_best = eval(arg[0], arg[1]);
+            t_best = eval_at(arg[0], arg[1]);
           }
-          if (golden(
+          if (head_of(arg[0], fixed) &&
+              golden(
                   std::max(lo[1], arg[1] - cell[1]), std::min(hi[1], arg[1] + cell[1]),
-                  [&](double x) { return eval(arg[0], x); }, a) < t_best) {
+                  [&](double x) {
+                    Profile tail;
+                    return tail_of(x, tail) ? eval(fixed, tail) : kInf;
+                  },
+                  a) < t_best) {
             arg[1] = a;
-            t_best = eval(arg[0], arg[1]);
+            t_best = eval_at(arg[0], arg[1]);
           }
         }
       }
@@ -837,6 +1049,159 @@ class Search {
     return {out.final_state().p, 0.0, 0.0};
   }
 
+  // The first s in (0, t] at which the velocity from x under jerk j is zero (NaN: none).
+  static double first_stop(const State& x, double j, double t) noexcept {
+    double best = std::nan("");
+    auto take = [&](double s) {
+      if (s > 0.0 && s <= t && !(s >= best)) best = s;
+    };
+    if (j == 0.0) {
+      if (x.a != 0.0) take(-x.v / x.a);
+      return best;
+    }
+    const double disc = x.a * x.a - 2.0 * j * x.v;
+    if (disc < 0.0) return best;
+    const double q = -(x.a + std::copysign(std::sqrt(disc), x.a));
+    if (q != 0.0) {
+      take(q / j);
+      take(2.0 * x.v / q);
+    }
+    return best;
+  }
+
+  // The motion from s with jerk j1 for t1, then j2 (each held at zero once the acceleration
+  // reaches its bound that way) until the velocity is zero: its segments in pre, the state
+  // there in turn (v = 0). False when the velocity does not reach zero.
+  bool run_to_turn(const State& s, double j1, double t1, double j2, Profile& pre,
+                   State& turn) const noexcept {
+    const double a_hi = std::max(d_.limits.a_max, s.a), a_lo = std::min(d_.limits.a_min, s.a);
+    pre.reset(s);
+    State x = s;
+    const double jerks[2] = {j1, j2}, times[2] = {t1, kInf};
+    for (int phase = 0; phase < 2; ++phase) {
+      double rem = times[phase];
+      for (int it = 0; it < 3 && rem > 0.0; ++it) {
+        const double j = (jerks[phase] > 0.0 && x.a < a_hi) || (jerks[phase] < 0.0 && x.a > a_lo)
+                             ? jerks[phase]
+                             : 0.0;
+        double seg = rem;
+        if (j != 0.0) seg = std::min(rem, ((j > 0.0 ? a_hi : a_lo) - x.a) / j);
+        const double stop = first_stop(x, j, seg);
+        if (!std::isnan(stop)) {
+          if (!pre.push(stop, j)) return false;
+          turn = integrate(x, j, stop);
+          turn.v = 0.0;
+          return true;
+        }
+        if (!std::isfinite(seg) || !pre.push(seg, j)) return false;
+        x = integrate(x, j, seg);
+        rem -= seg;
+      }
+    }
+    return false;
+  }
+
+  // The forced turns (v and a of opposite signs, a^2 > 2 j |v|: whatever the jerk, the
+  // velocity reaches zero) from s, sampled on the two one-switch families between the fastest
+  // turn (jerk against the velocity, the acceleration bound held) and the latest (jerk with
+  // it), each switch at kForcedPoints + 1 points of its range; those inside the position
+  // limits in pres (the motion up to the turn) and turns. Returns how many.
+  static constexpr int kForcedPoints = 16;
+  static constexpr int kForcedCapacity = 2 * (kForcedPoints + 1);
+  // A sampled forced turn: its jerks and switch (run_to_turn replans the motion up to it, so
+  // that only these few numbers are kept per sample) and the turn state.
+  struct ForcedTurn {
+    double j1, t1, j2;
+    State turn;
+  };
+  int forced_turns(const State& s, int points, ForcedTurn* turns) const noexcept {
+    const double sg = s.v > 0.0 ? 1.0 : -1.0;
+    const double j = d_.limits.j_max;
+    Profile pre;
+    State turn;
+    double t_relax = 0.0, t_brake = 0.0;
+    if (run_to_turn(s, sg * j, 0.0, sg * j, pre, turn)) t_relax = pre.duration();
+    if (run_to_turn(s, -sg * j, 0.0, -sg * j, pre, turn)) t_brake = pre.duration();
+    int n = 0;
+    for (int family = 0; family < 2; ++family) {
+      for (int i = 0; i <= points; ++i) {
+        const double f = static_cast<double>(i) / points;
+        const ForcedTurn ft = family == 0 ? ForcedTurn{sg * j, f * t_relax, -sg * j, {}}
+                                          : ForcedTurn{-sg * j, f * t_brake, sg * j, {}};
+        if (!run_to_turn(s, ft.j1, ft.t1, ft.j2, pre, turn) || turn.p > d_.limits.p_max ||
+            turn.p < d_.limits.p_min) {
+          continue;
+        }
+        turns[n] = ft;
+        turns[n].turn = turn;
+        ++n;
+      }
+    }
+    return n;
+  }
+
+  // The forced piece at the target forwards in time: pre (computed backwards from the
+  // target's reversed state) reversed, its segments in reverse order with the jerk negated,
+  // from the turn (v = 0: the same state both ways) on.
+  static bool forwards_of(const Profile& pre, const State& turn, Profile& out) noexcept {
+    out.reset(turn);
+    for (std::size_t k = pre.size(); k-- > 0;) {
+      if (!out.push(pre[k].duration, -pre[k].jerk)) return false;
+    }
+    return true;
+  }
+
+  // A forced first turn (at_start) or last turn (at_target, seen backwards in time) cannot be
+  // moved to a limit; the motions through it that go on monotonically (to the target, from
+  // the start, or between the two forced turns when both are) are tried on the sampled forced
+  // turns. A motion found is offered; true when one is inside.
+  bool forced_direct(bool at_start, bool at_target, Best& best) const noexcept {
+    const int points = at_start && at_target ? kForcedPoints / 2 : kForcedPoints;
+    ForcedTurn fs[kForcedCapacity], fe[kForcedCapacity];
+    const State rt = reversed(d_.target);
+    const int ns = at_start ? forced_turns(d_.current, points, fs) : 0;
+    const int ne = at_target ? forced_turns(rt, points, fe) : 0;
+    const int dir_s = d_.current.v > 0.0 ? -1 : 1;  // after the first turn
+    const int dir_e = rt.v > 0.0 ? 1 : -1;          // before the last turn (forwards)
+    Profile pre, arc_profile, first, last, joined, all;
+    State turn;
+    double t;
+    // The motion up to a forced turn at the start, and from one at the target to it.
+    auto head = [&](const ForcedTurn& f) {
+      return run_to_turn(d_.current, f.j1, f.t1, f.j2, first, turn);
+    };
+    auto tail = [&](const ForcedTurn& f) {
+      return run_to_turn(rt, f.j1, f.t1, f.j2, pre, turn) && forwards_of(pre, f.turn, last);
+    };
+    for (int i = 0; i < ns; ++i) {
+      if (monotone(fs[i].turn, d_.target, dir_s, arc_profile, t) && head(fs[i]) &&
+          join(first, arc_profile, 0.0, joined)) {
+        offer(joined, best);
+        if (best.found()) return true;
+      }
+    }
+    for (int k = 0; k < ne; ++k) {
+      if (monotone(d_.current, fe[k].turn, dir_e, arc_profile, t) && tail(fe[k]) &&
+          join(arc_profile, last, 0.0, joined)) {
+        offer(joined, best);
+        if (best.found()) return true;
+      }
+    }
+    if (at_start && at_target && dir_s == dir_e) {
+      for (int k = 0; k < ne; ++k) {
+        if (!tail(fe[k])) continue;
+        for (int i = 0; i < ns; ++i) {
+          if (monotone(fs[i].turn, fe[k].turn, dir_s, arc_profile, t) && head(fs[i]) &&
+              join(first, arc_profile, 0.0, joined) && join(joined, last, 0.0, all)) {
+            offer(all, best);
+            if (best.found()) return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
   Decision decide(Best& best, int& limit) const noexcept {
     struct Cruise {
       bool& flag;
@@ -858,30 +1223,72 @@ class Search {
         if (best.found()) return Decision::Feasible;
       }
     }
+    // The sets on the whole acceleration range: a start or target whose velocity must pass
+    // its bound (a brake) turns with an |a| beyond sqrt(2 j v_bound), which touch_range leaves
+    // out. E first: S is needed only on a side with E (for (1)) or when E leads to rest (2).
     double S[2][kMaxIntervals][2], E[2][kMaxIntervals][2];
     int nS[2] = {0, 0}, nE[2] = {0, 0};
+    auto range_of = [&](bool upper, double& a_from, double& a_to) {
+      a_from = upper ? l.a_min : 0.0;
+      a_to = upper ? 0.0 : l.a_max;
+    };
     for (int side = 0; side < 2; ++side) {
       const bool upper = side == 0;
       if (!std::isfinite(upper ? l.p_max : l.p_min)) continue;
       double a_from, a_to;
-      // The whole acceleration range: a start or target whose velocity must pass its bound
-      // (a brake) turns with an |a| beyond sqrt(2 j v_bound), which touch_range leaves out.
-      a_from = upper ? l.a_min : 0.0;
-      a_to = upper ? 0.0 : l.a_max;
-      nS[side] = inside_intervals(
-          a_from, a_to,
-          [&](double a) {
-            double t1;
-            return piece_inside(d_.current, touch_state(upper, a), t1);
-          },
-          S[side], envelope_turn(d_.current, upper));
+      range_of(upper, a_from, a_to);
       nE[side] = inside_intervals(
           a_from, a_to,
           [&](double a) {
             double t1;
             return piece_inside(touch_state(upper, a), d_.target, t1);
           },
-          E[side], envelope_turn(reversed(d_.target), upper));
+          E[side], envelope_turn(reversed(d_.target), upper), kDecisionGrid, kDecisionHalvings);
+    }
+    // (2) through rest: the first turn with the smallest |a| (a start heading to an
+    // unlimited side comes to rest there), and the last one likewise.
+    const double W = l.p_max - l.p_min;
+    const bool start_rest = d_.current.v == 0.0 && d_.current.a == 0.0;
+    const bool target_rest = d_.target.v == 0.0 && d_.target.a == 0.0;
+    const int dep = d_.current.v != 0.0 ? (d_.current.v > 0 ? 1 : -1)
+                                        : (d_.current.a > 0 ? 1 : (d_.current.a < 0 ? -1 : 0));
+    const int arr = d_.target.v != 0.0 ? (d_.target.v > 0 ? 1 : -1)
+                                       : (d_.target.a < 0 ? 1 : (d_.target.a > 0 ? -1 : 0));
+    // A turn with |a| = alpha at a limit: the velocity after it (a first turn) or before it (a
+    // last one) passes alpha^2 / (2 j) unless the target (the start) lies within alpha / j of
+    // it, which (1) covers, so only a turn with alpha^2 <= 2 j |v bound| on that side leads on
+    // to (comes from) another turn or rest. Those are preferred; among them the smallest |a|.
+    auto fits = [&](double alpha, int side, bool after) {
+      const double vb = (side == 0) == after ? -l.v_min : l.v_max;
+      return alpha * alpha <= 2.0 * j * vb * (1.0 + kForcedTurnMargin);
+    };
+    double alpha_s = kInf, alpha_e = kInf;
+    int side_s = -1, side_e = -1;
+    bool fits_s = false, fits_e = false;
+    for (int side = 0; side < 2; ++side) {
+      if (nE[side] > 0) {
+        const double m = smallest(E[side], nE[side]);
+        const bool f = fits(m, side, false);
+        if ((f && !fits_e) || (f == fits_e && m < alpha_e)) alpha_e = m, side_e = side, fits_e = f;
+      }
+    }
+    const bool free_start =
+        start_rest || (dep > 0 && !std::isfinite(l.p_max)) || (dep < 0 && !std::isfinite(l.p_min));
+    const bool free_target =
+        target_rest || (arr > 0 && !std::isfinite(l.p_min)) || (arr < 0 && !std::isfinite(l.p_max));
+    const bool via_rest_e = free_target || (fits_e && rho(alpha_e, j) < W);
+    for (int side = 0; side < 2; ++side) {
+      const bool upper = side == 0;
+      if (!std::isfinite(upper ? l.p_max : l.p_min) || (nE[side] == 0 && !via_rest_e)) continue;
+      double a_from, a_to;
+      range_of(upper, a_from, a_to);
+      nS[side] = inside_intervals(
+          a_from, a_to,
+          [&](double a) {
+            double t1;
+            return piece_inside(d_.current, touch_state(upper, a), t1);
+          },
+          S[side], envelope_turn(d_.current, upper), kDecisionGrid, kDecisionHalvings);
       // (1) one turn: where both sets overlap.
       for (int i = 0; i < nS[side]; ++i) {
         for (int k = 0; k < nE[side]; ++k) {
@@ -894,30 +1301,13 @@ class Search {
           }
         }
       }
+      if (nS[side] > 0) {
+        const double m = smallest(S[side], nS[side]);
+        const bool f = fits(m, side, true);
+        if ((f && !fits_s) || (f == fits_s && m < alpha_s)) alpha_s = m, side_s = side, fits_s = f;
+      }
     }
-    // (2) through rest. The first turn with the smallest |a| (a start heading to an
-    // unlimited side comes to rest there), and the last one likewise.
-    const double W = l.p_max - l.p_min;
-    const bool start_rest = d_.current.v == 0.0 && d_.current.a == 0.0;
-    const bool target_rest = d_.target.v == 0.0 && d_.target.a == 0.0;
-    const int dep = d_.current.v != 0.0 ? (d_.current.v > 0 ? 1 : -1)
-                                        : (d_.current.a > 0 ? 1 : (d_.current.a < 0 ? -1 : 0));
-    const int arr = d_.target.v != 0.0 ? (d_.target.v > 0 ? 1 : -1)
-                                       : (d_.target.a < 0 ? 1 : (d_.target.a > 0 ? -1 : 0));
-    double alpha_s = kInf, alpha_e = kInf;
-    int side_s = -1, side_e = -1;
-    for (int side = 0; side < 2; ++side) {
-      const double m = smallest(S[side], nS[side]);
-      if (m < alpha_s) alpha_s = m, side_s = side;
-      const double me = smallest(E[side], nE[side]);
-      if (me < alpha_e) alpha_e = me, side_e = side;
-    }
-    const bool free_start =
-        start_rest || (dep > 0 && !std::isfinite(l.p_max)) || (dep < 0 && !std::isfinite(l.p_min));
-    const bool free_target =
-        target_rest || (arr > 0 && !std::isfinite(l.p_min)) || (arr < 0 && !std::isfinite(l.p_max));
-    const bool via_rest_s = free_start || rho(alpha_s, j) < W;
-    const bool via_rest_e = free_target || rho(alpha_e, j) < W;
+    const bool via_rest_s = free_start || (fits_s && rho(alpha_s, j) < W);
     if (via_rest_s && via_rest_e) {
       constexpr int kCap = 20;
       State xs[kCap];
@@ -926,7 +1316,7 @@ class Search {
       // From the start to rest.
       if (start_rest) {
         // x0 is at rest already.
-      } else if (free_start && (side_s < 0 || !(rho(alpha_s, j) < W))) {
+      } else if (free_start && (side_s < 0 || !(fits_s && rho(alpha_s, j) < W))) {
         bool done = false;
         for (int i = 0; i < 4 && !done; ++i) {
           const State r = far_rest(d_.current, dep > 0, i);
@@ -944,7 +1334,7 @@ class Search {
       State tail[kCap];
       int kt = 0;
       if (ok && !target_rest) {
-        if (free_target && (side_e < 0 || !(rho(alpha_e, j) < W))) {
+        if (free_target && (side_e < 0 || !(fits_e && rho(alpha_e, j) < W))) {
           bool done = false;
           for (int i = 0; i < 4 && !done; ++i) {
             const State r = far_rest(reversed(d_.target), arr < 0, i);
@@ -974,25 +1364,95 @@ class Search {
       return Decision::Undecided;
     }
     // Neither (0), (1) nor (2): infeasible, unless the proof does not cover the problem.
-    if (forced_turn(d_.current) || forced_turn(d_.target)) return Decision::Undecided;
+    // A forced first (or last) turn cannot be moved to a limit; every other turn can, so the
+    // argument holds once the motions through the forced turn straight on to the target (or
+    // from the start, or between both forced turns) are excluded.
+    const bool forced_start = forced_turn(d_.current);
+    const bool forced_target = forced_turn(reversed(d_.target));
+    if ((forced_start || forced_target) && forced_direct(forced_start, forced_target, best)) {
+      return Decision::Feasible;
+    }
     // Nor a start whose velocity must pass its bound (a brake): it may turn with an |a| that
     // only a velocity beyond the bound leads to, which the arcs (planned inside the velocity
     // limits after the brake) do not reach.
     if (must_brake(d_.current)) return Decision::Undecided;
     // The limit named: the one a first (or last) turn passes, or the one it cannot turn at.
-    if (!via_rest_s) {
-      limit = side_s < 0 ? (dep >= 0 ? 1 : -1) : (side_s == 0 ? -1 : 1);
-    } else {
+    // (S is not searched where E does not lead on, so E names it first then.)
+    if (!via_rest_e) {
       limit = side_e < 0 ? (arr <= 0 ? 1 : -1) : (side_e == 0 ? -1 : 1);
+    } else {
+      limit = side_s < 0 ? (dep >= 0 ? 1 : -1) : (side_s == 0 ? -1 : 1);
     }
     return Decision::Infeasible;
   }
 
+  // The decision with a brake at the start: a start whose velocity must pass its bound (or
+  // lies outside the velocity or acceleration limits) begins with the generator's brake
+  // pre-profile, which depends on the start and the kinematic limits only. A brake that leaves
+  // the position limits is an error (limit named); else the decision runs from where the brake
+  // ends (a start inside the kinematic limits), and a motion found is the brake followed by it.
+  // A far limit (more than kFarLimitFactor times the ends' scale away, such as 1e300 for
+  // "none") is decided as none: a problem without a motion inside under the wider limits has
+  // none under the given ones either, and every motion found is checked against the given
+  // limits (offer).
+  Decision decide_from_start(Best& best, int& limit) const noexcept {
+    DofProblem wide = d_;
+    const double ends = std::max({1.0, std::abs(d_.current.p), std::abs(d_.target.p)});
+    if (wide.limits.p_max > kFarLimitFactor * ends) wide.limits.p_max = kInf;
+    if (wide.limits.p_min < -kFarLimitFactor * ends) wide.limits.p_min = -kInf;
+    if (wide.limits.p_max != d_.limits.p_max || wide.limits.p_min != d_.limits.p_min) {
+      const Search w(wide);
+      Best found;
+      const Decision decision = w.decide_from_start(found, limit);
+      if (found.found()) offer(found.profile, best);
+      if (decision == Decision::Feasible && !best.found()) return Decision::Undecided;
+      return decision;
+    }
+    Profile plain;
+    double t;
+    if (!fastest(d_, d_.current, d_.target, plain, t) || plain.brake_size() == 0) {
+      return decide(best, limit);
+    }
+    Profile brake(d_.current);
+    State x = d_.current;
+    for (std::size_t i = 0; i < plain.brake_size(); ++i) {
+      x = plain.enter(i, x);
+      if (!brake.push(plain[i].duration, plain[i].jerk)) return Decision::Undecided;
+      x = integrate(x, plain[i].jerk, plain[i].duration);
+    }
+    brake.mark_brake();
+    const Range r = profile_range(brake, 0.0);
+    const double tol = position_tolerance(d_);
+    if (r.hi > d_.limits.p_max + tol || r.lo < d_.limits.p_min - tol) {
+      limit = r.hi > d_.limits.p_max + tol ? 1 : -1;
+      return Decision::Infeasible;
+    }
+    DofProblem after = d_;
+    after.current = x;
+    const Search from_brake(after);
+    Best found;
+    from_brake.minimum(found, Range{x.p, x.p});
+    const Decision decision = found.found() ? Decision::Feasible : from_brake.decide(found, limit);
+    if (found.found()) {
+      Profile joined;
+      if (join(brake, found.profile, 0.0, joined)) offer(joined, best);
+      return best.found() ? Decision::Feasible : Decision::Undecided;
+    }
+    return decision;
+  }
+
   // The states where profile turns (v = 0) at a limit, in order (at most cap).
-  int turns_at_limits(const Profile& profile, State* xs, int cap) const noexcept {
+  // With all_turns, every turn (v = 0 with the velocity changing sign, before the end), at
+  // a limit or not.
+  int turns_at_limits(const Profile& profile, State* xs, int cap,
+                      bool all_turns = false) const noexcept {
     const double tol = kTurnAtLimitFactor * position_tolerance(d_);
     int n = 0;
     auto record = [&](const State& y) {
+      if (all_turns) {
+        if (y.a != 0.0 && n < cap) xs[n++] = {y.p, 0.0, y.a};
+        return;
+      }
       for (double limit : {d_.limits.p_min, d_.limits.p_max}) {
         if (!std::isfinite(limit) || std::abs(y.p - limit) > tol) continue;
         const State x{limit, 0.0, y.a};
@@ -1022,8 +1482,11 @@ class Search {
         }
       }
       if (m == 2 && roots[0] > roots[1]) std::swap(roots[0], roots[1]);
+      const bool last = i + 1 == profile.size();
       for (int r = 0; r < m; ++r) {
-        if (roots[r] > 0.0 && roots[r] <= t) record(integrate(x, j, roots[r]));
+        if (!(roots[r] > 0.0 && roots[r] <= t)) continue;
+        if (all_turns && (roots[r] >= t || (last && roots[r] >= t * (1.0 - 1e-9)))) continue;
+        record(integrate(x, j, roots[r]));
       }
       x = integrate(x, j, t);
     }
@@ -1032,10 +1495,12 @@ class Search {
 
   // A motion of exactly T through the turns at the limits of shortest (of duration < T): the
   // pieces between them time-optimal, one of them of the duration left (step 2).
-  bool chain_of_duration(const Profile& shortest, double T, Profile& out) const noexcept {
+  // With all_turns, through every turn of shortest (a turn inside the limits as well).
+  bool chain_of_duration(const Profile& shortest, double T, Profile& out,
+                         bool all_turns = false) const noexcept {
     constexpr int kCap = 4;
     State xs[kCap + 2];
-    const int k = turns_at_limits(shortest, xs + 1, kCap);
+    const int k = turns_at_limits(shortest, xs + 1, kCap, all_turns);
     if (k == 0) return false;
     xs[0] = d_.current;
     xs[k + 1] = d_.target;
@@ -1073,8 +1538,9 @@ class Search {
   // min.T <= T) when known. hold_first: arriving early and holding at rest is tried before
   // step 2 (a velocity DOF's stop: step 2 to its own stop point, longer, must pass it and
   // come back).
-  bool at_duration(double T, const Best* min, Profile& out,
-                   bool hold_first = false) const noexcept {
+  bool at_duration(double T, const Best* min, Profile& out, bool hold_first = false,
+                   double* rest_duration = nullptr) const noexcept {
+    if (rest_duration) *rest_duration = kInf;
     const double tol = kSameLimitedDuration * std::max(1.0, T);
     const bool at_rest = d_.target.v == 0.0 && d_.target.a == 0.0;
     auto hold = [&] {
@@ -1130,7 +1596,11 @@ class Search {
     }
     // The shortest motion's own turns at the limits: its pieces between them (and the start
     // and target) time-optimal except one, which takes the remaining duration (step 2).
-    if (min && min->found() && min->T < T && chain_of_duration(min->profile, T, out)) return true;
+    if (min && min->found() && min->T < T &&
+        (chain_of_duration(min->profile, T, out) ||
+         chain_of_duration(min->profile, T, out, true))) {
+      return true;
+    }
     // Stop, hold at rest, reversed stop.
     const State rest_start = stop_point(d_.current, false);
     const State rest_target = stop_point(d_.target, true);
@@ -1143,7 +1613,74 @@ class Search {
         return true;
       }
     }
-    return false;
+    return rest_hold(T, out, rest_duration);
+  }
+
+  // A motion of exactly T through rest: the shortest way found to rest inside (an arc to rest
+  // at q, q on a grid of the positions inside, or through one turn at a limit and that
+  // turn's fastest stop), the move at rest to where the shortest way from rest to the target
+  // starts (the mirror of the first), a hold at rest of the time left. Every T at or above
+  // the three pieces' duration has one; that duration in *shortest (kInf: no way to rest).
+  bool rest_hold(double T, Profile& out, double* shortest = nullptr) const noexcept {
+    if (shortest) *shortest = kInf;
+    struct Cruise {
+      bool& flag;
+      bool before;
+      explicit Cruise(bool& f) noexcept : flag(f), before(f) { flag = true; }
+      ~Cruise() { flag = before; }
+    } cruise(cruise_);
+    const Limits& l = d_.limits;
+    const State s0 = stop_point_free(d_.current), s1 = stop_point_free(reversed(d_.target));
+    const double s1p = d_.target.p - (s1.p - d_.target.p);
+    double lo = std::min({d_.current.p, d_.target.p, s0.p, s1p});
+    double hi = std::max({d_.current.p, d_.target.p, s0.p, s1p});
+    const double width = std::max(hi - lo, 1e-9 * std::max(1.0, std::abs(hi)));
+    lo = std::isfinite(l.p_min) ? l.p_min : lo - width;
+    hi = std::isfinite(l.p_max) ? l.p_max : hi + width;
+    if (!(lo <= hi)) return false;
+    Profile head, tail, piece, piece2, joined;
+    double t_head = kInf, t_tail = kInf, t;
+    auto keep = [](const Profile& p, Profile& best, double& t_best) {
+      if (p.duration() < t_best) best = p, t_best = p.duration();
+    };
+    constexpr int kPoints = 16;
+    for (int i = 0; i <= kPoints; ++i) {
+      const State rest{lo + (hi - lo) * i / kPoints, 0.0, 0.0};
+      if (arc(d_.current, rest, piece, t)) keep(piece, head, t_head);
+      if (arc(rest, d_.target, piece, t)) keep(piece, tail, t_tail);
+    }
+    constexpr int kTouches = 8;
+    for (int side = 0; side < 2; ++side) {
+      const bool upper = side == 0;
+      if (!std::isfinite(upper ? l.p_max : l.p_min)) continue;
+      double a_from, a_to;
+      touch_range(d_, upper, a_from, a_to);
+      for (int i = 0; i <= kTouches; ++i) {
+        const State x = touch_state(upper, a_from + (a_to - a_from) * i / kTouches);
+        // Forwards: to the turn, then its fastest stop.
+        State r = stop_point_free(x);
+        if (r.p >= l.p_min && r.p <= l.p_max && arc(d_.current, x, piece, t) &&
+            arc(piece.final_state(), r, piece2, t) && join(piece, piece2, 0.0, joined)) {
+          keep(joined, head, t_head);
+        }
+        // Backwards: from rest where the turn's fastest arrival from rest starts.
+        r = stop_point(x, true);
+        const State from_rest{r.p, 0.0, 0.0};
+        if (arc(from_rest, x, piece, t) && arc(piece.final_state(), d_.target, piece2, t) &&
+            join(piece, piece2, 0.0, joined)) {
+          keep(joined, tail, t_tail);
+        }
+      }
+    }
+    if (!(t_head < kInf && t_tail < kInf)) return false;
+    Profile middle, first;
+    double t_middle;
+    if (!fastest(d_, head.final_state(), tail.start(), middle, t_middle)) return false;
+    const double total = t_head + t_middle + t_tail;
+    if (shortest) *shortest = total;
+    if (total > T) return false;
+    return join(head, middle, T - total, first) && join(first, tail, 0.0, out) &&
+           std::abs(out.duration() - T) <= kChainDuration * std::max(1.0, T) && accept(out);
   }
 
  private:
@@ -1151,6 +1688,8 @@ class Search {
   // Arcs through a cruise as well (cruise_arc): only while deciding existence (decide); in the
   // families' minimisation they would change the sets searched, not the shortest motion.
   mutable bool cruise_{false};
+  // The families' piece sets ([0] at p_max, [1] at p_min), computed when first asked for.
+  mutable PieceSet start_sets_[2], target_sets_[2];
 };
 
 // The envelope test (see the top of this file) from s with velocity direction sign (+1
@@ -1383,6 +1922,8 @@ bool leaves(const DofProblem& d, const Profile& profile, double horizon) noexcep
 // its next feasible interval, else a little longer.
 // The step grows with the round (0.1% of T more each time: 40 rounds reach about 1.8 T), so
 // that a duration at which a longer motion fits inside is reached.
+constexpr int kRestJumpRound = 4;
+
 double next_duration(const DofProblem& d, double T, int round) noexcept {
   DofWork set;
   Profile probe;
@@ -1421,6 +1962,20 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
     T = std::max(T, profiles[k].duration());
     any_synchronized = true;
   }
+  // The envelope test of every DOF that leaves its limits first (it is cheap): a DOF it proves
+  // infeasible ends the calculation before the others are searched. (For a velocity DOF
+  // turned into a stop at the limit, it decides whether every motion passes the limit before
+  // it can be at rest: its velocity bounds, set for the stop, are not used there.)
+  for (std::size_t k = 0; k < n; ++k) {
+    const DofProblem& given = problems[k];
+    if (!has_position_limits(given) || !leaves(given, profiles[k], T0)) continue;
+    bool changed;
+    const DofProblem d = effective_problem(given, T0, changed);
+    int limit = 0;
+    if (proven_infeasible(d, limit)) {
+      return position_error(d, static_cast<int>(k), limit, true, error);
+    }
+  }
   // Each DOF that leaves its limits: its shortest motion inside (in profiles[k], its duration in
   // minimum_durations[k]), or the error.
   std::size_t limiting = summary.limiting_dof;
@@ -1430,11 +1985,6 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
     bool changed;
     const DofProblem d = effective_problem(given, T0, changed);
     const int dof = static_cast<int>(k);
-    int limit = 0;
-    // (For a velocity DOF turned into a stop at the limit, the envelope test decides whether
-    // every motion passes the limit before it can be at rest: its velocity bounds, set for the
-    // stop, are not used there.)
-    if (proven_infeasible(d, limit)) return position_error(d, dof, limit, true, error);
     Best best;
     const Search search(d);
     if (changed) search.offer(profiles[k], best);  // its plan to rest when that is inside
@@ -1444,7 +1994,7 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
     search.minimum(best, profile_range(profiles[k], T0));
     if (!best.found()) {
       int decided_limit = 0;
-      const Search::Decision decision = search.decide(best, decided_limit);
+      const Search::Decision decision = search.decide_from_start(best, decided_limit);
       if (decision == Search::Decision::Infeasible) {
         return position_error(d, dof, decided_limit, true, error);
       }
@@ -1472,6 +2022,9 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
     // Every synchronized DOF needs a motion inside of exactly T. A first pass finds the
     // shortest T (from the longest minimum on) at which all have one, the second plans them
     // (each DOF's shortest motion is in profiles[k] until then).
+    // The failing DOF's shortest motion through a hold at rest (at_duration): every duration
+    // from it on has one, so after kRestJumpRound small steps the duration moves there.
+    double rest_hint = kInf;
     auto plan_all = [&](bool commit, std::size_t& failed) {
       for (std::size_t k = 0; k < n; ++k) {
         if (!synchronized_dof(k)) continue;
@@ -1487,7 +2040,7 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
         min.profile = profiles[k];
         min.T = tk <= T && stays_inside(d, profiles[k], tk) ? tk : kInf;
         Profile out;
-        if (!Search(d).at_duration(T, &min, out, own_stop)) {
+        if (!Search(d).at_duration(T, &min, out, own_stop, &rest_hint)) {
           failed = k;
           return false;
         }
@@ -1507,7 +2060,11 @@ Result enforce_position_limits(std::span<const DofProblem> problems,
                   static_cast<int>(failed), d.limits.p_min, d.limits.p_max, T, r.lo, r.hi);
         return Result::ErrorPositionLimits;
       }
-      T = admissible(next_duration(problems[failed], T, round));
+      double next = next_duration(problems[failed], T, round);
+      if (round + 1 >= kRestJumpRound && rest_hint > T && rest_hint < kInf) {
+        next = std::max(next, rest_hint);
+      }
+      T = admissible(next);
     }
     std::size_t unused = n;
     plan_all(true, unused);
