@@ -514,17 +514,38 @@ Result calculate_velocities(std::span<const DofProblem> problems,
   } else {
     detail::VelocityDirect v[kDirectDofs];
     const Sets sets{scratch.first(n)};
+    bool unbounded = true;   // every set is one interval [minimum, inf)
+    bool open[kDirectDofs];  // DOF k's set is [minimum, inf), not written into sets[k]
     for (std::size_t k = 0; k < n; ++k) {
-      DofWork& set = sets[k];
-      if (!detail::velocity_direct_set(problems[k], set, v[k])) return Result::ErrorNumerical;
-      set.early = detail::early_allowance(problems[k]);
-      minimum_found(k, set.minimum());
+      double minimum = 0.0;
+      if (!detail::velocity_direct_set(problems[k], sets[k], v[k], minimum, open[k])) {
+        return Result::ErrorNumerical;
+      }
+      minimum_found(k, minimum);
+      unbounded = unbounded && (open[k] || (sets[k].size() == 1 && sets[k][0].hi == HUGE_VAL));
     }
-    T = detail::synchronized_duration(
-        sets, [](std::size_t) { return true; }, 0.0, options);
+    if (unbounded) {
+      // What synchronized_duration gives then (continuous, no lower bound): the longest
+      // minimum, taken as its first loop takes it; every set contains it, has begun there,
+      // and none is an isolated duration.
+      T = 0.0;
+      for (std::size_t k = 0; k < n; ++k) T = std::max(T, minimum_durations[k]);
+    } else {
+      for (std::size_t k = 0; k < n; ++k) {
+        if (open[k]) {
+          sets[k].clear();
+          sets[k].add(minimum_durations[k], HUGE_VAL);
+        }
+        sets[k].early = detail::early_allowance(problems[k]);
+      }
+      T = detail::synchronized_duration(
+          sets, [](std::size_t) { return true; }, 0.0, options);
+    }
     if (!(T <= kMaxDuration)) return Result::ErrorNumerical;
     for (std::size_t k = 0; k < n; ++k) {
-      if (!sets[k].contains(T, 0.0) ||
+      // T must lie in each set (an unbounded one holds it: T is no shorter than its minimum);
+      // a DOF it does not (its early arrival) is the general path's.
+      if ((!unbounded && !sets[k].contains(T, 0.0)) ||
           !detail::velocity_direct_profile(problems[k], v[k], T, profiles[k])) {
         return Result::ErrorNumerical;
       }
