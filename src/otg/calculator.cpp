@@ -676,6 +676,18 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
   return r;
 }
 
+Result calculate_one_dof(const DofProblem& problem, const SynchronizationOptions& options,
+                         Profile& profile, double& minimum_duration, CalculationScratch& scratch,
+                         CalculationSummary& summary, ErrorInfo& error) noexcept {
+  if (direct_dof(problem, options)) {
+    return calculate_direct_one(problem, options.synchronization, profile, minimum_duration,
+                                detail::work(scratch), summary, error);
+  }
+  return calculate(std::span<const DofProblem>(&problem, 1), options,
+                   std::span<Profile>(&profile, 1), std::span<double>(&minimum_duration, 1),
+                   std::span<CalculationScratch>(&scratch, 1), summary, error);
+}
+
 Result detail::profile_of_duration(const DofProblem& d, int k, double T, Profile& profile,
                                    DofWork& scratch) noexcept {
   ErrorInfo error;

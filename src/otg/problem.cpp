@@ -62,10 +62,9 @@ bool plainly_valid(const DofProblem& d) noexcept {
   return arrival_reachable(d, needed);
 }
 
-}  // namespace
-
-Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
-  if (plainly_valid(d)) return Result::Working;
+// Every value in turn, named (out of line: the plainly valid common case of validate() does
+// not pay for this function's frame, 30 instructions of it).
+[[gnu::noinline]] Result validate_each(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
   const bool position = d.interface == Interface::Position;
   const Named state[] = {{"current position", d.current.p},
                          {"current velocity", d.current.v},
@@ -193,6 +192,13 @@ Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
     return Result::ErrorTargetUnreachable;
   }
   return Result::Working;
+}
+
+}  // namespace
+
+Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
+  if (plainly_valid(d)) return Result::Working;
+  return validate_each(d, dof, error);
 }
 
 }  // namespace steady::otg

@@ -43,6 +43,12 @@ Result calculate(std::span<const DofProblem> problems, const SynchronizationOpti
                  std::span<CalculationScratch> scratch, CalculationSummary& summary,
                  ErrorInfo& error) noexcept;
 
+/// calculate() of a single DOF (spans of one entry), bit for bit the same, without the spans'
+/// checks: the generator's entry when it has one DOF.
+Result calculate_one_dof(const DofProblem& problem, const SynchronizationOptions& options,
+                         Profile& profile, double& minimum_duration, CalculationScratch& scratch,
+                         CalculationSummary& summary, ErrorInfo& error) noexcept;
+
 /// One DOF's minimum duration [s] (0 when disabled, NaN when the problem is invalid): what
 /// calculate() finds for it alone. Allocates nothing, throws nothing.
 double minimum_duration(const DofProblem& problem) noexcept;

@@ -10,7 +10,10 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <memory>
 #include <span>
+#include <type_traits>
 #include <utility>
 
 #include "steady/otg/calculator.hpp"
@@ -130,10 +133,21 @@ class Generator {
  private:
   Result check_sizes(const InputParameters<N>& in) noexcept {
     // Every size the generator's (the common case) in one test, without a branch per array.
+    // Compared in bytes, not elements: a vector's size() is a shift per array (13 of them).
     const std::size_t dofs_n = dofs();
-    auto off = [dofs_n](const auto& array) noexcept { return array.size() ^ dofs_n; };
-    auto off_if = [dofs_n](const auto& optional) noexcept {
-      return optional ? optional->size() ^ dofs_n : 0;
+    auto off = [dofs_n](const auto& array) noexcept {
+      using T = typename std::remove_cvref_t<decltype(array)>::value_type;
+      if constexpr (std::is_same_v<T, bool>) {
+        return array.size() ^ dofs_n;  // vector<bool>: bits
+      } else {
+        return static_cast<std::size_t>(
+                   reinterpret_cast<const char*>(std::to_address(array.end())) -
+                   reinterpret_cast<const char*>(std::to_address(array.begin()))) ^
+               (dofs_n * sizeof(T));
+      }
+    };
+    auto off_if = [&off](const auto& optional) noexcept {
+      return optional ? off(*optional) : std::size_t{0};
     };
     if ((off(in.current_position) | off(in.current_velocity) | off(in.current_acceleration) |
          off(in.target_position) | off(in.target_velocity) | off(in.target_acceleration) |
@@ -190,7 +204,7 @@ class Generator {
     const auto* min_p = in.min_position ? &*in.min_position : nullptr;
     const auto* max_p = in.max_position ? &*in.max_position : nullptr;
     constexpr double inf = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < dofs(); ++k) {
+    auto copy = [&](std::size_t k) noexcept {
       DofProblem& d = problems[k];
       d.current = {in.current_position[k], in.current_velocity[k], in.current_acceleration[k]};
       d.target = {in.target_position[k], in.target_velocity[k], in.target_acceleration[k]};
@@ -203,6 +217,13 @@ class Generator {
       d.limits.p_max = max_p ? (*max_p)[k] : inf;
       d.enabled = in.enabled[k];
       d.interface = in.interface[k];
+    };
+    // One DOF (the velocity backup's takeover of a single axis, a planner's query) without
+    // the loop's induction and spilled array pointers.
+    if (dofs() == 1) {
+      copy(0);
+    } else {
+      for (std::size_t k = 0; k < dofs(); ++k) copy(k);
     }
     options_.synchronization = in.synchronization;
     options_.minimum_duration = in.minimum_duration ? *in.minimum_duration : 0.0;
@@ -273,10 +294,19 @@ class Generator {
   // The calculation of out's problems (copy_input).
   Result compute(Trajectory<N>& out) noexcept {
     CalculationSummary summary;
-    const Result r = otg::calculate(std::span<const DofProblem>(out.mutable_problems()), options_,
-                                    out.mutable_profiles(), out.mutable_minimum_durations(),
-                                    std::span<CalculationScratch>(scratch_.data(), scratch_.size()),
-                                    summary, error_);
+    // Spans of dofs() entries (every buffer was sized so): no division by an element's size.
+    const std::size_t n = dofs();
+    DofProblem* problems = out.mutable_problems().data();
+    Profile* profiles = out.mutable_profiles().data();
+    double* minimum_durations = out.mutable_minimum_durations().data();
+    // One DOF without the spans' checks (otg::calculate_one_dof).
+    const Result r =
+        n == 1 ? otg::calculate_one_dof(*problems, options_, *profiles, *minimum_durations,
+                                        *scratch_.data(), summary, error_)
+               : otg::calculate(std::span<const DofProblem>(problems, n), options_,
+                                std::span<Profile>(profiles, n),
+                                std::span<double>(minimum_durations, n),
+                                std::span<CalculationScratch>(scratch_.data(), n), summary, error_);
     if (is_error(r)) return r;
     out.set_duration(summary.duration);
     return Result::Working;
