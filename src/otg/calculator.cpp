@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
 
 #include "dof_work.hpp"
 #include "lower_order.hpp"
@@ -512,7 +513,13 @@ Result calculate_velocities(std::span<const DofProblem> problems,
     }
     T = longest;
   } else {
-    detail::VelocityDirect v[kDirectDofs];
+    // The DOFs' notes, not initialized: velocity_direct_set writes every field that is read
+    // after it (the case, the units, the brake's count, end and used segments), and the
+    // VelocityDirect's default initializers for all kDirectDofs of them were ~110 stores every
+    // calculation. Bytes, in which the (implicit-lifetime) array begins its life.
+    alignas(
+        detail::VelocityDirect) unsigned char notes[sizeof(detail::VelocityDirect[kDirectDofs])];
+    detail::VelocityDirect* v = std::launder(reinterpret_cast<detail::VelocityDirect*>(notes));
     const Sets sets{scratch.first(n)};
     bool unbounded = true;   // every set is one interval [minimum, inf)
     bool open[kDirectDofs];  // DOF k's set is [minimum, inf), not written into sets[k]
