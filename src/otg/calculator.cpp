@@ -427,9 +427,6 @@ bool direct_dof(const DofProblem& d, const SynchronizationOptions& options) noex
   return d.enabled && !detail::has_position_limits(d) && options.minimum_duration == 0.0 &&
          options.per_dof.empty() && options.discretization == DurationDiscretization::Continuous;
 }
-bool direct_velocity(const DofProblem& d, const SynchronizationOptions& options) noexcept {
-  return d.interface == Interface::Velocity && direct_dof(d, options);
-}
 
 // A single direct DOF (direct_dof): what calculate() gives for it, bit for bit. Validation,
 // then calculate_one without the rest of the pipeline's entry (the capacity check, the
@@ -469,8 +466,15 @@ bool direct_velocities(std::span<const DofProblem> problems,
                                         options.synchronization != Synchronization::None)) {
     return false;
   }
+  // direct_velocity of every DOF, the options tested once rather than per DOF.
+  if (options.minimum_duration != 0.0 || !options.per_dof.empty() ||
+      options.discretization != DurationDiscretization::Continuous) {
+    return false;
+  }
   for (const DofProblem& d : problems) {
-    if (!direct_velocity(d, options)) return false;
+    if (d.interface != Interface::Velocity || !d.enabled || detail::has_position_limits(d)) {
+      return false;
+    }
   }
   return true;
 }
