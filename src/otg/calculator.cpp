@@ -7,6 +7,7 @@
 
 #include "dof_work.hpp"
 #include "lower_order.hpp"
+#include "plain_validity.hpp"
 #include "position_limits.hpp"
 #include "steps.hpp"
 #include "synchronization.hpp"
@@ -438,7 +439,8 @@ bool direct_dof(const DofProblem& d, const SynchronizationOptions& options) noex
 Result calculate_direct_one(const DofProblem& d, Synchronization synchronization, Profile& profile,
                             double& minimum_duration, DofWork& set, CalculationSummary& summary,
                             ErrorInfo& error) noexcept {
-  const Result r = validate(d, 0, error);
+  // validate(), its common case inline (plain_validity.hpp).
+  const Result r = detail::plainly_valid(d) ? Result::Working : validate(d, 0, error);
   if (is_error(r)) return r;
   double T = 0.0;
   if (d.interface != Interface::Velocity || !detail::velocity_direct(d, profile, T)) {
@@ -493,7 +495,9 @@ Result calculate_velocities(std::span<const DofProblem> problems,
   const std::size_t n = problems.size();
   handed_on = true;
   for (std::size_t k = 0; k < n; ++k) {
-    const Result r = validate(problems[k], static_cast<int>(k), error);
+    const Result r = detail::plainly_valid(problems[k])
+                         ? Result::Working
+                         : validate(problems[k], static_cast<int>(k), error);
     if (is_error(r)) {
       handed_on = false;
       return r;

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "lower_order.hpp"
+#include "plain_validity.hpp"
 #include "tolerances.hpp"
 
 namespace steady::otg {
@@ -26,41 +27,6 @@ struct Named {
   const char* name;
   double value;
 };
-
-// A position target arriving at vf with af < 0 means the velocity was vf + af^2/(2 j_max)
-// when a was 0 (vf - af^2/(2 j_max) for af > 0): false when that lies outside the velocity
-// limits; needed is that velocity.
-bool arrival_reachable(const DofProblem& d, double& needed) noexcept {
-  const Limits& l = d.limits;
-  const double peak = d.target.v + d.target.a * d.target.a / (2.0 * l.j_max);
-  const double low = d.target.v - d.target.a * d.target.a / (2.0 * l.j_max);
-  const double tol = detail::kTargetArrivalRounding * std::fmax(1.0, std::fabs(d.target.v));
-  needed = d.target.a < 0.0 ? peak : low;
-  return !((d.target.a < 0.0 && peak > l.v_max + tol) || (d.target.a > 0.0 && low < l.v_min - tol));
-}
-
-// The common case, decided without naming anything: every value finite and in its range,
-// no limit zero, the target inside the limits and reachable. validate() finds no error
-// then; otherwise it looks at each value in turn.
-bool plainly_valid(const DofProblem& d) noexcept {
-  const Limits& l = d.limits;
-  auto in_range = [](double m) {
-    return m >= detail::kSmallestLimit && m <= detail::kLargestLimit;
-  };
-  const State& c = d.current;
-  if (!(std::fabs(c.p) <= detail::kLargestState && std::fabs(c.v) <= detail::kLargestState &&
-        std::fabs(c.a) <= detail::kLargestState)) {
-    return false;
-  }
-  if (!in_range(l.a_max) || !in_range(-l.a_min) || !in_range(l.j_max)) return false;
-  if (!(d.target.a <= l.a_max && d.target.a >= l.a_min)) return false;
-  if (!(l.p_min == -HUGE_VAL && l.p_max == HUGE_VAL)) return false;  // validate() looks at them
-  if (d.interface == Interface::Velocity) return std::isfinite(d.target.v);
-  if (!in_range(l.v_max) || !in_range(-l.v_min) || !std::isfinite(d.target.p)) return false;
-  if (!(d.target.v <= l.v_max && d.target.v >= l.v_min)) return false;
-  double needed;
-  return arrival_reachable(d, needed);
-}
 
 // Every value in turn, named (out of line: the plainly valid common case of validate() does
 // not pay for this function's frame, 30 instructions of it).
@@ -184,7 +150,7 @@ bool plainly_valid(const DofProblem& d) noexcept {
     return Result::ErrorPositionLimits;
   }
   double needed;
-  if (position && !zero && !arrival_reachable(d, needed)) {
+  if (position && !zero && !detail::arrival_reachable(d, needed)) {
     set_error(error, Result::ErrorTargetUnreachable, dof, d.target.a,
               "DOF %d: target (v %.17g, a %.17g) needs a velocity of %.17g just before, "
               "outside [%.17g, %.17g]",
@@ -197,7 +163,7 @@ bool plainly_valid(const DofProblem& d) noexcept {
 }  // namespace
 
 Result validate(const DofProblem& d, int dof, ErrorInfo& error) noexcept {
-  if (plainly_valid(d)) return Result::Working;
+  if (detail::plainly_valid(d)) return Result::Working;
   return validate_each(d, dof, error);
 }
 
