@@ -241,6 +241,8 @@ struct PlanRequest {
   bool synchronized{false};
   // Step 1's profile of t_k (when t_k is its minimum), or none.
   const detail::MinimumProfile* minimum_profile{nullptr};
+  // T is known to lie in the DOF's set (set.contains(T, 0.0) need not be asked).
+  bool in_set{false};
 };
 
 // Step 2 of an enabled DOF whose set is known. T just past the end of one of the DOF's
@@ -258,7 +260,9 @@ Result plan_known(const DofProblem& d, int k, const PlanRequest& request, DofWor
                              .explain = synchronized ? nullptr : &error};  // explained if nothing
                                                                            // else works
   Result r = Result::ErrorNumerical;
-  if (synchronized && !set.contains(T, 0.0)) r = detail::arrive_early(d, k, T, set, profile);
+  if (synchronized && !request.in_set && !set.contains(T, 0.0)) {
+    r = detail::arrive_early(d, k, T, set, profile);
+  }
   State end;
   bool with_end = false;  // end is the profile's final state
   if (is_error(r)) {
@@ -408,7 +412,10 @@ Result calculate_one(const DofProblem& d, Synchronization synchronization, Profi
   const PlanRequest request{.duration = T,
                             .own_duration = T,
                             .synchronized = synchronized,
-                            .minimum_profile = &set.minimum_profile};
+                            .minimum_profile = &set.minimum_profile,
+                            // T is the first interval's lower end: in it unless the interval is
+                            // empty (contains() with no tolerance, its first interval's test).
+                            .in_set = !set.empty() && T <= set[0].hi};
   r = plan_known(d, 0, request, set, profile, error);
   if (is_error(r)) return r;
   if (!set.checked) {
