@@ -297,9 +297,54 @@ class Search {
   // Where the solver has no motion from -> to at all, there is none through a cruise either
   // (the solver is complete within the kinematic limits), so cruise_arc is not asked then.
   bool arc(const State& from, const State& to, Profile& out, double& t) const noexcept {
+    // Every motion from -> to passes where from's velocity can first be to's, and (backwards
+    // in time) where to's can first be from's: beyond a limit, no arc is inside.
+    if (!(from.p == to.p && from.v == to.v && from.a == to.a) &&
+        (passes_limit(from, to.v) || passes_limit(reversed(to), -from.v))) {
+      return false;
+    }
     if (!fastest(d_, from, to, out, t)) return false;
     if (inside(out)) return true;
     return cruise_ && to.v == 0.0 && cruise_arc(from, to, out, t);
+  }
+
+  // Every motion from s whose velocity reaches vg passes the position where the motion with
+  // the most jerk away from vg (the acceleration bound held, or s's acceleration beyond it)
+  // first has velocity vg: until then each velocity lies on the same side of vg, beyond that
+  // motion's (v(t) >= v_lo(t) for a start above vg), and the position is beyond its position.
+  // True when that position lies outside a limit by more than kPassMargin position
+  // tolerances: no such motion stays inside (stays_inside allows one tolerance), so the
+  // solver need not be asked. (For vg = 0 and a start heading to a limit: it cannot turn
+  // before it; for a turn state with |a| = alpha: rho(alpha) = 2 alpha^3 / (3 j^2) beyond.)
+  static constexpr double kPassMargin = 16.0;
+  bool passes_limit(const State& s, double vg) const noexcept {
+    const Limits& l = d_.limits;
+    const double j = l.j_max;
+    if (!(j > 0.0 && j < kInf)) return false;
+    const double u = s.v - vg;
+    const double sg =
+        u > 0.0 ? 1.0 : (u < 0.0 ? -1.0 : (s.a > 0.0 ? 1.0 : (s.a < 0.0 ? -1.0 : 0.0)));
+    if (sg == 0.0) return false;
+    // Mirrored so that the velocity above vg falls: w = sg (v - vg) >= 0, acceleration b,
+    // bound cap < 0 (s's acceleration where it lies beyond the bound).
+    const double w = sg * u, b = sg * s.a;
+    const double cap = std::min(sg > 0.0 ? l.a_min : -l.a_max, b);
+    if (!(cap < 0.0)) return false;
+    double t = (b + std::sqrt(b * b + 2.0 * j * w)) / j;  // w + b t - j t^2 / 2 = 0
+    const double t1 = (b - cap) / j;                      // the bound reached
+    double P;
+    if (t <= t1) {
+      P = t * (w + t * (0.5 * b - t * j / 6.0));
+    } else {
+      const double w1 = w + t1 * (b - 0.5 * j * t1);
+      const double tau = -w1 / cap;
+      P = t1 * (w + t1 * (0.5 * b - t1 * j / 6.0)) + tau * (w1 + 0.5 * cap * tau);
+      t = t1 + tau;
+    }
+    if (!std::isfinite(P) || !std::isfinite(t)) return false;
+    const double p = s.p + sg * P + vg * t;
+    const double margin = kPassMargin * position_tolerance(d_);
+    return p > l.p_max + margin || p < l.p_min - margin;
   }
 
   // A motion from -> to (a turn state, v = 0) that approaches it with one sign of velocity
@@ -316,6 +361,13 @@ class Search {
     if (!(bound > 0.0) || !std::isfinite(bound)) return false;
     for (double f : {1.0, 0.5, 0.25, 0.1, 0.03}) {
       const double vc = dir * bound * f;
+      // A start faster than vc towards to passes where it can first be slowed to vc; that
+      // point moves further as vc falls, so beyond a limit it rules out this speed and all
+      // slower ones (passes_limit).
+      if ((dir * (from.v - vc) > 0.0 || (from.v == vc && dir * from.a > 0.0)) &&
+          passes_limit(from, vc)) {
+        break;
+      }
       Profile last;
       if (!cruise_stop(vc, to.a, last)) continue;
       const State e = last.final_state();
