@@ -278,6 +278,18 @@ class Search {
   // A motion of one velocity sign between two positions inside stays between them.
   bool monotone(const State& from, const State& to, int dir, Profile& out,
                 double& t) const noexcept {
+    // Refused without the solver (whose one-signed velocity bounds make it slow): an arc
+    // that must pass a limit (arc), or a start that moves with dir already (and so keeps
+    // moving with it) behind a target on the other side.
+    const double margin = kPassMargin * position_tolerance(d_);
+    if ((dir * from.v > 0.0 || (from.v == 0.0 && dir * from.a >= 0.0)) &&
+        dir * (to.p - from.p) < -margin) {
+      return false;
+    }
+    if (!(from.p == to.p && from.v == to.v && from.a == to.a) &&
+        (passes_limit(from, to.v) || passes_limit(reversed(to), -from.v))) {
+      return false;
+    }
     DofProblem m = d_;
     if (dir > 0) {
       if (!(m.limits.v_max > 0.0)) return false;
