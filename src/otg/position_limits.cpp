@@ -278,16 +278,20 @@ class Search {
   // A motion of one velocity sign between two positions inside stays between them.
   bool monotone(const State& from, const State& to, int dir, Profile& out,
                 double& t) const noexcept {
-    // Refused without the solver (whose one-signed velocity bounds make it slow): an arc
-    // that must pass a limit (arc), or a start that moves with dir already (and so keeps
-    // moving with it) behind a target on the other side.
+    // Refused without the solver (whose one-signed velocity bounds make it slow: about
+    // 130 k instructions a call on the forced-turn problems) where the crossing bound
+    // (passes) puts the motion outside the positions it may run through: between from and to
+    // (a start that can keep its velocity of sign dir is not braked: the motion is
+    // monotone), or the limits (a start braked into sign dir first).
+    const double j = d_.limits.j_max;
+    const bool kept = dir * from.v >= 0.0 &&
+                      (dir * from.a >= 0.0 || from.a * from.a < 2.0 * j * std::abs(from.v) * 0.5);
+    const double lo = std::max(d_.limits.p_min, kept || dir < 0 ? std::min(from.p, to.p) : -kInf);
+    const double hi = std::min(d_.limits.p_max, kept || dir > 0 ? std::max(from.p, to.p) : kInf);
     const double margin = kPassMargin * position_tolerance(d_);
-    if ((dir * from.v > 0.0 || (from.v == 0.0 && dir * from.a >= 0.0)) &&
-        dir * (to.p - from.p) < -margin) {
-      return false;
-    }
+    if (kept && dir * (to.p - from.p) < -margin) return false;  // the target lies behind
     if (!(from.p == to.p && from.v == to.v && from.a == to.a) &&
-        (passes_limit(from, to.v) || passes_limit(reversed(to), -from.v))) {
+        (passes(from, to.v, lo, hi) || passes(reversed(to), -from.v, lo, hi))) {
       return false;
     }
     DofProblem m = d_;
@@ -312,7 +316,8 @@ class Search {
     // Every motion from -> to passes where from's velocity can first be to's, and (backwards
     // in time) where to's can first be from's: beyond a limit, no arc is inside.
     if (!(from.p == to.p && from.v == to.v && from.a == to.a) &&
-        (passes_limit(from, to.v) || passes_limit(reversed(to), -from.v))) {
+        (passes(from, to.v, d_.limits.p_min, d_.limits.p_max) ||
+         passes(reversed(to), -from.v, d_.limits.p_min, d_.limits.p_max))) {
       return false;
     }
     if (!fastest(d_, from, to, out, t)) return false;
@@ -320,16 +325,19 @@ class Search {
     return cruise_ && to.v == 0.0 && cruise_arc(from, to, out, t);
   }
 
-  // Every motion from s whose velocity reaches vg passes the position where the motion with
-  // the most jerk away from vg (the acceleration bound held, or s's acceleration beyond it)
-  // first has velocity vg: until then each velocity lies on the same side of vg, beyond that
-  // motion's (v(t) >= v_lo(t) for a start above vg), and the position is beyond its position.
-  // True when that position lies outside a limit by more than kPassMargin position
-  // tolerances: no such motion stays inside (stays_inside allows one tolerance), so the
-  // solver need not be asked. (For vg = 0 and a start heading to a limit: it cannot turn
-  // before it; for a turn state with |a| = alpha: rho(alpha) = 2 alpha^3 / (3 j^2) beyond.)
+  // Every motion from s whose velocity reaches vg (at its end, or before) runs through a
+  // position at or beyond p, the position at time t_c of the motion with the most jerk away
+  // from vg (the acceleration bound held, or s's acceleration beyond it), t_c the time it
+  // first has velocity vg: until t_c each motion's velocity lies on the same side of vg,
+  // beyond that motion's (v(t) >= v_lo(t) for a start above vg), so the motion still runs at
+  // t_c and its position there is beyond p (x(t_c) >= p for a start above vg, <= p below).
+  // passes: true when that position lies above hi (a start above vg) or below lo (below vg)
+  // by more than kPassMargin position tolerances, so that no such motion keeps [lo, hi]
+  // (stays_inside allows one tolerance): the solver need not be asked. (vg = 0 from a start
+  // heading to a limit: it cannot turn before it; from a turn state with |a| = alpha: it
+  // passes rho(alpha) = 2 alpha^3 / (3 j^2) beyond before it can turn again.)
   static constexpr double kPassMargin = 16.0;
-  bool passes_limit(const State& s, double vg) const noexcept {
+  bool passes(const State& s, double vg, double lo, double hi) const noexcept {
     const Limits& l = d_.limits;
     const double j = l.j_max;
     if (!(j > 0.0 && j < kInf)) return false;
@@ -356,7 +364,7 @@ class Search {
     if (!std::isfinite(P) || !std::isfinite(t)) return false;
     const double p = s.p + sg * P + vg * t;
     const double margin = kPassMargin * position_tolerance(d_);
-    return p > l.p_max + margin || p < l.p_min - margin;
+    return sg > 0.0 ? p > hi + margin : p < lo - margin;
   }
 
   // A motion from -> to (a turn state, v = 0) that approaches it with one sign of velocity
@@ -375,9 +383,9 @@ class Search {
       const double vc = dir * bound * f;
       // A start faster than vc towards to passes where it can first be slowed to vc; that
       // point moves further as vc falls, so beyond a limit it rules out this speed and all
-      // slower ones (passes_limit).
+      // slower ones (passes).
       if ((dir * (from.v - vc) > 0.0 || (from.v == vc && dir * from.a > 0.0)) &&
-          passes_limit(from, vc)) {
+          passes(from, vc, d_.limits.p_min, d_.limits.p_max)) {
         break;
       }
       Profile last;
