@@ -1693,7 +1693,13 @@ class Search {
   // turn's fastest stop), the move at rest to where the shortest way from rest to the target
   // starts (the mirror of the first), a hold at rest of the time left. Every T at or above
   // the three pieces' duration has one; that duration in *shortest (kInf: no way to rest).
-  bool rest_hold(double T, Profile& out, double* shortest = nullptr) const noexcept {
+  // With pull, the turns at a limit lie inside it by 8 arrival tolerances: a piece ends at its
+  // turn to kLimitedArrival (2e-9 of the scales), which may put a turn at the limit itself
+  // just beyond stays_inside's 1e-9, so that the composed motion fails its final check (seed
+  // shift 5 of MinimumDurationKeepsTheLimits, index 641: 1.0e-9 above max_position). Asked
+  // only when the exact turns give no motion.
+  bool rest_hold(double T, Profile& out, double* shortest = nullptr,
+                 bool pull = false) const noexcept {
     if (shortest) *shortest = kInf;
     struct Cruise {
       bool& flag;
@@ -1723,7 +1729,10 @@ class Search {
     }
     // Through one turn at a limit: to the turn, then its fastest stop (forwards); from rest
     // where the turn's fastest arrival from rest starts, then on to the target (backwards).
-    auto via_turn = [&](const State& x, bool forwards, bool backwards) {
+    const double sp = std::max({1.0, std::abs(d_.current.p), std::abs(d_.target.p)});
+    const double inward = pull ? 8.0 * kLimitedArrival * sp : 0.0;
+    auto via_turn = [&](State x, bool forwards, bool backwards) {
+      x.p += x.p >= l.p_max ? -inward : inward;
       if (forwards) {
         const State r = stop_point_free(x);
         if (r.p >= l.p_min && r.p <= l.p_max && arc(d_.current, x, piece, t) &&
@@ -1772,8 +1781,11 @@ class Search {
     const double total = t_head + t_middle + t_tail;
     if (shortest) *shortest = total;
     if (total > T) return false;
-    return join(head, middle, T - total, first) && join(first, tail, 0.0, out) &&
-           std::abs(out.duration() - T) <= kChainDuration * std::max(1.0, T) && accept(out);
+    const bool ok = join(head, middle, T - total, first) && join(first, tail, 0.0, out) &&
+                    std::abs(out.duration() - T) <= kChainDuration * std::max(1.0, T) &&
+                    accept(out);
+    if (!ok && !pull) return rest_hold(T, out, shortest, true);
+    return ok;
   }
 
  private:

@@ -167,6 +167,39 @@ TEST(PositionLimitsRegression, BrakeStartAndForcedTurnOfTheFamily) {
   }
 }
 
+TEST(PositionLimitsRegression, MinimumDurationThroughRestWithATurnAtTheLimit) {
+  // MinimumDurationKeepsTheLimits, seed shift 5, index 641, DOF 2 alone: its own shortest
+  // motion takes 4.52 s; at the minimum duration 10.08 s it is planned through rest, whose
+  // last piece turns at max_position. That turn, reached to the pieces' arrival tolerance,
+  // lay 1.0e-9 above the limit, so the composed motion failed its check and no duration up to
+  // 22.6 s was found; the turns pulled inside by 8 arrival tolerances give one at 10.08 s.
+  const DofProblem d =
+      with_limits(make_dof({-0.65796821763128543, 0.59633202424532938, -0.002857661813702797},
+                           {-0.44193941249832608, -1.1875882594953568, -0.73571781414487847},
+                           16.70662247561652, 14.803580927937212, 2.4287075073305227),
+                  -0.91398377448851087, 0.072163094888544374);
+  const Plan free = plan(d);
+  ASSERT_FALSE(is_error(free.result)) << free.error.message;
+  EXPECT_NEAR(free.duration(), 4.5218336880200019, 1e-9);
+  SynchronizationOptions options;
+  options.minimum_duration = 10.084062565534525;
+  Plan p;
+  p.profiles.resize(1);
+  p.minimum.assign(1, 0.0);
+  p.feasible.resize(1);
+  p.result = calculate(std::span<const DofProblem>(&d, 1), options, p.profiles, p.minimum,
+                       p.feasible, p.summary, p.error);
+  ASSERT_FALSE(is_error(p.result)) << p.error.message;
+  EXPECT_NEAR(p.duration(), options.minimum_duration, 1e-9);
+  p.minimum[0] = std::nan("");
+  const Report r = check_plan(std::vector<DofProblem>{d}, Synchronization::Time, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+  double lo, hi;
+  sampled_range(p.profiles[0], lo, hi);
+  EXPECT_LE(hi, d.limits.p_max + 1e-9);
+  EXPECT_GE(lo, d.limits.p_min - 1e-9);
+}
+
 TEST(PositionLimits, InvalidLimitsAreErrors) {
   const DofProblem d = make_dof({0, 0, 0}, {1, 0, 0}, 1, 1, 1);
   Plan p = plan(with_limits(d, 2, 1));  // min above max
