@@ -233,6 +233,23 @@ State split_at_position_turns(Profile& profile, const State& end, double p_targe
   return split ? profile.final_state() : end;
 }
 
+// The largest |v| a profile passes through: at its segments' ends, and where a passes zero
+// inside one.
+double velocity_passed(const Profile& profile) noexcept {
+  State x = profile.start();
+  double v = std::abs(x.v);
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const Segment& s = profile[i];
+    if (s.jerk != 0.0) {
+      const double t = -x.a / s.jerk;
+      if (t > 0.0 && t < s.duration) v = std::max(v, std::abs(x.v - x.a * x.a / (2.0 * s.jerk)));
+    }
+    x = integrate(x, s.jerk, s.duration);
+    v = std::max(v, std::abs(x.v));
+  }
+  return v;
+}
+
 }  // namespace
 
 // The cruises or the hold made exact (above), as the interface asks. Returns the final
@@ -242,8 +259,12 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
   // interface cruises at a = 0.
   if (d.interface == Interface::Position) {
     const Limits& l = d.limits;
-    const double v_scale =
-        std::max({1.0, std::abs(d.current.v), std::abs(d.target.v), l.v_max, -l.v_min});
+    // A cruise's velocity carries the rounding of the velocities its ramps pass through: the
+    // bounds', and a brake's far beyond them (a brake from 84,289 m/s^2 passes 3,500 m/s and
+    // leaves the cruise at 3.1e-4 m/s 5e-12 m/s off, 2e-5 m over 4e6 s: 1.5e-8 of the
+    // positions passed), so the correction's size is measured against them too.
+    const double v_scale = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v), l.v_max,
+                                     -l.v_min, velocity_passed(profile)});
     // A cruise's residue is the rounding of the accelerations the ramps before it pass
     // through: the bounds', and a brake's start far beyond them (a ramp from -1420 m/s^2 to
     // the bound 0.33 leaves 2e-13 m/s^2, over a cruise of 9e6 s 2e-6 m/s and 9 m).
