@@ -191,7 +191,14 @@ bool scaled_profile(const Profile& ref, const DofProblem& d, double ratio, Profi
     x = y;
   }
   // Scaled jerks round differently: the cruises and the end made exact again, and checked.
-  return reaches_target(d, finish(out, d, std::max(l.a_max, -l.a_min), l.j_max));
+  // The final acceleration to a tenth of the promise: collinearity is judged against the
+  // largest component, so a target acceleration of 1e-9 m/s^2 beside velocities of 5e3 m/s
+  // may be off the line by half of itself (5.6e-10 m/s^2), which the DOF's own profile of
+  // the same duration reaches exactly.
+  const State end = finish(out, d, std::max(l.a_max, -l.a_min), l.j_max);
+  return reaches_target(d, end) &&
+         std::abs(end.a - d.target.a) <=
+             detail::kScaledFinalAcceleration * std::max(1.0, std::abs(d.target.a));
 }
 
 // Writes path (a profile of the reference DOF) scaled to every enabled DOF, if every

@@ -287,6 +287,9 @@ inline constexpr double kCollinearUlp = 2.2e-16;
 inline constexpr double kExactInput = 1e-16;
 /// Two DOFs' components are collinear to this of their largest.
 inline constexpr double kCollinear = 1e-12;
+/// A scaled profile reaches the target's acceleration to this (relative, floored at 1 m/s^2):
+/// a tenth of kPromisedAccelerationPrecision, as the checker's final_a_tol asks.
+inline constexpr double kScaledFinalAcceleration = 1e-10;
 /// A scaled profile keeps the acceleration and velocity bounds to this of themselves, the jerk
 /// bound to kCollinear, plus the rounding kSumRounding of the velocity's terms.
 inline constexpr double kScaledLimits = 1e-10;
