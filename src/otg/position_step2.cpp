@@ -165,7 +165,11 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   // the correction zeroed one by one, leaving a = 2e-15 m/s^2 over 6000 s (5e-8 m). The
   // cruise profile ramps the acceleration to zero once.
   auto residue = [](double a) { return a != 0.0 && std::abs(a) <= kCruiseResidue; };
-  const bool tiny_a = at_target(c) && (residue(c.a0) || residue(c.af));
+  // (At the target in p and v: the acceleration may be further off than at_target allows, a
+  // start at 1.5e-15 m/s^2 for a target at -2.3e-11 m/s^2 had the same slivers.)
+  const bool at_pv = std::abs(c.dp) <= p_tolerance(c, 0.0) + 4.0 * kUlp * c.p_scale &&
+                     std::abs(c.v0 - c.vf) <= tolerances(c, 0.0).v_final;
+  const bool tiny_a = at_pv && (residue(c.a0) || residue(c.af));
   const double spread = pu - pl;
   if (spread > kBlendSpread * std::max({c.p_floor, std::abs(c.dp)}) || tiny_a) {
     Segments s;
