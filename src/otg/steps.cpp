@@ -301,26 +301,35 @@ Result no_brake_found(const DofProblem& d, int k, const Normalized& n, ErrorInfo
 // and the arc counts when it ends at af to the rounding of the accelerations (4 ulps of the
 // larger). It then starts the set (an isolated duration: a profile of it exists, and step 1
 // found the rest) and is the minimum's profile. Only for a start inside the limits (no
-// brake): the arc keeps them, a moving linearly between a0 and af.
-void with_own_arc(const DofProblem& d, const Normalized& n, DofWork& out) noexcept {
+// brake): the arc keeps them, a moving linearly between a0 and af. own_arc gives the arc's
+// duration when there is such an arc shorter than shorter_than, else 0.
+double own_arc(const DofProblem& d, double shorter_than) noexcept {
   const double a0 = d.current.a, af = d.target.a, da = af - a0;
-  if (da == 0.0 || out.pending.n != 0) return;
+  if (da == 0.0) return 0.0;
   const double j = da > 0.0 ? d.limits.j_max : -d.limits.j_max;
   // The root of j t^2 / 2 + a0 t + (v0 - vf) = 0 nearest da / j (the smaller in magnitude,
   // without cancellation).
   const double c = d.current.v - d.target.v, disc = a0 * a0 - 2.0 * j * c;
-  if (!(disc >= 0.0)) return;
+  if (!(disc >= 0.0)) return 0.0;
   const double q = a0 + std::copysign(std::sqrt(disc), a0 != 0.0 ? a0 : j);
-  if (q == 0.0) return;
+  if (q == 0.0) return 0.0;
   double t = -2.0 * c / q;
   if (!(t > 0.0)) t = -q / j;  // the other root (a0 and j of opposite signs, a passing 0)
-  if (!(t > 0.0 && t < out.minimum())) return;
+  if (!(t > 0.0 && t < shorter_than)) return 0.0;
   const State e = integrate(d.current, j, t);
   const double v_scale = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
   if (!(std::abs(e.v - d.target.v) <= kVelocityReached * v_scale) ||
       !(std::abs(e.a - af) <= 4.0 * kUlp * std::max(std::abs(a0), std::abs(af)))) {
-    return;
+    return 0.0;
   }
+  return t;
+}
+
+void with_own_arc(const DofProblem& d, const Normalized& n, DofWork& out) noexcept {
+  if (out.pending.n != 0) return;
+  const double t = own_arc(d, out.minimum());
+  if (t == 0.0) return;
+  const double da = d.target.a - d.current.a;
   FeasibleDurations arc;
   arc.add(t, t);
   if (!unite(out, arc)) return;
@@ -617,6 +626,84 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   }
   out.end = finish(profile, d, n);
   return out;
+}
+
+// As step1_sets and step2 compute it for a velocity DOF asked for its minimum: the minimum
+// is the smallest boundary candidate (build_feasible_set, MinimumOnly), in seconds as the set's
+// scale() and shift() make it; step 2 plans the duration T / t_unit less the brake, the one
+// for which step 1's kept profile is taken when it is the same (MinimumProfile::for_duration),
+// and solved again otherwise. So one velocity_profile call of that duration gives step 2's
+// profile either way.
+bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept {
+  const Normalized n = normalize(d);
+  if (n.trivial) return false;
+  Brake brake;
+  if (!compute_brake(n.start, n.bounds, brake)) return false;
+  const VelocityCase c = velocity_case(n, brake.end);
+  double cand[12];  // at most 8 used
+  const int m = velocity_boundaries(c, cand);
+  if (m == 0) return false;
+  const double t_brake = brake.duration();
+  T = *std::min_element(cand, cand + m) * n.t_unit + t_brake * n.t_unit;
+  if (!(T <= kMaxDuration)) return false;
+  // A target on the start's own arc is step 1's (with_own_arc): the general path's.
+  if (brake.n == 0 && own_arc(d, T) != 0.0) return false;
+  Segment main[2 * Profile::kCapacity];
+  const int count = velocity_profile(c, std::max(T / n.t_unit - t_brake, 0.0), main);
+  if (count < 0) return false;
+  profile.reset(d.current);
+  push_scaled(profile, brake.segments, brake.n, n);
+  profile.mark_brake();
+  if (!push_scaled(profile, main, count, n)) return false;
+  // The final position is not needed: reaches_target looks at a velocity DOF's v and a alone.
+  return reaches_target(d, finish_velocity(profile, d.target.v, n.a_unit, n.j_unit));
+}
+
+// As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
+// profile then, so with_brake adds nothing).
+bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v) noexcept {
+  const Normalized n = normalize(d);
+  if (n.trivial) return false;
+  if (!compute_brake(n.start, n.bounds, v.brake)) return false;
+  v.c = velocity_case(n, v.brake.end);
+  v.t_unit = n.t_unit;
+  v.a_unit = n.a_unit;
+  v.j_unit = n.j_unit;
+  set.pending.n = 0;
+  const VelocityCase& c = v.c;
+  if ((c.a0 > 0.0 && c.af > 0.0) || (c.a0 < 0.0 && c.af < 0.0)) {
+    if (!velocity_feasible(c, set, SetMode::Full) || set.empty()) return false;
+  } else {
+    // No duration after the minimum can be blocked (velocity_solver.cpp, may_block): the set
+    // is [minimum, inf), the minimum the smallest boundary candidate, as velocity_feasible
+    // builds it then.
+    double cand[12];  // at most 8 used
+    const int m = velocity_boundaries(c, cand);
+    if (m == 0) return false;
+    set.clear();
+    set.add(*std::min_element(cand, cand + m), HUGE_VAL);
+  }
+  set.scale(n.t_unit);
+  set.shift(v.brake.duration() * n.t_unit);
+  // A target on the start's own arc is step 1's (with_own_arc): the general path's.
+  return v.brake.n != 0 || own_arc(d, set.minimum()) == 0.0;
+}
+
+// As step2 without a kept profile: the brake, then the velocity solver's profile of the rest.
+bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, double T,
+                             Profile& profile) noexcept {
+  Segment main[2 * Profile::kCapacity];
+  const int count = velocity_profile(v.c, std::max(T / v.t_unit - v.brake.duration(), 0.0), main);
+  if (count < 0) return false;
+  profile.reset(d.current);
+  for (int i = 0; i < v.brake.n; ++i) {
+    profile.push(v.brake.segments[i].duration * v.t_unit, v.brake.segments[i].jerk * v.j_unit);
+  }
+  profile.mark_brake();
+  for (int i = 0; i < count; ++i) {
+    if (!profile.push(main[i].duration * v.t_unit, main[i].jerk * v.j_unit)) return false;
+  }
+  return reaches_target(d, finish_velocity(profile, d.target.v, v.a_unit, v.j_unit));
 }
 
 Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {
