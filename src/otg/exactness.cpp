@@ -290,12 +290,15 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
                                      -l.v_min, velocity_passed(profile)});
     // A cruise's residue is the rounding of the accelerations the ramps before it pass
     // through: the bounds', and a brake's start far beyond them (a ramp from -1420 m/s^2 to
-    // the bound 0.33 leaves 2e-13 m/s^2, over a cruise of 9e6 s 2e-6 m/s and 9 m).
+    // the bound 0.33 leaves 2e-13 m/s^2, over a cruise of 9e6 s 2e-6 m/s and 9 m). The
+    // cruise correction's pulse is rounding-level against the same scale (after a brake from
+    // 321 m/s^2, 1000 times the bound, a pulse of 1e-12 m/s^2 was refused as above 1e-12 of
+    // the bound, and the end stayed 7e-6 m off 344 m after 3.6e6 s).
     const double a_passed = std::max(a_scale, std::abs(d.current.a));
     return split_at_position_turns(
         profile,
         make_position_exact(profile, make_cruises_exact(profile, a_passed, j_max), d.target.p,
-                            v_scale, a_scale, j_max),
+                            v_scale, a_passed, j_max),
         d.target.p);
   }
   split_at_velocity_turns(profile);
