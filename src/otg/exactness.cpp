@@ -140,9 +140,11 @@ State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max)
 // segment entered at a = 0 exactly (make_cruises_exact), not an acceleration plateau. Only a
 // rounding-level correction is made (below 1e-12 of v_scale, the acceleration it passes
 // through below 1e-12 of a_scale, |jc| below 1e-9 j_max), and only when it brings the end
-// closer. Takes and returns the final state.
+// closer, and never past a velocity bound by more than the limits' tolerance (the velocity
+// scale includes the velocities a brake passes, and a cruise at v_max corrected by 1e-8 m/s
+// overshot it). Takes and returns the final state.
 State make_position_exact(Profile& profile, const State& end, double p_target, double v_scale,
-                          double a_scale, double j_max) noexcept {
+                          double a_scale, double j_max, double v_hi, double v_lo) noexcept {
   const double error = end.p - p_target;
   // Far inside the precision promised (1e-8): nothing to correct.
   if (!(std::abs(error) >
@@ -158,6 +160,15 @@ State make_position_exact(Profile& profile, const State& end, double p_target, d
   rest -= tau;
   const double dv = -error / rest;
   const double jc = dv / (tau * tau);
+  State at_hold = profile.start();
+  for (std::size_t i = 0; i < hold; ++i) {
+    at_hold = integrate(at_hold, profile[i].jerk, profile[i].duration);
+  }
+  const double v_c = at_hold.v + dv;
+  if (v_c > v_hi + detail::kLimitTolerance * std::max(1.0, std::abs(v_hi)) ||
+      v_c < v_lo - detail::kLimitTolerance * std::max(1.0, std::abs(v_lo))) {
+    return end;
+  }
   if (!(std::abs(dv) <= detail::kCorrectionSize * v_scale) ||
       !(std::abs(jc * tau) <= detail::kCorrectionSize * a_scale) ||
       !(std::abs(jc) <= detail::kCorrectionJerk * j_max)) {
@@ -298,7 +309,7 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
     return split_at_position_turns(
         profile,
         make_position_exact(profile, make_cruises_exact(profile, a_passed, j_max), d.target.p,
-                            v_scale, a_passed, j_max),
+                            v_scale, a_passed, j_max, l.v_max, l.v_min),
         d.target.p);
   }
   split_at_velocity_turns(profile);
