@@ -45,6 +45,10 @@ Units units(const Limits& l) noexcept {
   return {A, l.j_max, A / l.j_max};
 }
 
+// Position: the position fields (dp, p_scale) and the velocity bounds too; the velocity
+// interface's direct paths read no position field, and the velocity bounds only for a brake
+// (direct_brake), and leave out their divisions.
+template <bool Position = true>
 Normalized normalize(const DofProblem& d) noexcept {
   Normalized n;
   const Limits& l = d.limits;
@@ -62,12 +66,18 @@ Normalized normalize(const DofProblem& d) noexcept {
   n.v_unit = A * n.t_unit;
   n.p_unit = n.v_unit * n.t_unit;
   n.start = {0.0, d.current.v / n.v_unit, d.current.a / n.a_unit};
-  n.bounds = {l.v_max / n.v_unit, l.v_min / n.v_unit, l.a_max / A, l.a_min / A, 1.0,
-              n.position,         1.0 / n.v_unit};
+  if constexpr (Position) {
+    n.bounds = {l.v_max / n.v_unit, l.v_min / n.v_unit, l.a_max / A, l.a_min / A, 1.0,
+                n.position,         1.0 / n.v_unit};
+  } else {
+    n.bounds = {HUGE_VAL, -HUGE_VAL, l.a_max / A, l.a_min / A, 1.0, n.position, 1.0 / n.v_unit};
+  }
   n.vf = d.target.v / n.v_unit;
   n.af = d.target.a / A;
-  n.dp = (d.target.p - d.current.p) / n.p_unit;
-  n.p_scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)}) / n.p_unit;
+  if constexpr (Position) {
+    n.dp = (d.target.p - d.current.p) / n.p_unit;
+    n.p_scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)}) / n.p_unit;
+  }
   return n;
 }
 
@@ -628,6 +638,39 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   return out;
 }
 
+// The brake of a velocity DOF normalized by normalize<false> (into brake; false: none found),
+// as compute_brake gives it with the whole bounds: a start inside the limits (for the velocity
+// interface the acceleration alone is tested) needs none, and the velocity bounds are worked
+// out only for one outside, where compute_brake may read them.
+bool direct_brake(const DofProblem& d, Normalized& n, Brake& brake) noexcept {
+  if (inside_limits(n.start, n.bounds)) {
+    brake.n = 0;
+    brake.end = n.start;
+    return true;
+  }
+  // An acceleration beyond a bound: compute_brake's ramp back at full jerk to that bound (for
+  // the velocity interface its level; the roots of a(t) at the other levels lie beyond the
+  // ramp's end, and that end is its first candidate), when the ramp's end is inside. The
+  // same duration and end, bit for bit (-(x) / j and (-x) / j are the same division).
+  const State& s = n.start;
+  const BrakeBounds& b = n.bounds;
+  const bool above = s.a > b.a_hi;
+  if (above || s.a < b.a_lo) {
+    const double jerk = above ? -b.j : b.j;
+    const double t = std::max(((above ? b.a_hi : b.a_lo) - s.a) / jerk, 0.0);
+    const State end = integrate(s, jerk, t);
+    if (t > 0.0 && inside_limits(end, b)) {
+      brake.segments[0] = {t, jerk};
+      brake.n = 1;
+      brake.end = end;
+      return true;
+    }
+  }
+  n.bounds.v_hi = d.limits.v_max / n.v_unit;
+  n.bounds.v_lo = d.limits.v_min / n.v_unit;
+  return compute_brake(n.start, n.bounds, brake);
+}
+
 // As step1_sets and step2 compute it for a velocity DOF asked for its minimum: the minimum
 // is the smallest boundary candidate (build_feasible_set, MinimumOnly), in seconds as the set's
 // scale() and shift() make it; step 2 plans the duration T / t_unit less the brake, the one
@@ -635,10 +678,10 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
 // and solved again otherwise. So one velocity_profile call of that duration gives step 2's
 // profile either way.
 bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept {
-  const Normalized n = normalize(d);
+  Normalized n = normalize<false>(d);
   if (n.trivial) return false;
   Brake brake;
-  if (!compute_brake(n.start, n.bounds, brake)) return false;
+  if (!direct_brake(d, n, brake)) return false;
   const VelocityCase c = velocity_case(n, brake.end);
   double cand[12];  // at most 8 used
   const int m = velocity_boundaries(c, cand);
@@ -661,32 +704,36 @@ bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept 
 
 // As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
 // profile then, so with_brake adds nothing).
-bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v) noexcept {
-  const Normalized n = normalize(d);
+bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v, double& minimum,
+                         bool& unbounded) noexcept {
+  Normalized n = normalize<false>(d);
   if (n.trivial) return false;
-  if (!compute_brake(n.start, n.bounds, v.brake)) return false;
+  if (!direct_brake(d, n, v.brake)) return false;
   v.c = velocity_case(n, v.brake.end);
   v.t_unit = n.t_unit;
   v.a_unit = n.a_unit;
   v.j_unit = n.j_unit;
-  set.pending.n = 0;
   const VelocityCase& c = v.c;
-  if ((c.a0 > 0.0 && c.af > 0.0) || (c.a0 < 0.0 && c.af < 0.0)) {
-    if (!velocity_feasible(c, set, SetMode::Full) || set.empty()) return false;
-  } else {
+  const double t_brake = v.brake.duration() * n.t_unit;
+  unbounded = !((c.a0 > 0.0 && c.af > 0.0) || (c.a0 < 0.0 && c.af < 0.0));
+  if (unbounded) {
     // No duration after the minimum can be blocked (velocity_solver.cpp, may_block): the set
     // is [minimum, inf), the minimum the smallest boundary candidate, as velocity_feasible
-    // builds it then.
+    // builds it then; in seconds as scale() and shift() make it.
     double cand[12];  // at most 8 used
     const int m = velocity_boundaries(c, cand);
     if (m == 0) return false;
-    set.clear();
-    set.add(*std::min_element(cand, cand + m), HUGE_VAL);
+    minimum = *std::min_element(cand, cand + m) * n.t_unit + t_brake;
+    // A target on the start's own arc is step 1's (with_own_arc): the general path's.
+    return v.brake.n != 0 || own_arc(d, minimum) == 0.0;
   }
+  set.pending.n = 0;
+  if (!velocity_feasible(c, set, SetMode::Full) || set.empty()) return false;
   set.scale(n.t_unit);
-  set.shift(v.brake.duration() * n.t_unit);
+  set.shift(t_brake);
+  minimum = set.minimum();
   // A target on the start's own arc is step 1's (with_own_arc): the general path's.
-  return v.brake.n != 0 || own_arc(d, set.minimum()) == 0.0;
+  return v.brake.n != 0 || own_arc(d, minimum) == 0.0;
 }
 
 // As step2 without a kept profile: the brake, then the velocity solver's profile of the rest.
