@@ -140,9 +140,11 @@ State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max)
 // segment entered at a = 0 exactly (make_cruises_exact), not an acceleration plateau. Only a
 // rounding-level correction is made (below 1e-12 of v_scale, the acceleration it passes
 // through below 1e-12 of a_scale, |jc| below 1e-9 j_max), and only when it brings the end
-// closer. Takes and returns the final state.
+// closer, and never past a velocity bound by more than the limits' tolerance (the velocity
+// scale includes the velocities a brake passes, and a cruise at v_max corrected by 1e-8 m/s
+// overshot it). Takes and returns the final state.
 State make_position_exact(Profile& profile, const State& end, double p_target, double v_scale,
-                          double a_scale, double j_max) noexcept {
+                          double a_scale, double j_max, double v_hi, double v_lo) noexcept {
   const double error = end.p - p_target;
   // Far inside the precision promised (1e-8): nothing to correct.
   if (!(std::abs(error) >
@@ -158,6 +160,15 @@ State make_position_exact(Profile& profile, const State& end, double p_target, d
   rest -= tau;
   const double dv = -error / rest;
   const double jc = dv / (tau * tau);
+  State at_hold = profile.start();
+  for (std::size_t i = 0; i < hold; ++i) {
+    at_hold = integrate(at_hold, profile[i].jerk, profile[i].duration);
+  }
+  const double v_c = at_hold.v + dv;
+  if (v_c > v_hi + detail::kLimitTolerance * std::max(1.0, std::abs(v_hi)) ||
+      v_c < v_lo - detail::kLimitTolerance * std::max(1.0, std::abs(v_lo))) {
+    return end;
+  }
   if (!(std::abs(dv) <= detail::kCorrectionSize * v_scale) ||
       !(std::abs(jc * tau) <= detail::kCorrectionSize * a_scale) ||
       !(std::abs(jc) <= detail::kCorrectionJerk * j_max)) {
@@ -256,6 +267,23 @@ State split_at_position_turns(Profile& profile, const State& end, double p_targe
   return split ? profile.final_state() : end;
 }
 
+// The largest |v| a profile passes through: at its segments' ends, and where a passes zero
+// inside one.
+double velocity_passed(const Profile& profile) noexcept {
+  State x = profile.start();
+  double v = std::abs(x.v);
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const Segment& s = profile[i];
+    if (s.jerk != 0.0) {
+      const double t = -x.a / s.jerk;
+      if (t > 0.0 && t < s.duration) v = std::max(v, std::abs(x.v - x.a * x.a / (2.0 * s.jerk)));
+    }
+    x = integrate(x, s.jerk, s.duration);
+    v = std::max(v, std::abs(x.v));
+  }
+  return v;
+}
+
 }  // namespace
 
 // The cruises or the hold made exact (above), as the interface asks. Returns the final
@@ -265,16 +293,23 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
   // interface cruises at a = 0.
   if (d.interface == Interface::Position) {
     const Limits& l = d.limits;
-    const double v_scale =
-        std::max({1.0, std::abs(d.current.v), std::abs(d.target.v), l.v_max, -l.v_min});
+    // A cruise's velocity carries the rounding of the velocities its ramps pass through: the
+    // bounds', and a brake's far beyond them (a brake from 84,289 m/s^2 passes 3,500 m/s and
+    // leaves the cruise at 3.1e-4 m/s 5e-12 m/s off, 2e-5 m over 4e6 s: 1.5e-8 of the
+    // positions passed), so the correction's size is measured against them too.
+    const double v_scale = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v), l.v_max,
+                                     -l.v_min, velocity_passed(profile)});
     // A cruise's residue is the rounding of the accelerations the ramps before it pass
     // through: the bounds', and a brake's start far beyond them (a ramp from -1420 m/s^2 to
-    // the bound 0.33 leaves 2e-13 m/s^2, over a cruise of 9e6 s 2e-6 m/s and 9 m).
+    // the bound 0.33 leaves 2e-13 m/s^2, over a cruise of 9e6 s 2e-6 m/s and 9 m). The
+    // cruise correction's pulse is rounding-level against the same scale (after a brake from
+    // 321 m/s^2, 1000 times the bound, a pulse of 1e-12 m/s^2 was refused as above 1e-12 of
+    // the bound, and the end stayed 7e-6 m off 344 m after 3.6e6 s).
     const double a_passed = std::max(a_scale, std::abs(d.current.a));
     return split_at_position_turns(
         profile,
         make_position_exact(profile, make_cruises_exact(profile, a_passed, j_max), d.target.p,
-                            v_scale, a_scale, j_max),
+                            v_scale, a_passed, j_max, l.v_max, l.v_min),
         d.target.p);
   }
   split_at_velocity_turns(profile);

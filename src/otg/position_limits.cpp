@@ -278,6 +278,22 @@ class Search {
   // A motion of one velocity sign between two positions inside stays between them.
   bool monotone(const State& from, const State& to, int dir, Profile& out,
                 double& t) const noexcept {
+    // Refused without the solver (whose one-signed velocity bounds make it slow: about
+    // 130 k instructions a call on the forced-turn problems) where the crossing bound
+    // (passes) puts the motion outside the positions it may run through: between from and to
+    // (a start that can keep its velocity of sign dir is not braked: the motion is
+    // monotone), or the limits (a start braked into sign dir first).
+    const double j = d_.limits.j_max;
+    const bool kept = dir * from.v >= 0.0 &&
+                      (dir * from.a >= 0.0 || from.a * from.a < 2.0 * j * std::abs(from.v) * 0.5);
+    const double lo = std::max(d_.limits.p_min, kept || dir < 0 ? std::min(from.p, to.p) : -kInf);
+    const double hi = std::min(d_.limits.p_max, kept || dir > 0 ? std::max(from.p, to.p) : kInf);
+    const double margin = kPassMargin * position_tolerance(d_);
+    if (kept && dir * (to.p - from.p) < -margin) return false;  // the target lies behind
+    if (!(from.p == to.p && from.v == to.v && from.a == to.a) &&
+        (passes(from, to.v, lo, hi) || passes(reversed(to), -from.v, lo, hi))) {
+      return false;
+    }
     DofProblem m = d_;
     if (dir > 0) {
       if (!(m.limits.v_max > 0.0)) return false;
@@ -297,9 +313,58 @@ class Search {
   // Where the solver has no motion from -> to at all, there is none through a cruise either
   // (the solver is complete within the kinematic limits), so cruise_arc is not asked then.
   bool arc(const State& from, const State& to, Profile& out, double& t) const noexcept {
+    // Every motion from -> to passes where from's velocity can first be to's, and (backwards
+    // in time) where to's can first be from's: beyond a limit, no arc is inside.
+    if (!(from.p == to.p && from.v == to.v && from.a == to.a) &&
+        (passes(from, to.v, d_.limits.p_min, d_.limits.p_max) ||
+         passes(reversed(to), -from.v, d_.limits.p_min, d_.limits.p_max))) {
+      return false;
+    }
     if (!fastest(d_, from, to, out, t)) return false;
     if (inside(out)) return true;
     return cruise_ && to.v == 0.0 && cruise_arc(from, to, out, t);
+  }
+
+  // Every motion from s whose velocity reaches vg (at its end, or before) runs through a
+  // position at or beyond p, the position at time t_c of the motion with the most jerk away
+  // from vg (the acceleration bound held, or s's acceleration beyond it), t_c the time it
+  // first has velocity vg: until t_c each motion's velocity lies on the same side of vg,
+  // beyond that motion's (v(t) >= v_lo(t) for a start above vg), so the motion still runs at
+  // t_c and its position there is beyond p (x(t_c) >= p for a start above vg, <= p below).
+  // passes: true when that position lies above hi (a start above vg) or below lo (below vg)
+  // by more than kPassMargin position tolerances, so that no such motion keeps [lo, hi]
+  // (stays_inside allows one tolerance): the solver need not be asked. (vg = 0 from a start
+  // heading to a limit: it cannot turn before it; from a turn state with |a| = alpha: it
+  // passes rho(alpha) = 2 alpha^3 / (3 j^2) beyond before it can turn again.)
+  static constexpr double kPassMargin = 16.0;
+  bool passes(const State& s, double vg, double lo, double hi) const noexcept {
+    const Limits& l = d_.limits;
+    const double j = l.j_max;
+    if (!(j > 0.0 && j < kInf)) return false;
+    const double u = s.v - vg;
+    const double sg =
+        u > 0.0 ? 1.0 : (u < 0.0 ? -1.0 : (s.a > 0.0 ? 1.0 : (s.a < 0.0 ? -1.0 : 0.0)));
+    if (sg == 0.0) return false;
+    // Mirrored so that the velocity above vg falls: w = sg (v - vg) >= 0, acceleration b,
+    // bound cap < 0 (s's acceleration where it lies beyond the bound).
+    const double w = sg * u, b = sg * s.a;
+    const double cap = std::min(sg > 0.0 ? l.a_min : -l.a_max, b);
+    if (!(cap < 0.0)) return false;
+    double t = (b + std::sqrt(b * b + 2.0 * j * w)) / j;  // w + b t - j t^2 / 2 = 0
+    const double t1 = (b - cap) / j;                      // the bound reached
+    double P;
+    if (t <= t1) {
+      P = t * (w + t * (0.5 * b - t * j / 6.0));
+    } else {
+      const double w1 = w + t1 * (b - 0.5 * j * t1);
+      const double tau = -w1 / cap;
+      P = t1 * (w + t1 * (0.5 * b - t1 * j / 6.0)) + tau * (w1 + 0.5 * cap * tau);
+      t = t1 + tau;
+    }
+    if (!std::isfinite(P) || !std::isfinite(t)) return false;
+    const double p = s.p + sg * P + vg * t;
+    const double margin = kPassMargin * position_tolerance(d_);
+    return sg > 0.0 ? p > hi + margin : p < lo - margin;
   }
 
   // A motion from -> to (a turn state, v = 0) that approaches it with one sign of velocity
@@ -316,6 +381,13 @@ class Search {
     if (!(bound > 0.0) || !std::isfinite(bound)) return false;
     for (double f : {1.0, 0.5, 0.25, 0.1, 0.03}) {
       const double vc = dir * bound * f;
+      // A start faster than vc towards to passes where it can first be slowed to vc; that
+      // point moves further as vc falls, so beyond a limit it rules out this speed and all
+      // slower ones (passes).
+      if ((dir * (from.v - vc) > 0.0 || (from.v == vc && dir * from.a > 0.0)) &&
+          passes(from, vc, d_.limits.p_min, d_.limits.p_max)) {
+        break;
+      }
       Profile last;
       if (!cruise_stop(vc, to.a, last)) continue;
       const State e = last.final_state();
@@ -1621,7 +1693,13 @@ class Search {
   // turn's fastest stop), the move at rest to where the shortest way from rest to the target
   // starts (the mirror of the first), a hold at rest of the time left. Every T at or above
   // the three pieces' duration has one; that duration in *shortest (kInf: no way to rest).
-  bool rest_hold(double T, Profile& out, double* shortest = nullptr) const noexcept {
+  // With pull, the turns at a limit lie inside it by 8 arrival tolerances: a piece ends at its
+  // turn to kLimitedArrival (2e-9 of the scales), which may put a turn at the limit itself
+  // just beyond stays_inside's 1e-9, so that the composed motion fails its final check (seed
+  // shift 5 of MinimumDurationKeepsTheLimits, index 641: 1.0e-9 above max_position). Asked
+  // only when the exact turns give no motion.
+  bool rest_hold(double T, Profile& out, double* shortest = nullptr,
+                 bool pull = false) const noexcept {
     if (shortest) *shortest = kInf;
     struct Cruise {
       bool& flag;
@@ -1651,7 +1729,10 @@ class Search {
     }
     // Through one turn at a limit: to the turn, then its fastest stop (forwards); from rest
     // where the turn's fastest arrival from rest starts, then on to the target (backwards).
-    auto via_turn = [&](const State& x, bool forwards, bool backwards) {
+    const double sp = std::max({1.0, std::abs(d_.current.p), std::abs(d_.target.p)});
+    const double inward = pull ? 8.0 * kLimitedArrival * sp : 0.0;
+    auto via_turn = [&](State x, bool forwards, bool backwards) {
+      x.p += x.p >= l.p_max ? -inward : inward;
       if (forwards) {
         const State r = stop_point_free(x);
         if (r.p >= l.p_min && r.p <= l.p_max && arc(d_.current, x, piece, t) &&
@@ -1700,8 +1781,11 @@ class Search {
     const double total = t_head + t_middle + t_tail;
     if (shortest) *shortest = total;
     if (total > T) return false;
-    return join(head, middle, T - total, first) && join(first, tail, 0.0, out) &&
-           std::abs(out.duration() - T) <= kChainDuration * std::max(1.0, T) && accept(out);
+    const bool ok = join(head, middle, T - total, first) && join(first, tail, 0.0, out) &&
+                    std::abs(out.duration() - T) <= kChainDuration * std::max(1.0, T) &&
+                    accept(out);
+    if (!ok && !pull) return rest_hold(T, out, shortest, true);
+    return ok;
   }
 
  private:
