@@ -83,11 +83,28 @@ double first_inside(const State& s, double j, double t_max, const BrakeBounds& b
   return -1.0;
 }
 
-// The brake's end state: its segments from s, integrated as the consumers integrate them.
-void brake_end(const State& s, Brake& out) noexcept {
-  State x = s;
-  for (int i = 0; i < out.n; ++i) x = integrate(x, out.segments[i].jerk, out.segments[i].duration);
-  out.end = x;
+// The state after the brake's segments so far, integrated as the consumers integrate them:
+// in SI one segment after the other, then normalized (without si: in the solver's units).
+State integrated(const State& s, const Brake& out, const BrakeUnits* si) noexcept {
+  if (!si) {
+    State x = s;
+    for (int i = 0; i < out.n; ++i) {
+      x = integrate(x, out.segments[i].jerk, out.segments[i].duration);
+    }
+    return x;
+  }
+  State x = si->start;
+  for (int i = 0; i < out.n; ++i) {
+    x = integrate(x, out.segments[i].jerk * si->j, out.segments[i].duration * si->t);
+  }
+  return {x.p / si->p, x.v / si->v, x.a / si->a};
+}
+
+// The brake's end state: its segments from s, integrated as the consumers integrate them;
+// in SI after a hold (below, where the ramp's rounding grows), else in the solver's units (a
+// ramp alone ends within an ulp either way).
+void brake_end(const State& s, Brake& out, const BrakeUnits* si) noexcept {
+  out.end = integrated(s, out, out.n == 2 ? si : nullptr);
 }
 
 }  // namespace
@@ -105,7 +122,8 @@ bool inside_limits(const State& s, const BrakeBounds& b) noexcept {
   return true;
 }
 
-bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {
+bool compute_brake(const State& s, const BrakeBounds& b, Brake& out,
+                   const BrakeUnits* si) noexcept {
   // All of it set: out may hold another DOF's brake (the calculator's notes).
   out.n = 0;
   out.end = s;
@@ -133,12 +151,17 @@ bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {
   double t = first_inside(s, jerk, t_ramp, b);
   if (t >= 0.0) {
     out.segments[out.n++] = {t, jerk};
-    brake_end(s, out);
+    brake_end(s, out, si);
     return true;
   }
   if (t_ramp > 0.0) out.segments[out.n++] = {t_ramp, jerk};
-  State x = integrate(s, jerk, t_ramp);
-  x.a = level;
+  // The level held is where the consumers' integration of the ramp ends: an ulp of a start
+  // 1000 times beyond the bound off the level, which over a hold of 3,000 s moved the
+  // velocity by 2e-9 of a band edge the plan after the brake starts at (and ends at: the
+  // property family BrakeEdges overshot v_min by that). Only a rounding off the level: else
+  // (a start beyond what the tolerance of the acceleration covers) the level itself.
+  State x = si ? integrated(s, out, si) : integrate(s, jerk, t_ramp);
+  if (!si || !(std::abs(x.a - level) <= kTolA)) x.a = level;
   // Hold the level until inside. The velocity moves at rate `level`; bound the search by
   // the time to cross the whole velocity band plus the peak margin.
   if (level == 0.0) return false;
@@ -148,7 +171,7 @@ bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept {
   t = first_inside(x, 0.0, t_hold_max, b);
   if (t < 0.0) return false;
   out.segments[out.n++] = {t, 0.0};
-  brake_end(s, out);
+  brake_end(s, out, si);
   return true;
 }
 

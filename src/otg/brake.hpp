@@ -27,13 +27,25 @@ struct Brake {
   }
 };
 
+/// The SI units the brake's segments are handed on in (durations times t, jerks times j), and
+/// the start in SI with p = 0. Every consumer integrates the SI segments one after the other,
+/// and over a hold of hours that integration's rounding of the ramp's end acceleration (an ulp
+/// of a start far beyond the bound) grows into 1e-9 of the velocity band: with these, the
+/// brake's hold and end state are those the consumers integrate, normalized.
+struct BrakeUnits {
+  State start;  // SI, p = 0
+  double t, j, a, v, p;
+};
+
 /// True when (v, a) lies inside the limits in the sense above (with tolerance).
 bool inside_limits(const State& s, const BrakeBounds& b) noexcept;
 
 /// Computes the brake from s; false if the limits cannot be entered (a velocity band too
 /// narrow for the acceleration bound, or too narrow for double precision at the velocities
-/// the brake passes through).
-bool compute_brake(const State& s, const BrakeBounds& b, Brake& out) noexcept;
+/// the brake passes through). With si, the hold and the end state are planned from the state
+/// the consumers integrate in SI (BrakeUnits).
+bool compute_brake(const State& s, const BrakeBounds& b, Brake& out,
+                   const BrakeUnits* si = nullptr) noexcept;
 
 /// A lower bound of the time any motion from s takes to enter the limits (a position DOF's
 /// velocity band included when b.check_velocity), in b's units: for explaining a brake that

@@ -184,6 +184,23 @@ TEST(Brake, HoursFromFarOutside) {
   EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
 }
 
+TEST(Brake, AHoldOfAnHourIsPlannedFromTheAccelerationConsumersIntegrate) {
+  // a0 = 4653.69 with a_max 4.656, j 669.78 (BrakeEdges, seed 1700171, case 174417): the ramp
+  // to a_min lasts (a0 - a_min) / j = 6.955 s, and integrated in SI, a0 + j t ends an ulp of
+  // a0 (9e-13) off a_min, while in the solver's units it ends off by another rounding. The
+  // hold at that level lasts 3472 s (the velocity falls by a0^2 / 2j = 16,166 m/s), so the
+  // two differ by 2e-9 m/s at the brake's end. Planned from the solver's own end, the motion
+  // after it ended at vf = v_min 1.7e-9 m/s beyond the bound (1.5e-9 of it). Planned from the
+  // end the consumers integrate, it keeps the bound to the check's 1e-9.
+  const double v = 1.1576529099849879, a = 4.655956489777461, j = 669.77861290328315;
+  const DofProblem d =
+      make_dof({0.018346877165789473, 0, 4653.6938890420161}, {28144128.561185468, -v, 0}, v, a, j);
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  ASSERT_EQ(p.profiles[0].brake_size(), 2u);
+  EXPECT_TRUE(check_plan(d, p).ok()) << check_plan(d, p).str();
+}
+
 TEST(Brake, BeyondTheSupportedDurationIsAnError) {
   // From 1e8 ahead of the target moving away at 1000 with v_max 1, a 0.01, j 1: stop (1e5 s,
   // 5e7 further), then 1.5e8 back at most 1 per second: T > 1.5e8 s > kMaxDuration (1e7).
