@@ -662,8 +662,10 @@ class Search {
     int n{0};
     double set[kMaxIntervals][2];
   };
-  const PieceSet& start_set(bool upper) const noexcept {
-    PieceSet& ps = start_sets_[upper ? 0 : 1];
+  const PieceSet& start_set(bool upper) const noexcept { return piece_set(upper, true); }
+  const PieceSet& target_set(bool upper) const noexcept { return piece_set(upper, false); }
+  const PieceSet& piece_set(bool upper, bool from_start) const noexcept {
+    PieceSet& ps = (from_start ? start_sets_ : target_sets_)[upper ? 0 : 1];
     if (!ps.known) {
       double a_from, a_to;
       touch_range(d_, upper, a_from, a_to);
@@ -671,25 +673,10 @@ class Search {
           a_from, a_to,
           [&](double a) {
             double t;
-            return piece_inside(d_.current, touch_state(upper, a), t);
+            return from_start ? piece_inside(d_.current, touch_state(upper, a), t)
+                              : piece_inside(touch_state(upper, a), d_.target, t);
           },
-          ps.set, envelope_turn(d_.current, upper));
-      ps.known = true;
-    }
-    return ps;
-  }
-  const PieceSet& target_set(bool upper) const noexcept {
-    PieceSet& ps = target_sets_[upper ? 0 : 1];
-    if (!ps.known) {
-      double a_from, a_to;
-      touch_range(d_, upper, a_from, a_to);
-      ps.n = inside_intervals(
-          a_from, a_to,
-          [&](double a) {
-            double t;
-            return piece_inside(touch_state(upper, a), d_.target, t);
-          },
-          ps.set, envelope_turn(reversed(d_.target), upper));
+          ps.set, envelope_turn(from_start ? d_.current : reversed(d_.target), upper));
       ps.known = true;
     }
     return ps;

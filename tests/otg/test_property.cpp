@@ -880,15 +880,20 @@ struct EdgeCase {
   Result expected = Result::Working;
 };
 
-/// One edge DOF, position or velocity interface.
-void edge_dof(Rng& rng, DofProblem& d, double& arc, bool allow_invalid) {
-  Limits& l = d.limits;
+/// An edge family's limits: each spread over seven decades, asymmetric for 30% of the DOFs.
+void edge_limits(Rng& rng, Limits& l) {
   l.v_max = log_uniform(rng, -3, 4);
   l.a_max = log_uniform(rng, -3, 4);
   l.j_max = log_uniform(rng, -3, 4);
   const bool asymmetric = chance(rng, 0.3);
   l.v_min = asymmetric ? -l.v_max * log_uniform(rng, -1, 1) : -l.v_max;
   l.a_min = asymmetric ? -l.a_max * log_uniform(rng, -1, 1) : -l.a_max;
+}
+
+/// One edge DOF, position or velocity interface.
+void edge_dof(Rng& rng, DofProblem& d, double& arc, bool allow_invalid) {
+  Limits& l = d.limits;
+  edge_limits(rng, l);
   const bool position = d.interface == Interface::Position;
   const double t_unit = l.a_max / l.j_max, p_scale = l.v_max * t_unit;
   arc = NAN;
@@ -1122,12 +1127,7 @@ double beyond(Rng& rng, double b) {
 
 void brake_dof(Rng& rng, DofProblem& d) {
   Limits& l = d.limits;
-  l.v_max = log_uniform(rng, -3, 4);
-  l.a_max = log_uniform(rng, -3, 4);
-  l.j_max = log_uniform(rng, -3, 4);
-  const bool asymmetric = chance(rng, 0.3);
-  l.v_min = asymmetric ? -l.v_max * log_uniform(rng, -1, 1) : -l.v_max;
-  l.a_min = asymmetric ? -l.a_max * log_uniform(rng, -1, 1) : -l.a_max;
+  edge_limits(rng, l);
   const bool position = d.interface == Interface::Position;
   const double t_unit = l.a_max / l.j_max, p_scale = l.v_max * t_unit;
   State& s = d.current;
