@@ -1287,22 +1287,23 @@ class Search {
     // out. E first: S is needed only on a side with E (for (1)) or when E leads to rest (2).
     double S[2][kMaxIntervals][2], E[2][kMaxIntervals][2];
     int nS[2] = {0, 0}, nE[2] = {0, 0};
-    auto range_of = [&](bool upper, double& a_from, double& a_to) {
-      a_from = upper ? l.a_min : 0.0;
-      a_to = upper ? 0.0 : l.a_max;
+    // The touch accelerations at one limit (a_min..0 at the upper, 0..a_max at the lower)
+    // that the start reaches by a piece inside (from_start), or from which one reaches the target.
+    auto whole_range_set = [&](bool upper, bool from_start, double(*out)[2]) {
+      return inside_intervals(
+          upper ? l.a_min : 0.0, upper ? 0.0 : l.a_max,
+          [&](double a) {
+            double t1;
+            return from_start ? piece_inside(d_.current, touch_state(upper, a), t1)
+                              : piece_inside(touch_state(upper, a), d_.target, t1);
+          },
+          out, envelope_turn(from_start ? d_.current : reversed(d_.target), upper), kDecisionGrid,
+          kDecisionHalvings);
     };
     for (int side = 0; side < 2; ++side) {
       const bool upper = side == 0;
       if (!std::isfinite(upper ? l.p_max : l.p_min)) continue;
-      double a_from, a_to;
-      range_of(upper, a_from, a_to);
-      nE[side] = inside_intervals(
-          a_from, a_to,
-          [&](double a) {
-            double t1;
-            return piece_inside(touch_state(upper, a), d_.target, t1);
-          },
-          E[side], envelope_turn(reversed(d_.target), upper), kDecisionGrid, kDecisionHalvings);
+      nE[side] = whole_range_set(upper, false, E[side]);
     }
     // (2) through rest: the first turn with the smallest |a| (a start heading to an
     // unlimited side comes to rest there), and the last one likewise.
@@ -1339,15 +1340,7 @@ class Search {
     for (int side = 0; side < 2; ++side) {
       const bool upper = side == 0;
       if (!std::isfinite(upper ? l.p_max : l.p_min) || (nE[side] == 0 && !via_rest_e)) continue;
-      double a_from, a_to;
-      range_of(upper, a_from, a_to);
-      nS[side] = inside_intervals(
-          a_from, a_to,
-          [&](double a) {
-            double t1;
-            return piece_inside(d_.current, touch_state(upper, a), t1);
-          },
-          S[side], envelope_turn(d_.current, upper), kDecisionGrid, kDecisionHalvings);
+      nS[side] = whole_range_set(upper, true, S[side]);
       // (1) one turn: where both sets overlap.
       for (int i = 0; i < nS[side]; ++i) {
         for (int k = 0; k < nE[side]; ++k) {

@@ -23,8 +23,8 @@ namespace {
 // magnitudes (limits from 1e-4 to 1e6).
 struct Normalized {
   double t_unit{1.0}, a_unit{1.0}, v_unit{1.0}, p_unit{1.0}, j_unit{1.0};
-  State start;              // normalized, p = 0
-  detail::BrakeUnits si{};  // the SI units and the SI start (p = 0), for the brake
+  State start;     // normalized, p = 0
+  State si_start;  // the start in SI with p = 0 (for the brake, BrakeUnits)
   detail::BrakeBounds bounds{};
   double vf{0.0}, af{0.0}, dp{0.0};
   double p_scale{1.0};  // max(1 m, |p0|, |pf|), normalized: the final checks' position scale
@@ -67,7 +67,7 @@ Normalized normalize(const DofProblem& d) noexcept {
   n.v_unit = A * n.t_unit;
   n.p_unit = n.v_unit * n.t_unit;
   n.start = {0.0, d.current.v / n.v_unit, d.current.a / n.a_unit};
-  n.si = {{0.0, d.current.v, d.current.a}, n.t_unit, n.j_unit, n.a_unit, n.v_unit, n.p_unit};
+  n.si_start = {0.0, d.current.v, d.current.a};
   if constexpr (Position) {
     n.bounds = {l.v_max / n.v_unit, l.v_min / n.v_unit, l.a_max / A, l.a_min / A, 1.0,
                 n.position,         1.0 / n.v_unit};
@@ -189,7 +189,8 @@ bool brake_may_be_skipped(const Normalized& n, const Brake& brake) noexcept {
 const Brake* brake_of(const Normalized& n, DofWork& set) noexcept {
   BrakeNote& note = set.brake_note;
   if (!note.known) {
-    note.ok = compute_brake(n.start, n.bounds, note.brake, n.position ? &n.si : nullptr);
+    const detail::BrakeUnits si{n.si_start, n.t_unit, n.j_unit, n.a_unit, n.v_unit, n.p_unit};
+    note.ok = compute_brake(n.start, n.bounds, note.brake, n.position ? &si : nullptr);
     note.known = true;
   }
   return note.ok ? &note.brake : nullptr;

@@ -890,6 +890,18 @@ void edge_limits(Rng& rng, Limits& l) {
   l.a_min = asymmetric ? -l.a_max * log_uniform(rng, -1, 1) : -l.a_max;
 }
 
+/// An edge family's target velocity and acceleration (a position DOF's acceleration within
+/// what it can reach at rest between its velocity bounds).
+void edge_target_motion(Rng& rng, const Limits& l, bool position, double t_unit, State& f) {
+  f.a = edge_acceleration(rng, l.a_min, l.a_max, false);
+  if (position) {
+    const double reach = std::sqrt(l.j_max * (l.v_max - l.v_min) / 2.0);
+    f.a = std::clamp(f.a, -reach, reach);
+  }
+  f.v = position ? edge_velocity(rng, l, f.a, true)
+                 : (chance(rng, 0.5) ? 0.0 : normal(rng, 2.0) * l.a_max * t_unit);
+}
+
 /// One edge DOF, position or velocity interface.
 void edge_dof(Rng& rng, DofProblem& d, double& arc, bool allow_invalid) {
   Limits& l = d.limits;
@@ -951,13 +963,7 @@ void edge_dof(Rng& rng, DofProblem& d, double& arc, bool allow_invalid) {
     const double dp = std::abs(f.p - s.p);
     if (!keeps || !(std::max(std::abs(s.p), std::abs(f.p)) <= 1e6 * dp)) arc = NAN;
   } else {
-    f.a = edge_acceleration(rng, l.a_min, l.a_max, false);
-    if (position) {
-      const double reach = std::sqrt(l.j_max * (l.v_max - l.v_min) / 2.0);
-      f.a = std::clamp(f.a, -reach, reach);
-    }
-    f.v = position ? edge_velocity(rng, l, f.a, true)
-                   : (chance(rng, 0.5) ? 0.0 : normal(rng, 2.0) * l.a_max * t_unit);
+    edge_target_motion(rng, l, position, t_unit, f);
     f.p = chance(rng, 0.3) ? s.p : s.p + normal(rng, 3.0) * p_scale;
   }
   // Targets outside their bounds: kept only when invalid cases are wanted, else pulled in
@@ -1172,13 +1178,7 @@ void brake_dof(Rng& rng, DofProblem& d) {
   } else if (y < 0.55) {
     f = {s.p, 0.0, 0.0};
   } else {
-    f.a = edge_acceleration(rng, l.a_min, l.a_max, false);
-    if (position) {
-      const double reach = std::sqrt(l.j_max * (l.v_max - l.v_min) / 2.0);
-      f.a = std::clamp(f.a, -reach, reach);
-    }
-    f.v = position ? edge_velocity(rng, l, f.a, true)
-                   : (chance(rng, 0.5) ? 0.0 : normal(rng, 2.0) * l.a_max * t_unit);
+    edge_target_motion(rng, l, position, t_unit, f);
     f.p = p_stop + normal(rng, 3.0) * p_scale;
   }
   // Valid targets only (as edge_dof pulls them in).
