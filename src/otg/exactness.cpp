@@ -34,14 +34,36 @@ std::size_t longest_hold(const Profile& profile, bool at_rest) noexcept {
   return hold;
 }
 
+// The largest |v| a profile passes through: at its segments' ends, and where a passes zero
+// inside one.
+double velocity_passed(const Profile& profile) noexcept {
+  State x = profile.start();
+  double v = std::abs(x.v);
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const Segment& s = profile[i];
+    if (s.jerk != 0.0) {
+      const double t = -x.a / s.jerk;
+      if (t > 0.0 && t < s.duration) v = std::max(v, std::abs(x.v - x.a * x.a / (2.0 * s.jerk)));
+    }
+    x = integrate(x, s.jerk, s.duration);
+    v = std::max(v, std::abs(x.v));
+  }
+  return v;
+}
+
 // A zero-jerk segment meant to hold a = 0 (a cruise) must hold exactly a = 0 when the
 // segments are integrated one after the other in floating point, as every consumer does:
 // a residue r of 1e-16 m/s^2 over a cruise of hours moves the end by micrometres. The
 // cruise's first 2^k seconds get the jerk -r / 2^k: dividing and multiplying by a power of
 // two is exact, so that sub-segment ends at a = r - r = 0 exactly.
-// Returns the final state, integrated as Profile::final_state does.
-State make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcept {
+// Returns the final state, integrated as Profile::final_state does. From the same pass, for
+// finish (the position interface; neither changes the result): p_ends, the largest |p| at a
+// segment's end of the profile it leaves, and v_passed, velocity_passed(profile) of the
+// profile as it came (worked out only before a split changes it, else left < 0).
+State make_cruises_exact(Profile& profile, double a_scale, double j_max, double& p_ends,
+                         double& v_passed) noexcept {
   State x = profile.start();
+  p_ends = 0.0;
   for (std::size_t i = 0; i < profile.size(); ++i) {
     const Segment s = profile[i];
     if (s.jerk == 0.0 && x.a != 0.0 && std::abs(x.a) <= detail::kCruiseResidue * a_scale) {
@@ -55,12 +77,17 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcep
       const double shortest = r / (detail::kCorrectionJerk * j_max);
       const double head = std::ldexp(1.0, std::max(std::ilogb(bound), std::ilogb(shortest) + 1));
       const Segment fix{head, -x.a / head};
-      if (head < s.duration && profile.split(i, fix, {s.duration - head, 0.0})) {
-        x = integrate(x, fix.jerk, fix.duration);
-        continue;  // the zero-jerk remainder is next
+      if (head < s.duration) {
+        if (v_passed < 0.0) v_passed = velocity_passed(profile);  // before the first split
+        if (profile.split(i, fix, {s.duration - head, 0.0})) {
+          x = integrate(x, fix.jerk, fix.duration);
+          p_ends = std::max(p_ends, std::abs(x.p));
+          continue;  // the zero-jerk remainder is next
+        }
       }
     }
     x = integrate(x, s.jerk, s.duration);
+    p_ends = std::max(p_ends, std::abs(x.p));
   }
   return x;
 }
@@ -143,14 +170,19 @@ State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max)
 // closer, and never past a velocity bound by more than the limits' tolerance (the velocity
 // scale includes the velocities a brake passes, and a cruise at v_max corrected by 1e-8 m/s
 // overshot it). Takes and returns the final state.
+//
+// Only for an end that misses p_target by more than a rounding (misses_position: far inside
+// the precision promised, 1e-8, there is nothing to correct). changed: the profile was
+// replaced.
+bool misses_position(const State& end, double p_target) noexcept {
+  return std::abs(end.p - p_target) >
+         detail::kCorrectionSize * std::max({1.0, std::abs(p_target), std::abs(end.p)});
+}
+
 State make_position_exact(Profile& profile, const State& end, double p_target, double v_scale,
-                          double a_scale, double j_max, double v_hi, double v_lo) noexcept {
+                          double a_scale, double j_max, double v_hi, double v_lo,
+                          bool& changed) noexcept {
   const double error = end.p - p_target;
-  // Far inside the precision promised (1e-8): nothing to correct.
-  if (!(std::abs(error) >
-        detail::kCorrectionSize * std::max({1.0, std::abs(p_target), std::abs(end.p)}))) {
-    return end;
-  }
   const std::size_t hold = longest_hold(profile, true);
   if (hold == profile.size() || profile[hold].duration < 1.0) return end;
   const double T_h = profile[hold].duration;
@@ -182,6 +214,7 @@ State make_position_exact(Profile& profile, const State& end, double p_target, d
   const State corrected_end = corrected.final_state();
   if (!(std::abs(corrected_end.p - p_target) < std::abs(error))) return end;
   profile = corrected;
+  changed = true;
   return corrected_end;
 }
 
@@ -217,14 +250,20 @@ void split_at_velocity_turns(Profile& profile) noexcept {
 // the end 5e-5 m off: a miss judged by the ends. So when the end misses p_target by more
 // than the precision promised relative to the ends, each turn beyond them is split off (the
 // same motion). After the corrections (which look for the longest hold), so the end is
-// integrated again. Returns the final state.
-State split_at_position_turns(Profile& profile, const State& end, double p_target) noexcept {
+// integrated again. Returns the final state. p_ends: the largest |p| at a segment's end when
+// known (make_cruises_exact), else nullptr.
+State split_at_position_turns(Profile& profile, const State& end, double p_target,
+                              const double* p_ends) noexcept {
   if (profile.has_steps()) return end;
   State x = profile.start();
   double scale = std::max({1.0, std::abs(x.p), std::abs(p_target)});
-  for (std::size_t i = 0; i < profile.size(); ++i) {
-    x = integrate(x, profile[i].jerk, profile[i].duration);
-    scale = std::max(scale, std::abs(x.p));
+  if (p_ends) {
+    scale = std::max(scale, *p_ends);
+  } else {
+    for (std::size_t i = 0; i < profile.size(); ++i) {
+      x = integrate(x, profile[i].jerk, profile[i].duration);
+      scale = std::max(scale, std::abs(x.p));
+    }
   }
   if (std::abs(end.p - p_target) <= detail::kPromisedPrecision * scale) return end;
   bool split = false;
@@ -267,23 +306,6 @@ State split_at_position_turns(Profile& profile, const State& end, double p_targe
   return split ? profile.final_state() : end;
 }
 
-// The largest |v| a profile passes through: at its segments' ends, and where a passes zero
-// inside one.
-double velocity_passed(const Profile& profile) noexcept {
-  State x = profile.start();
-  double v = std::abs(x.v);
-  for (std::size_t i = 0; i < profile.size(); ++i) {
-    const Segment& s = profile[i];
-    if (s.jerk != 0.0) {
-      const double t = -x.a / s.jerk;
-      if (t > 0.0 && t < s.duration) v = std::max(v, std::abs(x.v - x.a * x.a / (2.0 * s.jerk)));
-    }
-    x = integrate(x, s.jerk, s.duration);
-    v = std::max(v, std::abs(x.v));
-  }
-  return v;
-}
-
 }  // namespace
 
 // The cruises or the hold made exact (above), as the interface asks. Returns the final
@@ -293,12 +315,6 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
   // interface cruises at a = 0.
   if (d.interface == Interface::Position) {
     const Limits& l = d.limits;
-    // A cruise's velocity carries the rounding of the velocities its ramps pass through: the
-    // bounds', and a brake's far beyond them (a brake from 84,289 m/s^2 passes 3,500 m/s and
-    // leaves the cruise at 3.1e-4 m/s 5e-12 m/s off, 2e-5 m over 4e6 s: 1.5e-8 of the
-    // positions passed), so the correction's size is measured against them too.
-    const double v_scale = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v), l.v_max,
-                                     -l.v_min, velocity_passed(profile)});
     // A cruise's residue is the rounding of the accelerations the ramps before it pass
     // through: the bounds', and a brake's start far beyond them (a ramp from -1420 m/s^2 to
     // the bound 0.33 leaves 2e-13 m/s^2, over a cruise of 9e6 s 2e-6 m/s and 9 m). The
@@ -306,11 +322,24 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
     // 321 m/s^2, 1000 times the bound, a pulse of 1e-12 m/s^2 was refused as above 1e-12 of
     // the bound, and the end stayed 7e-6 m off 344 m after 3.6e6 s).
     const double a_passed = std::max(a_scale, std::abs(d.current.a));
-    return split_at_position_turns(
-        profile,
-        make_position_exact(profile, make_cruises_exact(profile, a_passed, j_max), d.target.p,
-                            v_scale, a_passed, j_max, l.v_max, l.v_min),
-        d.target.p);
+    // One pass for the cruises, the positions at the segment ends (split_at_position_turns'
+    // scale) and, when a split changes the profile, the velocities it passed as it came.
+    double p_ends = 0.0, v_passed = -1.0;
+    State end = make_cruises_exact(profile, a_passed, j_max, p_ends, v_passed);
+    bool changed = false;
+    if (misses_position(end, d.target.p)) {
+      // A cruise's velocity carries the rounding of the velocities its ramps pass through:
+      // the bounds', and a brake's far beyond them (a brake from 84,289 m/s^2 passes 3,500 m/s
+      // and leaves the cruise at 3.1e-4 m/s 5e-12 m/s off, 2e-5 m over 4e6 s: 1.5e-8 of the
+      // positions passed), so the correction's size is measured against them too. Those of
+      // the profile as it came (no split: the profile is that one still).
+      if (v_passed < 0.0) v_passed = velocity_passed(profile);
+      const double v_scale =
+          std::max({1.0, std::abs(d.current.v), std::abs(d.target.v), l.v_max, -l.v_min, v_passed});
+      end = make_position_exact(profile, end, d.target.p, v_scale, a_passed, j_max, l.v_max,
+                                l.v_min, changed);
+    }
+    return split_at_position_turns(profile, end, d.target.p, changed ? nullptr : &p_ends);
   }
   split_at_velocity_turns(profile);
   return make_hold_exact<true>(profile, d.target.v, a_scale, j_max);
