@@ -54,7 +54,20 @@ double first_inside(const State& s, double j, double t_max, const BrakeBounds& b
     }
   }
   cand[n++] = t_max;
-  std::sort(cand, cand + n);
+  // Ascending (insertion: a dozen values at most, where std::sort's set-up outweighs them).
+  for (int i = 1; i < n; ++i) {
+    const double x = cand[i];
+    int k = i;
+    for (; k > 0 && x < cand[k - 1]; --k) cand[k] = cand[k - 1];
+    cand[k] = x;
+  }
+  // inside_limits(integrate(s, j, t), b), its acceleration test first without the rest of
+  // the integration (integrate's a is s.a + t j): most candidates fail there.
+  auto inside_at = [&](double t) {
+    const double a = s.a + t * j;
+    if (a > b.a_hi + kTolA || a < b.a_lo - kTolA) return false;
+    return inside_limits(integrate(s, j, t), b);
+  };
   // A root is found to the rounding of its terms: after a hold of hours at a velocity far
   // beyond a narrow band, v + a t misses the band's edge by more than the band's own
   // tolerance at the root, and is inside a few roundings later (the set, once entered, lasts
@@ -64,12 +77,12 @@ double first_inside(const State& s, double j, double t_max, const BrakeBounds& b
   auto nudged = [&](double c) {
     for (const double nudge : kBrakeRootNudges) {
       const double t = c * (1.0 + nudge);
-      if (t <= t_max && inside_limits(integrate(s, j, t), b)) return t;
+      if (t <= t_max && inside_at(t)) return t;
     }
     return -1.0;
   };
   for (int i = 0; i < n; ++i) {
-    if (!inside_limits(integrate(s, j, cand[i]), b)) continue;
+    if (!inside_at(cand[i])) continue;
     for (int k = 0; k < i; ++k) {
       const double t = nudged(cand[k]);
       if (t >= 0.0) return t;
