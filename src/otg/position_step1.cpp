@@ -653,6 +653,32 @@ double position_estimate(const PositionCase& c) noexcept {
   return fastest.duration() + rest_to_rest(std::abs(c.dp - x.p), v);
 }
 
+namespace {
+
+// Whether the cruise family is likely to hold the minimum of c (its upper side): dp beyond
+// what the two velocity changes to v_hi and back to vf cover, estimated from the velocity
+// changes alone at the acceleration bounds (a0 and af left out). Only an ordering: wrong
+// either way, it costs time, not the result.
+bool cruise_likely(const PositionCase& c) noexcept {
+  if (!(c.v_hi > 0.0)) return false;
+  auto change = [](double dv, double a) {  // duration of a velocity change dv >= 0 at a > 0
+    return dv >= a * a / kJ ? dv / a + a / kJ : 2.0 * std::sqrt(std::max(dv, 0.0) / kJ);
+  };
+  const double t1 = change(std::abs(c.v_hi - c.v0), c.a_hi);
+  const double t2 = change(std::abs(c.v_hi - c.vf), -c.a_lo);
+  const double covered = 0.5 * (c.v0 + c.v_hi) * t1 + 0.5 * (c.v_hi + c.vf) * t2;
+  return c.dp > covered;
+}
+
+// The cruise root just found is the minimum: its cruise lasts (far beyond the rounding of
+// the halves' durations), so no family without one meets the upper extremal at dp earlier.
+bool cruise_minimum(const PositionCase& c, const Cruise& h) noexcept {
+  const double cruise = (c.dp - h.d1 - h.d2) / c.v_hi;
+  return cruise > kSearchMargin * std::max(1.0, h.t1 + h.t2);
+}
+
+}  // namespace
+
 bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
                        LastResort last_resort) noexcept {
   out.minimum_profile.valid = false;
@@ -681,8 +707,19 @@ bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
       down = !(c.dp > changes.p_fastest + margin);
       up = !(c.dp < changes.p_fastest - margin);
     }
+    const bool decided = up != down;  // one side: the first root of its extremal
     auto side = [&](bool upper) {
       const PositionCase& s = upper ? q.up : q.down;
+      if (decided && cruise_likely(s)) {
+        // The cruise family first: a root of it with a cruise (its profile is the upper
+        // extremal of its duration, which at v_hi dominates every slower one) is where the
+        // upper extremal reaches dp, and as it grows with T, none of the families without
+        // a cruise has a root before it: the minimum. Without one, the families follow.
+        const Cruise& h = q.halves(upper, HUGE_VAL);
+        const int m = cruise_root(s, h, changes.fastest, cand + n, smallest, !upper);
+        if (m > 0 && cruise_minimum(s, h)) return m;
+        return m + family_roots(s, changes.fastest, true, cand + n + m, smallest, !upper);
+      }
       int m = family_roots(s, changes.fastest, true, cand + n, smallest, !upper);
       const Cruise& h = q.halves(upper, smallest.t);
       return m + cruise_root(s, h, changes.fastest, cand + n + m, smallest, !upper);
