@@ -284,12 +284,13 @@ int cruise_root(const PositionCase& c, const Cruise& h, double t_from, double* r
   cruise_segments(h, std::max(cruise, 0.0), s);
   const Tolerances tol = tolerances(c, s.duration());
   double p, scale;
-  if (cruise >= -tol.t && evaluate(c, s, tol, p, &scale) && s.duration() >= t_from &&
-      !smallest.blocked(s.duration()) && reaches_dp(c, s, p, scale, [&c, cruise](double sc) {
+  if (!(cruise >= -tol.t) || !evaluate(c, s, tol, p, &scale)) return 0;
+  const double T = s.duration();  // after evaluate: durations a rounding below zero clamped
+  if (T >= t_from && !smallest.blocked(T) && reaches_dp(c, s, p, scale, [&c, cruise](double sc) {
         return cruise_p_tolerance(c, sc, cruise);
       })) {
-    roots[0] = s.duration();
-    smallest.found(s.duration(), s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
+    roots[0] = T;
+    smallest.found(T, s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
     return 1;
   }
   return 0;
@@ -339,7 +340,8 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
     // A root whose profile has a duration far below zero is none: polishing moves it by
     // orders of magnitude less than this.
     family_segments<F>(c, x, s);
-    const double t_neg = -kSearchMargin * std::max(1.0, s.duration());
+    const double t_s = s.duration();
+    const double t_neg = -kSearchMargin * std::max(1.0, t_s);
     if (std::any_of(s.s.begin(), s.s.begin() + s.n,
                     [t_neg](const Segment& g) { return !(g.duration >= t_neg); })) {
       continue;
@@ -351,7 +353,7 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
     // Most roots need no polish: s (of x) is checked as it is first. A profile that breaks
     // a limit is dropped as it is: polishing moves x by the position's error, far less
     // than such a profile is off (it rescued none of 19,000 on the oracle files).
-    Tolerances tol = tolerances(c, s.duration());
+    Tolerances tol = tolerances(c, t_s);
     double p = 0.0, scale = 0.0;
     bool ok = evaluate(c, s, tol, p, &scale);
     if (!ok) continue;
