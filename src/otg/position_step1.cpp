@@ -326,6 +326,15 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
     searched[i] = !(std::max(d_lo, d_hi) < t_from - margin || std::min(d_lo, d_hi) > t_to + margin);
   }
   if (!searched[0] && !searched[1]) return;
+  if constexpr (none) {
+    const double m_from =
+        0.5 * (kJ * (t_from - kSearchMargin * std::max(1.0, std::abs(t_from))) - c.af + c.a0);
+    for (int i = 0; i < n_pieces; ++i) {
+      pieces[i][0] = std::max(pieces[i][0], m_from);
+      if (!(pieces[i][0] <= pieces[i][1])) searched[i] = false;
+    }
+    if (!searched[0] && !searched[1]) return;
+  }
   const Poly eq = family_equation<F>(c);  // built in place (a copy of it stalled)
   double xs[2 * Poly::kMaxDegree];
   int nr = 0;
