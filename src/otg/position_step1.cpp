@@ -327,6 +327,11 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
   }
   if (!searched[0] && !searched[1]) return;
   if constexpr (none) {
+    // Its duration is linear in m, (2 m + af - a0) / j, and a root shorter than t_from is
+    // dropped below anyway: the pieces start at the m of t_from less the search margin. The
+    // spurious roots near the pole m = 0 no longer make Descartes' count uncertain there (a
+    // search through the derivative's roots). (Clipping acc0 and acc1 likewise, whose
+    // durations are convex in their parameters, gained nothing on the oracle problems.)
     const double m_from =
         0.5 * (kJ * (t_from - kSearchMargin * std::max(1.0, std::abs(t_from))) - c.af + c.a0);
     for (int i = 0; i < n_pieces; ++i) {
