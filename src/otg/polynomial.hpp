@@ -39,6 +39,13 @@ class Poly {
 
   double operator()(double x) const noexcept;
   Poly derivative() const noexcept;
+  /// p(x) / x for p(0) == 0 (exact: the coefficients shift down by one).
+  Poly deflated() const noexcept {
+    Poly d;
+    d.degree_ = degree_ > 0 ? degree_ - 1 : 0;
+    for (int i = 0; i < degree_; ++i) d.c_[i] = c_[i + 1];
+    return d;
+  }
   /// Sum of |c_i x^i|: the scale against which a value near zero is judged.
   double magnitude(double x) const noexcept;
 

@@ -343,13 +343,22 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
   const Poly eq = family_equation<F>(c);  // built in place (a copy of it stalled)
   double xs[2 * Poly::kMaxDegree];
   int nr = 0;
+  // A none family equation without a constant term has the root m = 0, its pole (dropped
+  // below): a change with v0 = vf and a0 = af, as from rest to rest. That root at the
+  // interval's end left Descartes' count uncertain, and the quartic was searched through its
+  // derivative's roots; deflated by m (exact: the coefficients shift), the cubic holds the
+  // other roots. (A root within kSameRoot of 0 is the quartic's zero root: real_roots would
+  // have merged them.)
+  const bool deflate = none && eq[0] == 0.0 && eq.degree() > 1;
   for (int i = 0; i < n_pieces; ++i) {
-    if (searched[i]) nr += real_roots(eq, pieces[i][0], pieces[i][1], xs + nr);
+    if (!searched[i]) continue;
+    nr += deflate ? real_roots(eq.deflated(), pieces[i][0], pieces[i][1], xs + nr)
+                  : real_roots(eq, pieces[i][0], pieces[i][1], xs + nr);
   }
   if (nr == 0) return;
   for (int r = 0; r < nr; ++r) {
     double x = xs[r];
-    if (none && !(x > 0.0)) continue;  // m = 0 is the pole of the none family
+    if (none && !(x > (deflate ? kSameRoot : 0.0))) continue;  // m = 0: the none family's pole
     Segments s;
     // A root whose profile has a duration far below zero is none: polishing moves it by
     // orders of magnitude less than this.

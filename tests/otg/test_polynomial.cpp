@@ -530,5 +530,27 @@ TEST(RealRoots, RandomMatchesReference) {
   EXPECT_LT(noisy, n / 100);  // the noise zones are rare
 }
 
+// Deflation by x (the none family's pole at m = 0, position_step1.cpp): the coefficients shift
+// exactly, and the deflated polynomial keeps the other roots.
+TEST(Poly, DeflatedShiftsTheCoefficients) {
+  // x (x - 1) (x - 2) (x + 3) = x^4 - 7 x^2 + 6 x.
+  const Poly p = Poly::from({0.0, 6.0, -7.0, 0.0, 1.0});
+  const Poly d = p.deflated();
+  ASSERT_EQ(d.degree(), 3);
+  EXPECT_EQ(d[0], 6.0);
+  EXPECT_EQ(d[1], -7.0);
+  EXPECT_EQ(d[2], 0.0);
+  EXPECT_EQ(d[3], 1.0);
+  double roots[Poly::kMaxDegree];
+  ASSERT_EQ(real_roots(d, -10.0, 10.0, roots), 3);
+  EXPECT_NEAR(roots[0], -3.0, 1e-14);
+  EXPECT_NEAR(roots[1], 1.0, 1e-14);
+  EXPECT_NEAR(roots[2], 2.0, 1e-14);
+  for (int k = 0; k < 20; ++k) {
+    const double x = -2.0 + 0.25 * k;
+    EXPECT_NEAR(d(x) * x, p(x), 1e-12 * std::max(1.0, std::abs(p(x))));
+  }
+}
+
 }  // namespace
 }  // namespace steady::otg::detail
