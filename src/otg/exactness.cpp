@@ -19,6 +19,18 @@ double millionth_power_of_two(double t) noexcept {
   return std::bit_cast<double>(std::bit_cast<std::uint64_t>(t) & 0x7ff0000000000000ULL) * 0x1p-20;
 }
 
+// std::ilogb(x) for a positive normal x from its exponent bits, else std::ilogb itself.
+int exponent_of(double x) noexcept {
+  const int biased = static_cast<int>((std::bit_cast<std::uint64_t>(x) >> 52) & 0x7ff);
+  return x > 0.0 && biased != 0 && biased != 0x7ff ? biased - 1023 : std::ilogb(x);
+}
+
+// std::ldexp(1.0, e) for e in the normal range from its bits, else std::ldexp itself.
+double power_of_two(int e) noexcept {
+  return e >= -1022 && e <= 1023 ? std::bit_cast<double>(static_cast<std::uint64_t>(e + 1023) << 52)
+                                 : std::ldexp(1.0, e);
+}
+
 // The longest zero-jerk segment (profile.size(): none); at_rest: only one entered at a = 0
 // exactly (a cruise, not an acceleration plateau).
 std::size_t longest_hold(const Profile& profile, bool at_rest) noexcept {
@@ -71,11 +83,13 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max, double&
       // into r head T / 2 of position: the head is kept short enough for 1e-12 m of that
       // (the precision is relative to magnitudes floored at 1 m) and to a millionth of the
       // cruise, but long enough for a jerk below 1e-9 j_max (a power of two either way).
+      // (ldexp(d, -20) is the correctly rounded d 2^-20, as the product is; the powers of two
+      // from their bits: no libm calls, about 80 instructions each time.)
       const double r = std::abs(x.a);
       const double bound =
-          std::min(std::ldexp(s.duration, -20), detail::kCruiseHeadShift / (r * s.duration));
+          std::min(s.duration * 0x1p-20, detail::kCruiseHeadShift / (r * s.duration));
       const double shortest = r / (detail::kCorrectionJerk * j_max);
-      const double head = std::ldexp(1.0, std::max(std::ilogb(bound), std::ilogb(shortest) + 1));
+      const double head = power_of_two(std::max(exponent_of(bound), exponent_of(shortest) + 1));
       const Segment fix{head, -x.a / head};
       if (head < s.duration) {
         if (v_passed < 0.0) v_passed = velocity_passed(profile);  // before the first split
