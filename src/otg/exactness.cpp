@@ -46,13 +46,13 @@ std::size_t longest_hold(const Profile& profile, bool at_rest) noexcept {
   return hold;
 }
 
-// The largest |v| a profile passes through: at its segments' ends, and where a passes zero
-// inside one.
-double velocity_passed(const Profile& profile) noexcept {
-  State x = profile.start();
+// The largest |v| the segments [0, n) from start pass through: at their ends, and where a
+// passes zero inside one.
+double velocity_passed(const State& start, const Segment* segments, std::size_t n) noexcept {
+  State x = start;
   double v = std::abs(x.v);
-  for (std::size_t i = 0; i < profile.size(); ++i) {
-    const Segment& s = profile[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const Segment& s = segments[i];
     if (s.jerk != 0.0) {
       const double t = -x.a / s.jerk;
       if (t > 0.0 && t < s.duration) v = std::max(v, std::abs(x.v - x.a * x.a / (2.0 * s.jerk)));
@@ -70,10 +70,15 @@ double velocity_passed(const Profile& profile) noexcept {
 // two is exact, so that sub-segment ends at a = r - r = 0 exactly.
 // Returns the final state, integrated as Profile::final_state does. From the same pass, for
 // finish (the position interface; neither changes the result): p_ends, the largest |p| at a
-// segment's end of the profile it leaves, and v_passed, velocity_passed(profile) of the
-// profile as it came (worked out only before a split changes it, else left < 0).
+// segment's end of the profile it leaves, and came, the segments as they came, kept before
+// a split changes them (came.n: their count, 0 when nothing was split).
+struct AsCame {
+  Segment s[Profile::kCapacity];
+  std::size_t n{0};
+};
+
 State make_cruises_exact(Profile& profile, double a_scale, double j_max, double& p_ends,
-                         double& v_passed) noexcept {
+                         AsCame& came) noexcept {
   State x = profile.start();
   p_ends = 0.0;
   for (std::size_t i = 0; i < profile.size(); ++i) {
@@ -92,7 +97,10 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max, double&
       const double head = power_of_two(std::max(exponent_of(bound), exponent_of(shortest) + 1));
       const Segment fix{head, -x.a / head};
       if (head < s.duration) {
-        if (v_passed < 0.0) v_passed = velocity_passed(profile);  // before the first split
+        if (came.n == 0) {  // before the first split
+          came.n = profile.size();
+          std::copy(profile.begin(), profile.end(), came.s);
+        }
         if (profile.split(i, fix, {s.duration - head, 0.0})) {
           x = integrate(x, fix.jerk, fix.duration);
           p_ends = std::max(p_ends, std::abs(x.p));
@@ -337,9 +345,10 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
     // the bound, and the end stayed 7e-6 m off 344 m after 3.6e6 s).
     const double a_passed = std::max(a_scale, std::abs(d.current.a));
     // One pass for the cruises, the positions at the segment ends (split_at_position_turns'
-    // scale) and, when a split changes the profile, the velocities it passed as it came.
-    double p_ends = 0.0, v_passed = -1.0;
-    State end = make_cruises_exact(profile, a_passed, j_max, p_ends, v_passed);
+    // scale) and, when a split changes the profile, its segments as they came.
+    double p_ends = 0.0;
+    AsCame came;
+    State end = make_cruises_exact(profile, a_passed, j_max, p_ends, came);
     bool changed = false;
     if (misses_position(end, d.target.p)) {
       // A cruise's velocity carries the rounding of the velocities its ramps pass through:
@@ -347,7 +356,9 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
       // and leaves the cruise at 3.1e-4 m/s 5e-12 m/s off, 2e-5 m over 4e6 s: 1.5e-8 of the
       // positions passed), so the correction's size is measured against them too. Those of
       // the profile as it came (no split: the profile is that one still).
-      if (v_passed < 0.0) v_passed = velocity_passed(profile);
+      const double v_passed =
+          came.n > 0 ? velocity_passed(profile.start(), came.s, came.n)
+                     : velocity_passed(profile.start(), profile.begin(), profile.size());
       const double v_scale =
           std::max({1.0, std::abs(d.current.v), std::abs(d.target.v), l.v_max, -l.v_min, v_passed});
       end = make_position_exact(profile, end, d.target.p, v_scale, a_passed, j_max, l.v_max,
