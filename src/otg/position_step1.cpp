@@ -732,8 +732,9 @@ bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
       down = !(c.dp > changes.p_fastest + margin);
       up = !(c.dp < changes.p_fastest - margin);
     }
-    const bool decided = up != down;  // one side: the first root of its extremal
-    auto side = [&](bool upper) {
+    // decided: the side dp lies beyond p_fastest on (not the other one, solved only when
+    // it finds nothing), whose extremal reaches dp first.
+    auto side = [&](bool upper, bool decided) {
       const PositionCase& s = upper ? q.up : q.down;
       if (decided && cruise_likely(s)) {
         // The cruise family first: a root of it with a cruise (its profile is the upper
@@ -749,9 +750,10 @@ bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
       const Cruise& h = q.halves(upper, smallest.t);
       return m + cruise_root(s, h, changes.fastest, cand + n + m, smallest, !upper);
     };
-    if (up) n += side(true);
-    if (down) n += side(false);
-    if (n == 0 && up != down) n += side(!up);
+    const bool decided = up != down;
+    if (up) n += side(true, decided);
+    if (down) n += side(false, decided);
+    if (n == 0 && decided) n += side(!up, false);
   } else {
     for (const bool upper : {true, false}) {
       const PositionCase& s = upper ? q.up : q.down;
