@@ -66,9 +66,14 @@ struct Smallest {
 struct Changes {
   double t[16];  // durations of the unique changes that reach dp
   int n{0};
-  double fastest{0.0};          // the fastest change's duration
-  double p_fastest{HUGE_VAL};   // and the position it reaches (HUGE_VAL: none found)
-  bool one_interval{false};     // no blocked velocity interval: every T >= fastest changes v
+  double fastest{0.0};         // the fastest change's duration
+  double p_fastest{HUGE_VAL};  // and the position it reaches (HUGE_VAL: none found)
+  bool one_interval{false};    // no blocked velocity interval: every T >= fastest changes v
+  // Exactly one blocked interval: the second interval's start, the position its unique
+  // change reaches (HUGE_VAL: none found), and whether the first is a single duration.
+  bool two_intervals{false};
+  double p_second{HUGE_VAL};
+  bool first_is_point{false};
   Smallest* smallest{nullptr};  // offered the durations in t
 };
 
@@ -553,6 +558,8 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   if (changes) {
     changes->fastest = set.minimum();
     changes->one_interval = set.size() == 1;
+    changes->two_intervals = set.size() == 2;
+    changes->first_is_point = set[0].lo == set[0].hi;
     if (set.minimum() == 0.0) changes->p_fastest = 0.0;
     if (Smallest* sm = changes->smallest) {
       for (std::size_t i = 0; i + 1 < set.size(); ++i) {
@@ -573,6 +580,10 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
       if (changes && i == 0 && T == set[0].lo) {
         if (T_hint >= 0.0) misses(s, p_end);  // not integrated by consider then
         changes->p_fastest = p_end;
+      }
+      if (changes && i == 1 && set.size() == 2 && T == set[1].lo) {
+        if (T_hint >= 0.0) misses(s, p_end);
+        changes->p_second = p_end;
       }
     }
   }
@@ -726,17 +737,36 @@ bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
     // before it the first root of lower(T) = dp. So one direction suffices; both are
     // solved when dp is too close to tell, or when that direction finds nothing.
     bool up = true, down = true;
+    // The sides a dp beyond or below p (where an interval's extremals start) may be reached
+    // first on.
+    auto sides_from = [&c](double p, bool& u, bool& d) {
+      const double margin = kSearchMargin * std::max({c.p_floor, std::abs(c.dp), std::abs(p)});
+      d = !(c.dp > p + margin);
+      u = !(c.dp < p - margin);
+    };
     if (changes.one_interval && std::isfinite(changes.p_fastest)) {
-      const double margin =
-          kSearchMargin * std::max({c.p_floor, std::abs(c.dp), std::abs(changes.p_fastest)});
-      down = !(c.dp > changes.p_fastest + margin);
-      up = !(c.dp < changes.p_fastest - margin);
+      sides_from(changes.p_fastest, up, down);
+    } else if (changes.two_intervals && std::isfinite(changes.p_second) &&
+               (changes.first_is_point || std::isfinite(changes.p_fastest))) {
+      // One blocked interval: on each of the two intervals the extremals start from one point
+      // (the unique change at its start) and move apart as T grows, so on each the first
+      // root lies on the side dp is beyond that point on. When both intervals agree (or the
+      // first is a single duration, where no family root lies inside), that side alone
+      // holds the minimum's root (the unique changes at the boundaries are candidates
+      // anyway).
+      sides_from(changes.p_second, up, down);
+      if (!changes.first_is_point) {
+        bool u1 = true, d1 = true;
+        sides_from(changes.p_fastest, u1, d1);
+        if (u1 != up || d1 != down) up = down = true;
+      }
     }
-    // decided: the side dp lies beyond p_fastest on (not the other one, solved only when
-    // it finds nothing), whose extremal reaches dp first.
-    auto side = [&](bool upper, bool decided) {
+    // cruise_first: the side dp lies beyond p_fastest on (not the other one, solved only
+    // when it finds nothing), whose extremal reaches dp first, and may take the cruise
+    // family first (below).
+    auto side = [&](bool upper, bool cruise_first) {
       const PositionCase& s = upper ? q.up : q.down;
-      if (decided && cruise_likely(s)) {
+      if (cruise_first && cruise_likely(s)) {
         // The cruise family first: a root of it with a cruise (its profile is the upper
         // extremal of its duration, which at v_hi dominates every slower one) is where the
         // upper extremal reaches dp, and as it grows with T, none of the families without
@@ -750,9 +780,13 @@ bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
       const Cruise& h = q.halves(upper, smallest.t);
       return m + cruise_root(s, h, changes.fastest, cand + n + m, smallest, !upper);
     };
+    // The cruise root's early return needs the extremals to grow from one point up to it:
+    // with a blocked interval only when the first interval is a single duration (a root
+    // in a longer first one could come before a cruise after the gap).
     const bool decided = up != down;
-    if (up) n += side(true, decided);
-    if (down) n += side(false, decided);
+    const bool cruise_first = decided && (changes.one_interval || changes.first_is_point);
+    if (up) n += side(true, cruise_first);
+    if (down) n += side(false, cruise_first);
     if (n == 0 && decided) n += side(!up, false);
   } else {
     for (const bool upper : {true, false}) {
