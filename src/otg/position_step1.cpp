@@ -693,10 +693,19 @@ namespace {
 
 // Whether the cruise family is likely to hold the minimum of c (its upper side): dp beyond
 // what the two velocity changes to v_hi and back to vf cover, estimated from the velocity
-// changes alone at the acceleration bounds (a0 and af left out). Only an ordering: wrong
-// either way, it costs time, not the result.
+// changes alone at the acceleration bounds (a0 and af left out). As an ordering, wrong
+// either way it costs time, not the result; the early return it allows (position_feasible)
+// rests on the extremal growing with T up to the cruise root, hence the band test first.
 bool cruise_likely(const PositionCase& c) noexcept {
   if (!(c.v_hi > 0.0)) return false;
+  // Only for a start inside the velocity band, away from its edges, and a target in it: a
+  // start beyond the cruise velocity (a brake's end, heading into the band) has extremals
+  // that reach dp before the cruise and again at it (a family root at 1.16 s, the cruise root
+  // at 4.64 s), and a start at the edge has family roots a rounding below the cruise's.
+  const double edge = kSearchMargin * std::max({c.v_floor, std::abs(c.v_hi), std::abs(c.v_lo)});
+  if (!(c.v0 > c.v_lo + edge && c.v0 < c.v_hi - edge && c.vf >= c.v_lo && c.vf <= c.v_hi)) {
+    return false;
+  }
   auto change = [](double dv, double a) {  // duration of a velocity change dv >= 0 at a > 0
     return dv >= a * a / kJ ? dv / a + a / kJ : 2.0 * std::sqrt(std::max(dv, 0.0) / kJ);
   };

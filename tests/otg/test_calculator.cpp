@@ -128,6 +128,19 @@ TEST(Calculator, MinimaTheSynchronizationDoesNotNeedAreLeftUnknown) {
   EXPECT_TRUE(near_rel(minimum[1], 4.0, kTol));
 }
 
+// A start below the velocity band, heading into it, with the target above it: the lower
+// extremal reaches dp at 1.16 s (a profile that accelerates all the way) and again at a cruise
+// at v_min (4.64 s). Step 1 solving the cruise family first took the cruise root for the
+// minimum while the start lay outside the band (position_step1.cpp, cruise_likely).
+TEST(Calculator, ACruiseAfterAnEarlierRootIsNotTheMinimum) {
+  DofProblem d = make_dof({0.0, -0.28042526888624525, 1.0},
+                          {0.32300618344351861, 0.78733291289156915, 0.60315063851918538},
+                          1.0589602196296153, 1.0, 1.0);
+  d.limits.v_min = -0.124857369136035;
+  d.limits.a_min = -0.83334129058319728;
+  EXPECT_TRUE(near_rel(minimum_duration(d), 1.159960886332692, 1e-12)) << minimum_duration(d);
+}
+
 // minimum_duration() of a problem calculate() would reject is NaN, never a number; of a
 // disabled DOF 0.
 TEST(Calculator, MinimumDurationOfABadProblemIsNaN) {
