@@ -9,11 +9,42 @@ namespace steady::otg::detail {
 
 namespace {
 
-double tol_v(const State& s, const BrakeBounds& b) noexcept {
-  return kBrakeInside * std::max({b.v_floor, std::abs(s.v), std::abs(b.v_hi), std::abs(b.v_lo)});
+// The velocity tolerance of a state: the rounding of v + a |a| / 2j, a few ulps of the terms
+// it is summed from (the state's |v| and a^2 / 2j, and for a state the brake integrated,
+// those of the states it was integrated from, m: a ramp from far outside moves v by
+// a0^2 / 2j, a hold by its length times the level; the start is exact up to its
+// normalization, m = 0), beyond 1e-12 of the band's edges; and never more than 1e-12 of |v|
+// and the band, as before (where a hold's rounding exceeds that, the root is looked at a few
+// roundings later: first_inside). 1e-12 of |v| alone took a start whose v + a |a| / 2j lay
+// 3.8e-8 beyond v_max = 2.2 (4.6e-13 of its a0^2 / 2j = 83714, two thousand of its
+// roundings) for inside: an overshoot no motion avoids, which the solvers' box, widened to
+// it, then allowed for the whole motion (a synchronized blend passed v_max by 1.1e-8 of it).
+double tol_v(const State& s, const BrakeBounds& b, double m) noexcept {
+  const double band = std::max({b.v_floor, std::abs(b.v_hi), std::abs(b.v_lo)});
+  return std::min(
+      kBrakeInside * std::max(band, std::abs(s.v)),
+      kBrakeInside * band + kBrakeRounding * std::max({m, std::abs(s.v), s.a * s.a / (2.0 * b.j)}));
+}
+
+// The magnitudes the velocity of a state integrated from s is summed from.
+double magnitudes(const State& s, const BrakeBounds& b) noexcept {
+  return std::max(std::abs(s.v), s.a * s.a / (2.0 * b.j));
 }
 
 constexpr double kTolA = kBrakeInside;  // normalized units: |a| bounds are of order 1
+
+bool inside_to(const State& s, const BrakeBounds& b, double m) noexcept {
+  if (s.a > b.a_hi + kTolA || s.a < b.a_lo - kTolA) return false;
+  if (!b.check_velocity) return true;
+  const double tv = tol_v(s, b, m);
+  // Velocity where the acceleration reaches zero under full opposing jerk.
+  const double v_stop = s.v + s.a * std::abs(s.a) / (2.0 * b.j);
+  if (v_stop > b.v_hi + tv || v_stop < b.v_lo - tv) return false;
+  // Outside the band the velocity must already be heading into it.
+  if (s.v > b.v_hi + tv) return s.a < 0.0;
+  if (s.v < b.v_lo - tv) return s.a > 0.0;
+  return true;
+}
 
 // Roots of c0 + c1 t + c2 t^2 in (0, t_max], appended to out.
 void quadratic_roots(double c0, double c1, double c2, double t_max, double* out, int& n) noexcept {
@@ -34,7 +65,8 @@ void quadratic_roots(double c0, double c1, double c2, double t_max, double* out,
 // First instant in (0, t_max] at which the state moving with jerk j from s is inside the
 // limits; negative when there is none. Insideness changes only where one of its boundary
 // functions crosses its bound; each is a polynomial of degree <= 2 in t.
-double first_inside(const State& s, double j, double t_max, const BrakeBounds& b) noexcept {
+double first_inside(const State& s, double j, double t_max, const BrakeBounds& b,
+                    double m) noexcept {
   double cand[24];
   int n = 0;
   const double J = b.j;
@@ -64,12 +96,12 @@ double first_inside(const State& s, double j, double t_max, const BrakeBounds& b
   auto nudged = [&](double c) {
     for (const double nudge : kBrakeRootNudges) {
       const double t = c * (1.0 + nudge);
-      if (t <= t_max && inside_limits(integrate(s, j, t), b)) return t;
+      if (t <= t_max && inside_to(integrate(s, j, t), b, m)) return t;
     }
     return -1.0;
   };
   for (int i = 0; i < n; ++i) {
-    if (!inside_limits(integrate(s, j, cand[i]), b)) continue;
+    if (!inside_to(integrate(s, j, cand[i]), b, m)) continue;
     for (int k = 0; k < i; ++k) {
       const double t = nudged(cand[k]);
       if (t >= 0.0) return t;
@@ -109,18 +141,7 @@ void brake_end(const State& s, Brake& out, const BrakeUnits* si) noexcept {
 
 }  // namespace
 
-bool inside_limits(const State& s, const BrakeBounds& b) noexcept {
-  if (s.a > b.a_hi + kTolA || s.a < b.a_lo - kTolA) return false;
-  if (!b.check_velocity) return true;
-  const double tv = tol_v(s, b);
-  // Velocity where the acceleration reaches zero under full opposing jerk.
-  const double v_stop = s.v + s.a * std::abs(s.a) / (2.0 * b.j);
-  if (v_stop > b.v_hi + tv || v_stop < b.v_lo - tv) return false;
-  // Outside the band the velocity must already be heading into it.
-  if (s.v > b.v_hi + tv) return s.a < 0.0;
-  if (s.v < b.v_lo - tv) return s.a > 0.0;
-  return true;
-}
+bool inside_limits(const State& s, const BrakeBounds& b) noexcept { return inside_to(s, b, 0.0); }
 
 bool compute_brake(const State& s, const BrakeBounds& b, Brake& out,
                    const BrakeUnits* si) noexcept {
@@ -148,7 +169,8 @@ bool compute_brake(const State& s, const BrakeBounds& b, Brake& out,
   }
   // Ramp to the level at full jerk.
   const double t_ramp = std::max((level - s.a) / jerk, 0.0);
-  double t = first_inside(s, jerk, t_ramp, b);
+  const double m = magnitudes(s, b);
+  double t = first_inside(s, jerk, t_ramp, b, m);
   if (t >= 0.0) {
     out.segments[out.n++] = {t, jerk};
     brake_end(s, out, si);
@@ -168,7 +190,8 @@ bool compute_brake(const State& s, const BrakeBounds& b, Brake& out,
   const double span = std::abs(b.v_hi - b.v_lo) + std::abs(x.v - b.v_hi) + std::abs(x.v - b.v_lo) +
                       level * level / J;
   const double t_hold_max = span / std::abs(level);
-  t = first_inside(x, 0.0, t_hold_max, b);
+  const double m_hold = std::max(m, magnitudes(x, b));
+  t = first_inside(x, 0.0, t_hold_max, b, m_hold);
   if (t < 0.0) return false;
   out.segments[out.n++] = {t, 0.0};
   brake_end(s, out, si);

@@ -37,7 +37,8 @@ struct BrakeUnits {
   double t, j, a, v, p;
 };
 
-/// True when (v, a) lies inside the limits in the sense above (with tolerance).
+/// True when (v, a) lies inside the limits in the sense above, to the rounding of v + a|a|/2j
+/// (a few ulps of |v| and a^2 / 2j) beyond 1e-12 of the band: for the start, which is exact.
 bool inside_limits(const State& s, const BrakeBounds& b) noexcept;
 
 /// Computes the brake from s; false if the limits cannot be entered (a velocity band too

@@ -35,6 +35,21 @@ Cruise cruise_halves(const PositionCase& c, const HalfDurations& d) noexcept {
   return h;
 }
 
+namespace {
+
+// The rounding of r = sqrt(disc), the plateau families' root (acc0, acc1), whose
+// discriminant sums terms of up to `hold` (2 j a T, the plateau's velocity over the whole
+// duration: 1e7 time units make it 5e6 where the discriminant is 0.1) and of 2 j |v|.
+double root_rounding(const PositionCase& c, double disc, double r, double hold) noexcept {
+  const double terms =
+      std::max({std::abs(hold), 2.0 * kJ * std::abs(c.v0), 2.0 * kJ * std::abs(c.vf), c.a0 * c.a0,
+                c.af * c.af, c.a_hi * c.a_hi, c.a_lo * c.a_lo, std::abs(disc)});
+  const double d = kPlateauRootUlps * kUlp * terms;
+  return d / std::max(2.0 * r, std::sqrt(d));
+}
+
+}  // namespace
+
 // The upper extremal of duration T: the candidate of largest final position.
 bool upper_extremal(const PositionCase& c, const Cruise& h, double T, Segments& out,
                     double& p_end) noexcept {
@@ -78,11 +93,17 @@ bool upper_extremal(const PositionCase& c, const Cruise& h, double T, Segments& 
   }
   {  // acc0
     const double t1 = (ah - a0) / J;
-    const double cc = 2.0 * J * dv + a0 * a0 - af * af + 2.0 * ah * af - 2.0 * J * ah * (T - t1);
+    const double hold = 2.0 * J * ah * (T - t1);
+    const double cc = 2.0 * J * dv + a0 * a0 - af * af + 2.0 * ah * af - hold;
     const double disc = ah * ah - 0.5 * cc;
     if (disc >= 0.0) {
       const double r = std::sqrt(disc);
+      const double rr = root_rounding(c, disc, r, hold);
       for (double a5 : {ah - r, ah + r}) {
+        // A last arc a rounding of the root below zero (a5 beyond af): the ramp from the
+        // plateau ends at af itself, the hold taking the rounding (clamped, the profile
+        // ended off af by that: 1e-10 of the bound after a hold of 1e7 units).
+        if (a5 > af && a5 - af <= rr) a5 = af;
         s.n = 0;
         s.add(t1, J);
         s.add(T - t1 - (ah - a5) / J - (af - a5) / J, 0.0);
@@ -94,11 +115,16 @@ bool upper_extremal(const PositionCase& c, const Cruise& h, double T, Segments& 
   }
   {  // acc1
     const double t4 = (af - al) / J;
-    const double cc = 2.0 * J * al * (T - t4) + 2.0 * al * a0 - 2.0 * J * dv - a0 * a0 + af * af;
+    const double hold = 2.0 * J * al * (T - t4);
+    const double cc = hold + 2.0 * al * a0 - 2.0 * J * dv - a0 * a0 + af * af;
     const double disc = al * al - 0.5 * cc;
     if (disc >= 0.0) {
       const double r = std::sqrt(disc);
+      const double rr = root_rounding(c, disc, r, hold);
       for (double a1 : {al - r, al + r}) {
+        // The first arc a rounding of the root below zero (a1 short of a0): the ramp to the
+        // plateau starts at a0 itself (as acc0's last arc, above).
+        if (a1 < a0 && a0 - a1 <= rr) a1 = a0;
         s.n = 0;
         s.add((a1 - a0) / J, J);
         s.add((a1 - al) / J, -J);

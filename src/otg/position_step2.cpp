@@ -107,6 +107,34 @@ bool ends_at_af(const PositionCase& c, const Segments& s) noexcept {
   return std::abs(a - c.af) <= 16.0 * kUlp * std::max({1.0, std::abs(c.a0), std::abs(c.af)});
 }
 
+// Whether the blend out[0, n) reaches dp only by holding an acceleration level that the
+// solvers and the output take for a cruise's residue: a zero-jerk segment entered with
+// |a| <= kZeroAcceleration is integrated at a = 0 (advance), and the output zeroes it
+// (make_cruises_exact). The near-mirror extremals of a DOF at its target with a tiny velocity
+// (v0 = vf = -1.2e-12 m/s over 35,649 s, whose drift v T the motion must cancel) blend to
+// ramps to 3.8e-14 held for 0.0033 time units: held as a cruise, the end was 4.1e-8 m off.
+// Only where that moves the end by more than a tenth of the promise (smaller misses the
+// output's cruise correction takes: make_position_exact).
+bool holds_a_level_below_cruises(const PositionCase& c, const Segment* out, int n) noexcept {
+  // The accelerations alone first (integrate's own a + j t): most blends hold no such level.
+  bool small = false;
+  double a = c.a0;
+  for (int i = 0; i < n && !small; ++i) {
+    small = out[i].jerk == 0.0 && a != 0.0 && std::abs(a) <= kZeroAcceleration;
+    a += out[i].duration * out[i].jerk;
+  }
+  if (!small) return false;
+  State x{0.0, c.v0, c.a0}, y = x;  // y: integrated as the solvers do
+  double p_max = 0.0;
+  for (int i = 0; i < n; ++i) {
+    x = integrate(x, out[i].jerk, out[i].duration);
+    y = advance(y, out[i]);
+    p_max = std::max({p_max, std::abs(x.p), std::abs(y.p)});
+  }
+  return std::abs(y.p - x.p) >
+         kSubResidueLevelMiss * std::max({c.p_floor, c.p_scale, std::abs(c.dp), p_max});
+}
+
 }  // namespace
 
 int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
@@ -187,7 +215,15 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
     if (c.dp < pl - tol || c.dp > pu + tol)
       return unique_change();  // outside by more than rounding
   }
-  return blend(u, l, blend_weight(pl, pu, c.dp), out);
+  const int n = blend(u, l, blend_weight(pl, pu, c.dp), out);
+  if (holds_a_level_below_cruises(c, out, n)) {
+    Segments s;
+    if (cruise_profile(c, T, s)) {
+      for (int i = 0; i < s.n; ++i) out[i] = s.s[i];
+      return s.n;
+    }
+  }
+  return n;
 }
 
 }  // namespace steady::otg::detail

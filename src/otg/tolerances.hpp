@@ -64,8 +64,12 @@ inline constexpr double kPositionLimitRounding = 1e-9;
 // ---- The brake and the solvers' box (brake.cpp, steps.cpp) --------------------------------
 
 /// The brake hands on a state inside the limits up to this of their scales (normalized units,
-/// where the acceleration bounds are of order 1); the solvers' box is widened by as much.
+/// where the acceleration bounds are of order 1; the velocity band's edges, plus the rounding
+/// below); the solvers' box is widened by as much.
 inline constexpr double kBrakeInside = 1e-12;
+/// ... plus this of the terms v + a |a| / 2j is summed from (|v| and a^2 / 2j, and those of the
+/// states the brake integrated it from): their rounding, a few ulps (16).
+inline constexpr double kBrakeRounding = 16.0 * 2.220446049250313e-16;
 /// The solvers' box is widened by this of vf for the velocity a target is arrived at from:
 /// ten times the validation's kTargetArrivalRounding, which that velocity's rounding adds to.
 inline constexpr double kTargetArrivalWidening = 1e-11;
@@ -94,6 +98,10 @@ inline constexpr double kFinalVelocityTolerance = 1e-9;
 /// The final acceleration of an extremal profile matches af to this multiple of the
 /// acceleration tolerance: the end of a constant-jerk arc carries its duration's rounding.
 inline constexpr double kFinalAccelerationFactor = 1e2;
+/// The plateau families' root (acc0, acc1: a plateau, then the arcs to af) is known to this
+/// many ulps of its discriminant's terms; an arc that root leaves a rounding below zero is
+/// zero, and the plateau's ramp meets its end exactly.
+inline constexpr double kPlateauRootUlps = 8.0;
 /// The precision step 2 reaches dp to (of the positions passed): a candidate within it is exact.
 inline constexpr double kStepPrecision = 1e-10;
 /// A family's root is accepted within this multiple of kStepPrecision: a target on a single
@@ -149,6 +157,11 @@ inline constexpr double kCruiseVelocityResolution = 1e-15;
 /// Extremals further apart than this (of |dp|, floored at 1 m) are not blended: a blend keeps
 /// only about 1e-16 of their spread; a cruise at the right velocity is solved for instead.
 inline constexpr double kBlendSpread = 1e4;
+
+/// A blend that holds an acceleration level below kZeroAcceleration (which the solvers and the
+/// output hold as a cruise at a = 0) and misses dp by more than this (of the scales) when held
+/// so is replaced by the cruise profile: a tenth of the promised precision.
+inline constexpr double kSubResidueLevelMiss = 1e-9;
 
 // ---- The lower-order and zero-limit plans (second_order.cpp, first_order.cpp, zero_limits.cpp)
 

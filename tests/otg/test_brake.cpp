@@ -324,5 +324,42 @@ TEST(Brake, TheStartOfThatCaseIsPlanned) {
   EXPECT_GT(t.profile(0).brake_size(), 0u);
 }
 
+TEST(Brake, AnOvershootBeyondItsRoundingIsBraked) {
+  // BrakeEdges (seed 1700171, case 107184, DOF 1): v0 = -83712.13 below v_min -7.14 with
+  // a0 = a_max = 2620.55 and j 41.016, so that the ramp of a to zero at full jerk ends at
+  // P = v0 + a0^2 / 2j = v_max + 3.83e-8 (exact: 4.6e-13 of a0^2 / 2j = 83714, but 1.7e-8
+  // of v_max = 2.21). P's own rounding is an ulp of those terms, 2e-11: the overshoot is
+  // real. Accepted as inside (1e-12 of |v0|), the solvers' box was widened to P for the
+  // whole motion, and a synchronized profile of 2e6 s, a blend with the extremal that cruises
+  // at P, passed v_max by 1.1e-8 near its end. The brake now goes on past a = 0 until
+  // v + a|a| / 2j is at v_max: about sqrt(3.83e-8 / j) = 3.06e-5 s more.
+  const auto [b, s] =
+      normalized(2.2098933970758949, -7.1441159095445554, 2620.5511977302026, -1650.8353093735266,
+                 41.016203564978696, -83712.127161747019, 2620.5511977302026);
+  detail::Brake brake;
+  ASSERT_TRUE(detail::compute_brake(s, b, brake));
+  EXPECT_EQ(brake.n, 1);
+  EXPECT_EQ(brake.segments[0].jerk, -1.0);
+  // a0 / j = 1 in these units, plus the 3.06e-5 s (t_unit = 2620.55 / 41.016 = 63.89 s).
+  EXPECT_NEAR(brake.segments[0].duration, 1.0 + 3.06e-5 / 63.890632724666304, 1e-8);
+  const State& e = brake.end;
+  EXPECT_LT(e.a, 0.0);
+  EXPECT_NEAR(e.v + e.a * std::abs(e.a) / 2.0, b.v_hi, 2e-10 * b.v_floor) << e.v << " " << e.a;
+
+  // The whole DOF, made to last the 2016583.38 s of its case by a second DOF: the checker
+  // holds v_max (to 1e-9 of it) from the first segment end inside the limits on.
+  DofProblem d;
+  d.current = {-114.34193955873852, -83712.127161747019, 2620.5511977302026};
+  d.target = {-1782991.2001410646, 2.2098933970758949, 0.0};
+  d.limits = {2.2098933970758949, -7.1441159095445554, 2620.5511977302026, -1650.8353093735266,
+              41.016203564978696};
+  const DofProblem pair[] = {d, dof_with_minimum(2016583.384570109)};
+  const Plan p = plan(pair, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_NEAR(p.duration(), 2016583.384570109, 1e-9 * 2016583.384570109);
+  const Report r = check_plan(pair, Synchronization::Time, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
 }  // namespace
 }  // namespace steady::otg::testing

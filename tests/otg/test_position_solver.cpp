@@ -274,5 +274,51 @@ TEST(PositionSolver, VelocityLimitAtTheMotionsOwnPeak) {
   RecordProperty("tested", tested);
 }
 
+TEST(PositionSolver, APlateauOfMillionsOfTimeUnitsEndsAtTheTargetAcceleration) {
+  // BrakeEdges (seed 1700171, case 1658673): v0 = v_min (2.3e-13 beyond it), a0 0.056, a_max
+  // 0.0777, a_min -0.237, j 4096, target at rest where the fastest velocity change leaves it.
+  // The motion: +j to a_max (5.2e-6 s), a_max held 413.3 s (7.1e6 time units of 5.8e-5 s),
+  // -j back to 0 for a_max / j = 1.8981658692e-5 s. Its family (acc0: plateau, then -j to
+  // a5 and +j to af) takes a5 from a discriminant of terms 2 j a_max T = 4.7e6 that are 0.1
+  // together, so a5 came out 7e-10 above af = 0: the last +j arc was clamped, and the -j arc
+  // ended 1.7e-10 m/s^2 off af (the checker asks 1e-10). Within that rounding the last arc
+  // is zero and the ramp from the plateau ends at af itself.
+  DofProblem d;
+  d.current = {0.0, -32.135906203628508, 0.056347972567863031};
+  d.target = {-6641.2940974193607, 0.0, 0.0};
+  d.limits = {253.62758242926012, -32.135906203628274, 0.077749641558806259, -0.23699677865484739,
+              4096.0404366979046};
+  const Plan p = plan(d);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  const Report r = check_plan(d, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+  // The last ramp is a_max / j long, to rounding, and ends at a = 0 to the ramp's rounding.
+  const Profile& q = p.profiles[0];
+  ASSERT_GE(q.size(), 3u);
+  const Segment& last = q[q.size() - 1];
+  EXPECT_EQ(last.jerk, -d.limits.j_max);
+  EXPECT_NEAR(last.duration, d.limits.a_max / d.limits.j_max, 1e-15);
+  EXPECT_LE(std::abs(q.final_state().a), 4.0 * 2.2e-16 * d.limits.a_max) << q.final_state().a;
+}
+
+TEST(PositionSolver, ADofAtItsTargetCancelsTheDriftOfItsTinyVelocity) {
+  // Property.EdgeStates (seed 1700017, case 1392840), DOF 1: at its target (dp = -8e-17 m)
+  // with v0 = vf = -1.15e-12 m/s, made to last 35,648.8 s (dof_with_minimum), so it must
+  // cancel the 4.1e-8 m that v0 would drift. Its near-mirror extremals blend (lambda 1/2) to
+  // ramps to 2.4e-10 m/s^2 held for 0.0048 s: a level below the cruises' residue (1e-13 of
+  // the bound 6285 m/s^2), which the output, as the solvers, holds at a = 0: the end was
+  // 4.1e-8 m off. The profile cruising at the velocity that reaches dp has full-jerk ramps
+  // to and from it (v to rest and back, peaks of 7e-5 m/s^2).
+  DofProblem d = make_dof({-0.1801429113809061, -1.1535388998331025e-12, 0.0},
+                          {-0.18014291138090618, -1.1535388998331025e-12, 0.0}, 0.10021044306513202,
+                          6284.7476542544555, 4391.1679385249927);
+  const DofProblem pair[] = {d, dof_with_minimum(35648.822068558526)};
+  const Plan p = plan(pair, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  const Report r = check_plan(pair, Synchronization::Time, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+  EXPECT_NEAR(p.profiles[0].final_state().p, d.target.p, 1e-12);
+}
+
 }  // namespace
 }  // namespace steady::otg::testing
