@@ -36,7 +36,27 @@ bool cruise_at(const PositionCase& c, double T, double vc, Segments& out, double
 // reaches dp (regula falsi, Illinois variant, on the bracket [v_lo, v_hi]). The extremals'
 // final positions then differ by about (v_hi - v_lo) T, and a blend of them would lose that
 // times 1e-16 of the target's precision; this profile keeps it.
-bool cruise_profile(const PositionCase& c, double T, Segments& out) noexcept {
+//
+// rounding: the final position judged as step 1 judges the cruise family's root, to the
+// rounding that the cruise multiplies the ramps' velocities into (cruise_p_tolerance): the
+// cruise velocity is known only to ulps of the velocities the ramps pass, and a cruise of
+// 869,000 time units at 5e-14 left adjacent velocities 2.6e-10 (of 1 m) apart in position,
+// against the blend's 2e-10. The output's cruise correction (make_position_exact) takes
+// that residue.
+bool cruise_profile(const PositionCase& c, double T, Segments& out,
+                    bool rounding = false) noexcept {
+  auto accept = [&c, T, rounding](Segments& s) {
+    if (!rounding) return evaluate_ok(c, s, T);
+    double cruise = 0.0;
+    for (int i = 0; i < s.n; ++i) {
+      if (s.s[i].jerk == 0.0) cruise = std::max(cruise, s.s[i].duration);
+    }
+    const Tolerances tol = tolerances(c, T);
+    double p, scale;
+    return evaluate(c, s, tol, p, &scale) && reaches_dp(c, s, p, scale, [&c, cruise](double sc) {
+             return cruise_p_tolerance(c, sc, cruise);
+           });
+  };
   double a = c.v_lo, b = c.v_hi, fa, fb;
   Segments sa, sb;
   if (!cruise_at(c, T, a, sa, fa) || !cruise_at(c, T, b, sb, fb) || fa > 0.0 || fb < 0.0) {
@@ -63,8 +83,8 @@ bool cruise_profile(const PositionCase& c, double T, Segments& out) noexcept {
   const double tol = kPolishTarget * p_tolerance(c, 0.0);
   int side = 0;
   for (int it = 0; it < 100; ++it) {
-    if (-fa <= tol) return out = sa, evaluate_ok(c, out, T);
-    if (fb <= tol) return out = sb, evaluate_ok(c, out, T);
+    if (-fa <= tol) return out = sa, accept(out);
+    if (fb <= tol) return out = sb, accept(out);
     double x = (a * fb - b * fa) / (fb - fa);
     if (!(x > a && x < b)) x = 0.5 * (a + b);
     Segments sx;
@@ -82,7 +102,7 @@ bool cruise_profile(const PositionCase& c, double T, Segments& out) noexcept {
     if (b - a <= kCruiseVelocityResolution * std::max(std::abs(a), std::abs(b))) break;
   }
   out = std::abs(fa) < std::abs(fb) ? sa : sb;
-  return evaluate_ok(c, out, T);
+  return accept(out);
 }
 
 // A DOF at its target within rounding (step 1's at_target, for which 0 is feasible) holds
@@ -218,7 +238,7 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   const int n = blend(u, l, blend_weight(pl, pu, c.dp), out);
   if (holds_a_level_below_cruises(c, out, n)) {
     Segments s;
-    if (cruise_profile(c, T, s)) {
+    if (cruise_profile(c, T, s, true)) {
       for (int i = 0; i < s.n; ++i) out[i] = s.s[i];
       return s.n;
     }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "exactness.hpp"
+#include "position_solver.hpp"
 #include "steady/otg/problem.hpp"
 #include "steady/otg/profile.hpp"
 #include "test_util.hpp"
@@ -110,6 +111,46 @@ TEST(Exactness, LongSynchronizedMotionCruisesInsteadOfBlendingFarExtremals) {
   EXPECT_TRUE(report.ok()) << report.str();
   const double miss = p.profiles[2].final_state().p - dofs[2].target.p;
   EXPECT_LE(std::abs(miss), 1e-8) << "DOF 2 missed by " << miss;
+}
+
+// Step 2's blend must not rely on a level the output holds as a cruise (make_cruises_exact
+// zeroes a zero-jerk segment entered below 1e-13 of the bound). Property.EdgeStates (seed
+// 1700017, case 830710), DOF 1 under phase synchronization: from (4.862 m, 0, -a_max) to
+// (4.862 m, -3.4e-7 m/s, -a_max), a_max 493.95, j 15537, for 27,635.3 s. Its extremals blend
+// to a ramp ending at 2.6e-14 of the bound, held 17 time units, and a cruise of 869,000: the
+// output zeroed the level and the end was 2.3e-7 m off. The cruise profile instead ends 1e-10
+// m off, which its velocity's rounding over that cruise allows, and the output's cruise
+// correction then takes.
+TEST(Exactness, AStepTwoProfileReliesOnNoLevelBelowTheCruisesResidue) {
+  const double j = 15537.323692597545, A = 493.95013473263344, T = 27635.298924065817;
+  DofProblem d =
+      make_dof({4.8619969238104925, 0.0, -A}, {4.8619969238104925, -3.406965580743015e-07, -A},
+               309.3420476255556, A, j);
+  // Normalized as the calculator does (steps.cpp, normalize): jerk 1, the bound 1.
+  const double tu = A / j, vu = A * tu, pu = vu * tu;
+  const detail::PositionCase c{0.0,
+                               -1.0,
+                               0.0,
+                               d.target.v / vu,
+                               -1.0,
+                               d.limits.v_max / vu,
+                               d.limits.v_min / vu,
+                               1.0,
+                               -1.0,
+                               1.0 / pu,
+                               1.0 / vu,
+                               1e-6 / tu,
+                               1.0 / A,
+                               std::max(1.0, std::abs(d.current.p)) / pu};
+  Segment out[2 * Profile::kCapacity];
+  const int n = detail::position_profile(c, T / tu, out);
+  ASSERT_GT(n, 0);
+  Profile profile(d.current);
+  for (int i = 0; i < n; ++i) ASSERT_TRUE(profile.push(out[i].duration * tu, out[i].jerk * j));
+  const State end = detail::finish(profile, d, A, j);
+  EXPECT_NEAR(end.p, d.target.p, 1e-8 * std::abs(d.target.p));
+  EXPECT_NEAR(end.v, d.target.v, 1e-8);
+  EXPECT_NEAR(end.a, d.target.a, 1e-10 * A);
 }
 
 }  // namespace
