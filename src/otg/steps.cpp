@@ -1,6 +1,7 @@
 #include "steps.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -314,43 +315,123 @@ Result no_brake_found(const DofProblem& d, int k, const Normalized& n, ErrorInfo
 // and the arc counts when it ends at af to the rounding of the accelerations (4 ulps of the
 // larger). It then starts the set (an isolated duration: a profile of it exists, and step 1
 // found the rest) and is the minimum's profile. Only for a start inside the limits (no
-// brake): the arc keeps them, a moving linearly between a0 and af. own_arc gives the arc's
-// duration when there is such an arc shorter than shorter_than, else 0.
-double own_arc(const DofProblem& d, double shorter_than) noexcept {
-  const double a0 = d.current.a, af = d.target.a, da = af - a0;
-  if (da == 0.0) return 0.0;
-  const double j = da > 0.0 ? d.limits.j_max : -d.limits.j_max;
-  // The root of j t^2 / 2 + a0 t + (v0 - vf) = 0 nearest da / j (the smaller in magnitude,
-  // without cancellation).
-  const double c = d.current.v - d.target.v, disc = a0 * a0 - 2.0 * j * c;
-  if (!(disc >= 0.0)) return 0.0;
-  const double q = a0 + std::copysign(std::sqrt(disc), a0 != 0.0 ? a0 : j);
-  if (q == 0.0) return 0.0;
-  double t = -2.0 * c / q;
-  if (!(t > 0.0)) t = -q / j;  // the other root (a0 and j of opposite signs, a passing 0)
-  if (!(t > 0.0 && t < shorter_than)) return 0.0;
-  const State e = integrate(d.current, j, t);
-  const double v_scale = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
-  if (!(std::abs(e.v - d.target.v) <= kVelocityReached * v_scale) ||
-      !(std::abs(e.a - af) <= 4.0 * kUlp * std::max(std::abs(a0), std::abs(af)))) {
-    return 0.0;
+// brake): the arc keeps them, a moving linearly between a0 and af.
+//
+// The same for a target on the start's arc of zero jerk, a hold of a0 (with the ramp to af
+// when af is a few ulps off a0): (v 0, a 7222 m/s^2 = a_max) to (5.3e-8 m/s, a_max) is a
+// hold of 7.4e-12 s, where the solver, whose durations carry an ulp of its time unit
+// (13,405 s here), found 6.0e-12 s and ended 1e-8 m/s short. A hold that keeps a at a bound
+// is time-optimal; off it the fastest motion is shorter by j t^2 / 4 a0 of velocity, far
+// below any rounding while the hold is within the solver's rounding of its minimum, and
+// only then does a hold count (below, shorter_than).
+struct OwnArc {
+  Segment piece[2];  // SI; jerk 0 (the hold) or +-j_max
+  int n{0};
+  double duration() const noexcept {
+    return n == 0 ? 0.0 : piece[0].duration + (n > 1 ? piece[1].duration : 0.0);
   }
-  return t;
+};
+
+// The arc (own.n > 0) when it is shorter than shorter_than; a hold also when above it by no
+// more than the solver's rounding of it (16 ulps of its time unit or of itself), where the
+// hold is a lower bound of every motion to its target to that rounding and known far more
+// precisely: the minimum is known to that rounding only, and the hold is then the minimum.
+// (The full-jerk arc's own duration carries the rounding of v0 - vf: at 1.4e8 m/s, 1.5e-12 s
+// of an arc of 2e-4 s, more than the solver's.)
+bool own_arc(const DofProblem& d, double shorter_than, OwnArc& own) noexcept {
+  own.n = 0;
+  const double a0 = d.current.a, af = d.target.a, da = af - a0;
+  const Limits& l = d.limits;
+  const double t_unit = std::max(l.a_max, -l.a_min) / l.j_max;
+  const double rounding = 16.0 * kUlp * std::max(t_unit, shorter_than);
+  const double within = shorter_than + rounding;
+  const double v_scale = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
+  auto reaches = [&](const State& e) {
+    return std::abs(e.v - d.target.v) <= kVelocityReached * v_scale &&
+           std::abs(e.a - af) <= 4.0 * kUlp * std::max(std::abs(a0), std::abs(af));
+  };
+  const double j = da >= 0.0 ? l.j_max : -l.j_max;
+  if (da != 0.0) {
+    // The root of j t^2 / 2 + a0 t + (v0 - vf) = 0 nearest da / j (the smaller in magnitude,
+    // without cancellation).
+    const double c = d.current.v - d.target.v, disc = a0 * a0 - 2.0 * j * c;
+    if (disc >= 0.0) {
+      const double q = a0 + std::copysign(std::sqrt(disc), a0 != 0.0 ? a0 : j);
+      double t = q == 0.0 ? 0.0 : -2.0 * c / q;
+      if (q != 0.0 && !(t > 0.0)) t = -q / j;  // the other root (a passing 0)
+      if (t > 0.0 && t < shorter_than && reaches(integrate(d.current, j, t))) {
+        own.piece[0] = {t, j};
+        own.n = 1;
+        return true;
+      }
+    }
+  }
+  // The hold at the larger of |a0| and |af|, with the ramp between them before or after it.
+  const bool first = std::abs(a0) >= std::abs(af);
+  const double level = first ? a0 : af, t_r = std::abs(da) / l.j_max;
+  if (level == 0.0) return false;
+  const double ramp_dv = a0 * t_r + 0.5 * j * t_r * t_r;
+  const double t_h = (d.target.v - d.current.v - ramp_dv) / level;
+  // Beyond the solver's minimum only a hold that is a lower bound to that rounding: its ramp
+  // within it, and the fastest motion's gain over the hold, j t^2 / 4 |a| of time, too.
+  // And only where the hold, from the velocities in SI, is far more precise than that.
+  const double t = t_h + t_r;
+  const double own_rounding =
+      4.0 * kUlp * std::max({std::abs(d.current.v), std::abs(d.target.v)}) / std::abs(level);
+  const bool bound = t_r <= rounding && l.j_max * t * t <= 4.0 * std::abs(level) * rounding &&
+                     16.0 * own_rounding <= rounding;
+  if (!(t_h > 0.0 && t < (bound ? within : shorter_than))) return false;
+  const Segment hold{t_h, 0.0}, ramp{t_r, j};
+  State e = d.current;
+  own.n = 0;
+  for (const Segment& piece : first ? std::array{hold, ramp} : std::array{ramp, hold}) {
+    if (piece.duration == 0.0) continue;
+    own.piece[own.n++] = piece;
+    e = integrate(e, piece.jerk, piece.duration);
+  }
+  if (!reaches(e)) {
+    own.n = 0;
+    return false;
+  }
+  return true;
+}
+
+// The arc's duration when there is such an arc (own_arc), else 0.
+double own_arc(const DofProblem& d, double shorter_than) noexcept {
+  OwnArc own;
+  return own_arc(d, shorter_than, own) ? own.duration() : 0.0;
 }
 
 void with_own_arc(const DofProblem& d, const Normalized& n, DofWork& out) noexcept {
   if (out.pending.n != 0) return;
-  const double t = own_arc(d, out.minimum());
-  if (t == 0.0) return;
-  const double da = d.target.a - d.current.a;
-  FeasibleDurations arc;
-  arc.add(t, t);
-  if (!unite(out, arc)) return;
+  OwnArc own;
+  if (!own_arc(d, out.minimum(), own)) return;
+  const double t = own.duration();
+  if (t < out.minimum()) {
+    FeasibleDurations arc;
+    arc.add(t, t);
+    if (!unite(out, arc)) return;
+  } else {
+    // Within the solver's rounding above its minimum: the set starts at the arc.
+    FeasibleDurations from;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (out[i].hi < t) continue;
+      if (!from.add(std::max(out[i].lo, t), out[i].hi)) return;
+    }
+    if (from.size() == 0 || from[0].lo != t) {
+      FeasibleDurations arc;
+      arc.add(t, t);
+      if (!unite(from, arc)) return;
+    }
+    static_cast<FeasibleDurations&>(out) = from;
+  }
   detail::MinimumProfile& m = out.minimum_profile;
-  m.n = 1;
+  m.n = static_cast<std::uint8_t>(own.n);
   m.brake_n = 0;
-  m.duration[0] = t / n.t_unit;
-  m.jerk[0] = da > 0.0 ? 1.0 : -1.0;
+  for (int i = 0; i < own.n; ++i) {
+    m.duration[i] = own.piece[i].duration / n.t_unit;
+    m.jerk[i] = own.piece[i].jerk / n.j_unit;
+  }
   m.for_duration = false;
   m.valid = true;
 }

@@ -171,5 +171,36 @@ TEST(VelocitySolver, KeptMinimumProfileIsStepTwosOwn) {
   EXPECT_GT(braked, 200);  // the brake's path was exercised
 }
 
+TEST(VelocitySolver, ATargetOnTheStartsHoldIsReachedByTheHold) {
+  // Property.EdgeStates (seed 1700017, case 1852509), DOF 1: from (v 0, a 7221.857 = a_max)
+  // to (5.34e-8 m/s, a_max), j 0.5387: the hold of a_max for dv / a = 7.397e-12 s, which is
+  // time-optimal (a at its bound). The solver's durations carry an ulp of its time unit
+  // (a_max / j = 13,405 s, so 3e-12 s): it found 5.95e-12 s, a motion ending 1e-8 m/s short.
+  // In SI the hold is exact to an ulp.
+  const double a = 7221.857232064425, vf = 5.341659566353489e-08;
+  const DofProblem d = make_velocity_dof(0.0, a, vf, a, a, 0.5387293000649926);
+  const Plan p = plan(d, Synchronization::None);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_NEAR(p.duration(), vf / a, 1e-15 * (vf / a)) << p.duration();
+  EXPECT_NEAR(p.profiles[0].final_state().v, vf, 1e-20);
+  const Report r = check_plan(std::span<const DofProblem>(&d, 1), Synchronization::None, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
+TEST(VelocitySolver, ATargetOnTheStartsHoldAFewUlpsOffInAccelerationToo) {
+  // The same case 1683698, DOF 1: (0, -261720.9317942207) to (-3.24e-6 m/s,
+  // -261720.93179422058), two ulps of a apart, j 152.53 (a time unit of 1716 s): a hold of
+  // 1.2394e-11 s with a ramp of 7.6e-13 s. The solver's profile of 1.219e-11 s dipped and
+  // came back, 5.3e-8 m/s off.
+  const double a0 = -261720.9317942207, af = -261720.93179422058, vf = -3.2438395310216304e-06;
+  DofProblem d = make_velocity_dof(0.0, a0, vf, af, 27167.296026044274, 152.5300452950763);
+  d.limits.a_min = -261720.93179448243;
+  const Plan p = plan(d, Synchronization::None);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_NEAR(p.duration(), vf / a0, 1e-12 * (vf / a0)) << p.duration();
+  const Report r = check_plan(std::span<const DofProblem>(&d, 1), Synchronization::None, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
 }  // namespace
 }  // namespace steady::otg::testing
