@@ -65,6 +65,36 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcep
   return x;
 }
 
+// A blend interleaves its extremals' switching instants, and two that coincide to rounding
+// leave a sliver of a few ulps of the time (1.25e-17 s at 0.2 s). Such a sliver is merged
+// into the ramp after it (the same change of acceleration over their joint duration: a
+// rounding of a and, far below an ulp, of v). False: none.
+bool merge_slivers(Profile& profile) noexcept {
+  const std::size_t n = profile.size(), brake = profile.brake_size();
+  if (profile.has_steps()) return false;
+  Profile merged(profile.start());
+  double t = 0.0;
+  bool changed = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Segment s = profile[i];
+    t += s.duration;
+    if (s.jerk != 0.0 && s.duration <= 4.0 * detail::kUlp * t && i + 1 < n && i + 1 != brake &&
+        profile[i + 1].jerk != 0.0) {
+      const Segment& next = profile[i + 1];
+      const double d = s.duration + next.duration;
+      merged.push(d, (s.jerk * s.duration + next.jerk * next.duration) / d);
+      t += next.duration;
+      ++i;
+      changed = true;
+    } else {
+      merged.push(s.duration, s.jerk);
+    }
+    if (i + 1 == brake) merged.mark_brake();
+  }
+  if (changed) profile = merged;
+  return changed;
+}
+
 // The velocity interface's long acceleration hold: its level comes out of the ramp before
 // it with the rounding of that ramp's larger accelerations (a - a0 = j t in SI), and a hold
 // of hours turns 1e-13 m/s^2 into 1e-8 m/s of final velocity. The level is corrected by the
@@ -306,11 +336,30 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
     // 321 m/s^2, 1000 times the bound, a pulse of 1e-12 m/s^2 was refused as above 1e-12 of
     // the bound, and the end stayed 7e-6 m off 344 m after 3.6e6 s).
     const double a_passed = std::max(a_scale, std::abs(d.current.a));
-    return split_at_position_turns(
-        profile,
-        make_position_exact(profile, make_cruises_exact(profile, a_passed, j_max), d.target.p,
-                            v_scale, a_passed, j_max, l.v_max, l.v_min),
-        d.target.p);
+    auto corrected = [&](Profile& q) {
+      return make_position_exact(q, make_cruises_exact(q, a_passed, j_max), d.target.p, v_scale,
+                                 a_passed, j_max, l.v_max, l.v_min);
+    };
+    // A profile too full for a cruise's head and its pulse (three more segments) has its
+    // slivers merged, when the corrections left it off the target without them: a far-outside
+    // start's brake and blend filled all 16 segments, and the end stayed 4.2e-7 m off after a
+    // cruise of 7.5e6 s (prop-8000008-1166830).
+    if (profile.size() + 3 <= Profile::kCapacity) {
+      return split_at_position_turns(profile, corrected(profile), d.target.p);
+    }
+    Profile before = profile;
+    State end = corrected(profile);
+    const auto miss = [&d](const State& e) { return std::abs(e.p - d.target.p); };
+    if (miss(end) >
+            detail::kCorrectionSize * std::max({1.0, std::abs(d.target.p), std::abs(end.p)}) &&
+        merge_slivers(before)) {
+      const State again = corrected(before);
+      if (miss(again) < miss(end)) {
+        profile = before;
+        end = again;
+      }
+    }
+    return split_at_position_turns(profile, end, d.target.p);
   }
   split_at_velocity_turns(profile);
   return make_hold_exact<true>(profile, d.target.v, a_scale, j_max);

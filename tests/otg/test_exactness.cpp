@@ -153,5 +153,35 @@ TEST(Exactness, AStepTwoProfileReliesOnNoLevelBelowTheCruisesResidue) {
   EXPECT_NEAR(end.a, d.target.a, 1e-10 * A);
 }
 
+// A profile too full for the cruise correction (make_position_exact needs a cruise's head and
+// a two-segment pulse): Property.FarOutside (seed 8000008, case 1166830), DOF 0, a brake from
+// a0 = -5441 m/s^2 (11 times a_min) and a blend, 14 segments, one of them a sliver of
+// 1.25e-17 s where two switching instants coincide to rounding, and a cruise of 7.47e6 s at
+// 1.1e-6 m/s. Its head took the 16th segment, the pulse had no room, and the end stayed
+// 4.2e-7 m off. With the sliver merged into the ramp after it, the pulse fits.
+TEST(Exactness, AFullProfileMakesRoomForTheCruiseCorrection) {
+  DofProblem d;
+  d.current = {0.08941698444125759, 502.783337447216, -5441.167631017494};
+  d.target = {-0.032154828707335215, -28.594099505719598, -216.9239764080473};
+  d.limits = {87.86352280070108, -215.53608975921802, 866.3438205363888, -484.1631958627659,
+              22996.722475547558};
+  const Segment segments[] = {
+      {0.21555264844481717, 22996.722475547558},   {1.2547460071633383e-17, 9677.173337528939},
+      {0.058726064891862294, 16336.947906538247},  {0.09537975874717305, 0},
+      {0.021053573889826135, 6659.77456900931},    {0.10997783352161523, 0},
+      {0.037672491002036186, -16336.947906538247}, {7469657.106624363, 0},
+      {0.009801227191432449, 6659.77456900931},    {0.021053573889826135, -9677.173337528939},
+      {0.006817689920777602, 6659.77456900931},    {0.17929113055752935, 0},
+      {0.035484559956637365, -6659.77456900931},   {0.01162075246761248, 9677.173337528939}};
+  Profile profile(d.current);
+  for (const Segment& s : segments) ASSERT_TRUE(profile.push(s.duration, s.jerk));
+  const double T = profile.duration();
+  const State end = detail::finish(profile, d, 866.3438205363888, d.limits.j_max);
+  EXPECT_NEAR(end.p, d.target.p, 1e-10);
+  EXPECT_NEAR(end.v, d.target.v, 1e-10);
+  EXPECT_NEAR(end.a, d.target.a, 1e-9);
+  EXPECT_NEAR(profile.duration(), T, 1e-9 * T);
+}
+
 }  // namespace
 }  // namespace steady::otg::testing
