@@ -284,12 +284,13 @@ int cruise_root(const PositionCase& c, const Cruise& h, double t_from, double* r
   cruise_segments(h, std::max(cruise, 0.0), s);
   const Tolerances tol = tolerances(c, s.duration());
   double p, scale;
-  if (cruise >= -tol.t && evaluate(c, s, tol, p, &scale) && s.duration() >= t_from &&
-      !smallest.blocked(s.duration()) && reaches_dp(c, s, p, scale, [&c, cruise](double sc) {
+  if (!(cruise >= -tol.t) || !evaluate(c, s, tol, p, &scale)) return 0;
+  const double T = s.duration();  // after evaluate: durations a rounding below zero clamped
+  if (T >= t_from && !smallest.blocked(T) && reaches_dp(c, s, p, scale, [&c, cruise](double sc) {
         return cruise_p_tolerance(c, sc, cruise);
       })) {
-    roots[0] = s.duration();
-    smallest.found(s.duration(), s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
+    roots[0] = T;
+    smallest.found(T, s, std::abs(p - c.dp) <= p_tolerance(c, scale), negate);
     return 1;
   }
   return 0;
@@ -325,21 +326,45 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
     searched[i] = !(std::max(d_lo, d_hi) < t_from - margin || std::min(d_lo, d_hi) > t_to + margin);
   }
   if (!searched[0] && !searched[1]) return;
+  if constexpr (none) {
+    // Its duration is linear in m, (2 m + af - a0) / j, and a root shorter than t_from is
+    // dropped below anyway: the pieces start at the m of t_from less the search margin. The
+    // spurious roots near the pole m = 0 no longer make Descartes' count uncertain there (a
+    // search through the derivative's roots). (Clipping acc0 and acc1 likewise, whose
+    // durations are convex in their parameters, gained nothing on the oracle problems.)
+    const double m_from =
+        0.5 * (kJ * (t_from - kSearchMargin * std::max(1.0, std::abs(t_from))) - c.af + c.a0);
+    for (int i = 0; i < n_pieces; ++i) {
+      pieces[i][0] = std::max(pieces[i][0], m_from);
+      if (!(pieces[i][0] <= pieces[i][1])) searched[i] = false;
+    }
+    if (!searched[0] && !searched[1]) return;
+  }
   const Poly eq = family_equation<F>(c);  // built in place (a copy of it stalled)
   double xs[2 * Poly::kMaxDegree];
   int nr = 0;
+  // A none family equation without a constant term has the root m = 0, its pole (dropped
+  // below): a change with v0 = vf and a0 = af, as from rest to rest. That root at the
+  // interval's end left Descartes' count uncertain, and the quartic was searched through its
+  // derivative's roots; deflated by m (exact: the coefficients shift), the cubic holds the
+  // other roots. (A root within kSameRoot of 0 is the quartic's zero root: real_roots would
+  // have merged them.)
+  const bool deflate = none && eq[0] == 0.0 && eq.degree() > 1;
   for (int i = 0; i < n_pieces; ++i) {
-    if (searched[i]) nr += real_roots(eq, pieces[i][0], pieces[i][1], xs + nr);
+    if (!searched[i]) continue;
+    nr += deflate ? real_roots(eq.deflated(), pieces[i][0], pieces[i][1], xs + nr)
+                  : real_roots(eq, pieces[i][0], pieces[i][1], xs + nr);
   }
   if (nr == 0) return;
   for (int r = 0; r < nr; ++r) {
     double x = xs[r];
-    if (none && !(x > 0.0)) continue;  // m = 0 is the pole of the none family
+    if (none && !(x > (deflate ? kSameRoot : 0.0))) continue;  // m = 0: the none family's pole
     Segments s;
     // A root whose profile has a duration far below zero is none: polishing moves it by
     // orders of magnitude less than this.
     family_segments<F>(c, x, s);
-    const double t_neg = -kSearchMargin * std::max(1.0, s.duration());
+    const double t_s = s.duration();
+    const double t_neg = -kSearchMargin * std::max(1.0, t_s);
     if (std::any_of(s.s.begin(), s.s.begin() + s.n,
                     [t_neg](const Segment& g) { return !(g.duration >= t_neg); })) {
       continue;
@@ -351,7 +376,7 @@ void roots_of_family(const PositionCase& c, double v_hi_widened, double t_from, 
     // Most roots need no polish: s (of x) is checked as it is first. A profile that breaks
     // a limit is dropped as it is: polishing moves x by the position's error, far less
     // than such a profile is off (it rescued none of 19,000 on the oracle files).
-    Tolerances tol = tolerances(c, s.duration());
+    Tolerances tol = tolerances(c, t_s);
     double p = 0.0, scale = 0.0;
     bool ok = evaluate(c, s, tol, p, &scale);
     if (!ok) continue;
@@ -653,6 +678,32 @@ double position_estimate(const PositionCase& c) noexcept {
   return fastest.duration() + rest_to_rest(std::abs(c.dp - x.p), v);
 }
 
+namespace {
+
+// Whether the cruise family is likely to hold the minimum of c (its upper side): dp beyond
+// what the two velocity changes to v_hi and back to vf cover, estimated from the velocity
+// changes alone at the acceleration bounds (a0 and af left out). Only an ordering: wrong
+// either way, it costs time, not the result.
+bool cruise_likely(const PositionCase& c) noexcept {
+  if (!(c.v_hi > 0.0)) return false;
+  auto change = [](double dv, double a) {  // duration of a velocity change dv >= 0 at a > 0
+    return dv >= a * a / kJ ? dv / a + a / kJ : 2.0 * std::sqrt(std::max(dv, 0.0) / kJ);
+  };
+  const double t1 = change(std::abs(c.v_hi - c.v0), c.a_hi);
+  const double t2 = change(std::abs(c.v_hi - c.vf), -c.a_lo);
+  const double covered = 0.5 * (c.v0 + c.v_hi) * t1 + 0.5 * (c.v_hi + c.vf) * t2;
+  return c.dp > covered;
+}
+
+// The cruise root just found is the minimum: its cruise lasts (far beyond the rounding of
+// the halves' durations), so no family without one meets the upper extremal at dp earlier.
+bool cruise_minimum(const PositionCase& c, const Cruise& h) noexcept {
+  const double cruise = (c.dp - h.d1 - h.d2) / c.v_hi;
+  return cruise > kSearchMargin * std::max(1.0, h.t1 + h.t2);
+}
+
+}  // namespace
+
 bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
                        LastResort last_resort) noexcept {
   out.minimum_profile.valid = false;
@@ -681,8 +732,19 @@ bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
       down = !(c.dp > changes.p_fastest + margin);
       up = !(c.dp < changes.p_fastest - margin);
     }
+    const bool decided = up != down;  // one side: the first root of its extremal
     auto side = [&](bool upper) {
       const PositionCase& s = upper ? q.up : q.down;
+      if (decided && cruise_likely(s)) {
+        // The cruise family first: a root of it with a cruise (its profile is the upper
+        // extremal of its duration, which at v_hi dominates every slower one) is where the
+        // upper extremal reaches dp, and as it grows with T, none of the families without
+        // a cruise has a root before it: the minimum. Without one, the families follow.
+        const Cruise& h = q.halves(upper, HUGE_VAL);
+        const int m = cruise_root(s, h, changes.fastest, cand + n, smallest, !upper);
+        if (m > 0 && cruise_minimum(s, h)) return m;
+        return m + family_roots(s, changes.fastest, true, cand + n + m, smallest, !upper);
+      }
       int m = family_roots(s, changes.fastest, true, cand + n, smallest, !upper);
       const Cruise& h = q.halves(upper, smallest.t);
       return m + cruise_root(s, h, changes.fastest, cand + n + m, smallest, !upper);
