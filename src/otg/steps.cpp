@@ -616,6 +616,15 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   ErrorInfo* error = request.explain;
   Step2Result out{Result::Working, State{}};
   profile.reset(d.current);
+  bool kept_off_af = false;  // the kept profile fits but ends off af: the fallback
+  // The kept profile of the minimum, pushed in SI (false: it does not fit the profile).
+  auto push_kept = [&](const Units& u) {
+    for (int i = 0; i < found->n; ++i) {
+      if (!profile.push(found->duration[i] * u.t, found->jerk[i] * u.j)) return false;
+      if (i + 1 == found->brake_n) profile.mark_brake();
+    }
+    return true;
+  };
   if (found && found->valid) {  // only the jerk-limited solvers keep one
     // The units alone (a valid profile means the DOF was not trivial).
     const Units u = units(d.limits);
@@ -625,6 +634,18 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
                             : found->duration[0] + (found->brake_n > 1 ? found->duration[1] : 0.0);
     bool fits = !found->for_duration ||
                 std::max(T / u.t - t_brake, 0.0) == found->duration[MinimumProfile::kDurationSlot];
+    if (fits && d.interface == Interface::Position) {
+      // Only a profile that ends at af to a few roundings (as step 2's own, ends_at_af below):
+      // step 1's family root leaves a plateau's last ramp a rounding of the root short (after
+      // a plateau of 1e7 time units, 9e-10 of the bound: 1.7e-10 m/s^2 off af), where step 2's
+      // extremal of that duration ends at af itself. The kept one stays the fallback.
+      const double a0 = d.current.a / u.a, af = d.target.a / u.a;
+      double a = a0;
+      for (int i = 0; i < found->n; ++i) a += found->jerk[i] * found->duration[i];
+      kept_off_af =
+          !(std::abs(a - af) <= 16.0 * kUlp * std::max({1.0, std::abs(a0), std::abs(af)}));
+      fits = !kept_off_af;
+    }
     for (int i = 0; i < found->n && fits; ++i) {
       fits = profile.push(found->duration[i] * u.t, found->jerk[i] * u.j);
       if (i + 1 == found->brake_n) profile.mark_brake();
@@ -703,6 +724,17 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
     if (pre.top != t_main) count = solve(pre.top);
     if (count < 0 && pre.bottom != t_main && pre.bottom != pre.top) count = solve(pre.bottom);
   }
+  if (count < 0 && kept_off_af) {
+    // No profile of T but the kept one (an isolated duration of 2.4e-14 s, whose extremals
+    // step 2 cannot rebuild): it stands.
+    profile.reset(d.current);
+    const Units u = units(d.limits);
+    if (push_kept(u)) {
+      out.end = finish(profile, d, u.a, u.j);
+      return out;
+    }
+    profile.reset(d.current);
+  }
   if (count < 0) {
     if (error) {
       set_error(*error, Result::ErrorNumerical, k, T,
@@ -719,6 +751,12 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
     return out;
   }
   out.end = finish(profile, d, n);
+  if (kept_off_af && !reaches_target(d, out.end)) {
+    // The kept profile, off af by more than a few roundings only, stands.
+    profile.reset(d.current);
+    const Units u = units(d.limits);
+    if (push_kept(u)) out.end = finish(profile, d, u.a, u.j);
+  }
   return out;
 }
 

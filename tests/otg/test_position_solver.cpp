@@ -320,5 +320,21 @@ TEST(PositionSolver, ADofAtItsTargetCancelsTheDriftOfItsTinyVelocity) {
   EXPECT_NEAR(p.profiles[0].final_state().p, d.target.p, 1e-12);
 }
 
+TEST(PositionSolver, StepOnesKeptProfileEndsAtTheTargetAcceleration) {
+  // Property.EdgeStates (seed 1700018, case 920771), DOF 1: from (v -40.54 = v_min, a 0) to
+  // (v_max, af 4.5e-14) at the same position, a_max 0.184, j 4478: +j to a_max, a_max held
+  // 439.6 s (1.07e7 time units of 4.1e-5 s), -j to af. Step 1's family root, kept as the
+  // minimum's profile, left the last ramp 3.8e-14 s short, ending 1.7e-10 m/s^2 off af (the
+  // checker asks 1e-10); step 2's extremal of that duration ends at af itself.
+  const DofProblem d = make_dof({-0.3708263592172182, -40.54447345190414, 0.0},
+                                {-0.3708263592172182, 40.54447345190415, 4.531509133423541e-14},
+                                40.54447345190415, 0.18444449516833408, 4477.730929148033);
+  const Plan p = plan(d, Synchronization::None);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  const Report r = check_plan(std::span<const DofProblem>(&d, 1), Synchronization::None, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+  EXPECT_NEAR(p.profiles[0].final_state().a, d.target.a, 1e-12);
+}
+
 }  // namespace
 }  // namespace steady::otg::testing
