@@ -378,8 +378,14 @@ bool own_arc(const DofProblem& d, double shorter_than, OwnArc& own) noexcept {
   const double t = t_h + t_r;
   const double own_rounding =
       4.0 * kUlp * std::max({std::abs(d.current.v), std::abs(d.target.v)}) / std::abs(level);
-  const bool bound = t_r <= rounding && l.j_max * t * t <= 4.0 * std::abs(level) * rounding &&
-                     16.0 * own_rounding <= rounding;
+  // A hold at the bound the velocity changes towards is the fastest change itself (the ramp
+  // to it before, or from it after: prop-1700018-93457, a ramp of 4.8e-7 s to a_max = 5e5
+  // m/s^2 and a hold of 2.3e-6 s, where the solver's durations carry 1.6e-13 s).
+  const double dv = d.target.v - d.current.v;
+  const bool at_bound = (dv > 0.0 && level == l.a_max) || (dv < 0.0 && level == l.a_min);
+  const bool bound =
+      (at_bound || (t_r <= rounding && l.j_max * t * t <= 4.0 * std::abs(level) * rounding)) &&
+      16.0 * own_rounding <= rounding;
   if (!(t_h > 0.0 && t < (bound ? within : shorter_than))) return false;
   const Segment hold{t_h, 0.0}, ramp{t_r, j};
   State e = d.current;

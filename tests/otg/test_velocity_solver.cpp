@@ -202,5 +202,19 @@ TEST(VelocitySolver, ATargetOnTheStartsHoldAFewUlpsOffInAccelerationToo) {
   EXPECT_TRUE(r.ok()) << r.str();
 }
 
+TEST(VelocitySolver, ARampToTheBoundAndAHoldThereIsTheFastestChange) {
+  // Property.EdgeStates (seed 1700018, case 93457), DOF 4: from (0, a0 = a_max - 3.4e-4) to
+  // (1.42 m/s, a_max = 504905 m/s^2), j 717.8: +j to a_max (4.76e-7 s), a_max held 2.34e-6 s,
+  // the fastest change there is. The solver's durations carry an ulp of its time unit (703 s:
+  // 1.6e-13 s), and its minimum's hold came out 7.8e-14 s short, 3.9e-8 m/s.
+  const double a_max = 504905.33484709956, j = 717.808113269154, vf = 1.4201374936568179;
+  const DofProblem d = make_velocity_dof(0.0, 504905.3345051529, vf, a_max, a_max, j);
+  const Plan p = plan(d, Synchronization::None);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  const Report r = check_plan(std::span<const DofProblem>(&d, 1), Synchronization::None, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+  EXPECT_NEAR(p.profiles[0].final_state().v, vf, 1e-12);
+}
+
 }  // namespace
 }  // namespace steady::otg::testing
