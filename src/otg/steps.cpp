@@ -591,7 +591,16 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
     return std::abs(a - n.af) <=
            16.0 * kUlp * std::max({1.0, std::abs(brake.end.a), std::abs(n.af)});
   };
-  int count = solve(t_main);
+  // A velocity DOF asked for exactly its set's minimum: the fastest profile, in closed form
+  // where velocity_minimum has it (as step 1 keeps it, velocity_feasible).
+  int count = -1;
+  bool closed = false;
+  if (!n.position && !set.empty() && T == set.minimum()) {
+    const VelocityMinimum fastest = velocity_minimum(velocity_case(n, brake.end));
+    closed = fastest.closed && t_main == fastest.T;
+    if (closed) count = velocity_minimum_profile(fastest, main);
+  }
+  if (!closed) count = solve(t_main);
   if (n.position && !(count >= 0 && ends_at_af(count))) {
     // T at a boundary of the set, as step 1 mapped it to seconds: the solver duration of
     // that boundary lies among those T stands for, and the quotient may miss it by an ulp,
@@ -675,27 +684,31 @@ bool direct_brake(const DofProblem& d, Normalized& n, Brake& brake) noexcept {
 }
 
 // As step1_sets and step2 compute it for a velocity DOF asked for its minimum: the minimum
-// is the smallest boundary candidate (build_feasible_set, MinimumOnly), in seconds as the set's
-// scale() and shift() make it; step 2 plans the duration T / t_unit less the brake, the one
-// for which step 1's kept profile is taken when it is the same (MinimumProfile::for_duration),
-// and solved again otherwise. So one velocity_profile call of that duration gives step 2's
-// profile either way.
+// is the smallest boundary candidate (velocity_minimum, as velocity_feasible takes it), in
+// seconds as the set's scale() and shift() make it; step 2 plans the duration T / t_unit less
+// the brake, the one for which step 1's kept profile (velocity_minimum's closed form, or
+// velocity_profile of it) is taken when it is the same (MinimumProfile::for_duration), and
+// solved again otherwise (velocity_profile of that duration). So the same choice here gives
+// step 2's profile either way.
 bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept {
   Normalized n = normalize<false>(d);
   if (n.trivial) return false;
   Brake brake;
   if (!direct_brake(d, n, brake)) return false;
   const VelocityCase c = velocity_case(n, brake.end);
-  double cand[12];  // at most 8 used
-  const int m = velocity_boundaries(c, cand);
-  if (m == 0) return false;
+  const VelocityMinimum fastest = velocity_minimum(c);
+  if (fastest.T == HUGE_VAL) return false;
   const double t_brake = brake.duration();
-  T = *std::min_element(cand, cand + m) * n.t_unit + t_brake * n.t_unit;
+  T = fastest.T * n.t_unit + t_brake * n.t_unit;
   if (!(T <= kMaxDuration)) return false;
-  // A target on the start's own arc is step 1's (with_own_arc): the general path's.
-  if (brake.n == 0 && own_arc(d, T) != 0.0) return false;
+  // A target on the start's own arc is step 1's (with_own_arc): the general path's. A minimum
+  // in closed form has none (velocity_minimum).
+  if (brake.n == 0 && !fastest.closed && own_arc(d, T) != 0.0) return false;
+  // Step 1's kept profile when step 2 plans exactly its duration (MinimumProfile::for_duration).
   Segment main[2 * Profile::kCapacity];
-  const int count = velocity_profile(c, std::max(T / n.t_unit - t_brake, 0.0), main);
+  const double t_main = std::max(T / n.t_unit - t_brake, 0.0);
+  const int count = fastest.closed && t_main == fastest.T ? velocity_minimum_profile(fastest, main)
+                                                          : velocity_profile(c, t_main, main);
   if (count < 0) return false;
   profile.reset(d.current);
   push_scaled(profile, brake.segments, brake.n, n);
@@ -723,27 +736,40 @@ bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v, d
     // No duration after the minimum can be blocked (velocity_solver.cpp, may_block): the set
     // is [minimum, inf), the minimum the smallest boundary candidate, as velocity_feasible
     // builds it then; in seconds as scale() and shift() make it.
-    double cand[12];  // at most 8 used
-    const int m = velocity_boundaries(c, cand);
-    if (m == 0) return false;
-    minimum = *std::min_element(cand, cand + m) * n.t_unit + t_brake;
-    // A target on the start's own arc is step 1's (with_own_arc): the general path's.
-    return v.brake.n != 0 || own_arc(d, minimum) == 0.0;
+    v.fastest = velocity_minimum(c);
+    v.fastest_known = true;
+    if (v.fastest.T == HUGE_VAL) return false;
+    minimum = v.fastest.T * n.t_unit + t_brake;
+    v.minimum = minimum;
+    // A target on the start's own arc is step 1's (with_own_arc): the general path's. A
+    // minimum in closed form has none (velocity_minimum).
+    return v.brake.n != 0 || v.fastest.closed || own_arc(d, minimum) == 0.0;
   }
+  v.fastest_known = false;
   set.pending.n = 0;
   if (!velocity_feasible(c, set, SetMode::Full) || set.empty()) return false;
   set.scale(n.t_unit);
   set.shift(t_brake);
   minimum = set.minimum();
+  v.minimum = minimum;
   // A target on the start's own arc is step 1's (with_own_arc): the general path's.
   return v.brake.n != 0 || own_arc(d, minimum) == 0.0;
 }
 
-// As step2 without a kept profile: the brake, then the velocity solver's profile of the rest.
+// As step2 without a kept profile: the brake, then the velocity solver's profile of the rest
+// (the fastest one in closed form for the DOF's minimum).
 bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, double T,
                              Profile& profile) noexcept {
   Segment main[2 * Profile::kCapacity];
-  const int count = velocity_profile(v.c, std::max(T / v.t_unit - v.brake.duration(), 0.0), main);
+  const double t_main = std::max(T / v.t_unit - v.brake.duration(), 0.0);
+  int count = -1;
+  bool closed = false;
+  if (T == v.minimum) {
+    const VelocityMinimum fastest = v.fastest_known ? v.fastest : velocity_minimum(v.c);
+    closed = fastest.closed && t_main == fastest.T;
+    if (closed) count = velocity_minimum_profile(fastest, main);
+  }
+  if (!closed) count = velocity_profile(v.c, t_main, main);
   if (count < 0) return false;
   profile.reset(d.current);
   for (int i = 0; i < v.brake.n; ++i) {

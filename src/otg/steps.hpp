@@ -66,12 +66,16 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
 bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept;
 
 /// What the direct path for several velocity DOFs keeps of one DOF between its set and its
-/// profile (velocity_direct_set, velocity_direct_profile): its case in solver units, its brake
-/// and its units.
+/// profile (velocity_direct_set, velocity_direct_profile): its case in solver units, its brake,
+/// its units, its minimum [s] and, when its set was not built (fastest_known), the solver's
+/// minimum with its closed-form profile.
 struct VelocityDirect {
   VelocityCase c;
   Brake brake;
   double t_unit, a_unit, j_unit;
+  double minimum;
+  VelocityMinimum fastest;
+  bool fastest_known;
 };
 
 /// Step 1 of a velocity DOF (SetMode::Full) as step1 makes it: its minimum [s], and unbounded

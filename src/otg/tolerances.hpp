@@ -184,6 +184,12 @@ inline constexpr double kPeakRounding = 1e-12;
 /// A touching start (the velocity reaches vf as the acceleration reaches zero) gives
 /// x = a0^2 / 2 + af^2 / 2 + j dv = 0 up to this of its terms: their rounding.
 inline constexpr double kTouchRounding = 1e-13;
+/// A target velocity this far (relative to 1 + one SI unit + |v0| + |vf|) from the end of the
+/// plain ramp from a0 to af is clear of it: only one family can give the minimum, and the
+/// start's own arc cannot reach the target (velocity_minimum). Far above the roundings of the
+/// candidates' durations (1e-16 of them), which next to the ramp tie between the families to
+/// second order in this gap (a gap of 1e-9 left them 5e-19 apart).
+inline constexpr double kClearOfRamp = 1e-6;
 
 // ---- Position limits (position_limits.cpp) ----------------------------------------------------
 

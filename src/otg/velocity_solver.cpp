@@ -113,6 +113,41 @@ int both_roots(const VelocityCase& c, double* roots, int& n_upper) noexcept {
                                x_tol, c, roots + n_upper);
 }
 
+// The fastest of one family, for a target clear of the plain ramp on the family's side (the
+// upper one's, or on mirrored values the lower one's: upper_roots' arguments): upper_roots'
+// root +r and its plateau candidate, the same bits, and the profile of the smaller into m.
+// false where more than these could be candidates (the root -r, or +r a rounding below
+// max(a0, af)) or where there is none: every candidate is computed then.
+bool family_fastest(double a0, double af, double a_top, double dv, double x, double x_tol,
+                    VelocityMinimum& m) noexcept {
+  m.T = HUGE_VAL;
+  const double tol_a = kPeakRounding;
+  const double top = std::max(a0, af);
+  if (x >= -x_tol) {
+    const double r = std::sqrt(std::max(x, 0.0));
+    if (-r >= top - tol_a && -r <= a_top + tol_a) return false;
+    if (r >= top - tol_a && r <= a_top + tol_a) {
+      if (r < top) return false;
+      m.T = std::max(std::abs(af - a0) / kJ, (2.0 * r - a0 - af) / kJ);
+      m.t1 = (r - a0) / kJ;
+      m.hold = 0.0;
+      m.t3 = (r - af) / kJ;
+    }
+  }
+  if (a_top > 0.0) {
+    const double dv_ramps = (2.0 * a_top * a_top - a0 * a0 - af * af) / (2.0 * kJ);
+    const double plateau = (dv - dv_ramps) / a_top;
+    const double T = (2.0 * a_top - a0 - af) / kJ + plateau;
+    if (plateau >= 0.0 && T < m.T) {
+      m.T = T;
+      m.t1 = (a_top - a0) / kJ;
+      m.hold = plateau;
+      m.t3 = (a_top - af) / kJ;
+    }
+  }
+  return m.T != HUGE_VAL;
+}
+
 }  // namespace
 
 bool velocity_extremal(const VelocityCase& c, double T, bool upper, Segments& out) noexcept {
@@ -161,35 +196,81 @@ bool may_block(const VelocityCase& c) noexcept {
 
 }  // namespace
 
-bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode) noexcept {
-  double cand[24];  // at most 8 used; room keeps GCC's bounds analysis of std::sort quiet
+VelocityMinimum velocity_minimum(const VelocityCase& c) noexcept {
+  VelocityMinimum m;
+  // Every candidate but Zero is at least the plain ramp's duration tau, where the extremals
+  // meet (their final velocities differ by (T^2 - tau^2) / 2 without plateaus, more with them),
+  // and each is feasible, so no smaller than the minimum. A target above the ramp's end is
+  // first reached by the upper extremal, at its root +r or its plateau; below, by the lower
+  // one. A candidate of the other family ties with it only next to the ramp.
+  const double tau = std::abs(c.af - c.a0) / kJ;
+  const double gap = c.vf - (c.v0 + 0.5 * (c.a0 + c.af) * tau);  // as ramp_reaches
+  const double clear = kClearOfRamp * (1.0 + c.v_floor + std::abs(c.v0) + std::abs(c.vf));
+  // Unless a0 is af's (at_target's test of the acceleration): Zero may be a candidate then.
+  const bool a_apart =
+      std::abs(c.a0 - c.af) >
+      kVelocityAccelerationReached * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
+  if (a_apart && (gap > clear || gap < -clear)) {
+    // As both_roots computes them, for the one family.
+    const double squares = c.a0 * c.a0 + c.af * c.af;
+    const double x_tol = kTouchRounding * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
+    bool found;
+    if (gap > 0.0) {
+      const double dv = c.vf - c.v0;
+      found = family_fastest(c.a0, c.af, c.a_hi, dv, 0.5 * squares + kJ * dv, x_tol, m);
+      m.jerk = kJ;
+    } else {
+      const double dv = -c.vf - -c.v0;
+      found = family_fastest(-c.a0, -c.af, -c.a_lo, dv, 0.5 * squares + kJ * dv, x_tol, m);
+      m.jerk = -kJ;
+    }
+    if (found) {
+      m.closed = true;
+      return m;
+    }
+  }
+  double cand[12];  // at most 8 used
   const int n = boundary_candidates(c, cand, nullptr);
+  m = VelocityMinimum{};
+  if (n > 0) m.T = *std::min_element(cand, cand + n);
+  return m;
+}
+
+int velocity_boundaries(const VelocityCase& c, double* cand) noexcept {
+  return boundary_candidates(c, cand, nullptr);
+}
+
+int velocity_minimum_profile(const VelocityMinimum& m, Segment* out) noexcept {
+  int n = 0;
+  if (m.t1 > 0.0) out[n++] = {m.t1, m.jerk};
+  if (m.hold > 0.0) out[n++] = {m.hold, 0.0};
+  if (m.t3 > 0.0) out[n++] = {m.t3, -m.jerk};
+  return n;
+}
+
+bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode) noexcept {
   // A set asked for its minimum alone keeps the profile of that minimum (below). With a full
   // set (time synchronization of several DOFs) the minimum is rarely the duration planned.
   const bool keep = mode == SetMode::MinimumOnly;
-  auto feasible_at = [&c](double T) {
-    const double tol = tol_for(c, T);
-    Segments u, l;
-    if (!velocity_extremal(c, T, true, u) || !velocity_extremal(c, T, false, l)) return false;
-    const double vu = final_velocity(c, u), vl = final_velocity(c, l);
-    return vl - tol <= c.vf && c.vf <= vu + tol;
-  };
-  // Every duration after the last boundary is feasible: with T the upper extremal's final
-  // velocity grows without bound (a_hi per time unit), the lower one's falls (a_lo). Without
-  // a possible block (may_block), so is every duration after the minimum.
-  if (!may_block(c)) mode = SetMode::MinimumOnly;
-  const bool ok = build_feasible_set(cand, n, feasible_at, out,
-                                     mode == SetMode::Deferred ? SetMode::Full : mode, true);
-  // The minimum's profile, as step 2 makes it (velocity_profile of that duration): step 2
-  // takes it when asked for exactly this duration after the brake (for_duration), and the
-  // result is the same bit for bit.
   MinimumProfile& m = out.minimum_profile;
   m.valid = false;
   m.for_duration = false;
-  if (keep && ok && !out.empty()) {
-    const double t = out.minimum();
+  // Every duration after the last boundary is feasible: with T the upper extremal's final
+  // velocity grows without bound (a_hi per time unit), the lower one's falls (a_lo). Without
+  // a possible block (may_block), so is every duration after the minimum: the set is
+  // [minimum, inf), the minimum as build_feasible_set takes it (the smallest candidate).
+  if (keep || !may_block(c)) {
+    out.clear();
+    out.pending.n = 0;
+    const VelocityMinimum fastest = velocity_minimum(c);
+    if (fastest.T == HUGE_VAL || !out.add(fastest.T, HUGE_VAL)) return false;
+    if (!keep) return true;
+    // The minimum's profile, as step 2 makes it (velocity_minimum_profile, or velocity_profile
+    // of that duration): step 2 takes it when asked for exactly this duration after the brake
+    // (for_duration), and the result is the same bit for bit.
     Segment s[16];
-    const int count = velocity_profile(c, t, s);
+    const int count =
+        fastest.closed ? velocity_minimum_profile(fastest, s) : velocity_profile(c, fastest.T, s);
     // Room for the brake's two segments before it, and the duration's slot after.
     if (count >= 0 && count + 2 < static_cast<int>(MinimumProfile::kDurationSlot)) {
       for (int i = 0; i < count; ++i) {
@@ -198,12 +279,22 @@ bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode) noexce
       }
       m.n = static_cast<std::uint8_t>(count);
       m.brake_n = 0;
-      m.duration[MinimumProfile::kDurationSlot] = t;
+      m.duration[MinimumProfile::kDurationSlot] = fastest.T;
       m.for_duration = true;
       m.valid = true;
     }
+    return true;
   }
-  return ok;
+  double cand[24];  // at most 8 used; room keeps GCC's bounds analysis of std::sort quiet
+  const int n = boundary_candidates(c, cand, nullptr);
+  auto feasible_at = [&c](double T) {
+    const double tol = tol_for(c, T);
+    Segments u, l;
+    if (!velocity_extremal(c, T, true, u) || !velocity_extremal(c, T, false, l)) return false;
+    const double vu = final_velocity(c, u), vl = final_velocity(c, l);
+    return vl - tol <= c.vf && c.vf <= vu + tol;
+  };
+  return build_feasible_set(cand, n, feasible_at, out, SetMode::Full, true);
 }
 
 bool velocity_fastest_unblocked(const VelocityCase& c, double& T, Segments& out) noexcept {
@@ -339,14 +430,6 @@ bool velocity_fastest(const VelocityCase& c, Segments& out) noexcept {
   if (best == 0.0) return true;
   if (best == HUGE_VAL) return false;
   return velocity_extremal(c, best, upper, out);
-}
-
-}  // namespace steady::otg::detail
-
-namespace steady::otg::detail {
-
-int velocity_boundaries(const VelocityCase& c, double* cand) noexcept {
-  return boundary_candidates(c, cand, nullptr);
 }
 
 }  // namespace steady::otg::detail

@@ -7,6 +7,8 @@
 //   lower: -j, plateau, +j   (NegTri / NegTrap): the smallest.
 // An acceleration outside the bounds is first ramped back (PosLin / NegLin, brake.hpp).
 
+#include <cmath>
+
 #include "dof_work.hpp"
 #include "one_dof.hpp"
 #include "segments.hpp"
@@ -46,9 +48,26 @@ double velocity_fastest_duration(const VelocityCase& c, bool* upper = nullptr) n
 /// (empty for T = 0), without building the set; false otherwise.
 bool velocity_fastest_unblocked(const VelocityCase& c, double& T, Segments& out) noexcept;
 
-/// The boundary candidates of velocity_feasible's set (unsorted, at most 8 into cand; none:
-/// no set): their smallest is the minimum. For the calculator's direct path (steps.hpp,
-/// velocity_direct), which needs the minimum alone.
+/// The minimum of velocity_feasible's set (its smallest boundary candidate, bit for bit) and,
+/// where it is in closed form, the fastest profile: a ramp at jerk `jerk` (kJ or -kJ) for t1, a
+/// hold of `hold`, the ramp back at -jerk for t3. closed: found so (the target is clear of the
+/// plain ramp from a0 to af by kClearOfRamp, and one family alone can give the minimum); then
+/// the start's own arc (steps.cpp, own_arc) cannot reach the target either. Otherwise every
+/// candidate is computed and the minimum's profile is velocity_profile(c, T).
+struct VelocityMinimum {
+  double T{HUGE_VAL};  // HUGE_VAL: no set
+  double t1{0.0}, hold{0.0}, t3{0.0}, jerk{0.0};
+  bool closed{false};
+};
+
+VelocityMinimum velocity_minimum(const VelocityCase& c) noexcept;
+
+/// Every boundary candidate of velocity_feasible's set (unsorted, at most 8 into cand; none:
+/// no set), as velocity_minimum computes them where it is not in closed form: their smallest is
+/// its T (tests/otg/test_velocity_solver.cpp holds it to that bit for bit).
 int velocity_boundaries(const VelocityCase& c, double* cand) noexcept;
+
+/// The minimum's profile (m.closed; out has room for 3 segments): its count.
+int velocity_minimum_profile(const VelocityMinimum& m, Segment* out) noexcept;
 
 }  // namespace steady::otg::detail

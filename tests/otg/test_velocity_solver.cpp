@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +12,7 @@
 
 #include "position_limits.hpp"  // detail::profile_of_duration (internal)
 #include "test_util.hpp"
+#include "velocity_solver.hpp"  // detail::velocity_minimum (internal)
 
 namespace steady::otg::testing {
 namespace {
@@ -169,6 +171,73 @@ TEST(VelocitySolver, KeptMinimumProfileIsStepTwosOwn) {
     }
   }
   EXPECT_GT(braked, 200);  // the brake's path was exercised
+}
+
+// velocity_minimum takes one family's candidates in closed form where the target is clear of
+// the plain ramp (kClearOfRamp), every candidate otherwise: its minimum is the smallest of all
+// of them (velocity_boundaries), bit for bit, on random cases in normalized units (j = 1, the
+// larger acceleration bound 1) with targets at, near and far from the ramp's end, both
+// accelerations on one side (where the extremals' roots come in pairs), at the bounds and at
+// zero. Its closed-form profile ends at (vf, af) within the roundings of its terms.
+TEST(VelocitySolver, MinimumInClosedFormIsTheSmallestCandidate) {
+  std::mt19937_64 rng(1515);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+  int closed = 0, near = 0;
+  for (int i = 0; i < 200000; ++i) {
+    detail::VelocityCase c{};
+    c.a_hi = unit(rng) < 0.5 ? 1.0 : 0.05 + 0.95 * unit(rng);
+    c.a_lo = c.a_hi == 1.0 ? -(0.05 + 0.95 * unit(rng)) : -1.0;
+    auto accel = [&] {
+      const double k = unit(rng);
+      return k < 0.1   ? 0.0
+             : k < 0.2 ? c.a_hi
+             : k < 0.3 ? c.a_lo
+                       : c.a_lo + (c.a_hi - c.a_lo) * unit(rng);
+    };
+    c.a0 = accel();
+    c.af = i % 3 == 0 && c.a0 != 0.0 ? unit(rng) * (c.a0 > 0.0 ? c.a_hi : c.a_lo) : accel();
+    c.v0 = (unit(rng) < 0.1 ? 1e4 : 3.0) * u(rng);
+    c.v_floor = unit(rng) < 0.2 ? 1e3 : 0.3;
+    c.a_floor = unit(rng) < 0.2 ? 1e2 : 0.5;
+    const double ramp = c.v0 + 0.5 * (c.a0 + c.af) * std::abs(c.af - c.a0);
+    const double k = unit(rng);
+    // Far from the ramp's end, near it (inside and outside the clear margin), on it.
+    c.vf = k < 0.5   ? ramp + 4.0 * u(rng)
+           : k < 0.8 ? ramp * (1.0 + std::pow(10.0, -4.0 - 12.0 * unit(rng)) * u(rng)) +
+                           std::pow(10.0, -3.0 - 13.0 * unit(rng)) * u(rng)
+           : k < 0.9 ? ramp
+                     : c.v0;
+    near += std::abs(c.vf - ramp) < 1e-5 ? 1 : 0;
+    double cand[12];
+    const int n = detail::velocity_boundaries(c, cand);
+    const detail::VelocityMinimum m = detail::velocity_minimum(c);
+    if (n == 0) {
+      ASSERT_EQ(m.T, HUGE_VAL) << i;
+      continue;
+    }
+    const double smallest = *std::min_element(cand, cand + n);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(m.T), std::bit_cast<std::uint64_t>(smallest))
+        << i << ": " << m.T << " vs " << smallest << " (closed " << m.closed << ") v0 " << c.v0
+        << " a0 " << c.a0 << " vf " << c.vf << " af " << c.af << " a_hi " << c.a_hi << " a_lo "
+        << c.a_lo;
+    if (!m.closed) continue;
+    ++closed;
+    Segment s[3];
+    const int count = detail::velocity_minimum_profile(m, s);
+    State x{0.0, c.v0, c.a0};
+    double t = 0.0;
+    for (int k2 = 0; k2 < count; ++k2) {
+      x = integrate(x, s[k2].jerk, s[k2].duration);
+      t += s[k2].duration;
+    }
+    const double scale = 1.0 + std::abs(c.v0) + std::abs(c.vf) + m.T;
+    EXPECT_NEAR(x.v, c.vf, 1e-13 * scale * scale) << i;
+    EXPECT_NEAR(x.a, c.af, 1e-14) << i;
+    EXPECT_NEAR(t, m.T, 1e-14 * (1.0 + m.T)) << i;
+  }
+  // Most in closed form, and the near-ramp cases (the fallback) exercised.
+  EXPECT_GT(closed, 100000);
+  EXPECT_GT(near, 30000);
 }
 
 }  // namespace
