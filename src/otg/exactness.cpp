@@ -194,15 +194,15 @@ State make_position_exact(Profile& profile, const State& end, double p_target, d
 //
 // An arc entered at a passes v* = v - a^2 / 2j, so |v*| <= |v| + a^2 / 2|j|, and 16 ulps of
 // that exceed 1e-8 of ends >= max(1, |v|) only when a^2 / 2|j| > (1e-8 - 16 ulps) / 16 ulps,
-// 2.8e6 m/s: a profile whose every arc is entered below a quarter of that (in a^2 / |j|,
-// 1.4e6 m/s^2 / (m/s^3)) has nothing to split, decided without the turns' divisions.
+// 2.8e6 m/s: a profile whose every arc is entered with a^2 / |j| below kNoFarTurn (a quarter
+// of that) has nothing to split, decided without the turns' divisions.
 void split_at_velocity_turns(Profile& profile) noexcept {
   if (profile.has_steps()) return;
   bool far = false;
   double a = profile.start().a;
   for (std::size_t i = 0; i < profile.size() && !far; ++i) {
     const Segment& s = profile[i];
-    far = a * a > 1.4e6 * std::abs(s.jerk) && s.jerk != 0.0;
+    far = a * a > detail::kNoFarTurn * std::abs(s.jerk) && s.jerk != 0.0;
     a += s.duration * s.jerk;
   }
   if (!far) return;

@@ -591,16 +591,17 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
     return std::abs(a - n.af) <=
            16.0 * kUlp * std::max({1.0, std::abs(brake.end.a), std::abs(n.af)});
   };
-  // A velocity DOF asked for exactly its set's minimum: the fastest profile, in closed form
-  // where velocity_minimum has it (as step 1 keeps it, velocity_feasible).
+  // A velocity DOF asked for exactly its minimum: that one's profile (velocity_minimum_main,
+  // as step 1 keeps it), whichever solver duration the quotient gives.
   int count = -1;
-  bool closed = false;
+  bool minimum = false;
   if (!n.position && !set.empty() && T == set.minimum()) {
-    const VelocityMinimum fastest = velocity_minimum(velocity_case(n, brake.end));
-    closed = fastest.closed && t_main == fastest.T;
-    if (closed) count = velocity_minimum_profile(fastest, main);
+    const VelocityCase c = velocity_case(n, brake.end);
+    const VelocityMinimum fastest = velocity_minimum(c);
+    minimum = fastest.T != HUGE_VAL && fastest.T * n.t_unit + brake.duration() * n.t_unit == T;
+    if (minimum) count = velocity_minimum_main(c, fastest, main);
   }
-  if (!closed) count = solve(t_main);
+  if (!minimum) count = solve(t_main);
   if (n.position && !(count >= 0 && ends_at_af(count))) {
     // T at a boundary of the set, as step 1 mapped it to seconds: the solver duration of
     // that boundary lies among those T stands for, and the quotient may miss it by an ulp,
@@ -683,13 +684,29 @@ bool direct_brake(const DofProblem& d, Normalized& n, Brake& brake) noexcept {
   return compute_brake(n.start, n.bounds, brake);
 }
 
+// finish_velocity (exactness.hpp) for a velocity DOF's profile: the same profile, final
+// velocity and acceleration. Without a brake every arc is entered with |a| within the bounds
+// (the start's inside them, the solver's up to its widening of 1e-12), so with a_unit^2 / j
+// below half kNoFarTurn no turn is split; and make_hold_exact corrects only a hold of 1 s or
+// more. Without either only the final state is integrated (as make_hold_exact integrates it).
+State finish_direct(Profile& profile, double vf, double a_unit, double j_unit,
+                    bool braked) noexcept {
+  if (!braked && a_unit * a_unit <= 0.5 * kNoFarTurn * j_unit) {
+    State e = profile.start();
+    for (const Segment& s : profile) {
+      if (s.jerk == 0.0 && s.duration >= 1.0) return finish_velocity(profile, vf, a_unit, j_unit);
+      const double t = s.duration;
+      e = {0.0, e.v + t * (e.a + t * s.jerk / 2.0), e.a + t * s.jerk};
+    }
+    return e;
+  }
+  return finish_velocity(profile, vf, a_unit, j_unit);
+}
+
 // As step1_sets and step2 compute it for a velocity DOF asked for its minimum: the minimum
 // is the smallest boundary candidate (velocity_minimum, as velocity_feasible takes it), in
-// seconds as the set's scale() and shift() make it; step 2 plans the duration T / t_unit less
-// the brake, the one for which step 1's kept profile (velocity_minimum's closed form, or
-// velocity_profile of it) is taken when it is the same (MinimumProfile::for_duration), and
-// solved again otherwise (velocity_profile of that duration). So the same choice here gives
-// step 2's profile either way.
+// seconds as the set's scale() and shift() make it; step 2 takes step 1's kept profile of the
+// minimum (velocity_minimum_main) after the brake, and makes the same one when none is kept.
 bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept {
   Normalized n = normalize<false>(d);
   if (n.trivial) return false;
@@ -704,18 +721,16 @@ bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept 
   // A target on the start's own arc is step 1's (with_own_arc): the general path's. A minimum
   // in closed form has none (velocity_minimum).
   if (brake.n == 0 && !fastest.closed && own_arc(d, T) != 0.0) return false;
-  // Step 1's kept profile when step 2 plans exactly its duration (MinimumProfile::for_duration).
+  // Step 1's kept profile, the minimum's (velocity_minimum_main).
   Segment main[2 * Profile::kCapacity];
-  const double t_main = std::max(T / n.t_unit - t_brake, 0.0);
-  const int count = fastest.closed && t_main == fastest.T ? velocity_minimum_profile(fastest, main)
-                                                          : velocity_profile(c, t_main, main);
+  const int count = velocity_minimum_main(c, fastest, main);
   if (count < 0) return false;
   profile.reset(d.current);
   push_scaled(profile, brake.segments, brake.n, n);
   profile.mark_brake();
   if (!push_scaled(profile, main, count, n)) return false;
   // The final position is not needed: reaches_target looks at a velocity DOF's v and a alone.
-  return reaches_target(d, finish_velocity(profile, d.target.v, n.a_unit, n.j_unit));
+  return reaches_target(d, finish_direct(profile, d.target.v, n.a_unit, n.j_unit, brake.n > 0));
 }
 
 // As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
@@ -761,15 +776,16 @@ bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v, d
 bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, double T,
                              Profile& profile) noexcept {
   Segment main[2 * Profile::kCapacity];
-  const double t_main = std::max(T / v.t_unit - v.brake.duration(), 0.0);
   int count = -1;
-  bool closed = false;
-  if (T == v.minimum) {
+  bool minimum = false;
+  if (T == v.minimum) {  // as step2 decides it
     const VelocityMinimum fastest = v.fastest_known ? v.fastest : velocity_minimum(v.c);
-    closed = fastest.closed && t_main == fastest.T;
-    if (closed) count = velocity_minimum_profile(fastest, main);
+    minimum = fastest.T != HUGE_VAL && fastest.T * v.t_unit + v.brake.duration() * v.t_unit == T;
+    if (minimum) count = velocity_minimum_main(v.c, fastest, main);
   }
-  if (!closed) count = velocity_profile(v.c, t_main, main);
+  if (!minimum) {
+    count = velocity_profile(v.c, std::max(T / v.t_unit - v.brake.duration(), 0.0), main);
+  }
   if (count < 0) return false;
   profile.reset(d.current);
   for (int i = 0; i < v.brake.n; ++i) {
@@ -779,7 +795,7 @@ bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, doubl
   for (int i = 0; i < count; ++i) {
     if (!profile.push(main[i].duration * v.t_unit, main[i].jerk * v.j_unit)) return false;
   }
-  return reaches_target(d, finish_velocity(profile, d.target.v, v.a_unit, v.j_unit));
+  return reaches_target(d, finish_direct(profile, d.target.v, v.a_unit, v.j_unit, v.brake.n > 0));
 }
 
 Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {

@@ -284,6 +284,9 @@ inline constexpr double kCruiseHeadShift = 2e-12;
 inline constexpr double kCorrectionSize = 1e-12;
 /// A correcting jerk stays below this of the jerk bound.
 inline constexpr double kCorrectionJerk = 1e-9;
+/// No arc entered with a^2 / |j| below this [m/s] turns far enough beyond its ends to be split
+/// (split_at_velocity_turns): a quarter of where it could, 2 (1e-8 - 16 ulps) / 16 ulps.
+inline constexpr double kNoFarTurn = 1.4e6;
 
 // ---- Phase synchronization (synchronization.cpp) --------------------------------------------
 

@@ -248,6 +248,10 @@ int velocity_minimum_profile(const VelocityMinimum& m, Segment* out) noexcept {
   return n;
 }
 
+int velocity_minimum_main(const VelocityCase& c, const VelocityMinimum& m, Segment* out) noexcept {
+  return m.closed ? velocity_minimum_profile(m, out) : velocity_profile(c, m.T, out);
+}
+
 bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode) noexcept {
   // A set asked for its minimum alone keeps the profile of that minimum (below). With a full
   // set (time synchronization of several DOFs) the minimum is rarely the duration planned.
@@ -265,22 +269,18 @@ bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode) noexce
     const VelocityMinimum fastest = velocity_minimum(c);
     if (fastest.T == HUGE_VAL || !out.add(fastest.T, HUGE_VAL)) return false;
     if (!keep) return true;
-    // The minimum's profile, as step 2 makes it (velocity_minimum_profile, or velocity_profile
-    // of that duration): step 2 takes it when asked for exactly this duration after the brake
-    // (for_duration), and the result is the same bit for bit.
+    // The minimum's profile, as step 2 makes it for a duration that is exactly the minimum
+    // (velocity_minimum_main): step 2 takes it then (it is asked for no other), the same bits.
     Segment s[16];
-    const int count =
-        fastest.closed ? velocity_minimum_profile(fastest, s) : velocity_profile(c, fastest.T, s);
-    // Room for the brake's two segments before it, and the duration's slot after.
-    if (count >= 0 && count + 2 < static_cast<int>(MinimumProfile::kDurationSlot)) {
+    const int count = velocity_minimum_main(c, fastest, s);
+    // Room for the brake's two segments before it.
+    if (count >= 0 && count + 2 <= static_cast<int>(MinimumProfile::kCapacity)) {
       for (int i = 0; i < count; ++i) {
         m.duration[i] = s[i].duration;
         m.jerk[i] = s[i].jerk;
       }
       m.n = static_cast<std::uint8_t>(count);
       m.brake_n = 0;
-      m.duration[MinimumProfile::kDurationSlot] = fastest.T;
-      m.for_duration = true;
       m.valid = true;
     }
     return true;

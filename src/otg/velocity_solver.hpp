@@ -27,7 +27,9 @@ bool velocity_extremal(const VelocityCase& c, double T, bool upper, Segments& ou
 
 /// Feasible durations: the minimum and the blocked intervals, as much of them as mode asks
 /// (one_dof.hpp; Deferred is Full here: the membership tests are cheap). Unless a0 and af are
-/// both non-zero on the same side, the set is [minimum, inf) whatever mode asks.
+/// both non-zero on the same side, the set is [minimum, inf) whatever mode asks. MinimumOnly
+/// keeps the minimum's profile (velocity_minimum_main; for_duration false: it is the profile
+/// of the set's minimum, whichever solver duration step 2 derives from that in seconds).
 bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode = SetMode::Full) noexcept;
 
 /// A profile of exactly duration T (T feasible). out has room for 16 segments.
@@ -69,5 +71,10 @@ int velocity_boundaries(const VelocityCase& c, double* cand) noexcept;
 
 /// The minimum's profile (m.closed; out has room for 3 segments): its count.
 int velocity_minimum_profile(const VelocityMinimum& m, Segment* out) noexcept;
+
+/// The profile of the minimum m of c (m.T finite), as every step 2 of a velocity DOF makes it
+/// when asked for exactly its minimum [s] (step 1 keeps it): the closed form when m has it, else
+/// velocity_profile of m.T (out: room for 16 segments). Its count, or -1.
+int velocity_minimum_main(const VelocityCase& c, const VelocityMinimum& m, Segment* out) noexcept;
 
 }  // namespace steady::otg::detail
