@@ -329,8 +329,9 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
   return make_hold_exact<true>(profile, d.target.v, a_scale, j_max);
 }
 
-State finish_velocity(Profile& profile, double vf, double a_scale, double j_max) noexcept {
-  split_at_velocity_turns(profile);
+State finish_velocity(Profile& profile, double vf, double a_scale, double j_max,
+                      bool turns) noexcept {
+  if (turns) split_at_velocity_turns(profile);
   return make_hold_exact<false>(profile, vf, a_scale, j_max);
 }
 

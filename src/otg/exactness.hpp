@@ -41,7 +41,9 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
 
 /// finish() for a velocity-interface DOF whose caller needs only the final velocity and
 /// acceleration (vf: the target velocity): the same profile, bit for bit, and the same final
-/// velocity and acceleration; the returned position is 0, not integrated.
-State finish_velocity(Profile& profile, double vf, double a_scale, double j_max) noexcept;
+/// velocity and acceleration; the returned position is 0, not integrated. turns: false when
+/// the caller knows that no arc is entered with a^2 / |j| above kNoFarTurn (no turn to split).
+State finish_velocity(Profile& profile, double vf, double a_scale, double j_max,
+                      bool turns = true) noexcept;
 
 }  // namespace steady::otg::detail

@@ -694,7 +694,9 @@ State finish_direct(Profile& profile, double vf, double a_unit, double j_unit,
   if (!braked && a_unit * a_unit <= 0.5 * kNoFarTurn * j_unit) {
     State e = profile.start();
     for (const Segment& s : profile) {
-      if (s.jerk == 0.0 && s.duration >= 1.0) return finish_velocity(profile, vf, a_unit, j_unit);
+      if (s.jerk == 0.0 && s.duration >= 1.0) {
+        return finish_velocity(profile, vf, a_unit, j_unit, false);
+      }
       const double t = s.duration;
       e = {0.0, e.v + t * (e.a + t * s.jerk / 2.0), e.a + t * s.jerk};
     }

@@ -206,11 +206,11 @@ VelocityMinimum velocity_minimum(const VelocityCase& c) noexcept {
   const double tau = std::abs(c.af - c.a0) / kJ;
   const double gap = c.vf - (c.v0 + 0.5 * (c.a0 + c.af) * tau);  // as ramp_reaches
   const double clear = kClearOfRamp * (1.0 + c.v_floor + std::abs(c.v0) + std::abs(c.vf));
-  // Unless a0 is af's (at_target's test of the acceleration): Zero may be a candidate then.
+  // Zero is a candidate where the start is at the target (at_target, its acceleration first).
   const bool a_apart =
       std::abs(c.a0 - c.af) >
       kVelocityAccelerationReached * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
-  if (a_apart && (gap > clear || gap < -clear)) {
+  if ((gap > clear || gap < -clear) && (a_apart || std::abs(c.v0 - c.vf) > tol_for(c, 0.0))) {
     // As both_roots computes them, for the one family.
     const double squares = c.a0 * c.a0 + c.af * c.af;
     const double x_tol = kTouchRounding * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
