@@ -685,13 +685,15 @@ bool direct_brake(const DofProblem& d, Normalized& n, Brake& brake) noexcept {
 }
 
 // finish_velocity (exactness.hpp) for a velocity DOF's profile: the same profile, final
-// velocity and acceleration. Without a brake every arc is entered with |a| within the bounds
-// (the start's inside them, the solver's up to its widening of 1e-12), so with a_unit^2 / j
+// velocity and acceleration. Every arc is entered with |a| at most a_passed, the larger of
+// |a0| and a_unit (the velocity interface's brake ramps a back to a bound and may hold it there;
+// the solver keeps a within the bounds up to its widening of 1e-12), so with a_passed^2 / j
 // below half kNoFarTurn no turn is split; and make_hold_exact corrects only a hold of 1 s or
 // more. Without either only the final state is integrated (as make_hold_exact integrates it).
-State finish_direct(Profile& profile, double vf, double a_unit, double j_unit,
-                    bool braked) noexcept {
-  if (!braked && a_unit * a_unit <= 0.5 * kNoFarTurn * j_unit) {
+State finish_direct(Profile& profile, double vf, double a_unit, double j_unit, double a0) noexcept {
+  const double a_passed = std::max(std::abs(a0), a_unit);
+  const bool turns = !(a_passed * a_passed <= 0.5 * kNoFarTurn * j_unit);
+  if (!turns) {
     State e = profile.start();
     for (const Segment& s : profile) {
       if (s.jerk == 0.0 && s.duration >= 1.0) {
@@ -705,11 +707,52 @@ State finish_direct(Profile& profile, double vf, double a_unit, double j_unit,
   return finish_velocity(profile, vf, a_unit, j_unit);
 }
 
+// The solver's case of a velocity DOF that is jerk-limited (normalize's test) and starts inside
+// its acceleration bounds (inside_limits: no brake), as normalize, direct_brake and
+// velocity_case make it, and its units of time and acceleration; false for any other DOF (c and
+// the units unspecified).
+bool inside_case(const DofProblem& d, VelocityCase& c, double& t_unit, double& a_unit) noexcept {
+  const Limits& l = d.limits;
+  const double A = std::max(l.a_max, -l.a_min);
+  if (!(A > 0.0 && l.j_max > 0.0 && l.a_max > 0.0 && l.a_min < 0.0 && l.j_max < HUGE_VAL)) {
+    return false;
+  }
+  const double a0 = d.current.a / A, a_hi = l.a_max / A, a_lo = l.a_min / A;
+  if (!(a0 <= a_hi + kBrakeInside && a0 >= a_lo - kBrakeInside)) return false;
+  t_unit = A / l.j_max;
+  a_unit = A;
+  const double v_unit = A * t_unit;
+  c = {d.current.v / v_unit, a0,     d.target.v / v_unit, d.target.a / A, a_hi, a_lo,
+       1.0 / v_unit,         1.0 / A};
+  if (a0 > a_hi) c.a_hi = a0;  // solver_bounds (a0 is within kBrakeInside of the bound)
+  if (a0 < a_lo) c.a_lo = a0;
+  return true;
+}
+
 // As step1_sets and step2 compute it for a velocity DOF asked for its minimum: the minimum
 // is the smallest boundary candidate (velocity_minimum, as velocity_feasible takes it), in
 // seconds as the set's scale() and shift() make it; step 2 takes step 1's kept profile of the
 // minimum (velocity_minimum_main) after the brake, and makes the same one when none is kept.
+//
+// Its common case first (inside_case, a minimum in closed form), without the normalized DOF's
+// and the brake's structures: the same expressions as the lines after it (push_scaled,
+// finish_direct).
 bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept {
+  VelocityCase inside;
+  double t_unit, a_unit;
+  if (inside_case(d, inside, t_unit, a_unit)) {
+    const VelocityMinimum fastest = velocity_minimum(inside);
+    if (fastest.closed) {
+      T = fastest.T * t_unit;  // + 0.0, the brake's duration
+      if (!(T <= kMaxDuration)) return false;
+      Segment main[3];
+      const int count = velocity_minimum_profile(fastest, main);
+      const double j = d.limits.j_max;
+      profile.reset(d.current);
+      for (int i = 0; i < count; ++i) profile.push(main[i].duration * t_unit, main[i].jerk * j);
+      return reaches_target(d, finish_direct(profile, d.target.v, a_unit, j, d.current.a));
+    }
+  }
   Normalized n = normalize<false>(d);
   if (n.trivial) return false;
   Brake brake;
@@ -732,22 +775,28 @@ bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept 
   profile.mark_brake();
   if (!push_scaled(profile, main, count, n)) return false;
   // The final position is not needed: reaches_target looks at a velocity DOF's v and a alone.
-  return reaches_target(d, finish_direct(profile, d.target.v, n.a_unit, n.j_unit, brake.n > 0));
+  return reaches_target(d, finish_direct(profile, d.target.v, n.a_unit, n.j_unit, d.current.a));
 }
 
 // As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
 // profile then, so with_brake adds nothing).
 bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v, double& minimum,
                          bool& unbounded) noexcept {
-  Normalized n = normalize<false>(d);
-  if (n.trivial) return false;
-  if (!direct_brake(d, n, v.brake)) return false;
-  v.c = velocity_case(n, v.brake.end);
-  v.t_unit = n.t_unit;
-  v.a_unit = n.a_unit;
-  v.j_unit = n.j_unit;
+  if (inside_case(d, v.c, v.t_unit, v.a_unit)) {
+    v.j_unit = d.limits.j_max;
+    v.brake.n = 0;
+    v.brake.end = {0.0, v.c.v0, v.c.a0};
+  } else {
+    Normalized n = normalize<false>(d);
+    if (n.trivial) return false;
+    if (!direct_brake(d, n, v.brake)) return false;
+    v.c = velocity_case(n, v.brake.end);
+    v.t_unit = n.t_unit;
+    v.a_unit = n.a_unit;
+    v.j_unit = n.j_unit;
+  }
   const VelocityCase& c = v.c;
-  const double t_brake = v.brake.duration() * n.t_unit;
+  const double t_brake = v.brake.duration() * v.t_unit;
   unbounded = !((c.a0 > 0.0 && c.af > 0.0) || (c.a0 < 0.0 && c.af < 0.0));
   if (unbounded) {
     // No duration after the minimum can be blocked (velocity_solver.cpp, may_block): the set
@@ -756,7 +805,7 @@ bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v, d
     v.fastest = velocity_minimum(c);
     v.fastest_known = true;
     if (v.fastest.T == HUGE_VAL) return false;
-    minimum = v.fastest.T * n.t_unit + t_brake;
+    minimum = v.fastest.T * v.t_unit + t_brake;
     v.minimum = minimum;
     // A target on the start's own arc is step 1's (with_own_arc): the general path's. A
     // minimum in closed form has none (velocity_minimum).
@@ -765,7 +814,7 @@ bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v, d
   v.fastest_known = false;
   set.pending.n = 0;
   if (!velocity_feasible(c, set, SetMode::Full) || set.empty()) return false;
-  set.scale(n.t_unit);
+  set.scale(v.t_unit);
   set.shift(t_brake);
   minimum = set.minimum();
   v.minimum = minimum;
@@ -797,7 +846,7 @@ bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, doubl
   for (int i = 0; i < count; ++i) {
     if (!profile.push(main[i].duration * v.t_unit, main[i].jerk * v.j_unit)) return false;
   }
-  return reaches_target(d, finish_direct(profile, d.target.v, v.a_unit, v.j_unit, v.brake.n > 0));
+  return reaches_target(d, finish_direct(profile, d.target.v, v.a_unit, v.j_unit, d.current.a));
 }
 
 Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {
