@@ -75,7 +75,9 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max) noexcep
 // Position: whether the final state's position is integrated too (make_hold_exact's own
 // decisions need only the velocity; without it the position is left 0). The velocity and the
 // acceleration are integrated as integrate() does, the same bits either way.
-template <bool Position>
+// Stepped: whether the profile may have steps (false: the caller knows it has none, and the
+// tests for them are left out).
+template <bool Position, bool Stepped = true>
 State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max) noexcept {
   auto integrate = [](const State& s, double j, double t) noexcept {
     if constexpr (Position) {
@@ -90,7 +92,7 @@ State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max)
   // profile's end is integrated on from there (the segments before the hold are the same).
   std::size_t hold = n;
   State end = profile.start(), before_hold;
-  const bool steps = profile.has_steps();
+  const bool steps = Stepped && profile.has_steps();
   for (std::size_t i = 0; i < n; ++i) {
     if (steps) end = profile.enter(i, end);
     const Segment& s = profile[i];
@@ -332,7 +334,8 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
 State finish_velocity(Profile& profile, double vf, double a_scale, double j_max,
                       bool turns) noexcept {
   if (turns) split_at_velocity_turns(profile);
-  return make_hold_exact<false>(profile, vf, a_scale, j_max);
+  if (profile.has_steps()) return make_hold_exact<false>(profile, vf, a_scale, j_max);
+  return make_hold_exact<false, false>(profile, vf, a_scale, j_max);
 }
 
 }  // namespace steady::otg::detail

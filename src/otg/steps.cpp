@@ -745,11 +745,12 @@ bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept 
     if (fastest.closed) {
       T = fastest.T * t_unit;  // + 0.0, the brake's duration
       if (!(T <= kMaxDuration)) return false;
-      Segment main[3];
-      const int count = velocity_minimum_profile(fastest, main);
+      // velocity_minimum_profile's segments, scaled (push drops the empty ones, as it does).
       const double j = d.limits.j_max;
       profile.reset(d.current);
-      for (int i = 0; i < count; ++i) profile.push(main[i].duration * t_unit, main[i].jerk * j);
+      profile.push(fastest.t1 * t_unit, fastest.jerk * j);
+      profile.push(fastest.hold * t_unit, 0.0 * j);
+      profile.push(fastest.t3 * t_unit, -fastest.jerk * j);
       return reaches_target(d, finish_direct(profile, d.target.v, a_unit, j, d.current.a));
     }
   }

@@ -94,9 +94,9 @@ bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, doubl
 /// The final state e reaches d's target within the precision promised (kPromisedPrecision:
 /// the solver may accept a unique velocity change a little off, position_step1.cpp).
 inline bool reaches_target(const DofProblem& d, const State& e) noexcept {
-  const double scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
+  auto scale = [&d] { return std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)}); };
   return (d.interface == Interface::Velocity ||
-          std::abs(e.p - d.target.p) <= kPromisedPrecision * scale) &&
+          std::abs(e.p - d.target.p) <= kPromisedPrecision * scale()) &&
          std::abs(e.v - d.target.v) <= kPromisedPrecision * std::max(1.0, std::abs(d.target.v)) &&
          std::abs(e.a - d.target.a) <=
              kPromisedAccelerationPrecision * std::max(1.0, std::abs(d.target.a));

@@ -190,6 +190,11 @@ inline constexpr double kTouchRounding = 1e-13;
 /// candidates' durations (1e-16 of them), which next to the ramp tie between the families to
 /// second order in this gap (a gap of 1e-9 left them 5e-19 apart).
 inline constexpr double kClearOfRamp = 1e-6;
+/// x = a0^2 / 2 + af^2 / 2 + j dv this far below a_top^2 has no plateau at a_top: there
+/// |dv| < 2 (|a0|, |af| <= 1 + 1e-12), and x and the plateau's numerator dv - (2 a_top^2 - a0^2
+/// - af^2) / 2 are each a few ulps of 2 off (1e-15); with |dv| larger, x and the numerator are
+/// about dv and far from zero (velocity_minimum).
+inline constexpr double kPlateauOutOfReach = 1e-13;
 
 // ---- Position limits (position_limits.cpp) ----------------------------------------------------
 

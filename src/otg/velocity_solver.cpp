@@ -134,7 +134,9 @@ bool family_fastest(double a0, double af, double a_top, double dv, double x, dou
       m.t3 = (r - af) / kJ;
     }
   }
-  if (a_top > 0.0) {
+  // The plateau's length is (x - a_top^2) / a_top, computed as dv less the ramps' change: with
+  // x below a_top^2 by kPlateauOutOfReach it is negative whatever their roundings (below).
+  if (a_top > 0.0 && !(x < a_top * a_top - kPlateauOutOfReach)) {
     const double dv_ramps = (2.0 * a_top * a_top - a0 * a0 - af * af) / (2.0 * kJ);
     const double plateau = (dv - dv_ramps) / a_top;
     const double T = (2.0 * a_top - a0 - af) / kJ + plateau;
