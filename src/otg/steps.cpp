@@ -708,24 +708,38 @@ State finish_direct(Profile& profile, double vf, double a_unit, double j_unit, d
 }
 
 // The solver's case of a velocity DOF that is jerk-limited (normalize's test) and starts inside
-// its acceleration bounds (inside_limits: no brake), as normalize, direct_brake and
-// velocity_case make it, and its units of time and acceleration; false for any other DOF (c and
-// the units unspecified).
-bool inside_case(const DofProblem& d, VelocityCase& c, double& t_unit, double& a_unit) noexcept {
+// its acceleration bounds (inside_limits: no brake) or beyond one, with the brake of a single
+// ramp back to it (direct_brake's first), as normalize, direct_brake and velocity_case make
+// them, with the units of time and acceleration; false for any other DOF (the outputs
+// unspecified).
+bool lean_case(const DofProblem& d, VelocityCase& c, double& t_unit, double& a_unit,
+               Brake& brake) noexcept {
   const Limits& l = d.limits;
   const double A = std::max(l.a_max, -l.a_min);
   if (!(A > 0.0 && l.j_max > 0.0 && l.a_max > 0.0 && l.a_min < 0.0 && l.j_max < HUGE_VAL)) {
     return false;
   }
-  const double a0 = d.current.a / A, a_hi = l.a_max / A, a_lo = l.a_min / A;
-  if (!(a0 <= a_hi + kBrakeInside && a0 >= a_lo - kBrakeInside)) return false;
   t_unit = A / l.j_max;
   a_unit = A;
   const double v_unit = A * t_unit;
-  c = {d.current.v / v_unit, a0,     d.target.v / v_unit, d.target.a / A, a_hi, a_lo,
-       1.0 / v_unit,         1.0 / A};
-  if (a0 > a_hi) c.a_hi = a0;  // solver_bounds (a0 is within kBrakeInside of the bound)
-  if (a0 < a_lo) c.a_lo = a0;
+  const double a_hi = l.a_max / A, a_lo = l.a_min / A;
+  const State start{0.0, d.current.v / v_unit, d.current.a / A};
+  brake.n = 0;
+  brake.end = start;
+  if (!(start.a <= a_hi + kBrakeInside && start.a >= a_lo - kBrakeInside)) {
+    const bool above = start.a > a_hi;
+    const double jerk = above ? -1.0 : 1.0;
+    const double t = std::max(((above ? a_hi : a_lo) - start.a) / jerk, 0.0);
+    const State end = integrate(start, jerk, t);
+    if (!(t > 0.0 && end.a <= a_hi + kBrakeInside && end.a >= a_lo - kBrakeInside)) return false;
+    brake.segments[0] = {t, jerk};
+    brake.n = 1;
+    brake.end = end;
+  }
+  const State& e = brake.end;
+  c = {e.v, e.a, d.target.v / v_unit, d.target.a / A, a_hi, a_lo, 1.0 / v_unit, 1.0 / A};
+  if (e.a > a_hi && e.a <= a_hi + kBrakeInside) c.a_hi = e.a;  // solver_bounds
+  if (e.a < a_lo && e.a >= a_lo - kBrakeInside) c.a_lo = e.a;
   return true;
 }
 
@@ -734,59 +748,58 @@ bool inside_case(const DofProblem& d, VelocityCase& c, double& t_unit, double& a
 // seconds as the set's scale() and shift() make it; step 2 takes step 1's kept profile of the
 // minimum (velocity_minimum_main) after the brake, and makes the same one when none is kept.
 //
-// Its common case first (inside_case, a minimum in closed form), without the normalized DOF's
-// and the brake's structures: the same expressions as the lines after it (push_scaled,
-// finish_direct).
+// The case from lean_case where it has it, without the normalized DOF's structure; a minimum
+// in closed form pushed directly (push drops the empty segments, as velocity_minimum_profile
+// does).
 bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept {
-  VelocityCase inside;
-  double t_unit, a_unit;
-  if (inside_case(d, inside, t_unit, a_unit)) {
-    const VelocityMinimum fastest = velocity_minimum(inside);
-    if (fastest.closed) {
-      T = fastest.T * t_unit;  // + 0.0, the brake's duration
-      if (!(T <= kMaxDuration)) return false;
-      // velocity_minimum_profile's segments, scaled (push drops the empty ones, as it does).
-      const double j = d.limits.j_max;
-      profile.reset(d.current);
-      profile.push(fastest.t1 * t_unit, fastest.jerk * j);
-      profile.push(fastest.hold * t_unit, 0.0 * j);
-      profile.push(fastest.t3 * t_unit, -fastest.jerk * j);
-      return reaches_target(d, finish_direct(profile, d.target.v, a_unit, j, d.current.a));
-    }
-  }
-  Normalized n = normalize<false>(d);
-  if (n.trivial) return false;
+  VelocityCase c;
   Brake brake;
-  if (!direct_brake(d, n, brake)) return false;
-  const VelocityCase c = velocity_case(n, brake.end);
+  double t_unit, a_unit;
+  if (!lean_case(d, c, t_unit, a_unit, brake)) {
+    Normalized n = normalize<false>(d);
+    if (n.trivial) return false;
+    if (!direct_brake(d, n, brake)) return false;
+    c = velocity_case(n, brake.end);
+    t_unit = n.t_unit;
+    a_unit = n.a_unit;
+  }
+  const double j = d.limits.j_max;  // the jerk unit
   const VelocityMinimum fastest = velocity_minimum(c);
   if (fastest.T == HUGE_VAL) return false;
   const double t_brake = brake.duration();
-  T = fastest.T * n.t_unit + t_brake * n.t_unit;
+  T = fastest.T * t_unit + t_brake * t_unit;
   if (!(T <= kMaxDuration)) return false;
   // A target on the start's own arc is step 1's (with_own_arc): the general path's. A minimum
   // in closed form has none (velocity_minimum).
   if (brake.n == 0 && !fastest.closed && own_arc(d, T) != 0.0) return false;
-  // Step 1's kept profile, the minimum's (velocity_minimum_main).
-  Segment main[2 * Profile::kCapacity];
-  const int count = velocity_minimum_main(c, fastest, main);
-  if (count < 0) return false;
   profile.reset(d.current);
-  push_scaled(profile, brake.segments, brake.n, n);
+  for (int i = 0; i < brake.n; ++i) {
+    profile.push(brake.segments[i].duration * t_unit, brake.segments[i].jerk * j);
+  }
   profile.mark_brake();
-  if (!push_scaled(profile, main, count, n)) return false;
+  // Step 1's kept profile, the minimum's (velocity_minimum_main).
+  if (fastest.closed) {
+    profile.push(fastest.t1 * t_unit, fastest.jerk * j);
+    profile.push(fastest.hold * t_unit, 0.0 * j);
+    profile.push(fastest.t3 * t_unit, -fastest.jerk * j);
+  } else {
+    Segment main[2 * Profile::kCapacity];
+    const int count = velocity_profile(c, fastest.T, main);
+    if (count < 0) return false;
+    for (int i = 0; i < count; ++i) {
+      if (!profile.push(main[i].duration * t_unit, main[i].jerk * j)) return false;
+    }
+  }
   // The final position is not needed: reaches_target looks at a velocity DOF's v and a alone.
-  return reaches_target(d, finish_direct(profile, d.target.v, n.a_unit, n.j_unit, d.current.a));
+  return reaches_target(d, finish_direct(profile, d.target.v, a_unit, j, d.current.a));
 }
 
 // As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
 // profile then, so with_brake adds nothing).
 bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v, double& minimum,
                          bool& unbounded) noexcept {
-  if (inside_case(d, v.c, v.t_unit, v.a_unit)) {
+  if (lean_case(d, v.c, v.t_unit, v.a_unit, v.brake)) {
     v.j_unit = d.limits.j_max;
-    v.brake.n = 0;
-    v.brake.end = {0.0, v.c.v0, v.c.a0};
   } else {
     Normalized n = normalize<false>(d);
     if (n.trivial) return false;
