@@ -693,18 +693,17 @@ bool direct_brake(const DofProblem& d, Normalized& n, Brake& brake) noexcept {
 State finish_direct(Profile& profile, double vf, double a_unit, double j_unit, double a0) noexcept {
   const double a_passed = std::max(std::abs(a0), a_unit);
   const bool turns = !(a_passed * a_passed <= 0.5 * kNoFarTurn * j_unit);
-  if (!turns) {
-    State e = profile.start();
-    for (const Segment& s : profile) {
-      if (s.jerk == 0.0 && s.duration >= 1.0) {
-        return finish_velocity(profile, vf, a_unit, j_unit, false);
-      }
-      const double t = s.duration;
-      e = {0.0, e.v + t * (e.a + t * s.jerk / 2.0), e.a + t * s.jerk};
-    }
-    return e;
+  if (turns) return finish_velocity(profile, vf, a_unit, j_unit);
+  for (const Segment& s : profile) {
+    if (s.jerk == 0.0 && s.duration >= 1.0)
+      return finish_velocity(profile, vf, a_unit, j_unit, false);
   }
-  return finish_velocity(profile, vf, a_unit, j_unit);
+  State e = profile.start();
+  for (const Segment& s : profile) {
+    const double t = s.duration;
+    e = {0.0, e.v + t * (e.a + t * s.jerk / 2.0), e.a + t * s.jerk};
+  }
+  return e;
 }
 
 // The solver's case of a velocity DOF that is jerk-limited (normalize's test) and starts inside
