@@ -212,7 +212,15 @@ VelocityMinimum velocity_minimum(const VelocityCase& c) noexcept {
   const bool a_apart =
       std::abs(c.a0 - c.af) >
       kVelocityAccelerationReached * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
-  if ((gap > clear || gap < -clear) && (a_apart || std::abs(c.v0 - c.vf) > tol_for(c, 0.0))) {
+  const bool at_rest = !a_apart && std::abs(c.v0 - c.vf) <= tol_for(c, 0.0);  // at_target
+  if (at_rest) {
+    // Zero is a candidate, and none is smaller (each is at least +0): the empty profile (as
+    // velocity_profile gives it for T = 0), and no own arc shorter than that.
+    m.T = 0.0;
+    m.closed = true;
+    return m;
+  }
+  if (gap > clear || gap < -clear) {
     // As both_roots computes them, for the one family.
     const double squares = c.a0 * c.a0 + c.af * c.af;
     const double x_tol = kTouchRounding * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));

@@ -231,8 +231,13 @@ TEST(VelocitySolver, MinimumInClosedFormIsTheSmallestCandidate) {
       t += s[k2].duration;
     }
     const double scale = 1.0 + std::abs(c.v0) + std::abs(c.vf) + m.T;
-    EXPECT_NEAR(x.v, c.vf, 1e-13 * scale * scale) << i;
-    EXPECT_NEAR(x.a, c.af, 1e-14) << i;
+    // A start at its target (T = 0: no motion) is there within at_target's tolerances.
+    const double v_tol = m.T == 0.0 ? 1e-12 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)})
+                                    : 1e-13 * scale * scale;
+    const double a_tol =
+        m.T == 0.0 ? 1e-11 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)}) : 1e-14;
+    EXPECT_NEAR(x.v, c.vf, v_tol) << i;
+    EXPECT_NEAR(x.a, c.af, a_tol) << i;
     EXPECT_NEAR(t, m.T, 1e-14 * (1.0 + m.T)) << i;
   }
   // Most in closed form, and the near-ramp cases (the fallback) exercised.
