@@ -831,8 +831,9 @@ bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v, d
   set.shift(t_brake);
   minimum = set.minimum();
   v.minimum = minimum;
-  // A target on the start's own arc is step 1's (with_own_arc): the general path's.
-  return v.brake.n != 0 || own_arc(d, minimum) == 0.0;
+  // A target on the start's own arc is step 1's (with_own_arc): the general path's. A target
+  // clear of the plain ramp has none (velocity_minimum).
+  return v.brake.n != 0 || clear_of_ramp(c) || own_arc(d, minimum) == 0.0;
 }
 
 // As step2 without a kept profile: the brake, then the velocity solver's profile of the rest

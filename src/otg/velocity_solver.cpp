@@ -198,6 +198,13 @@ bool may_block(const VelocityCase& c) noexcept {
 
 }  // namespace
 
+bool clear_of_ramp(const VelocityCase& c) noexcept {
+  const double tau = std::abs(c.af - c.a0) / kJ;
+  const double gap = c.vf - (c.v0 + 0.5 * (c.a0 + c.af) * tau);
+  const double clear = kClearOfRamp * (1.0 + c.v_floor + std::abs(c.v0) + std::abs(c.vf));
+  return gap > clear || gap < -clear;
+}
+
 VelocityMinimum velocity_minimum(const VelocityCase& c) noexcept {
   VelocityMinimum m;
   // Every candidate but Zero is at least the plain ramp's duration tau, where the extremals

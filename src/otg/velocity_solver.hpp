@@ -64,6 +64,10 @@ struct VelocityMinimum {
 
 VelocityMinimum velocity_minimum(const VelocityCase& c) noexcept;
 
+/// The target is clear of the end of the plain ramp from a0 to af (kClearOfRamp, as
+/// velocity_minimum decides it): the start's own arc cannot reach it.
+bool clear_of_ramp(const VelocityCase& c) noexcept;
+
 /// Every boundary candidate of velocity_feasible's set (unsorted, at most 8 into cand; none:
 /// no set), as velocity_minimum computes them where it is not in closed form: their smallest is
 /// its T (tests/otg/test_velocity_solver.cpp holds it to that bit for bit).
