@@ -198,11 +198,12 @@ bool may_block(const VelocityCase& c) noexcept {
 
 }  // namespace
 
-bool clear_of_ramp(const VelocityCase& c) noexcept {
+bool no_own_arc(const VelocityCase& c) noexcept {
   const double tau = std::abs(c.af - c.a0) / kJ;
   const double gap = c.vf - (c.v0 + 0.5 * (c.a0 + c.af) * tau);
   const double clear = kClearOfRamp * (1.0 + c.v_floor + std::abs(c.v0) + std::abs(c.vf));
-  return gap > clear || gap < -clear;
+  return (gap > clear || gap < -clear) &&
+         std::min({c.a_hi - c.a0, c.a_hi - c.af, c.a0 - c.a_lo, c.af - c.a_lo}) > kHoldNearBound;
 }
 
 VelocityMinimum velocity_minimum(const VelocityCase& c) noexcept {
@@ -224,7 +225,7 @@ VelocityMinimum velocity_minimum(const VelocityCase& c) noexcept {
     // Zero is a candidate, and none is smaller (each is at least +0): the empty profile (as
     // velocity_profile gives it for T = 0), and no own arc shorter than that.
     m.T = 0.0;
-    m.closed = true;
+    m.closed = true;  // own_arc: a hold a rounding long may reach the target
     return m;
   }
   if (gap > clear || gap < -clear) {
@@ -243,6 +244,9 @@ VelocityMinimum velocity_minimum(const VelocityCase& c) noexcept {
     }
     if (found) {
       m.closed = true;
+      // The full-jerk arc ends at the ramp's end, which the target is clear of; a hold only
+      // where it is about as fast (kHoldNearBound).
+      m.own_arc = m.hold > 0.0 && std::min(m.t1, m.t3) <= kHoldNearBound;
       return m;
     }
   }

@@ -53,20 +53,24 @@ bool velocity_fastest_unblocked(const VelocityCase& c, double& T, Segments& out)
 /// The minimum of velocity_feasible's set (its smallest boundary candidate, bit for bit) and,
 /// where it is in closed form, the fastest profile: a ramp at jerk `jerk` (kJ or -kJ) for t1, a
 /// hold of `hold`, the ramp back at -jerk for t3. closed: found so (the target is clear of the
-/// plain ramp from a0 to af by kClearOfRamp, and one family alone can give the minimum); then
-/// the start's own arc (steps.cpp, own_arc) cannot reach the target either. Otherwise every
-/// candidate is computed and the minimum's profile is velocity_profile(c, T).
+/// plain ramp from a0 to af by kClearOfRamp, and one family alone can give the minimum; or the
+/// start is at the target, T = 0). Otherwise every candidate is computed and the minimum's
+/// profile is velocity_profile(c, T). own_arc: the start's own arc or hold (steps.cpp, own_arc)
+/// may reach the target in about that time; false where it cannot (a target clear of the ramp
+/// whose minimum is no plateau entered or left within kHoldNearBound of the bound).
 struct VelocityMinimum {
   double T{HUGE_VAL};  // HUGE_VAL: no set
   double t1{0.0}, hold{0.0}, t3{0.0}, jerk{0.0};
   bool closed{false};
+  bool own_arc{true};
 };
 
 VelocityMinimum velocity_minimum(const VelocityCase& c) noexcept;
 
-/// The target is clear of the end of the plain ramp from a0 to af (kClearOfRamp, as
-/// velocity_minimum decides it): the start's own arc cannot reach it.
-bool clear_of_ramp(const VelocityCase& c) noexcept;
+/// The start's own arc or hold (steps.cpp, own_arc) cannot reach the target in about the
+/// minimum: the target is clear of the end of the plain ramp from a0 to af (kClearOfRamp, as
+/// velocity_minimum decides it), and a0 and af are further than kHoldNearBound from the bounds.
+bool no_own_arc(const VelocityCase& c) noexcept;
 
 /// Every boundary candidate of velocity_feasible's set (unsorted, at most 8 into cand; none:
 /// no set), as velocity_minimum computes them where it is not in closed form: their smallest is
