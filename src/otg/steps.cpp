@@ -50,6 +50,9 @@ Units units(const Limits& l) noexcept {
 // Position: the position fields (dp, p_scale) and the velocity bounds too; the velocity
 // interface's direct paths read no position field, and the velocity bounds only for a brake
 // (direct_brake), and leave out their divisions.
+// lean_case (below) repeats normalize, direct_brake's single ramp and velocity_case for the
+// velocity interface's common cases, expression for expression: a change here is one there
+// (test_direct_paths compares the two paths bit for bit).
 template <bool Position = true>
 Normalized normalize(const DofProblem& d) noexcept {
   Normalized n;
