@@ -154,7 +154,9 @@ bool merge_slivers(Profile& profile) noexcept {
 // Position: whether the final state's position is integrated too (make_hold_exact's own
 // decisions need only the velocity; without it the position is left 0). The velocity and the
 // acceleration are integrated as integrate() does, the same bits either way.
-template <bool Position>
+// Stepped: whether the profile may have steps (false: the caller knows it has none, and the
+// tests for them are left out).
+template <bool Position, bool Stepped = true>
 State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max) noexcept {
   auto integrate = [](const State& s, double j, double t) noexcept {
     if constexpr (Position) {
@@ -169,7 +171,7 @@ State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max)
   // profile's end is integrated on from there (the segments before the hold are the same).
   std::size_t hold = n;
   State end = profile.start(), before_hold;
-  const bool steps = profile.has_steps();
+  const bool steps = Stepped && profile.has_steps();
   for (std::size_t i = 0; i < n; ++i) {
     if (steps) end = profile.enter(i, end);
     const Segment& s = profile[i];
@@ -276,8 +278,21 @@ State make_position_exact(Profile& profile, const State& end, double p_target, d
 // (the last check and verify_otg.py scale by the segment ends) is a miss. Such an arc is
 // split where a = 0, the same motion, whose ends then show the velocity it passes through.
 // Only where that rounding (16 ulps of v*) could exceed the precision promised at the ends.
+//
+// An arc entered at a passes v* = v - a^2 / 2j, so |v*| <= |v| + a^2 / 2|j|, and 16 ulps of
+// that exceed 1e-8 of ends >= max(1, |v|) only when a^2 / 2|j| > (1e-8 - 16 ulps) / 16 ulps,
+// 2.8e6 m/s: a profile whose every arc is entered with a^2 / |j| below kNoFarTurn (a quarter
+// of that) has nothing to split, decided without the turns' divisions.
 void split_at_velocity_turns(Profile& profile) noexcept {
   if (profile.has_steps()) return;
+  bool far = false;
+  double a = profile.start().a;
+  for (std::size_t i = 0; i < profile.size() && !far; ++i) {
+    const Segment& s = profile[i];
+    far = a * a > detail::kNoFarTurn * std::abs(s.jerk) && s.jerk != 0.0;
+    a += s.duration * s.jerk;
+  }
+  if (!far) return;
   State x = profile.start();
   for (std::size_t i = 0; i < profile.size(); ++i) {
     const Segment s = profile[i];
@@ -427,9 +442,11 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
   return make_hold_exact<true>(profile, d.target.v, a_scale, j_max);
 }
 
-State finish_velocity(Profile& profile, double vf, double a_scale, double j_max) noexcept {
-  split_at_velocity_turns(profile);
-  return make_hold_exact<false>(profile, vf, a_scale, j_max);
+State finish_velocity(Profile& profile, double vf, double a_scale, double j_max,
+                      bool turns) noexcept {
+  if (turns) split_at_velocity_turns(profile);
+  if (profile.has_steps()) return make_hold_exact<false>(profile, vf, a_scale, j_max);
+  return make_hold_exact<false, false>(profile, vf, a_scale, j_max);
 }
 
 }  // namespace steady::otg::detail

@@ -50,6 +50,9 @@ Units units(const Limits& l) noexcept {
 // Position: the position fields (dp, p_scale) and the velocity bounds too; the velocity
 // interface's direct paths read no position field, and the velocity bounds only for a brake
 // (direct_brake), and leave out their divisions.
+// lean_case (below) repeats normalize, direct_brake's single ramp and velocity_case for the
+// velocity interface's common cases, expression for expression: a change here is one there
+// (test_direct_paths compares the two paths bit for bit).
 template <bool Position = true>
 Normalized normalize(const DofProblem& d) noexcept {
   Normalized n;
@@ -699,7 +702,17 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
     return std::abs(a - n.af) <=
            16.0 * kUlp * std::max({1.0, std::abs(brake.end.a), std::abs(n.af)});
   };
-  int count = solve(t_main);
+  // A velocity DOF asked for exactly its minimum: that one's profile (velocity_minimum_main,
+  // as step 1 keeps it), whichever solver duration the quotient gives.
+  int count = -1;
+  bool minimum = false;
+  if (!n.position && !set.empty() && T == set.minimum()) {
+    const VelocityCase c = velocity_case(n, brake.end);
+    const VelocityMinimum fastest = velocity_minimum(c);
+    minimum = fastest.T != HUGE_VAL && fastest.T * n.t_unit + brake.duration() * n.t_unit == T;
+    if (minimum) count = velocity_minimum_main(c, fastest, main);
+  }
+  if (!minimum) count = solve(t_main);
   if (n.position && !(count >= 0 && ends_at_af(count))) {
     // T at a boundary of the set, as step 1 mapped it to seconds: the solver duration of
     // that boundary lies among those T stands for, and the quotient may miss it by an ulp,
@@ -799,76 +812,172 @@ bool direct_brake(const DofProblem& d, Normalized& n, Brake& brake) noexcept {
   return compute_brake(n.start, n.bounds, brake);
 }
 
+// finish_velocity (exactness.hpp) for a velocity DOF's profile: the same profile, final
+// velocity and acceleration. Every arc is entered with |a| at most a_passed, the larger of
+// |a0| and a_unit (the velocity interface's brake ramps a back to a bound and may hold it there;
+// the solver keeps a within the bounds up to its widening of 1e-12), so with a_passed^2 / j
+// below half kNoFarTurn no turn is split; and make_hold_exact corrects only a hold of 1 s or
+// more. Without either only the final state is integrated (as make_hold_exact integrates it).
+State finish_direct(Profile& profile, double vf, double a_unit, double j_unit, double a0) noexcept {
+  const double a_passed = std::max(std::abs(a0), a_unit);
+  const bool turns = !(a_passed * a_passed <= 0.5 * kNoFarTurn * j_unit);
+  if (turns) return finish_velocity(profile, vf, a_unit, j_unit);
+  for (const Segment& s : profile) {
+    if (s.jerk == 0.0 && s.duration >= 1.0)
+      return finish_velocity(profile, vf, a_unit, j_unit, false);
+  }
+  State e = profile.start();
+  for (const Segment& s : profile) {
+    const double t = s.duration;
+    e = {0.0, e.v + t * (e.a + t * s.jerk / 2.0), e.a + t * s.jerk};
+  }
+  return e;
+}
+
+// The solver's case of a velocity DOF that is jerk-limited (normalize's test) and starts inside
+// its acceleration bounds (inside_limits: no brake) or beyond one, with the brake of a single
+// ramp back to it (direct_brake's first), as normalize, direct_brake and velocity_case make
+// them, with the units of time and acceleration; false for any other DOF (the outputs
+// unspecified).
+bool lean_case(const DofProblem& d, VelocityCase& c, double& t_unit, double& a_unit,
+               Brake& brake) noexcept {
+  const Limits& l = d.limits;
+  const double A = std::max(l.a_max, -l.a_min);
+  if (!(A > 0.0 && l.j_max > 0.0 && l.a_max > 0.0 && l.a_min < 0.0 && l.j_max < HUGE_VAL)) {
+    return false;
+  }
+  t_unit = A / l.j_max;
+  a_unit = A;
+  const double v_unit = A * t_unit;
+  const double a_hi = l.a_max / A, a_lo = l.a_min / A;
+  const State start{0.0, d.current.v / v_unit, d.current.a / A};
+  brake.n = 0;
+  brake.end = start;
+  if (!(start.a <= a_hi + kBrakeInside && start.a >= a_lo - kBrakeInside)) {
+    const bool above = start.a > a_hi;
+    const double jerk = above ? -1.0 : 1.0;
+    const double t = std::max(((above ? a_hi : a_lo) - start.a) / jerk, 0.0);
+    const State end = integrate(start, jerk, t);
+    if (!(t > 0.0 && end.a <= a_hi + kBrakeInside && end.a >= a_lo - kBrakeInside)) return false;
+    brake.segments[0] = {t, jerk};
+    brake.n = 1;
+    brake.end = end;
+  }
+  const State& e = brake.end;
+  c = {e.v, e.a, d.target.v / v_unit, d.target.a / A, a_hi, a_lo, 1.0 / v_unit, 1.0 / A};
+  if (e.a > a_hi && e.a <= a_hi + kBrakeInside) c.a_hi = e.a;  // solver_bounds
+  if (e.a < a_lo && e.a >= a_lo - kBrakeInside) c.a_lo = e.a;
+  return true;
+}
+
 // As step1_sets and step2 compute it for a velocity DOF asked for its minimum: the minimum
-// is the smallest boundary candidate (build_feasible_set, MinimumOnly), in seconds as the set's
-// scale() and shift() make it; step 2 plans the duration T / t_unit less the brake, the one
-// for which step 1's kept profile is taken when it is the same (MinimumProfile::for_duration),
-// and solved again otherwise. So one velocity_profile call of that duration gives step 2's
-// profile either way.
+// is the smallest boundary candidate (velocity_minimum, as velocity_feasible takes it), in
+// seconds as the set's scale() and shift() make it; step 2 takes step 1's kept profile of the
+// minimum (velocity_minimum_main) after the brake, and makes the same one when none is kept.
+//
+// The case from lean_case where it has it, without the normalized DOF's structure; a minimum
+// in closed form pushed directly (push drops the empty segments, as velocity_minimum_profile
+// does).
 bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept {
-  Normalized n = normalize<false>(d);
-  if (n.trivial) return false;
+  VelocityCase c;
   Brake brake;
-  if (!direct_brake(d, n, brake)) return false;
-  const VelocityCase c = velocity_case(n, brake.end);
-  double cand[12];  // at most 8 used
-  const int m = velocity_boundaries(c, cand);
-  if (m == 0) return false;
+  double t_unit, a_unit;
+  if (!lean_case(d, c, t_unit, a_unit, brake)) {
+    Normalized n = normalize<false>(d);
+    if (n.trivial) return false;
+    if (!direct_brake(d, n, brake)) return false;
+    c = velocity_case(n, brake.end);
+    t_unit = n.t_unit;
+    a_unit = n.a_unit;
+  }
+  const double j = d.limits.j_max;  // the jerk unit
+  const VelocityMinimum fastest = velocity_minimum(c);
+  if (fastest.T == HUGE_VAL) return false;
   const double t_brake = brake.duration();
-  T = *std::min_element(cand, cand + m) * n.t_unit + t_brake * n.t_unit;
+  T = fastest.T * t_unit + t_brake * t_unit;
   if (!(T <= kMaxDuration)) return false;
-  // A target on the start's own arc is step 1's (with_own_arc): the general path's.
-  if (brake.n == 0 && own_arc(d, T) != 0.0) return false;
-  Segment main[2 * Profile::kCapacity];
-  const int count = velocity_profile(c, std::max(T / n.t_unit - t_brake, 0.0), main);
-  if (count < 0) return false;
+  // A target on the start's own arc or hold is step 1's (with_own_arc): the general path's.
+  // velocity_minimum rules it out where it can.
+  if (brake.n == 0 && fastest.own_arc && own_arc(d, T) != 0.0) return false;
   profile.reset(d.current);
-  push_scaled(profile, brake.segments, brake.n, n);
+  for (int i = 0; i < brake.n; ++i) {
+    profile.push(brake.segments[i].duration * t_unit, brake.segments[i].jerk * j);
+  }
   profile.mark_brake();
-  if (!push_scaled(profile, main, count, n)) return false;
+  // Step 1's kept profile, the minimum's (velocity_minimum_main).
+  if (fastest.closed) {
+    profile.push(fastest.t1 * t_unit, fastest.jerk * j);
+    profile.push(fastest.hold * t_unit, 0.0 * j);
+    profile.push(fastest.t3 * t_unit, -fastest.jerk * j);
+  } else {
+    Segment main[2 * Profile::kCapacity];
+    const int count = velocity_profile(c, fastest.T, main);
+    if (count < 0) return false;
+    for (int i = 0; i < count; ++i) {
+      if (!profile.push(main[i].duration * t_unit, main[i].jerk * j)) return false;
+    }
+  }
   // The final position is not needed: reaches_target looks at a velocity DOF's v and a alone.
-  return reaches_target(d, finish_velocity(profile, d.target.v, n.a_unit, n.j_unit));
+  return reaches_target(d, finish_direct(profile, d.target.v, a_unit, j, d.current.a));
 }
 
 // As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
 // profile then, so with_brake adds nothing).
 bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v, double& minimum,
                          bool& unbounded) noexcept {
-  Normalized n = normalize<false>(d);
-  if (n.trivial) return false;
-  if (!direct_brake(d, n, v.brake)) return false;
-  v.c = velocity_case(n, v.brake.end);
-  v.t_unit = n.t_unit;
-  v.a_unit = n.a_unit;
-  v.j_unit = n.j_unit;
+  if (lean_case(d, v.c, v.t_unit, v.a_unit, v.brake)) {
+    v.j_unit = d.limits.j_max;
+  } else {
+    Normalized n = normalize<false>(d);
+    if (n.trivial) return false;
+    if (!direct_brake(d, n, v.brake)) return false;
+    v.c = velocity_case(n, v.brake.end);
+    v.t_unit = n.t_unit;
+    v.a_unit = n.a_unit;
+    v.j_unit = n.j_unit;
+  }
   const VelocityCase& c = v.c;
-  const double t_brake = v.brake.duration() * n.t_unit;
+  const double t_brake = v.brake.duration() * v.t_unit;
   unbounded = !((c.a0 > 0.0 && c.af > 0.0) || (c.a0 < 0.0 && c.af < 0.0));
   if (unbounded) {
     // No duration after the minimum can be blocked (velocity_solver.cpp, may_block): the set
     // is [minimum, inf), the minimum the smallest boundary candidate, as velocity_feasible
     // builds it then; in seconds as scale() and shift() make it.
-    double cand[12];  // at most 8 used
-    const int m = velocity_boundaries(c, cand);
-    if (m == 0) return false;
-    minimum = *std::min_element(cand, cand + m) * n.t_unit + t_brake;
-    // A target on the start's own arc is step 1's (with_own_arc): the general path's.
-    return v.brake.n != 0 || own_arc(d, minimum) == 0.0;
+    v.fastest = velocity_minimum(c);
+    v.fastest_known = true;
+    if (v.fastest.T == HUGE_VAL) return false;
+    minimum = v.fastest.T * v.t_unit + t_brake;
+    v.minimum = minimum;
+    // A target on the start's own arc or hold is step 1's (with_own_arc): the general path's.
+    // velocity_minimum rules it out where it can.
+    return v.brake.n != 0 || !v.fastest.own_arc || own_arc(d, minimum) == 0.0;
   }
+  v.fastest_known = false;
   set.pending.n = 0;
   if (!velocity_feasible(c, set, SetMode::Full) || set.empty()) return false;
-  set.scale(n.t_unit);
+  set.scale(v.t_unit);
   set.shift(t_brake);
   minimum = set.minimum();
-  // A target on the start's own arc is step 1's (with_own_arc): the general path's.
-  return v.brake.n != 0 || own_arc(d, minimum) == 0.0;
+  v.minimum = minimum;
+  // A target on the start's own arc or hold is step 1's (with_own_arc): the general path's.
+  return v.brake.n != 0 || no_own_arc(c) || own_arc(d, minimum) == 0.0;
 }
 
-// As step2 without a kept profile: the brake, then the velocity solver's profile of the rest.
+// As step2 without a kept profile: the brake, then the velocity solver's profile of the rest
+// (the fastest one in closed form for the DOF's minimum).
 bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, double T,
                              Profile& profile) noexcept {
   Segment main[2 * Profile::kCapacity];
-  const int count = velocity_profile(v.c, std::max(T / v.t_unit - v.brake.duration(), 0.0), main);
+  int count = -1;
+  bool minimum = false;
+  if (T == v.minimum) {  // as step2 decides it
+    const VelocityMinimum fastest = v.fastest_known ? v.fastest : velocity_minimum(v.c);
+    minimum = fastest.T != HUGE_VAL && fastest.T * v.t_unit + v.brake.duration() * v.t_unit == T;
+    if (minimum) count = velocity_minimum_main(v.c, fastest, main);
+  }
+  if (!minimum) {
+    count = velocity_profile(v.c, std::max(T / v.t_unit - v.brake.duration(), 0.0), main);
+  }
   if (count < 0) return false;
   profile.reset(d.current);
   for (int i = 0; i < v.brake.n; ++i) {
@@ -878,7 +987,7 @@ bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, doubl
   for (int i = 0; i < count; ++i) {
     if (!profile.push(main[i].duration * v.t_unit, main[i].jerk * v.j_unit)) return false;
   }
-  return reaches_target(d, finish_velocity(profile, d.target.v, v.a_unit, v.j_unit));
+  return reaches_target(d, finish_direct(profile, d.target.v, v.a_unit, v.j_unit, d.current.a));
 }
 
 Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {

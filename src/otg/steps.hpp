@@ -66,12 +66,16 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
 bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept;
 
 /// What the direct path for several velocity DOFs keeps of one DOF between its set and its
-/// profile (velocity_direct_set, velocity_direct_profile): its case in solver units, its brake
-/// and its units.
+/// profile (velocity_direct_set, velocity_direct_profile): its case in solver units, its brake,
+/// its units, its minimum [s] and, when its set was not built (fastest_known), the solver's
+/// minimum with its closed-form profile.
 struct VelocityDirect {
   VelocityCase c;
   Brake brake;
   double t_unit, a_unit, j_unit;
+  double minimum;
+  VelocityMinimum fastest;
+  bool fastest_known;
 };
 
 /// Step 1 of a velocity DOF (SetMode::Full) as step1 makes it: its minimum [s], and unbounded
@@ -90,9 +94,9 @@ bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, doubl
 /// The final state e reaches d's target within the precision promised (kPromisedPrecision:
 /// the solver may accept a unique velocity change a little off, position_step1.cpp).
 inline bool reaches_target(const DofProblem& d, const State& e) noexcept {
-  const double scale = std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)});
+  auto scale = [&d] { return std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)}); };
   return (d.interface == Interface::Velocity ||
-          std::abs(e.p - d.target.p) <= kPromisedPrecision * scale) &&
+          std::abs(e.p - d.target.p) <= kPromisedPrecision * scale()) &&
          std::abs(e.v - d.target.v) <= kPromisedPrecision * std::max(1.0, std::abs(d.target.v)) &&
          std::abs(e.a - d.target.a) <=
              kPromisedAccelerationPrecision * std::max(1.0, std::abs(d.target.a));
