@@ -114,6 +114,36 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max, double&
   return x;
 }
 
+// A blend interleaves its extremals' switching instants, and two that coincide to rounding
+// leave a sliver of a few ulps of the time (1.25e-17 s at 0.2 s). Such a sliver is merged
+// into the ramp after it (the same change of acceleration over their joint duration: a
+// rounding of a and, far below an ulp, of v). False: none.
+bool merge_slivers(Profile& profile) noexcept {
+  const std::size_t n = profile.size(), brake = profile.brake_size();
+  if (profile.has_steps()) return false;
+  Profile merged(profile.start());
+  double t = 0.0;
+  bool changed = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Segment s = profile[i];
+    t += s.duration;
+    if (s.jerk != 0.0 && s.duration <= 4.0 * detail::kUlp * t && i + 1 < n && i + 1 != brake &&
+        profile[i + 1].jerk != 0.0) {
+      const Segment& next = profile[i + 1];
+      const double d = s.duration + next.duration;
+      merged.push(d, (s.jerk * s.duration + next.jerk * next.duration) / d);
+      t += next.duration;
+      ++i;
+      changed = true;
+    } else {
+      merged.push(s.duration, s.jerk);
+    }
+    if (i + 1 == brake) merged.mark_brake();
+  }
+  if (changed) profile = merged;
+  return changed;
+}
+
 // The velocity interface's long acceleration hold: its level comes out of the ramp before
 // it with the rounding of that ramp's larger accelerations (a - a0 = j t in SI), and a hold
 // of hours turns 1e-13 m/s^2 into 1e-8 m/s of final velocity. The level is corrected by the
@@ -124,7 +154,9 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max, double&
 // Position: whether the final state's position is integrated too (make_hold_exact's own
 // decisions need only the velocity; without it the position is left 0). The velocity and the
 // acceleration are integrated as integrate() does, the same bits either way.
-template <bool Position>
+// Stepped: whether the profile may have steps (false: the caller knows it has none, and the
+// tests for them are left out).
+template <bool Position, bool Stepped = true>
 State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max) noexcept {
   auto integrate = [](const State& s, double j, double t) noexcept {
     if constexpr (Position) {
@@ -139,7 +171,7 @@ State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max)
   // profile's end is integrated on from there (the segments before the hold are the same).
   std::size_t hold = n;
   State end = profile.start(), before_hold;
-  const bool steps = profile.has_steps();
+  const bool steps = Stepped && profile.has_steps();
   for (std::size_t i = 0; i < n; ++i) {
     if (steps) end = profile.enter(i, end);
     const Segment& s = profile[i];
@@ -246,8 +278,21 @@ State make_position_exact(Profile& profile, const State& end, double p_target, d
 // (the last check and verify_otg.py scale by the segment ends) is a miss. Such an arc is
 // split where a = 0, the same motion, whose ends then show the velocity it passes through.
 // Only where that rounding (16 ulps of v*) could exceed the precision promised at the ends.
+//
+// An arc entered at a passes v* = v - a^2 / 2j, so |v*| <= |v| + a^2 / 2|j|, and 16 ulps of
+// that exceed 1e-8 of ends >= max(1, |v|) only when a^2 / 2|j| > (1e-8 - 16 ulps) / 16 ulps,
+// 2.8e6 m/s: a profile whose every arc is entered with a^2 / |j| below kNoFarTurn (a quarter
+// of that) has nothing to split, decided without the turns' divisions.
 void split_at_velocity_turns(Profile& profile) noexcept {
   if (profile.has_steps()) return;
+  bool far = false;
+  double a = profile.start().a;
+  for (std::size_t i = 0; i < profile.size() && !far; ++i) {
+    const Segment& s = profile[i];
+    far = a * a > detail::kNoFarTurn * std::abs(s.jerk) && s.jerk != 0.0;
+    a += s.duration * s.jerk;
+  }
+  if (!far) return;
   State x = profile.start();
   for (std::size_t i = 0; i < profile.size(); ++i) {
     const Segment s = profile[i];
@@ -344,25 +389,52 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
     // 321 m/s^2, 1000 times the bound, a pulse of 1e-12 m/s^2 was refused as above 1e-12 of
     // the bound, and the end stayed 7e-6 m off 344 m after 3.6e6 s).
     const double a_passed = std::max(a_scale, std::abs(d.current.a));
-    // One pass for the cruises, the positions at the segment ends (split_at_position_turns'
-    // scale) and, when a split changes the profile, its segments as they came.
+    // The cruises made exact, then the longest's velocity corrected (make_position_exact);
+    // p_ends: the positions at the segment ends (split_at_position_turns' scale), valid
+    // unless the correction split the profile (changed).
+    auto correct = [&](Profile& q, double& p_ends, bool& changed) {
+      // One pass for the cruises, the positions at the segment ends and, when a split
+      // changes the profile, its segments as they came.
+      AsCame came;
+      State end = make_cruises_exact(q, a_passed, j_max, p_ends, came);
+      changed = false;
+      if (misses_position(end, d.target.p)) {
+        // A cruise's velocity carries the rounding of the velocities its ramps pass through:
+        // the bounds', and a brake's far beyond them (a brake from 84,289 m/s^2 passes 3,500
+        // m/s and leaves the cruise at 3.1e-4 m/s 5e-12 m/s off, 2e-5 m over 4e6 s: 1.5e-8 of
+        // the positions passed), so the correction's size is measured against them too.
+        // Those of the profile as it came (no split: the profile is that one still).
+        const double v_passed = came.n > 0 ? velocity_passed(q.start(), came.s, came.n)
+                                           : velocity_passed(q.start(), q.begin(), q.size());
+        const double v_scale = std::max(
+            {1.0, std::abs(d.current.v), std::abs(d.target.v), l.v_max, -l.v_min, v_passed});
+        end = make_position_exact(q, end, d.target.p, v_scale, a_passed, j_max, l.v_max, l.v_min,
+                                  changed);
+      }
+      return end;
+    };
     double p_ends = 0.0;
-    AsCame came;
-    State end = make_cruises_exact(profile, a_passed, j_max, p_ends, came);
     bool changed = false;
-    if (misses_position(end, d.target.p)) {
-      // A cruise's velocity carries the rounding of the velocities its ramps pass through:
-      // the bounds', and a brake's far beyond them (a brake from 84,289 m/s^2 passes 3,500 m/s
-      // and leaves the cruise at 3.1e-4 m/s 5e-12 m/s off, 2e-5 m over 4e6 s: 1.5e-8 of the
-      // positions passed), so the correction's size is measured against them too. Those of
-      // the profile as it came (no split: the profile is that one still).
-      const double v_passed =
-          came.n > 0 ? velocity_passed(profile.start(), came.s, came.n)
-                     : velocity_passed(profile.start(), profile.begin(), profile.size());
-      const double v_scale =
-          std::max({1.0, std::abs(d.current.v), std::abs(d.target.v), l.v_max, -l.v_min, v_passed});
-      end = make_position_exact(profile, end, d.target.p, v_scale, a_passed, j_max, l.v_max,
-                                l.v_min, changed);
+    if (profile.size() + 3 <= Profile::kCapacity) {
+      const State end = correct(profile, p_ends, changed);
+      return split_at_position_turns(profile, end, d.target.p, changed ? nullptr : &p_ends);
+    }
+    // A profile too full for a cruise's head and its pulse (three more segments) has its
+    // slivers merged, when the corrections left it off the target without them: a far-outside
+    // start's brake and blend filled all 16 segments, and the end stayed 4.2e-7 m off after a
+    // cruise of 7.5e6 s (prop-8000008-1166830).
+    Profile before = profile;
+    State end = correct(profile, p_ends, changed);
+    if (misses_position(end, d.target.p) && merge_slivers(before)) {
+      double p_again = 0.0;
+      bool changed_again = false;
+      const State again = correct(before, p_again, changed_again);
+      if (std::abs(again.p - d.target.p) < std::abs(end.p - d.target.p)) {
+        profile = before;
+        end = again;
+        p_ends = p_again;
+        changed = changed_again;
+      }
     }
     return split_at_position_turns(profile, end, d.target.p, changed ? nullptr : &p_ends);
   }
@@ -370,9 +442,11 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
   return make_hold_exact<true>(profile, d.target.v, a_scale, j_max);
 }
 
-State finish_velocity(Profile& profile, double vf, double a_scale, double j_max) noexcept {
-  split_at_velocity_turns(profile);
-  return make_hold_exact<false>(profile, vf, a_scale, j_max);
+State finish_velocity(Profile& profile, double vf, double a_scale, double j_max,
+                      bool turns) noexcept {
+  if (turns) split_at_velocity_turns(profile);
+  if (profile.has_steps()) return make_hold_exact<false>(profile, vf, a_scale, j_max);
+  return make_hold_exact<false, false>(profile, vf, a_scale, j_max);
 }
 
 }  // namespace steady::otg::detail

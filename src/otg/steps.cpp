@@ -1,6 +1,7 @@
 #include "steps.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -49,6 +50,9 @@ Units units(const Limits& l) noexcept {
 // Position: the position fields (dp, p_scale) and the velocity bounds too; the velocity
 // interface's direct paths read no position field, and the velocity bounds only for a brake
 // (direct_brake), and leave out their divisions.
+// lean_case (below) repeats normalize, direct_brake's single ramp and velocity_case for the
+// velocity interface's common cases, expression for expression: a change here is one there
+// (test_direct_paths compares the two paths bit for bit).
 template <bool Position = true>
 Normalized normalize(const DofProblem& d) noexcept {
   Normalized n;
@@ -314,43 +318,129 @@ Result no_brake_found(const DofProblem& d, int k, const Normalized& n, ErrorInfo
 // and the arc counts when it ends at af to the rounding of the accelerations (4 ulps of the
 // larger). It then starts the set (an isolated duration: a profile of it exists, and step 1
 // found the rest) and is the minimum's profile. Only for a start inside the limits (no
-// brake): the arc keeps them, a moving linearly between a0 and af. own_arc gives the arc's
-// duration when there is such an arc shorter than shorter_than, else 0.
-double own_arc(const DofProblem& d, double shorter_than) noexcept {
-  const double a0 = d.current.a, af = d.target.a, da = af - a0;
-  if (da == 0.0) return 0.0;
-  const double j = da > 0.0 ? d.limits.j_max : -d.limits.j_max;
-  // The root of j t^2 / 2 + a0 t + (v0 - vf) = 0 nearest da / j (the smaller in magnitude,
-  // without cancellation).
-  const double c = d.current.v - d.target.v, disc = a0 * a0 - 2.0 * j * c;
-  if (!(disc >= 0.0)) return 0.0;
-  const double q = a0 + std::copysign(std::sqrt(disc), a0 != 0.0 ? a0 : j);
-  if (q == 0.0) return 0.0;
-  double t = -2.0 * c / q;
-  if (!(t > 0.0)) t = -q / j;  // the other root (a0 and j of opposite signs, a passing 0)
-  if (!(t > 0.0 && t < shorter_than)) return 0.0;
-  const State e = integrate(d.current, j, t);
-  const double v_scale = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
-  if (!(std::abs(e.v - d.target.v) <= kVelocityReached * v_scale) ||
-      !(std::abs(e.a - af) <= 4.0 * kUlp * std::max(std::abs(a0), std::abs(af)))) {
-    return 0.0;
+// brake): the arc keeps them, a moving linearly between a0 and af.
+//
+// The same for a target on the start's arc of zero jerk, a hold of a0 (with the ramp to af
+// when af is a few ulps off a0): (v 0, a 7222 m/s^2 = a_max) to (5.3e-8 m/s, a_max) is a
+// hold of 7.4e-12 s, where the solver, whose durations carry an ulp of its time unit
+// (13,405 s here), found 6.0e-12 s and ended 1e-8 m/s short. A hold that keeps a at a bound
+// is time-optimal; off it the fastest motion is shorter by j t^2 / 4 a0 of velocity, far
+// below any rounding while the hold is within the solver's rounding of its minimum, and
+// only then does a hold count (below, shorter_than).
+struct OwnArc {
+  Segment piece[2];  // SI; jerk 0 (the hold) or +-j_max
+  int n{0};
+  double duration() const noexcept {
+    return n == 0 ? 0.0 : piece[0].duration + (n > 1 ? piece[1].duration : 0.0);
   }
-  return t;
+};
+
+// The arc (own.n > 0) when it is shorter than shorter_than; a hold also when above it by no
+// more than the solver's rounding of it (16 ulps of its time unit or of itself), where the
+// hold is a lower bound of every motion to its target to that rounding and known far more
+// precisely: the minimum is known to that rounding only, and the hold is then the minimum.
+// (The full-jerk arc's own duration carries the rounding of v0 - vf: at 1.4e8 m/s, 1.5e-12 s
+// of an arc of 2e-4 s, more than the solver's.)
+bool own_arc(const DofProblem& d, double shorter_than, OwnArc& own) noexcept {
+  own.n = 0;
+  const double a0 = d.current.a, af = d.target.a, da = af - a0;
+  const Limits& l = d.limits;
+  const double t_unit = std::max(l.a_max, -l.a_min) / l.j_max;
+  const double rounding = 16.0 * kUlp * std::max(t_unit, shorter_than);
+  const double within = shorter_than + rounding;
+  const double v_scale = std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)});
+  auto reaches = [&](const State& e) {
+    return std::abs(e.v - d.target.v) <= kVelocityReached * v_scale &&
+           std::abs(e.a - af) <= 4.0 * kUlp * std::max(std::abs(a0), std::abs(af));
+  };
+  const double j = da >= 0.0 ? l.j_max : -l.j_max;
+  if (da != 0.0) {
+    // The root of j t^2 / 2 + a0 t + (v0 - vf) = 0 nearest da / j (the smaller in magnitude,
+    // without cancellation).
+    const double c = d.current.v - d.target.v, disc = a0 * a0 - 2.0 * j * c;
+    if (disc >= 0.0) {
+      const double q = a0 + std::copysign(std::sqrt(disc), a0 != 0.0 ? a0 : j);
+      double t = q == 0.0 ? 0.0 : -2.0 * c / q;
+      if (q != 0.0 && !(t > 0.0)) t = -q / j;  // the other root (a passing 0)
+      if (t > 0.0 && t < shorter_than && reaches(integrate(d.current, j, t))) {
+        own.piece[0] = {t, j};
+        own.n = 1;
+        return true;
+      }
+    }
+  }
+  // The hold at the larger of |a0| and |af|, with the ramp between them before or after it.
+  const bool first = std::abs(a0) >= std::abs(af);
+  const double level = first ? a0 : af, t_r = std::abs(da) / l.j_max;
+  if (level == 0.0) return false;
+  const double ramp_dv = a0 * t_r + 0.5 * j * t_r * t_r;
+  const double t_h = (d.target.v - d.current.v - ramp_dv) / level;
+  // Beyond the solver's minimum only a hold that is a lower bound to that rounding: its ramp
+  // within it, and the fastest motion's gain over the hold, j t^2 / 4 |a| of time, too.
+  // And only where the hold, from the velocities in SI, is far more precise than that.
+  const double t = t_h + t_r;
+  const double own_rounding =
+      4.0 * kUlp * std::max({std::abs(d.current.v), std::abs(d.target.v)}) / std::abs(level);
+  // A hold at the bound the velocity changes towards is the fastest change itself (the ramp
+  // to it before, or from it after: prop-1700018-93457, a ramp of 4.8e-7 s to a_max = 5e5
+  // m/s^2 and a hold of 2.3e-6 s, where the solver's durations carry 1.6e-13 s).
+  const double dv = d.target.v - d.current.v;
+  const bool at_bound = (dv > 0.0 && level == l.a_max) || (dv < 0.0 && level == l.a_min);
+  const bool bound =
+      (at_bound || (t_r <= rounding && l.j_max * t * t <= 4.0 * std::abs(level) * rounding)) &&
+      16.0 * own_rounding <= rounding;
+  if (!(t_h > 0.0 && t < (bound ? within : shorter_than))) return false;
+  const Segment hold{t_h, 0.0}, ramp{t_r, j};
+  State e = d.current;
+  own.n = 0;
+  for (const Segment& piece : first ? std::array{hold, ramp} : std::array{ramp, hold}) {
+    if (piece.duration == 0.0) continue;
+    own.piece[own.n++] = piece;
+    e = integrate(e, piece.jerk, piece.duration);
+  }
+  if (!reaches(e)) {
+    own.n = 0;
+    return false;
+  }
+  return true;
+}
+
+// The arc's duration when there is such an arc (own_arc), else 0.
+double own_arc(const DofProblem& d, double shorter_than) noexcept {
+  OwnArc own;
+  return own_arc(d, shorter_than, own) ? own.duration() : 0.0;
 }
 
 void with_own_arc(const DofProblem& d, const Normalized& n, DofWork& out) noexcept {
   if (out.pending.n != 0) return;
-  const double t = own_arc(d, out.minimum());
-  if (t == 0.0) return;
-  const double da = d.target.a - d.current.a;
-  FeasibleDurations arc;
-  arc.add(t, t);
-  if (!unite(out, arc)) return;
+  OwnArc own;
+  if (!own_arc(d, out.minimum(), own)) return;
+  const double t = own.duration();
+  if (t < out.minimum()) {
+    FeasibleDurations arc;
+    arc.add(t, t);
+    if (!unite(out, arc)) return;
+  } else {
+    // Within the solver's rounding above its minimum: the set starts at the arc.
+    FeasibleDurations from;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (out[i].hi < t) continue;
+      if (!from.add(std::max(out[i].lo, t), out[i].hi)) return;
+    }
+    if (from.size() == 0 || from[0].lo != t) {
+      FeasibleDurations arc;
+      arc.add(t, t);
+      if (!unite(from, arc)) return;
+    }
+    static_cast<FeasibleDurations&>(out) = from;
+  }
   detail::MinimumProfile& m = out.minimum_profile;
-  m.n = 1;
+  m.n = static_cast<std::uint8_t>(own.n);
   m.brake_n = 0;
-  m.duration[0] = t / n.t_unit;
-  m.jerk[0] = da > 0.0 ? 1.0 : -1.0;
+  for (int i = 0; i < own.n; ++i) {
+    m.duration[i] = own.piece[i].duration / n.t_unit;
+    m.jerk[i] = own.piece[i].jerk / n.j_unit;
+  }
   m.for_duration = false;
   m.valid = true;
 }
@@ -535,6 +625,15 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   ErrorInfo* error = request.explain;
   Step2Result out{Result::Working, State{}};
   profile.reset(d.current);
+  bool kept_off_af = false;  // the kept profile fits but ends off af: the fallback
+  // The kept profile of the minimum, pushed in SI (false: it does not fit the profile).
+  auto push_kept = [&](const Units& u) {
+    for (int i = 0; i < found->n; ++i) {
+      if (!profile.push(found->duration[i] * u.t, found->jerk[i] * u.j)) return false;
+      if (i + 1 == found->brake_n) profile.mark_brake();
+    }
+    return true;
+  };
   if (found && found->valid) {  // only the jerk-limited solvers keep one
     // The units alone (a valid profile means the DOF was not trivial).
     const Units u = units(d.limits);
@@ -544,6 +643,18 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
                             : found->duration[0] + (found->brake_n > 1 ? found->duration[1] : 0.0);
     bool fits = !found->for_duration ||
                 std::max(T / u.t - t_brake, 0.0) == found->duration[MinimumProfile::kDurationSlot];
+    if (fits && d.interface == Interface::Position) {
+      // Only a profile that ends at af to a few roundings (as step 2's own, ends_at_af below):
+      // step 1's family root leaves a plateau's last ramp a rounding of the root short (after
+      // a plateau of 1e7 time units, 9e-10 of the bound: 1.7e-10 m/s^2 off af), where step 2's
+      // extremal of that duration ends at af itself. The kept one stays the fallback.
+      const double a0 = d.current.a / u.a, af = d.target.a / u.a;
+      double a = a0;
+      for (int i = 0; i < found->n; ++i) a += found->jerk[i] * found->duration[i];
+      kept_off_af =
+          !(std::abs(a - af) <= 16.0 * kUlp * std::max({1.0, std::abs(a0), std::abs(af)}));
+      fits = !kept_off_af;
+    }
     for (int i = 0; i < found->n && fits; ++i) {
       fits = profile.push(found->duration[i] * u.t, found->jerk[i] * u.j);
       if (i + 1 == found->brake_n) profile.mark_brake();
@@ -591,7 +702,17 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
     return std::abs(a - n.af) <=
            16.0 * kUlp * std::max({1.0, std::abs(brake.end.a), std::abs(n.af)});
   };
-  int count = solve(t_main);
+  // A velocity DOF asked for exactly its minimum: that one's profile (velocity_minimum_main,
+  // as step 1 keeps it), whichever solver duration the quotient gives.
+  int count = -1;
+  bool minimum = false;
+  if (!n.position && !set.empty() && T == set.minimum()) {
+    const VelocityCase c = velocity_case(n, brake.end);
+    const VelocityMinimum fastest = velocity_minimum(c);
+    minimum = fastest.T != HUGE_VAL && fastest.T * n.t_unit + brake.duration() * n.t_unit == T;
+    if (minimum) count = velocity_minimum_main(c, fastest, main);
+  }
+  if (!minimum) count = solve(t_main);
   if (n.position && !(count >= 0 && ends_at_af(count))) {
     // T at a boundary of the set, as step 1 mapped it to seconds: the solver duration of
     // that boundary lies among those T stands for, and the quotient may miss it by an ulp,
@@ -622,6 +743,17 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
     if (pre.top != t_main) count = solve(pre.top);
     if (count < 0 && pre.bottom != t_main && pre.bottom != pre.top) count = solve(pre.bottom);
   }
+  if (count < 0 && kept_off_af) {
+    // No profile of T but the kept one (an isolated duration of 2.4e-14 s, whose extremals
+    // step 2 cannot rebuild): it stands.
+    profile.reset(d.current);
+    const Units u = units(d.limits);
+    if (push_kept(u)) {
+      out.end = finish(profile, d, u.a, u.j);
+      return out;
+    }
+    profile.reset(d.current);
+  }
   if (count < 0) {
     if (error) {
       set_error(*error, Result::ErrorNumerical, k, T,
@@ -638,6 +770,12 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
     return out;
   }
   out.end = finish(profile, d, n);
+  if (kept_off_af && !reaches_target(d, out.end)) {
+    // The kept profile, off af by more than a few roundings only, stands.
+    profile.reset(d.current);
+    const Units u = units(d.limits);
+    if (push_kept(u)) out.end = finish(profile, d, u.a, u.j);
+  }
   return out;
 }
 
@@ -674,76 +812,172 @@ bool direct_brake(const DofProblem& d, Normalized& n, Brake& brake) noexcept {
   return compute_brake(n.start, n.bounds, brake);
 }
 
+// finish_velocity (exactness.hpp) for a velocity DOF's profile: the same profile, final
+// velocity and acceleration. Every arc is entered with |a| at most a_passed, the larger of
+// |a0| and a_unit (the velocity interface's brake ramps a back to a bound and may hold it there;
+// the solver keeps a within the bounds up to its widening of 1e-12), so with a_passed^2 / j
+// below half kNoFarTurn no turn is split; and make_hold_exact corrects only a hold of 1 s or
+// more. Without either only the final state is integrated (as make_hold_exact integrates it).
+State finish_direct(Profile& profile, double vf, double a_unit, double j_unit, double a0) noexcept {
+  const double a_passed = std::max(std::abs(a0), a_unit);
+  const bool turns = !(a_passed * a_passed <= 0.5 * kNoFarTurn * j_unit);
+  if (turns) return finish_velocity(profile, vf, a_unit, j_unit);
+  for (const Segment& s : profile) {
+    if (s.jerk == 0.0 && s.duration >= 1.0)
+      return finish_velocity(profile, vf, a_unit, j_unit, false);
+  }
+  State e = profile.start();
+  for (const Segment& s : profile) {
+    const double t = s.duration;
+    e = {0.0, e.v + t * (e.a + t * s.jerk / 2.0), e.a + t * s.jerk};
+  }
+  return e;
+}
+
+// The solver's case of a velocity DOF that is jerk-limited (normalize's test) and starts inside
+// its acceleration bounds (inside_limits: no brake) or beyond one, with the brake of a single
+// ramp back to it (direct_brake's first), as normalize, direct_brake and velocity_case make
+// them, with the units of time and acceleration; false for any other DOF (the outputs
+// unspecified).
+bool lean_case(const DofProblem& d, VelocityCase& c, double& t_unit, double& a_unit,
+               Brake& brake) noexcept {
+  const Limits& l = d.limits;
+  const double A = std::max(l.a_max, -l.a_min);
+  if (!(A > 0.0 && l.j_max > 0.0 && l.a_max > 0.0 && l.a_min < 0.0 && l.j_max < HUGE_VAL)) {
+    return false;
+  }
+  t_unit = A / l.j_max;
+  a_unit = A;
+  const double v_unit = A * t_unit;
+  const double a_hi = l.a_max / A, a_lo = l.a_min / A;
+  const State start{0.0, d.current.v / v_unit, d.current.a / A};
+  brake.n = 0;
+  brake.end = start;
+  if (!(start.a <= a_hi + kBrakeInside && start.a >= a_lo - kBrakeInside)) {
+    const bool above = start.a > a_hi;
+    const double jerk = above ? -1.0 : 1.0;
+    const double t = std::max(((above ? a_hi : a_lo) - start.a) / jerk, 0.0);
+    const State end = integrate(start, jerk, t);
+    if (!(t > 0.0 && end.a <= a_hi + kBrakeInside && end.a >= a_lo - kBrakeInside)) return false;
+    brake.segments[0] = {t, jerk};
+    brake.n = 1;
+    brake.end = end;
+  }
+  const State& e = brake.end;
+  c = {e.v, e.a, d.target.v / v_unit, d.target.a / A, a_hi, a_lo, 1.0 / v_unit, 1.0 / A};
+  if (e.a > a_hi && e.a <= a_hi + kBrakeInside) c.a_hi = e.a;  // solver_bounds
+  if (e.a < a_lo && e.a >= a_lo - kBrakeInside) c.a_lo = e.a;
+  return true;
+}
+
 // As step1_sets and step2 compute it for a velocity DOF asked for its minimum: the minimum
-// is the smallest boundary candidate (build_feasible_set, MinimumOnly), in seconds as the set's
-// scale() and shift() make it; step 2 plans the duration T / t_unit less the brake, the one
-// for which step 1's kept profile is taken when it is the same (MinimumProfile::for_duration),
-// and solved again otherwise. So one velocity_profile call of that duration gives step 2's
-// profile either way.
+// is the smallest boundary candidate (velocity_minimum, as velocity_feasible takes it), in
+// seconds as the set's scale() and shift() make it; step 2 takes step 1's kept profile of the
+// minimum (velocity_minimum_main) after the brake, and makes the same one when none is kept.
+//
+// The case from lean_case where it has it, without the normalized DOF's structure; a minimum
+// in closed form pushed directly (push drops the empty segments, as velocity_minimum_profile
+// does).
 bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept {
-  Normalized n = normalize<false>(d);
-  if (n.trivial) return false;
+  VelocityCase c;
   Brake brake;
-  if (!direct_brake(d, n, brake)) return false;
-  const VelocityCase c = velocity_case(n, brake.end);
-  double cand[12];  // at most 8 used
-  const int m = velocity_boundaries(c, cand);
-  if (m == 0) return false;
+  double t_unit, a_unit;
+  if (!lean_case(d, c, t_unit, a_unit, brake)) {
+    Normalized n = normalize<false>(d);
+    if (n.trivial) return false;
+    if (!direct_brake(d, n, brake)) return false;
+    c = velocity_case(n, brake.end);
+    t_unit = n.t_unit;
+    a_unit = n.a_unit;
+  }
+  const double j = d.limits.j_max;  // the jerk unit
+  const VelocityMinimum fastest = velocity_minimum(c);
+  if (fastest.T == HUGE_VAL) return false;
   const double t_brake = brake.duration();
-  T = *std::min_element(cand, cand + m) * n.t_unit + t_brake * n.t_unit;
+  T = fastest.T * t_unit + t_brake * t_unit;
   if (!(T <= kMaxDuration)) return false;
-  // A target on the start's own arc is step 1's (with_own_arc): the general path's.
-  if (brake.n == 0 && own_arc(d, T) != 0.0) return false;
-  Segment main[2 * Profile::kCapacity];
-  const int count = velocity_profile(c, std::max(T / n.t_unit - t_brake, 0.0), main);
-  if (count < 0) return false;
+  // A target on the start's own arc or hold is step 1's (with_own_arc): the general path's.
+  // velocity_minimum rules it out where it can.
+  if (brake.n == 0 && fastest.own_arc && own_arc(d, T) != 0.0) return false;
   profile.reset(d.current);
-  push_scaled(profile, brake.segments, brake.n, n);
+  for (int i = 0; i < brake.n; ++i) {
+    profile.push(brake.segments[i].duration * t_unit, brake.segments[i].jerk * j);
+  }
   profile.mark_brake();
-  if (!push_scaled(profile, main, count, n)) return false;
+  // Step 1's kept profile, the minimum's (velocity_minimum_main).
+  if (fastest.closed) {
+    profile.push(fastest.t1 * t_unit, fastest.jerk * j);
+    profile.push(fastest.hold * t_unit, 0.0 * j);
+    profile.push(fastest.t3 * t_unit, -fastest.jerk * j);
+  } else {
+    Segment main[2 * Profile::kCapacity];
+    const int count = velocity_profile(c, fastest.T, main);
+    if (count < 0) return false;
+    for (int i = 0; i < count; ++i) {
+      if (!profile.push(main[i].duration * t_unit, main[i].jerk * j)) return false;
+    }
+  }
   // The final position is not needed: reaches_target looks at a velocity DOF's v and a alone.
-  return reaches_target(d, finish_velocity(profile, d.target.v, n.a_unit, n.j_unit));
+  return reaches_target(d, finish_direct(profile, d.target.v, a_unit, j, d.current.a));
 }
 
 // As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
 // profile then, so with_brake adds nothing).
 bool velocity_direct_set(const DofProblem& d, DofWork& set, VelocityDirect& v, double& minimum,
                          bool& unbounded) noexcept {
-  Normalized n = normalize<false>(d);
-  if (n.trivial) return false;
-  if (!direct_brake(d, n, v.brake)) return false;
-  v.c = velocity_case(n, v.brake.end);
-  v.t_unit = n.t_unit;
-  v.a_unit = n.a_unit;
-  v.j_unit = n.j_unit;
+  if (lean_case(d, v.c, v.t_unit, v.a_unit, v.brake)) {
+    v.j_unit = d.limits.j_max;
+  } else {
+    Normalized n = normalize<false>(d);
+    if (n.trivial) return false;
+    if (!direct_brake(d, n, v.brake)) return false;
+    v.c = velocity_case(n, v.brake.end);
+    v.t_unit = n.t_unit;
+    v.a_unit = n.a_unit;
+    v.j_unit = n.j_unit;
+  }
   const VelocityCase& c = v.c;
-  const double t_brake = v.brake.duration() * n.t_unit;
+  const double t_brake = v.brake.duration() * v.t_unit;
   unbounded = !((c.a0 > 0.0 && c.af > 0.0) || (c.a0 < 0.0 && c.af < 0.0));
   if (unbounded) {
     // No duration after the minimum can be blocked (velocity_solver.cpp, may_block): the set
     // is [minimum, inf), the minimum the smallest boundary candidate, as velocity_feasible
     // builds it then; in seconds as scale() and shift() make it.
-    double cand[12];  // at most 8 used
-    const int m = velocity_boundaries(c, cand);
-    if (m == 0) return false;
-    minimum = *std::min_element(cand, cand + m) * n.t_unit + t_brake;
-    // A target on the start's own arc is step 1's (with_own_arc): the general path's.
-    return v.brake.n != 0 || own_arc(d, minimum) == 0.0;
+    v.fastest = velocity_minimum(c);
+    v.fastest_known = true;
+    if (v.fastest.T == HUGE_VAL) return false;
+    minimum = v.fastest.T * v.t_unit + t_brake;
+    v.minimum = minimum;
+    // A target on the start's own arc or hold is step 1's (with_own_arc): the general path's.
+    // velocity_minimum rules it out where it can.
+    return v.brake.n != 0 || !v.fastest.own_arc || own_arc(d, minimum) == 0.0;
   }
+  v.fastest_known = false;
   set.pending.n = 0;
   if (!velocity_feasible(c, set, SetMode::Full) || set.empty()) return false;
-  set.scale(n.t_unit);
+  set.scale(v.t_unit);
   set.shift(t_brake);
   minimum = set.minimum();
-  // A target on the start's own arc is step 1's (with_own_arc): the general path's.
-  return v.brake.n != 0 || own_arc(d, minimum) == 0.0;
+  v.minimum = minimum;
+  // A target on the start's own arc or hold is step 1's (with_own_arc): the general path's.
+  return v.brake.n != 0 || no_own_arc(c) || own_arc(d, minimum) == 0.0;
 }
 
-// As step2 without a kept profile: the brake, then the velocity solver's profile of the rest.
+// As step2 without a kept profile: the brake, then the velocity solver's profile of the rest
+// (the fastest one in closed form for the DOF's minimum).
 bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, double T,
                              Profile& profile) noexcept {
   Segment main[2 * Profile::kCapacity];
-  const int count = velocity_profile(v.c, std::max(T / v.t_unit - v.brake.duration(), 0.0), main);
+  int count = -1;
+  bool minimum = false;
+  if (T == v.minimum) {  // as step2 decides it
+    const VelocityMinimum fastest = v.fastest_known ? v.fastest : velocity_minimum(v.c);
+    minimum = fastest.T != HUGE_VAL && fastest.T * v.t_unit + v.brake.duration() * v.t_unit == T;
+    if (minimum) count = velocity_minimum_main(v.c, fastest, main);
+  }
+  if (!minimum) {
+    count = velocity_profile(v.c, std::max(T / v.t_unit - v.brake.duration(), 0.0), main);
+  }
   if (count < 0) return false;
   profile.reset(d.current);
   for (int i = 0; i < v.brake.n; ++i) {
@@ -753,7 +987,7 @@ bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, doubl
   for (int i = 0; i < count; ++i) {
     if (!profile.push(main[i].duration * v.t_unit, main[i].jerk * v.j_unit)) return false;
   }
-  return reaches_target(d, finish_velocity(profile, d.target.v, v.a_unit, v.j_unit));
+  return reaches_target(d, finish_direct(profile, d.target.v, v.a_unit, v.j_unit, d.current.a));
 }
 
 Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {

@@ -64,8 +64,12 @@ inline constexpr double kPositionLimitRounding = 1e-9;
 // ---- The brake and the solvers' box (brake.cpp, steps.cpp) --------------------------------
 
 /// The brake hands on a state inside the limits up to this of their scales (normalized units,
-/// where the acceleration bounds are of order 1); the solvers' box is widened by as much.
+/// where the acceleration bounds are of order 1; the velocity band's edges, plus the rounding
+/// below); the solvers' box is widened by as much.
 inline constexpr double kBrakeInside = 1e-12;
+/// ... plus this of the terms v + a |a| / 2j is summed from (|v| and a^2 / 2j, and those of the
+/// states the brake integrated it from): their rounding, a few ulps (16).
+inline constexpr double kBrakeRounding = 16.0 * 2.220446049250313e-16;
 /// The solvers' box is widened by this of vf for the velocity a target is arrived at from:
 /// ten times the validation's kTargetArrivalRounding, which that velocity's rounding adds to.
 inline constexpr double kTargetArrivalWidening = 1e-11;
@@ -94,6 +98,10 @@ inline constexpr double kFinalVelocityTolerance = 1e-9;
 /// The final acceleration of an extremal profile matches af to this multiple of the
 /// acceleration tolerance: the end of a constant-jerk arc carries its duration's rounding.
 inline constexpr double kFinalAccelerationFactor = 1e2;
+/// The plateau families' root (acc0, acc1: a plateau, then the arcs to af) is known to this
+/// many ulps of its discriminant's terms; an arc that root leaves a rounding below zero is
+/// zero, and the plateau's ramp meets its end exactly.
+inline constexpr double kPlateauRootUlps = 8.0;
 /// The precision step 2 reaches dp to (of the positions passed): a candidate within it is exact.
 inline constexpr double kStepPrecision = 1e-10;
 /// A family's root is accepted within this multiple of kStepPrecision: a target on a single
@@ -150,6 +158,11 @@ inline constexpr double kCruiseVelocityResolution = 1e-15;
 /// only about 1e-16 of their spread; a cruise at the right velocity is solved for instead.
 inline constexpr double kBlendSpread = 1e4;
 
+/// A blend that holds an acceleration level below kZeroAcceleration (which the solvers and the
+/// output hold as a cruise at a = 0) and misses dp by more than this (of the scales) when held
+/// so is replaced by the cruise profile: a tenth of the promised precision.
+inline constexpr double kSubResidueLevelMiss = 1e-9;
+
 // ---- The lower-order and zero-limit plans (second_order.cpp, first_order.cpp, zero_limits.cpp)
 
 /// Second order: a distance equal to dp, to a few ulps of the largest area term.
@@ -184,6 +197,24 @@ inline constexpr double kPeakRounding = 1e-12;
 /// A touching start (the velocity reaches vf as the acceleration reaches zero) gives
 /// x = a0^2 / 2 + af^2 / 2 + j dv = 0 up to this of its terms: their rounding.
 inline constexpr double kTouchRounding = 1e-13;
+/// A target velocity this far (relative to 1 + one SI unit + |v0| + |vf|) from the end of the
+/// plain ramp from a0 to af is clear of it: only one family can give the minimum, and the
+/// start's own arc cannot reach the target (velocity_minimum). Far above the roundings of the
+/// candidates' durations (1e-16 of them), which next to the ramp tie between the families to
+/// second order in this gap (a gap of 1e-9 left them 5e-19 apart).
+inline constexpr double kClearOfRamp = 1e-6;
+/// x = a0^2 / 2 + af^2 / 2 + j dv this far below a_top^2 has no plateau at a_top: there
+/// |dv| < 2 (|a0|, |af| <= 1 + 1e-12), and x and the plateau's numerator dv - (2 a_top^2 - a0^2
+/// - af^2) / 2 are each a few ulps of 2 off (1e-15); with |dv| larger, x and the numerator are
+/// about dv and far from zero (velocity_minimum).
+inline constexpr double kPlateauOutOfReach = 1e-13;
+/// A minimum with a plateau whose first or last ramp is shorter than this (normalized) may be
+/// the start's own hold (steps.cpp, own_arc: a hold of a0 then the ramp to af, or the ramp then
+/// a hold of af), found more precisely in SI: the hold at a level delta off the bound is slower
+/// by about delta^2 / 2 a_top T, which stays within the solver's rounding (16 ulps) only for
+/// delta below 2e-7 (ramps of at most 2 each, so T <= 4 where the plateau is short, and
+/// delta T_h / a_top where it is long).
+inline constexpr double kHoldNearBound = 1e-5;
 
 // ---- Position limits (position_limits.cpp) ----------------------------------------------------
 
@@ -278,6 +309,9 @@ inline constexpr double kCruiseHeadShift = 2e-12;
 inline constexpr double kCorrectionSize = 1e-12;
 /// A correcting jerk stays below this of the jerk bound.
 inline constexpr double kCorrectionJerk = 1e-9;
+/// No arc entered with a^2 / |j| below this [m/s] turns far enough beyond its ends to be split
+/// (split_at_velocity_turns): a quarter of where it could, 2 (1e-8 - 16 ulps) / 16 ulps.
+inline constexpr double kNoFarTurn = 1.4e6;
 
 // ---- Phase synchronization (synchronization.cpp) --------------------------------------------
 

@@ -113,6 +113,43 @@ int both_roots(const VelocityCase& c, double* roots, int& n_upper) noexcept {
                                x_tol, c, roots + n_upper);
 }
 
+// The fastest of one family, for a target clear of the plain ramp on the family's side (the
+// upper one's, or on mirrored values the lower one's: upper_roots' arguments): upper_roots'
+// root +r and its plateau candidate, the same bits, and the profile of the smaller into m.
+// false where more than these could be candidates (the root -r, or +r a rounding below
+// max(a0, af)) or where there is none: every candidate is computed then.
+bool family_fastest(double a0, double af, double a_top, double dv, double x, double x_tol,
+                    VelocityMinimum& m) noexcept {
+  m.T = HUGE_VAL;
+  const double tol_a = kPeakRounding;
+  const double top = std::max(a0, af);
+  if (x >= -x_tol) {
+    const double r = std::sqrt(std::max(x, 0.0));
+    if (-r >= top - tol_a && -r <= a_top + tol_a) return false;
+    if (r >= top - tol_a && r <= a_top + tol_a) {
+      if (r < top) return false;
+      m.T = std::max(std::abs(af - a0) / kJ, (2.0 * r - a0 - af) / kJ);
+      m.t1 = (r - a0) / kJ;
+      m.hold = 0.0;
+      m.t3 = (r - af) / kJ;
+    }
+  }
+  // The plateau's length is (x - a_top^2) / a_top, computed as dv less the ramps' change: with
+  // x below a_top^2 by kPlateauOutOfReach it is negative whatever their roundings (below).
+  if (a_top > 0.0 && !(x < a_top * a_top - kPlateauOutOfReach)) {
+    const double dv_ramps = (2.0 * a_top * a_top - a0 * a0 - af * af) / (2.0 * kJ);
+    const double plateau = (dv - dv_ramps) / a_top;
+    const double T = (2.0 * a_top - a0 - af) / kJ + plateau;
+    if (plateau >= 0.0 && T < m.T) {
+      m.T = T;
+      m.t1 = (a_top - a0) / kJ;
+      m.hold = plateau;
+      m.t3 = (a_top - af) / kJ;
+    }
+  }
+  return m.T != HUGE_VAL;
+}
+
 }  // namespace
 
 bool velocity_extremal(const VelocityCase& c, double T, bool upper, Segments& out) noexcept {
@@ -161,12 +198,116 @@ bool may_block(const VelocityCase& c) noexcept {
 
 }  // namespace
 
-bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode) noexcept {
-  double cand[24];  // at most 8 used; room keeps GCC's bounds analysis of std::sort quiet
+bool no_own_arc(const VelocityCase& c) noexcept {
+  const double tau = std::abs(c.af - c.a0) / kJ;
+  const double gap = c.vf - (c.v0 + 0.5 * (c.a0 + c.af) * tau);
+  const double clear = kClearOfRamp * (1.0 + c.v_floor + std::abs(c.v0) + std::abs(c.vf));
+  return (gap > clear || gap < -clear) &&
+         std::min({c.a_hi - c.a0, c.a_hi - c.af, c.a0 - c.a_lo, c.af - c.a_lo}) > kHoldNearBound;
+}
+
+VelocityMinimum velocity_minimum(const VelocityCase& c) noexcept {
+  VelocityMinimum m;
+  // Every candidate but Zero is at least the plain ramp's duration tau, where the extremals
+  // meet (their final velocities differ by (T^2 - tau^2) / 2 without plateaus, more with them),
+  // and each is feasible, so no smaller than the minimum. A target above the ramp's end is
+  // first reached by the upper extremal, at its root +r or its plateau; below, by the lower
+  // one. A candidate of the other family ties with it only next to the ramp.
+  const double tau = std::abs(c.af - c.a0) / kJ;
+  const double gap = c.vf - (c.v0 + 0.5 * (c.a0 + c.af) * tau);  // as ramp_reaches
+  const double clear = kClearOfRamp * (1.0 + c.v_floor + std::abs(c.v0) + std::abs(c.vf));
+  // Zero is a candidate where the start is at the target (at_target, its acceleration first).
+  const bool a_apart =
+      std::abs(c.a0 - c.af) >
+      kVelocityAccelerationReached * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
+  const bool at_rest = !a_apart && std::abs(c.v0 - c.vf) <= tol_for(c, 0.0);  // at_target
+  if (at_rest) {
+    // Zero is a candidate, and none is smaller (each is at least +0): the empty profile (as
+    // velocity_profile gives it for T = 0), and no own arc shorter than that.
+    m.T = 0.0;
+    m.closed = true;  // own_arc: a hold a rounding long may reach the target
+    return m;
+  }
+  if (gap > clear || gap < -clear) {
+    // As both_roots computes them, for the one family.
+    const double squares = c.a0 * c.a0 + c.af * c.af;
+    const double x_tol = kTouchRounding * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
+    bool found;
+    if (gap > 0.0) {
+      const double dv = c.vf - c.v0;
+      found = family_fastest(c.a0, c.af, c.a_hi, dv, 0.5 * squares + kJ * dv, x_tol, m);
+      m.jerk = kJ;
+    } else {
+      const double dv = -c.vf - -c.v0;
+      found = family_fastest(-c.a0, -c.af, -c.a_lo, dv, 0.5 * squares + kJ * dv, x_tol, m);
+      m.jerk = -kJ;
+    }
+    if (found) {
+      m.closed = true;
+      // The full-jerk arc ends at the ramp's end, which the target is clear of; a hold only
+      // where it is about as fast (kHoldNearBound).
+      m.own_arc = m.hold > 0.0 && std::min(m.t1, m.t3) <= kHoldNearBound;
+      return m;
+    }
+  }
+  double cand[12];  // at most 8 used
   const int n = boundary_candidates(c, cand, nullptr);
+  m = VelocityMinimum{};
+  if (n > 0) m.T = *std::min_element(cand, cand + n);
+  return m;
+}
+
+int velocity_boundaries(const VelocityCase& c, double* cand) noexcept {
+  return boundary_candidates(c, cand, nullptr);
+}
+
+int velocity_minimum_profile(const VelocityMinimum& m, Segment* out) noexcept {
+  int n = 0;
+  if (m.t1 > 0.0) out[n++] = {m.t1, m.jerk};
+  if (m.hold > 0.0) out[n++] = {m.hold, 0.0};
+  if (m.t3 > 0.0) out[n++] = {m.t3, -m.jerk};
+  return n;
+}
+
+int velocity_minimum_main(const VelocityCase& c, const VelocityMinimum& m, Segment* out) noexcept {
+  return m.closed ? velocity_minimum_profile(m, out) : velocity_profile(c, m.T, out);
+}
+
+bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode) noexcept {
   // A set asked for its minimum alone keeps the profile of that minimum (below). With a full
   // set (time synchronization of several DOFs) the minimum is rarely the duration planned.
   const bool keep = mode == SetMode::MinimumOnly;
+  MinimumProfile& m = out.minimum_profile;
+  m.valid = false;
+  m.for_duration = false;
+  // Every duration after the last boundary is feasible: with T the upper extremal's final
+  // velocity grows without bound (a_hi per time unit), the lower one's falls (a_lo). Without
+  // a possible block (may_block), so is every duration after the minimum: the set is
+  // [minimum, inf), the minimum as build_feasible_set takes it (the smallest candidate).
+  if (keep || !may_block(c)) {
+    out.clear();
+    out.pending.n = 0;
+    const VelocityMinimum fastest = velocity_minimum(c);
+    if (fastest.T == HUGE_VAL || !out.add(fastest.T, HUGE_VAL)) return false;
+    if (!keep) return true;
+    // The minimum's profile, as step 2 makes it for a duration that is exactly the minimum
+    // (velocity_minimum_main): step 2 takes it then (it is asked for no other), the same bits.
+    Segment s[16];
+    const int count = velocity_minimum_main(c, fastest, s);
+    // Room for the brake's two segments before it.
+    if (count >= 0 && count + 2 <= static_cast<int>(MinimumProfile::kCapacity)) {
+      for (int i = 0; i < count; ++i) {
+        m.duration[i] = s[i].duration;
+        m.jerk[i] = s[i].jerk;
+      }
+      m.n = static_cast<std::uint8_t>(count);
+      m.brake_n = 0;
+      m.valid = true;
+    }
+    return true;
+  }
+  double cand[24];  // at most 8 used; room keeps GCC's bounds analysis of std::sort quiet
+  const int n = boundary_candidates(c, cand, nullptr);
   auto feasible_at = [&c](double T) {
     const double tol = tol_for(c, T);
     Segments u, l;
@@ -174,36 +315,7 @@ bool velocity_feasible(const VelocityCase& c, DofWork& out, SetMode mode) noexce
     const double vu = final_velocity(c, u), vl = final_velocity(c, l);
     return vl - tol <= c.vf && c.vf <= vu + tol;
   };
-  // Every duration after the last boundary is feasible: with T the upper extremal's final
-  // velocity grows without bound (a_hi per time unit), the lower one's falls (a_lo). Without
-  // a possible block (may_block), so is every duration after the minimum.
-  if (!may_block(c)) mode = SetMode::MinimumOnly;
-  const bool ok = build_feasible_set(cand, n, feasible_at, out,
-                                     mode == SetMode::Deferred ? SetMode::Full : mode, true);
-  // The minimum's profile, as step 2 makes it (velocity_profile of that duration): step 2
-  // takes it when asked for exactly this duration after the brake (for_duration), and the
-  // result is the same bit for bit.
-  MinimumProfile& m = out.minimum_profile;
-  m.valid = false;
-  m.for_duration = false;
-  if (keep && ok && !out.empty()) {
-    const double t = out.minimum();
-    Segment s[16];
-    const int count = velocity_profile(c, t, s);
-    // Room for the brake's two segments before it, and the duration's slot after.
-    if (count >= 0 && count + 2 < static_cast<int>(MinimumProfile::kDurationSlot)) {
-      for (int i = 0; i < count; ++i) {
-        m.duration[i] = s[i].duration;
-        m.jerk[i] = s[i].jerk;
-      }
-      m.n = static_cast<std::uint8_t>(count);
-      m.brake_n = 0;
-      m.duration[MinimumProfile::kDurationSlot] = t;
-      m.for_duration = true;
-      m.valid = true;
-    }
-  }
-  return ok;
+  return build_feasible_set(cand, n, feasible_at, out, SetMode::Full, true);
 }
 
 bool velocity_fastest_unblocked(const VelocityCase& c, double& T, Segments& out) noexcept {
@@ -339,14 +451,6 @@ bool velocity_fastest(const VelocityCase& c, Segments& out) noexcept {
   if (best == 0.0) return true;
   if (best == HUGE_VAL) return false;
   return velocity_extremal(c, best, upper, out);
-}
-
-}  // namespace steady::otg::detail
-
-namespace steady::otg::detail {
-
-int velocity_boundaries(const VelocityCase& c, double* cand) noexcept {
-  return boundary_candidates(c, cand, nullptr);
 }
 
 }  // namespace steady::otg::detail

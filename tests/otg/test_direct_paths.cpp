@@ -108,6 +108,11 @@ DofProblem random_velocity_dof(std::mt19937_64& rng) {
   } else if (kind < 0.45) {
     d.limits.j_max = 1e-9;  // a motion beyond kMaxDuration
     d.target.v = 1e6;
+  } else if (kind < 0.5) {
+    // A start at an acceleration bound (a saturated takeover), the target there too or not:
+    // the minimum may be the start's own hold (own_arc), which the general path takes in SI.
+    d.current.a = u(rng) > 0.0 ? a_max : a_min;
+    if (unit(rng) < 0.5) d.target.a = d.current.a;
   }
   return d;
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "exactness.hpp"
+#include "position_solver.hpp"
 #include "steady/otg/problem.hpp"
 #include "steady/otg/profile.hpp"
 #include "test_util.hpp"
@@ -110,6 +111,76 @@ TEST(Exactness, LongSynchronizedMotionCruisesInsteadOfBlendingFarExtremals) {
   EXPECT_TRUE(report.ok()) << report.str();
   const double miss = p.profiles[2].final_state().p - dofs[2].target.p;
   EXPECT_LE(std::abs(miss), 1e-8) << "DOF 2 missed by " << miss;
+}
+
+// Step 2's blend must not rely on a level the output holds as a cruise (make_cruises_exact
+// zeroes a zero-jerk segment entered below 1e-13 of the bound). Property.EdgeStates (seed
+// 1700017, case 830710), DOF 1 under phase synchronization: from (4.862 m, 0, -a_max) to
+// (4.862 m, -3.4e-7 m/s, -a_max), a_max 493.95, j 15537, for 27,635.3 s. Its extremals blend
+// to a ramp ending at 2.6e-14 of the bound, held 17 time units, and a cruise of 869,000: the
+// output zeroed the level and the end was 2.3e-7 m off. The cruise profile instead ends 1e-10
+// m off, which its velocity's rounding over that cruise allows, and the output's cruise
+// correction then takes.
+TEST(Exactness, AStepTwoProfileReliesOnNoLevelBelowTheCruisesResidue) {
+  const double j = 15537.323692597545, A = 493.95013473263344, T = 27635.298924065817;
+  DofProblem d =
+      make_dof({4.8619969238104925, 0.0, -A}, {4.8619969238104925, -3.406965580743015e-07, -A},
+               309.3420476255556, A, j);
+  // Normalized as the calculator does (steps.cpp, normalize): jerk 1, the bound 1.
+  const double tu = A / j, vu = A * tu, pu = vu * tu;
+  const detail::PositionCase c{0.0,
+                               -1.0,
+                               0.0,
+                               d.target.v / vu,
+                               -1.0,
+                               d.limits.v_max / vu,
+                               d.limits.v_min / vu,
+                               1.0,
+                               -1.0,
+                               1.0 / pu,
+                               1.0 / vu,
+                               1e-6 / tu,
+                               1.0 / A,
+                               std::max(1.0, std::abs(d.current.p)) / pu};
+  Segment out[2 * Profile::kCapacity];
+  const int n = detail::position_profile(c, T / tu, out);
+  ASSERT_GT(n, 0);
+  Profile profile(d.current);
+  for (int i = 0; i < n; ++i) ASSERT_TRUE(profile.push(out[i].duration * tu, out[i].jerk * j));
+  const State end = detail::finish(profile, d, A, j);
+  EXPECT_NEAR(end.p, d.target.p, 1e-8 * std::abs(d.target.p));
+  EXPECT_NEAR(end.v, d.target.v, 1e-8);
+  EXPECT_NEAR(end.a, d.target.a, 1e-10 * A);
+}
+
+// A profile too full for the cruise correction (make_position_exact needs a cruise's head and
+// a two-segment pulse): Property.FarOutside (seed 8000008, case 1166830), DOF 0, a brake from
+// a0 = -5441 m/s^2 (11 times a_min) and a blend, 14 segments, one of them a sliver of
+// 1.25e-17 s where two switching instants coincide to rounding, and a cruise of 7.47e6 s at
+// 1.1e-6 m/s. Its head took the 16th segment, the pulse had no room, and the end stayed
+// 4.2e-7 m off. With the sliver merged into the ramp after it, the pulse fits.
+TEST(Exactness, AFullProfileMakesRoomForTheCruiseCorrection) {
+  DofProblem d;
+  d.current = {0.08941698444125759, 502.783337447216, -5441.167631017494};
+  d.target = {-0.032154828707335215, -28.594099505719598, -216.9239764080473};
+  d.limits = {87.86352280070108, -215.53608975921802, 866.3438205363888, -484.1631958627659,
+              22996.722475547558};
+  const Segment segments[] = {
+      {0.21555264844481717, 22996.722475547558},   {1.2547460071633383e-17, 9677.173337528939},
+      {0.058726064891862294, 16336.947906538247},  {0.09537975874717305, 0},
+      {0.021053573889826135, 6659.77456900931},    {0.10997783352161523, 0},
+      {0.037672491002036186, -16336.947906538247}, {7469657.106624363, 0},
+      {0.009801227191432449, 6659.77456900931},    {0.021053573889826135, -9677.173337528939},
+      {0.006817689920777602, 6659.77456900931},    {0.17929113055752935, 0},
+      {0.035484559956637365, -6659.77456900931},   {0.01162075246761248, 9677.173337528939}};
+  Profile profile(d.current);
+  for (const Segment& s : segments) ASSERT_TRUE(profile.push(s.duration, s.jerk));
+  const double T = profile.duration();
+  const State end = detail::finish(profile, d, 866.3438205363888, d.limits.j_max);
+  EXPECT_NEAR(end.p, d.target.p, 1e-10);
+  EXPECT_NEAR(end.v, d.target.v, 1e-10);
+  EXPECT_NEAR(end.a, d.target.a, 1e-9);
+  EXPECT_NEAR(profile.duration(), T, 1e-9 * T);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +12,7 @@
 
 #include "position_limits.hpp"  // detail::profile_of_duration (internal)
 #include "test_util.hpp"
+#include "velocity_solver.hpp"  // detail::velocity_minimum (internal)
 
 namespace steady::otg::testing {
 namespace {
@@ -169,6 +171,123 @@ TEST(VelocitySolver, KeptMinimumProfileIsStepTwosOwn) {
     }
   }
   EXPECT_GT(braked, 200);  // the brake's path was exercised
+}
+
+// velocity_minimum takes one family's candidates in closed form where the target is clear of
+// the plain ramp (kClearOfRamp), every candidate otherwise: its minimum is the smallest of all
+// of them (velocity_boundaries), bit for bit, on random cases in normalized units (j = 1, the
+// larger acceleration bound 1) with targets at, near and far from the ramp's end, both
+// accelerations on one side (where the extremals' roots come in pairs), at the bounds and at
+// zero. Its closed-form profile ends at (vf, af) within the roundings of its terms.
+TEST(VelocitySolver, MinimumInClosedFormIsTheSmallestCandidate) {
+  std::mt19937_64 rng(1515);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+  int closed = 0, near = 0;
+  for (int i = 0; i < 200000; ++i) {
+    detail::VelocityCase c{};
+    c.a_hi = unit(rng) < 0.5 ? 1.0 : 0.05 + 0.95 * unit(rng);
+    c.a_lo = c.a_hi == 1.0 ? -(0.05 + 0.95 * unit(rng)) : -1.0;
+    auto accel = [&] {
+      const double k = unit(rng);
+      return k < 0.1   ? 0.0
+             : k < 0.2 ? c.a_hi
+             : k < 0.3 ? c.a_lo
+                       : c.a_lo + (c.a_hi - c.a_lo) * unit(rng);
+    };
+    c.a0 = accel();
+    c.af = i % 3 == 0 && c.a0 != 0.0 ? unit(rng) * (c.a0 > 0.0 ? c.a_hi : c.a_lo) : accel();
+    c.v0 = (unit(rng) < 0.1 ? 1e4 : 3.0) * u(rng);
+    c.v_floor = unit(rng) < 0.2 ? 1e3 : 0.3;
+    c.a_floor = unit(rng) < 0.2 ? 1e2 : 0.5;
+    const double ramp = c.v0 + 0.5 * (c.a0 + c.af) * std::abs(c.af - c.a0);
+    const double k = unit(rng);
+    // Far from the ramp's end, near it (inside and outside the clear margin), on it.
+    c.vf = k < 0.5   ? ramp + 4.0 * u(rng)
+           : k < 0.8 ? ramp * (1.0 + std::pow(10.0, -4.0 - 12.0 * unit(rng)) * u(rng)) +
+                           std::pow(10.0, -3.0 - 13.0 * unit(rng)) * u(rng)
+           : k < 0.9 ? ramp
+                     : c.v0;
+    near += std::abs(c.vf - ramp) < 1e-5 ? 1 : 0;
+    double cand[12];
+    const int n = detail::velocity_boundaries(c, cand);
+    const detail::VelocityMinimum m = detail::velocity_minimum(c);
+    if (n == 0) {
+      ASSERT_EQ(m.T, HUGE_VAL) << i;
+      continue;
+    }
+    const double smallest = *std::min_element(cand, cand + n);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(m.T), std::bit_cast<std::uint64_t>(smallest))
+        << i << ": " << m.T << " vs " << smallest << " (closed " << m.closed << ") v0 " << c.v0
+        << " a0 " << c.a0 << " vf " << c.vf << " af " << c.af << " a_hi " << c.a_hi << " a_lo "
+        << c.a_lo;
+    if (!m.closed) continue;
+    ++closed;
+    Segment s[3];
+    const int count = detail::velocity_minimum_profile(m, s);
+    State x{0.0, c.v0, c.a0};
+    double t = 0.0;
+    for (int k2 = 0; k2 < count; ++k2) {
+      x = integrate(x, s[k2].jerk, s[k2].duration);
+      t += s[k2].duration;
+    }
+    const double scale = 1.0 + std::abs(c.v0) + std::abs(c.vf) + m.T;
+    // A start at its target (T = 0: no motion) is there within at_target's tolerances.
+    const double v_tol = m.T == 0.0 ? 1e-12 * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)})
+                                    : 1e-13 * scale * scale;
+    const double a_tol =
+        m.T == 0.0 ? 1e-11 * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)}) : 1e-14;
+    EXPECT_NEAR(x.v, c.vf, v_tol) << i;
+    EXPECT_NEAR(x.a, c.af, a_tol) << i;
+    EXPECT_NEAR(t, m.T, 1e-14 * (1.0 + m.T)) << i;
+  }
+  // Most in closed form, and the near-ramp cases (the fallback) exercised.
+  EXPECT_GT(closed, 100000);
+  EXPECT_GT(near, 30000);
+}
+
+TEST(VelocitySolver, ATargetOnTheStartsHoldIsReachedByTheHold) {
+  // Property.EdgeStates (seed 1700017, case 1852509), DOF 1: from (v 0, a 7221.857 = a_max)
+  // to (5.34e-8 m/s, a_max), j 0.5387: the hold of a_max for dv / a = 7.397e-12 s, which is
+  // time-optimal (a at its bound). The solver's durations carry an ulp of its time unit
+  // (a_max / j = 13,405 s, so 3e-12 s): it found 5.95e-12 s, a motion ending 1e-8 m/s short.
+  // In SI the hold is exact to an ulp.
+  const double a = 7221.857232064425, vf = 5.341659566353489e-08;
+  const DofProblem d = make_velocity_dof(0.0, a, vf, a, a, 0.5387293000649926);
+  const Plan p = plan(d, Synchronization::None);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_NEAR(p.duration(), vf / a, 1e-15 * (vf / a)) << p.duration();
+  EXPECT_NEAR(p.profiles[0].final_state().v, vf, 1e-20);
+  const Report r = check_plan(std::span<const DofProblem>(&d, 1), Synchronization::None, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
+TEST(VelocitySolver, ATargetOnTheStartsHoldAFewUlpsOffInAccelerationToo) {
+  // The same case 1683698, DOF 1: (0, -261720.9317942207) to (-3.24e-6 m/s,
+  // -261720.93179422058), two ulps of a apart, j 152.53 (a time unit of 1716 s): a hold of
+  // 1.2394e-11 s with a ramp of 7.6e-13 s. The solver's profile of 1.219e-11 s dipped and
+  // came back, 5.3e-8 m/s off.
+  const double a0 = -261720.9317942207, af = -261720.93179422058, vf = -3.2438395310216304e-06;
+  DofProblem d = make_velocity_dof(0.0, a0, vf, af, 27167.296026044274, 152.5300452950763);
+  d.limits.a_min = -261720.93179448243;
+  const Plan p = plan(d, Synchronization::None);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_NEAR(p.duration(), vf / a0, 1e-12 * (vf / a0)) << p.duration();
+  const Report r = check_plan(std::span<const DofProblem>(&d, 1), Synchronization::None, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
+TEST(VelocitySolver, ARampToTheBoundAndAHoldThereIsTheFastestChange) {
+  // Property.EdgeStates (seed 1700018, case 93457), DOF 4: from (0, a0 = a_max - 3.4e-4) to
+  // (1.42 m/s, a_max = 504905 m/s^2), j 717.8: +j to a_max (4.76e-7 s), a_max held 2.34e-6 s,
+  // the fastest change there is. The solver's durations carry an ulp of its time unit (703 s:
+  // 1.6e-13 s), and its minimum's hold came out 7.8e-14 s short, 3.9e-8 m/s.
+  const double a_max = 504905.33484709956, j = 717.808113269154, vf = 1.4201374936568179;
+  const DofProblem d = make_velocity_dof(0.0, 504905.3345051529, vf, a_max, a_max, j);
+  const Plan p = plan(d, Synchronization::None);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  const Report r = check_plan(std::span<const DofProblem>(&d, 1), Synchronization::None, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+  EXPECT_NEAR(p.profiles[0].final_state().v, vf, 1e-12);
 }
 
 }  // namespace
