@@ -693,15 +693,13 @@ namespace {
 
 // Whether the cruise family is likely to hold the minimum of c (its upper side): dp beyond
 // what the two velocity changes to v_hi and back to vf cover, estimated from the velocity
-// changes alone at the acceleration bounds (a0 and af left out). As an ordering, wrong
-// either way it costs time, not the result; the early return it allows (position_feasible)
-// rests on the extremal growing with T up to the cruise root, hence the band test first.
+// changes alone at the acceleration bounds (a0 and af left out). Only an ordering (the cruise
+// root found first prunes the families' search): wrong either way, it costs time, not the
+// result.
 bool cruise_likely(const PositionCase& c) noexcept {
   if (!(c.v_hi > 0.0)) return false;
-  // Only for a start inside the velocity band, away from its edges, and a target in it: a
-  // start beyond the cruise velocity (a brake's end, heading into the band) has extremals
-  // that reach dp before the cruise and again at it (a family root at 1.16 s, the cruise root
-  // at 4.64 s), and a start at the edge has family roots a rounding below the cruise's.
+  // Only for a start inside the velocity band, away from its edges, and a target in it,
+  // where the estimate is meant to hold.
   const double edge = kSearchMargin * std::max({c.v_floor, std::abs(c.v_hi), std::abs(c.v_lo)});
   if (!(c.v0 > c.v_lo + edge && c.v0 < c.v_hi - edge && c.vf >= c.v_lo && c.vf <= c.v_hi)) {
     return false;
@@ -713,13 +711,6 @@ bool cruise_likely(const PositionCase& c) noexcept {
   const double t2 = change(std::abs(c.v_hi - c.vf), -c.a_lo);
   const double covered = 0.5 * (c.v0 + c.v_hi) * t1 + 0.5 * (c.v_hi + c.vf) * t2;
   return c.dp > covered;
-}
-
-// The cruise root just found is the minimum: its cruise lasts (far beyond the rounding of
-// the halves' durations), so no family without one meets the upper extremal at dp earlier.
-bool cruise_minimum(const PositionCase& c, const Cruise& h) noexcept {
-  const double cruise = (c.dp - h.d1 - h.d2) / c.v_hi;
-  return cruise > kSearchMargin * std::max(1.0, h.t1 + h.t2);
 }
 
 }  // namespace
@@ -771,22 +762,20 @@ bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
     auto side = [&](bool upper, bool cruise_first) {
       const PositionCase& s = upper ? q.up : q.down;
       if (cruise_first && cruise_likely(s)) {
-        // The cruise family first: a root of it with a cruise (its profile is the upper
-        // extremal of its duration, which at v_hi dominates every slower one) is where the
-        // upper extremal reaches dp, and as it grows with T, none of the families without
-        // a cruise has a root before it: the minimum. Without one, the families follow.
+        // The cruise family first: its root, when there is one, bounds the families' search.
+        // It is not taken as the minimum without them: from a brake's end heading into the
+        // band a family root came at 1.16 s before a cruise root at 4.64 s (the test
+        // Calculator.ACruiseAfterAnEarlierRootIsNotTheMinimum), and no proof that it cannot
+        // happen from inside the band is written down.
         const Cruise& h = q.halves(upper, HUGE_VAL);
         const int m = cruise_root(s, h, changes.fastest, cand + n, smallest, !upper);
-        if (m > 0 && cruise_minimum(s, h)) return m;
         return m + family_roots(s, changes.fastest, true, cand + n + m, smallest, !upper);
       }
       int m = family_roots(s, changes.fastest, true, cand + n, smallest, !upper);
       const Cruise& h = q.halves(upper, smallest.t);
       return m + cruise_root(s, h, changes.fastest, cand + n + m, smallest, !upper);
     };
-    // The cruise root's early return needs the extremals to grow from one point up to it:
-    // with a blocked interval only when the first interval is a single duration (a root
-    // in a longer first one could come before a cruise after the gap).
+    // The cruise family first only where one side is decided (an ordering).
     const bool decided = up != down;
     const bool cruise_first = decided && (changes.one_interval || changes.first_is_point);
     if (up) n += side(true, cruise_first);
