@@ -443,9 +443,14 @@ bool direct_dof(const DofProblem& d, const SynchronizationOptions& options) noex
 // (detail::velocity_direct): normalized once, no set, no second solve of the minimum's
 // profile. Whatever that pass does not handle (an error among them) is calculate_one's, from
 // the start.
-Result calculate_direct_one(const DofProblem& d, Synchronization synchronization, Profile& profile,
-                            double& minimum_duration, DofWork& set, CalculationSummary& summary,
-                            ErrorInfo& error) noexcept {
+// Inline in both callers (calculate_one_dof, the velocity backup's every cycle, and
+// calculate()): one call less, with its saved registers.
+[[gnu::always_inline]] inline Result calculate_direct_one(const DofProblem& d,
+                                                          Synchronization synchronization,
+                                                          Profile& profile,
+                                                          double& minimum_duration, DofWork& set,
+                                                          CalculationSummary& summary,
+                                                          ErrorInfo& error) noexcept {
   // validate(), its common case inline (plain_validity.hpp).
   const Result r = detail::plainly_valid(d) ? Result::Working : validate(d, 0, error);
   if (is_error(r)) return r;

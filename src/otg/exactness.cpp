@@ -126,33 +126,25 @@ State make_cruises_exact(Profile& profile, double a_scale, double j_max, double&
 // acceleration are integrated as integrate() does, the same bits either way.
 // Stepped: whether the profile may have steps (false: the caller knows it has none, and the
 // tests for them are left out).
-template <bool Position, bool Stepped = true>
-State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max) noexcept {
-  auto integrate = [](const State& s, double j, double t) noexcept {
-    if constexpr (Position) {
-      return otg::integrate(s, j, t);
-    } else {
-      return State{0.0, s.v + t * (s.a + t * j / 2.0), s.a + t * j};
-    }
-  };
-  const std::size_t n = profile.size();
-  // The longest zero-jerk segment (as longest_hold(profile, false)), the final state (as
-  // Profile::final_state()) and the state the hold starts from, in one pass: the corrected
-  // profile's end is integrated on from there (the segments before the hold are the same).
-  std::size_t hold = n;
-  State end = profile.start(), before_hold;
-  const bool steps = Stepped && profile.has_steps();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (steps) end = profile.enter(i, end);
-    const Segment& s = profile[i];
-    if (s.jerk == 0.0 && (hold == n || s.duration > profile[hold].duration)) {
-      hold = i;
-      before_hold = end;
-    }
-    end = integrate(end, s.jerk, s.duration);
+// make_hold_exact's integration: otg::integrate, or (Position false) only the velocity and
+// the acceleration, the same bits, with the position left 0.
+template <bool Position>
+State hold_integrate(const State& s, double j, double t) noexcept {
+  if constexpr (Position) {
+    return otg::integrate(s, j, t);
+  } else {
+    return State{0.0, s.v + t * (s.a + t * j / 2.0), s.a + t * j};
   }
-  if (steps) end = profile.enter(n, end);
-  if (hold == n) return end;
+}
+
+// make_hold_exact after its pass over the profile: hold, the longest zero-jerk segment (its
+// first; < size()), end, the final state, before_hold, the state at the hold's start (used
+// only without steps).
+template <bool Position, bool Stepped>
+State correct_hold(Profile& profile, std::size_t hold, const State& end, const State& before_hold,
+                   double vf, double a_scale, double j_max) noexcept {
+  const std::size_t n = profile.size();
+  const bool steps = Stepped && profile.has_steps();
   const double T_h = profile[hold].duration;
   const double error = end.v - vf;
   const double da = -error / T_h;
@@ -170,15 +162,38 @@ State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max)
     corrected.split(hold, fix, rest);
     corrected_end = corrected.final_state();
   } else {
-    corrected_end =
-        integrate(integrate(before_hold, fix.jerk, fix.duration), rest.jerk, rest.duration);
+    corrected_end = hold_integrate<Position>(
+        hold_integrate<Position>(before_hold, fix.jerk, fix.duration), rest.jerk, rest.duration);
     for (std::size_t i = hold + 1; i < n; ++i) {
-      corrected_end = integrate(corrected_end, profile[i].jerk, profile[i].duration);
+      corrected_end = hold_integrate<Position>(corrected_end, profile[i].jerk, profile[i].duration);
     }
   }
   if (!(std::abs(corrected_end.v - vf) < std::abs(error))) return end;
   profile.split(hold, fix, rest);
   return corrected_end;
+}
+
+template <bool Position, bool Stepped = true>
+State make_hold_exact(Profile& profile, double vf, double a_scale, double j_max) noexcept {
+  const std::size_t n = profile.size();
+  // The longest zero-jerk segment (as longest_hold(profile, false)), the final state (as
+  // Profile::final_state()) and the state the hold starts from, in one pass: the corrected
+  // profile's end is integrated on from there (the segments before the hold are the same).
+  std::size_t hold = n;
+  State end = profile.start(), before_hold;
+  const bool steps = Stepped && profile.has_steps();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (steps) end = profile.enter(i, end);
+    const Segment& s = profile[i];
+    if (s.jerk == 0.0 && (hold == n || s.duration > profile[hold].duration)) {
+      hold = i;
+      before_hold = end;
+    }
+    end = hold_integrate<Position>(end, s.jerk, s.duration);
+  }
+  if (steps) end = profile.enter(n, end);
+  if (hold == n) return end;
+  return correct_hold<Position, Stepped>(profile, hold, end, before_hold, vf, a_scale, j_max);
 }
 
 // The position interface's long cruise: the segments in SI carry the rounding of the
@@ -383,6 +398,12 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
   }
   split_at_velocity_turns(profile);
   return make_hold_exact<true>(profile, d.target.v, a_scale, j_max);
+}
+
+State correct_velocity_hold(Profile& profile, std::size_t hold, const State& end,
+                            const State& before_hold, double vf, double a_scale,
+                            double j_max) noexcept {
+  return correct_hold<false, false>(profile, hold, end, before_hold, vf, a_scale, j_max);
 }
 
 State finish_velocity(Profile& profile, double vf, double a_scale, double j_max,

@@ -46,4 +46,13 @@ State finish(Profile& profile, const DofProblem& d, double a_scale, double j_max
 State finish_velocity(Profile& profile, double vf, double a_scale, double j_max,
                       bool turns = true) noexcept;
 
+/// finish_velocity's hold correction for a profile without steps and without a turn to split
+/// (see turns), after the caller's own pass over it (as make_hold_exact's, the same bits):
+/// hold, the first of the longest zero-jerk segments (< size()), end, the final state, and
+/// before_hold, the state at the hold's start, each integrated without the position (0).
+/// The same profile and returned state as finish_velocity(profile, vf, a_scale, j_max, false).
+State correct_velocity_hold(Profile& profile, std::size_t hold, const State& end,
+                            const State& before_hold, double vf, double a_scale,
+                            double j_max) noexcept;
+
 }  // namespace steady::otg::detail

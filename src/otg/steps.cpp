@@ -773,21 +773,34 @@ bool direct_brake(const DofProblem& d, Normalized& n, Brake& brake) noexcept {
 // |a0| and a_unit (the velocity interface's brake ramps a back to a bound and may hold it there;
 // the solver keeps a within the bounds up to its widening of 1e-12), so with a_passed^2 / j
 // below half kNoFarTurn no turn is split; and make_hold_exact corrects only a hold of 1 s or
-// more. Without either only the final state is integrated (as make_hold_exact integrates it).
+// more. Without a turn (and without steps) one pass integrates the final state (as
+// make_hold_exact integrates it) and finds the first of the longest zero-jerk segments if it is
+// 1 s or longer (make_hold_exact's hold then), and only such a hold goes on to the correction
+// (correct_velocity_hold), without make_hold_exact's own pass.
 State finish_direct(Profile& profile, double vf, double a_unit, double j_unit, double a0) noexcept {
   const double a_passed = std::max(std::abs(a0), a_unit);
   const bool turns = !(a_passed * a_passed <= 0.5 * kNoFarTurn * j_unit);
-  if (turns) return finish_velocity(profile, vf, a_unit, j_unit);
-  for (const Segment& s : profile) {
-    if (s.jerk == 0.0 && s.duration >= 1.0)
-      return finish_velocity(profile, vf, a_unit, j_unit, false);
-  }
-  State e = profile.start();
-  for (const Segment& s : profile) {
+  if (turns || profile.has_steps()) return finish_velocity(profile, vf, a_unit, j_unit, turns);
+  const std::size_t n = profile.size();
+  std::size_t hold = n;
+  double longest = 0x1.fffffffffffffp-1;  // below 1 by an ulp: a hold is one of 1 s or more
+  // In scalars, not States: kept in registers through the loop.
+  double v = profile.start().v, a = profile.start().a, v_hold = 0.0, a_hold = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Segment& s = profile[i];
     const double t = s.duration;
-    e = {0.0, e.v + t * (e.a + t * s.jerk / 2.0), e.a + t * s.jerk};
+    if (s.jerk == 0.0 && t > longest) {
+      hold = i;
+      longest = t;
+      v_hold = v;
+      a_hold = a;
+    }
+    v = v + t * (a + t * s.jerk / 2.0);
+    a = a + t * s.jerk;
   }
-  return e;
+  if (hold == n) return {0.0, v, a};
+  return correct_velocity_hold(profile, hold, {0.0, v, a}, {0.0, v_hold, a_hold}, vf, a_unit,
+                               j_unit);
 }
 
 // The solver's case of a velocity DOF that is jerk-limited (normalize's test) and starts inside

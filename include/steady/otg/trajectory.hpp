@@ -21,7 +21,8 @@ class Trajectory {
   explicit Trajectory(std::size_t dofs) requires(N == kDynamicDofs)
       : profiles_(dofs), problems_(dofs), minimum_durations_(dofs, 0.0) {}
 
-  std::size_t dofs() const noexcept { return profiles_.size(); }
+  // The doubles' size: a shift, where the profiles' (480 bytes each) is a multiplication.
+  std::size_t dofs() const noexcept { return minimum_durations_.size(); }
   /// Time until every DOF has arrived.
   double duration() const noexcept { return duration_; }
   /// Each DOF's motion (brake pre-profile included).
