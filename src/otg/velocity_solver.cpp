@@ -382,14 +382,24 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
   } else if (v_of(hi) - dv <= 0.0) {
     x = hi;
   } else {
-    // Split at the kinks a0 and af so that v is one quadratic on [lo, hi].
-    for (double k : {mid_lo, mid_hi}) {
-      if (k > lo && k < hi) {
-        if (v_of(k) - dv >= 0.0) {
-          hi = k;
-        } else {
-          lo = k;
-        }
+    // Split at the kinks a0 and af so that v is one quadratic on [lo, hi]. At a kink one of
+    // v_of's terms is 0.5 (0 * 0) = +0 and the other +-h, h = (mid_hi - mid_lo)^2 / 2 (a - b
+    // and b - a round alike): v_of(mid_lo) = mid_lo T + h, v_of(mid_hi) = mid_hi T - h, the
+    // same bits (subtracting +0, or -h for adding h, is exact).
+    const double gap = mid_hi - mid_lo;
+    const double h = 0.5 * (gap * gap);
+    if (mid_lo > lo && mid_lo < hi) {
+      if (mid_lo * T + h - dv >= 0.0) {
+        hi = mid_lo;
+      } else {
+        lo = mid_lo;
+      }
+    }
+    if (mid_hi > lo && mid_hi < hi) {
+      if (mid_hi * T - h - dv >= 0.0) {
+        hi = mid_hi;
+      } else {
+        lo = mid_hi;
       }
     }
     const double m = 0.5 * (lo + hi);
