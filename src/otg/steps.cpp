@@ -992,15 +992,18 @@ bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, doubl
     count = velocity_profile(v.c, std::max(T / v.t_unit - v.brake.duration(), 0.0), main);
   }
   if (count < 0) return false;
+  // The units in locals: the profile's stores could alias v's, which would be read again after
+  // each push.
+  const double t_unit = v.t_unit, j_unit = v.j_unit;
   profile.reset(d.current);
   for (int i = 0; i < v.brake.n; ++i) {
-    profile.push(v.brake.segments[i].duration * v.t_unit, v.brake.segments[i].jerk * v.j_unit);
+    profile.push(v.brake.segments[i].duration * t_unit, v.brake.segments[i].jerk * j_unit);
   }
   profile.mark_brake();
   for (int i = 0; i < count; ++i) {
-    if (!profile.push(main[i].duration * v.t_unit, main[i].jerk * v.j_unit)) return false;
+    if (!profile.push(main[i].duration * t_unit, main[i].jerk * j_unit)) return false;
   }
-  return reaches_target(d, finish_direct(profile, d.target.v, v.a_unit, v.j_unit, d.current.a));
+  return reaches_target(d, finish_direct(profile, d.target.v, v.a_unit, j_unit, d.current.a));
 }
 
 Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {
