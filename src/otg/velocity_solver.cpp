@@ -418,8 +418,9 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
       const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
       // The root in [lo, hi]; rounding can put it just outside, so take the root whose
       // clamped value fits the equation best.
-      const double r1 = std::clamp(q / qa, lo, hi);
-      const double r2 = std::clamp(q != 0.0 ? qc / q : q / qa, lo, hi);
+      // qa is -1 or +1 here (s1 = s3), so q / qa is q * qa, exactly: a product, not a division.
+      const double r1 = std::clamp(q * qa, lo, hi);
+      const double r2 = std::clamp(q != 0.0 ? qc / q : q * qa, lo, hi);
       x = std::abs(v_of(r1) - dv) <= std::abs(v_of(r2) - dv) ? r1 : r2;
     }
     x = std::clamp(x, lo, hi);
