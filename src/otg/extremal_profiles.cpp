@@ -12,7 +12,7 @@ HalfDurations half_durations(const PositionCase& c) noexcept {
   return d;
 }
 
-Cruise cruise_halves(const PositionCase& c, const HalfDurations& d) noexcept {
+Cruise cruise_halves(const PositionCase& c, const HalfDurations& d, bool distances) noexcept {
   Cruise h;
   const VelocityCase halves[2] = {first_half(c), second_half(c)};
   Segments* out[2] = {&h.first, &h.second};
@@ -21,17 +21,16 @@ Cruise cruise_halves(const PositionCase& c, const HalfDurations& d) noexcept {
     if (d.t[i] == HUGE_VAL) return h;
     if (d.t[i] > 0.0 && !velocity_extremal(halves[i], d.t[i], d.upper[i], *out[i])) return h;
   }
+  h.t1 = h.first.duration();
+  h.t2 = h.second.duration();
+  h.ok = true;
+  if (!distances) return h;
   State x{0.0, c.v0, c.a0};
   for (int i = 0; i < h.first.n; ++i) x = advance(x, h.first.s[i]);
   h.d1 = x.p;
-  h.t1 = h.first.duration();
   x = State{0.0, c.v_hi, 0.0};
-  for (int i = 0; i < h.second.n; ++i) {
-    x = advance(x, h.second.s[i]);
-  }
+  for (int i = 0; i < h.second.n; ++i) x = advance(x, h.second.s[i]);
   h.d2 = x.p;
-  h.t2 = h.second.duration();
-  h.ok = true;
   return h;
 }
 

@@ -193,8 +193,10 @@ struct HalfDurations {
 
 HalfDurations half_durations(const PositionCase& c) noexcept;
 
-/// The cruise family's two halves at their fastest durations d (ok false: none).
-Cruise cruise_halves(const PositionCase& c, const HalfDurations& d) noexcept;
+/// The cruise family's two halves at their fastest durations d (ok false: none). distances
+/// false: d1 and d2 are left 0 (only step 1's cruise root needs them; step 2's extremals use
+/// the halves' segments and durations alone).
+Cruise cruise_halves(const PositionCase& c, const HalfDurations& d, bool distances = true) noexcept;
 
 inline void cruise_segments(const Cruise& h, double cruise, Segments& out) noexcept {
   out.n = 0;
@@ -211,10 +213,12 @@ bool upper_extremal(const PositionCase& c, const Cruise& h, double T, Segments& 
 /// A lower bound of the cruise family's duration (extremal_profiles.cpp).
 double peak_bound(const PositionCase& c) noexcept;
 
-// Both directions of one case, with the cruise halves computed once.
+// Both directions of one case, with the cruise halves computed once. distances false: the
+// halves' distances d1, d2 are not worked out (for the extremals alone: step 2).
 struct Prepared {
   PositionCase up, down;
-  explicit Prepared(const PositionCase& c) noexcept : up(c), down(mirrored(c)) {}
+  explicit Prepared(const PositionCase& c, bool distances = true) noexcept
+      : up(c), down(mirrored(c)), distances_(distances) {}
 
   bool extremal(double T, bool upper, Segments& out, double& p_end) const noexcept {
     if (upper) return upper_extremal(up, halves(true, T), T, out, p_end);
@@ -239,7 +243,7 @@ struct Prepared {
       if (T < (1.0 - kRangeWidening) * peak_bound(c)) return kNoCruise;
       if (!known_[i]) durations_[i] = half_durations(c), known_[i] = true;
       if (T < (1.0 - kRangeWidening) * durations_[i].total()) return kNoCruise;
-      new (&cruise_[i].value) Cruise(cruise_halves(c, durations_[i]));
+      new (&cruise_[i].value) Cruise(cruise_halves(c, durations_[i], distances_));
       built_[i] = true;
     }
     return cruise_[i].value;
@@ -254,6 +258,7 @@ struct Prepared {
     Cruise value;
   };
   static_assert(std::is_trivially_destructible_v<Cruise>);
+  bool distances_;
   mutable bool built_[2]{false, false};
   mutable bool known_[2]{false, false};
   mutable Unbuilt cruise_[2];

@@ -172,7 +172,7 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   // A duration of 0: at the target, or a unique change that short (an arc of a denormal's
   // length, which step 1 accepted as reaching the target: the same test here).
   if (T <= 0.0) return at_target(c) ? 0 : unique_change();
-  const Prepared q(c);
+  const Prepared q(c, false);  // the extremals alone: no cruise distances
   Segments u, l;
   double pu, pl;
   const bool has_u = q.extremal(T, true, u, pu), has_l = q.extremal(T, false, l, pl);
