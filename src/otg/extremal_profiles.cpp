@@ -88,6 +88,17 @@ bool upper_extremal(const PositionCase& c, const Cruise& h, double T, Segments& 
       s.add(m / J, -J);
       s.add((af - a5) / J, J);
       consider(s);
+      // The none profile is the largest final position of every motion of duration T from
+      // (v0, a0) to (vf, af) under the jerk bound alone: that maximum exists (bounded jerk,
+      // a linear system), and its costate of a is, in s = T - t, s^2 / 2 + nu_v s + nu_a
+      // (the costate of p is 1, of v nu_v + s), a quadratic of positive leading term, so the
+      // jerk is +J, -J, +J with some pieces possibly empty; durations t1 + t2 + t3 = T and
+      // the final a fix t2 = m / J, the final v then a1 (above): that is this profile. (An
+      // abnormal maximum, costate of p 0, has the reachable positions one point: all
+      // candidates end there.) Every other candidate is a motion of that set, so none
+      // ends beyond it; keeping the limits, it is the extremal, and they are not built.
+      // (Only a tie to rounding, a plateau of rounding length, could pick another before.)
+      if (found) return true;
     }
   }
   {  // acc0
