@@ -137,11 +137,17 @@ bool ends_at_af(const PositionCase& c, const Segments& s) noexcept {
 // output's cruise correction takes: make_position_exact).
 bool holds_a_level_below_cruises(const PositionCase& c, const Segment* out, int n) noexcept {
   // The accelerations alone first (integrate's own a + j t): most blends hold no such level.
+  // (A zero-jerk segment leaves a as it is: adding its 0 could only turn -0 into +0, which
+  // neither test sees, so it is skipped.)
   bool small = false;
   double a = c.a0;
-  for (int i = 0; i < n && !small; ++i) {
-    small = out[i].jerk == 0.0 && a != 0.0 && std::abs(a) <= kZeroAcceleration;
-    a += out[i].duration * out[i].jerk;
+  for (int i = 0; i < n; ++i) {
+    if (out[i].jerk != 0.0) {
+      a += out[i].duration * out[i].jerk;
+    } else if (a != 0.0 && std::abs(a) <= kZeroAcceleration) {
+      small = true;
+      break;
+    }
   }
   if (!small) return false;
   State x{0.0, c.v0, c.a0}, y = x;  // y: integrated as the solvers do
