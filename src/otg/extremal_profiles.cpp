@@ -12,7 +12,7 @@ HalfDurations half_durations(const PositionCase& c) noexcept {
   return d;
 }
 
-Cruise cruise_halves(const PositionCase& c, const HalfDurations& d) noexcept {
+Cruise cruise_halves(const PositionCase& c, const HalfDurations& d, bool distances) noexcept {
   Cruise h;
   const VelocityCase halves[2] = {first_half(c), second_half(c)};
   Segments* out[2] = {&h.first, &h.second};
@@ -21,17 +21,16 @@ Cruise cruise_halves(const PositionCase& c, const HalfDurations& d) noexcept {
     if (d.t[i] == HUGE_VAL) return h;
     if (d.t[i] > 0.0 && !velocity_extremal(halves[i], d.t[i], d.upper[i], *out[i])) return h;
   }
+  h.t1 = h.first.duration();
+  h.t2 = h.second.duration();
+  h.ok = true;
+  if (!distances) return h;
   State x{0.0, c.v0, c.a0};
   for (int i = 0; i < h.first.n; ++i) x = advance(x, h.first.s[i]);
   h.d1 = x.p;
-  h.t1 = h.first.duration();
   x = State{0.0, c.v_hi, 0.0};
-  for (int i = 0; i < h.second.n; ++i) {
-    x = advance(x, h.second.s[i]);
-  }
+  for (int i = 0; i < h.second.n; ++i) x = advance(x, h.second.s[i]);
   h.d2 = x.p;
-  h.t2 = h.second.duration();
-  h.ok = true;
   return h;
 }
 
@@ -89,6 +88,17 @@ bool upper_extremal(const PositionCase& c, const Cruise& h, double T, Segments& 
       s.add(m / J, -J);
       s.add((af - a5) / J, J);
       consider(s);
+      // The none profile is the largest final position of every motion of duration T from
+      // (v0, a0) to (vf, af) under the jerk bound alone: that maximum exists (bounded jerk,
+      // a linear system), and its costate of a is, in s = T - t, s^2 / 2 + nu_v s + nu_a
+      // (the costate of p is 1, of v nu_v + s), a quadratic of positive leading term, so the
+      // jerk is +J, -J, +J with some pieces possibly empty; durations t1 + t2 + t3 = T and
+      // the final a fix t2 = m / J, the final v then a1 (above): that is this profile. (An
+      // abnormal maximum, costate of p 0, has the reachable positions one point: all
+      // candidates end there.) Every other candidate is a motion of that set, so none
+      // ends beyond it; keeping the limits, it is the extremal, and they are not built.
+      // (Only a tie to rounding, a plateau of rounding length, could pick another before.)
+      if (found) return true;
     }
   }
   {  // acc0

@@ -137,11 +137,17 @@ bool ends_at_af(const PositionCase& c, const Segments& s) noexcept {
 // output's cruise correction takes: make_position_exact).
 bool holds_a_level_below_cruises(const PositionCase& c, const Segment* out, int n) noexcept {
   // The accelerations alone first (integrate's own a + j t): most blends hold no such level.
+  // (A zero-jerk segment leaves a as it is: adding its 0 could only turn -0 into +0, which
+  // neither test sees, so it is skipped.)
   bool small = false;
   double a = c.a0;
-  for (int i = 0; i < n && !small; ++i) {
-    small = out[i].jerk == 0.0 && a != 0.0 && std::abs(a) <= kZeroAcceleration;
-    a += out[i].duration * out[i].jerk;
+  for (int i = 0; i < n; ++i) {
+    if (out[i].jerk != 0.0) {
+      a += out[i].duration * out[i].jerk;
+    } else if (a != 0.0 && std::abs(a) <= kZeroAcceleration) {
+      small = true;
+      break;
+    }
   }
   if (!small) return false;
   State x{0.0, c.v0, c.a0}, y = x;  // y: integrated as the solvers do
@@ -172,7 +178,7 @@ int position_profile(const PositionCase& c, double T, Segment* out) noexcept {
   // A duration of 0: at the target, or a unique change that short (an arc of a denormal's
   // length, which step 1 accepted as reaching the target: the same test here).
   if (T <= 0.0) return at_target(c) ? 0 : unique_change();
-  const Prepared q(c);
+  const Prepared q(c, false);  // the extremals alone: no cruise distances
   Segments u, l;
   double pu, pl;
   const bool has_u = q.extremal(T, true, u, pu), has_l = q.extremal(T, false, l, pl);
