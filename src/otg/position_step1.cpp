@@ -746,15 +746,20 @@ bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
     };
     if (changes.one_interval && std::isfinite(changes.p_fastest)) {
       sides_from(changes.p_fastest, up, down);
-    } else if (changes.two_intervals && changes.first_is_point && std::isfinite(changes.p_second)) {
+    } else if (changes.two_intervals && std::isfinite(changes.p_second) &&
+               (changes.first_is_point || std::isfinite(changes.p_fastest))) {
       // One blocked interval: on each of the two intervals the extremals start from one point
       // (the unique change at its start) and move apart as T grows, so on each the first
-      // root lies on the side dp is beyond that point on. When the first interval is a single
-      // duration (no family root lies inside it; its unique change is a candidate anyway),
-      // the second's side alone holds the minimum's root. (Not for a longer first interval
-      // where both agree: there the other side held a root 2e-12 relative below in two
-      // property cases, near-ties a rounding apart.)
+      // root lies on the side dp is beyond that point on. When both intervals agree (or the
+      // first is a single duration, where no family root lies inside), that side alone
+      // holds the minimum's root (the unique changes at the boundaries are candidates
+      // anyway).
       sides_from(changes.p_second, up, down);
+      if (!changes.first_is_point) {
+        bool u1 = true, d1 = true;
+        sides_from(changes.p_fastest, u1, d1);
+        if (u1 != up || d1 != down) up = down = true;
+      }
     }
     // cruise_first: the side dp lies beyond p_fastest on (not the other one, solved only
     // when it finds nothing), whose extremal reaches dp first, and may take the cruise
