@@ -66,14 +66,9 @@ struct Smallest {
 struct Changes {
   double t[16];  // durations of the unique changes that reach dp
   int n{0};
-  double fastest{0.0};         // the fastest change's duration
-  double p_fastest{HUGE_VAL};  // and the position it reaches (HUGE_VAL: none found)
-  bool one_interval{false};    // no blocked velocity interval: every T >= fastest changes v
-  // Exactly one blocked interval: the second interval's start, the position its unique
-  // change reaches (HUGE_VAL: none found), and whether the first is a single duration.
-  bool two_intervals{false};
-  double p_second{HUGE_VAL};
-  bool first_is_point{false};
+  double fastest{0.0};          // the fastest change's duration
+  double p_fastest{HUGE_VAL};   // and the position it reaches (HUGE_VAL: none found)
+  bool one_interval{false};     // no blocked velocity interval: every T >= fastest changes v
   Smallest* smallest{nullptr};  // offered the durations in t
 };
 
@@ -558,8 +553,6 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   if (changes) {
     changes->fastest = set.minimum();
     changes->one_interval = set.size() == 1;
-    changes->two_intervals = set.size() == 2;
-    changes->first_is_point = set[0].lo == set[0].hi;
     if (set.minimum() == 0.0) changes->p_fastest = 0.0;
     if (Smallest* sm = changes->smallest) {
       for (std::size_t i = 0; i + 1 < set.size(); ++i) {
@@ -580,10 +573,6 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
       if (changes && i == 0 && T == set[0].lo) {
         if (T_hint >= 0.0) misses(s, p_end);  // not integrated by consider then
         changes->p_fastest = p_end;
-      }
-      if (changes && i == 1 && set.size() == 2 && T == set[1].lo) {
-        if (T_hint >= 0.0) misses(s, p_end);
-        changes->p_second = p_end;
       }
     }
   }
@@ -737,36 +726,17 @@ bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
     // before it the first root of lower(T) = dp. So one direction suffices; both are
     // solved when dp is too close to tell, or when that direction finds nothing.
     bool up = true, down = true;
-    // The sides a dp beyond or below p (where an interval's extremals start) may be reached
-    // first on.
-    auto sides_from = [&c](double p, bool& u, bool& d) {
-      const double margin = kSearchMargin * std::max({c.p_floor, std::abs(c.dp), std::abs(p)});
-      d = !(c.dp > p + margin);
-      u = !(c.dp < p - margin);
-    };
     if (changes.one_interval && std::isfinite(changes.p_fastest)) {
-      sides_from(changes.p_fastest, up, down);
-    } else if (changes.two_intervals && std::isfinite(changes.p_second) &&
-               (changes.first_is_point || std::isfinite(changes.p_fastest))) {
-      // One blocked interval: on each of the two intervals the extremals start from one point
-      // (the unique change at its start) and move apart as T grows, so on each the first
-      // root lies on the side dp is beyond that point on. When both intervals agree (or the
-      // first is a single duration, where no family root lies inside), that side alone
-      // holds the minimum's root (the unique changes at the boundaries are candidates
-      // anyway).
-      sides_from(changes.p_second, up, down);
-      if (!changes.first_is_point) {
-        bool u1 = true, d1 = true;
-        sides_from(changes.p_fastest, u1, d1);
-        if (u1 != up || d1 != down) up = down = true;
-      }
+      const double margin =
+          kSearchMargin * std::max({c.p_floor, std::abs(c.dp), std::abs(changes.p_fastest)});
+      down = !(c.dp > changes.p_fastest + margin);
+      up = !(c.dp < changes.p_fastest - margin);
     }
-    // cruise_first: the side dp lies beyond p_fastest on (not the other one, solved only
-    // when it finds nothing), whose extremal reaches dp first, and may take the cruise
-    // family first (below).
-    auto side = [&](bool upper, bool cruise_first) {
+    // decided: the side dp lies beyond p_fastest on (not the other one, solved only when
+    // it finds nothing), whose extremal reaches dp first.
+    auto side = [&](bool upper, bool decided) {
       const PositionCase& s = upper ? q.up : q.down;
-      if (cruise_first && cruise_likely(s)) {
+      if (decided && cruise_likely(s)) {
         // The cruise family first: its root, when there is one, bounds the families' search.
         // It is not taken as the minimum without them: from a brake's end heading into the
         // band a family root came at 1.16 s before a cruise root at 4.64 s (the test
@@ -782,9 +752,8 @@ bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
     };
     // The cruise family first only where one side is decided (an ordering).
     const bool decided = up != down;
-    const bool cruise_first = decided && (changes.one_interval || changes.first_is_point);
-    if (up) n += side(true, cruise_first);
-    if (down) n += side(false, cruise_first);
+    if (up) n += side(true, decided);
+    if (down) n += side(false, decided);
     if (n == 0 && decided) n += side(!up, false);
   } else {
     for (const bool upper : {true, false}) {
