@@ -34,6 +34,11 @@ bool contains_from_start(const DofWork& set, double t) noexcept;
 /// interval's end no further than set.early (continuous durations, synchronization.cpp).
 bool contains_continuous(const DofWork& set, double t) noexcept;
 
+template <class Sets, class Synchronized>
+double synchronized_duration_from(const Sets& sets, Synchronized synchronized, double lower,
+                                  const SynchronizationOptions& options,
+                                  double& next_lower) noexcept;
+
 /// The smallest duration at or above lower that every synchronized DOF's feasible set contains
 /// (synchronized(k): DOF k takes part; sets[k], a const DofWork&, is what is known of its set
 /// so far: SetKnowledge), or with DurationDiscretization::Discrete the smallest such multiple
@@ -45,6 +50,23 @@ double synchronized_duration(const Sets& sets, Synchronized synchronized, double
   for (std::size_t k = 0; k < sets.size(); ++k) {
     if (synchronized(k)) lower = std::max(lower, sets[k].minimum());
   }
+  // A window in which no duration has begun everywhere (below) is passed: the search goes on
+  // from its end. A few times at most (each window holds interval starts of its own).
+  for (int pass = 0;; ++pass) {
+    double next_lower = HUGE_VAL;
+    const double t = synchronized_duration_from(sets, synchronized, lower, options, next_lower);
+    if (!(next_lower < HUGE_VAL) || pass == 3) return t;
+    lower = next_lower;
+  }
+}
+
+/// synchronized_duration from lower on (the minima already in lower); next_lower is set when
+/// the continuous duration found has no duration within its window at which every DOF's
+/// interval has begun: the search is to go on from the window's end.
+template <class Sets, class Synchronized>
+double synchronized_duration_from(const Sets& sets, Synchronized synchronized, double lower,
+                                  const SynchronizationOptions& options,
+                                  double& next_lower) noexcept {
   const bool discrete = options.discretization == DurationDiscretization::Discrete;
   auto feasible_everywhere = [&](double t) {
     for (std::size_t k = 0; k < sets.size(); ++k) {
@@ -116,6 +138,11 @@ double synchronized_duration(const Sets& sets, Synchronized synchronized, double
       }
     }
   }
+  // None: a DOF's set ends (less than it may arrive early) before another's begins at every
+  // duration of the window (a DOF at its target, 0 feasible, whose next duration is its unique
+  // change of 7.4e-10 s, accepted by membership at another DOF's isolated 4.7e-10 s, had no
+  // profile of it).
+  if (!(raised < HUGE_VAL)) next_lower = std::nextafter(t_max, HUGE_VAL);
   return raised < HUGE_VAL ? raised : best;
 }
 

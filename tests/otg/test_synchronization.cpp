@@ -739,5 +739,23 @@ TEST(Synchronization, ZeroHeldByEveryDofIsKept) {
   EXPECT_EQ(common_duration(sets), 0.0);
 }
 
+// The sets of DOFs 1 and 2 of prop-1700018-600702: DOF 1's unique change of 4.67e-10 s, DOF 2
+// at its target (0) whose next duration is its unique change of 7.36e-10 s. Membership takes
+// 4.67e-10 s for DOF 2 (within 1e-7 s below its change), yet no duration of the window has
+// begun for both: DOF 2 cannot arrive at 4.67e-10 s (0 lies further back than it may arrive
+// early), DOF 1 not at 7.36e-10 s. The search goes on past the window, to the first duration
+// both sets hold from an interval's start on.
+TEST(Synchronization, AWindowBegunNowhereIsPassed) {
+  std::array<detail::DofWork, 2> sets;
+  sets[0].add(4.6743604045278164e-10, 4.6743604045278164e-10);
+  sets[0].add(1050.8182206253673, HUGE_VAL);
+  sets[0].early = 1.2524663149285037e-10;
+  sets[1].add(0.0, 0.0);
+  sets[1].add(7.3606011229731281e-10, 7.3606011229731281e-10);
+  sets[1].add(1654.6977779641329, HUGE_VAL);
+  sets[1].early = 3.0018780747352927e-10;
+  EXPECT_EQ(common_duration(sets), 1654.6977779641329);
+}
+
 }  // namespace
 }  // namespace steady::otg::testing
