@@ -587,8 +587,14 @@ std::string check_case(const Case& c, Planner<N>& planner, std::uint64_t index, 
       bool someone_blocks = false;
       for (std::size_t k = 0; k < c.problems.size() && !someone_blocks; ++k) {
         if (!c.problems[k].enabled) continue;
+        // Reached: the probe's calculation ends at T (to 1e-9, floored at 1 s) and before
+        // the synchronized duration. A probe that ends at that duration itself shows no
+        // smaller one: T within 1e-9 of it is "reached" by tolerance alone (a DOF's set from
+        // 1986.3753372743233 s, isolated, then from 1986.3753402786901 s: the midpoint is
+        // 1.5e-6 s from both, inside 1e-9 of 1986 s).
         const double reached = probe(c.problems[k], T);
-        someone_blocks = !(std::abs(reached - T) <= 1e-9 * std::max(1.0, T));
+        someone_blocks =
+            !(std::abs(reached - T) <= 1e-9 * std::max(1.0, T)) || !(reached < t.duration());
       }
       if (!someone_blocks) {
         char buffer[200];
