@@ -316,6 +316,16 @@ Planned plan_dof(const Participation& p, std::size_t k, double T, Workspace& w,
     const detail::Step2Result s = detail::step2(
         d, static_cast<int>(k), {.duration = t_k, .minimum_profile = found}, set, profile);
     if (is_error(s.result) || !detail::reaches_target(d, s.end)) return Planned::Blocked;
+    // A trial that reaches the target velocity only by the solvers' floor of one SI unit shows
+    // no minimum at or below T: a ramp to a_max = af and a hold there 7.4e-7 s shorter than
+    // its exact one (vf - v_ramp) / af ended 1.3e-9 m/s off vf = 9e-8 m/s and passed, 4.5e-3
+    // below the DOF's minimum (prop-21961242-21762). Its minimum is found first.
+    if (set.knowledge == SetKnowledge::Estimated &&
+        std::abs(s.end.v - d.target.v) >
+            detail::kTrialVelocityRounding *
+                std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)})) {
+      return Planned::Blocked;
+    }
     set.checked = true;
     return Planned::Ok;
   }

@@ -181,6 +181,28 @@ TEST(Calculator, SynchronizedDurationSkipsABlockedInterval) {
   EXPECT_TRUE(r.ok()) << r.str();
 }
 
+// prop-21961242-21762: DOF 0 is a ramp to a_max = af and a hold there, whose exact hold is
+// (vf - v_ramp) / af = 9.39e-6 s (its minimum 1.6494e-4 s); DOF 1 reaches 1.6420e-4 s. DOF
+// 0's trial at 1.6420e-4 s, a hold 7.4e-7 s shorter, ends 1.3e-9 m/s off vf = 9e-8 m/s,
+// inside the solvers' floor of 1e-9 m/s (the rounding of 1 m/s), and was taken to show that
+// its minimum is no longer: the synchronized duration lay below it.
+TEST(Calculator, ATrialWithinTheVelocityFloorAloneShowsNoMinimum) {
+  std::vector<DofProblem> dofs(2);
+  dofs[0] = make_dof({-0.0058075947543892188, 0.0, -0.00078097982893741578},
+                     {-0.0058075947529571265, 9.0366460796873209e-08, 0.0017335785559114249},
+                     56.190056088523406, 0.0017335785559114249, 16.165903715209797);
+  dofs[1] = make_dof({-0.00094284398845913568, 0.0, -0.00011377788657535022},
+                     {-0.00094284398822664023, 1.3897544143505832e-08, 0.00025255825694283799},
+                     8.6415222863673655, 0.00025255825694283799, 2.2310293818556208);
+  const Plan p = plan(dofs, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  const double m0 = minimum_duration(dofs[0]);
+  EXPECT_TRUE(near_rel(m0, 0.00016493772946864988, 1e-12)) << m0;
+  EXPECT_GE(p.duration(), m0 * (1.0 - 1e-12)) << p.duration();
+  const Report r = check_plan(dofs, Synchronization::Time, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
 TEST(Calculator, SlowCruiseAfterFastRampsEndsExactlyAtItsTarget) {
   // DOF 1 starts at 20-40 m/s with a large acceleration bound, stops within a few
   // centimetres and then, synchronized with DOF 0 (rest to rest over 3e5-9e5 m at 1 m/s),
