@@ -211,15 +211,20 @@ double lower_bound(const Participation& p, const Workspace& w) noexcept {
 // ---- Synchronization ---------------------------------------------------------------------------
 
 // (sets, lower) => T: the smallest duration every synchronized DOF can reach (the longest
-// minimum when only minima count). No such duration, or one beyond kMaxDuration: an error
-// naming the DOF whose set ends (a zero limit), or the limiting DOF.
-Result synchronize(const Participation& p, double lower, const Workspace& w, double& T) noexcept {
+// minimum when only minima count), and raised: HUGE_VAL, or the duration to plan when T is an
+// isolated duration some DOF has no profile of (synchronized_duration). No such duration, or
+// one beyond kMaxDuration: an error naming the DOF whose set ends (a zero limit), or the
+// limiting DOF.
+Result synchronize(const Participation& p, double lower, const Workspace& w, double& T,
+                   double& raised) noexcept {
+  raised = HUGE_VAL;
   if (p.minima_only) {
     T = w.longest;
   } else {
     T = detail::synchronized_duration(
-        w.sets, [&p](std::size_t k) { return p.synchronized(k); }, lower, p.options);
+        w.sets, [&p](std::size_t k) { return p.synchronized(k); }, lower, p.options, raised);
   }
+  if (!(raised <= kMaxDuration)) raised = HUGE_VAL;
   if (!(T < HUGE_VAL)) {
     for (std::size_t k = 0; k < p.size(); ++k) {
       if (p.synchronized(k) &&
@@ -575,8 +580,12 @@ Result calculate_velocities(std::span<const DofProblem> problems,
         }
         sets[k].early = detail::early_allowance(problems[k]);
       }
+      double raised = HUGE_VAL;
       T = detail::synchronized_duration(
-          sets, [](std::size_t) { return true; }, 0.0, options);
+          sets, [](std::size_t) { return true; }, 0.0, options, raised);
+      // An isolated duration planned first, raised when a DOF has no profile of it: the
+      // general path's.
+      if (raised < HUGE_VAL) return Result::ErrorNumerical;
     }
     if (!(T <= kMaxDuration)) return Result::ErrorNumerical;
     for (std::size_t k = 0; k < n; ++k) {
@@ -668,9 +677,19 @@ Result detail::calculate_unlimited(std::span<const DofProblem> problems,
   // one more DOF's set: at most 2 n + 1 rounds.
   double T = 0.0;
   for (;;) {
-    r = synchronize(p, lower, w, T);
+    double raised = HUGE_VAL;
+    r = synchronize(p, lower, w, T, raised);
     if (is_error(r)) return r;
-    const Step2All planned = step2_all(p, T, w);
+    Step2All planned = step2_all(p, T, w);
+    if (is_error(planned.result) && raised < HUGE_VAL) {
+      // Some DOF has no profile of the isolated duration T: the latest interval start within
+      // the window, which every set holds from its start on. The error T left is not this
+      // calculation's unless the raised duration fails too.
+      const ErrorInfo before = w.error;
+      T = raised;
+      planned = step2_all(p, T, w);
+      if (!is_error(planned.result)) w.error = before;
+    }
     if (!is_error(planned.result)) break;
     if (planned.blocked == n) return planned.result;
     r = learn_more(p, planned.blocked, lower, w);

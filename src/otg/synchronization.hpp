@@ -36,17 +36,20 @@ bool contains_continuous(const DofWork& set, double t) noexcept;
 
 template <class Sets, class Synchronized>
 double synchronized_duration_from(const Sets& sets, Synchronized synchronized, double lower,
-                                  const SynchronizationOptions& options,
-                                  double& next_lower) noexcept;
+                                  const SynchronizationOptions& options, double& next_lower,
+                                  double& raised) noexcept;
 
 /// The smallest duration at or above lower that every synchronized DOF's feasible set contains
 /// (synchronized(k): DOF k takes part; sets[k], a const DofWork&, is what is known of its set
 /// so far: SetKnowledge), or with DurationDiscretization::Discrete the smallest such multiple
 /// of the cycle time; HUGE_VAL if there is none. Why the candidates suffice and how membership
-/// is judged: synchronization.cpp.
+/// is judged: synchronization.cpp. raised is HUGE_VAL, or, when the duration returned is a
+/// DOF's isolated one (a unique change, a root found to rounding) that every set holds, the
+/// duration to plan instead when some DOF has no profile of it: the latest start of a proper
+/// interval within the window (below).
 template <class Sets, class Synchronized>
 double synchronized_duration(const Sets& sets, Synchronized synchronized, double lower,
-                             const SynchronizationOptions& options) noexcept {
+                             const SynchronizationOptions& options, double& raised) noexcept {
   for (std::size_t k = 0; k < sets.size(); ++k) {
     if (synchronized(k)) lower = std::max(lower, sets[k].minimum());
   }
@@ -54,7 +57,9 @@ double synchronized_duration(const Sets& sets, Synchronized synchronized, double
   // from its end. A few times at most (each window holds interval starts of its own).
   for (int pass = 0;; ++pass) {
     double next_lower = HUGE_VAL;
-    const double t = synchronized_duration_from(sets, synchronized, lower, options, next_lower);
+    raised = HUGE_VAL;
+    const double t =
+        synchronized_duration_from(sets, synchronized, lower, options, next_lower, raised);
     if (!(next_lower < HUGE_VAL) || pass == 3) return t;
     lower = next_lower;
   }
@@ -65,8 +70,8 @@ double synchronized_duration(const Sets& sets, Synchronized synchronized, double
 /// interval has begun: the search is to go on from the window's end.
 template <class Sets, class Synchronized>
 double synchronized_duration_from(const Sets& sets, Synchronized synchronized, double lower,
-                                  const SynchronizationOptions& options,
-                                  double& next_lower) noexcept {
+                                  const SynchronizationOptions& options, double& next_lower,
+                                  double& raised_instead) noexcept {
   const bool discrete = options.discretization == DurationDiscretization::Discrete;
   auto feasible_everywhere = [&](double t) {
     for (std::size_t k = 0; k < sets.size(); ++k) {
@@ -116,10 +121,13 @@ double synchronized_duration_from(const Sets& sets, Synchronized synchronized, d
     }
     return true;
   };
-  // A positive isolated duration (a unique change, a root found to rounding) is left for a
-  // start of a proper interval within the window: a DOF had no profile of its unique change
-  // at 3305.2530823220959 s, and has one from 3305.2530823237485 s on. Duration 0 (at the
-  // target) is exact: kept.
+  // A positive isolated duration (a unique change, a root found to rounding) that every set
+  // holds is planned first, and a start of a proper interval within the window only when
+  // some DOF has no profile of it (raised_instead, the calculator's): a DOF had no profile of
+  // its unique change at 3305.2530823220959 s, and has one from 3305.2530823237485 s on;
+  // raised always, a DOF whose minimum is the end of its own arc at 5.9100737986625537e-4 s,
+  // which every DOF reaches, got the next root 2.8e-12 s later (prop-1700018-512334).
+  // Duration 0 (at the target) is exact: kept.
   bool isolated = false;
   for (std::size_t k = 0; k < sets.size() && best > 0.0; ++k) {
     if (!synchronized(k)) continue;
@@ -127,8 +135,9 @@ double synchronized_duration_from(const Sets& sets, Synchronized synchronized, d
       isolated = isolated || (sets[k][i].lo == best && sets[k][i].hi == best);
     }
   }
-  double raised = begun_everywhere(best) ? best : HUGE_VAL;
-  if (raised < HUGE_VAL && !isolated) return best;
+  const bool held = begun_everywhere(best);
+  if (held && !isolated) return best;
+  double raised = held ? best : HUGE_VAL;
   for (std::size_t k = 0; k < sets.size(); ++k) {
     if (!synchronized(k)) continue;
     for (std::size_t i = 0; i < sets[k].size(); ++i) {
@@ -137,6 +146,10 @@ double synchronized_duration_from(const Sets& sets, Synchronized synchronized, d
         raised = t;
       }
     }
+  }
+  if (held) {
+    if (raised > best) raised_instead = raised;
+    return best;
   }
   // None: a DOF's set ends (less than it may arrive early) before another's begins at every
   // duration of the window (a DOF at its target, 0 feasible, whose next duration is its unique

@@ -203,6 +203,26 @@ TEST(Calculator, ATrialWithinTheVelocityFloorAloneShowsNoMinimum) {
   EXPECT_TRUE(r.ok()) << r.str();
 }
 
+// prop-1700018-512334: two equal velocity DOFs whose target lies on the start's own arc (a
+// constant jerk of -j for da / j = 5.9e-4 s), far outside the velocity band. The set is that
+// arc's end, an isolated duration, then a second root 2.8e-12 s later, then [11541 s, inf).
+// The synchronized duration was raised to the second root, longer than the minimum every DOF
+// reaches: the isolated minimum is planned first.
+TEST(Calculator, AnIsolatedMinimumEveryDofReachesIsTheDuration) {
+  DofProblem d = make_velocity_dof(654018.96720110823, 13.158056008530906, 654018.97497761564,
+                                   13.158053313316461, 25.573752223370533, 0.0045603735674700479);
+  d.limits.v_max = 83.638845215983366;
+  d.limits.v_min = -83.638845215983366;
+  const std::vector<DofProblem> dofs{d, d};
+  const double m = minimum_duration(d);
+  EXPECT_TRUE(near_rel(m, 0.00059100737986625537, 1e-15)) << m;
+  const Plan p = plan(dofs, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_EQ(p.duration(), m);
+  const Report r = check_plan(dofs, Synchronization::Time, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
 TEST(Calculator, SlowCruiseAfterFastRampsEndsExactlyAtItsTarget) {
   // DOF 1 starts at 20-40 m/s with a large acceleration bound, stops within a few
   // centimetres and then, synchronized with DOF 0 (rest to rest over 3e5-9e5 m at 1 m/s),

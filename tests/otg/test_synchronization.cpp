@@ -703,9 +703,17 @@ namespace {
 // synchronized_duration on sets given directly (the sets of prop-1700017-945370 and -79377,
 // property_regressions.jsonl).
 template <std::size_t N>
-double common_duration(std::array<detail::DofWork, N>& sets) {
+double common_duration(std::array<detail::DofWork, N>& sets, double& raised) {
   return detail::synchronized_duration(
-      sets, [](std::size_t) { return true; }, 0.0, SynchronizationOptions{});
+      sets, [](std::size_t) { return true; }, 0.0, SynchronizationOptions{}, raised);
+}
+
+template <std::size_t N>
+double common_duration(std::array<detail::DofWork, N>& sets) {
+  double raised = 0.0;
+  const double t = common_duration(sets, raised);
+  EXPECT_EQ(raised, HUGE_VAL);
+  return t;
 }
 
 // A DOF's isolated duration (a unique change) with another DOF's interval starting 3.8e-8 s
@@ -720,6 +728,22 @@ TEST(Synchronization, IsolatedDurationIsRaisedToAStartWithinTheWindow) {
   sets[1].add(0.11248750116883226, HUGE_VAL);
   sets[2].add(7.6038492506091739e-06, HUGE_VAL);
   EXPECT_EQ(common_duration(sets), 0.11248750116883226);
+}
+
+// The sets of DOFs 0 and 1 of prop-1700018-512334 (velocity DOFs whose target lies on the
+// start's own arc): the minimum, the arc's end, is an isolated duration every set holds, with
+// a second root 2.8e-12 s later. The isolated minimum is planned first; the later start only
+// when some DOF has no profile of it.
+TEST(Synchronization, AnIsolatedDurationEverySetHoldsIsPlannedFirst) {
+  std::array<detail::DofWork, 2> sets;
+  for (auto& set : sets) {
+    set.add(0.00059100737986625537, 0.00059100737986625537);
+    set.add(0.00059100738271356153, 0.00059100738271356153);
+    set.add(11541.207133537315, HUGE_VAL);
+  }
+  double raised = 0.0;
+  EXPECT_EQ(common_duration(sets, raised), 0.00059100737986625537);
+  EXPECT_EQ(raised, 0.00059100738271356153);
 }
 
 // Every DOF at its target (0 feasible), with unique changes of 1e-12 s: 0 is kept, not raised
