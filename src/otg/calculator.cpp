@@ -321,14 +321,21 @@ Planned plan_dof(const Participation& p, std::size_t k, double T, Workspace& w,
     const detail::Step2Result s = detail::step2(
         d, static_cast<int>(k), {.duration = t_k, .minimum_profile = found}, set, profile);
     if (is_error(s.result) || !detail::reaches_target(d, s.end)) return Planned::Blocked;
-    // A trial that reaches the target velocity only by the solvers' floor of one SI unit shows
-    // no minimum at or below T: a ramp to a_max = af and a hold there 7.4e-7 s shorter than
-    // its exact one (vf - v_ramp) / af ended 1.3e-9 m/s off vf = 9e-8 m/s and passed, 4.5e-3
-    // below the DOF's minimum (prop-21961242-21762). Its minimum is found first.
+    // A trial that reaches the target only within the solvers' acceptance shows no minimum at
+    // or below T: a ramp to a_max = af and a hold there 7.4e-7 s shorter than its exact one
+    // (vf - v_ramp) / af ended 1.3e-9 m/s off vf = 9e-8 m/s and passed, 4.5e-3 below the DOF's
+    // minimum (prop-21961242-21762); a DOF braked 2.5e-9 (relative) outside v_min, asked for
+    // a twin's duration 5.9e-7 s below its minimum of 243.66 s (the twin, scaled by 1/32,
+    // had its start taken for inside), ended 9e-10 m off its target with a cruise that much
+    // shorter (prop-1700018-1615623). Its minimum is found first.
     if (set.knowledge == SetKnowledge::Estimated &&
-        std::abs(s.end.v - d.target.v) >
-            detail::kTrialVelocityRounding *
-                std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)})) {
+        (std::abs(s.end.v - d.target.v) >
+             detail::kTrialRounding *
+                 std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)}) ||
+         (d.interface == Interface::Position &&
+          std::abs(s.end.p - d.target.p) >
+              detail::kTrialRounding *
+                  std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)})))) {
       return Planned::Blocked;
     }
     set.checked = true;

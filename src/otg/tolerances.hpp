@@ -22,10 +22,10 @@ inline constexpr double kLastCheck = 1e-6;
 /// holds the target's acceleration) may drift the final state: a tenth of the promise.
 inline constexpr double kEarlyArrivalPrecision = 1e-9;
 /// A lazy DOF's trial at another DOF's duration (calculator.cpp, plan_dof) shows its minimum
-/// no longer only when its final velocity is within this (relative to its start's and
-/// target's, floored at 1 m/s): far above the rounding of an exact profile, below the
-/// solvers' floor of 1e-9 m/s, by which durations short of the minimum pass.
-inline constexpr double kTrialVelocityRounding = 1e-10;
+/// no longer only when its final velocity and position are within this (relative to its
+/// start's and target's, floored at 1 SI unit): far above the rounding of an exact profile,
+/// below the solvers' acceptance of 1e-9, by which durations short of the minimum pass.
+inline constexpr double kTrialRounding = 1e-10;
 
 // ---- Synchronization ------------------------------------------------------------------------
 

@@ -223,6 +223,35 @@ TEST(Calculator, AnIsolatedMinimumEveryDofReachesIsTheDuration) {
   EXPECT_TRUE(r.ok()) << r.str();
 }
 
+// prop-1700018-1615623: a DOF whose start's v + a|a|/2j lies 2.5e-9 (relative) beyond v_min,
+// and its copy scaled by 1/32 (every duration the same in exact arithmetic). The brake's
+// tolerance, floored at 1 m/s, takes the copy's start for inside and brakes the original's:
+// the original's minimum is 5.9e-7 s longer. Its trial at the copy's minimum ended 9e-10 m
+// off its target (a cruise that much shorter), within the promised precision, and was taken
+// to show its minimum no longer. The synchronized duration is no shorter than each minimum.
+TEST(Calculator, ATrialWithinThePositionFloorAloneShowsNoMinimum) {
+  const DofProblem a =
+      make_dof({-0.02351779096802439, 0.15899305807444816, -0.048374203814875567},
+               {-0.035983443162619193, 0.00010017898512285637, -0.0033263336067031845},
+               0.0015178840117272671, 0.080872237240754319, 0.0072894207841956507);
+  DofProblem b = a;
+  for (double* x :
+       {&b.current.p, &b.current.v, &b.current.a, &b.target.p, &b.target.v, &b.target.a,
+        &b.limits.v_max, &b.limits.v_min, &b.limits.a_max, &b.limits.a_min, &b.limits.j_max}) {
+    *x *= 0.03125;
+  }
+  const double m = minimum_duration(a);
+  EXPECT_TRUE(near_rel(m, 243.66438104303174, 1e-12)) << m;
+  for (const std::vector<DofProblem>& dofs :
+       {std::vector<DofProblem>{a, b}, std::vector<DofProblem>{a, a, b}}) {
+    const Plan p = plan(dofs, Synchronization::Time);
+    ASSERT_EQ(p.result, Result::Working) << p.error.message;
+    EXPECT_GE(p.duration(), m * (1.0 - 1e-12)) << dofs.size();
+    const Report r = check_plan(dofs, Synchronization::Time, p);
+    EXPECT_TRUE(r.ok()) << r.str();
+  }
+}
+
 TEST(Calculator, SlowCruiseAfterFastRampsEndsExactlyAtItsTarget) {
   // DOF 1 starts at 20-40 m/s with a large acceleration bound, stops within a few
   // centimetres and then, synchronized with DOF 0 (rest to rest over 3e5-9e5 m at 1 m/s),
