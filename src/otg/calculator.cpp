@@ -327,15 +327,20 @@ Planned plan_dof(const Participation& p, std::size_t k, double T, Workspace& w,
     // minimum (prop-21961242-21762); a DOF braked 2.5e-9 (relative) outside v_min, asked for
     // a twin's duration 5.9e-7 s below its minimum of 243.66 s (the twin, scaled by 1/32,
     // had its start taken for inside), ended 9e-10 m off its target with a cruise that much
-    // shorter (prop-1700018-1615623). Its minimum is found first.
+    // shorter (prop-1700018-1615623). The position is judged against the motion (|pf - p0|),
+    // not against |p0| and |pf| beyond their rounding: a DOF 3e-10 m from its target at
+    // -19728 m (not at it by step 1's test, its minimum 3.6e-4 s), tried at another DOF's
+    // 1.9e-4 s, moved 4.9e-11 m and ended 2.6e-10 m off, 1.3e-14 of |p| (prop-21961243-7695).
+    // Its minimum is found first.
     if (set.knowledge == SetKnowledge::Estimated &&
         (std::abs(s.end.v - d.target.v) >
              detail::kTrialRounding *
                  std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)}) ||
          (d.interface == Interface::Position &&
           std::abs(s.end.p - d.target.p) >
-              detail::kTrialRounding *
-                  std::max({1.0, std::abs(d.current.p), std::abs(d.target.p)})))) {
+              detail::kTrialRounding * std::max(1.0, std::abs(d.target.p - d.current.p)) +
+                  detail::kTrialPositionRounding *
+                      std::max(std::abs(d.current.p), std::abs(d.target.p))))) {
       return Planned::Blocked;
     }
     set.checked = true;

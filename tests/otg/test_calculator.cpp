@@ -252,6 +252,32 @@ TEST(Calculator, ATrialWithinThePositionFloorAloneShowsNoMinimum) {
   }
 }
 
+// prop-21961243-7695: DOF 0 is 3e-10 m from its target at -19728 m (84 ulps: not at it by step
+// 1's test, its minimum a three-arc move of 3.6e-4 s); DOF 1's minimum is an isolated 1.9e-4
+// s. DOF 0's trial at 1.9e-4 s moved 4.9e-11 m, ending 2.6e-10 m off: 1.3e-14 of |p|, so
+// within every tolerance relative to the positions, and taken to show its minimum no longer.
+// Judged against the motion it is not a profile of 1.9e-4 s.
+TEST(Calculator, ATrialIsJudgedAgainstTheMotionNotThePositions) {
+  DofProblem a = make_dof({-19728.191919502817, 0.0, 0.0}, {-19728.191919503119, 0.0, 0.0},
+                          120.27713013230822, 4657.2608978897333, 215.46445121009586);
+  a.limits.v_min = -15.684210443469945;
+  a.limits.a_min = -1122.1313229206155;
+  const DofProblem b = make_dof({-4.2367894495266688e-08, 0.0, -0.11784026713601423},
+                                {-4.2367894495266688e-08, 0.0, 0.0}, 0.0017838923520518003,
+                                0.12124754802873997, 1467.1974207648198);
+  const double m = minimum_duration(a);
+  EXPECT_TRUE(near_rel(m, 0.00035528008928248296, 1e-12)) << m;
+  EXPECT_LT(minimum_duration(b), 0.0002);
+  for (Synchronization sync : {Synchronization::Time, Synchronization::Phase}) {
+    const std::vector<DofProblem> dofs{a, b};
+    const Plan p = plan(dofs, sync);
+    ASSERT_EQ(p.result, Result::Working) << p.error.message;
+    EXPECT_GE(p.duration(), m * (1.0 - 1e-12));
+    const Report r = check_plan(dofs, sync, p);
+    EXPECT_TRUE(r.ok()) << r.str();
+  }
+}
+
 TEST(Calculator, SlowCruiseAfterFastRampsEndsExactlyAtItsTarget) {
   // DOF 1 starts at 20-40 m/s with a large acceleration bound, stops within a few
   // centimetres and then, synchronized with DOF 0 (rest to rest over 3e5-9e5 m at 1 m/s),
