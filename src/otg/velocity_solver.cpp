@@ -74,6 +74,8 @@ int upper_roots(double a0, double af, double a_top, double dv, double x, double 
                 const VelocityCase& c, double* roots) noexcept {
   int n = 0;
   const double tol_a = kPeakRounding;
+  // The target's velocity less the plain ramp's end (as ramp_reaches computes it).
+  const double gap = dv - 0.5 * (a0 + af) * (std::abs(af - a0) / kJ);
   // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0). A touching start (the velocity
   // reaches vf exactly as the acceleration reaches zero) gives x = 0 up to the rounding of
   // its terms.
@@ -86,8 +88,17 @@ int upper_roots(double a0, double af, double a_top, double dv, double x, double 
         // A peak below max(a0, af) leaves the plain ramp, which ends at vf only when ap
         // was a rounding of it (the start's own arc: boundary_candidates tests that one
         // exactly). a0 = 1 - 4e-16 to af = -1 + 1e-12 peaked at 1 - 5e-13: its ramp ends
-        // 1e-12 above vf, 1.5e-6 m/s at a velocity unit of 1.5e6 m/s.
-        if (ap < std::max(a0, af) && !ramp_reaches(c)) continue;
+        // 1e-12 above vf, 1.5e-6 m/s at a velocity unit of 1.5e6 m/s. The same where the
+        // peak is below max(a0, af) only by the rounding of the square root: a peak top + d
+        // has 2 top d + d^2 = gap, the target's velocity less the ramp's end (exact: the
+        // ramp's dv is top^2 - (a0^2 + af^2) / 2), so for a peak of top's sign d has the sign
+        // of gap / top. a0 = -1 - 2.2e-16 to af = -1 with dv = 8e-19: x = 1 + 2.2e-16, whose
+        // square root rounds to 1, gave the peak -1 = af and a duration of 2.2e-16 (9.3e-13
+        // s) whose motion, the ramp, ends 2.2e-16 off vf (2.4e-8 m/s at a velocity unit of
+        // 1.1e8 m/s: prop-1700018-724077); its gap is 2.2e-16 > 0, so d < 0.
+        const double top = std::max(a0, af);
+        const bool below = ap < top || (ap * top > 0.0 && gap * top < 0.0);
+        if (below && !ramp_reaches(c)) continue;
         roots[n++] = T;
       }
     }

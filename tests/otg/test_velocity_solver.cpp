@@ -290,5 +290,33 @@ TEST(VelocitySolver, ARampToTheBoundAndAHoldThereIsTheFastestChange) {
   EXPECT_NEAR(p.profiles[0].final_state().v, vf, 1e-12);
 }
 
+// prop-1700018-724077, DOF 3, and prop-1700018-1836797, DOF 1 (mirrored): a start an ulp
+// beyond a bound (a0 = -26146.037079907477, a_min = -26146.03707990747), the target at that
+// bound with vf - v0 = 8.8e-11 m/s. In the solver's units a0 = -1 - 2.2e-16 and af = -1, and
+// x = a0^2 / 2 + af^2 / 2 + dv = 1 + 2.2e-16, whose square root rounds to 1: the peak -1 = af
+// was taken for a root, a duration of 2.2e-16 (9.3e-13 s) whose motion is the plain ramp and
+// ends 2.4e-8 m/s off vf. The set is [25736.5 s, inf): a must pass zero and come back.
+TEST(VelocitySolver, APeakAtTheRampsEndIsARootOnlyWhereTheRampReachesTheTarget) {
+  DofProblem below = make_velocity_dof(0.0, -26146.037079907477, 8.7836285765356473e-11,
+                                       -26146.03707990747, 6671.2392460518131, 6.2726132046318055);
+  below.limits.a_min = -26146.03707990747;
+  const DofProblem above =
+      make_velocity_dof(0.0, 6632.1136643167147, -2.6435141613559766e-10, 6632.1136643167138,
+                        6632.1136643167138, 0.5087026405108529);
+  for (const DofProblem& d : {below, above}) {
+    const double m = minimum_duration(d);
+    EXPECT_GT(m, 1e4) << m;
+    FeasibleDurations set;
+    ErrorInfo error;
+    ASSERT_EQ(feasible_durations(d, set, error), Result::Working) << error.message;
+    EXPECT_EQ(set.size(), 1u);
+    EXPECT_EQ(set.minimum(), m);
+    const Plan p = plan(d, Synchronization::None);
+    ASSERT_EQ(p.result, Result::Working) << p.error.message;
+    const Report r = check_plan(std::span<const DofProblem>(&d, 1), Synchronization::None, p);
+    EXPECT_TRUE(r.ok()) << r.str();
+  }
+}
+
 }  // namespace
 }  // namespace steady::otg::testing
