@@ -203,6 +203,10 @@ inline constexpr double kVelocityDurationRounding = 1e-12;
 /// A peak acceleration this far (absolute) outside [max(a0, af), a_top] is kept: the rounding
 /// of the square root it comes from.
 inline constexpr double kPeakRounding = 1e-12;
+/// A peak at max(a0, af) found by a rounded square root, which the target's gap to the plain
+/// ramp's end puts below it, is a root only where that ramp ends at vf to this of the terms
+/// its velocity is summed from (|v0|, |vf|, the ramp's change): their rounding, a few ulps.
+inline constexpr double kRampRounding = 16.0 * 2.220446049250313e-16;
 /// A touching start (the velocity reaches vf as the acceleration reaches zero) gives
 /// x = a0^2 / 2 + af^2 / 2 + j dv = 0 up to this of its terms: their rounding.
 inline constexpr double kTouchRounding = 1e-13;

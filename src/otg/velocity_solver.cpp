@@ -74,8 +74,12 @@ int upper_roots(double a0, double af, double a_top, double dv, double x, double 
                 const VelocityCase& c, double* roots) noexcept {
   int n = 0;
   const double tol_a = kPeakRounding;
-  // The target's velocity less the plain ramp's end (as ramp_reaches computes it).
-  const double gap = dv - 0.5 * (a0 + af) * (std::abs(af - a0) / kJ);
+  // The target's velocity less the plain ramp's end (as ramp_reaches computes it), and the
+  // rounding of the terms it is summed from.
+  const double ramp_dv = 0.5 * (a0 + af) * (std::abs(af - a0) / kJ);
+  const double gap = dv - ramp_dv;
+  const double ramp_rounding =
+      kRampRounding * std::max({std::abs(c.v0), std::abs(c.vf), std::abs(ramp_dv)});
   // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0). A touching start (the velocity
   // reaches vf exactly as the acceleration reaches zero) gives x = 0 up to the rounding of
   // its terms.
@@ -95,10 +99,20 @@ int upper_roots(double a0, double af, double a_top, double dv, double x, double 
         // of gap / top. a0 = -1 - 2.2e-16 to af = -1 with dv = 8e-19: x = 1 + 2.2e-16, whose
         // square root rounds to 1, gave the peak -1 = af and a duration of 2.2e-16 (9.3e-13
         // s) whose motion, the ramp, ends 2.2e-16 off vf (2.4e-8 m/s at a velocity unit of
-        // 1.1e8 m/s: prop-1700018-724077); its gap is 2.2e-16 > 0, so d < 0.
+        // 1.1e8 m/s: prop-1700018-724077); its gap is 2.2e-16 > 0, so d < 0. For top = 0,
+        // d^2 = gap: no peak at all when gap < 0, where x, the same quantity summed another
+        // way, was accepted as a touching start within its rounding (a0 = 1 + 2.2e-16 to af =
+        // 0, 7e-14 short of the band's edge after a ramp from 7522 m/s: prop-1700172-592211).
+        // A peak decided below by the gap's sign is a root only where the ramp ends at vf to
+        // the rounding of its terms (kRampRounding), not within ramp_reaches' 1e-10 of the
+        // velocities: that ramp (7e-14 off, 1.06e-9 m/s) began the position solver's cruise
+        // at v_lo, whose second half, planned from v_lo itself, ended 1.06e-9 m/s off vf and
+        // passed v_max by as much.
         const double top = std::max(a0, af);
-        const bool below = ap < top || (ap * top > 0.0 && gap * top < 0.0);
-        if (below && !ramp_reaches(c)) continue;
+        const bool rounded_below =
+            ap >= top && ((ap * top > 0.0 && gap * top < 0.0) || (top == 0.0 && gap < 0.0));
+        if (ap < top && !ramp_reaches(c)) continue;
+        if (rounded_below && !(std::abs(gap) <= ramp_rounding)) continue;
         roots[n++] = T;
       }
     }

@@ -336,5 +336,23 @@ TEST(PositionSolver, StepOnesKeptProfileEndsAtTheTargetAcceleration) {
   EXPECT_NEAR(p.profiles[0].final_state().a, d.target.a, 1e-12);
 }
 
+TEST(PositionSolver, ACruiseBeginsExactlyAtTheBandsEdge) {
+  // Property.BrakeEdges (seed 1700172, case 592211), DOF 0: from v0 = 7522.6 m/s with a0 a
+  // rounding beyond a_min, whose own arc to a = 0 ends 1.06e-9 m/s above v_min = -0.0105 m/s
+  // (7e-14 in the solver's units, of v0 = 0.5), to a target 5140 m ahead whose arrival passes
+  // v_max exactly (vf + af^2 / 2j = v_max). The cruise family's first half, to (v_min, 0), was
+  // that arc (a peak of 0 accepted as a touching start within rounding), so the cruise ran
+  // 1.06e-9 m/s above v_min while its second half, planned from v_min, ended that much off vf
+  // and passed v_max by as much. The exact first half holds a0 for 1.4e-13 s first.
+  DofProblem d = make_dof({0.051985094829402279, 7522.6444189725198, -7339.5735443145259},
+                          {5140.2271126226033, 0.0052726036674725961, -6.1446594568519606},
+                          0.010545207334945192, 7339.573544314524, 3580.4739197075696);
+  const Plan p = plan(d, Synchronization::None);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  const Report r = check_plan(std::span<const DofProblem>(&d, 1), Synchronization::None, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+  EXPECT_NEAR(p.profiles[0].final_state().v, d.target.v, 1e-12);
+}
+
 }  // namespace
 }  // namespace steady::otg::testing
