@@ -91,28 +91,31 @@ int upper_roots(double a0, double af, double a_top, double dv, double x, double 
         const double T = std::max(std::abs(af - a0) / kJ, (2.0 * ap - a0 - af) / kJ);
         // A peak below max(a0, af) leaves the plain ramp, which ends at vf only when ap
         // was a rounding of it (the start's own arc: boundary_candidates tests that one
-        // exactly). a0 = 1 - 4e-16 to af = -1 + 1e-12 peaked at 1 - 5e-13: its ramp ends
-        // 1e-12 above vf, 1.5e-6 m/s at a velocity unit of 1.5e6 m/s. The same where the
-        // peak is below max(a0, af) only by the rounding of the square root: a peak top + d
-        // has 2 top d + d^2 = gap, the target's velocity less the ramp's end (exact: the
-        // ramp's dv is top^2 - (a0^2 + af^2) / 2), so for a peak of top's sign d has the sign
-        // of gap / top. a0 = -1 - 2.2e-16 to af = -1 with dv = 8e-19: x = 1 + 2.2e-16, whose
-        // square root rounds to 1, gave the peak -1 = af and a duration of 2.2e-16 (9.3e-13
-        // s) whose motion, the ramp, ends 2.2e-16 off vf (2.4e-8 m/s at a velocity unit of
-        // 1.1e8 m/s: prop-1700018-724077); its gap is 2.2e-16 > 0, so d < 0. For top = 0,
-        // d^2 = gap: no peak at all when gap < 0, where x, the same quantity summed another
-        // way, was accepted as a touching start within its rounding (a0 = 1 + 2.2e-16 to af =
-        // 0, 7e-14 short of the band's edge after a ramp from 7522 m/s: prop-1700172-592211).
-        // A peak decided below by the gap's sign is a root only where the ramp ends at vf to
-        // the rounding of its terms (kRampRounding), not within ramp_reaches' 1e-10 of the
-        // velocities: that ramp (7e-14 off, 1.06e-9 m/s) began the position solver's cruise
-        // at v_lo, whose second half, planned from v_lo itself, ended 1.06e-9 m/s off vf and
-        // passed v_max by as much.
+        // too, within ramp_reaches' 1e-10). So is a peak at or above it that the gap puts
+        // below: a peak top + d has 2 top d + d^2 = gap, the target's velocity less the
+        // ramp's end (the ramp's dv is top^2 - (a0^2 + af^2) / 2), so for a peak of top's
+        // sign d has the sign of gap / top, and for top = 0 there is no peak when gap < 0.
+        // Such a root is the ramp, taken only where it ends at vf to the rounding of its
+        // terms (kRampRounding): its velocity is the end of a cruise half of the position
+        // solver, whose second half is planned from the band's edge itself.
+        //  * a0 = 1 - 4e-16 to af = -1 + 1e-12 peaked at 1 - 5e-13: its ramp ends 1e-12
+        //    above vf, 1.5e-6 m/s at a velocity unit of 1.5e6 m/s.
+        //  * a0 = -1 - 2.2e-16 to af = -1 with dv = 8e-19: x = 1 + 2.2e-16, whose square
+        //    root rounds to 1, gave the peak -1 = af and a duration of 9.3e-13 s, the ramp,
+        //    2.4e-8 m/s off vf (a velocity unit of 1.1e8 m/s; prop-1700018-724077).
+        //  * a0 = 1 + 2.2e-16 to af = 0, 7e-14 short of the band's edge after a ramp from
+        //    7522 m/s: x, the gap summed another way, was accepted as a touching start; the
+        //    cruise ran 1.06e-9 m/s inside v_lo and its second half ended that far off vf,
+        //    past v_max (prop-1700172-592211).
+        //  * a brake's end 7.7e-19 (its rounding, 3e-18 within ramp_reaches) below the ramp
+        //    that ends at v_hi, with the target on the arrival's edge at v_lo: the second
+        //    half, planned from v_hi, passed v_lo by 7.7e-19, beyond the box's 7.6e-19, and
+        //    every cruise extremal failed (prop-21961396-7978, "no profile of duration T").
+        //    The exact root peaks at 8.8e-10 and is 1.8e-9 longer.
         const double top = std::max(a0, af);
-        const bool rounded_below =
-            ap >= top && ((ap * top > 0.0 && gap * top < 0.0) || (top == 0.0 && gap < 0.0));
-        if (ap < top && !ramp_reaches(c)) continue;
-        if (rounded_below && !(std::abs(gap) <= ramp_rounding)) continue;
+        const bool below =
+            ap < top || (ap * top > 0.0 && gap * top < 0.0) || (top == 0.0 && gap < 0.0);
+        if (below && !(std::abs(gap) <= ramp_rounding)) continue;
         roots[n++] = T;
       }
     }

@@ -354,5 +354,33 @@ TEST(PositionSolver, ACruiseBeginsExactlyAtTheBandsEdge) {
   EXPECT_NEAR(p.profiles[0].final_state().v, d.target.v, 1e-12);
 }
 
+TEST(PositionSolver, ACruiseFromABrakesRoundingOffItsEdgeHasEveryLongerDuration) {
+  // prop-21961396-7978, DOF 3: from -168040 m/s at a_max, braked to a state whose own arc ends
+  // 7.7e-19 (in the solver's units; the brake's rounding) below v_max, to a target whose
+  // arrival touches v_min exactly (vf - af^2 / 2j = v_min). The cruise family's first half was
+  // that arc, accepted within 1e-10 of the velocities; the cruise then ran 7.7e-19 below
+  // v_max, and the second half, planned from v_max, passed v_min by as much: no cruise
+  // extremal of any longer duration held the limits, and the whole set failed ("no profile
+  // found"; under synchronization "no profile of duration T").
+  DofProblem d = make_dof({-814.87609736904938, -168040.08302618036, 4698.8267780885762},
+                          {-4007256.3799673575, -0.70554183084046418, 15.258829191324704},
+                          4.6107597723545402, 4698.8267780885762, 65.693752631555469);
+  d.limits.v_min = -2.4776423652387991;
+  d.limits.a_min = -46302.014177389741;
+  FeasibleDurations set;
+  ErrorInfo error;
+  ASSERT_EQ(feasible_durations(d, set, error), Result::Working) << error.message;
+  const double m = minimum_duration(d);
+  EXPECT_EQ(set.minimum(), m);
+  EXPECT_EQ(set[set.size() - 1].hi, HUGE_VAL);
+  for (double t : {m, 1.5 * m, 3.0 * m}) {
+    const DofProblem pair[] = {d, dof_with_minimum(t)};
+    const Plan p = plan(pair, Synchronization::Time);
+    ASSERT_EQ(p.result, Result::Working) << p.error.message << " at " << t;
+    const Report r = check_plan(pair, Synchronization::Time, p);
+    EXPECT_TRUE(r.ok()) << r.str();
+  }
+}
+
 }  // namespace
 }  // namespace steady::otg::testing
