@@ -462,7 +462,13 @@ bool change_reaches(const PositionCase& c, double T_hint, Segments& s, Segments&
   if (std::abs(end.v - c.vf) <= kUniqueChangeTolerance * v_scale &&
       std::abs(end.a - c.af) <= kFinalAccelerationFactor * tol.a &&
       reaches_dp(c, s, end.p, scale, [&c](double sc) {
-        return kUniqueChangeTolerance * std::max({c.p_floor, std::abs(c.dp), sc});
+        // The positions passed widen it no further than the final check's scale (p_scale,
+        // max(1 m, |p0|, |pf|)): a reversal at 1152 m/s through 6850 m, ending within 3.4e-5 m
+        // of a target 1.5e-9 m from its start, was a minimum step 2 had no profile of (its
+        // final check asks 1e-8 m), 8e-11 s before the interval that reaches it exactly
+        // (prop-1700017-79000).
+        const double passed = c.p_scale > 0.0 ? std::min(sc, c.p_scale) : sc;
+        return kUniqueChangeTolerance * std::max({c.p_floor, std::abs(c.dp), passed});
       })) {
     out = s;
     return true;

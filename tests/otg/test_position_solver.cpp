@@ -382,5 +382,22 @@ TEST(PositionSolver, ACruiseFromABrakesRoundingOffItsEdgeHasEveryLongerDuration)
   }
 }
 
+TEST(PositionSolver, AUniqueChangeIsJudgedByTheFinalChecksScale) {
+  // prop-1700017-79000, DOF 4: a reversal from -1152.7 m/s to +1152.7 m/s at a0 = af = 97
+  // m/s^2, through -6850 m and back to 1.5e-9 m from the start. The fastest velocity change
+  // ended 3.4e-5 m off: within 5e-9 of the positions it passed, and so an isolated minimum
+  // (22.2597079491811 s) which step 2's final check (1e-8 of max(1 m, |p0|, |pf|)) refused:
+  // "no profile of duration T". The interval that reaches the target exactly begins 8e-11 s
+  // later.
+  const DofProblem d = make_dof({0.0, -1152.7050035448206, 96.974936804579173},
+                                {1.5413673957526985e-09, 1152.7050035503071, 96.974936804579173},
+                                2599.9278534296132, 107.66908832559388, 1.2530053867060789);
+  const Plan p = plan(d, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 22.259707949261692, 1e-12)) << p.duration();
+  const Report r = check_plan(d, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
 }  // namespace
 }  // namespace steady::otg::testing
