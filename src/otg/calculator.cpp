@@ -295,6 +295,24 @@ Result plan_known(const DofProblem& d, int k, const PlanRequest& request, DofWor
 // explained in w.error.
 enum class Planned : unsigned char { Ok, Blocked, Error };
 
+// Whether a lazy DOF's trial profile ends at its target position to the precision of the
+// motion itself: kTrialRounding of the distance it has to cover or, where that is smaller,
+// of the largest distance from the start its profile passes (a reversal that ends where it
+// began), not floored at 1 m, plus the rounding of the positions its end is summed from
+// (kTrialPositionRounding of |p0|, |pf|). Floored at 1 m, a DOF 1.9e-10 m from its target at
+// rest, tried 2.6% short of its minimum, ended 1.4e-11 m off and passed.
+bool trial_reaches_position(const DofProblem& d, const State& end,
+                            const Profile& profile) noexcept {
+  const double miss = std::abs(end.p - d.target.p);
+  const double rounding =
+      detail::kTrialPositionRounding * std::max(std::abs(d.current.p), std::abs(d.target.p));
+  const double dp = std::abs(d.target.p - d.current.p);
+  if (miss <= detail::kTrialRounding * dp + rounding) return true;
+  const PositionExtrema e = profile.position_extrema();
+  const double reach = std::max(std::abs(e.p_max - d.current.p), std::abs(e.p_min - d.current.p));
+  return miss <= detail::kTrialRounding * reach + rounding;
+}
+
 // A synchronized DOF whose set is a guess (Estimated or MinimumOnly) is tried at T as it is:
 // when it has no profile of T that reaches its target to the precision promised, T is not in
 // its set: Blocked.
@@ -327,20 +345,16 @@ Planned plan_dof(const Participation& p, std::size_t k, double T, Workspace& w,
     // minimum (prop-21961242-21762); a DOF braked 2.5e-9 (relative) outside v_min, asked for
     // a twin's duration 5.9e-7 s below its minimum of 243.66 s (the twin, scaled by 1/32,
     // had its start taken for inside), ended 9e-10 m off its target with a cruise that much
-    // shorter (prop-1700018-1615623). The position is judged against the motion (|pf - p0|),
-    // not against |p0| and |pf| beyond their rounding: a DOF 3e-10 m from its target at
-    // -19728 m (not at it by step 1's test, its minimum 3.6e-4 s), tried at another DOF's
-    // 1.9e-4 s, moved 4.9e-11 m and ended 2.6e-10 m off, 1.3e-14 of |p| (prop-21961243-7695).
-    // Its minimum is found first.
+    // shorter (prop-1700018-1615623). The position is judged against the motion
+    // (trial_reaches_position), not against |p0| and |pf| beyond their rounding: a DOF 3e-10 m
+    // from its target at -19728 m (not at it by step 1's test, its minimum 3.6e-4 s), tried at
+    // another DOF's 1.9e-4 s, moved 4.9e-11 m and ended 2.6e-10 m off, 1.3e-14 of |p|
+    // (prop-21961243-7695). Its minimum is found first.
     if (set.knowledge == SetKnowledge::Estimated &&
         (std::abs(s.end.v - d.target.v) >
              detail::kTrialRounding *
                  std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)}) ||
-         (d.interface == Interface::Position &&
-          std::abs(s.end.p - d.target.p) >
-              detail::kTrialRounding * std::max(1.0, std::abs(d.target.p - d.current.p)) +
-                  detail::kTrialPositionRounding *
-                      std::max(std::abs(d.current.p), std::abs(d.target.p))))) {
+         (d.interface == Interface::Position && !trial_reaches_position(d, s.end, profile)))) {
       return Planned::Blocked;
     }
     set.checked = true;

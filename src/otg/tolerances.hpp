@@ -23,9 +23,10 @@ inline constexpr double kLastCheck = 1e-6;
 inline constexpr double kEarlyArrivalPrecision = 1e-9;
 /// A lazy DOF's trial at another DOF's duration (calculator.cpp, plan_dof) shows its minimum
 /// no longer only when its final velocity and position are within this (the velocity relative
-/// to its start's and target's, the position to the motion |pf - p0|, floored at 1 SI unit):
-/// far above the rounding of an exact profile, below the solvers' acceptance of 1e-9, by
-/// which durations short of the minimum pass ...
+/// to its start's and target's, floored at 1 m/s; the position relative to the motion, the
+/// larger of |pf - p0| and the farthest the profile goes from p0, not floored): far above the
+/// rounding of an exact profile, below the solvers' acceptance of 1e-9, by which durations
+/// short of the minimum pass ...
 inline constexpr double kTrialRounding = 1e-10;
 /// ... the position plus this of max(|p0|, |pf|): the rounding of the positions its end is
 /// summed from, a few ulps (16).

@@ -278,6 +278,28 @@ TEST(Calculator, ATrialIsJudgedAgainstTheMotionNotThePositions) {
   }
 }
 
+// prop-1700024-17895: DOF 0 is 1.9e-10 m from its target at rest (its minimum 0.01456 s),
+// DOF 1's minimum is 0.01417 s. DOF 0's trial at 0.01417 s, 2.6% short, moved 92.5% of the
+// way and ended 1.4e-11 m off: within 1e-10 of 1 m, the floor the trial's position test had.
+// Judged against the motion itself (1.9e-10 m) it is not a profile of 0.01417 s.
+TEST(Calculator, ATrialOfATinyMotionIsJudgedWithoutAFloor) {
+  const DofProblem a = make_dof({0.0, -7.9477833153576357e-15, 0.0},
+                                {-1.8854363139146789e-10, -7.9477833153576357e-15, 0.0},
+                                0.028191820039486559, 5.8926347110067345, 0.0019551840937150951);
+  const DofProblem b = make_dof({-0.010000201374532208, 0.0, -3.7247347439824526e-09},
+                                {-0.010000201374532208, 0.02150461343753194, 6.1478257884815051},
+                                0.045527182730667713, 38.259802939445009, 830.1801178674408);
+  const double m = minimum_duration(a);
+  EXPECT_TRUE(near_rel(m, 0.014558768531242964, 1e-12)) << m;
+  EXPECT_LT(minimum_duration(b), m);
+  const std::vector<DofProblem> dofs{a, b};
+  const Plan p = plan(dofs, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_GE(p.duration(), m * (1.0 - 1e-12));
+  const Report r = check_plan(dofs, Synchronization::Time, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
 TEST(Calculator, SlowCruiseAfterFastRampsEndsExactlyAtItsTarget) {
   // DOF 1 starts at 20-40 m/s with a large acceleration bound, stops within a few
   // centimetres and then, synchronized with DOF 0 (rest to rest over 3e5-9e5 m at 1 m/s),
