@@ -335,12 +335,14 @@ struct OwnArc {
   }
 };
 
-// The arc (own.n > 0) when it is shorter than shorter_than; a hold also when above it by no
-// more than the solver's rounding of it (16 ulps of its time unit or of itself), where the
-// hold is a lower bound of every motion to its target to that rounding and known far more
-// precisely: the minimum is known to that rounding only, and the hold is then the minimum.
-// (The full-jerk arc's own duration carries the rounding of v0 - vf: at 1.4e8 m/s, 1.5e-12 s
-// of an arc of 2e-4 s, more than the solver's.)
+// The arc (own.n > 0) when it is shorter than shorter_than, or above it by no more than the
+// solver's rounding of it (16 ulps of its time unit or of itself): the full-jerk arc lasts
+// |af - a0| / j to the rounding of the accelerations it ends at, and no motion changes a from
+// a0 to af faster, so it is a lower bound of every motion to its target; a hold when it is
+// such a lower bound to that rounding and known far more precisely (below). The minimum is
+// known to that rounding only, and the arc or hold is then the minimum. (The full-jerk arc's
+// own duration carries the rounding of v0 - vf: at 1.4e8 m/s, 1.5e-12 s of an arc of 2e-4 s,
+// more than the solver's: shorter, it is taken as before.)
 bool own_arc(const DofProblem& d, double shorter_than, OwnArc& own) noexcept {
   own.n = 0;
   const double a0 = d.current.a, af = d.target.a, da = af - a0;
@@ -362,7 +364,19 @@ bool own_arc(const DofProblem& d, double shorter_than, OwnArc& own) noexcept {
       const double q = a0 + std::copysign(std::sqrt(disc), a0 != 0.0 ? a0 : j);
       double t = q == 0.0 ? 0.0 : -2.0 * c / q;
       if (q != 0.0 && !(t > 0.0)) t = -q / j;  // the other root (a passing 0)
-      if (t > 0.0 && t < shorter_than && reaches(integrate(d.current, j, t))) {
+      // Also above the solver's minimum by no more than its rounding (within, above), where the
+      // arc's duration, the rounding of v0 - vf over |q| / 2, is far more precise than that:
+      // a start 3 ulps beyond a_min = -45810 m/s^2 (a time unit of 14,241 s) whose target lies
+      // on its arc (4.7479389e-6 s, exact to the bit in SI) got the solver's minimum 9e-13 s
+      // shorter than the arc, below |af - a0| / j, a normalization artifact whose profile
+      // ended 4.2e-8 m/s off vf (prop-1700037-64518). An arc from 1.4e8 m/s, 1.6e-12 s above
+      // the solver's minimum by its own rounding, was taken for it (prop-1700017-62971).
+      const double arc_rounding =
+          q == 0.0
+              ? HUGE_VAL
+              : 8.0 * kUlp * std::max(std::abs(d.current.v), std::abs(d.target.v)) / std::abs(q);
+      const double arc_within = 16.0 * arc_rounding <= rounding ? within : shorter_than;
+      if (t > 0.0 && t < arc_within && reaches(integrate(d.current, j, t))) {
         own.piece[0] = {t, j};
         own.n = 1;
         return true;

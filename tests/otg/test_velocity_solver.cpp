@@ -318,5 +318,25 @@ TEST(VelocitySolver, APeakAtTheRampsEndIsARootOnlyWhereTheRampReachesTheTarget) 
   }
 }
 
+TEST(VelocitySolver, AFullJerkArcAWhiskerAboveTheSolversMinimumIsTheMinimum) {
+  // prop-1700037-64518: from (0, a0 = -45810.322468065307, 3 ulps beyond a_min) to (vf =
+  // -0.2175 m/s, af = -45810.322452792396), j 3.2167: the start's own +j arc reaches the target
+  // exactly (4.7479389e-6 s, to the bit in SI). No motion is shorter than |af - a0| / j, yet
+  // the solver, whose accelerations carry an ulp of 45810 m/s^2 and whose time unit is
+  // 14,241 s, found a minimum 9e-13 s shorter, whose profile ended 4.2e-8 m/s off vf; the arc
+  // was taken only below that minimum.
+  DofProblem d = make_velocity_dof(0.0, -45810.322468065307, -0.2175046110650542,
+                                   -45810.322452792396, 6403.3613112760531, 3.2167450628224263);
+  d.limits.a_min = -45810.322468065293;
+  d.limits.v_max = 0.0015865073130863826;
+  d.limits.v_min = -0.00070820400350869674;
+  const Plan p = plan(d, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_EQ(p.duration(), 4.747938878905198e-06);
+  EXPECT_NEAR(p.profiles[0].final_state().v, d.target.v, 1e-15);
+  const Report r = check_plan(std::span<const DofProblem>(&d, 1), Synchronization::Time, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
 }  // namespace
 }  // namespace steady::otg::testing
