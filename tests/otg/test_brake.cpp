@@ -18,17 +18,13 @@ namespace {
 constexpr double kTol = 1e-10;
 
 /// The state at the end of the brake pre-profile of DOF k.
-State brake_end(const Plan& p, std::size_t k) {
-  double t = 0.0;
-  for (std::size_t i = 0; i < p.profiles[k].brake_size(); ++i) t += p.profiles[k][i].duration;
-  return p.at(k, t);
-}
-
 double brake_duration(const Plan& p, std::size_t k) {
   double t = 0.0;
   for (std::size_t i = 0; i < p.profiles[k].brake_size(); ++i) t += p.profiles[k][i].duration;
   return t;
 }
+
+State brake_end(const Plan& p, std::size_t k) { return p.at(k, brake_duration(p, k)); }
 
 TEST(Brake, VelocityAboveTheLimit) {
   // v0 = 3 > v_max = 2, a 1, j 1, target at rest 6 ahead. The fastest stop from (3, 0): jerk -1
@@ -256,6 +252,15 @@ NormalizedStart normalized(double v_max, double v_min, double a_max, double a_mi
           {0.0, v0 / v_unit, a0 / A}};
 }
 
+// The brake's end state (as the solvers start from it) is still decelerating and lies where
+// a ramp of a to zero at full jerk ends on the band's upper edge: v + a|a| / 2 = v_hi, to tol.
+void expect_ends_on_upper_edge(const detail::Brake& brake, const detail::BrakeBounds& b,
+                               double tol) {
+  const State& e = brake.end;
+  EXPECT_LT(e.a, 0.0);
+  EXPECT_NEAR(e.v + e.a * std::abs(e.a) / 2.0, b.v_hi, tol) << e.v << " " << e.a;
+}
+
 TEST(Brake, EntersABandEdgeFoundToRounding) {
   // Normalized: v0 1.03e-4, a0 7.98, band [-4.5e-6, 1.05e-5], a_lo -0.0617. The ramp to a_lo
   // leaves v = 31.9; the hold at a_lo brings v - a^2 / 2 into the band after about 516 time
@@ -273,9 +278,7 @@ TEST(Brake, EntersABandEdgeFoundToRounding) {
   EXPECT_NEAR(brake.segments[1].duration, 516.0, 2.0);
   // The end state the solvers start from (integrated as the consumers do): v + a|a| / 2 on the
   // upper edge of the band, to 1e-13 of the velocities the hold started from.
-  const State& e = brake.end;
-  EXPECT_LT(e.a, 0.0);
-  EXPECT_NEAR(e.v + e.a * std::abs(e.a) / 2.0, b.v_hi, 1e-13 * 31.9) << e.v << " " << e.a;
+  expect_ends_on_upper_edge(brake, b, 1e-13 * 31.9);
 }
 
 TEST(Brake, ANearEdgeMissedByRoundingIsNotCrossedToTheFarEdge) {
@@ -293,9 +296,7 @@ TEST(Brake, ANearEdgeMissedByRoundingIsNotCrossedToTheFarEdge) {
   ASSERT_EQ(brake.n, 2);
   EXPECT_EQ(brake.segments[1].jerk, 0.0);
   EXPECT_NEAR(brake.segments[1].duration, 3601.525, 1e-3);
-  const State& e = brake.end;
-  EXPECT_LT(e.a, 0.0);
-  EXPECT_NEAR(e.v + e.a * std::abs(e.a) / 2.0, b.v_hi, 1e-13 * 330.0) << e.v << " " << e.a;
+  expect_ends_on_upper_edge(brake, b, 1e-13 * 330.0);
 }
 
 TEST(Brake, TheStartOfThatCaseIsPlanned) {
@@ -342,9 +343,7 @@ TEST(Brake, AnOvershootBeyondItsRoundingIsBraked) {
   EXPECT_EQ(brake.segments[0].jerk, -1.0);
   // a0 / j = 1 in these units, plus the 3.06e-5 s (t_unit = 2620.55 / 41.016 = 63.89 s).
   EXPECT_NEAR(brake.segments[0].duration, 1.0 + 3.06e-5 / 63.890632724666304, 1e-8);
-  const State& e = brake.end;
-  EXPECT_LT(e.a, 0.0);
-  EXPECT_NEAR(e.v + e.a * std::abs(e.a) / 2.0, b.v_hi, 2e-10 * b.v_floor) << e.v << " " << e.a;
+  expect_ends_on_upper_edge(brake, b, 2e-10 * b.v_floor);
 
   // The whole DOF, made to last the 2016583.38 s of its case by a second DOF: the checker
   // holds v_max (to 1e-9 of it) from the first segment end inside the limits on.
