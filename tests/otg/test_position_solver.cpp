@@ -336,5 +336,68 @@ TEST(PositionSolver, StepOnesKeptProfileEndsAtTheTargetAcceleration) {
   EXPECT_NEAR(p.profiles[0].final_state().a, d.target.a, 1e-12);
 }
 
+TEST(PositionSolver, ACruiseBeginsExactlyAtTheBandsEdge) {
+  // Property.BrakeEdges (seed 1700172, case 592211), DOF 0: from v0 = 7522.6 m/s with a0 a
+  // rounding beyond a_min, whose own arc to a = 0 ends 1.06e-9 m/s above v_min = -0.0105 m/s
+  // (7e-14 in the solver's units, of v0 = 0.5), to a target 5140 m ahead whose arrival passes
+  // v_max exactly (vf + af^2 / 2j = v_max). The cruise family's first half, to (v_min, 0), was
+  // that arc (a peak of 0 accepted as a touching start within rounding), so the cruise ran
+  // 1.06e-9 m/s above v_min while its second half, planned from v_min, ended that much off vf
+  // and passed v_max by as much. The exact first half holds a0 for 1.4e-13 s first.
+  DofProblem d = make_dof({0.051985094829402279, 7522.6444189725198, -7339.5735443145259},
+                          {5140.2271126226033, 0.0052726036674725961, -6.1446594568519606},
+                          0.010545207334945192, 7339.573544314524, 3580.4739197075696);
+  const Plan p = plan(d, Synchronization::None);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  const Report r = check_plan(std::span<const DofProblem>(&d, 1), Synchronization::None, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+  EXPECT_NEAR(p.profiles[0].final_state().v, d.target.v, 1e-12);
+}
+
+TEST(PositionSolver, ACruiseFromABrakesRoundingOffItsEdgeHasEveryLongerDuration) {
+  // prop-21961396-7978, DOF 3: from -168040 m/s at a_max, braked to a state whose own arc ends
+  // 7.7e-19 (in the solver's units; the brake's rounding) below v_max, to a target whose
+  // arrival touches v_min exactly (vf - af^2 / 2j = v_min). The cruise family's first half was
+  // that arc, accepted within 1e-10 of the velocities; the cruise then ran 7.7e-19 below
+  // v_max, and the second half, planned from v_max, passed v_min by as much: no cruise
+  // extremal of any longer duration held the limits, and the whole set failed ("no profile
+  // found"; under synchronization "no profile of duration T").
+  DofProblem d = make_dof({-814.87609736904938, -168040.08302618036, 4698.8267780885762},
+                          {-4007256.3799673575, -0.70554183084046418, 15.258829191324704},
+                          4.6107597723545402, 4698.8267780885762, 65.693752631555469);
+  d.limits.v_min = -2.4776423652387991;
+  d.limits.a_min = -46302.014177389741;
+  FeasibleDurations set;
+  ErrorInfo error;
+  ASSERT_EQ(feasible_durations(d, set, error), Result::Working) << error.message;
+  const double m = minimum_duration(d);
+  EXPECT_EQ(set.minimum(), m);
+  EXPECT_EQ(set[set.size() - 1].hi, HUGE_VAL);
+  for (double t : {m, 1.5 * m, 3.0 * m}) {
+    const DofProblem pair[] = {d, dof_with_minimum(t)};
+    const Plan p = plan(pair, Synchronization::Time);
+    ASSERT_EQ(p.result, Result::Working) << p.error.message << " at " << t;
+    const Report r = check_plan(pair, Synchronization::Time, p);
+    EXPECT_TRUE(r.ok()) << r.str();
+  }
+}
+
+TEST(PositionSolver, AUniqueChangeIsJudgedByTheFinalChecksScale) {
+  // prop-1700017-79000, DOF 4: a reversal from -1152.7 m/s to +1152.7 m/s at a0 = af = 97
+  // m/s^2, through -6850 m and back to 1.5e-9 m from the start. The fastest velocity change
+  // ended 3.4e-5 m off: within 5e-9 of the positions it passed, and so an isolated minimum
+  // (22.2597079491811 s) which step 2's final check (1e-8 of max(1 m, |p0|, |pf|)) refused:
+  // "no profile of duration T". The interval that reaches the target exactly begins 8e-11 s
+  // later.
+  const DofProblem d = make_dof({0.0, -1152.7050035448206, 96.974936804579173},
+                                {1.5413673957526985e-09, 1152.7050035503071, 96.974936804579173},
+                                2599.9278534296132, 107.66908832559388, 1.2530053867060789);
+  const Plan p = plan(d, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_TRUE(near_rel(p.duration(), 22.259707949261692, 1e-12)) << p.duration();
+  const Report r = check_plan(d, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
 }  // namespace
 }  // namespace steady::otg::testing
