@@ -2,6 +2,7 @@
 // validate()'s common case (problem.cpp), inline for the calculator's direct paths: every
 // value finite and in its range, no limit zero, the target inside the limits and reachable.
 
+#include <algorithm>
 #include <cmath>
 
 #include "steady/otg/problem.hpp"
@@ -16,7 +17,9 @@ inline bool arrival_reachable(const DofProblem& d, double& needed) noexcept {
   const Limits& l = d.limits;
   const double peak = d.target.v + d.target.a * d.target.a / (2.0 * l.j_max);
   const double low = d.target.v - d.target.a * d.target.a / (2.0 * l.j_max);
-  const double tol = detail::kTargetArrivalRounding * std::fmax(1.0, std::fabs(d.target.v));
+  // std::max, not std::fmax: the same value for every input (a NaN |vf| gives 1.0 either way,
+  // (1.0 < NaN) being false), without fmax's library call and the spills around it.
+  const double tol = detail::kTargetArrivalRounding * std::max(1.0, std::fabs(d.target.v));
   needed = d.target.a < 0.0 ? peak : low;
   return !((d.target.a < 0.0 && peak > l.v_max + tol) || (d.target.a > 0.0 && low < l.v_min - tol));
 }
