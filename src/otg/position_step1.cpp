@@ -507,17 +507,18 @@ bool unique_velocity_change(const PositionCase& c, double T_hint, Segments& out,
   // Most arcs end far from vf: the arc of jerk j changes v by (af^2 - a0^2) / 2j, against
   // which misses' test (1e-8 of the velocities) is tested first, with room for the rounding
   // of both.
-  const double arc_dv = 0.5 * (c.af * c.af - c.a0 * c.a0) / kJ;
-  const double arc_room = kSearchMargin * std::max({v_scale, c.a0 * c.a0 / kJ, c.af * c.af / kJ});
-  for (const double j : {kJ, -kJ}) {
-    if (!((c.af - c.a0) * j > 0.0)) continue;
-    if (T_hint < 0.0 && !(std::abs(c.v0 + (j > 0.0 ? arc_dv : -arc_dv) - c.vf) <= arc_room)) {
-      continue;
+  // Only the jerk of af - a0's sign has an arc of positive duration ((af - a0) j > 0): that
+  // one alone is looked at (kJ > 0).
+  if (c.af > c.a0 || c.af < c.a0) {
+    const double j = c.af > c.a0 ? kJ : -kJ;
+    const double arc_dv = 0.5 * (c.af * c.af - c.a0 * c.a0) / kJ;
+    const double arc_room = kSearchMargin * std::max({v_scale, c.a0 * c.a0 / kJ, c.af * c.af / kJ});
+    if (T_hint >= 0.0 || std::abs(c.v0 + (j > 0.0 ? arc_dv : -arc_dv) - c.vf) <= arc_room) {
+      Segments s;
+      s.add((c.af - c.a0) / j, j);
+      double p_end;
+      consider(s, p_end);
     }
-    Segments s;
-    s.add((c.af - c.a0) / j, j);
-    double p_end;
-    consider(s, p_end);
   }
   const VelocityCase vc{c.v0, c.a0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor};
   // A boundary T of the velocity change's feasible set: far from a duration asked for?
