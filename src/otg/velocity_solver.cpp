@@ -438,21 +438,54 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
 
 namespace steady::otg::detail {
 
+namespace {
+
+// The smallest of upper_roots' durations for the same arguments (HUGE_VAL: none), each
+// candidate computed as upper_roots computes it, without the list. The plateau candidate is
+// left out where x lies kPlateauOutOfReach below a_top^2: its length, the same expression as
+// family_fastest's, is negative there whatever the roundings (kPlateauOutOfReach says why),
+// and upper_roots drops it.
+double smallest_upper_root(double a0, double af, double a_top, double dv, double x, double x_tol,
+                           const VelocityCase& c) noexcept {
+  double best = HUGE_VAL;
+  const double tol_a = kPeakRounding;
+  if (x >= -x_tol) {
+    const double r = std::sqrt(std::max(x, 0.0));
+    for (double ap : {r, -r}) {
+      if (ap >= std::max(a0, af) - tol_a && ap <= a_top + tol_a) {
+        const double T = std::max(std::abs(af - a0) / kJ, (2.0 * ap - a0 - af) / kJ);
+        if (ap < std::max(a0, af) && !ramp_reaches(c)) continue;
+        best = std::min(best, T);
+      }
+    }
+  }
+  if (a_top > 0.0 && !(x < a_top * a_top - kPlateauOutOfReach)) {
+    const double dv_ramps = (2.0 * a_top * a_top - a0 * a0 - af * af) / (2.0 * kJ);
+    const double plateau = (dv - dv_ramps) / a_top;
+    if (plateau >= 0.0) best = std::min(best, (2.0 * a_top - a0 - af) / kJ + plateau);
+  }
+  return best;
+}
+
+}  // namespace
+
+// The smallest of both_roots' durations: the upper family's, unless the lower one's is
+// smaller (the order in which a scan of both_roots' list would take them).
 double velocity_fastest_duration(const VelocityCase& c, bool* upper) noexcept {
   if (upper) *upper = true;
   if (c.v0 == c.vf && c.a0 == c.af) return 0.0;
-  double roots[8];
-  int nu = 0;
-  const int n = both_roots(c, roots, nu);
-  double best = HUGE_VAL;
-  for (int i = 0; i < nu; ++i) best = std::min(best, roots[i]);
-  for (int i = nu; i < n; ++i) {
-    if (roots[i] < best) {
-      best = roots[i];
-      if (upper) *upper = false;
-    }
+  const double squares = c.a0 * c.a0 + c.af * c.af;
+  const double x_tol = kTouchRounding * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
+  const double dv = c.vf - c.v0, dv_mirror = -c.vf - -c.v0;
+  const double best_u =
+      smallest_upper_root(c.a0, c.af, c.a_hi, dv, 0.5 * squares + kJ * dv, x_tol, c);
+  const double best_l = smallest_upper_root(-c.a0, -c.af, -c.a_lo, dv_mirror,
+                                            0.5 * squares + kJ * dv_mirror, x_tol, c);
+  if (best_l < best_u) {
+    if (upper) *upper = false;
+    return best_l;
   }
-  return best;
+  return best_u;
 }
 
 bool velocity_fastest(const VelocityCase& c, Segments& out) noexcept {
