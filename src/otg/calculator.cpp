@@ -313,8 +313,20 @@ Planned plan_dof(const Participation& p, std::size_t k, double T, Workspace& w,
     // 1e-8 of its target but not at it by the solvers' test (its minimum 34 s) passed the trial
     // at 4e-12 s. Its minimum is found first (learn_more), as for a blocked duration.
     if (set.knowledge == SetKnowledge::Estimated && T < 0.5 * set.estimate) return Planned::Blocked;
+    // Without step 1 the trial solves T's own quotient alone, not its neighbours (Step2Request::
+    // neighbours): they are deferred, never dropped. A trial that fails makes the DOF Blocked,
+    // and learn_more finds its minimum M by step 1: with M above T the synchronization runs
+    // again from M (no duration below M is any DOF's to take: M is a lower bound of every
+    // synchronized duration); with M at or below T the DOF is tried at T again, MinimumOnly,
+    // with the neighbours (or step 1's own profile when T is M). So the duration found and the
+    // profile given are those of a trial with the neighbours, except where a neighbour would
+    // have passed a DOF whose minimum lies above T (within a rounding of T): the duration is
+    // then M. A failing trial (a DOF ranked too low by its estimate) solved three durations
+    // where it now solves one.
+    const bool estimated = set.knowledge == SetKnowledge::Estimated;
     const detail::Step2Result s = detail::step2(
-        d, static_cast<int>(k), {.duration = t_k, .minimum_profile = found}, set, profile);
+        d, static_cast<int>(k),
+        {.duration = t_k, .minimum_profile = found, .neighbours = !estimated}, set, profile);
     if (is_error(s.result) || !detail::reaches_target(d, s.end)) return Planned::Blocked;
     // A trial that reaches the target velocity only by the solvers' floor of one SI unit shows
     // no minimum at or below T: a ramp to a_max = af and a hold there 7.4e-7 s shorter than

@@ -736,7 +736,7 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
       break;
     }
   }
-  if (count < 0) {
+  if (count < 0 && request.neighbours) {
     // T stands for every solver duration that step 1's set maps onto it: the one step 1
     // found may lie an ulp above T's quotient, where no profile is shorter.
     const SolverDurations pre = solver_durations(T, n, brake, t_main);

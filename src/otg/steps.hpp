@@ -44,6 +44,11 @@ struct Step2Request {
   /// Where a failure is explained, or none for a trial: its failure needs no message, and
   /// formatting one costs more than the trial.
   ErrorInfo* explain{nullptr};
+  /// Whether the solver durations next to T's quotient (solver_durations, steps.cpp) are
+  /// solved for when the quotient itself has no profile. They stand for T because step 1's
+  /// set maps them onto it; a DOF without step 1 (SetKnowledge::Estimated) has no such set,
+  /// and its trial leaves them (calculator.cpp, plan_dof, says why nothing is lost).
+  bool neighbours{true};
 };
 
 /// What step 2 gives besides the profile.
