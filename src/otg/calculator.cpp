@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <new>
 
@@ -59,8 +60,14 @@ struct Participation {
   // minima only, and no synchronization runs.
   bool minima_only{false};
 
+  // Bit k (k < 64): DOF k is enabled and synchronized by its options (what synchronized(k)
+  // asks besides the stretched DOF), worked out once: it is asked for every DOF several times
+  // per round.
+  std::uint64_t by_options{0};
+
   std::size_t size() const noexcept { return problems.size(); }
   bool synchronized(std::size_t k) const noexcept {
+    if (k < 64) return ((by_options >> k) & 1u) != 0 || (k == stretched && problems[k].enabled);
     return problems[k].enabled && (k == stretched || is_synchronized(options.of(k), problems[k]));
   }
   // Step 1 is left out at first (the lazy sets above).
@@ -75,6 +82,11 @@ Participation participation(std::span<const DofProblem> problems,
   const std::size_t n = problems.size();
   Participation p{problems, options, constrained};
   p.stretched = n;
+  for (std::size_t k = 0; k < n && k < 64; ++k) {
+    if (problems[k].enabled && is_synchronized(options.of(k), problems[k])) {
+      p.by_options |= std::uint64_t{1} << k;
+    }
+  }
   std::size_t enabled = 0, synchronized_count = 0;
   for (std::size_t k = 0; k < n; ++k) {
     enabled += problems[k].enabled ? 1 : 0;
@@ -104,6 +116,13 @@ struct Workspace {
   double longest{0.0};
   std::size_t limiting_dof{0};
   bool any{false};  // some minimum is known
+  // The lazy DOFs in the order step 2 tries them (step2_all): the longest estimated first,
+  // ties by index, worked out once (the estimates do not change). Not kept beyond kOrdered
+  // DOFs (ordered false): step2_all then selects them round by round.
+  static constexpr std::size_t kOrdered = 64;
+  std::uint8_t order[kOrdered]{};  // [0, ordered_count) are set
+  std::size_t ordered_count{0};
+  bool ordered{true};
 
   // DOF k's minimum has just been found by step 1.
   void minimum_found(std::size_t k) noexcept {
@@ -187,6 +206,18 @@ Result step1_all(Participation& p, Workspace& w) noexcept {
     const Result r = detail::step1(p.problems[k], static_cast<int>(k), w.sets[k], mode, w.error);
     if (is_error(r)) return r;
     w.minimum_found(k);
+  }
+  // The order of the trials (Workspace::order). A NaN estimate is left out: the selection
+  // round by round never picks one either.
+  w.ordered = n <= Workspace::kOrdered;
+  w.ordered_count = 0;
+  for (std::size_t k = 0; k < n && w.ordered; ++k) {
+    if (!p.problems[k].enabled || !p.lazy(k)) continue;
+    const double e = w.sets[k].estimate;
+    if (std::isnan(e)) continue;
+    std::size_t i = w.ordered_count++;
+    for (; i > 0 && w.sets[w.order[i - 1]].estimate < e; --i) w.order[i] = w.order[i - 1];
+    w.order[i] = static_cast<std::uint8_t>(k);
   }
   if (first < n) {
     const Result r = find_minimum(p, first, w);
@@ -365,9 +396,18 @@ Step2All step2_all(const Participation& p, double T, Workspace& w) noexcept {
     if (planned == Planned::Blocked) return {Result::ErrorNumerical, k};
     return {r, n};
   };
+  // The Estimated DOFs, longest estimated first, ties by index: as ordered once, or selected
+  // round by round (more than Workspace::kOrdered DOFs).
+  for (std::size_t i = 0; w.ordered && i < w.ordered_count; ++i) {
+    const std::size_t k = w.order[i];
+    if (!estimated(k)) continue;
+    Result r = Result::Working;
+    const Planned planned = plan_dof(p, k, T, w, r);
+    if (planned != Planned::Ok) return failed(k, planned, r);
+  }
   double last = HUGE_VAL;
   std::size_t last_k = n;
-  for (;;) {
+  for (; !w.ordered;) {
     std::size_t next = n;
     for (std::size_t k = 0; k < n; ++k) {
       if (!estimated(k)) continue;
