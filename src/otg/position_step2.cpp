@@ -14,7 +14,8 @@ namespace {
 
 // The fastest change to (vc, 0), a cruise at vc, the fastest change to (vf, af), lasting T;
 // f = final position - dp. False when the changes alone last longer than T.
-bool cruise_at(const PositionCase& c, double T, double vc, Segments& out, double& f) noexcept {
+bool cruise_at(const PositionCase& c, double T, double vc, Segments& out, double& f,
+               double* p_max = nullptr) noexcept {
   Segments first, second;
   if (!velocity_fastest({c.v0, c.a0, vc, 0.0, c.a_hi, c.a_lo, c.v_floor, c.a_floor}, first) ||
       !velocity_fastest({vc, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor}, second)) {
@@ -27,8 +28,13 @@ bool cruise_at(const PositionCase& c, double T, double vc, Segments& out, double
   out.add(cruise, 0.0);
   for (int i = 0; i < second.n; ++i) out.add(second.s[i].duration, second.s[i].jerk);
   State x{0.0, c.v0, c.a0};
-  for (int i = 0; i < out.n; ++i) x = advance(x, out.s[i]);
+  double p = 0.0;
+  for (int i = 0; i < out.n; ++i) {
+    x = advance(x, out.s[i]);
+    p = std::max(p, std::abs(x.p));
+  }
   f = x.p - c.dp;
+  if (p_max) *p_max = p;
   return true;
 }
 
@@ -57,45 +63,60 @@ bool cruise_profile(const PositionCase& c, double T, Segments& out,
              return cruise_p_tolerance(c, sc, cruise);
            });
   };
-  double a = c.v_lo, b = c.v_hi, fa, fb;
+  double a = c.v_lo, b = c.v_hi, fa, fb, pa = 0.0, pb = 0.0;
   Segments sa, sb;
-  if (!cruise_at(c, T, a, sa, fa) || !cruise_at(c, T, b, sb, fb) || fa > 0.0 || fb < 0.0) {
+  if (!cruise_at(c, T, a, sa, fa, &pa) || !cruise_at(c, T, b, sb, fb, &pb) || fa > 0.0 ||
+      fb < 0.0) {
     // Bracket around the mean velocity instead, widening while the cruise exists.
     const double g = std::clamp(c.dp / T, c.v_lo, c.v_hi);
     double h = std::max(std::abs(g), c.v_floor * kCruiseBracketFloor);
     a = b = g;
-    if (!cruise_at(c, T, g, sa, fa)) return false;
+    if (!cruise_at(c, T, g, sa, fa, &pa)) return false;
     sb = sa;
     fb = fa;
+    pb = pa;
     for (int it = 0; it < 60 && (fa > 0.0 || fb < 0.0); ++it, h *= 2.0) {
       if (fa > 0.0) {
         a = std::max(g - h, c.v_lo);
-        if (!cruise_at(c, T, a, sa, fa)) return false;
+        if (!cruise_at(c, T, a, sa, fa, &pa)) return false;
       }
       if (fb < 0.0) {
         b = std::min(g + h, c.v_hi);
-        if (!cruise_at(c, T, b, sb, fb)) return false;
+        if (!cruise_at(c, T, b, sb, fb, &pb)) return false;
       }
     }
     if (fa > 0.0 || fb < 0.0) return false;
   }
   // Well inside the final check's tolerance: the cruise carries most of the distance.
   const double tol = kPolishTarget * p_tolerance(c, 0.0);
+  // An end is also settled within the rounding of its own evaluation, which the iteration
+  // cannot get below: the velocity the cruise holds is the first change's end, known to ulps
+  // of the velocities it passes from v0 to v (not v itself), and the cruise multiplies that
+  // by T; the positions add ulps of the largest one passed (p). The final position is a step
+  // function of v at that scale (a cruise of 240,871 units took two levels 5.3e-11 apart
+  // over hundreds of ulps of v, and the bracket was narrowed for 17 more steps between them);
+  // an end within kCruiseSettledUlps of those roundings is as close as any: taken.
+  // (Judged by the ends' own residues ea, eb: fa and fb are halved by the Illinois steps.)
+  const double v_ends = std::max(std::abs(c.v0), std::abs(c.vf));
+  auto settled = [&](double e, double v, double p) {
+    return e <= kCruiseSettledUlps * kUlp * (std::max(v_ends, std::abs(v)) * T + p);
+  };
+  double ea = -fa, eb = fb;
   int side = 0;
   for (int it = 0; it < 100; ++it) {
-    if (-fa <= tol) return out = sa, accept(out);
-    if (fb <= tol) return out = sb, accept(out);
+    if (-fa <= tol || settled(ea, a, pa)) return out = sa, accept(out);
+    if (fb <= tol || settled(eb, b, pb)) return out = sb, accept(out);
     double x = (a * fb - b * fa) / (fb - fa);
     if (!(x > a && x < b)) x = 0.5 * (a + b);
     Segments sx;
-    double fx;
-    if (!cruise_at(c, T, x, sx, fx)) return false;
+    double fx, px;
+    if (!cruise_at(c, T, x, sx, fx, &px)) return false;
     if (fx < 0.0) {
-      a = x, fa = fx, sa = sx;
+      a = x, fa = fx, sa = sx, pa = px, ea = -fx;
       if (side == -1) fb *= 0.5;
       side = -1;
     } else {
-      b = x, fb = fx, sb = sx;
+      b = x, fb = fx, sb = sx, pb = px, eb = fx;
       if (side == 1) fa *= 0.5;
       side = 1;
     }

@@ -159,6 +159,9 @@ inline constexpr double kSameCandidate = 1e-13;
 inline constexpr double kCruiseBracketFloor = 1e-6;
 /// The cruise velocity's regula falsi stops at a bracket this narrow (relative): a few ulps.
 inline constexpr double kCruiseVelocityResolution = 1e-15;
+/// ... or at a cruise velocity whose end is within this many ulps of the roundings of its own
+/// evaluation (cruise_profile): no velocity ends closer by more than that.
+inline constexpr double kCruiseSettledUlps = 2.0;
 /// Extremals further apart than this (of |dp|, floored at 1 m) are not blended: a blend keeps
 /// only about 1e-16 of their spread; a cruise at the right velocity is solved for instead.
 inline constexpr double kBlendSpread = 1e4;
