@@ -123,6 +123,10 @@ struct Workspace {
   std::uint8_t order[kOrdered]{};  // [0, ordered_count) are set
   std::size_t ordered_count{0};
   bool ordered{true};
+  // The DOFs (bit k, k < 64) whose profile of planned_at step 2 has made in this calculation
+  // (step2_all).
+  std::uint64_t planned{0};
+  double planned_at{std::numeric_limits<double>::quiet_NaN()};
 
   // DOF k's minimum has just been found by step 1.
   void minimum_found(std::size_t k) noexcept {
@@ -396,13 +400,26 @@ Step2All step2_all(const Participation& p, double T, Workspace& w) noexcept {
     if (planned == Planned::Blocked) return {Result::ErrorNumerical, k};
     return {r, n};
   };
+  // A round that asks the duration of the last again (the blocked DOF's minimum turned out no
+  // longer than it) keeps the profiles that round made: plan_dof reads only the DOF's problem,
+  // its set and T, and learn_more changed the blocked DOF's set alone, which has no profile.
+  if (!(T == w.planned_at)) {
+    w.planned = 0;
+    w.planned_at = T;
+  }
+  auto plan = [&](std::size_t k, Result& r) -> Planned {
+    if (k < 64 && ((w.planned >> k) & 1u) != 0) return Planned::Ok;
+    const Planned planned = plan_dof(p, k, T, w, r);
+    if (planned == Planned::Ok && k < 64) w.planned |= std::uint64_t{1} << k;
+    return planned;
+  };
   // The Estimated DOFs, longest estimated first, ties by index: as ordered once, or selected
   // round by round (more than Workspace::kOrdered DOFs).
   for (std::size_t i = 0; w.ordered && i < w.ordered_count; ++i) {
     const std::size_t k = w.order[i];
     if (!estimated(k)) continue;
     Result r = Result::Working;
-    const Planned planned = plan_dof(p, k, T, w, r);
+    const Planned planned = plan(k, r);
     if (planned != Planned::Ok) return failed(k, planned, r);
   }
   double last = HUGE_VAL;
@@ -419,13 +436,13 @@ Step2All step2_all(const Participation& p, double T, Workspace& w) noexcept {
     last = w.sets[next].estimate;
     last_k = next;
     Result r = Result::Working;
-    const Planned planned = plan_dof(p, next, T, w, r);
+    const Planned planned = plan(next, r);
     if (planned != Planned::Ok) return failed(next, planned, r);
   }
   for (std::size_t k = 0; k < n; ++k) {
     if (estimated(k)) continue;
     Result r = Result::Working;
-    const Planned planned = plan_dof(p, k, T, w, r);
+    const Planned planned = plan(k, r);
     if (planned != Planned::Ok) return failed(k, planned, r);
   }
   return {Result::Working, n};
