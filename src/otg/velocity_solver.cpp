@@ -10,11 +10,6 @@ namespace steady::otg::detail {
 
 namespace {
 
-// The mirror image: negate velocities and accelerations, swap the acceleration bounds.
-VelocityCase mirrored(const VelocityCase& c) noexcept {
-  return {-c.v0, -c.a0, -c.vf, -c.af, -c.a_lo, -c.a_hi, c.v_floor, c.a_floor};
-}
-
 double tol_for(const VelocityCase& c, double T) noexcept {
   return kVelocityReached * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
 }
@@ -26,22 +21,29 @@ bool at_target(const VelocityCase& c) noexcept {
              kVelocityAccelerationReached * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
 }
 
-// +j to a_p, plateau at a_p, -j to af, lasting T.
+// +j to a_p, plateau at a_p, -j to af, lasting T. Lower: the lower extremal, the upper one of
+// the mirror image (velocities and accelerations negated, the acceleration bounds swapped)
+// with its jerks negated, without building the image: the same
+// arithmetic on the negated values, and the negated jerks written directly (-0.0 for the
+// plateau's, as negating it gives).
+template <bool Lower = false>
 bool upper_extremal(const VelocityCase& c, double T, Segments& out) noexcept {
   out.n = 0;
+  const double a0 = Lower ? -c.a0 : c.a0, af = Lower ? -c.af : c.af;
+  const double a_hi = Lower ? -c.a_lo : c.a_hi;
   const double tol_t = kVelocityDurationRounding * std::max(1.0, T);
-  double ap = 0.5 * (kJ * T + c.a0 + c.af);
+  double ap = 0.5 * (kJ * T + a0 + af);
   double plateau = 0.0;
-  if (ap > c.a_hi) {
-    ap = c.a_hi;
-    plateau = T - (2.0 * c.a_hi - c.a0 - c.af) / kJ;
+  if (ap > a_hi) {
+    ap = a_hi;
+    plateau = T - (2.0 * a_hi - a0 - af) / kJ;
   }
-  const double t1 = (ap - c.a0) / kJ;
-  const double t3 = (ap - c.af) / kJ;
+  const double t1 = (ap - a0) / kJ;
+  const double t3 = (ap - af) / kJ;
   if (t1 < -tol_t || t3 < -tol_t || plateau < -tol_t) return false;
-  out.add(std::max(t1, 0.0), kJ);
-  out.add(std::max(plateau, 0.0), 0.0);
-  out.add(std::max(t3, 0.0), -kJ);
+  out.add(std::max(t1, 0.0), Lower ? -kJ : kJ);
+  out.add(std::max(plateau, 0.0), Lower ? -0.0 : 0.0);
+  out.add(std::max(t3, 0.0), Lower ? kJ : -kJ);
   return true;
 }
 
@@ -102,7 +104,7 @@ int upper_roots(double a0, double af, double a_top, double dv, double x, double 
 }
 
 // The upper extremal's roots, then the lower one's (the upper extremal's of the mirror image:
-// the same arithmetic on negated values, so the same bits as a second call on mirrored(c)).
+// the same arithmetic on negated values, so the same bits as a second call on the mirror image).
 // Returns the count; n_upper: how many are the upper one's.
 int both_roots(const VelocityCase& c, double* roots, int& n_upper) noexcept {
   const double squares = c.a0 * c.a0 + c.af * c.af;
@@ -153,10 +155,7 @@ bool family_fastest(double a0, double af, double a_top, double dv, double x, dou
 }  // namespace
 
 bool velocity_extremal(const VelocityCase& c, double T, bool upper, Segments& out) noexcept {
-  if (upper) return upper_extremal(c, T, out);
-  if (!upper_extremal(mirrored(c), T, out)) return false;
-  for (int i = 0; i < out.n; ++i) out.s[i].jerk = -out.s[i].jerk;
-  return true;
+  return upper ? upper_extremal(c, T, out) : upper_extremal<true>(c, T, out);
 }
 
 namespace {
