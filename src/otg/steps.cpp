@@ -820,32 +820,46 @@ bool direct_brake(const DofProblem& d, Normalized& n, Brake& brake) noexcept {
 // more. Without a turn (and without steps) one pass integrates the final state (as
 // make_hold_exact integrates it) and finds the first of the longest zero-jerk segments if it is
 // 1 s or longer (make_hold_exact's hold then), and only such a hold goes on to the correction
-// (correct_velocity_hold), without make_hold_exact's own pass.
-State finish_direct(Profile& profile, double vf, double a_unit, double j_unit, double a0) noexcept {
-  const double a_passed = std::max(std::abs(a0), a_unit);
-  const bool turns = !(a_passed * a_passed <= 0.5 * kNoFarTurn * j_unit);
-  if (turns || profile.has_steps()) return finish_velocity(profile, vf, a_unit, j_unit, turns);
-  const std::size_t n = profile.size();
-  std::size_t hold = n;
-  double longest = 0x1.fffffffffffffp-1;  // below 1 by an ulp: a hold is one of 1 s or more
-  // In scalars, not States: kept in registers through the loop.
-  double v = profile.start().v, a = profile.start().a, v_hold = 0.0, a_hold = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Segment& s = profile[i];
-    const double t = s.duration;
-    if (s.jerk == 0.0 && t > longest) {
-      hold = i;
+// (correct_velocity_hold), without make_hold_exact's own pass. That pass is made as the
+// segments are pushed (DirectPass).
+// The pass of finish_direct, made while the segments are pushed (DirectPass::push): the
+// final state and the hold from the values pushed, without reading the profile back.
+struct DirectPass {
+  bool turns;  // finish_velocity's turns: the general finish (after the pushes) instead
+  double v, a, v_hold{0.0}, a_hold{0.0};
+  double longest{0x1.fffffffffffffp-1};  // below 1 by an ulp: a hold is one of 1 s or more
+  std::size_t hold{SIZE_MAX};
+
+  DirectPass(const Profile& profile, double a_unit, double j_unit, double a0) noexcept
+      : turns(!(std::max(std::abs(a0), a_unit) * std::max(std::abs(a0), a_unit) <=
+                0.5 * kNoFarTurn * j_unit)),
+        v(profile.start().v),
+        a(profile.start().a) {}
+
+  // Profile::push, and the pass's step for the segment pushed (as finish_direct's loop takes
+  // it from the profile: the same values, the dropped empty segments left out).
+  bool push(Profile& profile, double t, double jerk) noexcept {
+    if (!(t > 0.0)) return true;
+    if (!profile.push(t, jerk)) return false;
+    if (jerk == 0.0 && t > longest) {
+      hold = profile.size() - 1;
       longest = t;
       v_hold = v;
       a_hold = a;
     }
-    v = v + t * (a + t * s.jerk / 2.0);
-    a = a + t * s.jerk;
+    v = v + t * (a + t * jerk / 2.0);
+    a = a + t * jerk;
+    return true;
   }
-  if (hold == n) return {0.0, v, a};
-  return correct_velocity_hold(profile, hold, {0.0, v, a}, {0.0, v_hold, a_hold}, vf, a_unit,
-                               j_unit);
-}
+
+  // finish_direct's result (the profile has no steps: only pushes made it).
+  State finish(Profile& profile, double vf, double a_unit, double j_unit) const noexcept {
+    if (turns) return finish_velocity(profile, vf, a_unit, j_unit, true);
+    if (hold == SIZE_MAX) return {0.0, v, a};
+    return correct_velocity_hold(profile, hold, {0.0, v, a}, {0.0, v_hold, a_hold}, vf, a_unit,
+                                 j_unit);
+  }
+};
 
 // The solver's case of a velocity DOF that is jerk-limited (normalize's test) and starts inside
 // its acceleration bounds (inside_limits: no brake) or beyond one, with the brake of a single
@@ -913,25 +927,26 @@ bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept 
   // velocity_minimum rules it out where it can.
   if (brake.n == 0 && fastest.own_arc && own_arc(d, T) != 0.0) return false;
   profile.reset(d.current);
+  DirectPass pass(profile, a_unit, j, d.current.a);
   for (int i = 0; i < brake.n; ++i) {
-    profile.push(brake.segments[i].duration * t_unit, brake.segments[i].jerk * j);
+    pass.push(profile, brake.segments[i].duration * t_unit, brake.segments[i].jerk * j);
   }
   profile.mark_brake();
   // Step 1's kept profile, the minimum's (velocity_minimum_main).
   if (fastest.closed) {
-    profile.push(fastest.t1 * t_unit, fastest.jerk * j);
-    profile.push(fastest.hold * t_unit, 0.0 * j);
-    profile.push(fastest.t3 * t_unit, -fastest.jerk * j);
+    pass.push(profile, fastest.t1 * t_unit, fastest.jerk * j);
+    pass.push(profile, fastest.hold * t_unit, 0.0 * j);
+    pass.push(profile, fastest.t3 * t_unit, -fastest.jerk * j);
   } else {
     Segment main[2 * Profile::kCapacity];
     const int count = velocity_profile(c, fastest.T, main);
     if (count < 0) return false;
     for (int i = 0; i < count; ++i) {
-      if (!profile.push(main[i].duration * t_unit, main[i].jerk * j)) return false;
+      if (!pass.push(profile, main[i].duration * t_unit, main[i].jerk * j)) return false;
     }
   }
   // The final position is not needed: reaches_target looks at a velocity DOF's v and a alone.
-  return reaches_target(d, finish_direct(profile, d.target.v, a_unit, j, d.current.a));
+  return reaches_target(d, pass.finish(profile, d.target.v, a_unit, j));
 }
 
 // As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
@@ -996,14 +1011,15 @@ bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, doubl
   // each push.
   const double t_unit = v.t_unit, j_unit = v.j_unit;
   profile.reset(d.current);
+  DirectPass pass(profile, v.a_unit, j_unit, d.current.a);
   for (int i = 0; i < v.brake.n; ++i) {
-    profile.push(v.brake.segments[i].duration * t_unit, v.brake.segments[i].jerk * j_unit);
+    pass.push(profile, v.brake.segments[i].duration * t_unit, v.brake.segments[i].jerk * j_unit);
   }
   profile.mark_brake();
   for (int i = 0; i < count; ++i) {
-    if (!profile.push(main[i].duration * t_unit, main[i].jerk * j_unit)) return false;
+    if (!pass.push(profile, main[i].duration * t_unit, main[i].jerk * j_unit)) return false;
   }
-  return reaches_target(d, finish_direct(profile, d.target.v, v.a_unit, j_unit, d.current.a));
+  return reaches_target(d, pass.finish(profile, d.target.v, v.a_unit, j_unit));
 }
 
 Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {
