@@ -120,13 +120,16 @@ inline int merge_segments(const Segment* u, int nu, const Segment* l, int nl, do
   const double mu = 1.0 - lambda;
   int iu = 0, il = 0;
   double ru = nu > 0 ? u[0].duration : 0.0, rl = nl > 0 ? l[0].duration : 0.0;
+  // Each list's weighted jerk, kept while its segment lasts (the same products, summed as
+  // before).
+  double ju = nu > 0 ? lambda * u[0].jerk : 0.0, jl = nl > 0 ? mu * l[0].jerk : 0.0;
   while (iu < nu && il < nl) {
     const double dt = std::min(ru, rl);
-    append_joined(out, n, dt, lambda * u[iu].jerk + mu * l[il].jerk);
+    append_joined(out, n, dt, ju + jl);
     ru -= dt;
     rl -= dt;
-    if (ru <= 0.0 && ++iu < nu) ru = u[iu].duration;
-    if (rl <= 0.0 && ++il < nl) rl = l[il].duration;
+    if (ru <= 0.0 && ++iu < nu) ru = u[iu].duration, ju = lambda * u[iu].jerk;
+    if (rl <= 0.0 && ++il < nl) rl = l[il].duration, jl = mu * l[il].jerk;
   }
   for (; iu < nu; ru = ++iu < nu ? u[iu].duration : 0.0)
     append_joined(out, n, ru, lambda * u[iu].jerk);
