@@ -123,6 +123,14 @@ struct Workspace {
   std::uint8_t order[kOrdered]{};  // [0, ordered_count) are set
   std::size_t ordered_count{0};
   bool ordered{true};
+  // The estimates' normalizations and solver cases (estimate(): for the lazy DOFs among the
+  // first kPrepared whose estimate made them, bit k of prepared_mask), for step 2.
+  static constexpr std::size_t kPrepared = 16;
+  detail::PreparedDof* prepared{nullptr};  // kPrepared of them, set as the mask says
+  std::uint32_t prepared_mask{0};
+  const detail::PreparedDof* prepared_of(std::size_t k) const noexcept {
+    return k < kPrepared && ((prepared_mask >> k) & 1u) != 0 ? &prepared[k] : nullptr;
+  }
   // The DOFs (bit k, k < 64) whose profile of planned_at step 2 has made in this calculation
   // (step2_all).
   std::uint64_t planned{0};
@@ -149,7 +157,13 @@ void estimate(const DofProblem& d, std::size_t k, Workspace& w) noexcept {
   set.pending.n = 0;
   set.checked = false;
   set.knowledge = SetKnowledge::Estimated;
-  set.estimate = detail::estimated_minimum(d, set);
+  if (k < Workspace::kPrepared) {
+    if (detail::estimated_minimum(d, set, set.estimate, w.prepared[k])) {
+      w.prepared_mask |= std::uint32_t{1} << k;
+    }
+  } else {
+    set.estimate = detail::estimated_minimum(d, set);
+  }
   set.minimum_profile.valid = false;
   w.minimum_durations[k] = std::numeric_limits<double>::quiet_NaN();
 }
@@ -359,9 +373,12 @@ Planned plan_dof(const Participation& p, std::size_t k, double T, Workspace& w,
     // then M. A failing trial (a DOF ranked too low by its estimate) solved three durations
     // where it now solves one.
     const bool estimated = set.knowledge == SetKnowledge::Estimated;
-    const detail::Step2Result s = detail::step2(
-        d, static_cast<int>(k),
-        {.duration = t_k, .minimum_profile = found, .neighbours = !estimated}, set, profile);
+    const detail::Step2Result s = detail::step2(d, static_cast<int>(k),
+                                                {.duration = t_k,
+                                                 .minimum_profile = found,
+                                                 .prepared = w.prepared_of(k),
+                                                 .neighbours = !estimated},
+                                                set, profile);
     if (is_error(s.result) || !detail::reaches_target(d, s.end)) return Planned::Blocked;
     // A trial that reaches the target velocity only by the solvers' floor of one SI unit shows
     // no minimum at or below T: a ramp to a_max = af and a hold there 7.4e-7 s shorter than
@@ -730,6 +747,11 @@ Result detail::calculate_unlimited(std::span<const DofProblem> problems,
   summary = {};
   Participation p = participation(problems, options, constrained);
   Workspace w{profiles, minimum_durations, Sets{scratch.first(n)}, error};
+  // Bytes, in which the PreparedDofs begin their lives as the estimates write them (their
+  // default initializers for all kPrepared would be stores for nothing).
+  alignas(detail::PreparedDof) unsigned char
+      prepared[sizeof(detail::PreparedDof[Workspace::kPrepared])];
+  w.prepared = std::launder(reinterpret_cast<detail::PreparedDof*>(prepared));
   Result r = step1_all(p, w);
   if (is_error(r)) return r;
   const double lower = lower_bound(p, w);

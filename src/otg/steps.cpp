@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <new>
 
 #include "brake.hpp"
 #include "exactness.hpp"
@@ -18,22 +19,6 @@
 namespace steady::otg::detail {
 
 namespace {
-
-// One DOF in normalized units: jerk 1 and the larger acceleration bound 1, positions
-// relative to the start. Keeps every solver's numbers of order one whatever the SI
-// magnitudes (limits from 1e-4 to 1e6).
-struct Normalized {
-  double t_unit{1.0}, a_unit{1.0}, v_unit{1.0}, p_unit{1.0}, j_unit{1.0};
-  State start;     // normalized, p = 0
-  State si_start;  // the start in SI with p = 0 (for the brake, BrakeUnits)
-  detail::BrakeBounds bounds{};
-  double vf{0.0}, af{0.0}, dp{0.0};
-  double p_scale{1.0};  // max(1 m, |p0|, |pf|), normalized: the final checks' position scale
-  bool position{true};
-  // Not for the jerk-limited solvers (lower_order.hpp, jerk_limited): an unbounded jerk or a
-  // zero limit. Nothing else of Normalized is set then.
-  bool trivial{false};
-};
 
 // The units of acceleration, jerk and time (the larger acceleration bound, j_max, and
 // their ratio): what normalize() starts from, and all step 2 needs to scale a profile that
@@ -594,6 +579,24 @@ double estimated_minimum(const DofProblem& d, DofWork& set) noexcept {
   return (brake->duration() + position_estimate(position_case(n, *brake))) * n.t_unit;
 }
 
+bool estimated_minimum(const DofProblem& d, DofWork& set, double& estimate,
+                       PreparedDof& prepared) noexcept {
+  Normalized& n = prepared.n;
+  n = normalize(d);
+  if (n.trivial) {
+    estimate = 0.0;
+    return false;
+  }
+  const Brake* brake = brake_of(n, set);
+  if (!brake) {
+    estimate = HUGE_VAL;
+    return false;
+  }
+  prepared.c = position_case(n, *brake);
+  estimate = (brake->duration() + position_estimate(prepared.c)) * n.t_unit;
+  return true;
+}
+
 Result resolve_step1(const DofProblem& d, int k, DofWork& out, double t_from,
                      ErrorInfo& error) noexcept {
   out.knowledge = SetKnowledge::Complete;
@@ -665,7 +668,12 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
     }
     profile.reset(d.current);
   }
-  const Normalized n = normalize(d);
+  // The estimate's normalization when it made one (the same function of d), else made here.
+  // (Bytes, not a Normalized: its default initializers would be stores for nothing.)
+  alignas(Normalized) unsigned char normalized[sizeof(Normalized)];
+  const Normalized& n = request.prepared
+                            ? request.prepared->n
+                            : *::new (static_cast<void*>(normalized)) Normalized(normalize(d));
   if (n.trivial) {
     out.result = lower_order_profile(d, k, T, profile, error, out.end);
     return out;
@@ -691,9 +699,12 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   profile.mark_brake();
   const double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
   Segment main[2 * Profile::kCapacity];
+  // (The estimate's solver case is position_case(n, brake) for this brake: the calculation's
+  // brake note, which both read.)
   auto solve = [&](double t) {
-    return n.position ? detail::position_profile(position_case(n, brake), t, main)
-                      : detail::velocity_profile(velocity_case(n, brake.end), t, main);
+    if (!n.position) return detail::velocity_profile(velocity_case(n, brake.end), t, main);
+    if (request.prepared) return detail::position_profile(request.prepared->c, t, main);
+    return detail::position_profile(position_case(n, brake), t, main);
   };
   // The main profile's final acceleration is af to a few roundings (bounds of order one).
   auto ends_at_af = [&](int m) {

@@ -9,8 +9,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "brake.hpp"
 #include "dof_work.hpp"
 #include "one_dof.hpp"
+#include "position_solver.hpp"
 #include "steady/otg/problem.hpp"
 #include "steady/otg/profile.hpp"
 #include "steady/otg/result.hpp"
@@ -19,6 +21,30 @@
 #include "velocity_solver.hpp"
 
 namespace steady::otg::detail {
+
+/// One DOF in normalized units: jerk 1 and the larger acceleration bound 1, positions
+/// relative to the start. Keeps every solver's numbers of order one whatever the SI
+/// magnitudes (limits from 1e-4 to 1e6). (steps.cpp, normalize.)
+struct Normalized {
+  double t_unit{1.0}, a_unit{1.0}, v_unit{1.0}, p_unit{1.0}, j_unit{1.0};
+  State start;     // normalized, p = 0
+  State si_start;  // the start in SI with p = 0 (for the brake, BrakeUnits)
+  BrakeBounds bounds{};
+  double vf{0.0}, af{0.0}, dp{0.0};
+  double p_scale{1.0};  // max(1 m, |p0|, |pf|), normalized: the final checks' position scale
+  bool position{true};
+  // Not for the jerk-limited solvers (lower_order.hpp, jerk_limited): an unbounded jerk or a
+  // zero limit. Nothing else of Normalized is set then.
+  bool trivial{false};
+};
+
+/// What estimated_minimum works out of a position DOF that step 2 of the same calculation
+/// needs again: its normalization and its solver case after its brake (the calculation's brake
+/// note), so that step 2 does not make them a second time (Step2Request::prepared).
+struct PreparedDof {
+  Normalized n;
+  PositionCase c;
+};
 
 /// Step 1: DOF k's feasible durations [s from now] into set, as much of them as mode asks
 /// (one_dof.hpp), and step 1's profile of the minimum (set.minimum_profile); set.knowledge
@@ -35,12 +61,19 @@ Result resolve_step1(const DofProblem& d, int k, DofWork& set, double t_from,
 /// position_estimate): only its order among the DOFs counts. Works out set.brake_note.
 double estimated_minimum(const DofProblem& d, DofWork& set) noexcept;
 
+/// estimated_minimum, also filling prepared; false when the DOF has no jerk-limited profiles or
+/// no brake (prepared is then not filled: step 2 normalizes it itself).
+bool estimated_minimum(const DofProblem& d, DofWork& set, double& estimate,
+                       PreparedDof& prepared) noexcept;
+
 /// What step 2 is asked besides the DOF's problem.
 struct Step2Request {
   double duration{0.0};  // T [s], in the DOF's feasible set
   /// Step 1's profile of the minimum when T is exactly that minimum (taken instead of solving
   /// again), or none.
   const MinimumProfile* minimum_profile{nullptr};
+  /// The DOF's normalization and solver case from this calculation's estimate, or none.
+  const PreparedDof* prepared{nullptr};
   /// Where a failure is explained, or none for a trial: its failure needs no message, and
   /// formatting one costs more than the trial.
   ErrorInfo* explain{nullptr};
