@@ -170,8 +170,8 @@ void estimate(const DofProblem& d, std::size_t k, Workspace& w) noexcept {
 
 // Step 1 of DOF k for its minimum alone: Estimated => MinimumOnly.
 Result find_minimum(const Participation& p, std::size_t k, Workspace& w) noexcept {
-  const Result r =
-      detail::step1(p.problems[k], static_cast<int>(k), w.sets[k], SetMode::MinimumOnly, w.error);
+  const Result r = detail::step1(p.problems[k], static_cast<int>(k), w.sets[k],
+                                 SetMode::MinimumOnly, w.error, w.prepared_of(k));
   if (!is_error(r)) w.minimum_found(k);
   return r;
 }

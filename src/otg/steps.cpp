@@ -432,12 +432,16 @@ void with_own_arc(const DofProblem& d, const Normalized& n, DofWork& out) noexce
 
 // Step 1 of one DOF: brake and feasible durations, in seconds from now, as much of them as
 // mode asks (one_dof.hpp).
+template <bool Prepared>
 Result step1_sets(const DofProblem& d, int k, DofWork& out, detail::SetMode mode, ErrorInfo& error,
-                  bool& trivial) noexcept {
+                  bool& trivial, const PreparedDof* prepared) noexcept {
   out.pending.n = 0;
   out.minimum_profile.valid = false;
   out.minimum_profile.for_duration = false;
-  const Normalized n = normalize(d);
+  // The estimate's normalization when it made one (as step2 takes it).
+  alignas(Normalized) unsigned char normalized[sizeof(Normalized)];
+  const Normalized& n =
+      Prepared ? prepared->n : *::new (static_cast<void*>(normalized)) Normalized(normalize(d));
   trivial = n.trivial;
   if (n.trivial) return detail::lower_order_feasible(d, k, out, error);  // the whole set
   const Brake* found_brake = brake_of(n, out);
@@ -445,7 +449,8 @@ Result step1_sets(const DofProblem& d, int k, DofWork& out, detail::SetMode mode
   const Brake& brake = *found_brake;  // out.brake_note, kept when out is overwritten below
   const bool alternative = brake_may_be_skipped(n, brake);
   if (alternative && mode == detail::SetMode::Deferred) mode = detail::SetMode::Full;
-  const bool ok = n.position ? detail::position_feasible(position_case(n, brake), out, mode)
+  const bool ok = n.position ? detail::position_feasible(
+                                   Prepared ? prepared->c : position_case(n, brake), out, mode)
                              : detail::velocity_feasible(velocity_case(n, brake.end), out, mode);
   with_brake(out.minimum_profile, brake);
   if (ok && !out.empty()) {
@@ -558,10 +563,12 @@ State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcep
 
 }  // namespace
 
-Result step1(const DofProblem& d, int k, DofWork& out, detail::SetMode mode,
-             ErrorInfo& error) noexcept {
+Result step1(const DofProblem& d, int k, DofWork& out, detail::SetMode mode, ErrorInfo& error,
+             const PreparedDof* prepared) noexcept {
   bool trivial = false;
-  const Result r = step1_sets(d, k, out, mode, error, trivial);
+  // (Two instances: the one-DOF calculation's, without an estimate, tests no pointer.)
+  const Result r = prepared ? step1_sets<true>(d, k, out, mode, error, trivial, prepared)
+                            : step1_sets<false>(d, k, out, mode, error, trivial, nullptr);
   // A trivial DOF (lower_order.hpp) has its whole set either way.
   if (mode == SetMode::MinimumOnly && !trivial) {
     out.knowledge = SetKnowledge::MinimumOnly;

@@ -50,7 +50,9 @@ struct PreparedDof {
 /// (one_dof.hpp), and step 1's profile of the minimum (set.minimum_profile); set.knowledge
 /// says how much it is. The brake is worked out once per calculation: set.brake_note (cleared
 /// by the caller when a calculation starts) keeps it. On failure explains it in error.
-Result step1(const DofProblem& d, int k, DofWork& set, SetMode mode, ErrorInfo& error) noexcept;
+/// prepared: the DOF's normalization and solver case from this calculation's estimate, or none.
+Result step1(const DofProblem& d, int k, DofWork& set, SetMode mode, ErrorInfo& error,
+             const PreparedDof* prepared = nullptr) noexcept;
 
 /// Completes a set that step 1 left SetKnowledge::Deferred, from t_from [s] on: the gaps
 /// before t_from are not tested, as no synchronized duration lies there.
