@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <new>
 
@@ -59,8 +60,14 @@ struct Participation {
   // minima only, and no synchronization runs.
   bool minima_only{false};
 
+  // Bit k (k < 64): DOF k is enabled and synchronized by its options (what synchronized(k)
+  // asks besides the stretched DOF), worked out once: it is asked for every DOF several times
+  // per round.
+  std::uint64_t by_options{0};
+
   std::size_t size() const noexcept { return problems.size(); }
   bool synchronized(std::size_t k) const noexcept {
+    if (k < 64) return ((by_options >> k) & 1u) != 0 || (k == stretched && problems[k].enabled);
     return problems[k].enabled && (k == stretched || is_synchronized(options.of(k), problems[k]));
   }
   // Step 1 is left out at first (the lazy sets above).
@@ -75,6 +82,11 @@ Participation participation(std::span<const DofProblem> problems,
   const std::size_t n = problems.size();
   Participation p{problems, options, constrained};
   p.stretched = n;
+  for (std::size_t k = 0; k < n && k < 64; ++k) {
+    if (problems[k].enabled && is_synchronized(options.of(k), problems[k])) {
+      p.by_options |= std::uint64_t{1} << k;
+    }
+  }
   std::size_t enabled = 0, synchronized_count = 0;
   for (std::size_t k = 0; k < n; ++k) {
     enabled += problems[k].enabled ? 1 : 0;
@@ -104,6 +116,17 @@ struct Workspace {
   double longest{0.0};
   std::size_t limiting_dof{0};
   bool any{false};  // some minimum is known
+  // The lazy DOFs in the order step 2 tries them (step2_all): the longest estimated first,
+  // ties by index, worked out once (the estimates do not change). Not kept beyond kOrdered
+  // DOFs (ordered false): step2_all then selects them round by round.
+  static constexpr std::size_t kOrdered = 64;
+  std::uint8_t order[kOrdered]{};  // [0, ordered_count) are set
+  std::size_t ordered_count{0};
+  bool ordered{true};
+  // The DOFs (bit k, k < 64) whose profile of planned_at step 2 has made in this calculation
+  // (step2_all).
+  std::uint64_t planned{0};
+  double planned_at{std::numeric_limits<double>::quiet_NaN()};
 
   // DOF k's minimum has just been found by step 1.
   void minimum_found(std::size_t k) noexcept {
@@ -187,6 +210,18 @@ Result step1_all(Participation& p, Workspace& w) noexcept {
     const Result r = detail::step1(p.problems[k], static_cast<int>(k), w.sets[k], mode, w.error);
     if (is_error(r)) return r;
     w.minimum_found(k);
+  }
+  // The order of the trials (Workspace::order). A NaN estimate is left out: the selection
+  // round by round never picks one either.
+  w.ordered = n <= Workspace::kOrdered;
+  w.ordered_count = 0;
+  for (std::size_t k = 0; k < n && w.ordered; ++k) {
+    if (!p.problems[k].enabled || !p.lazy(k)) continue;
+    const double e = w.sets[k].estimate;
+    if (std::isnan(e)) continue;
+    std::size_t i = w.ordered_count++;
+    for (; i > 0 && w.sets[w.order[i - 1]].estimate < e; --i) w.order[i] = w.order[i - 1];
+    w.order[i] = static_cast<std::uint8_t>(k);
   }
   if (first < n) {
     const Result r = find_minimum(p, first, w);
@@ -318,8 +353,20 @@ Planned plan_dof(const Participation& p, std::size_t k, double T, Workspace& w,
     // 1e-8 of its target but not at it by the solvers' test (its minimum 34 s) passed the trial
     // at 4e-12 s. Its minimum is found first (learn_more), as for a blocked duration.
     if (set.knowledge == SetKnowledge::Estimated && T < 0.5 * set.estimate) return Planned::Blocked;
+    // Without step 1 the trial solves T's own quotient alone, not its neighbours (Step2Request::
+    // neighbours): they are deferred, never dropped. A trial that fails makes the DOF Blocked,
+    // and learn_more finds its minimum M by step 1: with M above T the synchronization runs
+    // again from M (no duration below M is any DOF's to take: M is a lower bound of every
+    // synchronized duration); with M at or below T the DOF is tried at T again, MinimumOnly,
+    // with the neighbours (or step 1's own profile when T is M). So the duration found and the
+    // profile given are those of a trial with the neighbours, except where a neighbour would
+    // have passed a DOF whose minimum lies above T (within a rounding of T): the duration is
+    // then M. A failing trial (a DOF ranked too low by its estimate) solved three durations
+    // where it now solves one.
+    const bool estimated = set.knowledge == SetKnowledge::Estimated;
     const detail::Step2Result s = detail::step2(
-        d, static_cast<int>(k), {.duration = t_k, .minimum_profile = found}, set, profile);
+        d, static_cast<int>(k),
+        {.duration = t_k, .minimum_profile = found, .neighbours = !estimated}, set, profile);
     if (is_error(s.result) || !detail::reaches_target(d, s.end)) return Planned::Blocked;
     // A trial that reaches the target only within the solvers' acceptance shows no minimum at
     // or below T: a ramp to a_max = af and a hold there 7.4e-7 s shorter than its exact one
@@ -370,9 +417,31 @@ Step2All step2_all(const Participation& p, double T, Workspace& w) noexcept {
     if (planned == Planned::Blocked) return {Result::ErrorNumerical, k};
     return {r, n};
   };
+  // A round that asks the duration of the last again (the blocked DOF's minimum turned out no
+  // longer than it) keeps the profiles that round made: plan_dof reads only the DOF's problem,
+  // its set and T, and learn_more changed the blocked DOF's set alone, which has no profile.
+  if (!(T == w.planned_at)) {
+    w.planned = 0;
+    w.planned_at = T;
+  }
+  auto plan = [&](std::size_t k, Result& r) -> Planned {
+    if (k < 64 && ((w.planned >> k) & 1u) != 0) return Planned::Ok;
+    const Planned planned = plan_dof(p, k, T, w, r);
+    if (planned == Planned::Ok && k < 64) w.planned |= std::uint64_t{1} << k;
+    return planned;
+  };
+  // The Estimated DOFs, longest estimated first, ties by index: as ordered once, or selected
+  // round by round (more than Workspace::kOrdered DOFs).
+  for (std::size_t i = 0; w.ordered && i < w.ordered_count; ++i) {
+    const std::size_t k = w.order[i];
+    if (!estimated(k)) continue;
+    Result r = Result::Working;
+    const Planned planned = plan(k, r);
+    if (planned != Planned::Ok) return failed(k, planned, r);
+  }
   double last = HUGE_VAL;
   std::size_t last_k = n;
-  for (;;) {
+  for (; !w.ordered;) {
     std::size_t next = n;
     for (std::size_t k = 0; k < n; ++k) {
       if (!estimated(k)) continue;
@@ -384,13 +453,13 @@ Step2All step2_all(const Participation& p, double T, Workspace& w) noexcept {
     last = w.sets[next].estimate;
     last_k = next;
     Result r = Result::Working;
-    const Planned planned = plan_dof(p, next, T, w, r);
+    const Planned planned = plan(next, r);
     if (planned != Planned::Ok) return failed(next, planned, r);
   }
   for (std::size_t k = 0; k < n; ++k) {
     if (estimated(k)) continue;
     Result r = Result::Working;
-    const Planned planned = plan_dof(p, k, T, w, r);
+    const Planned planned = plan(k, r);
     if (planned != Planned::Ok) return failed(k, planned, r);
   }
   return {Result::Working, n};
