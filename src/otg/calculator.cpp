@@ -260,15 +260,20 @@ double lower_bound(const Participation& p, const Workspace& w) noexcept {
 // ---- Synchronization ---------------------------------------------------------------------------
 
 // (sets, lower) => T: the smallest duration every synchronized DOF can reach (the longest
-// minimum when only minima count). No such duration, or one beyond kMaxDuration: an error
-// naming the DOF whose set ends (a zero limit), or the limiting DOF.
-Result synchronize(const Participation& p, double lower, const Workspace& w, double& T) noexcept {
+// minimum when only minima count), and raised: HUGE_VAL, or the duration to plan when T is an
+// isolated duration some DOF has no profile of (synchronized_duration). No such duration, or
+// one beyond kMaxDuration: an error naming the DOF whose set ends (a zero limit), or the
+// limiting DOF.
+Result synchronize(const Participation& p, double lower, const Workspace& w, double& T,
+                   double& raised) noexcept {
+  raised = HUGE_VAL;
   if (p.minima_only) {
     T = w.longest;
   } else {
     T = detail::synchronized_duration(
-        w.sets, [&p](std::size_t k) { return p.synchronized(k); }, lower, p.options);
+        w.sets, [&p](std::size_t k) { return p.synchronized(k); }, lower, p.options, raised);
   }
+  if (!(raised <= kMaxDuration)) raised = HUGE_VAL;
   if (!(T < HUGE_VAL)) {
     for (std::size_t k = 0; k < p.size(); ++k) {
       if (p.synchronized(k) &&
@@ -380,14 +385,26 @@ Planned plan_dof(const Participation& p, std::size_t k, double T, Workspace& w,
                                                  .neighbours = !estimated},
                                                 set, profile);
     if (is_error(s.result) || !detail::reaches_target(d, s.end)) return Planned::Blocked;
-    // A trial that reaches the target velocity only by the solvers' floor of one SI unit shows
-    // no minimum at or below T: a ramp to a_max = af and a hold there 7.4e-7 s shorter than
-    // its exact one (vf - v_ramp) / af ended 1.3e-9 m/s off vf = 9e-8 m/s and passed, 4.5e-3
-    // below the DOF's minimum (prop-21961242-21762). Its minimum is found first.
+    // A trial that reaches the target only within the solvers' acceptance shows no minimum at
+    // or below T: a ramp to a_max = af and a hold there 7.4e-7 s shorter than its exact one
+    // (vf - v_ramp) / af ended 1.3e-9 m/s off vf = 9e-8 m/s and passed, 4.5e-3 below the DOF's
+    // minimum (prop-21961242-21762); a DOF braked 2.5e-9 (relative) outside v_min, asked for
+    // a twin's duration 5.9e-7 s below its minimum of 243.66 s (the twin, scaled by 1/32,
+    // had its start taken for inside), ended 9e-10 m off its target with a cruise that much
+    // shorter (prop-1700018-1615623). The position is judged against the motion (|pf - p0|),
+    // not against |p0| and |pf| beyond their rounding: a DOF 3e-10 m from its target at
+    // -19728 m (not at it by step 1's test, its minimum 3.6e-4 s), tried at another DOF's
+    // 1.9e-4 s, moved 4.9e-11 m and ended 2.6e-10 m off, 1.3e-14 of |p| (prop-21961243-7695).
+    // Its minimum is found first.
     if (set.knowledge == SetKnowledge::Estimated &&
-        std::abs(s.end.v - d.target.v) >
-            detail::kTrialVelocityRounding *
-                std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)})) {
+        (std::abs(s.end.v - d.target.v) >
+             detail::kTrialRounding *
+                 std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)}) ||
+         (d.interface == Interface::Position &&
+          std::abs(s.end.p - d.target.p) >
+              detail::kTrialRounding * std::max(1.0, std::abs(d.target.p - d.current.p)) +
+                  detail::kTrialPositionRounding *
+                      std::max(std::abs(d.current.p), std::abs(d.target.p))))) {
       return Planned::Blocked;
     }
     set.checked = true;
@@ -661,8 +678,12 @@ Result calculate_velocities(std::span<const DofProblem> problems,
         }
         sets[k].early = detail::early_allowance(problems[k]);
       }
+      double raised = HUGE_VAL;
       T = detail::synchronized_duration(
-          sets, [](std::size_t) { return true; }, 0.0, options);
+          sets, [](std::size_t) { return true; }, 0.0, options, raised);
+      // An isolated duration planned first, raised when a DOF has no profile of it: the
+      // general path's.
+      if (raised < HUGE_VAL) return Result::ErrorNumerical;
     }
     if (!(T <= kMaxDuration)) return Result::ErrorNumerical;
     for (std::size_t k = 0; k < n; ++k) {
@@ -759,9 +780,19 @@ Result detail::calculate_unlimited(std::span<const DofProblem> problems,
   // one more DOF's set: at most 2 n + 1 rounds.
   double T = 0.0;
   for (;;) {
-    r = synchronize(p, lower, w, T);
+    double raised = HUGE_VAL;
+    r = synchronize(p, lower, w, T, raised);
     if (is_error(r)) return r;
-    const Step2All planned = step2_all(p, T, w);
+    Step2All planned = step2_all(p, T, w);
+    if (is_error(planned.result) && raised < HUGE_VAL) {
+      // Some DOF has no profile of the isolated duration T: the latest interval start within
+      // the window, which every set holds from its start on. The error T left is not this
+      // calculation's unless the raised duration fails too.
+      const ErrorInfo before = w.error;
+      T = raised;
+      planned = step2_all(p, T, w);
+      if (!is_error(planned.result)) w.error = before;
+    }
     if (!is_error(planned.result)) break;
     if (planned.blocked == n) return planned.result;
     r = learn_more(p, planned.blocked, lower, w);

@@ -22,10 +22,14 @@ inline constexpr double kLastCheck = 1e-6;
 /// holds the target's acceleration) may drift the final state: a tenth of the promise.
 inline constexpr double kEarlyArrivalPrecision = 1e-9;
 /// A lazy DOF's trial at another DOF's duration (calculator.cpp, plan_dof) shows its minimum
-/// no longer only when its final velocity is within this (relative to its start's and
-/// target's, floored at 1 m/s): far above the rounding of an exact profile, below the
-/// solvers' floor of 1e-9 m/s, by which durations short of the minimum pass.
-inline constexpr double kTrialVelocityRounding = 1e-10;
+/// no longer only when its final velocity and position are within this (the velocity relative
+/// to its start's and target's, the position to the motion |pf - p0|, floored at 1 SI unit):
+/// far above the rounding of an exact profile, below the solvers' acceptance of 1e-9, by
+/// which durations short of the minimum pass ...
+inline constexpr double kTrialRounding = 1e-10;
+/// ... the position plus this of max(|p0|, |pf|): the rounding of the positions its end is
+/// summed from, a few ulps (16).
+inline constexpr double kTrialPositionRounding = 16.0 * 2.220446049250313e-16;
 
 // ---- Synchronization ------------------------------------------------------------------------
 
@@ -202,6 +206,10 @@ inline constexpr double kVelocityDurationRounding = 1e-12;
 /// A peak acceleration this far (absolute) outside [max(a0, af), a_top] is kept: the rounding
 /// of the square root it comes from.
 inline constexpr double kPeakRounding = 1e-12;
+/// A peak at max(a0, af) found by a rounded square root, which the target's gap to the plain
+/// ramp's end puts below it, is a root only where that ramp ends at vf to this of the terms
+/// its velocity is summed from (|v0|, |vf|, the ramp's change): their rounding, a few ulps.
+inline constexpr double kRampRounding = 16.0 * 2.220446049250313e-16;
 /// A touching start (the velocity reaches vf as the acceleration reaches zero) gives
 /// x = a0^2 / 2 + af^2 / 2 + j dv = 0 up to this of its terms: their rounding.
 inline constexpr double kTouchRounding = 1e-13;

@@ -76,6 +76,12 @@ int upper_roots(double a0, double af, double a_top, double dv, double x, double 
                 const VelocityCase& c, double* roots) noexcept {
   int n = 0;
   const double tol_a = kPeakRounding;
+  // The target's velocity less the plain ramp's end (as ramp_reaches computes it), and the
+  // rounding of the terms it is summed from.
+  const double ramp_dv = 0.5 * (a0 + af) * (std::abs(af - a0) / kJ);
+  const double gap = dv - ramp_dv;
+  const double ramp_rounding =
+      kRampRounding * std::max({std::abs(c.v0), std::abs(c.vf), std::abs(ramp_dv)});
   // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0). A touching start (the velocity
   // reaches vf exactly as the acceleration reaches zero) gives x = 0 up to the rounding of
   // its terms.
@@ -87,9 +93,31 @@ int upper_roots(double a0, double af, double a_top, double dv, double x, double 
         const double T = std::max(std::abs(af - a0) / kJ, (2.0 * ap - a0 - af) / kJ);
         // A peak below max(a0, af) leaves the plain ramp, which ends at vf only when ap
         // was a rounding of it (the start's own arc: boundary_candidates tests that one
-        // exactly). a0 = 1 - 4e-16 to af = -1 + 1e-12 peaked at 1 - 5e-13: its ramp ends
-        // 1e-12 above vf, 1.5e-6 m/s at a velocity unit of 1.5e6 m/s.
-        if (ap < std::max(a0, af) && !ramp_reaches(c)) continue;
+        // too, within ramp_reaches' 1e-10). So is a peak at or above it that the gap puts
+        // below: a peak top + d has 2 top d + d^2 = gap, the target's velocity less the
+        // ramp's end (the ramp's dv is top^2 - (a0^2 + af^2) / 2), so for a peak of top's
+        // sign d has the sign of gap / top, and for top = 0 there is no peak when gap < 0.
+        // Such a root is the ramp, taken only where it ends at vf to the rounding of its
+        // terms (kRampRounding): its velocity is the end of a cruise half of the position
+        // solver, whose second half is planned from the band's edge itself.
+        //  * a0 = 1 - 4e-16 to af = -1 + 1e-12 peaked at 1 - 5e-13: its ramp ends 1e-12
+        //    above vf, 1.5e-6 m/s at a velocity unit of 1.5e6 m/s.
+        //  * a0 = -1 - 2.2e-16 to af = -1 with dv = 8e-19: x = 1 + 2.2e-16, whose square
+        //    root rounds to 1, gave the peak -1 = af and a duration of 9.3e-13 s, the ramp,
+        //    2.4e-8 m/s off vf (a velocity unit of 1.1e8 m/s; prop-1700018-724077).
+        //  * a0 = 1 + 2.2e-16 to af = 0, 7e-14 short of the band's edge after a ramp from
+        //    7522 m/s: x, the gap summed another way, was accepted as a touching start; the
+        //    cruise ran 1.06e-9 m/s inside v_lo and its second half ended that far off vf,
+        //    past v_max (prop-1700172-592211).
+        //  * a brake's end 7.7e-19 (its rounding, 3e-18 within ramp_reaches) below the ramp
+        //    that ends at v_hi, with the target on the arrival's edge at v_lo: the second
+        //    half, planned from v_hi, passed v_lo by 7.7e-19, beyond the box's 7.6e-19, and
+        //    every cruise extremal failed (prop-21961396-7978, "no profile of duration T").
+        //    The exact root peaks at 8.8e-10 and is 1.8e-9 longer.
+        const double top = std::max(a0, af);
+        const bool below =
+            ap < top || (ap * top > 0.0 && gap * top < 0.0) || (top == 0.0 && gap < 0.0);
+        if (below && !(std::abs(gap) <= ramp_rounding)) continue;
         roots[n++] = T;
       }
     }

@@ -203,6 +203,81 @@ TEST(Calculator, ATrialWithinTheVelocityFloorAloneShowsNoMinimum) {
   EXPECT_TRUE(r.ok()) << r.str();
 }
 
+// prop-1700018-512334: two equal velocity DOFs whose target lies on the start's own arc (a
+// constant jerk of -j for da / j = 5.9e-4 s), far outside the velocity band. The set is that
+// arc's end, an isolated duration, then a second root 2.8e-12 s later, then [11541 s, inf).
+// The synchronized duration was raised to the second root, longer than the minimum every DOF
+// reaches: the isolated minimum is planned first.
+TEST(Calculator, AnIsolatedMinimumEveryDofReachesIsTheDuration) {
+  DofProblem d = make_velocity_dof(654018.96720110823, 13.158056008530906, 654018.97497761564,
+                                   13.158053313316461, 25.573752223370533, 0.0045603735674700479);
+  d.limits.v_max = 83.638845215983366;
+  d.limits.v_min = -83.638845215983366;
+  const std::vector<DofProblem> dofs{d, d};
+  const double m = minimum_duration(d);
+  EXPECT_TRUE(near_rel(m, 0.00059100737986625537, 1e-15)) << m;
+  const Plan p = plan(dofs, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_EQ(p.duration(), m);
+  const Report r = check_plan(dofs, Synchronization::Time, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
+// prop-1700018-1615623: a DOF whose start's v + a|a|/2j lies 2.5e-9 (relative) beyond v_min,
+// and its copy scaled by 1/32 (every duration the same in exact arithmetic). The brake's
+// tolerance, floored at 1 m/s, takes the copy's start for inside and brakes the original's:
+// the original's minimum is 5.9e-7 s longer. Its trial at the copy's minimum ended 9e-10 m
+// off its target (a cruise that much shorter), within the promised precision, and was taken
+// to show its minimum no longer. The synchronized duration is no shorter than each minimum.
+TEST(Calculator, ATrialWithinThePositionFloorAloneShowsNoMinimum) {
+  const DofProblem a =
+      make_dof({-0.02351779096802439, 0.15899305807444816, -0.048374203814875567},
+               {-0.035983443162619193, 0.00010017898512285637, -0.0033263336067031845},
+               0.0015178840117272671, 0.080872237240754319, 0.0072894207841956507);
+  DofProblem b = a;
+  for (double* x :
+       {&b.current.p, &b.current.v, &b.current.a, &b.target.p, &b.target.v, &b.target.a,
+        &b.limits.v_max, &b.limits.v_min, &b.limits.a_max, &b.limits.a_min, &b.limits.j_max}) {
+    *x *= 0.03125;
+  }
+  const double m = minimum_duration(a);
+  EXPECT_TRUE(near_rel(m, 243.66438104303174, 1e-12)) << m;
+  for (const std::vector<DofProblem>& dofs :
+       {std::vector<DofProblem>{a, b}, std::vector<DofProblem>{a, a, b}}) {
+    const Plan p = plan(dofs, Synchronization::Time);
+    ASSERT_EQ(p.result, Result::Working) << p.error.message;
+    EXPECT_GE(p.duration(), m * (1.0 - 1e-12)) << dofs.size();
+    const Report r = check_plan(dofs, Synchronization::Time, p);
+    EXPECT_TRUE(r.ok()) << r.str();
+  }
+}
+
+// prop-21961243-7695: DOF 0 is 3e-10 m from its target at -19728 m (84 ulps: not at it by step
+// 1's test, its minimum a three-arc move of 3.6e-4 s); DOF 1's minimum is an isolated 1.9e-4
+// s. DOF 0's trial at 1.9e-4 s moved 4.9e-11 m, ending 2.6e-10 m off: 1.3e-14 of |p|, so
+// within every tolerance relative to the positions, and taken to show its minimum no longer.
+// Judged against the motion it is not a profile of 1.9e-4 s.
+TEST(Calculator, ATrialIsJudgedAgainstTheMotionNotThePositions) {
+  DofProblem a = make_dof({-19728.191919502817, 0.0, 0.0}, {-19728.191919503119, 0.0, 0.0},
+                          120.27713013230822, 4657.2608978897333, 215.46445121009586);
+  a.limits.v_min = -15.684210443469945;
+  a.limits.a_min = -1122.1313229206155;
+  const DofProblem b = make_dof({-4.2367894495266688e-08, 0.0, -0.11784026713601423},
+                                {-4.2367894495266688e-08, 0.0, 0.0}, 0.0017838923520518003,
+                                0.12124754802873997, 1467.1974207648198);
+  const double m = minimum_duration(a);
+  EXPECT_TRUE(near_rel(m, 0.00035528008928248296, 1e-12)) << m;
+  EXPECT_LT(minimum_duration(b), 0.0002);
+  for (Synchronization sync : {Synchronization::Time, Synchronization::Phase}) {
+    const std::vector<DofProblem> dofs{a, b};
+    const Plan p = plan(dofs, sync);
+    ASSERT_EQ(p.result, Result::Working) << p.error.message;
+    EXPECT_GE(p.duration(), m * (1.0 - 1e-12));
+    const Report r = check_plan(dofs, sync, p);
+    EXPECT_TRUE(r.ok()) << r.str();
+  }
+}
+
 TEST(Calculator, SlowCruiseAfterFastRampsEndsExactlyAtItsTarget) {
   // DOF 1 starts at 20-40 m/s with a large acceleration bound, stops within a few
   // centimetres and then, synchronized with DOF 0 (rest to rest over 3e5-9e5 m at 1 m/s),
