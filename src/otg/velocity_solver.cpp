@@ -72,9 +72,9 @@ bool ramp_reaches(const VelocityCase& c) noexcept {
 // acceleration bound a_top; dv = vf - v0, x = a0^2/2 + af^2/2 + j dv and its tolerance x_tol
 // given (the mirror image shares a0^2 + af^2 and x_tol: both_roots); c: the case itself, for
 // ramp_reaches (the same for its mirror image).
-int upper_roots(double a0, double af, double a_top, double dv, double x, double x_tol,
-                const VelocityCase& c, double* roots) noexcept {
-  int n = 0;
+template <class Take>
+void each_upper_root(double a0, double af, double a_top, double dv, double x, double x_tol,
+                     const VelocityCase& c, Take&& take) noexcept {
   const double tol_a = kPeakRounding;
   // The target's velocity less the plain ramp's end (as ramp_reaches computes it), and the
   // rounding of the terms it is summed from.
@@ -118,16 +118,24 @@ int upper_roots(double a0, double af, double a_top, double dv, double x, double 
         const bool below =
             ap < top || (ap * top > 0.0 && gap * top < 0.0) || (top == 0.0 && gap < 0.0);
         if (below && !(std::abs(gap) <= ramp_rounding)) continue;
-        roots[n++] = T;
+        take(T);
       }
     }
   }
-  // With a plateau at a_top.
-  if (a_top > 0.0) {
+  // With a plateau at a_top. Its length, the same expression as family_fastest's, is
+  // negative where x lies kPlateauOutOfReach below a_top^2 whatever the roundings
+  // (kPlateauOutOfReach says why): not worked out there.
+  if (a_top > 0.0 && !(x < a_top * a_top - kPlateauOutOfReach)) {
     const double dv_ramps = (2.0 * a_top * a_top - a0 * a0 - af * af) / (2.0 * kJ);
     const double plateau = (dv - dv_ramps) / a_top;
-    if (plateau >= 0.0) roots[n++] = (2.0 * a_top - a0 - af) / kJ + plateau;
+    if (plateau >= 0.0) take((2.0 * a_top - a0 - af) / kJ + plateau);
   }
+}
+
+int upper_roots(double a0, double af, double a_top, double dv, double x, double x_tol,
+                const VelocityCase& c, double* roots) noexcept {
+  int n = 0;
+  each_upper_root(a0, af, a_top, dv, x, x_tol, c, [&](double T) { roots[n++] = T; });
   return n;
 }
 
@@ -467,30 +475,12 @@ namespace steady::otg::detail {
 
 namespace {
 
-// The smallest of upper_roots' durations for the same arguments (HUGE_VAL: none), each
-// candidate computed as upper_roots computes it, without the list. The plateau candidate is
-// left out where x lies kPlateauOutOfReach below a_top^2: its length, the same expression as
-// family_fastest's, is negative there whatever the roundings (kPlateauOutOfReach says why),
-// and upper_roots drops it.
+// The smallest of upper_roots' durations for the same arguments (HUGE_VAL: none), the same
+// candidates without the list.
 double smallest_upper_root(double a0, double af, double a_top, double dv, double x, double x_tol,
                            const VelocityCase& c) noexcept {
   double best = HUGE_VAL;
-  const double tol_a = kPeakRounding;
-  if (x >= -x_tol) {
-    const double r = std::sqrt(std::max(x, 0.0));
-    for (double ap : {r, -r}) {
-      if (ap >= std::max(a0, af) - tol_a && ap <= a_top + tol_a) {
-        const double T = std::max(std::abs(af - a0) / kJ, (2.0 * ap - a0 - af) / kJ);
-        if (ap < std::max(a0, af) && !ramp_reaches(c)) continue;
-        best = std::min(best, T);
-      }
-    }
-  }
-  if (a_top > 0.0 && !(x < a_top * a_top - kPlateauOutOfReach)) {
-    const double dv_ramps = (2.0 * a_top * a_top - a0 * a0 - af * af) / (2.0 * kJ);
-    const double plateau = (dv - dv_ramps) / a_top;
-    if (plateau >= 0.0) best = std::min(best, (2.0 * a_top - a0 - af) / kJ + plateau);
-  }
+  each_upper_root(a0, af, a_top, dv, x, x_tol, c, [&](double T) { best = std::min(best, T); });
   return best;
 }
 
