@@ -72,20 +72,20 @@ bool ramp_reaches(const VelocityCase& c) noexcept {
 // acceleration bound a_top; dv = vf - v0, x = a0^2/2 + af^2/2 + j dv and its tolerance x_tol
 // given (the mirror image shares a0^2 + af^2 and x_tol: both_roots); c: the case itself, for
 // ramp_reaches (the same for its mirror image).
+// (Inline in both callers: velocity_fastest_duration runs it for every cruise half.)
 template <class Take>
-void each_upper_root(double a0, double af, double a_top, double dv, double x, double x_tol,
-                     const VelocityCase& c, Take&& take) noexcept {
+[[gnu::always_inline]] inline void each_upper_root(double a0, double af, double a_top, double dv,
+                                                   double x, double x_tol, const VelocityCase& c,
+                                                   Take&& take) noexcept {
   const double tol_a = kPeakRounding;
-  // The target's velocity less the plain ramp's end (as ramp_reaches computes it), and the
-  // rounding of the terms it is summed from.
-  const double ramp_dv = 0.5 * (a0 + af) * (std::abs(af - a0) / kJ);
-  const double gap = dv - ramp_dv;
-  const double ramp_rounding =
-      kRampRounding * std::max({std::abs(c.v0), std::abs(c.vf), std::abs(ramp_dv)});
   // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0). A touching start (the velocity
   // reaches vf exactly as the acceleration reaches zero) gives x = 0 up to the rounding of
   // its terms.
   if (x >= -x_tol) {
+    // The target's velocity less the plain ramp's end (as ramp_reaches computes it), and the
+    // rounding of the terms it is summed from.
+    const double ramp_dv = 0.5 * (a0 + af) * (std::abs(af - a0) / kJ);
+    const double gap = dv - ramp_dv;
     const double r = std::sqrt(std::max(x, 0.0));
     for (double ap : {r, -r}) {
       if (ap >= std::max(a0, af) - tol_a && ap <= a_top + tol_a) {
@@ -117,7 +117,10 @@ void each_upper_root(double a0, double af, double a_top, double dv, double x, do
         const double top = std::max(a0, af);
         const bool below =
             ap < top || (ap * top > 0.0 && gap * top < 0.0) || (top == 0.0 && gap < 0.0);
-        if (below && !(std::abs(gap) <= ramp_rounding)) continue;
+        if (below && !(std::abs(gap) <= kRampRounding * std::max({std::abs(c.v0), std::abs(c.vf),
+                                                                  std::abs(ramp_dv)}))) {
+          continue;
+        }
         take(T);
       }
     }
