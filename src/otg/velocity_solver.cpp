@@ -10,11 +10,6 @@ namespace steady::otg::detail {
 
 namespace {
 
-// The mirror image: negate velocities and accelerations, swap the acceleration bounds.
-VelocityCase mirrored(const VelocityCase& c) noexcept {
-  return {-c.v0, -c.a0, -c.vf, -c.af, -c.a_lo, -c.a_hi, c.v_floor, c.a_floor};
-}
-
 double tol_for(const VelocityCase& c, double T) noexcept {
   return kVelocityReached * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf), T});
 }
@@ -26,22 +21,29 @@ bool at_target(const VelocityCase& c) noexcept {
              kVelocityAccelerationReached * std::max({c.a_floor, std::abs(c.a0), std::abs(c.af)});
 }
 
-// +j to a_p, plateau at a_p, -j to af, lasting T.
+// +j to a_p, plateau at a_p, -j to af, lasting T. Lower: the lower extremal, the upper one of
+// the mirror image (velocities and accelerations negated, the acceleration bounds swapped)
+// with its jerks negated, without building the image: the same
+// arithmetic on the negated values, and the negated jerks written directly (-0.0 for the
+// plateau's, as negating it gives).
+template <bool Lower = false>
 bool upper_extremal(const VelocityCase& c, double T, Segments& out) noexcept {
   out.n = 0;
+  const double a0 = Lower ? -c.a0 : c.a0, af = Lower ? -c.af : c.af;
+  const double a_hi = Lower ? -c.a_lo : c.a_hi;
   const double tol_t = kVelocityDurationRounding * std::max(1.0, T);
-  double ap = 0.5 * (kJ * T + c.a0 + c.af);
+  double ap = 0.5 * (kJ * T + a0 + af);
   double plateau = 0.0;
-  if (ap > c.a_hi) {
-    ap = c.a_hi;
-    plateau = T - (2.0 * c.a_hi - c.a0 - c.af) / kJ;
+  if (ap > a_hi) {
+    ap = a_hi;
+    plateau = T - (2.0 * a_hi - a0 - af) / kJ;
   }
-  const double t1 = (ap - c.a0) / kJ;
-  const double t3 = (ap - c.af) / kJ;
+  const double t1 = (ap - a0) / kJ;
+  const double t3 = (ap - af) / kJ;
   if (t1 < -tol_t || t3 < -tol_t || plateau < -tol_t) return false;
-  out.add(std::max(t1, 0.0), kJ);
-  out.add(std::max(plateau, 0.0), 0.0);
-  out.add(std::max(t3, 0.0), -kJ);
+  out.add(std::max(t1, 0.0), Lower ? -kJ : kJ);
+  out.add(std::max(plateau, 0.0), Lower ? -0.0 : 0.0);
+  out.add(std::max(t3, 0.0), Lower ? kJ : -kJ);
   return true;
 }
 
@@ -70,20 +72,20 @@ bool ramp_reaches(const VelocityCase& c) noexcept {
 // acceleration bound a_top; dv = vf - v0, x = a0^2/2 + af^2/2 + j dv and its tolerance x_tol
 // given (the mirror image shares a0^2 + af^2 and x_tol: both_roots); c: the case itself, for
 // ramp_reaches (the same for its mirror image).
-int upper_roots(double a0, double af, double a_top, double dv, double x, double x_tol,
-                const VelocityCase& c, double* roots) noexcept {
-  int n = 0;
+// (Inline in both callers: velocity_fastest_duration runs it for every cruise half.)
+template <class Take>
+[[gnu::always_inline]] inline void each_upper_root(double a0, double af, double a_top, double dv,
+                                                   double x, double x_tol, const VelocityCase& c,
+                                                   Take&& take) noexcept {
   const double tol_a = kPeakRounding;
-  // The target's velocity less the plain ramp's end (as ramp_reaches computes it), and the
-  // rounding of the terms it is summed from.
-  const double ramp_dv = 0.5 * (a0 + af) * (std::abs(af - a0) / kJ);
-  const double gap = dv - ramp_dv;
-  const double ramp_rounding =
-      kRampRounding * std::max({std::abs(c.v0), std::abs(c.vf), std::abs(ramp_dv)});
   // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0). A touching start (the velocity
   // reaches vf exactly as the acceleration reaches zero) gives x = 0 up to the rounding of
   // its terms.
   if (x >= -x_tol) {
+    // The target's velocity less the plain ramp's end (as ramp_reaches computes it), and the
+    // rounding of the terms it is summed from.
+    const double ramp_dv = 0.5 * (a0 + af) * (std::abs(af - a0) / kJ);
+    const double gap = dv - ramp_dv;
     const double r = std::sqrt(std::max(x, 0.0));
     for (double ap : {r, -r}) {
       if (ap >= std::max(a0, af) - tol_a && ap <= a_top + tol_a) {
@@ -115,22 +117,33 @@ int upper_roots(double a0, double af, double a_top, double dv, double x, double 
         const double top = std::max(a0, af);
         const bool below =
             ap < top || (ap * top > 0.0 && gap * top < 0.0) || (top == 0.0 && gap < 0.0);
-        if (below && !(std::abs(gap) <= ramp_rounding)) continue;
-        roots[n++] = T;
+        if (below && !(std::abs(gap) <= kRampRounding * std::max({std::abs(c.v0), std::abs(c.vf),
+                                                                  std::abs(ramp_dv)}))) {
+          continue;
+        }
+        take(T);
       }
     }
   }
-  // With a plateau at a_top.
-  if (a_top > 0.0) {
+  // With a plateau at a_top. Its length, the same expression as family_fastest's, is
+  // negative where x lies kPlateauOutOfReach below a_top^2 whatever the roundings
+  // (kPlateauOutOfReach says why): not worked out there.
+  if (a_top > 0.0 && !(x < a_top * a_top - kPlateauOutOfReach)) {
     const double dv_ramps = (2.0 * a_top * a_top - a0 * a0 - af * af) / (2.0 * kJ);
     const double plateau = (dv - dv_ramps) / a_top;
-    if (plateau >= 0.0) roots[n++] = (2.0 * a_top - a0 - af) / kJ + plateau;
+    if (plateau >= 0.0) take((2.0 * a_top - a0 - af) / kJ + plateau);
   }
+}
+
+int upper_roots(double a0, double af, double a_top, double dv, double x, double x_tol,
+                const VelocityCase& c, double* roots) noexcept {
+  int n = 0;
+  each_upper_root(a0, af, a_top, dv, x, x_tol, c, [&](double T) { roots[n++] = T; });
   return n;
 }
 
 // The upper extremal's roots, then the lower one's (the upper extremal's of the mirror image:
-// the same arithmetic on negated values, so the same bits as a second call on mirrored(c)).
+// the same arithmetic on negated values, so the same bits as a second call on the mirror image).
 // Returns the count; n_upper: how many are the upper one's.
 int both_roots(const VelocityCase& c, double* roots, int& n_upper) noexcept {
   const double squares = c.a0 * c.a0 + c.af * c.af;
@@ -181,10 +194,7 @@ bool family_fastest(double a0, double af, double a_top, double dv, double x, dou
 }  // namespace
 
 bool velocity_extremal(const VelocityCase& c, double T, bool upper, Segments& out) noexcept {
-  if (upper) return upper_extremal(c, T, out);
-  if (!upper_extremal(mirrored(c), T, out)) return false;
-  for (int i = 0; i < out.n; ++i) out.s[i].jerk = -out.s[i].jerk;
-  return true;
+  return upper ? upper_extremal(c, T, out) : upper_extremal<true>(c, T, out);
 }
 
 namespace {
@@ -466,21 +476,36 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
 
 namespace steady::otg::detail {
 
+namespace {
+
+// The smallest of upper_roots' durations for the same arguments (HUGE_VAL: none), the same
+// candidates without the list.
+double smallest_upper_root(double a0, double af, double a_top, double dv, double x, double x_tol,
+                           const VelocityCase& c) noexcept {
+  double best = HUGE_VAL;
+  each_upper_root(a0, af, a_top, dv, x, x_tol, c, [&](double T) { best = std::min(best, T); });
+  return best;
+}
+
+}  // namespace
+
+// The smallest of both_roots' durations: the upper family's, unless the lower one's is
+// smaller (the order in which a scan of both_roots' list would take them).
 double velocity_fastest_duration(const VelocityCase& c, bool* upper) noexcept {
   if (upper) *upper = true;
   if (c.v0 == c.vf && c.a0 == c.af) return 0.0;
-  double roots[8];
-  int nu = 0;
-  const int n = both_roots(c, roots, nu);
-  double best = HUGE_VAL;
-  for (int i = 0; i < nu; ++i) best = std::min(best, roots[i]);
-  for (int i = nu; i < n; ++i) {
-    if (roots[i] < best) {
-      best = roots[i];
-      if (upper) *upper = false;
-    }
+  const double squares = c.a0 * c.a0 + c.af * c.af;
+  const double x_tol = kTouchRounding * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
+  const double dv = c.vf - c.v0, dv_mirror = -c.vf - -c.v0;
+  const double best_u =
+      smallest_upper_root(c.a0, c.af, c.a_hi, dv, 0.5 * squares + kJ * dv, x_tol, c);
+  const double best_l = smallest_upper_root(-c.a0, -c.af, -c.a_lo, dv_mirror,
+                                            0.5 * squares + kJ * dv_mirror, x_tol, c);
+  if (best_l < best_u) {
+    if (upper) *upper = false;
+    return best_l;
   }
-  return best;
+  return best_u;
 }
 
 bool velocity_fastest(const VelocityCase& c, Segments& out) noexcept {
