@@ -15,7 +15,7 @@ namespace {
 // The fastest change to (vc, 0), a cruise at vc, the fastest change to (vf, af), lasting T;
 // f = final position - dp. False when the changes alone last longer than T.
 bool cruise_at(const PositionCase& c, double T, double vc, Segments& out, double& f,
-               double* p_max = nullptr) noexcept {
+               double* p_max = nullptr, double* cruise_length = nullptr) noexcept {
   Segments first, second;
   if (!velocity_fastest({c.v0, c.a0, vc, 0.0, c.a_hi, c.a_lo, c.v_floor, c.a_floor}, first) ||
       !velocity_fastest({vc, 0.0, c.vf, c.af, c.a_hi, c.a_lo, c.v_floor, c.a_floor}, second)) {
@@ -23,6 +23,7 @@ bool cruise_at(const PositionCase& c, double T, double vc, Segments& out, double
   }
   const double cruise = T - first.duration() - second.duration();
   if (cruise < 0.0) return false;
+  if (cruise_length) *cruise_length = cruise;
   out.n = 0;
   for (int i = 0; i < first.n; ++i) out.add(first.s[i].duration, first.s[i].jerk);
   out.add(cruise, 0.0);
@@ -65,8 +66,33 @@ bool cruise_profile(const PositionCase& c, double T, Segments& out,
   };
   double a = c.v_lo, b = c.v_hi, fa, fb, pa = 0.0, pb = 0.0;
   Segments sa, sb;
-  if (!cruise_at(c, T, a, sa, fa, &pa) || !cruise_at(c, T, b, sb, fb, &pb) || fa > 0.0 ||
-      fb < 0.0) {
+  // A bracket near the root first: the mean velocity g and a Newton step from it, the
+  // cruise's length as the slope (the end moves by about that per unit of cruise velocity;
+  // the halves' changes move it less). Where they do not bracket the root, the band's ends.
+  bool near = false;
+  {
+    const double g = std::clamp(c.dp / T, c.v_lo, c.v_hi);
+    double fg, pg, length;
+    Segments sg;
+    if (cruise_at(c, T, g, sg, fg, &pg, &length) && length > 0.0) {
+      const double x = std::clamp(g - fg / length, c.v_lo, c.v_hi);
+      double fx, px;
+      Segments sx;
+      if (fg == 0.0) {
+        a = b = g, fa = fb = fg, pa = pb = pg, sa = sb = sg;
+        near = true;
+      } else if (x != g && cruise_at(c, T, x, sx, fx, &px) && (fx < 0.0) != (fg < 0.0)) {
+        if (fg < 0.0) {
+          a = g, fa = fg, pa = pg, sa = sg, b = x, fb = fx, pb = px, sb = sx;
+        } else {
+          a = x, fa = fx, pa = px, sa = sx, b = g, fb = fg, pb = pg, sb = sg;
+        }
+        near = true;
+      }
+    }
+  }
+  if (!near && (!cruise_at(c, T, a, sa, fa, &pa) || !cruise_at(c, T, b, sb, fb, &pb) || fa > 0.0 ||
+                fb < 0.0)) {
     // Bracket around the mean velocity instead, widening while the cruise exists.
     const double g = std::clamp(c.dp / T, c.v_lo, c.v_hi);
     double h = std::max(std::abs(g), c.v_floor * kCruiseBracketFloor);
