@@ -349,8 +349,15 @@ Planned plan_dof(const Participation& p, std::size_t k, double T, Workspace& w,
     // (trial_reaches_position), not against |p0| and |pf| beyond their rounding: a DOF 3e-10 m
     // from its target at -19728 m (not at it by step 1's test, its minimum 3.6e-4 s), tried at
     // another DOF's 1.9e-4 s, moved 4.9e-11 m and ended 2.6e-10 m off, 1.3e-14 of |p|
-    // (prop-21961243-7695). Its minimum is found first.
-    if (set.knowledge == SetKnowledge::Estimated &&
+    // (prop-21961243-7695). Its minimum is found first. So for a DOF whose minimum alone is
+    // known (MinimumOnly) asked for a longer T: such a trial does not show that T lies outside
+    // its blocked intervals, and its whole set is worked out (learn_more). A DOF 1.4e-9 m from
+    // its target with a minimum of 8.1e-4 s and a gap up to 1.7e-3 s, tried at another DOF's
+    // 8.8e-4 s, ended 3.1e-10 m off (22% of its motion) and passed (prop-1700028-70814). (At
+    // its minimum step 2 plans step 1's own profile of it, as exact as step 1 found it.)
+    const bool judged = set.knowledge == SetKnowledge::Estimated ||
+                        (set.knowledge == SetKnowledge::MinimumOnly && found == nullptr);
+    if (judged &&
         (std::abs(s.end.v - d.target.v) >
              detail::kTrialRounding *
                  std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)}) ||

@@ -22,15 +22,16 @@ inline constexpr double kLastCheck = 1e-6;
 /// holds the target's acceleration) may drift the final state: a tenth of the promise.
 inline constexpr double kEarlyArrivalPrecision = 1e-9;
 /// A lazy DOF's trial at another DOF's duration (calculator.cpp, plan_dof) shows its minimum
-/// no longer only when its final velocity and position are within this (the velocity relative
-/// to its start's and target's, floored at 1 m/s; the position relative to the motion, the
-/// larger of |pf - p0| and the farthest the profile goes from p0, not floored): far above the
-/// rounding of an exact profile, below the solvers' acceptance of 1e-9, by which durations
-/// short of the minimum pass ...
+/// no longer (or, its minimum known, that the duration is not blocked for it) only when its
+/// final velocity is within this of max(1 m/s, |v0|, |vf|) and its final position within this
+/// of the motion, not floored: the larger of |pf - p0| and the farthest the profile goes from
+/// p0. Far above the rounding of an exact profile, below the solvers' acceptance of 1e-9 of
+/// 1 SI unit, by which durations short of the minimum, or inside a blocked interval, pass ...
 inline constexpr double kTrialRounding = 1e-10;
 /// ... the position plus this of max(|p0|, |pf|): the rounding of the positions its end is
-/// summed from, a few ulps (16).
-inline constexpr double kTrialPositionRounding = 16.0 * 2.220446049250313e-16;
+/// summed from, a few ulps (4, as at_target takes dp = pf - p0 to be known; 16 let a trial
+/// inside a blocked interval 9.3e-10 m off at 373,260 m pass: prop-1700040-141228).
+inline constexpr double kTrialPositionRounding = 4.0 * 2.220446049250313e-16;
 
 // ---- Synchronization ------------------------------------------------------------------------
 

@@ -300,6 +300,35 @@ TEST(Calculator, ATrialOfATinyMotionIsJudgedWithoutAFloor) {
   EXPECT_TRUE(r.ok()) << r.str();
 }
 
+// prop-1700028-70814: two DOFs at rest 7.4e-9 m and 1.4e-9 m from their targets, their
+// accelerations at a bound: DOF 0's set {4.18e-4 s} and [8.80e-4 s, inf), DOF 1's {8.09e-4 s}
+// and [1.70e-3 s, inf). DOF 1, whose minimum alone was known, was tried at DOF 0's 8.80e-4 s,
+// inside its gap, ended 3.1e-10 m off (22% of its motion) and passed within 1e-8 of 1 m: the
+// synchronized duration lay in a blocked interval, reached only by tolerance (and so did
+// shorter ones). Judged against the motion, the trial works out DOF 1's whole set.
+TEST(Calculator, ATrialAfterTheMinimumIsJudgedAgainstTheMotionToo) {
+  DofProblem a = make_dof({-0.0049181495500741227, 0.0, 0.37058094284159437},
+                          {-0.0049181421198445114, 5.5307895464332688e-06, -0.12411977867973832},
+                          13.888538045091662, 0.37058094284159437, 2130.5853430572092);
+  a.limits.v_min = -131.11874260569823;
+  a.limits.a_min = -0.12411977867973832;
+  DofProblem b = make_dof({-0.00095146401813845608, 0.0, 0.019142984763926896},
+                          {-0.00095146258068803903, 5.5289891599275461e-07, -0.0064116168898189826},
+                          1.3884017038412475, 0.019142984763926899, 56.871341601571345);
+  b.limits.v_min = -13.107606074032388;
+  b.limits.a_min = -0.0064116168898189826;
+  FeasibleDurations set;
+  ErrorInfo error;
+  ASSERT_EQ(feasible_durations(b, set, error), Result::Working) << error.message;
+  ASSERT_EQ(set.size(), 2u);
+  const std::vector<DofProblem> dofs{a, b};
+  const Plan p = plan(dofs, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  EXPECT_EQ(p.duration(), set[1].lo);
+  const Report r = check_plan(dofs, Synchronization::Time, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
 TEST(Calculator, SlowCruiseAfterFastRampsEndsExactlyAtItsTarget) {
   // DOF 1 starts at 20-40 m/s with a large acceleration bound, stops within a few
   // centimetres and then, synchronized with DOF 0 (rest to rest over 3e5-9e5 m at 1 m/s),
