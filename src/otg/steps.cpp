@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <new>
 
 #include "brake.hpp"
 #include "exactness.hpp"
@@ -18,22 +19,6 @@
 namespace steady::otg::detail {
 
 namespace {
-
-// One DOF in normalized units: jerk 1 and the larger acceleration bound 1, positions
-// relative to the start. Keeps every solver's numbers of order one whatever the SI
-// magnitudes (limits from 1e-4 to 1e6).
-struct Normalized {
-  double t_unit{1.0}, a_unit{1.0}, v_unit{1.0}, p_unit{1.0}, j_unit{1.0};
-  State start;     // normalized, p = 0
-  State si_start;  // the start in SI with p = 0 (for the brake, BrakeUnits)
-  detail::BrakeBounds bounds{};
-  double vf{0.0}, af{0.0}, dp{0.0};
-  double p_scale{1.0};  // max(1 m, |p0|, |pf|), normalized: the final checks' position scale
-  bool position{true};
-  // Not for the jerk-limited solvers (lower_order.hpp, jerk_limited): an unbounded jerk or a
-  // zero limit. Nothing else of Normalized is set then.
-  bool trivial{false};
-};
 
 // The units of acceleration, jerk and time (the larger acceleration bound, j_max, and
 // their ratio): what normalize() starts from, and all step 2 needs to scale a profile that
@@ -461,12 +446,16 @@ void with_own_arc(const DofProblem& d, const Normalized& n, DofWork& out) noexce
 
 // Step 1 of one DOF: brake and feasible durations, in seconds from now, as much of them as
 // mode asks (one_dof.hpp).
+template <bool Prepared>
 Result step1_sets(const DofProblem& d, int k, DofWork& out, detail::SetMode mode, ErrorInfo& error,
-                  bool& trivial) noexcept {
+                  bool& trivial, const PreparedDof* prepared) noexcept {
   out.pending.n = 0;
   out.minimum_profile.valid = false;
   out.minimum_profile.for_duration = false;
-  const Normalized n = normalize(d);
+  // The estimate's normalization when it made one (as step2 takes it).
+  alignas(Normalized) unsigned char normalized[sizeof(Normalized)];
+  const Normalized& n =
+      Prepared ? prepared->n : *::new (static_cast<void*>(normalized)) Normalized(normalize(d));
   trivial = n.trivial;
   if (n.trivial) return detail::lower_order_feasible(d, k, out, error);  // the whole set
   const Brake* found_brake = brake_of(n, out);
@@ -474,7 +463,8 @@ Result step1_sets(const DofProblem& d, int k, DofWork& out, detail::SetMode mode
   const Brake& brake = *found_brake;  // out.brake_note, kept when out is overwritten below
   const bool alternative = brake_may_be_skipped(n, brake);
   if (alternative && mode == detail::SetMode::Deferred) mode = detail::SetMode::Full;
-  const bool ok = n.position ? detail::position_feasible(position_case(n, brake), out, mode)
+  const bool ok = n.position ? detail::position_feasible(
+                                   Prepared ? prepared->c : position_case(n, brake), out, mode)
                              : detail::velocity_feasible(velocity_case(n, brake.end), out, mode);
   with_brake(out.minimum_profile, brake);
   if (ok && !out.empty()) {
@@ -587,10 +577,12 @@ State finish(Profile& profile, const DofProblem& d, const Normalized& n) noexcep
 
 }  // namespace
 
-Result step1(const DofProblem& d, int k, DofWork& out, detail::SetMode mode,
-             ErrorInfo& error) noexcept {
+Result step1(const DofProblem& d, int k, DofWork& out, detail::SetMode mode, ErrorInfo& error,
+             const PreparedDof* prepared) noexcept {
   bool trivial = false;
-  const Result r = step1_sets(d, k, out, mode, error, trivial);
+  // (Two instances: the one-DOF calculation's, without an estimate, tests no pointer.)
+  const Result r = prepared ? step1_sets<true>(d, k, out, mode, error, trivial, prepared)
+                            : step1_sets<false>(d, k, out, mode, error, trivial, nullptr);
   // A trivial DOF (lower_order.hpp) has its whole set either way.
   if (mode == SetMode::MinimumOnly && !trivial) {
     out.knowledge = SetKnowledge::MinimumOnly;
@@ -606,6 +598,24 @@ double estimated_minimum(const DofProblem& d, DofWork& set) noexcept {
   const Brake* brake = brake_of(n, set);
   if (!brake) return HUGE_VAL;
   return (brake->duration() + position_estimate(position_case(n, *brake))) * n.t_unit;
+}
+
+bool estimated_minimum(const DofProblem& d, DofWork& set, double& estimate,
+                       PreparedDof& prepared) noexcept {
+  Normalized& n = prepared.n;
+  n = normalize(d);
+  if (n.trivial) {
+    estimate = 0.0;
+    return false;
+  }
+  const Brake* brake = brake_of(n, set);
+  if (!brake) {
+    estimate = HUGE_VAL;
+    return false;
+  }
+  prepared.c = position_case(n, *brake);
+  estimate = (brake->duration() + position_estimate(prepared.c)) * n.t_unit;
+  return true;
 }
 
 Result resolve_step1(const DofProblem& d, int k, DofWork& out, double t_from,
@@ -679,7 +689,12 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
     }
     profile.reset(d.current);
   }
-  const Normalized n = normalize(d);
+  // The estimate's normalization when it made one (the same function of d), else made here.
+  // (Bytes, not a Normalized: its default initializers would be stores for nothing.)
+  alignas(Normalized) unsigned char normalized[sizeof(Normalized)];
+  const Normalized& n = request.prepared
+                            ? request.prepared->n
+                            : *::new (static_cast<void*>(normalized)) Normalized(normalize(d));
   if (n.trivial) {
     out.result = lower_order_profile(d, k, T, profile, error, out.end);
     return out;
@@ -705,9 +720,12 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
   profile.mark_brake();
   const double t_main = std::max(T / n.t_unit - brake.duration(), 0.0);
   Segment main[2 * Profile::kCapacity];
+  // (The estimate's solver case is position_case(n, brake) for this brake: the calculation's
+  // brake note, which both read.)
   auto solve = [&](double t) {
-    return n.position ? detail::position_profile(position_case(n, brake), t, main)
-                      : detail::velocity_profile(velocity_case(n, brake.end), t, main);
+    if (!n.position) return detail::velocity_profile(velocity_case(n, brake.end), t, main);
+    if (request.prepared) return detail::position_profile(request.prepared->c, t, main);
+    return detail::position_profile(position_case(n, brake), t, main);
   };
   // The main profile's final acceleration is af to a few roundings (bounds of order one).
   auto ends_at_af = [&](int m) {
@@ -750,7 +768,7 @@ Step2Result step2(const DofProblem& d, int k, const Step2Request& request, DofWo
       break;
     }
   }
-  if (count < 0) {
+  if (count < 0 && request.neighbours) {
     // T stands for every solver duration that step 1's set maps onto it: the one step 1
     // found may lie an ulp above T's quotient, where no profile is shorter.
     const SolverDurations pre = solver_durations(T, n, brake, t_main);
@@ -834,32 +852,46 @@ bool direct_brake(const DofProblem& d, Normalized& n, Brake& brake) noexcept {
 // more. Without a turn (and without steps) one pass integrates the final state (as
 // make_hold_exact integrates it) and finds the first of the longest zero-jerk segments if it is
 // 1 s or longer (make_hold_exact's hold then), and only such a hold goes on to the correction
-// (correct_velocity_hold), without make_hold_exact's own pass.
-State finish_direct(Profile& profile, double vf, double a_unit, double j_unit, double a0) noexcept {
-  const double a_passed = std::max(std::abs(a0), a_unit);
-  const bool turns = !(a_passed * a_passed <= 0.5 * kNoFarTurn * j_unit);
-  if (turns || profile.has_steps()) return finish_velocity(profile, vf, a_unit, j_unit, turns);
-  const std::size_t n = profile.size();
-  std::size_t hold = n;
-  double longest = 0x1.fffffffffffffp-1;  // below 1 by an ulp: a hold is one of 1 s or more
-  // In scalars, not States: kept in registers through the loop.
-  double v = profile.start().v, a = profile.start().a, v_hold = 0.0, a_hold = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Segment& s = profile[i];
-    const double t = s.duration;
-    if (s.jerk == 0.0 && t > longest) {
-      hold = i;
+// (correct_velocity_hold), without make_hold_exact's own pass. That pass is made as the
+// segments are pushed (DirectPass).
+// The pass of finish_direct, made while the segments are pushed (DirectPass::push): the
+// final state and the hold from the values pushed, without reading the profile back.
+struct DirectPass {
+  bool turns;  // finish_velocity's turns: the general finish (after the pushes) instead
+  double v, a, v_hold{0.0}, a_hold{0.0};
+  double longest{0x1.fffffffffffffp-1};  // below 1 by an ulp: a hold is one of 1 s or more
+  std::size_t hold{SIZE_MAX};
+
+  DirectPass(const Profile& profile, double a_unit, double j_unit, double a0) noexcept
+      : turns(!(std::max(std::abs(a0), a_unit) * std::max(std::abs(a0), a_unit) <=
+                0.5 * kNoFarTurn * j_unit)),
+        v(profile.start().v),
+        a(profile.start().a) {}
+
+  // Profile::push, and the pass's step for the segment pushed (as finish_direct's loop takes
+  // it from the profile: the same values, the dropped empty segments left out).
+  bool push(Profile& profile, double t, double jerk) noexcept {
+    if (!(t > 0.0)) return true;
+    if (!profile.push(t, jerk)) return false;
+    if (jerk == 0.0 && t > longest) {
+      hold = profile.size() - 1;
       longest = t;
       v_hold = v;
       a_hold = a;
     }
-    v = v + t * (a + t * s.jerk / 2.0);
-    a = a + t * s.jerk;
+    v = v + t * (a + t * jerk / 2.0);
+    a = a + t * jerk;
+    return true;
   }
-  if (hold == n) return {0.0, v, a};
-  return correct_velocity_hold(profile, hold, {0.0, v, a}, {0.0, v_hold, a_hold}, vf, a_unit,
-                               j_unit);
-}
+
+  // finish_direct's result (the profile has no steps: only pushes made it).
+  State finish(Profile& profile, double vf, double a_unit, double j_unit) const noexcept {
+    if (turns) return finish_velocity(profile, vf, a_unit, j_unit, true);
+    if (hold == SIZE_MAX) return {0.0, v, a};
+    return correct_velocity_hold(profile, hold, {0.0, v, a}, {0.0, v_hold, a_hold}, vf, a_unit,
+                                 j_unit);
+  }
+};
 
 // The solver's case of a velocity DOF that is jerk-limited (normalize's test) and starts inside
 // its acceleration bounds (inside_limits: no brake) or beyond one, with the brake of a single
@@ -927,25 +959,26 @@ bool velocity_direct(const DofProblem& d, Profile& profile, double& T) noexcept 
   // velocity_minimum rules it out where it can.
   if (brake.n == 0 && fastest.own_arc && own_arc(d, T) != 0.0) return false;
   profile.reset(d.current);
+  DirectPass pass(profile, a_unit, j, d.current.a);
   for (int i = 0; i < brake.n; ++i) {
-    profile.push(brake.segments[i].duration * t_unit, brake.segments[i].jerk * j);
+    pass.push(profile, brake.segments[i].duration * t_unit, brake.segments[i].jerk * j);
   }
   profile.mark_brake();
   // Step 1's kept profile, the minimum's (velocity_minimum_main).
   if (fastest.closed) {
-    profile.push(fastest.t1 * t_unit, fastest.jerk * j);
-    profile.push(fastest.hold * t_unit, 0.0 * j);
-    profile.push(fastest.t3 * t_unit, -fastest.jerk * j);
+    pass.push(profile, fastest.t1 * t_unit, fastest.jerk * j);
+    pass.push(profile, fastest.hold * t_unit, 0.0 * j);
+    pass.push(profile, fastest.t3 * t_unit, -fastest.jerk * j);
   } else {
     Segment main[2 * Profile::kCapacity];
     const int count = velocity_profile(c, fastest.T, main);
     if (count < 0) return false;
     for (int i = 0; i < count; ++i) {
-      if (!profile.push(main[i].duration * t_unit, main[i].jerk * j)) return false;
+      if (!pass.push(profile, main[i].duration * t_unit, main[i].jerk * j)) return false;
     }
   }
   // The final position is not needed: reaches_target looks at a velocity DOF's v and a alone.
-  return reaches_target(d, finish_direct(profile, d.target.v, a_unit, j, d.current.a));
+  return reaches_target(d, pass.finish(profile, d.target.v, a_unit, j));
 }
 
 // As step1_sets for a velocity DOF in SetMode::Full (velocity_feasible keeps no minimum
@@ -1010,14 +1043,15 @@ bool velocity_direct_profile(const DofProblem& d, const VelocityDirect& v, doubl
   // each push.
   const double t_unit = v.t_unit, j_unit = v.j_unit;
   profile.reset(d.current);
+  DirectPass pass(profile, v.a_unit, j_unit, d.current.a);
   for (int i = 0; i < v.brake.n; ++i) {
-    profile.push(v.brake.segments[i].duration * t_unit, v.brake.segments[i].jerk * j_unit);
+    pass.push(profile, v.brake.segments[i].duration * t_unit, v.brake.segments[i].jerk * j_unit);
   }
   profile.mark_brake();
   for (int i = 0; i < count; ++i) {
-    if (!profile.push(main[i].duration * t_unit, main[i].jerk * j_unit)) return false;
+    if (!pass.push(profile, main[i].duration * t_unit, main[i].jerk * j_unit)) return false;
   }
-  return reaches_target(d, finish_direct(profile, d.target.v, v.a_unit, j_unit, d.current.a));
+  return reaches_target(d, pass.finish(profile, d.target.v, v.a_unit, j_unit));
 }
 
 Result misses_target(const DofProblem& d, int k, const Profile& pr, ErrorInfo& error) noexcept {
