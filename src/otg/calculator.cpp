@@ -421,10 +421,17 @@ Planned plan_dof(const Participation& p, std::size_t k, double T, Workspace& w,
     // its minimum step 2 plans step 1's own profile of it, as exact as step 1 found it.)
     const bool judged = set.knowledge == SetKnowledge::Estimated ||
                         (set.knowledge == SetKnowledge::MinimumOnly && found == nullptr);
+    // The acceleration too (the checks ask af to 1e-10 of max(1 m/s^2, |af|)): an exact copy
+    // of the limiting DOF, held at a0 for 1235.5 s and ramped to af over 2.3e-13 s, below its
+    // duration's ulp in the solver's units, was tried at that DOF's minimum and ended 2.7e-10
+    // m/s^2 off af (prop-1700025-19469); its own minimum's profile is exact.
     if (judged &&
         (std::abs(s.end.v - d.target.v) >
              detail::kTrialRounding *
                  std::max({1.0, std::abs(d.current.v), std::abs(d.target.v)}) ||
+         std::abs(s.end.a - d.target.a) >
+             detail::kTrialRounding *
+                 std::max({1.0, std::abs(d.current.a), std::abs(d.target.a)}) ||
          (d.interface == Interface::Position && !trial_reaches_position(d, s.end, profile)))) {
       return Planned::Blocked;
     }

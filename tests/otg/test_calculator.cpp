@@ -329,6 +329,25 @@ TEST(Calculator, ATrialAfterTheMinimumIsJudgedAgainstTheMotionToo) {
   EXPECT_TRUE(r.ok()) << r.str();
 }
 
+// prop-1700025-19469: a DOF held at a0 = -a_max for 1235.5 s (a reversal from v_max to v_min
+// that ends where it began), then ramped to af over 2.3e-13 s, below its duration's ulp in the
+// solver's units (3.15e6 time units), and an exact copy of it. The copy, tried at the first's
+// minimum, ended 2.7e-10 m/s^2 off af, beyond the checks' 1e-10; the minimum's own profile
+// (step 1's) is exact, and a trial off af now finds it.
+TEST(Calculator, ATrialOffTheTargetAccelerationShowsNoMinimum) {
+  const DofProblem d = make_dof({0.1740390967288268, 361.3860897144043, -0.5849871362681844},
+                                {0.1740390967288268, -361.38608971440436, -0.5849871359195293},
+                                361.38608971440436, 0.5849871362681844, 1493.6420952048725);
+  const std::vector<DofProblem> dofs{d, d};
+  const Plan p = plan(dofs, Synchronization::Time);
+  ASSERT_EQ(p.result, Result::Working) << p.error.message;
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_NEAR(p.profiles[k].final_state().a, d.target.a, 1e-10) << k;
+  }
+  const Report r = check_plan(dofs, Synchronization::Time, p);
+  EXPECT_TRUE(r.ok()) << r.str();
+}
+
 TEST(Calculator, SlowCruiseAfterFastRampsEndsExactlyAtItsTarget) {
   // DOF 1 starts at 20-40 m/s with a large acceleration bound, stops within a few
   // centimetres and then, synchronized with DOF 0 (rest to rest over 3e5-9e5 m at 1 m/s),
