@@ -23,7 +23,8 @@ inline constexpr double kLastCheck = 1e-6;
 inline constexpr double kEarlyArrivalPrecision = 1e-9;
 /// A lazy DOF's trial at another DOF's duration (calculator.cpp, plan_dof) shows its minimum
 /// no longer (or, its minimum known, that the duration is not blocked for it) only when its
-/// final velocity is within this of max(1 m/s, |v0|, |vf|) and its final position within this
+/// final velocity (acceleration) is within this of max(1 m/s, |v0|, |vf|) (max(1 m/s^2, |a0|,
+/// |af|)) and its final position within this
 /// of the motion, not floored: the larger of |pf - p0| and the farthest the profile goes from
 /// p0. Far above the rounding of an exact profile, below the solvers' acceptance of 1e-9 of
 /// 1 SI unit, by which durations short of the minimum, or inside a blocked interval, pass ...
