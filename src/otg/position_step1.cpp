@@ -757,11 +757,21 @@ bool position_feasible(const PositionCase& c, DofWork& out, SetMode mode,
       const Cruise& h = q.halves(upper, smallest.t);
       return m + cruise_root(s, h, changes.fastest, cand + n + m, smallest, !upper);
     };
-    // The cruise family first only where one side is decided (an ordering).
+    // The cruise family first only where one side is decided (an ordering). The up side, the
+    // down side, then the other one when the decided side found nothing: one call of side in
+    // a loop, which GCC inlines (three calls it kept out of line).
     const bool decided = up != down;
-    if (up) n += side(true, decided);
-    if (down) n += side(false, decided);
-    if (n == 0 && decided) n += side(!up, false);
+    for (int pass = 0; pass < 3; ++pass) {
+      bool upper = pass == 0, first = decided;
+      if (pass == 0 && !up) continue;
+      if (pass == 1 && !down) continue;
+      if (pass == 2) {
+        if (!(n == 0 && decided)) break;
+        upper = !up;
+        first = false;
+      }
+      n += side(upper, first);
+    }
   } else {
     for (const bool upper : {true, false}) {
       const PositionCase& s = upper ? q.up : q.down;
