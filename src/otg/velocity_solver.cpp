@@ -114,13 +114,6 @@ template <class Take>
         //    half, planned from v_hi, passed v_lo by 7.7e-19, beyond the box's 7.6e-19, and
         //    every cruise extremal failed (prop-21961396-7978, "no profile of duration T").
         //    The exact root peaks at 8.8e-10 and is 1.8e-9 longer.
-        // The target's velocity less the plain ramp's end (as ramp_reaches computes it), and
-        // the rounding of the terms it is summed from (here, where a peak is a candidate: on
-        // every call they cost the position interface's step 1 more than their tests).
-        const double ramp_dv = 0.5 * (a0 + af) * (std::abs(af - a0) / kJ);
-        const double gap = dv - ramp_dv;
-        const double ramp_rounding =
-            kRampRounding * std::max({std::abs(c.v0), std::abs(c.vf), std::abs(ramp_dv)});
         const double top = std::max(a0, af);
         const bool below =
             ap < top || (ap * top > 0.0 && gap * top < 0.0) || (top == 0.0 && gap < 0.0);
