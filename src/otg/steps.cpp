@@ -360,8 +360,12 @@ bool own_arc(const DofProblem& d, double shorter_than, OwnArc& own) noexcept {
           q == 0.0
               ? HUGE_VAL
               : 8.0 * kUlp * std::max(std::abs(d.current.v), std::abs(d.target.v)) / std::abs(q);
-      const double arc_within = 16.0 * arc_rounding <= rounding ? within : shorter_than;
-      if (t > 0.0 && t < arc_within && reaches(integrate(d.current, j, t))) {
+      // An arc of exactly the solver's minimum is left to the solver, as before: nothing is
+      // above it to correct, and the direct paths (which ask own_arc whether to stand aside)
+      // stay on for the targets that lie on their arc at the minimum itself (discrete problems:
+      // a0 = -1, af = 1, v0 = vf, j = 1 took the general path at 2.5 times the time).
+      const bool above_within = t > shorter_than && t < within && 16.0 * arc_rounding <= rounding;
+      if (t > 0.0 && (t < shorter_than || above_within) && reaches(integrate(d.current, j, t))) {
         own.piece[0] = {t, j};
         own.n = 1;
         return true;
