@@ -68,15 +68,31 @@ bool ramp_reaches(const VelocityCase& c) noexcept {
          kStepPrecision * std::max({c.v_floor, std::abs(c.v0), std::abs(c.vf)});
 }
 
-// Durations where the upper extremal ends at vf, for the case (v0, a0, vf, af) with the upper
-// acceleration bound a_top; dv = vf - v0, x = a0^2/2 + af^2/2 + j dv and its tolerance x_tol
-// given (the mirror image shares a0^2 + af^2 and x_tol: both_roots); c: the case itself, for
-// ramp_reaches (the same for its mirror image).
-// (Inline in both callers: velocity_fastest_duration runs it for every cruise half.)
+// One family's view of the case: the upper extremal's (v0, a0, vf, af) with the upper
+// acceleration bound a_top, or the lower one's as the upper extremal of the mirror image
+// (velocities and accelerations negated, the acceleration bounds swapped); dv = vf - v0,
+// x = a0^2/2 + af^2/2 + j dv and its tolerance x_tol (the mirror image shares a0^2 + af^2 and
+// x_tol).
+struct FamilyArgs {
+  double a0, af, a_top, dv, x, x_tol;
+};
+FamilyArgs family_args(const VelocityCase& c, bool upper) noexcept {
+  const double squares = c.a0 * c.a0 + c.af * c.af;
+  const double x_tol = kTouchRounding * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
+  if (upper) {
+    const double dv = c.vf - c.v0;
+    return {c.a0, c.af, c.a_hi, dv, 0.5 * squares + kJ * dv, x_tol};
+  }
+  const double dv = -c.vf - -c.v0;
+  return {-c.a0, -c.af, -c.a_lo, dv, 0.5 * squares + kJ * dv, x_tol};
+}
+
+// Durations where the family's extremal (f) ends at vf, each given to take; c: the case
+// itself, for ramp_reaches (the same for its mirror image).
 template <class Take>
-[[gnu::always_inline]] inline void each_upper_root(double a0, double af, double a_top, double dv,
-                                                   double x, double x_tol, const VelocityCase& c,
+[[gnu::always_inline]] inline void each_upper_root(const FamilyArgs& f, const VelocityCase& c,
                                                    Take&& take) noexcept {
+  const auto [a0, af, a_top, dv, x, x_tol] = f;
   const double tol_a = kPeakRounding;
   // Without plateau: 2 a_p^2 = a0^2 + af^2 + 2 j (vf - v0). A touching start (the velocity
   // reaches vf exactly as the acceleration reaches zero) gives x = 0 up to the rounding of
@@ -135,32 +151,33 @@ template <class Take>
   }
 }
 
-int upper_roots(double a0, double af, double a_top, double dv, double x, double x_tol,
-                const VelocityCase& c, double* roots) noexcept {
+// The upper extremal's roots, then the lower one's (the upper extremal's of the mirror image:
+// the same arithmetic on negated values, so the same bits as a second call on the mirror
+// image): take(T, upper). Inline in both callers: velocity_fastest_duration runs it for every
+// cruise half.
+template <class Take>
+[[gnu::always_inline]] inline void each_root(const VelocityCase& c, Take&& take) noexcept {
+  each_upper_root(family_args(c, true), c, [&](double T) { take(T, true); });
+  each_upper_root(family_args(c, false), c, [&](double T) { take(T, false); });
+}
+
+// both roots' list; returns the count, n_upper: how many are the upper one's (the first).
+int both_roots(const VelocityCase& c, double* roots, int& n_upper) noexcept {
   int n = 0;
-  each_upper_root(a0, af, a_top, dv, x, x_tol, c, [&](double T) { roots[n++] = T; });
+  n_upper = 0;
+  each_root(c, [&](double T, bool upper) {
+    roots[n++] = T;
+    n_upper += upper ? 1 : 0;
+  });
   return n;
 }
 
-// The upper extremal's roots, then the lower one's (the upper extremal's of the mirror image:
-// the same arithmetic on negated values, so the same bits as a second call on the mirror image).
-// Returns the count; n_upper: how many are the upper one's.
-int both_roots(const VelocityCase& c, double* roots, int& n_upper) noexcept {
-  const double squares = c.a0 * c.a0 + c.af * c.af;
-  const double x_tol = kTouchRounding * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
-  const double dv = c.vf - c.v0, dv_mirror = -c.vf - -c.v0;
-  n_upper = upper_roots(c.a0, c.af, c.a_hi, dv, 0.5 * squares + kJ * dv, x_tol, c, roots);
-  return n_upper + upper_roots(-c.a0, -c.af, -c.a_lo, dv_mirror, 0.5 * squares + kJ * dv_mirror,
-                               x_tol, c, roots + n_upper);
-}
-
-// The fastest of one family, for a target clear of the plain ramp on the family's side (the
-// upper one's, or on mirrored values the lower one's: upper_roots' arguments): upper_roots'
-// root +r and its plateau candidate, the same bits, and the profile of the smaller into m.
-// false where more than these could be candidates (the root -r, or +r a rounding below
-// max(a0, af)) or where there is none: every candidate is computed then.
-bool family_fastest(double a0, double af, double a_top, double dv, double x, double x_tol,
-                    VelocityMinimum& m) noexcept {
+// The fastest of one family (f), for a target clear of the plain ramp on the family's side:
+// each_upper_root's root +r and its plateau candidate, the same bits, and the profile of the
+// smaller into m. false where more than these could be candidates (the root -r, or +r a rounding
+// below max(a0, af)) or where there is none: every candidate is computed then.
+bool family_fastest(const FamilyArgs& f, VelocityMinimum& m) noexcept {
+  const auto [a0, af, a_top, dv, x, x_tol] = f;
   m.T = HUGE_VAL;
   const double tol_a = kPeakRounding;
   const double top = std::max(a0, af);
@@ -267,19 +284,9 @@ VelocityMinimum velocity_minimum(const VelocityCase& c) noexcept {
     return m;
   }
   if (gap > clear || gap < -clear) {
-    // As both_roots computes them, for the one family.
-    const double squares = c.a0 * c.a0 + c.af * c.af;
-    const double x_tol = kTouchRounding * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
-    bool found;
-    if (gap > 0.0) {
-      const double dv = c.vf - c.v0;
-      found = family_fastest(c.a0, c.af, c.a_hi, dv, 0.5 * squares + kJ * dv, x_tol, m);
-      m.jerk = kJ;
-    } else {
-      const double dv = -c.vf - -c.v0;
-      found = family_fastest(-c.a0, -c.af, -c.a_lo, dv, 0.5 * squares + kJ * dv, x_tol, m);
-      m.jerk = -kJ;
-    }
+    // The one family, as both_roots sees it.
+    const bool found = family_fastest(family_args(c, gap > 0.0), m);
+    m.jerk = gap > 0.0 ? kJ : -kJ;
     if (found) {
       m.closed = true;
       // The full-jerk arc ends at the ramp's end, which the target is clear of; a hold only
@@ -476,31 +483,16 @@ int velocity_profile(const VelocityCase& c, double T, Segment* out) noexcept {
 
 namespace steady::otg::detail {
 
-namespace {
-
-// The smallest of upper_roots' durations for the same arguments (HUGE_VAL: none), the same
-// candidates without the list.
-double smallest_upper_root(double a0, double af, double a_top, double dv, double x, double x_tol,
-                           const VelocityCase& c) noexcept {
-  double best = HUGE_VAL;
-  each_upper_root(a0, af, a_top, dv, x, x_tol, c, [&](double T) { best = std::min(best, T); });
-  return best;
-}
-
-}  // namespace
-
 // The smallest of both_roots' durations: the upper family's, unless the lower one's is
 // smaller (the order in which a scan of both_roots' list would take them).
 double velocity_fastest_duration(const VelocityCase& c, bool* upper) noexcept {
   if (upper) *upper = true;
   if (c.v0 == c.vf && c.a0 == c.af) return 0.0;
-  const double squares = c.a0 * c.a0 + c.af * c.af;
-  const double x_tol = kTouchRounding * (squares + kJ * (std::abs(c.vf) + std::abs(c.v0)));
-  const double dv = c.vf - c.v0, dv_mirror = -c.vf - -c.v0;
-  const double best_u =
-      smallest_upper_root(c.a0, c.af, c.a_hi, dv, 0.5 * squares + kJ * dv, x_tol, c);
-  const double best_l = smallest_upper_root(-c.a0, -c.af, -c.a_lo, dv_mirror,
-                                            0.5 * squares + kJ * dv_mirror, x_tol, c);
+  double best_u = HUGE_VAL, best_l = HUGE_VAL;  // both roots' smallest, without the list
+  each_root(c, [&](double T, bool up) {
+    double& best = up ? best_u : best_l;
+    best = std::min(best, T);
+  });
   if (best_l < best_u) {
     if (upper) *upper = false;
     return best_l;
